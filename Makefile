@@ -1,0 +1,35 @@
+# cogplan: `make demo` runs the main job, `make test` the whole suite; both install first.
+PYTHON ?= python3.11
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+DEMO_COMMAND := Pick up the red cup and place it on the table
+
+.PHONY: install demo test trees bench clean
+
+$(BIN)/python:
+	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "cogplan needs Python 3.11 ($(PYTHON) not found; set PYTHON=...)"; exit 1; }
+	$(PYTHON) -m venv $(VENV)
+
+$(STAMP): $(BIN)/python pyproject.toml
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[test]'
+	@touch $(STAMP)
+
+install: $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/cogplan plan "$(DEMO_COMMAND)"
+	$(BIN)/cogplan run "$(DEMO_COMMAND)" --record demo.gif
+
+test: $(STAMP)
+	$(BIN)/python -m pytest -q
+
+trees: $(STAMP)
+	$(BIN)/python -m cogplan.trees.dumps trees
+
+bench: $(STAMP)
+	$(BIN)/cogplan bench all
+
+clean:
+	rm -rf $(VENV) build *.egg-info src/*.egg-info .pytest_cache

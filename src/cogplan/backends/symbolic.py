@@ -1,0 +1,79 @@
+"""A backend without physics: actions apply their PDDL effects after a few ticks, or fail on request."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Mapping
+
+from cogplan.backends.base import SkillStatus
+from cogplan.world import GroundAction, Scene, WorldState
+
+
+@dataclass
+class _SymbolicSkill:
+    backend: "SymbolicBackend"
+    action: GroundAction
+    ticks_left: int
+    fail: bool
+    feedback: str = ""
+    done: SkillStatus | None = None
+
+    def step(self) -> SkillStatus:
+        if self.done is not None:
+            return self.done
+        if self.ticks_left > 0:
+            self.ticks_left -= 1
+            self.feedback = f"{self.action.name}: {self.ticks_left} tick(s) to go"
+            return SkillStatus.RUNNING
+        if self.fail:
+            self.feedback = f"{self.action.name} failed (injected)"
+            self.done = SkillStatus.FAILED
+        elif not self.action.applicable(self.backend.state):
+            unmet = ", ".join(map(str, self.backend.state.unmet(self.action.preconditions)))
+            self.feedback = f"{self.action.name} cannot run: {unmet} does not hold"
+            self.done = SkillStatus.FAILED
+        else:
+            self.backend.state = self.action.apply(self.backend.state)
+            self.feedback = f"{self.action.name} done"
+            self.done = SkillStatus.SUCCEEDED
+        return self.done
+
+    def cancel(self) -> None:
+        self.done = SkillStatus.FAILED
+
+
+@dataclass
+class SymbolicBackend:
+    """Applies each action's effects to the state after `ticks_per_action` ticks.
+
+    `failures` maps an action name to how many of its attempts fail before it works,
+    so that retries, recovery and replanning can be exercised.
+    """
+
+    scene: Scene
+    ticks_per_action: int = 2
+    failures: Mapping[str, int] = field(default_factory=dict)
+    name: str = "symbolic"
+    state: WorldState = field(init=False)
+    attempts: dict[str, int] = field(init=False, default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self.state = self.scene.initial_state
+        self._failures_left = dict(self.failures)
+
+    def start(self, action: GroundAction) -> _SymbolicSkill:
+        self.attempts[action.name] = self.attempts.get(action.name, 0) + 1
+        fail = self._failures_left.get(action.name, 0) > 0
+        if fail:
+            self._failures_left[action.name] -= 1
+        return _SymbolicSkill(self, action, self.ticks_per_action, fail)
+
+    def recover(self, action: GroundAction) -> _SymbolicSkill:
+        # Nothing to undo in a world without physics: recovery is one tick of waiting.
+        return _SymbolicSkill(self, GroundAction("recover", action.args), 1, False)
+
+    def perceive_state(self) -> WorldState:
+        return self.state
+
+    def close(self) -> None:
+        pass

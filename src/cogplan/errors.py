@@ -1,0 +1,98 @@
+"""The errors cogplan reports to its users, each with a `kind` the CLI maps to an exit status."""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+
+class CogplanError(Exception):
+    """Base of every error a user can cause or meet; `kind` names it in JSON output."""
+
+    kind = "error"
+
+    def __init__(self, message: str, candidates: Sequence[str] = ()) -> None:
+        super().__init__(message)
+        self.message = message
+        self.candidates = tuple(candidates)
+
+    def to_json(self) -> dict:
+        return {"kind": self.kind, "message": self.message, "candidates": list(self.candidates)}
+
+
+class UsageError(CogplanError):
+    """The command line or a file named on it is not usable as given."""
+
+    kind = "usage"
+
+
+class UnparseableCommand(CogplanError):
+    """The command holds no robot action cogplan understands."""
+
+    kind = "unparseable"
+
+
+class UnknownObject(CogplanError):
+    """A noun phrase names nothing in the scene; candidates are the closest known things."""
+
+    kind = "unknown_object"
+
+
+class AmbiguousReference(CogplanError):
+    """A noun phrase fits more than one object; candidates are the objects it fits."""
+
+    kind = "ambiguous_reference"
+
+
+class InvalidGoal(CogplanError):
+    """The goal cannot be expressed in the domain or is impossible by type."""
+
+    kind = "invalid_goal"
+
+
+class Unsolvable(CogplanError):
+    """No plan reaches the goal from the current state."""
+
+    kind = "unsolvable"
+
+
+class PlanningTimeout(CogplanError):
+    """The planner used up its time limit without a plan."""
+
+    kind = "timeout"
+
+
+class PlannerError(CogplanError):
+    """The planning engine is missing, cannot take the problem, or failed."""
+
+    kind = "planner_error"
+
+
+class ExecutionFailed(CogplanError):
+    """The robot could not reach the goal, even after replanning."""
+
+    kind = "execution_failed"
+
+
+class BackendUnavailable(CogplanError):
+    """An execution backend or renderer is not installed or cannot start here."""
+
+    kind = "backend_unavailable"
+
+
+EXIT_STATUS = {
+    "usage": 2,
+    "unparseable": 3,
+    "unknown_object": 4,
+    "ambiguous_reference": 5,
+    "invalid_goal": 6,
+    "unsolvable": 7,
+    "timeout": 8,
+    "planner_error": 9,
+    "execution_failed": 10,
+    "backend_unavailable": 11,
+}
+
+
+def exit_status_for(error: CogplanError) -> int:
+    """The process exit status for an error; 1 for kinds without their own."""
+    return EXIT_STATUS.get(error.kind, 1)

@@ -1,0 +1,89 @@
+"""Ground atoms and the symbolic world state as an immutable set of them."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Iterable, Iterator
+
+_ATOM_RE = re.compile(r"^\(\s*([A-Za-z][\w-]*)((?:\s+[\w-]+)*)\s*\)$")
+_NEGATED_RE = re.compile(r"^\(\s*not\s+(\(.*\))\s*\)$")
+
+
+@dataclass(frozen=True, order=True)
+class Atom:
+    """A ground predicate such as ``(on red_cup table)``; negated only inside goals."""
+
+    predicate: str
+    args: tuple[str, ...] = ()
+    negated: bool = False
+
+    def __str__(self) -> str:
+        text = "(" + " ".join((self.predicate, *self.args)) + ")"
+        return f"(not {text})" if self.negated else text
+
+    @property
+    def positive(self) -> "Atom":
+        return Atom(self.predicate, self.args) if self.negated else self
+
+    def negate(self) -> "Atom":
+        return Atom(self.predicate, self.args, not self.negated)
+
+
+def parse_atom(text: str) -> Atom:
+    """Read ``(pred a b)`` or ``(not (pred a b))``; raises ValueError on anything else."""
+    stripped = text.strip().lower()
+    negated = _NEGATED_RE.match(stripped)
+    if negated:
+        return parse_atom(negated.group(1)).negate()
+    match = _ATOM_RE.match(stripped)
+    if not match:
+        raise ValueError(f"not a ground atom: {text!r}")
+    return Atom(match.group(1), tuple(match.group(2).split()))
+
+
+@dataclass(frozen=True)
+class WorldState:
+    """The facts that hold now (closed world: an atom not in `facts` is false)."""
+
+    facts: frozenset[Atom]
+
+    @classmethod
+    def of(cls, atoms: Iterable[Atom | str]) -> "WorldState":
+        return cls(frozenset(parse_atom(a) if isinstance(a, str) else a for a in atoms))
+
+    def __contains__(self, atom: object) -> bool:
+        return atom in self.facts
+
+    def __iter__(self) -> Iterator[Atom]:
+        return iter(sorted(self.facts))
+
+    def __len__(self) -> int:
+        return len(self.facts)
+
+    def holds(self, atom: Atom) -> bool:
+        """True when a goal literal holds: a positive atom is present, a negated one absent."""
+        return (atom.positive not in self.facts) if atom.negated else (atom in self.facts)
+
+    def holds_all(self, atoms: Iterable[Atom]) -> bool:
+        return all(self.holds(atom) for atom in atoms)
+
+    def unmet(self, atoms: Iterable[Atom]) -> list[Atom]:
+        return [atom for atom in atoms if not self.holds(atom)]
+
+    def with_changes(self, add: Iterable[Atom] = (), delete: Iterable[Atom] = ()) -> "WorldState":
+        """Delete then add, as STRIPS effects apply."""
+        return WorldState((self.facts - frozenset(delete)) | frozenset(add))
+
+    def matching(self, predicate: str, *args: str | None) -> list[Atom]:
+        """Atoms of `predicate` whose arguments equal `args` where an arg is not None."""
+        return [
+            atom
+            for atom in sorted(self.facts)
+            if atom.predicate == predicate
+            and len(atom.args) >= len(args)
+            and all(want is None or want == got for want, got in zip(args, atom.args))
+        ]
+
+    def sorted_strings(self) -> list[str]:
+        return [str(atom) for atom in sorted(self.facts)]

@@ -1,0 +1,150 @@
+"""Scene files: the objects of a world, the words for them, their initial facts and physical layout."""
+
+from __future__ import annotations
+
+import os
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+from cogplan.errors import UsageError
+from cogplan.world.atoms import Atom, WorldState, parse_atom
+
+# Domain types each section of a scene file declares.
+_SECTION_TYPES = {"rooms": "room", "locations": "location", "items": "item"}
+
+
+def domains_root() -> Path:
+    """Where domain folders live: $COGPLAN_DOMAINS, ./domains, or the checkout's domains/."""
+    env = os.environ.get("COGPLAN_DOMAINS")
+    if env:
+        return Path(env)
+    here = Path.cwd() / "domains"
+    if here.is_dir():
+        return here
+    return Path(__file__).resolve().parents[3] / "domains"
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    """One named thing of the scene, with what language needs to refer to it."""
+
+    name: str
+    type: str  # the domain type: room, location, surface, container, item
+    noun: str  # what it is called: cup, table, room, ...
+    colour: str | None = None
+    names: tuple[str, ...] = ()  # whole phrases that name it: "kitchen table"
+    room: str | None = None
+    properties: Mapping[str, Any] = field(default_factory=dict, compare=False, hash=False)
+
+    @property
+    def is_furniture(self) -> bool:
+        return self.type in ("surface", "container")
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A whole scene: objects by name, initial state, and the file's raw tables for the physics."""
+
+    name: str
+    path: Path
+    domain_path: Path
+    objects: Mapping[str, SceneObject]
+    synonyms: Mapping[str, str]
+    initial_state: WorldState
+    layout: Mapping[str, Any] = field(compare=False, hash=False)
+
+    def object(self, name: str) -> SceneObject:
+        return self.objects[name]
+
+    def of_type(self, *types: str) -> list[SceneObject]:
+        return [obj for obj in self.objects.values() if obj.type in types]
+
+    def room_of(self, name: str) -> str | None:
+        """The room a thing is in, from the scene; items take the room of what holds them."""
+        obj = self.objects[name]
+        if obj.type == "room":
+            return name
+        return obj.room
+
+    def with_state(self, state: WorldState) -> "Scene":
+        return Scene(self.name, self.path, self.domain_path, self.objects, self.synonyms, state, self.layout)
+
+
+def resolve_scene_path(scene: str | os.PathLike) -> Path:
+    """A scene given by file path or by name (looked up in every domain's scenes/ folder)."""
+    candidate = Path(scene)
+    if candidate.suffix == ".toml" or candidate.exists():
+        if not candidate.is_file():
+            raise UsageError(f"scene file {str(candidate)!r} does not exist")
+        return candidate
+    root = domains_root()
+    matches = sorted(root.glob(f"*/scenes/{scene}.toml"))
+    if not matches:
+        known = sorted(p.stem for p in root.glob("*/scenes/*.toml"))
+        raise UsageError(f"no scene named {str(scene)!r}; known scenes: {', '.join(known) or 'none'}", known)
+    return matches[0]
+
+
+def load_scene(scene: str | os.PathLike = "kitchen") -> Scene:
+    """Read a scene file; a malformed file is a UsageError naming what is wrong."""
+    path = resolve_scene_path(scene)
+    try:
+        data = tomllib.loads(path.read_text())
+    except (OSError, tomllib.TOMLDecodeError) as exc:
+        raise UsageError(f"cannot read scene file {path}: {exc}") from exc
+    try:
+        return _scene_from_tables(path, data)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise UsageError(f"scene file {path} is malformed: {exc}") from exc
+
+
+def _scene_from_tables(path: Path, data: Mapping[str, Any]) -> Scene:
+    domain_name = data.get("domain", path.parent.parent.name)
+    domain_path = (path.parent.parent / "domain.pddl") if path.parent.name == "scenes" else None
+    if domain_path is None or not domain_path.is_file():
+        domain_path = domains_root() / domain_name / "domain.pddl"
+    objects: dict[str, SceneObject] = {}
+    for section, default_type in (*_SECTION_TYPES.items(), ("furniture", None)):
+        for name, table in data.get(section, {}).items():
+            obj_type = table.get("type", default_type)
+            if obj_type is None:
+                raise ValueError(f"{section}.{name} needs a type")
+            noun = table.get("noun", "room" if obj_type == "room" else name.replace("_", " "))
+            objects[name] = SceneObject(
+                name=name,
+                type=obj_type,
+                noun=noun,
+                colour=table.get("colour"),
+                names=tuple(table.get("names", ())),
+                room=table.get("room"),
+                properties=dict(table),
+            )
+    facts = {parse_atom(text) for text in data.get("state", {}).get("facts", ())}
+    facts |= _implied_facts(objects)
+    for atom in facts:
+        unknown = [arg for arg in atom.args if arg not in objects]
+        if unknown:
+            raise ValueError(f"fact {atom} names unknown object(s) {', '.join(unknown)}")
+    return Scene(
+        name=data.get("name", path.stem),
+        path=path,
+        domain_path=domain_path,
+        objects=objects,
+        synonyms=dict(data.get("synonyms", {})),
+        initial_state=WorldState(frozenset(facts)),
+        layout=data,
+    )
+
+
+def _implied_facts(objects: Mapping[str, SceneObject]) -> set[Atom]:
+    facts: set[Atom] = set()
+    for obj in objects.values():
+        if obj.is_furniture and obj.room:
+            facts.add(Atom("in-room", (obj.name, obj.room)))
+        if obj.properties.get("openable"):
+            facts.add(Atom("openable", (obj.name,)))
+        if obj.properties.get("wipes"):
+            facts.add(Atom("wipes", (obj.name,)))
+    return facts
