@@ -1,0 +1,26 @@
+"""Planning: builds unified-planning problems from world states and solves and validates them.
+
+Names map one to one: a scene object is a UP object of the same name, an atom
+``(on red_cup table)`` is the fluent ``on`` applied to those objects, and a plan step
+comes back as a `GroundAction` with the action's conditions and effects substituted.
+"""
+
+from cogplan.planning.problem import build_problem, load_pddl_problem, write_pddl
+from cogplan.planning.solver import (
+    DEFAULT_PLANNER,
+    PlanResult,
+    available_planners,
+    plan_for_goals,
+    solve_problem,
+)
+
+__all__ = [
+    "DEFAULT_PLANNER",
+    "PlanResult",
+    "available_planners",
+    "build_problem",
+    "load_pddl_problem",
+    "plan_for_goals",
+    "solve_problem",
+    "write_pddl",
+]

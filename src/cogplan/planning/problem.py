@@ -1,0 +1,149 @@
+"""Builds unified-planning problems from a domain file, a world state and goal atoms."""
+
+from __future__ import annotations
+
+import functools
+import warnings
+from pathlib import Path
+from typing import Iterable
+
+import unified_planning as up
+from unified_planning.exceptions import UPException
+from unified_planning.io import PDDLReader, PDDLWriter
+from unified_planning.model import Object, Problem
+
+from cogplan.errors import InvalidGoal, UsageError
+from cogplan.world import Atom, GroundAction, Scene, WorldState
+
+
+def planning_environment() -> up.environment.Environment:
+    """The UP environment, set up once: quiet, and allowing an action and a predicate one name."""
+    env = up.environment.get_environment()
+    if not getattr(env, "_cogplan_ready", False):
+        env.credits_stream = None
+        # PDDL keeps actions and predicates apart: `open` and `clean` are both.
+        env.error_used_name = False
+        warnings.filterwarnings("ignore", message="Name .* already defined", category=UserWarning)
+        env._cogplan_ready = True
+    return env
+
+
+@functools.lru_cache(maxsize=8)
+def _domain_problem(domain_path: str, mtime: float) -> Problem:
+    planning_environment()
+    try:
+        return PDDLReader().parse_problem(domain_path)
+    except (UPException, SyntaxError, ValueError, KeyError) as exc:
+        raise UsageError(f"cannot read domain {domain_path}: {exc}") from exc
+    except Exception as exc:  # the PDDL grammar raises pyparsing's own errors
+        raise UsageError(f"cannot read domain {domain_path}: {exc}") from exc
+
+
+def domain_problem(domain_path: Path) -> Problem:
+    """A fresh copy of the domain as a problem without objects, initial state or goals."""
+    path = Path(domain_path)
+    if not path.is_file():
+        raise UsageError(f"domain file {path} does not exist")
+    return _domain_problem(str(path.resolve()), path.stat().st_mtime).clone()
+
+
+def build_problem(scene: Scene, state: WorldState, goals: Iterable[Atom], name: str = "cogplan") -> Problem:
+    """The problem of reaching `goals` from `state` with the objects of `scene`."""
+    problem = domain_problem(scene.domain_path)
+    problem.name = name
+    for obj in scene.objects.values():
+        if problem.has_object(obj.name):
+            continue  # a domain constant such as `user`
+        if not problem.has_type(obj.type):
+            raise UsageError(f"scene object {obj.name} has type {obj.type!r}, which domain {scene.domain_path} lacks")
+        problem.add_object(Object(obj.name, problem.user_type(obj.type)))
+    for atom in state.facts:
+        try:
+            problem.set_initial_value(_expression(problem, atom), True)
+        except (UPException, KeyError, ValueError) as exc:
+            raise UsageError(f"fact {atom} does not fit the domain: {exc}") from exc
+    for atom in goals:
+        problem.add_goal(goal_expression(problem, atom))
+    return problem
+
+
+def goal_expression(problem: Problem, atom: Atom):
+    """The UP expression of a goal literal; InvalidGoal when the domain cannot express it."""
+    try:
+        expression = _expression(problem, atom.positive)
+    except KeyError as exc:
+        raise InvalidGoal(f"the goal {atom} names {exc.args[0]}, which the domain or scene does not have") from exc
+    except (UPException, ValueError) as exc:
+        raise InvalidGoal(f"the goal {atom} does not fit the domain: {exc}") from exc
+    return problem.environment.expression_manager.Not(expression) if atom.negated else expression
+
+
+def _expression(problem: Problem, atom: Atom):
+    if not problem.has_fluent(atom.predicate):
+        raise KeyError(f"predicate {atom.predicate!r}")
+    fluent = problem.fluent(atom.predicate)
+    if fluent.arity != len(atom.args):
+        raise ValueError(f"{atom.predicate} takes {fluent.arity} argument(s), not {len(atom.args)}")
+    objects = []
+    for arg in atom.args:
+        if not problem.has_object(arg):
+            raise KeyError(f"object {arg!r}")
+        objects.append(problem.object(arg))
+    for param, obj in zip(fluent.signature, objects):
+        if not param.type.is_compatible(obj.type):
+            raise ValueError(f"{obj.name} is a {obj.type}, and {atom.predicate} wants a {param.type} there")
+    return fluent(*objects)
+
+
+def load_pddl_problem(domain_file: Path, problem_file: Path) -> Problem:
+    """Read a PDDL domain and problem; a missing or malformed file is a UsageError."""
+    planning_environment()
+    for path in (domain_file, problem_file):
+        if not Path(path).is_file():
+            raise UsageError(f"PDDL file {path} does not exist")
+    try:
+        return PDDLReader().parse_problem(str(domain_file), str(problem_file))
+    except Exception as exc:  # pyparsing and UP raise many kinds; all mean "cannot read"
+        raise UsageError(f"cannot read {domain_file} / {problem_file}: {exc}") from exc
+
+
+def write_pddl(problem: Problem, directory: Path) -> tuple[Path, Path]:
+    """Write domain.pddl and problem.pddl, so any other planner can be run on them."""
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    writer = PDDLWriter(problem)
+    domain_path, problem_path = directory / "domain.pddl", directory / "problem.pddl"
+    writer.write_domain(str(domain_path))
+    writer.write_problem(str(problem_path))
+    return domain_path, problem_path
+
+
+def ground_action(instance) -> GroundAction:
+    """A UP action instance as a GroundAction, its parameters substituted in conditions and effects."""
+    action = instance.action
+    binding = {param.name: arg.object().name for param, arg in zip(action.parameters, instance.actual_parameters)}
+    preconditions: list[Atom] = []
+    for condition in action.preconditions:
+        preconditions.extend(_literals(condition, binding))
+    add, delete = [], []
+    for effect in action.effects:
+        atom = _atom(effect.fluent, binding)
+        (add if effect.value.is_true() else delete).append(atom)
+    return GroundAction(action.name, tuple(binding[p.name] for p in action.parameters), tuple(preconditions), tuple(add), tuple(delete))
+
+
+def _literals(node, binding) -> list[Atom]:
+    if node.is_and():
+        return [lit for arg in node.args for lit in _literals(arg, binding)]
+    if node.is_not():
+        return [lit.negate() for lit in _literals(node.arg(0), binding)]
+    if node.is_fluent_exp():
+        return [_atom(node, binding)]
+    raise UsageError(f"cogplan's executor handles STRIPS conditions only, not {node}")
+
+
+def _atom(node, binding) -> Atom:
+    args = []
+    for arg in node.args:
+        args.append(binding[arg.parameter().name] if arg.is_parameter_exp() else arg.object().name)
+    return Atom(node.fluent().name, tuple(args))

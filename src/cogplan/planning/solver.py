@@ -1,0 +1,246 @@
+"""Solves planning problems with any installed unified-planning engine, under a time limit, and validates the plan."""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import signal
+import time
+from dataclasses import dataclass
+from typing import Sequence
+
+from unified_planning.engines import CompilationKind, PlanGenerationResultStatus
+from unified_planning.engines.results import NEGATIVE_OUTCOMES, POSITIVE_OUTCOMES
+from unified_planning.model import Problem
+from unified_planning.plans import ActionInstance, SequentialPlan
+from unified_planning.shortcuts import Compiler, OneshotPlanner, PlanValidator
+
+from cogplan.errors import PlannerError, PlanningTimeout, Unsolvable, UsageError
+from cogplan.planning.problem import build_problem, goal_expression, ground_action, planning_environment
+from cogplan.world import Atom, GroundAction, Scene, WorldState
+
+DEFAULT_PLANNER = "pyperplan"
+DEFAULT_TIMEOUT_S = 60.0
+
+# Compilers that bring a problem into an engine's kind, tried in this order when it lacks a feature.
+_COMPILATIONS = {
+    "NEGATIVE_CONDITIONS": CompilationKind.NEGATIVE_CONDITIONS_REMOVING,
+    "DISJUNCTIVE_CONDITIONS": CompilationKind.DISJUNCTIVE_CONDITIONS_REMOVING,
+    "CONDITIONAL_EFFECTS": CompilationKind.CONDITIONAL_EFFECTS_REMOVING,
+    "EXISTENTIAL_CONDITIONS": CompilationKind.QUANTIFIERS_REMOVING,
+    "UNIVERSAL_CONDITIONS": CompilationKind.QUANTIFIERS_REMOVING,
+}
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """A validated plan: its steps as ground actions, and how it was found."""
+
+    actions: tuple[GroundAction, ...]
+    planner: str
+    status: str
+    planning_time_s: float
+    validation: str
+
+    def as_strings(self) -> list[str]:
+        return [str(action) for action in self.actions]
+
+
+def available_planners() -> list[str]:
+    """Names of the installed engines that can solve a problem in one shot."""
+    factory = planning_environment().factory
+    names = []
+    for name in factory.engines:
+        try:
+            if factory.engine(name).is_oneshot_planner():
+                names.append(name)
+        except Exception:  # an engine whose package is broken is simply not available
+            continue
+    return names
+
+
+def plan_for_goals(
+    scene: Scene,
+    state: WorldState,
+    goals: Sequence[Atom],
+    planner: str = DEFAULT_PLANNER,
+    timeout: float = DEFAULT_TIMEOUT_S,
+) -> PlanResult:
+    """A validated plan reaching `goals` from `state`; names the goal atom that cannot be reached."""
+    if state.holds_all(goals):
+        return PlanResult((), planner, "ALREADY_TRUE", 0.0, "VALID")
+    problem = build_problem(scene, state, goals)
+    unreachable = unreachable_goals(problem, goals)
+    if unreachable:
+        names = " and ".join(map(str, unreachable))
+        raise Unsolvable(f"no plan reaches {names} from the current state", [str(a) for a in unreachable])
+    try:
+        return solve_problem(problem, planner, timeout)
+    except Unsolvable:
+        together = " and ".join(map(str, state.unmet(goals)))
+        raise Unsolvable(
+            f"each goal can be reached alone, but not all at once: {together}", [str(a) for a in state.unmet(goals)]
+        ) from None
+
+
+def unreachable_goals(problem: Problem, goals: Sequence[Atom]) -> list[Atom]:
+    """Goal literals that no sequence of actions can make true, even ignoring deletes.
+
+    Fast Downward's reachability grounder keeps only the actions reachable in the delete
+    relaxation, so an atom no kept action adds (and the initial state lacks) is unreachable.
+    """
+    try:
+        with Compiler(name="fast-downward-reachability-grounder") as grounder:
+            grounded = grounder.compile(problem, CompilationKind.GROUNDING).problem
+    except Exception:  # without the grounder the planner alone decides
+        return []
+    added: set[str] = set()
+    deleted: set[str] = set()
+    for action in grounded.actions:
+        for effect in action.effects:
+            (added if effect.value.is_true() else deleted).add(str(effect.fluent))
+    initial = {str(fluent) for fluent, value in problem.initial_values.items() if value.is_true()}
+    unreachable = []
+    for atom in goals:
+        key = str(goal_expression(problem, atom.positive))
+        if atom.negated and key in initial and key not in deleted:
+            unreachable.append(atom)
+        elif not atom.negated and key not in initial and key not in added:
+            unreachable.append(atom)
+    return unreachable
+
+
+def solve_problem(problem: Problem, planner: str = DEFAULT_PLANNER, timeout: float = DEFAULT_TIMEOUT_S) -> PlanResult:
+    """Solve with engine `planner` in a child process killed at `timeout`, then validate the plan."""
+    if timeout <= 0:
+        raise UsageError("the time limit must be positive")
+    engine_problem, back = _fit_to_engine(problem, planner)
+    started = time.monotonic()
+    status, steps, log = _solve_in_child(engine_problem, planner, timeout)
+    elapsed = time.monotonic() - started
+    if status == "TIMEOUT":
+        raise PlanningTimeout(f"{planner} found no plan within {timeout:g} s; raise --timeout or try --planner fast-downward")
+    status_enum = PlanGenerationResultStatus[status]
+    if status_enum in NEGATIVE_OUTCOMES or status_enum in (
+        PlanGenerationResultStatus.UNSOLVABLE_PROVEN,
+        PlanGenerationResultStatus.UNSOLVABLE_INCOMPLETELY,
+    ):
+        if status_enum is PlanGenerationResultStatus.TIMEOUT:
+            raise PlanningTimeout(f"{planner} found no plan within {timeout:g} s")
+        if status_enum in (PlanGenerationResultStatus.UNSOLVABLE_PROVEN, PlanGenerationResultStatus.UNSOLVABLE_INCOMPLETELY):
+            raise Unsolvable(f"{planner} found that no plan reaches the goal")
+        raise PlannerError(f"{planner} failed ({status}){': ' + log if log else ''}")
+    if status_enum not in POSITIVE_OUTCOMES:
+        raise PlannerError(f"{planner} returned {status} without a plan{': ' + log if log else ''}")
+    plan = SequentialPlan([
+        ActionInstance(engine_problem.action(name), [engine_problem.object(arg) for arg in args]) for name, args in steps
+    ])
+    if back is not None:
+        plan = plan.replace_action_instances(back)
+    validation = _validate(problem, plan, planner)
+    return PlanResult(tuple(ground_action(step) for step in plan.actions), planner, status, elapsed, validation)
+
+
+def _fit_to_engine(problem: Problem, planner: str):
+    """The problem in a kind the engine takes, and the map from its plan back; or why it cannot be."""
+    factory = planning_environment().factory
+    if planner not in factory.engines:
+        raise UsageError(
+            f"unknown planner {planner!r}; installed: {', '.join(available_planners())}", available_planners()
+        )
+    engine = factory.engine(planner)
+    if not engine.is_oneshot_planner():
+        raise UsageError(f"{planner!r} is not a planner; installed planners: {', '.join(available_planners())}")
+    kind = problem.kind
+    if engine.supports(kind):
+        return problem, None
+    lacking = sorted(kind.features - engine.supported_kind().features)
+    compilations = []
+    for feature in lacking:
+        compilation = _COMPILATIONS.get(feature)
+        if compilation is None:
+            raise PlannerError(
+                f"{planner} cannot take this problem: it does not support {', '.join(lacking)} "
+                f"(and cogplan has no compiler for {feature}); try --planner fast-downward"
+            )
+        if compilation not in compilations:
+            compilations.append(compilation)
+    compiled_problem, maps_back = problem, []
+    for compilation in compilations:
+        with Compiler(problem_kind=compiled_problem.kind, compilation_kind=compilation) as compiler:
+            result = compiler.compile(compiled_problem, compilation)
+        compiled_problem = result.problem
+        maps_back.append(result.map_back_action_instance)
+    if not engine.supports(compiled_problem.kind):
+        still = sorted(compiled_problem.kind.features - engine.supported_kind().features)
+        raise PlannerError(f"{planner} cannot take this problem even after compiling: it lacks {', '.join(still)}")
+
+    def map_back(instance):
+        for mapping in reversed(maps_back):
+            instance = mapping(instance)
+        return instance
+
+    return compiled_problem, map_back
+
+
+def _solve_in_child(problem: Problem, planner: str, timeout: float) -> tuple[str, list, str]:
+    """Run the engine in a forked process group, so a time limit holds even for engines that ignore it."""
+    context = multiprocessing.get_context("fork")
+    receiver, sender = context.Pipe(duplex=False)
+    child = context.Process(target=_child_solve, args=(problem, planner, timeout, sender), daemon=True)
+    child.start()
+    sender.close()
+    try:
+        if receiver.poll(timeout + 1.0):
+            try:
+                return receiver.recv()
+            except EOFError:
+                pass
+            child.join(2)
+            raise PlannerError(f"{planner} stopped without an answer (exit status {child.exitcode})")
+        return "TIMEOUT", [], ""
+    finally:
+        _kill_group(child)
+        receiver.close()
+
+
+def _child_solve(problem: Problem, planner: str, timeout: float, sender) -> None:
+    os.setpgid(0, 0)
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, 1)  # engines print progress; the parent's stdout may be JSON
+    try:
+        with OneshotPlanner(name=planner) as engine:
+            engine.error_on_failed_checks = False
+            if engine.supports_timeout if hasattr(engine, "supports_timeout") else False:
+                result = engine.solve(problem, timeout=timeout)
+            else:
+                result = engine.solve(problem)
+        steps = [] if result.plan is None else [
+            (step.action.name, [arg.object().name for arg in step.actual_parameters]) for step in result.plan.actions
+        ]
+        log = "; ".join(message.message for message in result.log_messages or [])[:500]
+        sender.send((result.status.name, steps, log))
+    except Exception as exc:  # reported to the parent as an engine failure
+        sender.send(("INTERNAL_ERROR", [], f"{type(exc).__name__}: {exc}"))
+    finally:
+        sender.close()
+
+
+def _kill_group(child) -> None:
+    if child.pid is None:
+        return
+    try:
+        os.killpg(child.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+    child.join(5)
+
+
+def _validate(problem: Problem, plan: SequentialPlan, planner: str) -> str:
+    with PlanValidator(problem_kind=problem.kind, plan_kind=plan.kind) as validator:
+        result = validator.validate(problem, plan)
+    if result.status.name != "VALID":
+        reason = getattr(result, "reason", None) or getattr(result, "inapplicable_action", None) or ""
+        raise PlannerError(f"the plan from {planner} does not validate ({result.status.name}) {reason}".strip())
+    return result.status.name
+

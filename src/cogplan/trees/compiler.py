@@ -1,0 +1,64 @@
+"""Compiles a plan into a py_trees behaviour tree: one guarded, retried, recoverable subtree per step.
+
+Each step ``(pick red_cup counter kitchen)`` becomes::
+
+    ?  (pick red_cup counter kitchen)          Selector: skip when already done
+    ├─ effects hold?                           AtomsHold(effects)
+    └─ →  do                                   Sequence(memory)
+       ├─ preconditions hold?                  AtomsHold(preconditions)
+       └─ ?  act or recover                    Selector(memory)
+          ├─ retry ×N → RunAction              Retry(num_failures=N)
+          └─ →  recover                        (manipulation steps only)
+             ├─ Recover                        back to a safe pose
+             └─ effects hold?                  succeeded after all?
+
+and the root runs the steps in order, with memory.
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import py_trees
+from py_trees.composites import Selector, Sequence as SequenceNode
+from py_trees.decorators import Retry
+
+from cogplan.trees.behaviours import AtomsHold, Recover, RunAction
+from cogplan.world import GroundAction
+
+DEFAULT_RETRIES = 3
+# Steps that move the arm or an object can leave the robot mid-motion: they get a recovery branch.
+RECOVERABLE_ACTIONS = frozenset({"pick", "place", "take-out", "put-in", "open", "close", "clean"})
+
+
+def compile_plan_to_tree(actions: Sequence[GroundAction], retries: int = DEFAULT_RETRIES, name: str = "plan") -> py_trees.behaviour.Behaviour:
+    """The tree for a plan; an empty plan is a tree that succeeds at once."""
+    if retries < 1:
+        raise ValueError("retries must be at least 1")
+    root = SequenceNode(name=name, memory=True)
+    if not actions:
+        root.add_child(py_trees.behaviours.Success(name="goal already holds"))
+    for index, action in enumerate(actions, start=1):
+        root.add_child(compile_step(action, index, retries))
+    return root
+
+
+def compile_step(action: GroundAction, index: int, retries: int = DEFAULT_RETRIES) -> py_trees.behaviour.Behaviour:
+    """The subtree of one plan step (see the module docstring)."""
+    label = f"{index}. {action}"
+    attempt = Retry(name=f"retry ×{retries}", child=RunAction(name=str(action), action=action), num_failures=retries)
+    if action.name in RECOVERABLE_ACTIONS:
+        recovery = SequenceNode(
+            name="recover",
+            memory=True,
+            children=[Recover(name=f"back to a safe pose", action=action), AtomsHold("done after all?", action.effects)],
+        )
+        act: py_trees.behaviour.Behaviour = Selector(name="act or recover", memory=True, children=[attempt, recovery])
+    else:
+        act = attempt
+    run = SequenceNode(
+        name="do",
+        memory=True,
+        children=[AtomsHold("preconditions hold?", action.preconditions), act],
+    )
+    return Selector(name=label, memory=False, children=[AtomsHold("already done?", action.effects), run])

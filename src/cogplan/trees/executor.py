@@ -1,0 +1,124 @@
+"""Executes goal stages: plan, compile, tick the tree against a backend, and replan from what is observed."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Protocol, Sequence
+
+import py_trees
+from py_trees.common import Status
+
+from cogplan.backends.base import Backend
+from cogplan.errors import CogplanError, ExecutionFailed
+from cogplan.trees.behaviours import STATE_KEY
+from cogplan.trees.compiler import DEFAULT_RETRIES, compile_plan_to_tree
+from cogplan.trees.render import render_tree
+from cogplan.world import Atom, GroundAction, WorldState
+
+DEFAULT_MAX_REPLANS = 3
+DEFAULT_MAX_TICKS = 200_000
+
+
+class _Plan(Protocol):
+    actions: tuple[GroundAction, ...]
+
+
+Planner = Callable[[WorldState, Sequence[Atom]], _Plan]
+
+
+@dataclass(frozen=True)
+class ExecutionEvent:
+    """Something the operator may want to see: a new plan, a finished step, a replan."""
+
+    kind: str  # "plan", "step", "replan", "stage_done"
+    stage: int
+    message: str
+    tree_text: str = ""
+
+
+@dataclass
+class ExecutionReport:
+    """What happened in a run, for the JSON output and the account to the operator."""
+
+    success: bool = False
+    plans: list[list[str]] = field(default_factory=list)
+    executed: list[str] = field(default_factory=list)  # steps that succeeded, in order
+    replans: int = 0
+    ticks: int = 0
+    final_state: WorldState | None = None
+    error: CogplanError | None = None
+
+
+def execute_stages(
+    stages: Sequence[Sequence[Atom]],
+    backend: Backend,
+    planner: Planner,
+    retries: int = DEFAULT_RETRIES,
+    max_replans: int = DEFAULT_MAX_REPLANS,
+    max_ticks: int = DEFAULT_MAX_TICKS,
+    on_event: Callable[[ExecutionEvent], None] | None = None,
+) -> ExecutionReport:
+    """Reach each stage's goals in turn; planning errors end the run, failures trigger replanning.
+
+    `stages` are the goals that must hold after each stage (see GoalStages.cumulative).
+    """
+    report = ExecutionReport()
+    emit = on_event or (lambda event: None)
+    blackboard = py_trees.blackboard.Client(name="executor")
+    blackboard.register_key(key=STATE_KEY, access=py_trees.common.Access.WRITE)
+    try:
+        for index, goals in enumerate(stages):
+            _run_stage(index, tuple(goals), backend, planner, retries, max_replans, max_ticks, report, blackboard, emit)
+        report.success = True
+    except CogplanError as error:
+        report.error = error
+    finally:
+        report.final_state = backend.perceive_state()
+    return report
+
+
+def _run_stage(index, goals, backend, planner, retries, max_replans, max_ticks, report, blackboard, emit) -> None:
+    attempts = 0
+    while True:
+        state = backend.perceive_state()
+        if state.holds_all(goals):
+            emit(ExecutionEvent("stage_done", index, "goals hold: " + " ".join(map(str, goals))))
+            return
+        if attempts > 0:
+            if report.replans >= max_replans:
+                raise ExecutionFailed(
+                    f"stage {index + 1} failed after {report.replans} replan(s); still unmet: "
+                    + " ".join(map(str, state.unmet(goals))),
+                    [str(atom) for atom in state.unmet(goals)],
+                )
+            report.replans += 1
+            emit(ExecutionEvent("replan", index, f"replanning from the observed state (replan {report.replans})"))
+        attempts += 1
+        plan = planner(state, goals)
+        steps = [str(action) for action in plan.actions]
+        report.plans.append(steps)
+        root = compile_plan_to_tree(plan.actions, retries=retries, name=f"stage {index + 1}")
+        tree = py_trees.trees.BehaviourTree(root)
+        tree.setup(backend=backend)
+        blackboard.set(STATE_KEY, state)
+        emit(ExecutionEvent("plan", index, "plan: " + " ".join(steps), render_tree(root)))
+        _tick_until_done(tree, root, max_ticks, report, index, emit)
+        tree.shutdown()
+
+
+def _tick_until_done(tree, root, max_ticks, report, index, emit) -> Status:
+    finished: set = set()
+    while True:
+        tree.tick()
+        report.ticks += 1
+        newly = [step for step in root.children if step.status in (Status.SUCCESS, Status.FAILURE) and step.id not in finished]
+        for step in newly:
+            finished.add(step.id)
+            if step.status is Status.SUCCESS:
+                report.executed.append(step.name.split(". ", 1)[-1])
+            emit(ExecutionEvent("step", index, f"{step.name}: {step.status.value}", render_tree(root, show_status=True)))
+        if root.status is not Status.RUNNING:
+            return root.status
+        if report.ticks >= max_ticks:
+            root.stop(Status.INVALID)
+            raise ExecutionFailed(f"the run used up its {max_ticks} ticks")
