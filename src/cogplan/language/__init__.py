@@ -1,0 +1,31 @@
+"""The language layer: plain-English commands to grounded intents, with spaCy loaded only when used."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+__all__ = ["parse_command", "ParsedCommand", "evaluate_corpus", "CorpusReport", "benchmark_parsing", "language_model"]
+
+if TYPE_CHECKING:
+    from cogplan.language.bench import benchmark_parsing
+    from cogplan.language.corpus import CorpusReport, evaluate_corpus
+    from cogplan.language.model import language_model
+    from cogplan.language.parse import ParsedCommand, parse_command
+
+_HOMES = {
+    "parse_command": "cogplan.language.parse",
+    "ParsedCommand": "cogplan.language.parse",
+    "evaluate_corpus": "cogplan.language.corpus",
+    "CorpusReport": "cogplan.language.corpus",
+    "benchmark_parsing": "cogplan.language.bench",
+    "language_model": "cogplan.language.model",
+}
+
+
+def __getattr__(name: str) -> Any:
+    # None of these modules imports spaCy at import time; spaCy loads on the first parse.
+    if name in _HOMES:
+        import importlib
+
+        return getattr(importlib.import_module(_HOMES[name]), name)
+    raise AttributeError(f"module 'cogplan.language' has no attribute {name!r}")

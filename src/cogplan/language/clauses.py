@@ -1,0 +1,188 @@
+"""Splitting a command into clauses, each a verb sense with its argument words, in execution order.
+
+A clause starts where a known verb phrase stands at the start of a segment (after a join or
+sequence word), whatever tag the model gave it: the small model reads "Clean the counter" as an
+adjective. A segment without a verb continues the previous clause after "and" or a comma (more
+objects, or a gapped verb: "... and the blue cup on the counter"), and repeats its verb after
+"then". "after X"/"before X"/"but first X" move clauses into the order they must happen in.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from cogplan.errors import UnparseableCommand
+from cogplan.language.annotate import AnnotatedCommand, Word
+from cogplan.language.lexicon import (
+    CAPABILITIES,
+    DETERMINERS,
+    JOIN_WORDS,
+    SENTENCE_ENDS,
+    SEQUENCE_PHRASES,
+    SEQUENCE_WORDS,
+    SUBORDINATE_SUBJECT,
+    VerbSense,
+)
+
+# How strongly a marker separates clauses; the strongest marker between two segments wins.
+_MARKER_STRENGTH = {"and": 0, "then": 1, "first": 2, "after": 2, "before": 2}
+_OBJECT_STARTS = DETERMINERS | {"it", "them", "both", "all", "every", "each", "me"}
+
+
+@dataclass(frozen=True)
+class Clause:
+    """One verb frame: the verb sense, the words that named it and its argument groups."""
+
+    sense: VerbSense
+    verb_text: str
+    groups: tuple[tuple[Word, ...], ...]  # one per coordinated object/destination pair
+    marker: str  # start, and, then, first, after, before: how it was joined to the text before
+    inherited_verb: bool = False  # the verb was gapped and repeated from the clause before
+
+
+@dataclass
+class _Segment:
+    marker: str
+    sense: VerbSense | None = None
+    verb_words: list[Word] = field(default_factory=list)
+    args: list[Word] = field(default_factory=list)
+
+    @property
+    def empty(self) -> bool:
+        return self.sense is None and not self.args
+
+
+def split_clauses(command: AnnotatedCommand) -> tuple[list[Clause], list[str]]:
+    """The clauses in the order they must run, and notes on how the order was decided."""
+    units = [w for w in command.words if w.i not in command.fillers]
+    segments = _segments(units, command)
+    clauses = _clauses(segments, command)
+    return _execution_order(clauses)
+
+
+def _verb_at(units: list[Word], k: int, command: AnnotatedCommand) -> tuple[VerbSense, int] | None:
+    """The longest verb sense whose words are exactly units[k:k+n]."""
+    if k >= len(units):
+        return None
+    for end, sense in command.verb_senses.get(units[k].i, ()):
+        length = end - units[k].i
+        if k + length <= len(units) and all(units[k + j].i == units[k].i + j for j in range(length)):
+            return sense, length
+    return None
+
+
+def _marker_at(units: list[Word], k: int) -> tuple[str, int] | None:
+    for length in (4, 3, 2):
+        phrase = tuple(w.lower for w in units[k : k + length])
+        if len(phrase) == length and phrase in SEQUENCE_PHRASES:
+            return SEQUENCE_PHRASES[phrase], length
+    word = units[k].lower
+    if word in SEQUENCE_WORDS:
+        return SEQUENCE_WORDS[word], 1
+    if word in JOIN_WORDS or word in SENTENCE_ENDS:
+        return "and", 1
+    return None
+
+
+def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
+    segments: list[_Segment] = []
+    current: _Segment | None = None
+    pending: str | None = None
+    k = 0
+    while k < len(units):
+        word = units[k]
+        marker = _marker_at(units, k)
+        if marker is not None and not (k > 0 and units[k - 1].lower in DETERMINERS):  # "the first cup"
+            if current is not None and not current.empty:
+                segments.append(current)
+                current = None
+            name, length = marker
+            if pending is None or _MARKER_STRENGTH[name] >= _MARKER_STRENGTH[pending]:
+                pending = name
+            k += length
+            if name in ("after", "before"):
+                while k < len(units) and units[k].lower in SUBORDINATE_SUBJECT:
+                    k += 1
+            continue
+        if current is None:
+            current = _Segment(marker=pending or ("start" if not segments else "and"))
+            pending = None
+        if current.empty:
+            found = _verb_at(units, k, command)
+            if found:
+                sense, length = found
+                current.sense, current.verb_words = sense, units[k : k + length]
+                k += length
+                continue
+        elif current.sense is not None and current.args:
+            # A new verb without a join word: "go to the kitchen to get the apple", "pick it up put it ...".
+            purpose = word.lower == "to" and _verb_at(units, k + 1, command)
+            bare = _verb_at(units, k, command) if word.pos == "VERB" and word.tag in ("VB", "VBP", "VBD") else None
+            next_word = units[k + 1].lower if k + 1 < len(units) else ""
+            if purpose or (bare and next_word in _OBJECT_STARTS and units[k - 1].lower not in DETERMINERS):
+                segments.append(current)
+                current = _Segment(marker="then")
+                if purpose:
+                    k += 1
+                continue
+        current.args.append(word)
+        k += 1
+    if current is not None and not current.empty:
+        segments.append(current)
+    return segments
+
+
+def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause]:
+    clauses: list[Clause] = []
+    for segment in segments:
+        if segment.sense is not None:
+            verb_text = " ".join(w.text for w in segment.verb_words)
+            clauses.append(Clause(segment.sense, verb_text, (tuple(segment.args),), segment.marker))
+            continue
+        if not segment.args:
+            continue
+        first = segment.args[0]
+        vocabulary = command.vocabulary
+        looks_like_verb = first.pos in ("VERB", "AUX") and vocabulary.noun_for(first.lower) is None and vocabulary.noun_for(first.lemma) is None
+        if not clauses or looks_like_verb:
+            raise unparseable(command, segment.args)
+        last = clauses[-1]
+        if segment.marker == "and":
+            clauses[-1] = Clause(last.sense, last.verb_text, (*last.groups, tuple(segment.args)), last.marker, last.inherited_verb)
+        else:
+            clauses.append(Clause(last.sense, last.verb_text, (tuple(segment.args),), segment.marker, True))
+    if not clauses:
+        raise unparseable(command, [w for w in command.words if w.i not in command.fillers])
+    return clauses
+
+
+def unparseable(command: AnnotatedCommand, words: list[Word]) -> UnparseableCommand:
+    action = command.unknown_actions[0] if command.unknown_actions else None
+    if action is None:
+        verbs = [w.lemma for w in words if w.pos == "VERB"]
+        action = verbs[0] if verbs else None
+    said = " ".join(w.text for w in words) or command.text.strip()
+    what = f"cogplan does not know how to '{action}'" if action else f"cogplan found no robot action in {said!r}"
+    return UnparseableCommand(f"{what}; it can {CAPABILITIES}", candidates=[])
+
+
+def _execution_order(clauses: list[Clause]) -> tuple[list[Clause], list[str]]:
+    ordered: list[Clause] = []
+    notes: list[str] = []
+    deferred: Clause | None = None
+    for index, clause in enumerate(clauses):
+        if clause.marker == "before" and index == 0:
+            deferred = clause
+            notes.append(f"'before {clause.verb_text} ...' comes after the clause that follows it")
+            continue
+        if clause.marker in ("after", "first") and ordered:
+            ordered.insert(len(ordered) - 1, clause)
+            notes.append(f"'{clause.marker} ... {clause.verb_text}' runs before the clause it follows in the text")
+        else:
+            ordered.append(clause)
+        if deferred is not None:
+            ordered.append(deferred)
+            deferred = None
+    if deferred is not None:
+        ordered.append(deferred)
+    return ordered, notes

@@ -1,0 +1,277 @@
+"""Turning one clause into intents: finding its object, destination and recipient, and grounding them.
+
+Where a clause has several prepositions ("put the cup on the counter in the sink") each split
+into object and destination is grounded, and the split whose destination fits the verb and whose
+object is found wins. The verb sense is then settled by what was found: "take X" picks X up,
+"take X to the table" places it, "take X to me" brings it, "move to the kitchen" goes there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+from cogplan.errors import AmbiguousReference
+from cogplan.goals import Intent
+from cogplan.language.annotate import Word
+from cogplan.language.clauses import Clause
+from cogplan.language.grounding import (
+    Grounding,
+    GroundingContext,
+    Mention,
+    describe_object,
+    ground_noun_phrase,
+    phrase_text,
+    preposition_at,
+)
+from cogplan.language.lexicon import (
+    DATIVE_FRAMES,
+    INSTRUMENT_PREPOSITIONS,
+    RECIPIENT_VERBS,
+    RECIPIENT_WORDS,
+    TARGET_PREPOSITIONS,
+)
+
+Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
+
+# The object types each role of a frame accepts; grounding prefers candidates of these types.
+OBJECT_TYPES = {
+    "pick": ("item",), "carry": ("item",), "place": ("item",), "bring": ("item",), "find": ("item",),
+    "clean": ("surface",), "open": ("container",), "close": ("container",),
+    "go": ("room", "surface", "container", "location"), "come": ("room", "surface", "container", "location"),
+}
+DESTINATION_TYPES = ("surface", "container", "location", "room")
+# Prepositions that make a pick verb carry its object somewhere: "get the cup to the table".
+_CARRYING_PREPOSITIONS = {("to",), ("into",), ("onto",), ("towards",), ("toward",), ("over", "to"), ("back", "to"), ("on", "to"), ("in", "to")}
+_RECIPIENT_PREPOSITIONS = {("for",)}
+
+
+@dataclass(frozen=True)
+class PhraseRecord:
+    """One noun phrase of the explanation: its words, its role, what it grounded to and why."""
+
+    text: str
+    role: str
+    names: tuple[str, ...]
+    why: str
+
+
+@dataclass(frozen=True)
+class FrameRecord:
+    """One clause of the explanation: the verb words, their sense, and the intents it gave."""
+
+    verb: str
+    sense: str
+    order: str
+    intents: tuple[str, ...]
+    inherited_verb: bool
+
+
+@dataclass
+class ClauseContext:
+    """What later clauses need from earlier ones: mentions for pronouns, the last destination."""
+
+    grounding: GroundingContext
+    choose: Chooser | None
+    mentions: list[Mention]
+    last_target: Grounding | None = None
+
+
+@dataclass(frozen=True)
+class _Arguments:
+    obj: Grounding | None
+    target: Grounding | None
+    relation: str | None
+    recipient: bool
+
+
+def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Intent], FrameRecord, list[PhraseRecord]]:
+    frame = clause.sense.frame
+    verb_word = clause.sense.words[0]
+    records: list[PhraseRecord] = []
+    arguments = [_read_group(list(group), frame, verb_word, context) for group in clause.groups]
+    arguments = _share_arguments(arguments, frame, clause, context)
+    intents: list[Intent] = []
+    for args in arguments:
+        intents.extend(_intents_for(frame, args, context, records))
+    record = FrameRecord(
+        verb=clause.verb_text,
+        sense=f"{' '.join(clause.sense.words)} -> {frame}",
+        order=clause.marker,
+        intents=tuple(str(i) for i in intents),
+        inherited_verb=clause.inherited_verb,
+    )
+    return intents, record, records
+
+
+def _read_group(words: list[Word], frame: str, verb_word: str, context: ClauseContext) -> _Arguments:
+    recipient = False
+    if words and words[-2:] and [w.lower for w in words[-2:]] == ["for", "me"] and verb_word not in RECIPIENT_VERBS:
+        words = words[:-2]  # "for me" after most verbs is politeness
+    if len(words) > 1 and words[0].lower in RECIPIENT_WORDS and frame in DATIVE_FRAMES:
+        recipient, words = True, words[1:]
+    words = _without_instrument(words)
+    if frame in ("go", "come"):
+        return _read_destination_only(words, frame, context)
+    if frame in ("clean", "find", "open", "close"):
+        return _Arguments(_ground(words, frame, context), None, None, recipient)
+    splits: list[int | None] = [None] if frame != "place" else []
+    for k in range(len(words)):
+        found = preposition_at(words, k, TARGET_PREPOSITIONS)
+        if found is None:
+            continue
+        key, _ = found
+        if frame == "pick" and key not in _CARRYING_PREPOSITIONS:
+            continue
+        if key in _RECIPIENT_PREPOSITIONS and verb_word not in RECIPIENT_VERBS:
+            continue
+        if k == 0 and frame != "place":
+            continue
+        splits.append(k)
+    if not splits:
+        splits = [None]
+    best: tuple[tuple, _Arguments] | None = None
+    for position, split in enumerate(splits):
+        args = _split_at(words, split, frame, context, recipient)
+        score = _score(args, split, position)
+        if best is None or score > best[0]:
+            best = (score, args)
+    assert best is not None
+    return best[1]
+
+
+def _without_instrument(words: list[Word]) -> list[Word]:
+    for k, word in enumerate(words):
+        if word.lower in INSTRUMENT_PREPOSITIONS and k > 0:
+            rest = words[k + 1 :]
+            for j in range(len(rest)):
+                if preposition_at(rest, j, TARGET_PREPOSITIONS):
+                    return words[:k] + rest[j:]
+            return words[:k]
+    return words
+
+
+def _read_destination_only(words: list[Word], frame: str, context: ClauseContext) -> _Arguments:
+    found = preposition_at(words, 0, TARGET_PREPOSITIONS) if words else None
+    if found is not None:
+        words = words[found[1] :]
+    if not words:
+        if frame == "come":
+            users = tuple(o.name for o in context.grounding.scene.of_type("location"))
+            return _Arguments(None, Grounding("", users[:1], reason="'come' means to the user", noun="user"), None, False)
+        return _Arguments(None, None, None, False)
+    return _Arguments(None, _ground(words, frame, context), None, False)
+
+
+def _split_at(words: list[Word], split: int | None, frame: str, context: ClauseContext, recipient: bool) -> _Arguments:
+    if split is None:
+        return _Arguments(_ground(words, frame, context) if words else None, None, None, recipient)
+    key, length = preposition_at(words, split, TARGET_PREPOSITIONS)  # type: ignore[misc]
+    object_words, target_words = words[:split], words[split + length :]
+    obj = _ground(object_words, frame, context) if object_words else None
+    target = ground_noun_phrase(target_words, context.grounding, DESTINATION_TYPES) if target_words else None
+    if target is not None and not target.names and target.error is None:
+        target = None
+    return _Arguments(obj, target, TARGET_PREPOSITIONS[key], recipient)
+
+
+def _ground(words: list[Word], frame: str, context: ClauseContext) -> Grounding:
+    return ground_noun_phrase(words, _with_mentions(context), OBJECT_TYPES.get(frame))
+
+
+def _with_mentions(context: ClauseContext) -> GroundingContext:
+    base = context.grounding
+    return GroundingContext(base.command, base.scene, base.state, tuple(context.mentions))
+
+
+def _score(args: _Arguments, split: int | None, position: int) -> tuple:
+    no_errors = all(g is None or g.error is None for g in (args.obj, args.target))
+    target_fits = args.target is not None and args.target.ok
+    object_settled = args.obj is not None and args.obj.ok and not args.obj.ambiguous
+    target_settled = args.target is not None and args.target.ok and not args.target.ambiguous
+    return (no_errors, target_fits, object_settled, target_settled, position)
+
+
+def _share_arguments(arguments: list[_Arguments], frame: str, clause: Clause, context: ClauseContext) -> list[_Arguments]:
+    """Coordinated groups share what they leave out: "the red cup and the blue cup in the sink"."""
+    shared = list(arguments)
+    for k, args in enumerate(shared):
+        target, obj = args.target, args.obj
+        if target is None and frame in ("place", "carry", "bring"):
+            later = [a.target for a in shared[k + 1 :] if a.target is not None]
+            earlier = [a.target for a in shared[:k] if a.target is not None]
+            if later or earlier:
+                target = (later or earlier[::-1])[0]
+            elif clause.inherited_verb and context.last_target is not None:
+                target = context.last_target
+        if obj is None and k > 0 and frame not in ("go", "come"):
+            obj = shared[k - 1].obj
+        relation = args.relation if args.target is not None else next(
+            (a.relation for a in shared if a.target is target and target is not None), None
+        )
+        shared[k] = _Arguments(obj, target, relation, args.recipient)
+    return shared
+
+
+def _intents_for(frame: str, args: _Arguments, context: ClauseContext, records: list[PhraseRecord]) -> list[Intent]:
+    scene = context.grounding.scene
+    objects = _resolve(args.obj, "object", context, records) if args.obj is not None else ()
+    targets = _resolve(args.target, "target", context, records) if args.target is not None else ()
+    target = targets[0] if targets else None
+    if args.target is not None and target is not None:
+        context.last_target = args.target
+    target_type = scene.object(target).type if target else None
+    if frame in ("go", "come"):
+        return [Intent("go", None, target)]
+    if frame in ("clean", "find", "open", "close"):
+        return [Intent(frame, o) for o in objects] or [Intent(frame, None)]
+    if not objects:
+        if target is not None and frame in ("pick", "carry"):  # "move to the kitchen", "get to the sofa"
+            return [Intent("go", None, target)]
+        return [Intent("bring" if args.recipient else _default_verb(frame), None, target, args.relation)]
+    intents: list[Intent] = []
+    for obj in objects:
+        if target is None:
+            verb = "bring" if args.recipient else _default_verb(frame)
+            intents.append(Intent(verb, obj, None, None) if verb != "place" else Intent("place", obj, None, args.relation))
+        elif target_type == "location":
+            intents.append(Intent("bring", obj))
+        elif target_type == "room" and frame != "place":
+            intents.extend([Intent("pick", obj), Intent("go", None, target)])
+        else:
+            relation = {"surface": "on", "container": "in"}.get(target_type or "", args.relation)
+            intents.append(Intent("place", obj, target, relation))
+    return intents
+
+
+def _default_verb(frame: str) -> str:
+    """What a carrying verb means with nothing said about where: "take the apple" picks it up."""
+    return {"pick": "pick", "carry": "pick", "bring": "bring"}.get(frame, "place")
+
+
+def _resolve(grounding: Grounding, role: str, context: ClauseContext, records: list[PhraseRecord]) -> tuple[str, ...]:
+    scene, state = context.grounding.scene, context.grounding.state
+    if grounding.error is not None:
+        raise grounding.error
+    names = grounding.names
+    why = grounding.reason
+    if grounding.ambiguous and not grounding.fits_role:
+        names = names[:1]  # none can play this role; goals.py says why (InvalidGoal), not "which one?"
+    elif grounding.ambiguous:
+        if context.choose is None:
+            raise AmbiguousReference(_question(grounding), candidates=list(names))
+        descriptions = [describe_object(n, scene, state) for n in names]
+        chosen = context.choose(_question(grounding), list(names), descriptions)
+        if chosen not in names:
+            raise AmbiguousReference(f"{_question(grounding)} ({chosen!r} is not one of them)", candidates=list(names))
+        names = (chosen,)
+        why += f"; the user chose {chosen}"
+    records.append(PhraseRecord(grounding.phrase, role, names, why))
+    context.mentions.append(Mention(names, grounding.plural or len(names) > 1, role))
+    return names
+
+
+def _question(grounding: Grounding) -> str:
+    names = list(grounding.names)
+    listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + " or " + names[-1]
+    return f"Which {grounding.noun}: {listed}?"

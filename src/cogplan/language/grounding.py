@@ -1,0 +1,431 @@
+"""Grounding a noun phrase to scene objects: names, nouns, colours, rooms, relations and pronouns.
+
+A phrase reads as ``[quantifier|determiner] [modifiers] head [relation ...]``. The head is the
+longest scene name ending the phrase ("kitchen table") or else a noun, through the synonyms
+("mug" -> cup). Candidates come in tiers: objects the head names exactly, then objects whose noun
+it is, so "the table" is the table but "the table in the living room" is the coffee table.
+Colours, room modifiers and relations ("on the table", "from the fridge", "in the kitchen")
+filter a tier against the world state; the first tier left non-empty wins.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Sequence
+
+from cogplan.errors import CogplanError, UnknownObject
+from cogplan.language.annotate import AnnotatedCommand, Word
+from cogplan.language.lexicon import (
+    ANY_ITEM_NOUNS,
+    COLOURS,
+    DETERMINERS,
+    HERE_WORDS,
+    PARTICLES,
+    PLACE_PRONOUNS,
+    PRONOUNS_PLURAL,
+    PRONOUNS_SINGULAR,
+    QUANTIFIERS,
+    RECIPIENT_WORDS,
+    RELATION_PREPOSITIONS,
+    RELATIVE_WORDS,
+    TARGET_PREPOSITIONS,
+)
+from cogplan.world import Atom, Scene, WorldState
+
+_PLURAL_DETERMINERS = frozenset({"these", "those"}) | (QUANTIFIERS - {"each"}) | {"each"}
+_BOUNDARY_PREPOSITIONS = {**{k: v for k, v in TARGET_PREPOSITIONS.items() if len(k) > 0}, **RELATION_PREPOSITIONS}
+
+
+@dataclass(frozen=True)
+class Mention:
+    """Objects named earlier in the command, for pronouns: "it", "them", "there"."""
+
+    names: tuple[str, ...]
+    plural: bool
+    role: str  # "object" or "target"
+
+
+@dataclass(frozen=True)
+class Grounding:
+    """What a noun phrase refers to: candidate objects, or the error it would raise."""
+
+    phrase: str
+    names: tuple[str, ...] = ()
+    plural: bool = False
+    reason: str = ""
+    noun: str = "object"  # for questions: "Which cup: ..."
+    fits_role: bool = True  # some candidate has a type the role accepts
+    error: CogplanError | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.error is None and bool(self.names)
+
+    @property
+    def ambiguous(self) -> bool:
+        return self.ok and not self.plural and len(self.names) > 1
+
+
+@dataclass(frozen=True)
+class GroundingContext:
+    """The scene and state phrases are grounded against, and the mentions before this phrase."""
+
+    command: AnnotatedCommand
+    scene: Scene
+    state: WorldState
+    mentions: Sequence[Mention] = field(default_factory=tuple)
+
+
+def phrase_text(words: Sequence[Word]) -> str:
+    return " ".join(w.text for w in words)
+
+
+def preposition_at(words: Sequence[Word], k: int, table: dict) -> tuple[tuple[str, ...], int] | None:
+    """The longest preposition of `table` starting at words[k], and its length."""
+    for length in (3, 2, 1):
+        key = tuple(w.lower for w in words[k : k + length])
+        if len(key) == length and key in table:
+            return key, length
+    return None
+
+
+def ground_noun_phrase(
+    words: Sequence[Word], context: GroundingContext, role_types: Sequence[str] | None = None
+) -> Grounding:
+    """Ground one noun phrase; never raises, the error is in the result (see `resolve_grounding`)."""
+    words = _strip_particles(words)
+    text = phrase_text(words)
+    if not words:
+        return Grounding(text, error=UnknownObject("a phrase names nothing", []))
+    plural = False
+    k = 0
+    while k < len(words) and (words[k].lower in DETERMINERS or words[k].lower in QUANTIFIERS):
+        plural = plural or words[k].lower in _PLURAL_DETERMINERS
+        k += 1
+    body = list(words[k:])
+    if not body:
+        if plural:  # "put both in the sink", "pick up all"
+            return _ground_pronoun(text, "them", context, role_types)
+        return Grounding(text, error=UnknownObject(f"'{text}' names no object", []))
+    if len(body) == 1 and _is_pronoun(body[0].lower):
+        return _ground_pronoun(text, body[0].lower, context, role_types)
+    main, relations, problem = _split_relations(body)
+    if problem:
+        return Grounding(text, error=UnknownObject(problem, []))
+    return _ground_description(text, main, relations, plural, context, role_types)
+
+
+def _is_pronoun(word: str) -> bool:
+    return word in PRONOUNS_SINGULAR or word in PRONOUNS_PLURAL or word in PLACE_PRONOUNS or word in HERE_WORDS or word in RECIPIENT_WORDS
+
+
+def _strip_particles(words: Sequence[Word]) -> list[Word]:
+    words = [w for w in words if w.pos != "PUNCT" and w.lower not in ("'", '"')]
+    while words and words[-1].lower in PARTICLES:
+        words.pop()
+    while words and words[0].lower in PARTICLES and len(words) > 1 and words[0].lower not in ("off", "out", "over"):
+        words.pop(0)
+    return words
+
+
+def _split_relations(body: list[Word]) -> tuple[list[Word], list[tuple[str, list[Word]]], str | None]:
+    """Head words, then (relation, landmark words) pairs; a problem if a phrase cannot be read."""
+    boundary = len(body)
+    for k in range(1, len(body)):
+        if body[k].lower in ("that", "which", "who") or preposition_at(body, k, _BOUNDARY_PREPOSITIONS):
+            boundary = k
+            break
+    main, rest = body[:boundary], body[boundary:]
+    relations: list[tuple[str, list[Word]]] = []
+    k = 0
+    while k < len(rest):
+        found = preposition_at(rest, k, RELATION_PREPOSITIONS)
+        if found is None:
+            if preposition_at(rest, k, TARGET_PREPOSITIONS) and rest[k].lower not in RELATIVE_WORDS:
+                return main, relations, f"cannot read '{phrase_text(rest[k:])}' as where the object is"
+            if relations and rest[k].lower not in RELATIVE_WORDS:
+                relations[-1][1].append(rest[k])
+            k += 1
+            continue
+        key, length = found
+        relations.append((RELATION_PREPOSITIONS[key], []))
+        k += length
+    relations = [(rel, landmark) for rel, landmark in relations if landmark]
+    return main, relations, None
+
+
+def _ground_pronoun(text: str, word: str, context: GroundingContext, role_types: Sequence[str] | None) -> Grounding:
+    scene, state = context.scene, context.state
+    if word in RECIPIENT_WORDS or word in HERE_WORDS:
+        users = tuple(o.name for o in scene.of_type("location"))
+        return Grounding(text, users[:1], reason=f"'{word}' is the user", noun="user") if users else Grounding(
+            text, error=UnknownObject("the scene has no user location", [])
+        )
+    mentions = list(reversed(context.mentions))
+    if word in PLACE_PRONOUNS:
+        pool = [m for m in mentions if all(scene.object(n).type != "item" for n in m.names)]
+        what = "the last place mentioned"
+    elif word in PRONOUNS_PLURAL:
+        pool = [m for m in mentions if m.plural] + [m for m in mentions if not m.plural]
+        what = "the last group mentioned"
+    else:
+        pool = [m for m in mentions if not m.plural] + [m for m in mentions if m.plural]
+        what = "the last thing mentioned"
+    fitting = [m for m in pool if role_types is None or all(scene.object(n).type in role_types for n in m.names)]
+    chosen = (fitting or pool or [None])[0]
+    if chosen is None:
+        held = [a.args[0] for a in state.matching("holding", None)]
+        if held and word not in PLACE_PRONOUNS:
+            return Grounding(text, tuple(held), reason=f"'{word}' is what the robot holds", noun=_noun_of(held[0], scene))
+        return Grounding(text, error=UnknownObject(f"'{word}' does not refer to anything mentioned before it", []))
+    if fitting and fitting[0] is not pool[0]:
+        what += f" that fits ({', '.join(role_types or ())})"
+    return Grounding(
+        text,
+        chosen.names,
+        plural=chosen.plural or len(chosen.names) > 1,
+        reason=f"pronoun '{word}' -> {', '.join(chosen.names)} ({what})",
+        noun=_noun_of(chosen.names[0], context.scene),
+    )
+
+
+def _noun_of(name: str, scene: Scene) -> str:
+    return scene.object(name).noun if name in scene.objects else "object"
+
+
+@dataclass(frozen=True)
+class _Head:
+    tiers: tuple[tuple[str, ...], ...]
+    noun: str
+    why: str
+    start: int  # index in main where the head phrase begins
+    plural: bool
+
+
+def _find_head(main: list[Word], context: GroundingContext) -> _Head | None:
+    command, scene = context.command, context.scene
+    vocabulary = command.vocabulary
+    last = main[-1]
+    indices = [w.i for w in main]
+    best: tuple[int, int] | None = None
+    for (start, end), _names in command.name_spans.items():
+        if end == last.i + 1 and start in indices and indices[-(end - start):] == list(range(start, end)):
+            if best is None or end - start > best[1] - best[0]:
+                best = (start, end)
+    head_noun = vocabulary.noun_for(last.lower) or vocabulary.noun_for(last.lemma)
+    plural = last.is_plural_noun or (vocabulary.noun_for(last.lower) is None and head_noun is not None and last.lower != last.lemma)
+    noun_tier: tuple[str, ...] = ()
+    noun_why = ""
+    if head_noun is not None:
+        if head_noun in vocabulary.nouns:
+            noun_tier = vocabulary.nouns[head_noun]
+            word = last.lower if vocabulary.noun_for(last.lower) else last.lemma
+            noun_why = f"noun {head_noun}" if word == head_noun else f"'{word}' means {head_noun}"
+        else:  # a synonym naming one object: "lounge" -> living_room
+            noun_tier = (head_noun,)
+            noun_why = f"'{last.lower}' names {head_noun}"
+    elif last.lower in ANY_ITEM_NOUNS or last.lemma in ANY_ITEM_NOUNS:
+        noun_tier = tuple(o.name for o in scene.of_type("item"))
+        head_noun = "thing"
+        noun_why = f"'{last.lower}' fits any graspable object"
+        plural = plural or last.lower in ("everything", "things", "objects", "items", "ones", "stuff")
+    if best is not None and not plural:
+        names = command.name_spans[best]
+        phrase = " ".join(w.lower for w in main if best[0] <= w.i < best[1])
+        rest = tuple(n for n in noun_tier if n not in names)
+        noun = head_noun or _noun_of(names[0], scene)
+        return _Head((names, rest) if rest else (names,), noun, f"exact name '{phrase}'", indices.index(best[0]), False)
+    if noun_tier:
+        return _Head((noun_tier,), head_noun or "object", noun_why, len(main) - 1, plural)
+    if last.lower in COLOURS:  # "the red" / "the red one" with "one" taken as filler
+        return _Head((tuple(o.name for o in scene.of_type("item")),), "thing", "any graspable object", len(main), plural)
+    return None
+
+
+def _ground_description(
+    text: str,
+    main: list[Word],
+    relations: list[tuple[str, list[Word]]],
+    plural: bool,
+    context: GroundingContext,
+    role_types: Sequence[str] | None,
+) -> Grounding:
+    scene, state = context.scene, context.state
+    head = _find_head(main, context)
+    if head is None:
+        word = main[-1].lower
+        close = context.command.vocabulary.closest_names(word)
+        if not close:
+            close = [o.name for o in scene.objects.values() if role_types is None or o.type in role_types]
+        described = " ".join(w.text for w in main)
+        return Grounding(
+            text,
+            error=UnknownObject(
+                f"there is no '{described}' in scene {scene.name!r}; known things like it: {', '.join(close)}",
+                close,
+            ),
+        )
+    plural = plural or head.plural
+    why = [head.why]
+    filters: list[tuple[str, object]] = []
+    for word in main[: head.start]:
+        room = _room_named_by(word, main, context)
+        if word.lower in COLOURS:
+            filters.append(("colour", word.lower))
+        elif room:
+            if ("room", room) not in filters:
+                filters.append(("room", room))
+        elif word.lower == "other":
+            filters.append(("other", None))
+        elif word.lower not in DETERMINERS:
+            why.append(f"'{word.text}' ignored")
+    for relation, landmark_words in relations:
+        landmark = ground_noun_phrase(landmark_words, GroundingContext(context.command, scene, state, context.mentions))
+        if landmark.error is not None:
+            return Grounding(text, error=landmark.error)
+        filters.append(("relation", (relation, _landmark_tiers(landmark_words, context, landmark), phrase_text(landmark_words))))
+    chosen: tuple[str, ...] = ()
+    notes: list[str] = []
+    for tier in head.tiers:
+        chosen, notes = _apply_filters(tier, filters, context)
+        if chosen:
+            break
+    if not chosen:
+        wanted = " ".join(w.text for w in main) + "".join(
+            f" {rel} {phrase_text(words)}" for rel, words in relations
+        )
+        known = head.tiers[0]
+        described_known = ", ".join(_describe_name(n, scene, state) for n in known)
+        return Grounding(
+            text,
+            noun=head.noun,
+            error=UnknownObject(f"there is no {wanted} in scene {scene.name!r}; there is {described_known}", known),
+        )
+    why.extend(notes)
+    fits_role = True
+    if role_types:
+        fitting = tuple(n for n in chosen if scene.object(n).type in role_types)
+        fits_role = bool(fitting)
+        if fitting and len(fitting) < len(chosen):
+            why.append(f"kept the {' or '.join(role_types)} ones")
+            chosen = fitting
+    if plural:
+        why.append("plural: every one that fits")
+    return Grounding(text, chosen, plural=plural, reason="; ".join(why), noun=head.noun, fits_role=fits_role)
+
+
+def _landmark_tiers(words: Sequence[Word], context: GroundingContext, grounded: Grounding) -> tuple[tuple[str, ...], ...]:
+    """Exact-name landmarks first, then others of the same noun ("on the table" may mean the coffee table)."""
+    main = [w for w in _strip_particles(words) if w.lower not in DETERMINERS and w.lower not in QUANTIFIERS]
+    head = _find_head(main, context) if main else None
+    if head is None or len(head.tiers) == 1:
+        return (grounded.names,)
+    first = tuple(n for n in grounded.names if n in head.tiers[0]) or grounded.names
+    rest = tuple(n for n in head.tiers[1] if n not in first)
+    return (first, rest) if rest else (first,)
+
+
+def _room_named_by(word: Word, main: list[Word], context: GroundingContext) -> str | None:
+    for (start, end), names in context.command.name_spans.items():
+        if start <= word.i < end and all(context.scene.object(n).type == "room" for n in names):
+            return names[0]
+    return None
+
+
+def _apply_filters(
+    tier: tuple[str, ...], filters: list[tuple[str, object]], context: GroundingContext
+) -> tuple[tuple[str, ...], list[str]]:
+    scene, state = context.scene, context.state
+    names = list(tier)
+    notes: list[str] = []
+    mentioned = {n for m in context.mentions for n in m.names}
+    for kind, value in filters:
+        if kind == "colour":
+            names = [n for n in names if (scene.object(n).colour or "").lower() == value]
+            notes.append(f"colour {value}")
+        elif kind == "room":
+            names = [n for n in names if room_of(n, scene, state) == value or n == value]
+            notes.append(f"in room {value}")
+        elif kind == "other":
+            names = [n for n in names if n not in mentioned]
+            notes.append("'other': not one mentioned before")
+        else:
+            relation, landmark_tiers, said = value  # type: ignore[misc]
+            for landmarks in landmark_tiers:
+                kept = []
+                evidence = []
+                for name in names:
+                    for landmark in landmarks:
+                        fact = related(name, relation, landmark, scene, state)
+                        if fact:
+                            kept.append(name)
+                            evidence.append(fact)
+                            break
+                if kept:
+                    break
+            names = kept
+            if kept:
+                notes.append(f"'{relation_word(relation)} {said}' matches {', '.join(evidence)}")
+        if not names:
+            break
+    return tuple(names), notes
+
+
+def relation_word(relation: str) -> str:
+    return {"at": "at/from", "near": "near"}.get(relation, relation)
+
+
+def related(name: str, relation: str, landmark: str, scene: Scene, state: WorldState) -> str | None:
+    """The fact that puts `name` in `relation` to `landmark`, as text, or None."""
+    if name == landmark:
+        return None
+    kind = scene.object(landmark).type
+    if kind == "room" or relation == "near":
+        room = landmark if kind == "room" else room_of(landmark, scene, state)
+        if room is not None and room_of(name, scene, state) == room and kind == "room":
+            return f"({name} in room {room})"
+        if relation == "near" and room is not None and room_of(name, scene, state) == room:
+            return f"({name} near {landmark})"
+        return None
+    for predicate in ("on", "in"):
+        atom = Atom(predicate, (name, landmark))
+        if atom in state:
+            return str(atom)
+    return None
+
+
+def room_of(name: str, scene: Scene, state: WorldState) -> str | None:
+    """The room a thing is in now: furniture by the scene, items by what holds them in `state`."""
+    obj = scene.object(name)
+    if obj.type == "room":
+        return name
+    if obj.type != "item":
+        return obj.room
+    for predicate in ("on", "in"):
+        for atom in state.matching(predicate, name, None):
+            if len(atom.args) == 2 and atom.args[1] in scene.objects:
+                return room_of(atom.args[1], scene, state)
+    if state.matching("holding", name):
+        at = state.matching("robot-at", None)
+        if at:
+            return room_of(at[0].args[0], scene, state)
+    return None
+
+
+def _describe_name(name: str, scene: Scene, state: WorldState) -> str:
+    return describe_object(name, scene, state)
+
+
+def describe_object(name: str, scene: Scene, state: WorldState) -> str:
+    """Where an object is, for questions and errors: "red_cup on the counter"."""
+    obj = scene.object(name)
+    if obj.type == "item":
+        for predicate in ("on", "in"):
+            for atom in state.matching(predicate, name, None):
+                return f"{name} {predicate} the {atom.args[1].replace('_', ' ')}"
+        if state.matching("holding", name):
+            return f"{name} in the robot's hand"
+        return name
+    if obj.type in ("surface", "container") and obj.room:
+        return f"{name} in the {obj.room.replace('_', ' ')}"
+    return f"{name} (a {obj.type})"

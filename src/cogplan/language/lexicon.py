@@ -1,0 +1,128 @@
+"""The words the language layer knows: verb phrases and their frames, fillers, connectors, prepositions."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class VerbSense:
+    """What a verb phrase asks for; `frame` is refined by the arguments it meets (see frames.py).
+
+    Frames: pick, place, go, clean, find, open, close, bring, and two that depend on their
+    arguments: ``carry`` (take/move/carry: with a destination it places or brings, without one
+    it picks up; with no object it goes) and ``come`` (goes to the user unless told where).
+    """
+
+    words: tuple[str, ...]
+    frame: str
+
+
+def _senses(frame: str, *phrases: str) -> list[VerbSense]:
+    return [VerbSense(tuple(phrase.split()), frame) for phrase in phrases]
+
+
+VERB_SENSES: tuple[VerbSense, ...] = tuple(
+    _senses("pick", "pick up", "pick", "grab", "grasp", "get", "fetch", "lift", "lift up",
+            "collect", "retrieve", "hold", "seize", "snatch", "take out", "pick out", "get out")
+    + _senses("carry", "take", "move", "carry", "transport", "return", "bring back")
+    + _senses("place", "put", "put down", "put away", "place", "set", "set down", "drop", "drop off",
+              "leave", "lay", "lay down", "stick", "stash", "store", "deposit", "insert", "stow")
+    + _senses("go", "go", "navigate", "approach", "head", "walk", "drive", "travel", "proceed",
+              "visit", "enter", "roll", "make your way", "get over", "get yourself")
+    + _senses("come", "come", "come back", "come over")
+    + _senses("clean", "clean", "clean up", "wipe", "wipe down", "wipe off", "scrub", "wash",
+              "dust", "mop", "polish", "sanitize", "sanitise", "disinfect")
+    + _senses("find", "find", "look for", "look around for", "search for", "search", "locate",
+              "spot", "seek", "track down", "hunt for", "where is", "where are", "where 's",
+              "find out where")
+    + _senses("open", "open", "open up")
+    + _senses("close", "close", "shut", "close up")
+    + _senses("bring", "bring", "give", "hand", "hand over", "pass", "deliver", "bring over")
+)
+
+# Verbs after which a trailing "for me" names who receives the object, not politeness.
+RECIPIENT_VERBS = frozenset({"bring", "give", "fetch", "hand", "pass", "deliver"})
+# Pick and carry verbs that turn into "bring" with a dative: "get me the apple".
+DATIVE_FRAMES = frozenset({"pick", "carry", "bring"})
+
+# Whole phrases that carry no meaning for the robot, removed before parsing.
+FILLER_PHRASES: tuple[tuple[str, ...], ...] = tuple(
+    tuple(phrase.split())
+    for phrase in (
+        "please", "pls", "kindly", "hey robot", "hey", "hi", "hello", "ok", "okay", "robot",
+        "could you", "can you", "would you", "will you", "could you please", "would you mind",
+        "would you be so kind as to", "do you mind", "i want you to", "i would like you to",
+        "i 'd like you to", "i need you to", "you need to", "you should", "you must", "i want to",
+        "go ahead and", "try to", "make sure to", "be sure to", "let 's", "lets", "now", "just",
+        "also", "quickly", "carefully", "gently", "slowly", "immediately", "right away", "again",
+        "for me please", "thank you", "thanks", "as well", "too", "now please", "if you can",
+        "if you could", "if possible", "yourself",
+    )
+)
+
+# Words that join clauses; the value says how the next clause is ordered.
+SEQUENCE_WORDS = {
+    "then": "then", "next": "then", "afterwards": "then", "afterward": "then", "finally": "then",
+    "lastly": "then", "later": "then", "subsequently": "then", "thereafter": "then",
+    "second": "then", "secondly": "then", "third": "then", "thirdly": "then",
+    "first": "first", "firstly": "first",
+    "after": "after", "once": "after", "when": "after",
+    "before": "before",
+}
+# Two-word sequence markers: "after that" is "then", "before that" puts the clause first.
+SEQUENCE_PHRASES = {
+    ("after", "that"): "then", ("after", "this"): "then", ("after", "which"): "then",
+    ("and", "then"): "then", ("and", "next"): "then", ("and", "finally"): "then",
+    ("before", "that"): "first", ("before", "this"): "first",
+    ("but", "first"): "first", ("first", "of", "all"): "first",
+}
+JOIN_WORDS = frozenset({"and", ",", ";", "plus", "but", "&"})
+SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
+# Words between "after"/"when" and the clause verb: "after you have picked up the cup".
+SUBORDINATE_SUBJECT = frozenset({"you", "you've", "'ve", "have", "are", "'re", "'ve", "'re", "finish", "done", "finished", "been"})
+
+DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "your", "our",
+                         "some", "any", "of"})
+QUANTIFIERS = frozenset({"both", "all", "every", "each", "two", "three", "four", "several"})
+PRONOUNS_SINGULAR = frozenset({"it", "this", "that"})
+PRONOUNS_PLURAL = frozenset({"them", "they", "these", "those", "both"})
+PLACE_PRONOUNS = frozenset({"there"})
+HERE_WORDS = frozenset({"here"})
+RECIPIENT_WORDS = frozenset({"me", "us"})
+
+# Prepositions introducing where something goes; value is the relation it asks for.
+TARGET_PREPOSITIONS = {
+    ("on", "top", "of"): "on", ("on", "to"): "on", ("in", "to"): "in", ("inside", "of"): "in",
+    ("onto",): "on", ("on",): "on", ("upon",): "on", ("into",): "in", ("in",): "in",
+    ("inside",): "in", ("to",): None, ("at",): None, ("towards",): None, ("toward",): None,
+    ("over", "to"): None, ("back", "to"): None, ("back", "on"): "on", ("back", "in"): "in",
+    ("back", "into"): "in", ("over",): None, ("for",): None, ("within",): "in",
+}
+# Prepositions that narrow a noun phrase by where its object is: "the cup on the table".
+RELATION_PREPOSITIONS = {
+    ("on", "top", "of"): "on", ("on",): "on", ("upon",): "on", ("in",): "in", ("inside", "of"): "in",
+    ("inside",): "in", ("within",): "in", ("from",): "at", ("off", "of"): "at", ("off",): "at",
+    ("out", "of"): "in", ("at",): "at", ("by",): "at", ("near",): "at", ("next", "to"): "at",
+    ("beside",): "at", ("from", "inside"): "in", ("from", "on"): "on", ("from", "in"): "in",
+}
+# Words between a noun and its relation: "the cup that is on the table", "the book lying on".
+RELATIVE_WORDS = frozenset({"that", "which", "who", "is", "are", "'s", "sitting", "lying", "located",
+                            "currently", "sits", "lies", "standing", "placed", "kept", "stored",
+                            "right", "now", "over", "there", "found", "left", "stands", "resting"})
+# Particles that may trail the object of a phrasal verb: "pick it up", "wipe it down".
+PARTICLES = frozenset({"up", "down", "away", "off", "out", "back", "over", "around", "again",
+                       "too", "as", "well", "now", "please"})
+INSTRUMENT_PREPOSITIONS = frozenset({"with", "using"})
+
+COLOURS = frozenset({"red", "blue", "green", "yellow", "orange", "purple", "pink", "black", "white",
+                     "brown", "grey", "gray", "silver", "gold", "golden", "violet", "cyan", "magenta"})
+# Nouns that fit any graspable object: "the red thing", "everything on the counter".
+ANY_ITEM_NOUNS = frozenset({"thing", "object", "item", "stuff", "things", "objects", "items",
+                            "everything", "one", "ones"})
+
+# What to tell a user whose command has no action in it.
+CAPABILITIES = (
+    "pick up X, put X on/in Y, go to a room or furniture, clean a surface, find X, "
+    "open/close the fridge or drawer, bring me X"
+)

@@ -1,0 +1,100 @@
+"""`parse_command`: a plain-English command to ordered stages of grounded intents, with the reasons."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Callable, Sequence
+
+from cogplan.goals import Intent
+from cogplan.language.annotate import annotate_command
+from cogplan.language.clauses import split_clauses
+from cogplan.language.frames import ClauseContext, FrameRecord, PhraseRecord, clause_to_intents
+from cogplan.language.grounding import GroundingContext
+from cogplan.world import Scene, WorldState
+
+
+@dataclass(frozen=True)
+class TokenRecord:
+    """One token as the pipeline read it; `filler` marks politeness the parser skipped."""
+
+    text: str
+    lemma: str
+    pos: str
+    dep: str
+    filler: bool = False
+
+
+@dataclass(frozen=True)
+class Explanation:
+    """Why the command parsed as it did: tokens, verb frames, grounded phrases, ordering notes."""
+
+    tokens: tuple[TokenRecord, ...]
+    frames: tuple[FrameRecord, ...]
+    phrases: tuple[PhraseRecord, ...]
+    notes: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class ParsedCommand:
+    """A command's intents in the order the user wants them: one stage per clause."""
+
+    text: str
+    stages: tuple[tuple[Intent, ...], ...]
+    explanation: Explanation
+
+    def to_json(self) -> dict:
+        return {
+            "text": self.text,
+            "stages": [[asdict(intent) for intent in stage] for stage in self.stages],
+            "explanation": {
+                "tokens": [asdict(t) for t in self.explanation.tokens],
+                "frames": [asdict(f) for f in self.explanation.frames],
+                "noun_phrases": [asdict(p) for p in self.explanation.phrases],
+                "notes": list(self.explanation.notes),
+            },
+        }
+
+    def describe(self) -> str:
+        lines = [f"command: {self.text}"]
+        for number, stage in enumerate(self.stages, 1):
+            lines.append(f"stage {number}: " + "; ".join(str(intent) for intent in stage))
+        lines.append("tokens: " + " ".join(
+            f"{t.text}/{t.pos}/{t.dep}" + ("(skipped)" if t.filler else "") for t in self.explanation.tokens
+        ))
+        for frame in self.explanation.frames:
+            inherited = " (verb repeated from before)" if frame.inherited_verb else ""
+            lines.append(f"verb '{frame.verb}' [{frame.sense}, {frame.order}]{inherited}: {', '.join(frame.intents)}")
+        for phrase in self.explanation.phrases:
+            lines.append(f"  {phrase.role} '{phrase.text}' -> {', '.join(phrase.names)}: {phrase.why}")
+        lines.extend(f"note: {note}" for note in self.explanation.notes)
+        return "\n".join(lines)
+
+
+def parse_command(
+    text: str,
+    scene: Scene,
+    state: WorldState | None = None,
+    choose: Callable[[str, Sequence[str], Sequence[str]], str] | None = None,
+) -> ParsedCommand:
+    """Parse and ground `text` against `scene` (relations against `state`, default the initial one).
+
+    Raises UnparseableCommand, UnknownObject, AmbiguousReference (unless `choose` picks one) or
+    InvalidGoal; `choose(question, names, descriptions)` is asked when a phrase fits several objects.
+    """
+    state = scene.initial_state if state is None else state
+    command = annotate_command(text, scene)
+    clauses, notes = split_clauses(command)
+    context = ClauseContext(GroundingContext(command, scene, state), choose, mentions=[])
+    stages: list[tuple[Intent, ...]] = []
+    frames: list[FrameRecord] = []
+    phrases: list[PhraseRecord] = []
+    for clause in clauses:
+        intents, frame, records = clause_to_intents(clause, context)
+        frames.append(frame)
+        phrases.extend(records)
+        if intents:
+            stages.append(tuple(dict.fromkeys(intents)))
+    tokens = tuple(
+        TokenRecord(w.text, w.lemma, w.pos, w.dep, w.i in command.fillers) for w in command.words
+    )
+    return ParsedCommand(text, tuple(stages), Explanation(tokens, tuple(frames), tuple(phrases), tuple(notes)))
