@@ -46,8 +46,8 @@ class GoalStages:
         kept: list[Atom] = []
         result = []
         for stage in self.stages:
-            slots = {_slot(atom) for atom in stage}
-            kept = [atom for atom in kept if _slot(atom) not in slots and _lasting(atom)]
+            taken = set().union(*(_slots(atom) for atom in stage))
+            kept = [atom for atom in kept if not (_slots(atom) & taken) and _lasting(atom)]
             kept += [atom for atom in stage if atom not in kept]
             result.append(tuple(kept))
         return result
@@ -57,18 +57,20 @@ class GoalStages:
         return self.cumulative()[-1] if self.stages else ()
 
 
-def _slot(atom: Atom) -> tuple[str, ...]:
-    """Atoms sharing a slot cannot both be goals: an object is in one place, the hand holds one."""
-    if atom.predicate in ("on", "in", "holding"):
-        return ("where", atom.args[0])
+def _slots(atom: Atom) -> set[tuple[str, ...]]:
+    """Atoms sharing a slot cannot both be goals: an object is in one place, the hand holds one thing."""
+    if atom.predicate == "holding":
+        return {("where", atom.args[0]), ("hand",)}
+    if atom.predicate in ("on", "in"):
+        return {("where", atom.args[0])}
     if atom.predicate == "robot-at":
-        return ("robot",)
-    return (atom.predicate, *atom.args)
+        return {("robot",)}
+    return {(atom.predicate, *atom.args)}
 
 
 def _lasting(atom: Atom) -> bool:
-    # Holding and the robot's place are means to later steps, not results to keep.
-    return atom.predicate not in ("holding", "robot-at")
+    # Where the robot stands is a means to later steps, not a result to keep.
+    return atom.predicate != "robot-at"
 
 
 def intents_to_goals(intents: Iterable[Sequence[Intent]], scene: Scene) -> GoalStages:
@@ -78,6 +80,9 @@ def intents_to_goals(intents: Iterable[Sequence[Intent]], scene: Scene) -> GoalS
         atoms: list[Atom] = []
         for intent in group:
             for atom in intent_to_atoms(intent, scene):
+                clash = next((other for other in atoms if other != atom and _slots(other) & _slots(atom)), None)
+                if clash is not None:
+                    raise InvalidGoal(f"{clash} and {atom} cannot both hold at once; say them one after the other")
                 if atom not in atoms:
                     atoms.append(atom)
         if atoms:

@@ -37,7 +37,7 @@ def parse_atom(text: str) -> Atom:
     if negated:
         return parse_atom(negated.group(1)).negate()
     match = _ATOM_RE.match(stripped)
-    if not match:
+    if not match or match.group(1) in ("not", "and", "or"):
         raise ValueError(f"not a ground atom: {text!r}")
     return Atom(match.group(1), tuple(match.group(2).split()))
 

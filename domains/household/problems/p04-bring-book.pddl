@@ -1,0 +1,12 @@
+; Find the blue book in the living room and bring the red book to the operator.
+(define (problem bring-book)
+  (:domain household)
+  (:objects
+    kitchen living_room - room
+    coffee_table bookshelf - surface
+    blue_book red_book - item)
+  (:init
+    (robot-at kitchen) (hand-empty)
+    (in-room coffee_table living_room) (in-room bookshelf living_room)
+    (on blue_book bookshelf) (on red_book coffee_table))
+  (:goal (and (found blue_book) (holding red_book) (robot-at user))))

@@ -1,0 +1,13 @@
+; Move the spoon from the closed drawer into the sink, then close the drawer again.
+(define (problem tidy-spoon)
+  (:domain household)
+  (:objects
+    kitchen - room
+    drawer sink - container
+    spoon - item)
+  (:init
+    (robot-at kitchen) (hand-empty)
+    (in-room drawer kitchen) (in-room sink kitchen)
+    (openable drawer) (open sink)
+    (in spoon drawer))
+  (:goal (and (in spoon sink) (not (open drawer)))))

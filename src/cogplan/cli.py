@@ -1,0 +1,439 @@
+"""The `cogplan` command line: parses arguments, calls the pipeline, prints, and decides exit statuses."""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import json
+import os
+import sys
+from pathlib import Path
+from typing import Any, Callable, Iterator, Sequence
+
+from cogplan.errors import CogplanError, UsageError, exit_status_for
+
+DEFAULT_TIMEOUT_S = 60.0
+DEFAULT_BACKEND = "pybullet"
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that raises UsageError, so bad arguments get the same treatment as every error."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        raise UsageError(f"{message} (see {self.prog} --help)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="cogplan",
+        description="Tell a robot what to do in plain English: command → PDDL goals → validated plan → "
+        "behaviour tree → execution.",
+        epilog='Example: cogplan run "Pick up the red cup and place it on the table"',
+    )
+    sub = parser.add_subparsers(dest="verb", metavar="COMMAND", parser_class=_Parser)
+
+    def common(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--scene", default="kitchen", help="scene name or .toml file (default: kitchen)")
+        p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+
+    def planning(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--planner", default="pyperplan", help="planning engine, e.g. pyperplan, fast-downward (default: pyperplan)")
+        p.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT_S, metavar="SECONDS", help="planning time limit (default: 60)")
+
+    p = sub.add_parser("plan", help="show the parsed goal, the plan and the tree for a command")
+    p.add_argument("command", help="the command, in quotes")
+    common(p)
+    planning(p)
+    p.add_argument("--pddl", metavar="DIR", help="also write domain.pddl and problem.pddl of the first stage to DIR")
+
+    p = sub.add_parser("run", help="plan, compile and execute a command, showing the tree as it runs")
+    p.add_argument("command", help="the command, in quotes")
+    common(p)
+    planning(p)
+    p.add_argument("--backend", default=DEFAULT_BACKEND, choices=("pybullet", "symbolic"), help=f"where to act (default: {DEFAULT_BACKEND})")
+    p.add_argument("--retries", type=int, default=3, help="attempts per step before recovery (default: 3)")
+    p.add_argument("--max-replans", type=int, default=3, help="replans allowed per run (default: 3)")
+    p.add_argument("--fail", action="append", default=[], metavar="ACTION[=N]",
+                   help="symbolic backend: make ACTION fail N times (default 1); repeatable")
+    p.add_argument("--gui", action="store_true", help="pybullet: open the simulator window")
+    p.add_argument("--record", metavar="FILE.gif|DIR", help="pybullet: record the run as a GIF or a folder of PNG frames")
+    p.add_argument("--seed", type=int, default=0, help="pybullet: random seed (default: 0)")
+    p.add_argument("--quiet", action="store_true", help="print only the account at the end")
+
+    p = sub.add_parser("tree", help="render the behaviour tree of a command")
+    p.add_argument("command", help="the command, in quotes")
+    common(p)
+    planning(p)
+    p.add_argument("--format", default="unicode", choices=("ascii", "unicode", "dot", "svg", "png"), help="(default: unicode)")
+    p.add_argument("-o", "--output", metavar="FILE", help="write to FILE instead of standard output")
+
+    p = sub.add_parser("solve", help="plan any PDDL problem, validate and print the plan")
+    p.add_argument("domain", help="DOMAIN.pddl")
+    p.add_argument("problem", help="PROBLEM.pddl")
+    p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    planning(p)
+
+    p = sub.add_parser("scene", help="show the scene's objects and facts")
+    common(p)
+    p.add_argument("--snapshot", metavar="FILE.png", help="render the scene with the physics backend to a PNG")
+
+    p = sub.add_parser("parse", help="explain how a command is understood: tokens, verb frames, grounding, goals")
+    p.add_argument("command", help="the command, in quotes")
+    common(p)
+
+    p = sub.add_parser("eval-language", help="measure language understanding on a corpus of commands")
+    p.add_argument("files", nargs="+", metavar="FILE", help="corpus files (JSON lines)")
+    common(p)
+
+    p = sub.add_parser("bench", help="benchmark a stage and print medians")
+    p.add_argument("what", choices=("language", "planning", "pybullet", "all"))
+    p.add_argument("--repeats", type=int, default=5, help="repetitions per case (default: 5)")
+    common(p)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    wants_json = "--json" in argv
+    with _stdout_for_results() as out:
+        try:
+            args = build_parser().parse_args(argv)
+            if args.verb is None:
+                build_parser().print_help(out)
+                return 0
+            handler = _HANDLERS[args.verb]
+            return handler(args, out)
+        except CogplanError as error:
+            return _report_error(error, out, wants_json, argv)
+        except KeyboardInterrupt:
+            print("cogplan: interrupted", file=sys.stderr)
+            return 130
+
+
+@contextlib.contextmanager
+def _stdout_for_results() -> Iterator[Any]:
+    """Results go to the real stdout; anything native code prints to fd 1 goes to stderr instead."""
+    sys.stdout.flush()
+    try:
+        saved = os.dup(1)
+    except OSError:  # no usable fd 1 (embedded use): print as usual
+        yield sys.stdout
+        return
+    out = os.fdopen(saved, "w", buffering=1)
+    os.dup2(2, 1)
+    python_stdout, sys.stdout = sys.stdout, out
+    try:
+        yield out
+    finally:
+        out.flush()
+        sys.stdout = python_stdout
+        os.dup2(out.fileno(), 1)
+        out.close()
+
+
+def _report_error(error: CogplanError, out, wants_json: bool, argv: Sequence[str], extra: dict | None = None) -> int:
+    print(f"cogplan: {error.message}", file=sys.stderr)
+    if error.candidates and error.kind in ("ambiguous_reference", "unknown_object"):
+        print("  candidates: " + ", ".join(error.candidates), file=sys.stderr)
+    if wants_json:
+        payload = dict(extra or {})
+        payload.setdefault("success", False)
+        payload["error"] = error.to_json()
+        print(json.dumps(payload), file=out)
+    return exit_status_for(error)
+
+
+# --- handlers -------------------------------------------------------------------------------
+
+
+def _interactive_chooser(args) -> Callable | None:
+    if args.json or not sys.stdin.isatty():
+        return None
+
+    def choose(question: str, candidates: Sequence[str], descriptions: Sequence[str]) -> str:
+        print(question, file=sys.stderr)
+        for number, text in enumerate(descriptions, start=1):
+            print(f"  {number}) {text}", file=sys.stderr)
+        while True:
+            answer = input(f"choose 1-{len(candidates)}: ").strip()
+            if answer.isdigit() and 1 <= int(answer) <= len(candidates):
+                return candidates[int(answer) - 1]
+            if answer in candidates:
+                return answer
+            print(f"  please answer with a number from 1 to {len(candidates)}", file=sys.stderr)
+
+    return choose
+
+
+def _load_scene(args):
+    from cogplan.world import load_scene
+
+    return load_scene(args.scene)
+
+
+def _plan_payload(command: str, goals, plan_steps: list[str], state, replans: int, success: bool) -> dict:
+    return {
+        "command": command,
+        "goals": goals.as_strings() if goals is not None else [],
+        "plan": plan_steps,
+        "success": success,
+        "final_state": state.sorted_strings() if state is not None else [],
+        "replans": replans,
+        "error": None,
+    }
+
+
+def handle_plan(args, out) -> int:
+    from cogplan.pipeline import plan_command
+    from cogplan.planning import build_problem, write_pddl
+    from cogplan.trees import render_tree
+
+    scene = _load_scene(args)
+    base = {"command": args.command, "goals": [], "plan": [], "success": False, "final_state": [], "replans": 0}
+    try:
+        _progress(args, f"planning with {args.planner} (limit {args.timeout:g} s)...")
+        result = plan_command(args.command, scene, args.planner, args.timeout, choose=_interactive_chooser(args))
+    except CogplanError as error:
+        return _report_error(error, out, args.json, [], base)
+    state = scene.initial_state
+    for action in result.actions:
+        state = action.apply(state)
+    steps = [str(action) for action in result.actions]
+    written = None
+    if args.pddl:
+        first_goals = result.understanding.goals.cumulative()[0] if result.understanding.goals.stages else ()
+        written = write_pddl(build_problem(scene, scene.initial_state, first_goals), Path(args.pddl))
+    if args.json:
+        payload = _plan_payload(args.command, result.understanding.goals, steps, state, 0, True)
+        payload["tree"] = render_tree(result.tree(), "unicode")
+        if written:
+            payload["pddl"] = [str(p) for p in written]
+        print(json.dumps(payload), file=out)
+        return 0
+    print(f"Command: {args.command}", file=out)
+    print("Goals:", file=out)
+    for number, stage in enumerate(result.understanding.goals.as_strings(), start=1):
+        print(f"  stage {number}: {' '.join(stage)}", file=out)
+    print(f"Plan ({len(steps)} steps, {args.planner}, validated):", file=out)
+    for number, step in enumerate(steps, start=1):
+        print(f"  {number}. {step}", file=out)
+    print("Tree:", file=out)
+    print(render_tree(result.tree(), "unicode"), file=out)
+    if written:
+        print(f"PDDL written: {written[0]} {written[1]}", file=out)
+    return 0
+
+
+def handle_run(args, out) -> int:
+    from cogplan.pipeline import describe_run, run_command
+    from cogplan.records import record_run
+
+    payload: dict = {"command": args.command, "goals": [], "plan": [], "success": False, "final_state": [], "replans": 0}
+    try:
+        scene = _load_scene(args)
+        options = _backend_options(args)
+        on_event = None if (args.json or args.quiet) else _event_printer(out)
+        _progress(args, f"running on the {args.backend} backend...")
+        outcome = run_command(
+            args.command, scene, args.backend, args.planner, args.timeout, args.retries, args.max_replans,
+            backend_options=options, on_event=on_event, choose=_interactive_chooser(args),
+        )
+    except CogplanError as error:
+        payload["record"] = _record(record_run, payload, error)
+        return _report_error(error, out, args.json, [], payload)
+    report = outcome.report
+    payload.update(_plan_payload(
+        args.command, outcome.understanding.goals, report.executed, report.final_state, report.replans, report.success
+    ))
+    payload.update({"plans": report.plans, "backend": outcome.backend, "ticks": report.ticks})
+    payload.update(outcome.extras)
+    payload.setdefault("wall_time_s", round(outcome.wall_time_s, 3))
+    payload["record"] = _record(record_run, payload, report.error)
+    if report.error is not None:
+        if not args.json:
+            print(describe_run(outcome), file=out)
+        return _report_error(report.error, out, args.json, [], payload)
+    if args.json:
+        print(json.dumps(payload), file=out)
+    else:
+        print(describe_run(outcome), file=out)
+        if "recording" in outcome.extras:
+            print(f"Recording written to {outcome.extras['recording']}", file=out)
+    return 0
+
+
+def _record(record_run, payload: dict, error: CogplanError | None) -> str | None:
+    path = record_run({**payload, "error": error.to_json() if error else None})
+    return str(path) if path else None
+
+
+def _backend_options(args) -> dict:
+    if args.backend == "symbolic":
+        if args.gui or args.record:
+            raise UsageError("--gui and --record need the pybullet backend")
+        failures: dict[str, int] = {}
+        for spec in args.fail:
+            name, _, count = spec.partition("=")
+            if not name or (count and not count.isdigit()):
+                raise UsageError(f"--fail takes ACTION or ACTION=N, not {spec!r}")
+            failures[name] = failures.get(name, 0) + int(count or 1)
+        return {"failures": failures}
+    if args.fail:
+        raise UsageError("--fail injects failures into the symbolic backend only (add --backend symbolic)")
+    return {"gui": args.gui, "seed": args.seed, "record": args.record}
+
+
+def _event_printer(out) -> Callable:
+    def show(event) -> None:
+        if event.kind == "plan":
+            print(f"\n== stage {event.stage + 1}: {event.message}", file=out)
+        elif event.kind == "step":
+            print(f"\n-- {event.message}", file=out)
+            print(event.tree_text, file=out)
+        elif event.kind == "replan":
+            print(f"\n!! {event.message}", file=out)
+    return show
+
+
+def handle_tree(args, out) -> int:
+    from cogplan.pipeline import plan_command
+    from cogplan.trees import render_tree
+
+    scene = _load_scene(args)
+    result = plan_command(args.command, scene, args.planner, args.timeout, choose=_interactive_chooser(args))
+    rendered = render_tree(result.tree(), args.format)
+    if args.output:
+        path = Path(args.output)
+        data = rendered if isinstance(rendered, bytes) else rendered.rstrip("\n") + "\n"
+        try:
+            path.write_bytes(data) if isinstance(data, bytes) else path.write_text(data)
+        except OSError as exc:
+            raise UsageError(f"cannot write {path}: {exc}") from exc
+        print(f"wrote {path}", file=sys.stderr)
+    elif isinstance(rendered, bytes):
+        raise UsageError(f"--format {args.format} is a picture: name a file with -o FILE.{args.format}")
+    else:
+        print(rendered, file=out)
+    return 0
+
+
+def handle_solve(args, out) -> int:
+    from cogplan.planning import load_pddl_problem, solve_problem
+
+    problem = load_pddl_problem(Path(args.domain), Path(args.problem))
+    _progress(args, f"solving with {args.planner} (limit {args.timeout:g} s)...")
+    try:
+        result = solve_problem(problem, args.planner, args.timeout)
+    except CogplanError as error:
+        return _report_error(error, out, args.json, [], {"problem": args.problem, "plan": []})
+    if args.json:
+        print(json.dumps({
+            "domain": args.domain, "problem": args.problem, "planner": result.planner, "status": result.status,
+            "plan": result.as_strings(), "length": len(result.actions), "validation": result.validation,
+            "planning_time_s": round(result.planning_time_s, 3), "success": True, "error": None,
+        }), file=out)
+        return 0
+    for step in result.as_strings():
+        print(step, file=out)
+    print(f"; {len(result.actions)} steps, {result.planner}, {result.status}, plan {result.validation} "
+          f"({result.planning_time_s:.2f} s)", file=out)
+    return 0
+
+
+def handle_scene(args, out) -> int:
+    scene = _load_scene(args)
+    if args.snapshot:
+        from cogplan.backends.pybullet import render_scene_snapshot
+
+        render_scene_snapshot(scene, Path(args.snapshot))
+        print(f"wrote {args.snapshot}", file=sys.stderr)
+    if args.json:
+        print(json.dumps({
+            "scene": scene.name,
+            "domain": str(scene.domain_path),
+            "objects": {obj.name: {"type": obj.type, "noun": obj.noun, "colour": obj.colour, "room": obj.room,
+                                   "names": list(obj.names)} for obj in scene.objects.values()},
+            "facts": scene.initial_state.sorted_strings(),
+        }), file=out)
+        return 0
+    print(f"Scene {scene.name}: {scene.layout.get('description', '')}", file=out)
+    print(f"Domain: {scene.domain_path}", file=out)
+    by_type: dict[str, list[str]] = {}
+    for obj in scene.objects.values():
+        label = obj.name + (f" ({obj.room})" if obj.room else "")
+        by_type.setdefault(obj.type, []).append(label)
+    for kind, names in by_type.items():
+        print(f"  {kind + ':':11} {', '.join(names)}", file=out)
+    print("Facts:", file=out)
+    for fact in scene.initial_state.sorted_strings():
+        print(f"  {fact}", file=out)
+    return 0
+
+
+def handle_parse(args, out) -> int:
+    from cogplan.pipeline import understand
+
+    scene = _load_scene(args)
+    understanding = understand(args.command, scene, choose=_interactive_chooser(args))
+    if args.json:
+        payload = understanding.parsed.to_json()
+        payload["goals"] = understanding.goals.as_strings()
+        print(json.dumps(payload), file=out)
+        return 0
+    print(understanding.parsed.describe(), file=out)
+    print("Goal stages:", file=out)
+    for number, stage in enumerate(understanding.goals.as_strings(), start=1):
+        print(f"  {number}. {' '.join(stage)}", file=out)
+    return 0
+
+
+def handle_eval_language(args, out) -> int:
+    from cogplan.language import evaluate_corpus
+
+    scene = _load_scene(args)
+    reports = []
+    for name in args.files:
+        path = Path(name)
+        if not path.is_file():
+            raise UsageError(f"corpus file {path} does not exist")
+        reports.append(evaluate_corpus(path, scene))
+    if args.json:
+        print(json.dumps([report.to_json() for report in reports]), file=out)
+    else:
+        for report in reports:
+            print(report.describe(), file=out)
+    return 0
+
+
+def handle_bench(args, out) -> int:
+    from cogplan.bench import run_benchmarks
+
+    results = run_benchmarks(args.what, _load_scene(args), repeats=args.repeats, progress=lambda m: _progress(args, m))
+    if args.json:
+        print(json.dumps(results), file=out)
+    else:
+        from cogplan.bench import describe_results
+
+        print(describe_results(results), file=out)
+    return 0
+
+
+def _progress(args, message: str) -> None:
+    if not getattr(args, "json", False) and sys.stderr.isatty():
+        print(f"cogplan: {message}", file=sys.stderr)
+
+
+_HANDLERS = {
+    "plan": handle_plan,
+    "run": handle_run,
+    "tree": handle_tree,
+    "solve": handle_solve,
+    "scene": handle_scene,
+    "parse": handle_parse,
+    "eval-language": handle_eval_language,
+    "bench": handle_bench,
+}
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

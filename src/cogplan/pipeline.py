@@ -1,0 +1,148 @@
+"""The whole pipeline in one place: command → goals → plan → tree → execution, for the CLI to call."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Sequence
+
+from cogplan.errors import CogplanError
+from cogplan.goals import GoalStages, intents_to_goals
+from cogplan.world import Atom, Scene, WorldState
+
+Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
+
+
+@dataclass(frozen=True)
+class Understanding:
+    """A command as cogplan understood it: the parse and the goal stages it yields."""
+
+    command: str
+    parsed: Any  # cogplan.language.ParsedCommand
+    goals: GoalStages
+
+
+@dataclass(frozen=True)
+class CommandPlan:
+    """The plan of every stage, found by planning each from the state the one before leaves."""
+
+    understanding: Understanding
+    stage_plans: tuple[Any, ...]  # cogplan.planning.PlanResult per stage
+
+    @property
+    def actions(self) -> tuple:
+        return tuple(action for plan in self.stage_plans for action in plan.actions)
+
+    def tree(self, retries: int | None = None):
+        from cogplan.trees import compile_plan_to_tree
+        from cogplan.trees.compiler import DEFAULT_RETRIES
+
+        return compile_plan_to_tree(self.actions, retries=retries or DEFAULT_RETRIES)
+
+
+@dataclass
+class RunOutcome:
+    """A finished run: the execution report and the figures around it."""
+
+    understanding: Understanding | None
+    report: Any  # cogplan.trees.ExecutionReport
+    backend: str
+    wall_time_s: float
+    extras: dict = field(default_factory=dict)
+
+
+def understand(command: str, scene: Scene, state: WorldState | None = None, choose: Chooser | None = None) -> Understanding:
+    """Parse and ground a command, then turn it into goal stages."""
+    from cogplan.language import parse_command
+
+    parsed = parse_command(command, scene, state or scene.initial_state, choose=choose)
+    return Understanding(command, parsed, intents_to_goals(parsed.stages, scene))
+
+
+def plan_command(
+    command: str, scene: Scene, planner: str, timeout: float, choose: Chooser | None = None
+) -> CommandPlan:
+    """Plan every stage of a command from the scene's initial state."""
+    from cogplan.planning import plan_for_goals
+
+    understanding = understand(command, scene, choose=choose)
+    state = scene.initial_state
+    plans = []
+    for goals in understanding.goals.cumulative():
+        plan = plan_for_goals(scene, state, goals, planner=planner, timeout=timeout)
+        for action in plan.actions:
+            state = action.apply(state)
+        plans.append(plan)
+    return CommandPlan(understanding, tuple(plans))
+
+
+def run_command(
+    command: str,
+    scene: Scene,
+    backend_name: str,
+    planner: str,
+    timeout: float,
+    retries: int,
+    max_replans: int,
+    backend_options: dict | None = None,
+    on_event: Callable | None = None,
+    choose: Chooser | None = None,
+    prepare_backend: Callable | None = None,
+) -> RunOutcome:
+    """Understand, then plan and execute stage after stage on a backend, replanning on failure."""
+    from cogplan.backends import create_backend
+    from cogplan.planning import plan_for_goals
+    from cogplan.trees import ExecutionReport, execute_stages
+
+    started = time.monotonic()
+    understanding = understand(command, scene, choose=choose)
+    backend = create_backend(backend_name, scene, **(backend_options or {}))
+    try:
+        if prepare_backend is not None:
+            prepare_backend(backend)
+
+        def plan(state: WorldState, goals: Sequence[Atom]):
+            return plan_for_goals(scene, state, goals, planner=planner, timeout=timeout)
+
+        report: ExecutionReport = execute_stages(
+            understanding.goals.cumulative(), backend, plan, retries=retries, max_replans=max_replans, on_event=on_event
+        )
+        extras = _backend_figures(backend)
+    finally:
+        backend.close()
+    recording = getattr(backend, "recording_path", None)
+    if recording:
+        extras["recording"] = str(recording)
+    return RunOutcome(understanding, report, backend_name, time.monotonic() - started, extras)
+
+
+def _backend_figures(backend) -> dict:
+    figures = {}
+    for name in ("sim_time_s", "wall_time_s"):
+        value = getattr(backend, name, None)
+        if value is not None:
+            figures[name] = round(float(value), 3)
+    return figures
+
+
+def describe_run(outcome: RunOutcome) -> str:
+    """A short account for the operator of what was done."""
+    report = outcome.report
+    lines = []
+    if report.success:
+        lines.append(f"Done: {outcome.understanding.command!r} on the {outcome.backend} backend.")
+    else:
+        lines.append(f"Not done: {outcome.understanding.command!r} on the {outcome.backend} backend.")
+    if report.executed:
+        lines.append("Carried out: " + ", ".join(report.executed) + ".")
+    else:
+        lines.append("Nothing needed doing: the goal already held." if report.success else "No step succeeded.")
+    if report.replans:
+        lines.append(f"Replanned {report.replans} time(s) from the observed state.")
+    goals = outcome.understanding.goals.final
+    if goals:
+        held = [str(atom) for atom in goals if report.final_state.holds(atom)]
+        lines.append("Now true: " + (" ".join(held) if held else "none of the goals") + ".")
+    if report.error is not None:
+        lines.append(f"Reason: {report.error.message}")
+    return "\n".join(lines)

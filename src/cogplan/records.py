@@ -1,0 +1,32 @@
+"""Run records: every `cogplan run` leaves a JSON file saying what was asked and what happened."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import time
+from pathlib import Path
+
+
+def runs_directory() -> Path:
+    """$COGPLAN_RUNS_DIR, else $XDG_STATE_HOME/cogplan/runs (~/.local/state/cogplan/runs)."""
+    configured = os.environ.get("COGPLAN_RUNS_DIR")
+    if configured:
+        return Path(configured)
+    state_home = os.environ.get("XDG_STATE_HOME") or str(Path.home() / ".local" / "state")
+    return Path(state_home) / "cogplan" / "runs"
+
+
+def record_run(payload: dict) -> Path | None:
+    """Write one run's JSON record; returns its path, or None when the folder cannot be written."""
+    directory = runs_directory()
+    slug = re.sub(r"[^a-z0-9]+", "-", str(payload.get("command", "")).lower()).strip("-")[:40] or "run"
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+        path = directory / f"{stamp}-{os.getpid()}-{slug}.json"
+        path.write_text(json.dumps({"recorded_at": time.strftime("%Y-%m-%dT%H:%M:%S%z"), **payload}, indent=2) + "\n")
+        return path
+    except OSError:
+        return None

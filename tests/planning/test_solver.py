@@ -1,0 +1,52 @@
+import pytest
+
+from cogplan.errors import PlanningTimeout, Unsolvable, UsageError
+from cogplan.planning import plan_for_goals, solve_problem, load_pddl_problem
+from cogplan.world import parse_atom
+
+from paths import BENCHMARKS
+
+
+def goals(*texts):
+    return [parse_atom(t) for t in texts]
+
+
+@pytest.mark.parametrize("planner", ["pyperplan", "fast-downward"])
+def test_kitchen_plans_validate_and_reach_the_goal(kitchen, planner):
+    result = plan_for_goals(kitchen, kitchen.initial_state, goals("(on red_cup table)"), planner=planner)
+    assert result.validation == "VALID"
+    assert result.as_strings() == ["(pick red_cup counter kitchen)", "(place red_cup table kitchen)"]
+
+
+def test_negative_goal_is_compiled_for_pyperplan_and_mapped_back(kitchen):
+    result = plan_for_goals(kitchen, kitchen.initial_state, goals("(holding apple)", "(not (open fridge))"))
+    state = kitchen.initial_state
+    for action in result.actions:
+        assert action.applicable(state), action
+        state = action.apply(state)
+    assert state.holds_all(goals("(holding apple)", "(not (open fridge))"))
+    assert result.actions[0].name == "open"
+
+
+def test_goal_already_true_gives_an_empty_plan(kitchen):
+    assert plan_for_goals(kitchen, kitchen.initial_state, goals("(on red_cup counter)")).actions == ()
+
+
+def test_unreachable_goal_names_the_atom(kitchen):
+    no_sponge = kitchen.initial_state.with_changes(delete=goals("(in sponge sink)"))
+    with pytest.raises(Unsolvable) as caught:
+        plan_for_goals(kitchen, no_sponge, goals("(clean table)", "(on red_cup table)"))
+    assert caught.value.candidates == ("(clean table)",)
+    assert "(clean table)" in caught.value.message
+
+
+def test_unknown_planner_lists_installed_ones(kitchen):
+    with pytest.raises(UsageError) as caught:
+        plan_for_goals(kitchen, kitchen.initial_state, goals("(holding ball)"), planner="no-such-planner")
+    assert "pyperplan" in caught.value.candidates and "fast-downward" in caught.value.candidates
+
+
+def test_time_limit_holds_for_an_engine_without_one():
+    problem = load_pddl_problem(BENCHMARKS / "depot" / "domain.pddl", BENCHMARKS / "depot" / "p04.pddl")
+    with pytest.raises(PlanningTimeout):
+        solve_problem(problem, "pyperplan", timeout=2)

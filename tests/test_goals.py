@@ -1,0 +1,67 @@
+import pytest
+
+from cogplan.errors import InvalidGoal
+from cogplan.goals import GoalStages, Intent, intents_to_goals
+from cogplan.world import parse_atom
+
+
+def atoms(*texts):
+    return tuple(parse_atom(t) for t in texts)
+
+
+def test_each_verb_maps_to_its_goal_atoms(kitchen):
+    cases = {
+        Intent("pick", "red_cup"): ["(holding red_cup)"],
+        Intent("place", "red_cup", "table", "on"): ["(on red_cup table)"],
+        Intent("place", "spoon", "sink", "in"): ["(in spoon sink)"],
+        Intent("go", target="living_room"): ["(robot-at living_room)"],
+        Intent("go", target="counter"): ["(robot-at kitchen)"],
+        Intent("clean", "counter"): ["(clean counter)"],
+        Intent("find", "blue_book"): ["(found blue_book)"],
+        Intent("open", "fridge"): ["(open fridge)"],
+        Intent("close", "fridge"): ["(not (open fridge))"],
+        Intent("bring", "red_book"): ["(holding red_book)", "(robot-at user)"],
+    }
+    for intent, expected in cases.items():
+        assert intents_to_goals([[intent]], kitchen).as_strings() == [expected], intent
+
+
+@pytest.mark.parametrize("intent", [
+    Intent("place", "table", "red_cup", "on"),   # furniture is not graspable
+    Intent("pick", "kitchen"),
+    Intent("clean", "apple"),
+    Intent("open", "table"),
+    Intent("open", "sink"),                      # always open, not openable
+    Intent("place", "red_cup", "kitchen", "in"),
+])
+def test_goals_impossible_by_type_are_invalid(kitchen, intent):
+    with pytest.raises(InvalidGoal):
+        intents_to_goals([[intent]], kitchen)
+
+
+def test_later_stages_keep_lasting_results_and_drop_superseded_ones():
+    stages = GoalStages((
+        atoms("(holding red_cup)"),
+        atoms("(on red_cup table)"),
+        atoms("(holding blue_cup)"),
+        atoms("(on blue_cup counter)", "(robot-at kitchen)"),
+        atoms("(robot-at living_room)"),
+    ))
+    cumulative = [[str(a) for a in stage] for stage in stages.cumulative()]
+    assert cumulative[0] == ["(holding red_cup)"]
+    assert cumulative[1] == ["(on red_cup table)"]
+    assert cumulative[2] == ["(on red_cup table)", "(holding blue_cup)"]
+    assert cumulative[3] == ["(on red_cup table)", "(on blue_cup counter)", "(robot-at kitchen)"]
+    assert cumulative[4] == ["(on red_cup table)", "(on blue_cup counter)", "(robot-at living_room)"]
+
+
+def test_holding_lasts_until_the_hand_or_the_object_is_needed_elsewhere():
+    stages = GoalStages((atoms("(open fridge)"), atoms("(holding apple)"), atoms("(not (open fridge))")))
+    assert [str(a) for a in stages.final] == ["(holding apple)", "(not (open fridge))"]
+    swapped = GoalStages((atoms("(holding red_cup)"), atoms("(holding blue_cup)")))
+    assert [str(a) for a in swapped.final] == ["(holding blue_cup)"]
+
+
+def test_one_stage_cannot_ask_for_two_places_of_one_object(kitchen):
+    with pytest.raises(InvalidGoal, match="cannot both hold"):
+        intents_to_goals([[Intent("place", "red_cup", "table", "on"), Intent("place", "red_cup", "sink", "in")]], kitchen)
