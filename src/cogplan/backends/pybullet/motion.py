@@ -1,0 +1,186 @@
+"""Motion primitives the skills are made of, each a generator that yields once per tick.
+
+Every `yield` hands control back to the behaviour tree after the backend has advanced the
+physics by one slice; a primitive raises `SkillFailed` when it cannot finish.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Generator, Iterable
+
+import numpy as np
+import pybullet as p
+
+from cogplan.backends.pybullet.navigation import nearest_free, plan_path
+from cogplan.backends.pybullet.params import Pose2D
+from cogplan.backends.pybullet.robot import HAND_LINK, wrap_angle
+
+if TYPE_CHECKING:
+    from cogplan.backends.pybullet.backend import PyBulletBackend
+
+Ticks = Generator[str, None, None]
+
+
+class SkillFailed(Exception):
+    """A skill cannot go on; the message says why, for the tree's feedback."""
+
+
+def tick(bk: "PyBulletBackend", feedback: str) -> Ticks:
+    bk.advance(bk.sim.steps_per_tick)
+    yield feedback
+
+
+def wait(bk: "PyBulletBackend", seconds: float, feedback: str) -> Ticks:
+    for _ in range(max(1, round(seconds / (bk.sim.steps_per_tick * bk.sim.time_step)))):
+        yield from tick(bk, feedback)
+
+
+def _ticks_for(bk: "PyBulletBackend", seconds: float) -> int:
+    return max(1, int(seconds / (bk.sim.steps_per_tick * bk.sim.time_step)))
+
+
+def drive(bk: "PyBulletBackend", goal: Pose2D, feedback: str) -> Ticks:
+    """Drive the base straight to `goal` (turning on the way) at the base's speed limits."""
+    robot = bk.robot
+    robot.drive_to(goal)
+    for _ in range(_ticks_for(bk, bk.skill.move_timeout_s + 20.0)):
+        yield from tick(bk, feedback)
+        if robot.base_arrived(0.03):
+            return
+    raise SkillFailed(f"{feedback}: the base did not reach ({goal.x:.2f}, {goal.y:.2f})")
+
+
+def follow_path(bk: "PyBulletBackend", points: Iterable[tuple[float, float]], final_yaw: float | None, feedback: str) -> Ticks:
+    """Turn towards each waypoint and drive to it; end facing `final_yaw` if given."""
+    robot = bk.robot
+    pose = robot.commanded
+    for x, y in list(points)[1:]:
+        if math.hypot(x - pose.x, y - pose.y) < 1e-3:
+            continue
+        heading = math.atan2(y - pose.y, x - pose.x)
+        if abs(wrap_angle(heading - pose.yaw)) > 0.05:
+            pose = Pose2D(pose.x, pose.y, heading)
+            yield from drive(bk, pose, feedback)
+        pose = Pose2D(x, y, heading)
+        yield from drive(bk, pose, feedback)
+    if final_yaw is not None and abs(wrap_angle(final_yaw - pose.yaw)) > 1e-3:
+        yield from drive(bk, Pose2D(pose.x, pose.y, final_yaw), feedback)
+
+
+def go_to(bk: "PyBulletBackend", x: float, y: float, yaw: float | None, feedback: str) -> Ticks:
+    """Plan a collision-free path on the floor grid and follow it, arm tucked."""
+    yield from tuck(bk, feedback)
+    start = bk.robot.commanded
+    if math.hypot(x - start.x, y - start.y) < 0.02:
+        if yaw is not None:
+            yield from drive(bk, Pose2D(start.x, start.y, yaw), feedback)
+        return
+    path = plan_path(bk.grid(), (start.x, start.y), (x, y))
+    if path is None:
+        raise SkillFailed(f"{feedback}: no collision-free path to ({x:.2f}, {y:.2f})")
+    bk.last_path = path
+    yield from follow_path(bk, path, yaw, feedback)
+
+
+def stance_for(bk: "PyBulletBackend", furn, target_xy, reach: float | None = None) -> Pose2D:
+    """Where the base stands to work at `target_xy` on `furn`: in front of it, facing it, on free floor."""
+    robot = bk.robot.params
+    reach = robot.reach if reach is None else reach
+    nx, ny = furn.normal
+    grid = bk.grid()
+    for extra in np.arange(0.0, 0.8, 0.02):
+        d = reach + robot.mount_forward + extra
+        x, y = target_xy[0] + nx * d, target_xy[1] + ny * d
+        if grid.free(x, y):
+            return Pose2D(x, y, math.atan2(-ny, -nx))
+    spot = nearest_free(grid, target_xy[0] + nx * (reach + robot.mount_forward), target_xy[1] + ny * (reach + robot.mount_forward))
+    if spot is None:
+        raise SkillFailed(f"no free floor in front of {furn.name}")
+    return Pose2D(spot[0], spot[1], math.atan2(target_xy[1] - spot[1], target_xy[0] - spot[0]))
+
+
+def move_joints(bk: "PyBulletBackend", target, feedback: str, speed: float = 1.5) -> Ticks:
+    """Interpolate the arm's joint targets to `target` at `speed` rad/s for the joint that moves most."""
+    robot = bk.robot
+    start = np.asarray(robot.arm_target)
+    goal = np.asarray(target)
+    span = float(np.max(np.abs(goal - start)))
+    dt = bk.sim.steps_per_tick * bk.sim.time_step
+    n = max(1, int(math.ceil(span / (speed * dt))))
+    for i in range(1, n + 1):
+        robot.set_arm(start + (goal - start) * i / n)
+        yield from tick(bk, feedback)
+    for _ in range(_ticks_for(bk, 1.0)):
+        if np.max(np.abs(np.asarray(robot.arm_joints()) - goal)) < 0.03:
+            return
+        yield from tick(bk, feedback)
+
+
+def tuck(bk: "PyBulletBackend", feedback: str) -> Ticks:
+    robot = bk.robot
+    if np.max(np.abs(np.asarray(robot.arm_joints()) - np.asarray(robot.params.home))) > 0.05:
+        yield from move_joints(bk, robot.params.home, feedback)
+
+
+def move_hand(
+    bk: "PyBulletBackend", position, orientation, feedback: str, speed: float | None = None, tolerance: float | None = None
+) -> Ticks:
+    """Move the grasp point in a straight line to `position` with `orientation`, by IK each tick."""
+    robot = bk.robot
+    speed = speed or robot.params.hand_speed
+    tolerance = tolerance or bk.skill.position_tolerance
+    start = np.asarray(robot.hand_pose()[0])
+    goal = np.asarray(position, float)
+    dt = bk.sim.steps_per_tick * bk.sim.time_step
+    n = max(1, int(math.ceil(np.linalg.norm(goal - start) / (speed * dt))))
+    for i in range(1, n + 1):
+        robot.set_arm(robot.solve_ik(start + (goal - start) * i / n, orientation))
+        yield from tick(bk, feedback)
+    for _ in range(_ticks_for(bk, 1.5)):
+        error = np.linalg.norm(np.asarray(robot.hand_pose()[0]) - goal)
+        if error < tolerance:
+            return
+        robot.set_arm(robot.solve_ik(goal, orientation))
+        yield from tick(bk, feedback)
+    error = np.linalg.norm(np.asarray(robot.hand_pose()[0]) - goal)
+    if error > 3 * tolerance:
+        raise SkillFailed(f"{feedback}: the hand stopped {error * 100:.0f} cm short of its goal")
+
+
+def set_fingers(bk: "PyBulletBackend", width: float, feedback: str) -> Ticks:
+    """Open or close the fingers and wait until they stop moving."""
+    robot = bk.robot
+    robot.set_fingers(width)
+    last = robot.finger_gap()
+    for _ in range(_ticks_for(bk, 1.0)):
+        yield from tick(bk, feedback)
+        gap = robot.finger_gap()
+        if abs(gap - last) < 5e-4:
+            return
+        last = gap
+
+
+def attach(bk: "PyBulletBackend", body: int, link: int = -1, joint=p.JOINT_FIXED) -> int:
+    """Hold `body` where it is relative to the hand (as grasps are modelled in TAMP systems)."""
+    c = bk.client
+    hand_pos, hand_orn = bk.robot.hand_pose()
+    if link == -1:
+        obj_pos, obj_orn = p.getBasePositionAndOrientation(body, physicsClientId=c)
+    else:
+        state = p.getLinkState(body, link, physicsClientId=c)
+        obj_pos, obj_orn = state[4], state[5]
+    inv_pos, inv_orn = p.invertTransform(hand_pos, hand_orn)
+    rel_pos, rel_orn = p.multiplyTransforms(inv_pos, inv_orn, obj_pos, obj_orn)
+    if joint == p.JOINT_POINT2POINT:
+        # Pin the grasp point only, so the handle may turn about it while the hand keeps its heading.
+        inv_obj = p.invertTransform(obj_pos, obj_orn)
+        child = p.multiplyTransforms(inv_obj[0], inv_obj[1], hand_pos, (0, 0, 0, 1))[0]
+        cid = p.createConstraint(bk.robot.body, HAND_LINK, body, link, joint, [0, 0, 0], [0, 0, 0], child, physicsClientId=c)
+        p.changeConstraint(cid, maxForce=400, physicsClientId=c)
+        return cid
+    cid = p.createConstraint(
+        bk.robot.body, HAND_LINK, body, link, joint, [0, 0, 0], rel_pos, [0, 0, 0], rel_orn, physicsClientId=c
+    )
+    p.changeConstraint(cid, maxForce=60, physicsClientId=c)
+    return cid

@@ -1,0 +1,72 @@
+"""Tunable numbers of the PyBullet backend, grouped by what they govern."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+
+class Pose2D(NamedTuple):
+    """A base pose on the floor: position in metres, heading in radians (0 faces +x)."""
+
+    x: float
+    y: float
+    yaw: float
+
+
+class Vec3(NamedTuple):
+    x: float
+    y: float
+    z: float
+
+
+@dataclass(frozen=True)
+class SimParams:
+    time_step: float = 1.0 / 240.0
+    steps_per_tick: int = 24  # physics steps one `Skill.step()` advances
+    solver_iterations: int = 30
+    settle_steps: int = 120  # steps the world runs after being built, so items come to rest
+
+
+@dataclass(frozen=True)
+class RobotParams:
+    mount_height: float = 0.62  # Panda base above the floor
+    mount_forward: float = 0.15  # Panda base ahead of the mobile base's centre
+    base_size: tuple[float, float] = (0.5, 0.5)
+    radius: float = 0.3  # inflation of obstacles for the base's path
+    drive_speed: float = 0.8  # m/s
+    turn_speed: float = 2.0  # rad/s
+    hand_speed: float = 0.5  # m/s of the grasp target in straight-line moves
+    reach: float = 0.5  # Panda base to grasp point, horizontally, when it can choose
+    max_reach: float = 0.78
+    arm_force: float = 240.0
+    finger_force: float = 60.0
+    finger_open: float = 0.04
+    home: tuple[float, ...] = (0.0, -0.6, 0.0, -2.4, 0.0, 1.8, 0.785)
+    camera_height: float = 1.35  # above the floor, on a mast over the base
+    camera_size: tuple[int, int] = (160, 120)
+    camera_fov: float = 60.0
+
+
+@dataclass(frozen=True)
+class SkillParams:
+    pregrasp_height: float = 0.12  # above the grasp point
+    lift_height: float = 0.15
+    place_clearance: float = 0.012  # object bottom above the support when released
+    position_tolerance: float = 0.012
+    move_timeout_s: float = 6.0
+    min_lift: float = 0.06  # the object must rise this much with the hand
+    found_min_pixels: int = 12
+    wipe_height: float = 0.004  # sponge bottom above the surface while wiping
+    mark_reach: float = 0.05  # a mark within this of the sponge's footprint is wiped off
+    drawer_open_at: float = 0.25  # metres of slide counted as open
+    door_open_at: float = 1.0  # radians of swing counted as open
+
+
+@dataclass(frozen=True)
+class RecordParams:
+    size: tuple[int, int] = (320, 240)
+    every_s: float = 0.25
+    eye: tuple[float, float, float] = (5.0, -3.6, 6.2)
+    target: tuple[float, float, float] = (5.0, 2.0, 0.3)
+    fov: float = 60.0

@@ -1,0 +1,202 @@
+"""The Franka Panda on a mobile base: base held by a constraint, arm by IK, a two-finger gripper, a camera."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pybullet as p
+import pybullet_data
+
+from cogplan.backends.pybullet.params import Pose2D, RobotParams
+from cogplan.backends.pybullet.quiet import stdout_to_stderr
+
+ARM_JOINTS = tuple(range(7))
+FINGERS = (9, 10)
+HAND_LINK = 11  # panda_grasptarget: between the fingertips
+TOP_DOWN_ROLL = math.pi
+
+
+def wrap_angle(angle: float) -> float:
+    return (angle + math.pi) % (2 * math.pi) - math.pi
+
+
+def top_down(yaw: float) -> tuple[float, float, float, float]:
+    """The hand pointing down; its fingers close along world (sin yaw, -cos yaw)."""
+    return p.getQuaternionFromEuler([TOP_DOWN_ROLL, 0.0, yaw])
+
+
+class Robot:
+    """Commands the base and the arm; physics runs elsewhere (`advance_base` is called every step)."""
+
+    def __init__(self, client: int, params: RobotParams, pose: Pose2D):
+        self.client = client
+        self.params = params
+        self.commanded = pose  # where the base is being held now
+        self.goal = pose  # where the base is driving to
+        position, orientation = self._mount(pose)
+        with stdout_to_stderr():
+            self.body = p.loadURDF(
+                pybullet_data.getDataPath() + "/franka_panda/panda.urdf",
+                position,
+                orientation,
+                useFixedBase=False,
+                flags=p.URDF_USE_INERTIA_FROM_FILE,
+                physicsClientId=client,
+            )
+        self.constraint = p.createConstraint(
+            self.body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], position, orientation, physicsClientId=client
+        )
+        p.changeConstraint(self.constraint, position, orientation, maxForce=20000, physicsClientId=client)
+        for joint, q in zip(ARM_JOINTS, params.home):
+            p.resetJointState(self.body, joint, q, physicsClientId=client)
+        for joint in FINGERS:
+            p.resetJointState(self.body, joint, params.finger_open, physicsClientId=client)
+            p.changeDynamics(self.body, joint, lateralFriction=1.5, spinningFriction=0.01, physicsClientId=client)
+        self.arm_target = tuple(params.home)
+        self.finger_target = params.finger_open
+        self._apply_arm()
+        self._apply_fingers()
+        info = [p.getJointInfo(self.body, j, physicsClientId=client) for j in ARM_JOINTS]
+        self._lower = [i[8] for i in info]
+        self._upper = [i[9] for i in info]
+        self._ranges = [u - l for l, u in zip(self._lower, self._upper)]
+        half = [s / 2 for s in params.base_size] + [params.mount_height / 2]
+        visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=(0.25, 0.27, 0.32, 1), physicsClientId=client)
+        self.base_visual = p.createMultiBody(0, -1, visual, [pose.x, pose.y, half[2]], physicsClientId=client)
+        self._place_base_visual(pose)
+
+    # --- base ---------------------------------------------------------------------------------
+
+    def _mount(self, pose: Pose2D):
+        c, s = math.cos(pose.yaw), math.sin(pose.yaw)
+        f = self.params.mount_forward
+        return [pose.x + c * f, pose.y + s * f, self.params.mount_height], p.getQuaternionFromEuler([0, 0, pose.yaw])
+
+    def _place_base_visual(self, pose: Pose2D) -> None:
+        p.resetBasePositionAndOrientation(
+            self.base_visual,
+            [pose.x, pose.y, self.params.mount_height / 2],
+            p.getQuaternionFromEuler([0, 0, pose.yaw]),
+            physicsClientId=self.client,
+        )
+
+    def base_pose(self) -> Pose2D:
+        """The base as the physics has it (the Panda's base minus the mount offset)."""
+        position, orientation = p.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
+        yaw = p.getEulerFromQuaternion(orientation)[2]
+        f = self.params.mount_forward
+        return Pose2D(position[0] - math.cos(yaw) * f, position[1] - math.sin(yaw) * f, yaw)
+
+    def drive_to(self, goal: Pose2D) -> None:
+        self.goal = goal
+
+    def base_arrived(self, tolerance: float = 0.01) -> bool:
+        g, c = self.goal, self.commanded
+        return math.hypot(g.x - c.x, g.y - c.y) < 1e-6 and abs(wrap_angle(g.yaw - c.yaw)) < 1e-6 and (
+            math.hypot(*(np.subtract(self.base_pose()[:2], g[:2]))) < tolerance
+        )
+
+    def advance_base(self, dt: float) -> None:
+        """Move the held base pose towards the goal by at most one step of the speed limits."""
+        c, g = self.commanded, self.goal
+        if c == g:
+            return
+        dx, dy = g.x - c.x, g.y - c.y
+        dist = math.hypot(dx, dy)
+        step = self.params.drive_speed * dt
+        if dist <= step:
+            x, y = g.x, g.y
+        else:
+            x, y = c.x + dx / dist * step, c.y + dy / dist * step
+        dyaw = wrap_angle(g.yaw - c.yaw)
+        turn = self.params.turn_speed * dt
+        yaw = g.yaw if abs(dyaw) <= turn else c.yaw + math.copysign(turn, dyaw)
+        self.commanded = Pose2D(x, y, wrap_angle(yaw) if (x, y, yaw) != tuple(g) else g.yaw)
+        position, orientation = self._mount(self.commanded)
+        p.changeConstraint(self.constraint, position, orientation, maxForce=20000, physicsClientId=self.client)
+        self._place_base_visual(self.commanded)
+
+    # --- arm and gripper --------------------------------------------------------------------
+
+    def _apply_arm(self) -> None:
+        p.setJointMotorControlArray(
+            self.body,
+            ARM_JOINTS,
+            p.POSITION_CONTROL,
+            targetPositions=list(self.arm_target),
+            forces=[self.params.arm_force] * 7,
+            positionGains=[0.06] * 7,
+            physicsClientId=self.client,
+        )
+
+    def _apply_fingers(self) -> None:
+        p.setJointMotorControlArray(
+            self.body,
+            FINGERS,
+            p.POSITION_CONTROL,
+            targetPositions=[self.finger_target] * 2,
+            forces=[self.params.finger_force] * 2,
+            physicsClientId=self.client,
+        )
+
+    def set_arm(self, joints) -> None:
+        self.arm_target = tuple(joints)
+        self._apply_arm()
+
+    def arm_joints(self) -> tuple[float, ...]:
+        return tuple(s[0] for s in p.getJointStates(self.body, ARM_JOINTS, physicsClientId=self.client))
+
+    def solve_ik(self, position, orientation) -> tuple[float, ...]:
+        rest = list(self.arm_joints())
+        q = p.calculateInverseKinematics(
+            self.body,
+            HAND_LINK,
+            position,
+            orientation,
+            lowerLimits=self._lower,
+            upperLimits=self._upper,
+            jointRanges=self._ranges,
+            restPoses=rest,
+            maxNumIterations=60,
+            residualThreshold=1e-4,
+            physicsClientId=self.client,
+        )
+        return tuple(q[:7])
+
+    def hand_pose(self):
+        state = p.getLinkState(self.body, HAND_LINK, computeForwardKinematics=True, physicsClientId=self.client)
+        return state[4], state[5]
+
+    def set_fingers(self, width: float) -> None:
+        """Open to `width` per finger (0 closes them)."""
+        self.finger_target = width
+        self._apply_fingers()
+
+    def finger_gap(self) -> float:
+        return sum(s[0] for s in p.getJointStates(self.body, FINGERS, physicsClientId=self.client))
+
+    def fingers_touching(self, body: int, link: int = -1, margin: float = 0.002) -> tuple[bool, bool]:
+        def touching(finger):
+            points = p.getClosestPoints(
+                self.body, body, margin, linkIndexA=finger, linkIndexB=link, physicsClientId=self.client
+            )
+            return bool(points)
+
+        return touching(FINGERS[0]), touching(FINGERS[1])
+
+    # --- camera -------------------------------------------------------------------------------
+
+    def camera_position(self) -> tuple[float, float, float]:
+        pose = self.base_pose()
+        return (pose.x, pose.y, self.params.camera_height)
+
+    def look_at(self, target, flags: int = 0):
+        """An image from the mast camera turned towards `target`: (rgb, depth, segmentation)."""
+        width, height = self.params.camera_size
+        view = p.computeViewMatrix(self.camera_position(), target, [0, 0, 1], physicsClientId=self.client)
+        proj = p.computeProjectionMatrixFOV(self.params.camera_fov, width / height, 0.05, 8.0, physicsClientId=self.client)
+        _, _, rgb, depth, seg = p.getCameraImage(
+            width, height, view, proj, renderer=p.ER_TINY_RENDERER, flags=flags, physicsClientId=self.client
+        )
+        return np.reshape(rgb, (height, width, 4)), np.reshape(depth, (height, width)), np.reshape(seg, (height, width))

@@ -1,0 +1,286 @@
+"""The bodies of a scene: floor, walls, furniture, items and dirt marks, built from the scene file.
+
+Furniture is built in its own frame (x out of the front, towards its `approach` point) and turned
+into the room; items start at their `at` offset on or in the support named by the initial facts.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+import pybullet as p
+
+from cogplan.backends.pybullet import furniture as shapes
+from cogplan.backends.pybullet.furniture import Box, Shape
+from cogplan.backends.pybullet.quiet import stdout_to_stderr
+from cogplan.backends.pybullet.urdf import write_urdf
+from cogplan.world import Scene
+
+COLOURS = {
+    "red": (0.85, 0.12, 0.10, 1.0),
+    "blue": (0.15, 0.30, 0.85, 1.0),
+    "white": (0.95, 0.95, 0.95, 1.0),
+    "green": (0.30, 0.75, 0.20, 1.0),
+    "yellow": (0.95, 0.85, 0.15, 1.0),
+    "silver": (0.78, 0.78, 0.82, 1.0),
+    "orange": (0.95, 0.50, 0.10, 1.0),
+}
+MARK_COLOUR = (0.35, 0.22, 0.08, 1.0)
+ITEM_FRICTION = 1.0
+
+
+@dataclass(frozen=True)
+class FurnitureBody:
+    """A piece of furniture as built: its body, frame in the room, and the boxes that matter."""
+
+    name: str
+    kind: str  # surface or container
+    body: int
+    shape: Shape
+    center: tuple[float, float]
+    yaw: float
+    depth: float
+    width: float
+    height: float
+
+    @property
+    def normal(self) -> tuple[float, float]:
+        """Unit vector out of the front, towards where the robot stands."""
+        return (math.cos(self.yaw), math.sin(self.yaw))
+
+    @property
+    def joint(self) -> int | None:
+        return 0 if self.shape.model.moving is not None else None
+
+    def to_world(self, local: tuple[float, float, float]) -> tuple[float, float, float]:
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        x, y, z = local
+        return (self.center[0] + c * x - s * y, self.center[1] + s * x + c * y, z)
+
+    def to_local_xy(self, x: float, y: float) -> tuple[float, float]:
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        dx, dy = x - self.center[0], y - self.center[1]
+        return (c * dx + s * dy, -s * dx + c * dy)
+
+
+@dataclass(frozen=True)
+class ItemBody:
+    name: str
+    body: int
+    shape: str  # box, cylinder, sphere
+    extents: tuple[float, float, float]  # full size along the item's own axes
+
+    @property
+    def height(self) -> float:
+        return self.extents[2]
+
+
+@dataclass
+class World:
+    client: int
+    floor: int
+    walls: list[int]
+    furniture: dict[str, FurnitureBody]
+    items: dict[str, ItemBody]
+    marks: dict[str, list[int]]  # surface -> dirt mark bodies still there
+    rooms: dict[str, tuple[float, float, float, float]]
+    waypoints: dict[str, tuple[float, float]]
+    approaches: dict[str, tuple[float, float]]
+    _folder: Path = field(repr=False, default=Path("."))
+
+    def body_names(self) -> dict[int, str]:
+        names = {f.body: f.name for f in self.furniture.values()}
+        names.update({i.body: i.name for i in self.items.values()})
+        return names
+
+    def remove_files(self) -> None:
+        shutil.rmtree(self._folder, ignore_errors=True)
+
+
+def _item_extents(props: Mapping[str, Any]) -> tuple[float, float, float]:
+    size = props["size"]
+    if props["shape"] == "cylinder":
+        return (2 * size[0], 2 * size[0], size[1])
+    if props["shape"] == "sphere":
+        return (2 * size[0],) * 3
+    return tuple(size)
+
+
+def _furniture_frame(props: Mapping[str, Any]) -> tuple[float, float, float, float, float]:
+    """Yaw facing the approach point, and the size as depth, width, height."""
+    cx, cy = props["position"]
+    ax, ay = props.get("approach", (cx + 1.0, cy))
+    sx, sy, sz = props["size"]
+    if abs(ax - cx) >= abs(ay - cy):
+        yaw = 0.0 if ax >= cx else math.pi
+        return yaw, sx, sy, sz, 0.0
+    yaw = math.pi / 2 if ay >= cy else -math.pi / 2
+    return yaw, sy, sx, sz, 0.0
+
+
+def _static_box(client: int, center, size, rgba, collide: bool = True) -> int:
+    half = [s / 2 for s in size]
+    visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=rgba, physicsClientId=client)
+    collision = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=client) if collide else -1
+    return p.createMultiBody(0, collision, visual, list(center), physicsClientId=client)
+
+
+def _build_walls(client: int, layout: Mapping[str, Any], rooms) -> list[int]:
+    walls_cfg = layout.get("walls", {})
+    t = walls_cfg.get("thickness", 0.1)
+    h = walls_cfg.get("height", 1.0)
+    door_lo, door_hi = walls_cfg.get("doorway", (1.4, 2.6))
+    xmin = min(r[0] for r in rooms.values())
+    ymin = min(r[1] for r in rooms.values())
+    xmax = max(r[2] for r in rooms.values())
+    ymax = max(r[3] for r in rooms.values())
+    colour = (0.85, 0.83, 0.78, 1.0)
+    walls = [
+        _static_box(client, ((xmin + xmax) / 2, ymin, h / 2), (xmax - xmin + t, t, h), colour),
+        _static_box(client, ((xmin + xmax) / 2, ymax, h / 2), (xmax - xmin + t, t, h), colour),
+        _static_box(client, (xmin, (ymin + ymax) / 2, h / 2), (t, ymax - ymin, h), colour),
+        _static_box(client, (xmax, (ymin + ymax) / 2, h / 2), (t, ymax - ymin, h), colour),
+    ]
+    # Inner walls: every shared room edge at constant x, with the doorway gap left open.
+    edges = sorted({r[2] for r in rooms.values()} & {r[0] for r in rooms.values()})
+    for x in edges:
+        for lo, hi in ((ymin, door_lo), (door_hi, ymax)):
+            if hi - lo > 1e-6:
+                walls.append(_static_box(client, (x, (lo + hi) / 2, h / 2), (t, hi - lo, h), colour))
+    return walls
+
+
+def _build_furniture(client: int, name: str, obj, folder: Path) -> FurnitureBody:
+    props = obj.properties
+    yaw, depth, width, height, _ = _furniture_frame(props)
+    model = props.get("model") or shapes.default_model(obj.type, bool(props.get("openable")), height, obj.noun)
+    shape = shapes.BUILDERS[model](name, depth, width, height)
+    path = write_urdf(shape.model, folder)
+    cx, cy = props["position"]
+    with stdout_to_stderr():
+        body = p.loadURDF(
+            str(path),
+            [cx, cy, 0.0],
+            p.getQuaternionFromEuler([0, 0, yaw]),
+            useFixedBase=True,
+            physicsClientId=client,
+        )
+    if shape.model.moving is not None:
+        # No motor on the hinge or slide: it moves only when something pushes or pulls it.
+        p.setJointMotorControl2(body, 0, p.VELOCITY_CONTROL, force=0.5, physicsClientId=client)
+    return FurnitureBody(name, obj.type, body, shape, (cx, cy), yaw, depth, width, height)
+
+
+def interior_box_world(client: int, furn: FurnitureBody) -> tuple[tuple, tuple, Box]:
+    """The interior's frame (position, orientation) in the world, and the box in that frame."""
+    if furn.shape.interior_link == -1:
+        pos, orn = p.getBasePositionAndOrientation(furn.body, physicsClientId=client)
+    else:
+        state = p.getLinkState(furn.body, furn.shape.interior_link, physicsClientId=client)
+        pos, orn = state[4], state[5]
+    return pos, orn, furn.shape.interior
+
+
+def local_to_world(frame_pos, frame_orn, local) -> tuple[float, float, float]:
+    return p.multiplyTransforms(frame_pos, frame_orn, local, (0, 0, 0, 1))[0]
+
+
+def _start_position(client: int, world: World, support: str, relation: str, at, half_height: float):
+    furn = world.furniture[support]
+    if relation == "on":
+        return (furn.center[0] + at[0], furn.center[1] + at[1], furn.shape.top + half_height + 0.002)
+    pos, orn, box = interior_box_world(client, furn)
+    centre = ((box.lo[0] + box.hi[0]) / 2, (box.lo[1] + box.hi[1]) / 2, box.lo[2])
+    x, y, z = local_to_world(pos, orn, centre)
+    return (x + at[0], y + at[1], z + half_height + 0.002)
+
+
+def _build_item(client: int, name: str, props: Mapping[str, Any], position, yaw: float) -> ItemBody:
+    kind = props["shape"]
+    size = props["size"]
+    rgba = COLOURS.get(props.get("colour", ""), (0.6, 0.6, 0.6, 1.0))
+    if kind == "cylinder":
+        collision = p.createCollisionShape(p.GEOM_CYLINDER, radius=size[0], height=size[1], physicsClientId=client)
+        visual = p.createVisualShape(p.GEOM_CYLINDER, radius=size[0], length=size[1], rgbaColor=rgba, physicsClientId=client)
+    elif kind == "sphere":
+        collision = p.createCollisionShape(p.GEOM_SPHERE, radius=size[0], physicsClientId=client)
+        visual = p.createVisualShape(p.GEOM_SPHERE, radius=size[0], rgbaColor=rgba, physicsClientId=client)
+    else:
+        half = [s / 2 for s in size]
+        collision = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=client)
+        visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=rgba, physicsClientId=client)
+    body = p.createMultiBody(
+        props.get("mass", 0.1), collision, visual, list(position), p.getQuaternionFromEuler([0, 0, yaw]),
+        physicsClientId=client,
+    )
+    p.changeDynamics(
+        body, -1, lateralFriction=ITEM_FRICTION, spinningFriction=0.002, rollingFriction=0.0005,
+        physicsClientId=client,
+    )
+    return ItemBody(name, body, kind, _item_extents(props))
+
+
+def mark_positions(furn: FurnitureBody, rows: tuple[float, ...] = (0.08, 0.2), columns: int = 4):
+    """Where dirt lies: a band along the front of the top, the part a robot standing there reaches."""
+    inset = 0.15
+    span = furn.width - 2 * inset
+    out = []
+    for row in rows:
+        for i in range(columns):
+            lateral = -span / 2 + span * i / max(columns - 1, 1)
+            out.append(furn.to_world((furn.depth / 2 - row, lateral, furn.shape.top + 0.0008)))
+    return out
+
+
+def _build_marks(client: int, furn: FurnitureBody) -> list[int]:
+    visual = p.createVisualShape(p.GEOM_BOX, halfExtents=[0.03, 0.03, 0.0008], rgbaColor=MARK_COLOUR, physicsClientId=client)
+    return [p.createMultiBody(0, -1, visual, list(pos), physicsClientId=client) for pos in mark_positions(furn)]
+
+
+def build_world(client: int, scene: Scene, seed: int) -> World:
+    """Create every body of `scene` in `client`; `seed` jitters item start poses by a few millimetres."""
+    rng = np.random.default_rng(seed)
+    layout = scene.layout
+    rooms = {name: tuple(t["extent"]) for name, t in layout.get("rooms", {}).items()}
+    waypoints = {name: tuple(t["waypoint"]) for name, t in layout.get("rooms", {}).items()}
+    waypoints.update({name: tuple(t["waypoint"]) for name, t in layout.get("locations", {}).items()})
+    folder = Path(tempfile.mkdtemp(prefix="cogplan-scene-"))
+
+    plane = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=client)
+    floor_visual = p.createVisualShape(p.GEOM_BOX, halfExtents=[6, 3, 0.001], rgbaColor=(0.55, 0.55, 0.52, 1), physicsClientId=client)
+    floor = p.createMultiBody(0, plane, -1, [0, 0, 0], physicsClientId=client)
+    p.createMultiBody(0, -1, floor_visual, [5, 2, -0.001], physicsClientId=client)
+    walls = _build_walls(client, layout, rooms)
+
+    furniture = {}
+    approaches = {}
+    for obj in scene.of_type("surface", "container"):
+        furniture[obj.name] = _build_furniture(client, obj.name, obj, folder)
+        approaches[obj.name] = tuple(obj.properties.get("approach", obj.properties["position"]))
+    world = World(client, floor, walls, furniture, {}, {}, rooms, waypoints, approaches, folder)
+
+    supports = {}
+    for atom in scene.initial_state:
+        if atom.predicate in ("on", "in") and len(atom.args) == 2:
+            supports[atom.args[0]] = (atom.predicate, atom.args[1])
+    for obj in scene.of_type("item"):
+        props = obj.properties
+        if obj.name not in supports:
+            continue  # an item on no support has no place to start
+        relation, support = supports[obj.name]
+        at = np.asarray(props.get("at", (0.0, 0.0)), float) + rng.uniform(-0.003, 0.003, 2)
+        half = _item_extents(props)[2] / 2
+        position = _start_position(client, world, support, relation, at, half)
+        world.items[obj.name] = _build_item(client, obj.name, props, position, float(rng.uniform(-0.02, 0.02)))
+
+    for furn in furniture.values():
+        dirty = furn.kind == "surface" and scene.objects[furn.name].properties.get("dirt", False)
+        if dirty and not any(a.predicate == "clean" and a.args == (furn.name,) for a in scene.initial_state):
+            world.marks[furn.name] = _build_marks(client, furn)
+    return world
