@@ -44,6 +44,7 @@ DESTINATION_TYPES = ("surface", "container", "location", "room")
 # Prepositions that make a pick verb carry its object somewhere: "get the cup to the table".
 _CARRYING_PREPOSITIONS = {("to",), ("into",), ("onto",), ("towards",), ("toward",), ("over", "to"), ("back", "to"), ("on", "to"), ("in", "to")}
 _RECIPIENT_PREPOSITIONS = {("for",)}
+_BARE_DESTINATIONS = frozenset({"there", "here"})
 
 
 @dataclass(frozen=True)
@@ -115,13 +116,17 @@ def _read_group(words: list[Word], frame: str, verb_word: str, context: ClauseCo
         return _read_destination_only(words, frame, context)
     if frame in ("clean", "find", "open", "close"):
         return _Arguments(_ground(words, frame, context), None, None, recipient)
+    if words and preposition_at(words, 0, TARGET_PREPOSITIONS):
+        return _split_at(words, 0, frame, context, recipient)  # no object: "move to the kitchen"
     splits: list[int | None] = [None] if frame != "place" else []
+    if len(words) > 1 and words[-1].lower in _BARE_DESTINATIONS:
+        splits.append(len(words) - 1)  # "put the ball there"
     for k in range(len(words)):
         found = preposition_at(words, k, TARGET_PREPOSITIONS)
         if found is None:
             continue
         key, _ = found
-        if frame == "pick" and key not in _CARRYING_PREPOSITIONS:
+        if frame == "pick" and key not in _CARRYING_PREPOSITIONS and key not in _RECIPIENT_PREPOSITIONS:
             continue
         if key in _RECIPIENT_PREPOSITIONS and verb_word not in RECIPIENT_VERBS:
             continue
@@ -166,13 +171,17 @@ def _read_destination_only(words: list[Word], frame: str, context: ClauseContext
 def _split_at(words: list[Word], split: int | None, frame: str, context: ClauseContext, recipient: bool) -> _Arguments:
     if split is None:
         return _Arguments(_ground(words, frame, context) if words else None, None, None, recipient)
-    key, length = preposition_at(words, split, TARGET_PREPOSITIONS)  # type: ignore[misc]
-    object_words, target_words = words[:split], words[split + length :]
+    found = preposition_at(words, split, TARGET_PREPOSITIONS)
+    if found is None:  # a bare destination: "there", "here"
+        key, object_words, target_words = (), words[:split], words[split:]
+    else:
+        key, length = found
+        object_words, target_words = words[:split], words[split + length :]
     obj = _ground(object_words, frame, context) if object_words else None
-    target = ground_noun_phrase(target_words, context.grounding, DESTINATION_TYPES) if target_words else None
+    target = ground_noun_phrase(target_words, _with_mentions(context), DESTINATION_TYPES) if target_words else None
     if target is not None and not target.names and target.error is None:
         target = None
-    return _Arguments(obj, target, TARGET_PREPOSITIONS[key], recipient)
+    return _Arguments(obj, target, TARGET_PREPOSITIONS.get(key), recipient)
 
 
 def _ground(words: list[Word], frame: str, context: ClauseContext) -> Grounding:

@@ -232,7 +232,8 @@ def _find_head(main: list[Word], context: GroundingContext) -> _Head | None:
     if best is not None and not plural:
         names = command.name_spans[best]
         phrase = " ".join(w.lower for w in main if best[0] <= w.i < best[1])
-        rest = tuple(n for n in noun_tier if n not in names)
+        # Only a bare noun that is also a name ("table") may fall back to others of that noun.
+        rest = tuple(n for n in noun_tier if n not in names) if best[1] - best[0] == 1 else ()
         noun = head_noun or _noun_of(names[0], scene)
         return _Head((names, rest) if rest else (names,), noun, f"exact name '{phrase}'", indices.index(best[0]), False)
     if noun_tier:

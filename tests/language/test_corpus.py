@@ -1,0 +1,47 @@
+"""The command corpus: accuracy overall and per construct, and the report's forms."""
+
+import json
+from pathlib import Path
+
+from cogplan.language import benchmark_parsing, evaluate_corpus
+from cogplan.language.corpus import read_corpus
+
+CORPUS = Path(__file__).resolve().parents[1] / "data" / "commands.jsonl"
+
+
+def test_corpus_is_large_and_varied():
+    cases = read_corpus(CORPUS)
+    assert len(cases) >= 150
+    assert sum(1 for case in cases if case.error) >= 25
+    assert {case.error for case in cases if case.error} == {"unparseable", "unknown_object", "ambiguous_reference", "invalid_goal"}
+    constructs = {c for case in cases for c in case.constructs}
+    for construct in ("politeness", "verb_synonym", "coordination", "order", "gapping", "pronoun",
+                      "attribute", "synonym", "relation", "location", "exact_name", "plural", "case_punct"):
+        assert construct in constructs
+
+
+def test_corpus_accuracy_is_at_least_95_percent(kitchen):
+    report = evaluate_corpus(CORPUS, kitchen)
+    failures = "\n".join(f"{r.case.command!r}: got {r.got}" for r in report.failures)
+    print(report.describe())
+    assert report.accuracy >= 0.95, failures
+
+
+def test_report_json_and_table(kitchen, tmp_path):
+    corpus = tmp_path / "two.jsonl"
+    corpus.write_text(
+        '{"command": "open the drawer", "constructs": ["seed"], "goals": [["(open drawer)"]]}\n'
+        '{"command": "pick up the cup", "constructs": ["seed"], "goals": [["(holding red_cup)"]]}\n'
+    )
+    report = evaluate_corpus(corpus, kitchen)
+    data = json.loads(json.dumps(report.to_json()))
+    assert data["total"] == 2 and data["passed"] == 1
+    assert data["constructs"]["seed"] == {"passed": 1, "total": 2, "accuracy": 0.5}
+    assert data["failures"][0]["got"].startswith("error ambiguous_reference")
+    assert "overall" in report.describe() and "50.0%" in report.describe()
+
+
+def test_parsing_is_fast_once_loaded(kitchen):
+    timing = benchmark_parsing(kitchen, ["Pick up the red cup and place it on the table", "pick up the cup"], repeats=5)
+    assert timing["median_ms"] <= 20
+    assert timing["p90_ms"] >= timing["median_ms"]

@@ -1,0 +1,102 @@
+"""Grounding noun phrases: exact names, relations, plurals, pronouns, errors and the choose callback."""
+
+import pytest
+
+from cogplan.errors import AmbiguousReference, InvalidGoal, UnknownObject
+from cogplan.goals import Intent, intents_to_goals
+from cogplan.language import parse_command
+from cogplan.world import WorldState
+
+
+def objects_of(text, scene, **kwargs):
+    return [intent.obj for stage in parse_command(text, scene, **kwargs).stages for intent in stage]
+
+
+def targets_of(text, scene, **kwargs):
+    return [intent.target for stage in parse_command(text, scene, **kwargs).stages for intent in stage]
+
+
+def test_exact_name_beats_a_noun_match(kitchen):
+    assert objects_of("clean the table", kitchen) == ["table"]
+    assert objects_of("clean the coffee table", kitchen) == ["coffee_table"]
+    assert objects_of("clean the kitchen table", kitchen) == ["table"]
+
+
+def test_a_relation_can_overrule_the_exact_name(kitchen):
+    assert objects_of("clean the table in the living room", kitchen) == ["coffee_table"]
+    assert objects_of("pick up the book on the table", kitchen) == ["red_book"]
+
+
+@pytest.mark.parametrize(
+    "text, obj",
+    [
+        ("pick up the cup on the table", "blue_cup"),
+        ("pick up the cup that is on the counter", "red_cup"),
+        ("take the book from the coffee table", "red_book"),
+        ("grab the thing in the sink", "sponge"),
+        ("take the fruit out of the fridge", "apple"),
+    ],
+)
+def test_relations_ground_against_the_state(kitchen, text, obj):
+    assert objects_of(text, kitchen) == [obj]
+
+
+def test_relations_use_the_given_state(kitchen):
+    moved = WorldState.of(["(on red_cup table)", "(on blue_cup counter)", "(robot-at kitchen)"])
+    assert objects_of("pick up the cup on the table", kitchen, state=moved) == ["red_cup"]
+
+
+def test_colour_and_synonym(kitchen):
+    assert objects_of("pick up the red mug", kitchen) == ["red_cup"]
+    assert objects_of("put the blue glass on the counter", kitchen) == ["blue_cup"]
+
+
+def test_plurals_and_quantifiers_take_every_match(kitchen):
+    for text in ("put both cups in the sink", "put the cups in the sink", "put all the mugs in the sink"):
+        assert objects_of(text, kitchen) == ["red_cup", "blue_cup"]
+    assert objects_of("find every book", kitchen) == ["blue_book", "red_book"]
+
+
+def test_pronouns_follow_the_last_fitting_mention(kitchen):
+    assert objects_of("open the drawer, take the spoon and close it", kitchen) == ["drawer", "spoon", "drawer"]
+    parsed = parse_command("find both cups and put them in the sink", kitchen)
+    assert [i.obj for i in parsed.stages[1]] == ["red_cup", "blue_cup"]
+    assert targets_of("go to the sofa and put the ball there", kitchen) == ["sofa", "sofa"]
+
+
+def test_it_without_a_mention_is_what_the_robot_holds(kitchen):
+    holding = WorldState.of(["(holding apple)", "(robot-at kitchen)"])
+    assert parse_command("put it on the table", kitchen, state=holding).stages == ((Intent("place", "apple", "table", "on"),),)
+
+
+def test_ambiguity_asks_choose_when_given(kitchen):
+    asked = []
+
+    def choose(question, names, descriptions):
+        asked.append((question, list(names), list(descriptions)))
+        return "blue_cup"
+
+    assert objects_of("pick up the cup", kitchen, choose=choose) == ["blue_cup"]
+    assert asked == [("Which cup: red_cup or blue_cup?", ["red_cup", "blue_cup"], ["red_cup on the counter", "blue_cup on the table"])]
+
+
+def test_a_choice_outside_the_candidates_is_still_ambiguous(kitchen):
+    with pytest.raises(AmbiguousReference):
+        parse_command("pick up the cup", kitchen, choose=lambda q, n, d: "ball")
+
+
+def test_unknown_objects_name_the_closest_things(kitchen):
+    with pytest.raises(UnknownObject) as caught:
+        parse_command("find the green cup", kitchen)
+    assert set(caught.value.candidates) == {"red_cup", "blue_cup"}
+    with pytest.raises(UnknownObject) as caught:
+        parse_command("pick up the purple elephant", kitchen)
+    assert caught.value.candidates
+
+
+@pytest.mark.parametrize(
+    "text", ["put the table on a cup", "pick up the kitchen", "clean the apple", "open the table", "clean the cup"]
+)
+def test_impossible_by_type_is_invalid_goal(kitchen, text):
+    with pytest.raises(InvalidGoal):
+        intents_to_goals(parse_command(text, kitchen).stages, kitchen)

@@ -1,0 +1,108 @@
+"""parse_command on the seed commands and the patterns every release must keep."""
+
+import pytest
+
+from cogplan.errors import AmbiguousReference, UnknownObject, UnparseableCommand
+from cogplan.goals import Intent, intents_to_goals
+from cogplan.language import parse_command
+
+
+def goals(text, scene, **kwargs):
+    return intents_to_goals(parse_command(text, scene, **kwargs).stages, scene).as_strings()
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("pick up the red cup, then put it in the sink", [["(holding red_cup)"], ["(in red_cup sink)"]]),
+        (
+            "open the fridge, take the apple and close the fridge",
+            [["(open fridge)"], ["(holding apple)"], ["(not (open fridge))"]],
+        ),
+        ("Pick up the red cup and place it on the table", [["(holding red_cup)"], ["(on red_cup table)"]]),
+        ("put both cups in the sink", [["(in red_cup sink)", "(in blue_cup sink)"]]),
+        ("Go to the living room and find the blue book", [["(robot-at living_room)"], ["(found blue_book)"]]),
+        ("bring me the red book", [["(holding red_book)", "(robot-at user)"]]),
+        (
+            "Put the red cup on the table and the blue cup on the counter",
+            [["(on red_cup table)", "(on blue_cup counter)"]],
+        ),
+    ],
+)
+def test_seed_examples(kitchen, text, expected):
+    assert goals(text, kitchen) == expected
+
+
+@pytest.mark.parametrize("verb", ["move to", "go to", "approach", "navigate to"])
+def test_every_way_of_going(kitchen, verb):
+    assert goals(f"{verb} the sofa", kitchen) == [["(robot-at living_room)"]]
+
+
+@pytest.mark.parametrize("verb", ["pick up", "grasp", "grab", "get", "take"])
+def test_every_way_of_picking_up(kitchen, verb):
+    assert goals(f"{verb} the apple", kitchen) == [["(holding apple)"]]
+
+
+@pytest.mark.parametrize(
+    "text, atom",
+    [
+        ("put the apple on the counter", "(on apple counter)"),
+        ("place the apple in the sink", "(in apple sink)"),
+        ("put the apple at the bookshelf", "(on apple bookshelf)"),
+    ],
+)
+def test_every_way_of_placing(kitchen, text, atom):
+    assert goals(text, kitchen) == [[atom]]
+
+
+@pytest.mark.parametrize("verb", ["clean", "wipe", "clean up", "wipe down", "scrub"])
+def test_every_way_of_cleaning(kitchen, verb):
+    assert goals(f"{verb} the counter", kitchen) == [["(clean counter)"]]
+
+
+def test_clean_is_a_verb_though_the_model_tags_it_an_adjective(kitchen):
+    parsed = parse_command("Clean the kitchen counter", kitchen)
+    assert parsed.stages == ((Intent("clean", "counter"),),)
+
+
+def test_stages_are_tuples_of_intents_in_the_users_order(kitchen):
+    parsed = parse_command("Go to the living room and find the blue book", kitchen)
+    assert parsed.stages == ((Intent("go", None, "living_room"),), (Intent("find", "blue_book"),))
+
+
+def test_after_puts_the_later_clause_first(kitchen):
+    assert goals("close the fridge after you take the apple", kitchen) == [["(holding apple)"], ["(not (open fridge))"]]
+    assert goals("Before you go to the living room, pick up the ball", kitchen) == [
+        ["(holding ball)"],
+        ["(robot-at living_room)"],
+    ]
+
+
+def test_politeness_and_for_me(kitchen):
+    assert goals("Hey robot, could you please pick up the bowl for me?", kitchen) == [["(holding bowl)"]]
+    assert goals("fetch the bowl for me", kitchen) == [["(holding bowl)", "(robot-at user)"]]
+
+
+def test_case_punctuation_and_whitespace_do_not_matter(kitchen):
+    assert goals("  PUT   the Blue Cup   in the SINK!! ", kitchen) == [["(in blue_cup sink)"]]
+
+
+def test_ambiguous_cup_lists_both(kitchen):
+    with pytest.raises(AmbiguousReference) as caught:
+        parse_command("pick up the cup", kitchen)
+    assert set(caught.value.candidates) == {"red_cup", "blue_cup"}
+    assert caught.value.message == "Which cup: red_cup or blue_cup?"
+
+
+def test_unknown_place(kitchen):
+    with pytest.raises(UnknownObject) as caught:
+        parse_command("go to the garage", kitchen)
+    assert "garage" in caught.value.message
+    assert caught.value.candidates
+
+
+@pytest.mark.parametrize("text", ["asdf qwerty", "what's the weather", "", "sing a song"])
+def test_no_robot_action_is_unparseable_with_a_hint(kitchen, text):
+    with pytest.raises(UnparseableCommand) as caught:
+        parse_command(text, kitchen)
+    assert "pick up" in caught.value.message
