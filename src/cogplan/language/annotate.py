@@ -75,7 +75,7 @@ def annotate_command(text: str, scene: Scene) -> AnnotatedCommand:
     unknown = []
     for _, (verb_i, _obj_i) in matchers.actions(doc):
         token = doc[verb_i]
-        if token.lemma_.lower() not in matchers.known_verbs and token.i not in verb_senses:
+        if token.lemma_.lower() not in matchers.known_verbs and token.lower_ not in matchers.known_verbs and token.i not in verb_senses:
             unknown.append(token.lemma_.lower())
     return AnnotatedCommand(
         text=text,

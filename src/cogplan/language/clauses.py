@@ -17,6 +17,7 @@ from cogplan.language.lexicon import (
     CAPABILITIES,
     DETERMINERS,
     JOIN_WORDS,
+    PHRASE_STARTS,
     SENTENCE_ENDS,
     SEQUENCE_PHRASES,
     SEQUENCE_WORDS,
@@ -141,11 +142,12 @@ def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause
             continue
         if not segment.args:
             continue
-        first = segment.args[0]
-        vocabulary = command.vocabulary
-        looks_like_verb = first.pos in ("VERB", "AUX") and vocabulary.noun_for(first.lower) is None and vocabulary.noun_for(first.lemma) is None
-        if not clauses or looks_like_verb:
+        if not clauses:
+            if any(s.sense is not None for s in segments) and not _names_something(segment.args, command):
+                continue  # a leading interjection: "hmm, pick up the bowl"
             raise unparseable(command, segment.args)
+        if segment.marker == "and" and not _could_be_a_phrase(segment.args, command):
+            raise unparseable(command, segment.args)  # "pick up the bowl and dance"
         last = clauses[-1]
         if segment.marker == "and":
             clauses[-1] = Clause(last.sense, last.verb_text, (*last.groups, tuple(segment.args)), last.marker, last.inherited_verb)
@@ -154,6 +156,21 @@ def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause
     if not clauses:
         raise unparseable(command, [w for w in command.words if w.i not in command.fillers])
     return clauses
+
+
+def _names_something(words: list[Word], command: AnnotatedCommand) -> bool:
+    vocabulary = command.vocabulary
+    return any(vocabulary.noun_for(w.lower) or vocabulary.noun_for(w.lemma) for w in words) or any(
+        start in {w.i for w in words} for start, _ in command.name_spans
+    )
+
+
+def _could_be_a_phrase(words: list[Word], command: AnnotatedCommand) -> bool:
+    """Whether verb-less words after "and" can be more objects or a gapped clause, not a new action."""
+    first = words[0]
+    if first.lower in _OBJECT_STARTS or first.pos in ("ADP", "DET", "PRON", "ADJ", "NUM") or first.lower in PHRASE_STARTS:
+        return True
+    return _names_something(words, command)
 
 
 def unparseable(command: AnnotatedCommand, words: list[Word]) -> UnparseableCommand:

@@ -76,6 +76,7 @@ class ClauseContext:
     choose: Chooser | None
     mentions: list[Mention]
     last_target: Grounding | None = None
+    text_mentions: tuple[tuple[int, Mention], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -119,7 +120,7 @@ def _read_group(words: list[Word], frame: str, verb_word: str, context: ClauseCo
     if words and preposition_at(words, 0, TARGET_PREPOSITIONS):
         return _split_at(words, 0, frame, context, recipient)  # no object: "move to the kitchen"
     splits: list[int | None] = [None] if frame != "place" else []
-    if len(words) > 1 and words[-1].lower in _BARE_DESTINATIONS:
+    if len(words) > 1 and words[-1].lower in _BARE_DESTINATIONS and frame != "pick":
         splits.append(len(words) - 1)  # "put the ball there"
     for k in range(len(words)):
         found = preposition_at(words, k, TARGET_PREPOSITIONS)
@@ -190,7 +191,21 @@ def _ground(words: list[Word], frame: str, context: ClauseContext) -> Grounding:
 
 def _with_mentions(context: ClauseContext) -> GroundingContext:
     base = context.grounding
-    return GroundingContext(base.command, base.scene, base.state, tuple(context.mentions))
+    return GroundingContext(base.command, base.scene, base.state, tuple(context.mentions), context.text_mentions)
+
+
+def mentions_in_text(clauses: Sequence[Clause], context: ClauseContext) -> tuple[tuple[int, Mention], ...]:
+    """The objects each clause names outright (no pronouns, no questions asked), by text position."""
+    found: list[tuple[int, Mention]] = []
+    for clause in clauses:
+        for group in clause.groups:
+            if not group:
+                continue
+            args = _read_group(list(group), clause.sense.frame, clause.sense.words[0], context)
+            for grounding, role in ((args.obj, "object"), (args.target, "target")):
+                if grounding is not None and grounding.ok and not grounding.ambiguous and not grounding.reason.startswith("pronoun"):
+                    found.append((group[0].i, Mention(grounding.names, grounding.plural, role)))
+    return tuple(found)
 
 
 def _score(args: _Arguments, split: int | None, position: int) -> tuple:

@@ -74,6 +74,9 @@ class GroundingContext:
     scene: Scene
     state: WorldState
     mentions: Sequence[Mention] = field(default_factory=tuple)
+    # Phrases by where they start in the text, for a pronoun whose antecedent runs later:
+    # "put the apple on the table after taking it out of the fridge".
+    text_mentions: Sequence[tuple[int, Mention]] = field(default_factory=tuple)
 
 
 def phrase_text(words: Sequence[Word]) -> str:
@@ -107,8 +110,9 @@ def ground_noun_phrase(
         if plural:  # "put both in the sink", "pick up all"
             return _ground_pronoun(text, "them", context, role_types)
         return Grounding(text, error=UnknownObject(f"'{text}' names no object", []))
-    if len(body) == 1 and _is_pronoun(body[0].lower):
-        return _ground_pronoun(text, body[0].lower, context, role_types)
+    if _is_pronoun(body[0].lower) and (len(body) == 1 or preposition_at(body, 1, _BOUNDARY_PREPOSITIONS)):
+        # "it", and "it out of the fridge": where a pronoun's object is adds nothing to what it names
+        return _ground_pronoun(text, body[0].lower, context, role_types, body[0].i)
     main, relations, problem = _split_relations(body)
     if problem:
         return Grounding(text, error=UnknownObject(problem, []))
@@ -121,8 +125,8 @@ def _is_pronoun(word: str) -> bool:
 
 def _strip_particles(words: Sequence[Word]) -> list[Word]:
     words = [w for w in words if w.pos != "PUNCT" and w.lower not in ("'", '"')]
-    while words and words[-1].lower in PARTICLES:
-        words.pop()
+    while words and (words[-1].lower in PARTICLES or (len(words) > 1 and words[-1].lower in ("there", "here"))):
+        words.pop()  # "pick it up", "the ball over there"
     while words and words[0].lower in PARTICLES and len(words) > 1 and words[0].lower not in ("off", "out", "over"):
         words.pop(0)
     return words
@@ -154,7 +158,9 @@ def _split_relations(body: list[Word]) -> tuple[list[Word], list[tuple[str, list
     return main, relations, None
 
 
-def _ground_pronoun(text: str, word: str, context: GroundingContext, role_types: Sequence[str] | None) -> Grounding:
+def _ground_pronoun(
+    text: str, word: str, context: GroundingContext, role_types: Sequence[str] | None, position: int = -1
+) -> Grounding:
     scene, state = context.scene, context.state
     if word in RECIPIENT_WORDS or word in HERE_WORDS:
         users = tuple(o.name for o in scene.of_type("location"))
@@ -172,13 +178,19 @@ def _ground_pronoun(text: str, word: str, context: GroundingContext, role_types:
         pool = [m for m in mentions if not m.plural] + [m for m in mentions if m.plural]
         what = "the last thing mentioned"
     fitting = [m for m in pool if role_types is None or all(scene.object(n).type in role_types for n in m.names)]
+    if not fitting and position >= 0:
+        earlier_in_text = [m for start, m in sorted(context.text_mentions, key=lambda sm: -sm[0]) if start < position]
+        fitting = [m for m in earlier_in_text if m.role == "object" and m not in pool and (
+            role_types is None or all(scene.object(n).type in role_types for n in m.names))]
+        if fitting:
+            what = "the last fitting thing before it in the text"
     chosen = (fitting or pool or [None])[0]
     if chosen is None:
         held = [a.args[0] for a in state.matching("holding", None)]
         if held and word not in PLACE_PRONOUNS:
             return Grounding(text, tuple(held), reason=f"'{word}' is what the robot holds", noun=_noun_of(held[0], scene))
         return Grounding(text, error=UnknownObject(f"'{word}' does not refer to anything mentioned before it", []))
-    if fitting and fitting[0] is not pool[0]:
+    if fitting and pool and fitting[0] is not pool[0] and chosen in pool:
         what += f" that fits ({', '.join(role_types or ())})"
     return Grounding(
         text,
@@ -281,7 +293,7 @@ def _ground_description(
         elif word.lower not in DETERMINERS:
             why.append(f"'{word.text}' ignored")
     for relation, landmark_words in relations:
-        landmark = ground_noun_phrase(landmark_words, GroundingContext(context.command, scene, state, context.mentions))
+        landmark = ground_noun_phrase(landmark_words, context)
         if landmark.error is not None:
             return Grounding(text, error=landmark.error)
         filters.append(("relation", (relation, _landmark_tiers(landmark_words, context, landmark), phrase_text(landmark_words))))

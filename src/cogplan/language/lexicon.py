@@ -57,7 +57,9 @@ FILLER_PHRASES: tuple[tuple[str, ...], ...] = tuple(
         "go ahead and", "try to", "make sure to", "be sure to", "let 's", "lets", "now", "just",
         "also", "quickly", "carefully", "gently", "slowly", "immediately", "right away", "again",
         "for me please", "thank you", "thanks", "as well", "too", "now please", "if you can",
-        "if you could", "if possible", "yourself",
+        "if you could", "if possible", "yourself", "so", "well", "um", "uh", "hmm", "erm", "oh", "alright",
+        "all right", "i guess", "i think", "maybe", "actually", "right now", "real quick", "at once",
+        "for me , please", "when you get a chance", "when you can", "dear", "buddy",
     )
 )
 
@@ -114,6 +116,9 @@ RELATIVE_WORDS = frozenset({"that", "which", "who", "is", "are", "'s", "sitting"
 PARTICLES = frozenset({"up", "down", "away", "off", "out", "back", "over", "around", "again",
                        "too", "as", "well", "now", "please"})
 INSTRUMENT_PREPOSITIONS = frozenset({"with", "using"})
+
+# Words that may open a noun or prepositional phrase, so a verb-less segment is not a new action.
+PHRASE_STARTS = frozenset({"there", "here", "to", "into", "onto", "on", "in", "both", "all", "every", "each", "them", "it", "me"})
 
 COLOURS = frozenset({"red", "blue", "green", "yellow", "orange", "purple", "pink", "black", "white",
                      "brown", "grey", "gray", "silver", "gold", "golden", "violet", "cyan", "magenta"})

@@ -8,7 +8,8 @@ from typing import Callable, Sequence
 from cogplan.goals import Intent
 from cogplan.language.annotate import annotate_command
 from cogplan.language.clauses import split_clauses
-from cogplan.language.frames import ClauseContext, FrameRecord, PhraseRecord, clause_to_intents
+from cogplan.language.clauses import Clause
+from cogplan.language.frames import ClauseContext, FrameRecord, PhraseRecord, clause_to_intents, mentions_in_text
 from cogplan.language.grounding import GroundingContext
 from cogplan.world import Scene, WorldState
 
@@ -70,6 +71,10 @@ class ParsedCommand:
         return "\n".join(lines)
 
 
+def _first_word(clause: Clause) -> int:
+    return min((w.i for group in clause.groups for w in group), default=0)
+
+
 def parse_command(
     text: str,
     scene: Scene,
@@ -85,6 +90,8 @@ def parse_command(
     command = annotate_command(text, scene)
     clauses, notes = split_clauses(command)
     context = ClauseContext(GroundingContext(command, scene, state), choose, mentions=[])
+    if len(clauses) > 1 and notes:  # clauses were reordered: a pronoun may point back in the text
+        context.text_mentions = mentions_in_text(sorted(clauses, key=_first_word), context)
     stages: list[tuple[Intent, ...]] = []
     frames: list[FrameRecord] = []
     phrases: list[PhraseRecord] = []
