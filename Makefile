@@ -26,7 +26,7 @@ test: $(STAMP)
 	$(BIN)/python -m pytest -q
 
 trees: $(STAMP)
-	$(BIN)/python -m cogplan.trees.dumps trees
+	$(BIN)/python -m cogplan.examples trees
 
 bench: $(STAMP)
 	$(BIN)/cogplan bench all

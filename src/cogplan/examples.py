@@ -1,0 +1,50 @@
+"""The example commands cogplan is shown with, and the rendered tree dumps of them kept in trees/."""
+
+from __future__ import annotations
+
+import re
+import sys
+from pathlib import Path
+
+SEED_COMMANDS = (
+    "Pick up the red cup and place it on the table",
+    "Clean the kitchen counter",
+    "Go to the living room and find the blue book",
+    "pick up the ball",
+    "go to the kitchen",
+)
+
+
+def dump_name(command: str) -> str:
+    return re.sub(r"[^a-z0-9]+", "-", command.lower()).strip("-")
+
+
+def render_example_trees(scene_name: str = "kitchen", planner: str = "pyperplan") -> dict[str, str]:
+    """File name → content of every dump: a unicode text and a DOT file per example command."""
+    from cogplan.pipeline import plan_command
+    from cogplan.trees import render_tree
+    from cogplan.world import load_scene
+
+    scene = load_scene(scene_name)
+    files = {}
+    for command in SEED_COMMANDS:
+        tree = plan_command(command, scene, planner, timeout=60).tree()
+        header = f"# cogplan tree \"{command}\" (scene {scene_name}, planner {planner})\n"
+        files[f"{dump_name(command)}.txt"] = header + str(render_tree(tree, "unicode")).rstrip("\n") + "\n"
+        files[f"{dump_name(command)}.dot"] = str(render_tree(tree, "dot")).rstrip("\n") + "\n"
+    return files
+
+
+def write_example_trees(directory: Path) -> list[Path]:
+    directory.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, content in render_example_trees().items():
+        path = directory / name
+        path.write_text(content)
+        written.append(path)
+    return written
+
+
+if __name__ == "__main__":
+    for path in write_example_trees(Path(sys.argv[1] if len(sys.argv) > 1 else "trees")):
+        print(path)

@@ -1,0 +1,44 @@
+from cogplan.backends import create_backend
+from cogplan.backends.base import Backend, SkillStatus
+from cogplan.planning import plan_for_goals
+from cogplan.world import parse_atom
+
+import pytest
+from cogplan.errors import UsageError
+
+
+def _finish(skill, limit=50):
+    for _ in range(limit):
+        status = skill.step()
+        if status is not SkillStatus.RUNNING:
+            return status
+    raise AssertionError("skill never finished")
+
+
+def test_symbolic_backend_applies_effects_after_its_ticks(kitchen):
+    backend = create_backend("symbolic", kitchen, ticks_per_action=3)
+    assert isinstance(backend, Backend)
+    pick = plan_for_goals(kitchen, kitchen.initial_state, [parse_atom("(holding red_cup)")]).actions[0]
+    skill = backend.start(pick)
+    assert [skill.step() for _ in range(3)] == [SkillStatus.RUNNING] * 3
+    assert parse_atom("(holding red_cup)") not in backend.perceive_state()
+    assert skill.step() is SkillStatus.SUCCEEDED
+    assert parse_atom("(holding red_cup)") in backend.perceive_state()
+
+
+def test_injected_failures_fail_that_many_attempts(kitchen):
+    backend = create_backend("symbolic", kitchen, ticks_per_action=0, failures={"pick": 2})
+    pick = plan_for_goals(kitchen, kitchen.initial_state, [parse_atom("(holding red_cup)")]).actions[0]
+    assert [_finish(backend.start(pick)) for _ in range(3)] == [SkillStatus.FAILED, SkillStatus.FAILED, SkillStatus.SUCCEEDED]
+
+
+def test_inapplicable_action_fails_and_leaves_the_state(kitchen):
+    backend = create_backend("symbolic", kitchen, ticks_per_action=0)
+    place = plan_for_goals(kitchen, kitchen.initial_state, [parse_atom("(on red_cup table)")]).actions[1]
+    assert _finish(backend.start(place)) is SkillStatus.FAILED
+    assert backend.perceive_state() == kitchen.initial_state
+
+
+def test_unknown_backend_is_a_usage_error(kitchen):
+    with pytest.raises(UsageError, match="symbolic"):
+        create_backend("gazebo", kitchen)

@@ -1,0 +1,128 @@
+"""The CLI through the installed console script: JSON contract, exit statuses, errors without tracebacks."""
+
+import shutil
+
+import pytest
+
+from paths import BENCHMARKS, PROJECT_ROOT
+
+SEED = "Pick up the red cup and place it on the table"
+
+
+def test_help_lists_every_command(cogplan):
+    status, out, _ = cogplan("--help")
+    assert status == 0
+    for verb in ("plan", "run", "tree", "solve", "scene", "parse", "eval-language", "bench"):
+        assert verb in out
+
+
+def test_run_seed_command_symbolic_json(cogplan):
+    status, out, _ = cogplan("run", SEED, "--backend", "symbolic", "--json")
+    assert status == 0
+    assert set(out) >= {"command", "goals", "plan", "success", "final_state", "replans", "error"}
+    assert out["success"] is True and out["error"] is None
+    assert out["goals"] == [["(holding red_cup)"], ["(on red_cup table)"]]
+    assert out["plan"] == ["(pick red_cup counter kitchen)", "(place red_cup table kitchen)"]
+    assert "(on red_cup table)" in out["final_state"] and out["final_state"] == sorted(out["final_state"])
+
+
+def test_failures_within_retries_succeed_without_replanning(cogplan):
+    status, out, _ = cogplan("run", SEED, "--backend", "symbolic", "--fail", "pick=2", "--json")
+    assert status == 0 and out["success"] and out["replans"] == 0
+
+
+def test_failures_past_retries_recover_by_replanning(cogplan):
+    status, out, _ = cogplan("run", SEED, "--backend", "symbolic", "--fail", "pick=3", "--json")
+    assert status == 0 and out["success"] and out["replans"] >= 1
+    assert "(on red_cup table)" in out["final_state"]
+
+
+def test_failures_past_every_replan_exit_non_zero(cogplan):
+    status, out, err = cogplan("run", SEED, "--backend", "symbolic", "--fail", "pick=50", "--json")
+    assert status != 0 and out["error"]["kind"] == "execution_failed"
+    assert "(on red_cup counter)" in out["final_state"]
+    assert "failed" in err
+
+
+@pytest.mark.parametrize("command, kind", [
+    ("pick up the purple elephant", "unknown_object"),
+    ("go to the garage", "unknown_object"),
+    ("asdf qwerty", "unparseable"),
+    ("pick up the cup", "ambiguous_reference"),
+])
+def test_bad_commands_get_their_error_kind(cogplan, command, kind):
+    status, out, err = cogplan("run", command, "--backend", "symbolic", "--json")
+    assert status != 0
+    assert out["error"]["kind"] == kind and out["success"] is False
+    assert err.strip(), "the error is also written to stderr in plain words"
+    if kind == "ambiguous_reference":
+        assert set(out["error"]["candidates"]) == {"red_cup", "blue_cup"}
+
+
+def test_every_run_is_recorded_even_when_it_fails(cogplan):
+    cogplan("run", "pick up the purple elephant", "--backend", "symbolic")
+    cogplan("run", SEED, "--backend", "symbolic", "--quiet")
+    records = sorted(p.read_text() for p in cogplan.runs.glob("*.json"))
+    assert len(records) == 2
+    assert any("purple elephant" in r and "unknown_object" in r for r in records)
+
+
+def test_run_text_shows_the_tree_and_an_account(cogplan):
+    status, out, _ = cogplan("run", SEED, "--backend", "symbolic")
+    assert status == 0
+    assert "[✓]" in out and "Done:" in out and "Carried out: (pick red_cup counter kitchen)" in out
+
+
+def test_plan_shows_goal_plan_and_tree_and_writes_pddl(cogplan, tmp_path):
+    status, out, _ = cogplan("plan", SEED, "--pddl", str(tmp_path / "pddl"))
+    assert status == 0
+    assert "stage 2: (on red_cup table)" in out and "1. (pick red_cup counter kitchen)" in out and "retry ×3" in out
+    status, solved, _ = cogplan("solve", str(tmp_path / "pddl" / "domain.pddl"), str(tmp_path / "pddl" / "problem.pddl"), "--json")
+    assert status == 0 and solved["plan"] == ["(pick red_cup counter kitchen)"]
+
+
+def test_solve_benchmark_with_fast_downward(cogplan):
+    status, out, _ = cogplan("solve", str(BENCHMARKS / "logistics/domain.pddl"), str(BENCHMARKS / "logistics/p05.pddl"),
+                             "--planner", "fast-downward", "--json")
+    assert status == 0 and out["validation"] == "VALID" and out["length"] == 8
+
+
+def test_solve_timeout_is_an_error_kind_not_a_hang(cogplan):
+    status, out, _ = cogplan("solve", str(BENCHMARKS / "depot/domain.pddl"), str(BENCHMARKS / "depot/p06.pddl"),
+                             "--planner", "pyperplan", "--timeout", "2", "--json", timeout=30)
+    assert status != 0 and out["error"]["kind"] == "timeout"
+
+
+def test_solve_missing_file_and_unknown_planner_are_usage_errors(cogplan):
+    status, out, err = cogplan("solve", "nope.pddl", "nope.pddl", "--json")
+    assert status == 2 and out["error"]["kind"] == "usage" and "does not exist" in err
+    status, out, _ = cogplan("solve", str(BENCHMARKS / "blocks/domain.pddl"), str(BENCHMARKS / "blocks/p01.pddl"),
+                             "--planner", "nosuch", "--json")
+    assert status == 2 and "fast-downward" in out["error"]["candidates"]
+
+
+def test_bad_arguments_are_usage_errors(cogplan):
+    status, out, err = cogplan("run", SEED, "--backend", "gazebo", "--json")
+    assert status == 2 and out["error"]["kind"] == "usage"
+    status, _, err = cogplan("frobnicate")
+    assert status == 2 and "invalid choice" in err
+
+
+def test_tree_formats(cogplan, tmp_path):
+    status, out, _ = cogplan("tree", "pick up the ball", "--format", "ascii")
+    assert status == 0 and "(pick ball sofa living_room)" in out
+    status, _, _ = cogplan("tree", "pick up the ball", "--format", "dot", "-o", str(tmp_path / "t.dot"))
+    assert status == 0 and (tmp_path / "t.dot").read_text().startswith("digraph")
+    status, _, err = cogplan("tree", "pick up the ball", "--format", "svg", "-o", str(tmp_path / "t.svg"))
+    if shutil.which("dot"):
+        assert status == 0 and b"<svg" in (tmp_path / "t.svg").read_bytes()
+    else:
+        assert status != 0 and "Graphviz" in err
+
+
+def test_scene_json_lists_objects_and_facts(cogplan):
+    status, out, _ = cogplan("scene", "--json")
+    assert status == 0 and out["objects"]["red_cup"]["type"] == "item"
+    assert "(on red_cup counter)" in out["facts"]
+    status, _, err = cogplan("scene", "--scene", "garage")
+    assert status == 2 and "kitchen" in err

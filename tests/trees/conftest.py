@@ -1,0 +1,38 @@
+import pytest
+import py_trees
+
+from cogplan.backends.symbolic import SymbolicBackend
+from cogplan.planning import plan_for_goals
+from cogplan.trees.behaviours import STATE_KEY
+from cogplan.world import parse_atom
+
+
+@pytest.fixture
+def plan_in(kitchen):
+    """A validated plan for goal texts, from the kitchen's initial state."""
+    def make(*goal_texts, state=None):
+        return plan_for_goals(kitchen, state or kitchen.initial_state, [parse_atom(t) for t in goal_texts]).actions
+    return make
+
+
+@pytest.fixture
+def ticking(kitchen):
+    """Set a tree up on a symbolic backend and tick it; returns (tree, backend, tick)."""
+    def make(root, **backend_options):
+        backend = SymbolicBackend(kitchen, **backend_options)
+        tree = py_trees.trees.BehaviourTree(root)
+        tree.setup(backend=backend)
+        board = py_trees.blackboard.Client(name="test")
+        board.register_key(key=STATE_KEY, access=py_trees.common.Access.WRITE)
+        board.set(STATE_KEY, backend.perceive_state())
+
+        def tick(times=1):
+            """Tick up to `times` times, stopping once the tree has finished."""
+            for _ in range(times):
+                tree.tick()
+                if root.status is not py_trees.common.Status.RUNNING:
+                    break
+            return root.status
+
+        return tree, backend, tick
+    return make

@@ -1,0 +1,60 @@
+"""The executor replans from the observed state when a tree fails."""
+
+import pytest
+
+from cogplan.backends.symbolic import SymbolicBackend
+from cogplan.errors import ExecutionFailed, Unsolvable
+from cogplan.planning import plan_for_goals
+from cogplan.trees import execute_stages
+from cogplan.world import parse_atom
+
+STAGES = [(parse_atom("(holding red_cup)"),), (parse_atom("(on red_cup table)"),)]
+
+
+def _run(kitchen, events=None, **backend_options):
+    backend = SymbolicBackend(kitchen, ticks_per_action=1, **backend_options)
+    report = execute_stages(
+        STAGES, backend, lambda state, goals: plan_for_goals(kitchen, state, goals),
+        retries=3, max_replans=2, on_event=(events.append if events is not None else None),
+    )
+    return report, backend
+
+
+def test_stages_run_in_order_to_success(kitchen):
+    report, _ = _run(kitchen)
+    assert report.success and report.replans == 0
+    assert report.executed == ["(pick red_cup counter kitchen)", "(place red_cup table kitchen)"]
+    assert parse_atom("(on red_cup table)") in report.final_state
+
+
+def test_failure_past_the_retry_limit_is_recovered_by_replanning(kitchen):
+    events = []
+    report, backend = _run(kitchen, events, failures={"pick": 3})
+    assert report.success and report.replans == 1
+    assert backend.attempts["pick"] == 4
+    assert [e.kind for e in events].count("replan") == 1
+    assert len(report.plans) == 3
+
+
+def test_too_many_failures_end_in_execution_failed_with_the_state_observed(kitchen):
+    report, _ = _run(kitchen, failures={"pick": 100})
+    assert not report.success
+    assert isinstance(report.error, ExecutionFailed)
+    assert report.replans == 2
+    assert parse_atom("(on red_cup counter)") in report.final_state
+
+
+def test_planning_errors_end_the_run(kitchen):
+    backend = SymbolicBackend(kitchen)
+    backend.state = kitchen.initial_state.with_changes(delete=[parse_atom("(in sponge sink)")])
+    report = execute_stages([(parse_atom("(clean counter)"),)], backend,
+                            lambda state, goals: plan_for_goals(kitchen, state, goals))
+    assert not report.success and isinstance(report.error, Unsolvable)
+
+
+def test_step_events_carry_the_tree_with_statuses(kitchen):
+    events = []
+    _run(kitchen, events)
+    steps = [e for e in events if e.kind == "step"]
+    assert len(steps) == 2
+    assert "✓" in steps[0].tree_text and "(pick red_cup counter kitchen)" in steps[0].tree_text
