@@ -25,6 +25,7 @@ from cogplan.language.grounding import (
     preposition_at,
 )
 from cogplan.language.lexicon import (
+    BARE_DESTINATION_WORDS,
     DATIVE_FRAMES,
     INSTRUMENT_PREPOSITIONS,
     RECIPIENT_VERBS,
@@ -44,7 +45,6 @@ DESTINATION_TYPES = ("surface", "container", "location", "room")
 # Prepositions that make a pick verb carry its object somewhere: "get the cup to the table".
 _CARRYING_PREPOSITIONS = {("to",), ("into",), ("onto",), ("towards",), ("toward",), ("over", "to"), ("back", "to"), ("on", "to"), ("in", "to")}
 _RECIPIENT_PREPOSITIONS = {("for",)}
-_BARE_DESTINATIONS = frozenset({"there", "here"})
 
 
 @dataclass(frozen=True)
@@ -120,7 +120,7 @@ def _read_group(words: list[Word], frame: str, verb_word: str, context: ClauseCo
     if words and preposition_at(words, 0, TARGET_PREPOSITIONS):
         return _split_at(words, 0, frame, context, recipient)  # no object: "move to the kitchen"
     splits: list[int | None] = [None] if frame != "place" else []
-    if len(words) > 1 and words[-1].lower in _BARE_DESTINATIONS and frame != "pick":
+    if len(words) > 1 and words[-1].lower in BARE_DESTINATION_WORDS and frame != "pick":
         splits.append(len(words) - 1)  # "put the ball there"
     for k in range(len(words)):
         found = preposition_at(words, k, TARGET_PREPOSITIONS)
@@ -172,8 +172,8 @@ def _read_destination_only(words: list[Word], frame: str, context: ClauseContext
 def _split_at(words: list[Word], split: int | None, frame: str, context: ClauseContext, recipient: bool) -> _Arguments:
     if split is None:
         return _Arguments(_ground(words, frame, context) if words else None, None, None, recipient)
-    found = preposition_at(words, split, TARGET_PREPOSITIONS)
-    if found is None:  # a bare destination: "there", "here"
+    found = preposition_at(words, split, TARGET_PREPOSITIONS) if split < len(words) - 1 else None
+    if found is None:  # a bare destination: "there", "here", "inside"
         key, object_words, target_words = (), words[:split], words[split:]
     else:
         key, length = found

@@ -17,10 +17,12 @@ from cogplan.errors import CogplanError, UnknownObject
 from cogplan.language.annotate import AnnotatedCommand, Word
 from cogplan.language.lexicon import (
     ANY_ITEM_NOUNS,
+    BARE_DESTINATION_WORDS,
     COLOURS,
     DETERMINERS,
     HERE_WORDS,
     PARTICLES,
+    PART_NOUNS,
     PLACE_PRONOUNS,
     PRONOUNS_PLURAL,
     PRONOUNS_SINGULAR,
@@ -120,7 +122,14 @@ def ground_noun_phrase(
 
 
 def _is_pronoun(word: str) -> bool:
-    return word in PRONOUNS_SINGULAR or word in PRONOUNS_PLURAL or word in PLACE_PRONOUNS or word in HERE_WORDS or word in RECIPIENT_WORDS
+    return (
+        word in PRONOUNS_SINGULAR
+        or word in PRONOUNS_PLURAL
+        or word in PLACE_PRONOUNS
+        or word in HERE_WORDS
+        or word in RECIPIENT_WORDS
+        or word in BARE_DESTINATION_WORDS  # alone only as a destination: "put the spoon inside"
+    )
 
 
 def _strip_particles(words: Sequence[Word]) -> list[Word]:
@@ -168,7 +177,7 @@ def _ground_pronoun(
             text, error=UnknownObject("the scene has no user location", [])
         )
     mentions = list(reversed(context.mentions))
-    if word in PLACE_PRONOUNS:
+    if word in PLACE_PRONOUNS or word in BARE_DESTINATION_WORDS:
         pool = [m for m in mentions if all(scene.object(n).type != "item" for n in m.names)]
         what = "the last place mentioned"
     elif word in PRONOUNS_PLURAL:
@@ -215,6 +224,16 @@ class _Head:
 
 
 def _find_head(main: list[Word], context: GroundingContext) -> _Head | None:
+    command, scene = context.command, context.scene
+    head = _find_whole_head(main, context)
+    if head is None and len(main) > 1 and main[-1].lower in PART_NOUNS:
+        whole = _find_whole_head(main[:-1], context)
+        if whole is not None:
+            return _Head(whole.tiers, whole.noun, f"{whole.why} ('{main[-1].text}' is part of it)", whole.start, whole.plural)
+    return head
+
+
+def _find_whole_head(main: list[Word], context: GroundingContext) -> _Head | None:
     command, scene = context.command, context.scene
     vocabulary = command.vocabulary
     last = main[-1]

@@ -120,6 +120,11 @@ INSTRUMENT_PREPOSITIONS = frozenset({"with", "using"})
 # Words that may open a noun or prepositional phrase, so a verb-less segment is not a new action.
 PHRASE_STARTS = frozenset({"there", "here", "to", "into", "onto", "on", "in", "both", "all", "every", "each", "them", "it", "me"})
 
+# Parts named for the whole: "the fridge door" is the fridge.
+PART_NOUNS = frozenset({"door", "doors", "handle", "lid", "top", "surface"})
+# A destination preposition left without its object means the place last mentioned: "put it inside".
+BARE_DESTINATION_WORDS = frozenset({"there", "here", "inside", "in", "into", "on", "onto"})
+
 COLOURS = frozenset({"red", "blue", "green", "yellow", "orange", "purple", "pink", "black", "white",
                      "brown", "grey", "gray", "silver", "gold", "golden", "violet", "cyan", "magenta"})
 # Nouns that fit any graspable object: "the red thing", "everything on the counter".
