@@ -45,6 +45,8 @@ DESTINATION_TYPES = ("surface", "container", "location", "room")
 # Prepositions that make a pick verb carry its object somewhere: "get the cup to the table".
 _CARRYING_PREPOSITIONS = {("to",), ("into",), ("onto",), ("towards",), ("toward",), ("over", "to"), ("back", "to"), ("on", "to"), ("in", "to")}
 _RECIPIENT_PREPOSITIONS = {("for",)}
+# Carrying verbs that, like "put", take "on"/"in" as the destination: "move the cup on the table".
+_PUTTING_CARRY_VERBS = frozenset({"move", "return"})
 
 
 @dataclass(frozen=True)
@@ -127,8 +129,9 @@ def _read_group(words: list[Word], frame: str, verb_word: str, context: ClauseCo
         if found is None:
             continue
         key, _ = found
-        if frame == "pick" and key not in _CARRYING_PREPOSITIONS and key not in _RECIPIENT_PREPOSITIONS:
-            continue
+        loose = frame == "pick" or (frame in ("carry", "bring") and verb_word not in _PUTTING_CARRY_VERBS)
+        if loose and key not in _CARRYING_PREPOSITIONS and key not in _RECIPIENT_PREPOSITIONS:
+            continue  # "take the mug on the table": "on" says which mug, not where it goes
         if key in _RECIPIENT_PREPOSITIONS and verb_word not in RECIPIENT_VERBS:
             continue
         if k == 0 and frame != "place":

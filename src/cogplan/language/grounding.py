@@ -318,9 +318,11 @@ def _ground_description(
         filters.append(("relation", (relation, _landmark_tiers(landmark_words, context, landmark), phrase_text(landmark_words))))
     chosen: tuple[str, ...] = ()
     notes: list[str] = []
-    for tier in head.tiers:
+    for number, tier in enumerate(head.tiers):
         chosen, notes = _apply_filters(tier, filters, context)
         if chosen:
+            if number > 0:
+                why[0] = f"noun {head.noun}, since {', '.join(head.tiers[0])} (named exactly) does not fit"
             break
     if not chosen:
         wanted = " ".join(w.text for w in main) + "".join(

@@ -61,7 +61,7 @@ def build_vocabulary(scene: Scene) -> SceneVocabulary:
     synonyms = {word.lower(): target.lower() for word, target in scene.synonyms.items()}
     for word, target in synonyms.items():
         # A synonym naming an object ("lounge" -> living_room) is a name phrase of that object.
-        if target in scene.objects and word not in name_phrases:
+        if target in scene.objects and target not in nouns and word not in name_phrases:
             name_phrases[word] = [target]
     colours = frozenset(obj.colour.lower() for obj in scene.objects.values() if obj.colour)
     return SceneVocabulary(
