@@ -5,9 +5,11 @@ from __future__ import annotations
 import csv
 import os
 import re
+import sys
 from pathlib import Path
 
 PROJECT_ROOT = Path(__file__).resolve().parents[1]
+COGPLAN = Path(sys.executable).parent / "cogplan"  # the installed console script
 BENCHMARKS = Path(os.environ.get("COGPLAN_BENCHMARKS", PROJECT_ROOT.parent / "shared" / "benchmarks"))
 
 

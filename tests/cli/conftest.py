@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-COGPLAN = Path(sys.executable).parent / "cogplan"
+from paths import COGPLAN
 
 
 @pytest.fixture

@@ -126,3 +126,24 @@ def test_scene_json_lists_objects_and_facts(cogplan):
     assert "(on red_cup counter)" in out["facts"]
     status, _, err = cogplan("scene", "--scene", "garage")
     assert status == 2 and "kitchen" in err
+
+
+def test_ambiguity_is_asked_about_at_a_terminal(tmp_path):
+    """With stdin a TTY and no --json, "the cup" becomes a question, and the answer is used."""
+    import os
+    import pty
+    import subprocess
+
+    from paths import COGPLAN
+
+    leader, follower = pty.openpty()
+    os.write(leader, b"2\n")
+    done = subprocess.run([str(COGPLAN), "run", "pick up the cup", "--backend", "symbolic", "--quiet"],
+                          stdin=follower, capture_output=True, text=True, timeout=120,
+                          env={**os.environ, "COGPLAN_RUNS_DIR": str(tmp_path)})
+    os.close(leader)
+    os.close(follower)
+    assert done.returncode == 0, done.stderr
+    assert "Which cup" in done.stderr and "1) " in done.stderr and "2) " in done.stderr
+    chosen = "blue_cup" if "2) blue_cup" in done.stderr else "red_cup"
+    assert f"(holding {chosen})" in done.stdout
