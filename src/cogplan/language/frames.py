@@ -78,6 +78,7 @@ class ClauseContext:
     choose: Chooser | None
     mentions: list[Mention]
     last_target: Grounding | None = None
+    last_object: Grounding | None = None
     text_mentions: tuple[tuple[int, Mention], ...] = ()
 
 
@@ -233,6 +234,8 @@ def _share_arguments(arguments: list[_Arguments], frame: str, clause: Clause, co
                 target = context.last_target
         if obj is None and k > 0 and frame not in ("go", "come"):
             obj = shared[k - 1].obj
+        elif obj is None and clause.inherited_verb and frame not in ("go", "come"):
+            obj = context.last_object  # "put the apple on the table and then on the counter"
         relation = args.relation if args.target is not None else next(
             (a.relation for a in shared if a.target is target and target is not None), None
         )
@@ -243,6 +246,8 @@ def _share_arguments(arguments: list[_Arguments], frame: str, clause: Clause, co
 def _intents_for(frame: str, args: _Arguments, context: ClauseContext, records: list[PhraseRecord]) -> list[Intent]:
     scene = context.grounding.scene
     objects = _resolve(args.obj, "object", context, records) if args.obj is not None else ()
+    if objects:
+        context.last_object = Grounding(args.obj.phrase, objects, len(objects) > 1, args.obj.reason, args.obj.noun)
     targets = _resolve(args.target, "target", context, records) if args.target is not None else ()
     target = targets[0] if targets else None
     if args.target is not None and target is not None:

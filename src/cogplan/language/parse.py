@@ -99,8 +99,11 @@ def parse_command(
         intents, frame, records = clause_to_intents(clause, context)
         frames.append(frame)
         phrases.extend(records)
-        if intents:
-            stages.append(tuple(dict.fromkeys(intents)))
+        intents = list(dict.fromkeys(intents))
+        if clause.sense.frame in ("go", "come") and len(intents) > 1:
+            stages.extend((intent,) for intent in intents)  # "go to the kitchen and the living room": one after the other
+        elif intents:
+            stages.append(tuple(intents))
     tokens = tuple(
         TokenRecord(w.text, w.lemma, w.pos, w.dep, w.i in command.fillers) for w in command.words
     )
