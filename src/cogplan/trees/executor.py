@@ -102,20 +102,23 @@ def _run_stage(index, goals, backend, planner, retries, max_replans, max_ticks, 
         tree.setup(backend=backend)
         blackboard.set(STATE_KEY, state)
         emit(ExecutionEvent("plan", index, "plan: " + " ".join(steps), render_tree(root)))
-        _tick_until_done(tree, root, max_ticks, report, index, emit)
+        _tick_until_done(tree, root, plan.actions, max_ticks, report, index, emit)
         tree.shutdown()
 
 
-def _tick_until_done(tree, root, max_ticks, report, index, emit) -> Status:
+def _tick_until_done(tree, root, actions, max_ticks, report, index, emit) -> Status:
     finished: set = set()
+    steps = list(zip(root.children, actions))  # the compiler makes one child per action, in order
     while True:
         tree.tick()
         report.ticks += 1
-        newly = [step for step in root.children if step.status in (Status.SUCCESS, Status.FAILURE) and step.id not in finished]
-        for step in newly:
+        for step, action in steps:
+            if step.status not in (Status.SUCCESS, Status.FAILURE) or step.id in finished:
+                continue
             finished.add(step.id)
-            if step.status is Status.SUCCESS:
-                report.executed.append(step.name.split(". ", 1)[-1])
+            skipped = step.children[0].status is Status.SUCCESS  # its effects held already
+            if step.status is Status.SUCCESS and not skipped:
+                report.executed.append(str(action))
             emit(ExecutionEvent("step", index, f"{step.name}: {step.status.value}", render_tree(root, show_status=True)))
         if root.status is not Status.RUNNING:
             return root.status
