@@ -61,6 +61,7 @@ class SkillParams:
     mark_reach: float = 0.05  # a mark within this of the sponge's footprint is wiped off
     drawer_open_at: float = 0.25  # metres of slide counted as open
     door_open_at: float = 1.0  # radians of swing counted as open
+    door_speed: float = 0.35  # rad/s the base walks a door round its hinge
 
 
 @dataclass(frozen=True)

@@ -13,7 +13,7 @@ import numpy as np
 import pybullet as p
 
 from cogplan.backends.base import SkillStatus
-from cogplan.backends.pybullet import perception
+from cogplan.backends.pybullet import articulated, perception
 from cogplan.backends.pybullet.motion import (
     SkillFailed,
     attach,
@@ -269,108 +269,6 @@ def put_in(bk: "PyBulletBackend", name: str, container_name: str) -> Program:
     return True
 
 
-def _handle_world(bk: "PyBulletBackend", furn: FurnitureBody, angle: float | None = None):
-    """The handle's grasp point in the world, now or with the joint at `angle`."""
-    c = bk.client
-    if angle is None:
-        state = p.getLinkState(furn.body, 0, computeForwardKinematics=True, physicsClientId=c)
-        return local_to_world(state[4], state[5], furn.shape.handle)
-    moving = furn.shape.model.moving
-    if moving.joint_type == "prismatic":
-        x, y, z = moving.origin
-        hx, hy, hz = furn.shape.handle
-        return furn.to_world((x + angle + hx, y + hy, z + hz))
-    hx, hy, hz = furn.shape.handle
-    ca, sa = math.cos(-angle), math.sin(-angle)  # the hinge axis points down
-    ox, oy, oz = moving.origin
-    return furn.to_world((ox + ca * hx - sa * hy, oy + sa * hx + ca * hy, oz + hz))
-
-
-def _hinge_world(furn: FurnitureBody) -> tuple[float, float]:
-    ox, oy, _ = furn.shape.model.moving.origin
-    x, y, _ = furn.to_world((ox, oy, 0.0))
-    return (x, y)
-
-
-def _door_stance(bk: "PyBulletBackend", furn: FurnitureBody, lo: float, hi: float):
-    """A stance off the door's swing from which the handle's whole arc between `lo` and `hi` is in reach."""
-    hinge = _hinge_world(furn)
-    mid = _handle_world(bk, furn, (lo + hi) / 2)
-    dx, dy = mid[0] - hinge[0], mid[1] - hinge[1]
-    r = math.hypot(dx, dy)
-    ux, uy = dx / r, dy / r
-    d = r + 0.27 + bk.robot.params.mount_forward
-    from cogplan.backends.pybullet.params import Pose2D
-
-    return Pose2D(hinge[0] + ux * d, hinge[1] + uy * d, math.atan2(-uy, -ux))
-
-
-def _move_joint(bk: "PyBulletBackend", container_name: str, opening: bool) -> Program:
-    furn = _furniture(bk, container_name)
-    moving = furn.shape.model.moving
-    verb = "opening" if opening else "closing"
-    if moving is None:
-        raise SkillFailed(f"the {container_name} has nothing to open or close")
-    if perception.held_item(bk.world, bk.robot) is not None:
-        raise SkillFailed("the hand is not empty")
-    params = bk.skill
-    goal = (moving.limits[1] - 0.08 if moving.joint_type == "revolute" else moving.limits[1] - 0.02) if opening else 0.0
-    now = perception.joint_position(bk.world, furn)
-    if moving.joint_type == "revolute":
-        stance = _door_stance(bk, furn, min(now, goal), max(now, goal))
-        yield from go_to(bk, stance.x, stance.y, stance.yaw, f"approaching the {container_name}")
-    else:
-        yield from _approach(bk, furn, _handle_world(bk, furn)[:2], container_name)
-    handle = _handle_world(bk, furn)
-    orn = top_down(bk.robot.commanded.yaw)
-    yield from set_fingers(bk, bk.robot.params.finger_open, "opening the gripper")
-    yield from move_hand(bk, (handle[0], handle[1], handle[2] + 0.1), orn, f"reaching for the {container_name}'s handle")
-    yield from move_hand(bk, handle, orn, "grasping the handle", speed=0.2)
-    yield from set_fingers(bk, 0.0, "grasping the handle")
-    if not all(bk.robot.fingers_touching(furn.body, link=0)):
-        yield from set_fingers(bk, bk.robot.params.finger_open, "opening the gripper")
-        raise SkillFailed(f"the fingers did not close on the {container_name}'s handle")
-    bk.hold_handle(furn)
-    try:
-        if moving.joint_type == "prismatic":
-            # Pull or push the drawer with the whole robot: the arm holds still, the base drives.
-            pose = bk.robot.commanded
-            shift = goal - now
-            nx, ny = furn.normal
-            from cogplan.backends.pybullet.motion import drive
-            from cogplan.backends.pybullet.params import Pose2D
-
-            yield from drive(bk, Pose2D(pose.x + nx * shift, pose.y + ny * shift, pose.yaw), f"{verb} the {container_name}")
-        else:
-            dt = bk.sim.steps_per_tick * bk.sim.time_step
-            n = max(1, int(abs(goal - now) / (0.6 * dt)))
-            for i in range(1, n + 1):
-                target = _handle_world(bk, furn, now + (goal - now) * i / n)
-                bk.robot.set_arm(bk.robot.solve_ik(target, orn))
-                yield from tick(bk, f"{verb} the {container_name}")
-            yield from wait(bk, 0.3, f"{verb} the {container_name}")
-    finally:
-        bk.release_handle()
-    yield from set_fingers(bk, bk.robot.params.finger_open, "letting go of the handle")
-    hand, _ = bk.robot.hand_pose()
-    yield from move_hand(bk, (hand[0], hand[1], hand[2] + 0.1), orn, "withdrawing the hand", tolerance=0.04)
-    yield from tuck(bk, "withdrawing the arm")
-    position = perception.joint_position(bk.world, furn)
-    if perception.is_open(bk.world, furn, params) != opening:
-        raise SkillFailed(f"the {container_name} is still {'closed' if opening else 'open'} (joint at {position:.2f})")
-    if not opening and position > 0.03:
-        raise SkillFailed(f"the {container_name} did not shut (joint at {position:.2f})")
-    return True
-
-
-def open_container(bk: "PyBulletBackend", container_name: str) -> Program:
-    return (yield from _move_joint(bk, container_name, True))
-
-
-def close_container(bk: "PyBulletBackend", container_name: str) -> Program:
-    return (yield from _move_joint(bk, container_name, False))
-
-
 def _wipe_marks(bk: "PyBulletBackend", surface: FurnitureBody, sponge: ItemBody) -> None:
     """Remove the marks under the sponge's footprint when its bottom is at the surface."""
     c = bk.client
@@ -477,8 +375,8 @@ SKILLS: dict[str, Callable[..., Program]] = {
     "place": lambda bk, o, s, r: place(bk, o, s),
     "take-out": lambda bk, o, c, r: take_out(bk, o, c),
     "put-in": lambda bk, o, c, r: put_in(bk, o, c),
-    "open": lambda bk, c, r: open_container(bk, c),
-    "close": lambda bk, c, r: close_container(bk, c),
+    "open": lambda bk, c, r: articulated.open_container(bk, c),
+    "close": lambda bk, c, r: articulated.close_container(bk, c),
     "clean": lambda bk, s, t, r: clean(bk, s, t),
     "find": lambda bk, o, s, r: find(bk, o, s),
     "find-inside": lambda bk, o, c, r: find(bk, o, c),
