@@ -287,6 +287,8 @@ def _event_printer(out) -> Callable:
     def show(event) -> None:
         if event.kind == "plan":
             print(f"\n== stage {event.stage + 1}: {event.message}", file=out)
+        elif event.kind == "feedback":
+            print(f"   … {event.message}", file=out)
         elif event.kind == "step":
             print(f"\n-- {event.message}", file=out)
             print(event.tree_text, file=out)

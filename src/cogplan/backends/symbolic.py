@@ -23,7 +23,7 @@ class _SymbolicSkill:
             return self.done
         if self.ticks_left > 0:
             self.ticks_left -= 1
-            self.feedback = f"{self.action.name}: {self.ticks_left} tick(s) to go"
+            self.feedback = "applying its effects"
             return SkillStatus.RUNNING
         if self.fail:
             self.feedback = f"{self.action.name} failed (injected)"

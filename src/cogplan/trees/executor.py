@@ -10,7 +10,7 @@ from py_trees.common import Status
 
 from cogplan.backends.base import Backend
 from cogplan.errors import CogplanError, ExecutionFailed
-from cogplan.trees.behaviours import STATE_KEY
+from cogplan.trees.behaviours import STATE_KEY, Recover, RunAction
 from cogplan.trees.compiler import DEFAULT_RETRIES, compile_plan_to_tree
 from cogplan.trees.render import render_tree
 from cogplan.world import Atom, GroundAction, WorldState
@@ -30,7 +30,7 @@ Planner = Callable[[WorldState, Sequence[Atom]], _Plan]
 class ExecutionEvent:
     """Something the operator may want to see: a new plan, a finished step, a replan."""
 
-    kind: str  # "plan", "step", "replan", "stage_done"
+    kind: str  # "plan", "feedback" (what the running action is doing), "step", "replan", "stage_done"
     stage: int
     message: str
     tree_text: str = ""
@@ -109,9 +109,14 @@ def _run_stage(index, goals, backend, planner, retries, max_replans, max_ticks, 
 def _tick_until_done(tree, root, actions, max_ticks, report, index, emit) -> Status:
     finished: set = set()
     steps = list(zip(root.children, actions))  # the compiler makes one child per action, in order
+    last_feedback = ""
     while True:
         tree.tick()
         report.ticks += 1
+        tip = root.tip()
+        if isinstance(tip, (RunAction, Recover)) and tip.status is Status.RUNNING and tip.feedback_message != last_feedback:
+            last_feedback = tip.feedback_message
+            emit(ExecutionEvent("feedback", index, f"{tip.name}: {last_feedback}"))
         for step, action in steps:
             if step.status not in (Status.SUCCESS, Status.FAILURE) or step.id in finished:
                 continue
