@@ -42,8 +42,9 @@ class RobotParams:
     arm_force: float = 240.0
     finger_force: float = 60.0
     finger_open: float = 0.04
-    home: tuple[float, ...] = (0.0, -0.6, 0.0, -2.4, 0.0, 1.8, 0.785)
-    camera_height: float = 1.35  # above the floor, on a mast over the base
+    home: tuple[float, ...] = (0.0, -0.77, 0.0, -2.23, 0.0, 1.46, 0.785)  # hand 0.3 m ahead, 1.15 m up
+    camera_height: float = 1.7  # above the floor, on a mast at the back of the base (above the arm)
+    camera_back: float = 0.2  # behind the base's centre
     camera_size: tuple[int, int] = (160, 120)
     camera_fov: float = 60.0
 

@@ -189,7 +189,8 @@ class Robot:
 
     def camera_position(self) -> tuple[float, float, float]:
         pose = self.base_pose()
-        return (pose.x, pose.y, self.params.camera_height)
+        back = self.params.camera_back
+        return (pose.x - math.cos(pose.yaw) * back, pose.y - math.sin(pose.yaw) * back, self.params.camera_height)
 
     def look_at(self, target, flags: int = 0):
         """An image from the mast camera turned towards `target`: (rgb, depth, segmentation)."""

@@ -1,0 +1,61 @@
+"""Fixtures for the PyBullet backend: the real kitchen in a DIRECT client, and a way to run a skill."""
+
+from __future__ import annotations
+
+import pytest
+
+from cogplan.backends.base import SkillStatus
+from cogplan.world import GroundAction
+
+pytest.importorskip("pybullet")
+
+from cogplan.backends.pybullet import PyBulletBackend  # noqa: E402
+
+MAX_TICKS = 3000
+
+
+@pytest.fixture
+def backend(kitchen):
+    sim = PyBulletBackend(kitchen, seed=0)
+    yield sim
+    sim.close()
+
+
+@pytest.fixture
+def make_backend(kitchen):
+    """Build more backends in one test (each is closed afterwards)."""
+    made = []
+
+    def make(**options):
+        sim = PyBulletBackend(kitchen, **options)
+        made.append(sim)
+        return sim
+
+    yield make
+    for sim in made:
+        sim.close()
+
+
+def run(backend, name: str, *args: str, max_ticks: int = MAX_TICKS):
+    """Start the action and step its skill until it stops running (bounded); returns the skill."""
+    skill = backend.start(GroundAction(name, tuple(args)))
+    for _ in range(max_ticks):
+        if skill.step() is not SkillStatus.RUNNING:
+            break
+    return skill
+
+
+def run_ok(backend, name: str, *args: str):
+    skill = run(backend, name, *args)
+    assert skill.step() is SkillStatus.SUCCEEDED, skill.feedback
+    return skill
+
+
+@pytest.fixture
+def run_skill():
+    return run
+
+
+@pytest.fixture
+def succeed():
+    return run_ok

@@ -1,0 +1,244 @@
+"""Each skill judged on the physics it claims, read straight from PyBullet."""
+
+from __future__ import annotations
+
+import numpy as np
+import pybullet as p
+import pytest
+
+from cogplan.backends.base import SkillStatus
+from cogplan.backends.pybullet.robot import FINGERS
+from cogplan.world import Atom
+
+pytestmark = pytest.mark.pybullet
+
+
+def body_of(backend, name):
+    if name in backend.world.items:
+        return backend.world.items[name].body
+    return backend.world.furniture[name].body
+
+
+def position(backend, name):
+    return np.array(p.getBasePositionAndOrientation(body_of(backend, name), physicsClientId=backend.client)[0])
+
+
+def finger_contacts(backend, item):
+    c, robot, body = backend.client, backend.robot.body, body_of(backend, item)
+    return [len(p.getContactPoints(robot, body, linkIndexA=f, physicsClientId=c)) for f in FINGERS]
+
+
+def joint(backend, furniture):
+    return p.getJointState(body_of(backend, furniture), 0, physicsClientId=backend.client)[0]
+
+
+def resting_on(backend, item, surface):
+    """Touching the surface, bottom at its top, centre over it: checked without the backend's perception."""
+    c = backend.client
+    lo, hi = p.getAABB(body_of(backend, item), physicsClientId=c)
+    slo, shi = p.getAABB(body_of(backend, surface), physicsClientId=c)
+    touching = p.getContactPoints(body_of(backend, item), body_of(backend, surface), physicsClientId=c)
+    centre = (np.array(lo) + np.array(hi)) / 2
+    top = backend.world.furniture[surface].shape.top
+    return (
+        bool(touching)
+        and abs(lo[2] - top) < 0.01
+        and slo[0] <= centre[0] <= shi[0]
+        and slo[1] <= centre[1] <= shi[1]
+    )
+
+
+def test_initial_perception_matches_the_scene(backend, kitchen):
+    state = backend.perceive_state()
+    for atom in kitchen.initial_state:
+        assert atom in state, atom
+    assert Atom("clean", ("counter",)) not in state
+    assert Atom("clean", ("table",)) not in state
+
+
+def test_pick_lifts_the_cup_in_both_fingers(backend, succeed):
+    start = position(backend, "red_cup")
+    succeed(backend, "pick", "red_cup", "counter", "kitchen")
+    assert position(backend, "red_cup")[2] > start[2] + 0.05
+    assert all(n > 0 for n in finger_contacts(backend, "red_cup"))
+    state = backend.perceive_state()
+    assert Atom("holding", ("red_cup",)) in state
+    assert Atom("on", ("red_cup", "counter")) not in state
+    assert Atom("hand-empty") not in state
+
+
+def test_place_leaves_the_cup_resting_on_the_table(backend, succeed):
+    succeed(backend, "pick", "red_cup", "counter", "kitchen")
+    succeed(backend, "place", "red_cup", "table", "kitchen")
+    assert resting_on(backend, "red_cup", "table")
+    assert finger_contacts(backend, "red_cup") == [0, 0]
+    state = backend.perceive_state()
+    assert Atom("on", ("red_cup", "table")) in state
+    assert Atom("hand-empty") in state
+
+
+def test_pick_goes_where_the_cup_really_is(backend, succeed):
+    moved = (3.85, 3.72, 0.9 + 0.05 + 0.002)  # further along and deeper on the counter
+    backend.set_object_position("red_cup", moved)
+    succeed(backend, "pick", "red_cup", "counter", "kitchen")
+    held = position(backend, "red_cup")
+    assert np.hypot(held[0] - moved[0], held[1] - moved[1]) < 0.45  # carried from there, over the base
+    assert all(n > 0 for n in finger_contacts(backend, "red_cup"))
+    assert Atom("holding", ("red_cup",)) in backend.perceive_state()
+
+
+def test_pick_fails_when_the_cup_is_gone(backend, run_skill):
+    backend.set_object_position("red_cup", (6.0, 0.4, 0.05))  # on the living-room floor
+    skill = run_skill(backend, "pick", "red_cup", "counter", "kitchen")
+    assert skill.step() is SkillStatus.FAILED
+    assert Atom("hand-empty") in backend.perceive_state()
+
+
+def test_drawer_slides_open_and_shut(backend, succeed):
+    succeed(backend, "open", "drawer", "kitchen")
+    assert joint(backend, "drawer") > 0.3
+    assert Atom("open", ("drawer",)) in backend.perceive_state()
+    succeed(backend, "close", "drawer", "kitchen")
+    assert joint(backend, "drawer") < 0.03
+    assert Atom("open", ("drawer",)) not in backend.perceive_state()
+
+
+def test_fridge_door_swings_open_and_shut(backend, succeed):
+    succeed(backend, "open", "fridge", "kitchen")
+    assert joint(backend, "fridge") > 1.3  # radians
+    assert Atom("open", ("fridge",)) in backend.perceive_state()
+    succeed(backend, "close", "fridge", "kitchen")
+    assert joint(backend, "fridge") < 0.03
+    assert Atom("open", ("fridge",)) not in backend.perceive_state()
+
+
+def test_take_out_needs_the_fridge_open(backend, run_skill):
+    skill = run_skill(backend, "take-out", "apple", "fridge", "kitchen")
+    assert skill.step() is SkillStatus.FAILED
+    assert "closed" in skill.feedback
+
+
+def test_apple_out_of_the_fridge(backend, succeed):
+    shelf = position(backend, "apple")[2]
+    succeed(backend, "open", "fridge", "kitchen")
+    succeed(backend, "take-out", "apple", "fridge", "kitchen")
+    assert position(backend, "apple")[2] > shelf + 0.05
+    assert all(n > 0 for n in finger_contacts(backend, "apple"))
+    state = backend.perceive_state()
+    assert Atom("holding", ("apple",)) in state
+    assert Atom("in", ("apple", "fridge")) not in state
+
+
+def test_spoon_from_the_drawer_into_the_sink(backend, succeed):
+    succeed(backend, "open", "drawer", "kitchen")
+    succeed(backend, "take-out", "spoon", "drawer", "kitchen")
+    assert Atom("holding", ("spoon",)) in backend.perceive_state()
+    succeed(backend, "put-in", "spoon", "sink", "kitchen")
+    lo, hi = p.getAABB(body_of(backend, "spoon"), physicsClientId=backend.client)
+    sink = backend.world.furniture["sink"]
+    x0, y0 = sink.center
+    assert abs((lo[0] + hi[0]) / 2 - x0) < sink.depth / 2 and abs((lo[1] + hi[1]) / 2 - y0) < sink.depth / 2
+    assert sink.shape.top - sink.shape.interior.hi[2] + 0.05 < lo[2] < sink.shape.top  # below the basin's rim
+    state = backend.perceive_state()
+    assert Atom("in", ("spoon", "sink")) in state
+    assert Atom("hand-empty") in state
+
+
+def test_sponge_wipes_the_counter_clean(backend, succeed):
+    marks = list(backend.world.marks["counter"])
+    assert marks
+    succeed(backend, "take-out", "sponge", "sink", "kitchen")
+    succeed(backend, "clean", "counter", "sponge", "kitchen")
+    existing = {p.getBodyUniqueId(i, physicsClientId=backend.client) for i in range(p.getNumBodies(physicsClientId=backend.client))}
+    assert not existing & set(marks)
+    state = backend.perceive_state()
+    assert Atom("clean", ("counter",)) in state
+    assert Atom("clean", ("table",)) not in state
+    assert Atom("holding", ("sponge",)) in state
+
+
+def test_find_sees_the_blue_book(backend, succeed):
+    succeed(backend, "navigate", "kitchen", "living_room")
+    succeed(backend, "find", "blue_book", "bookshelf", "living_room")
+    assert backend.last_view_pixels >= backend.skill.found_min_pixels
+    assert Atom("found", ("blue_book",)) in backend.perceive_state()
+    succeed(backend, "navigate", "living_room", "kitchen")
+    assert Atom("found", ("blue_book",)) in backend.perceive_state()  # found stays found
+
+
+def test_find_fails_when_the_book_was_moved_away(backend, succeed, run_skill):
+    backend.set_object_position("blue_book", (0.5, 0.4, 0.076))  # kitchen floor, far out of view
+    succeed(backend, "navigate", "kitchen", "living_room")
+    skill = run_skill(backend, "find", "blue_book", "bookshelf", "living_room")
+    assert skill.step() is SkillStatus.FAILED
+    assert backend.last_view_pixels == 0
+    assert Atom("found", ("blue_book",)) not in backend.perceive_state()
+
+
+def test_red_book_handed_to_the_user(backend, succeed):
+    succeed(backend, "navigate", "kitchen", "living_room")
+    succeed(backend, "pick", "red_book", "coffee_table", "living_room")
+    succeed(backend, "hand-over", "red_book", "living_room")
+    state = backend.perceive_state()
+    assert Atom("holding", ("red_book",)) in state
+    assert Atom("robot-at", ("user",)) in state
+    assert Atom("robot-at", ("living_room",)) not in state
+    user = backend.world.waypoints["user"]
+    pose = backend.robot.base_pose()
+    assert np.hypot(pose.x - user[0], pose.y - user[1]) < 0.8
+
+
+def test_navigate_goes_through_the_doorway(backend, succeed, kitchen):
+    succeed(backend, "navigate", "kitchen", "living_room")
+    pose = backend.robot.base_pose()
+    assert 5.0 < pose.x < 10.0
+    assert Atom("robot-at", ("living_room",)) in backend.perceive_state()
+    path = backend.last_path
+    lo, hi = kitchen.layout["walls"]["doorway"]
+    for (x0, y0), (x1, y1) in zip(path, path[1:]):
+        if (x0 - 5.0) * (x1 - 5.0) < 0:
+            y = y0 + (y1 - y0) * (5.0 - x0) / (x1 - x0)
+            assert lo + 0.2 < y < hi - 0.2
+
+
+def test_recover_after_a_failed_grasp_brings_the_arm_home(backend, run_skill, succeed):
+    backend.set_object_position("red_cup", (6.0, 0.4, 0.05))
+    assert run_skill(backend, "pick", "red_cup", "counter", "kitchen").step() is SkillStatus.FAILED
+    from cogplan.world import GroundAction
+
+    recovery = backend.recover(GroundAction("pick", ("red_cup", "counter", "kitchen")))
+    for _ in range(500):
+        if recovery.step() is not SkillStatus.RUNNING:
+            break
+    assert recovery.step() is SkillStatus.SUCCEEDED
+    assert np.allclose(backend.robot.arm_joints(), backend.robot.params.home, atol=0.05)
+    assert Atom("hand-empty") in backend.perceive_state()
+
+
+def test_recover_keeps_a_grasped_item(backend, succeed):
+    succeed(backend, "pick", "red_cup", "counter", "kitchen")
+    from cogplan.world import GroundAction
+
+    recovery = backend.recover(GroundAction("place", ("red_cup", "table", "kitchen")))
+    for _ in range(500):
+        if recovery.step() is not SkillStatus.RUNNING:
+            break
+    assert recovery.step() is SkillStatus.SUCCEEDED
+    assert Atom("holding", ("red_cup",)) in backend.perceive_state()
+
+
+def test_unknown_action_fails_without_raising(backend, run_skill):
+    from cogplan.world import GroundAction
+
+    skill = backend.start(GroundAction("juggle", ("ball",)))
+    assert skill.step() is SkillStatus.FAILED
+    assert "juggle" in skill.feedback
+
+
+def test_cancel_stops_a_skill(backend):
+    from cogplan.world import GroundAction
+
+    skill = backend.start(GroundAction("navigate", ("kitchen", "living_room")))
+    assert skill.step() is SkillStatus.RUNNING
+    skill.cancel()
+    assert skill.step() is SkillStatus.FAILED
