@@ -21,7 +21,6 @@ from cogplan.language.grounding import (
     Mention,
     describe_object,
     ground_noun_phrase,
-    phrase_text,
     preposition_at,
 )
 from cogplan.language.lexicon import (

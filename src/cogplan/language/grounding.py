@@ -34,8 +34,9 @@ from cogplan.language.lexicon import (
 )
 from cogplan.world import Atom, Scene, WorldState
 
-_PLURAL_DETERMINERS = frozenset({"these", "those"}) | (QUANTIFIERS - {"each"}) | {"each"}
-_BOUNDARY_PREPOSITIONS = {**{k: v for k, v in TARGET_PREPOSITIONS.items() if len(k) > 0}, **RELATION_PREPOSITIONS}
+_PLURAL_DETERMINERS = frozenset({"these", "those"}) | QUANTIFIERS
+# Any preposition ends the head of a noun phrase: "the cup | on the table", "the cup | to the sink".
+_BOUNDARY_PREPOSITIONS = {**TARGET_PREPOSITIONS, **RELATION_PREPOSITIONS}
 
 
 @dataclass(frozen=True)
@@ -286,16 +287,18 @@ def _ground_description(
     head = _find_head(main, context)
     if head is None:
         word = main[-1].lower
-        close = context.command.vocabulary.closest_names(word)
+        close = [
+            n for n in context.command.vocabulary.closest_names(word)
+            if role_types is None or scene.object(n).type in role_types
+        ]
+        lead = "did you mean"
         if not close:
             close = [o.name for o in scene.objects.values() if role_types is None or o.type in role_types]
+            lead = "it knows"
         described = " ".join(w.text for w in main)
         return Grounding(
             text,
-            error=UnknownObject(
-                f"there is no '{described}' in scene {scene.name!r}; known things like it: {', '.join(close)}",
-                close,
-            ),
+            error=UnknownObject(f"there is no '{described}' in scene {scene.name!r}; {lead}: {', '.join(close)}", close),
         )
     plural = plural or head.plural
     why = [head.why]
@@ -329,7 +332,7 @@ def _ground_description(
             f" {rel} {phrase_text(words)}" for rel, words in relations
         )
         known = head.tiers[0]
-        described_known = ", ".join(_describe_name(n, scene, state) for n in known)
+        described_known = ", ".join(describe_object(n, scene, state) for n in known)
         return Grounding(
             text,
             noun=head.noun,
@@ -444,10 +447,6 @@ def room_of(name: str, scene: Scene, state: WorldState) -> str | None:
         if at:
             return room_of(at[0].args[0], scene, state)
     return None
-
-
-def _describe_name(name: str, scene: Scene, state: WorldState) -> str:
-    return describe_object(name, scene, state)
 
 
 def describe_object(name: str, scene: Scene, state: WorldState) -> str:
