@@ -1,0 +1,57 @@
+"""Splitting commands into clauses: coordination, gapped verbs, sequence words and reordering."""
+
+import pytest
+
+from cogplan.errors import UnparseableCommand
+from cogplan.goals import Intent
+from cogplan.language import parse_command
+
+
+def test_a_gapped_verb_gives_one_intent_per_pair(kitchen):
+    parsed = parse_command("Put the red cup on the table and the blue cup on the counter", kitchen)
+    assert parsed.stages == ((Intent("place", "red_cup", "table", "on"), Intent("place", "blue_cup", "counter", "on")),)
+
+
+def test_then_repeats_the_verb_in_a_new_stage(kitchen):
+    parsed = parse_command("put the red cup in the sink, then the blue cup", kitchen)
+    assert parsed.stages == ((Intent("place", "red_cup", "sink", "in"),), (Intent("place", "blue_cup", "sink", "in"),))
+    assert parsed.explanation.frames[1].inherited_verb
+
+
+def test_and_shares_the_destination_between_objects(kitchen):
+    parsed = parse_command("put the red cup and the blue cup in the sink", kitchen)
+    assert [i.target for i in parsed.stages[0]] == ["sink", "sink"]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "open the drawer, then take the spoon",
+        "first open the drawer and then take the spoon",
+        "After opening the drawer, take the spoon",
+        "take the spoon after you open the drawer",
+        "Before taking the spoon, open the drawer",
+        "take the spoon, but first open the drawer",
+    ],
+)
+def test_every_way_of_ordering_gives_the_same_stages(kitchen, text):
+    assert parse_command(text, kitchen).stages == ((Intent("open", "drawer"),), (Intent("pick", "spoon"),))
+
+
+def test_going_to_two_places_goes_one_after_the_other(kitchen):
+    parsed = parse_command("go to the kitchen and the living room", kitchen)
+    assert parsed.stages == ((Intent("go", None, "kitchen"),), (Intent("go", None, "living_room"),))
+
+
+def test_a_purpose_clause_is_a_later_step(kitchen):
+    parsed = parse_command("go to the kitchen to get the apple", kitchen)
+    assert parsed.stages == ((Intent("go", None, "kitchen"),), (Intent("pick", "apple"),))
+
+
+def test_interjections_are_skipped_but_unknown_actions_are_not(kitchen):
+    assert parse_command("hmm, pick up the bowl", kitchen).stages == ((Intent("pick", "bowl"),),)
+    with pytest.raises(UnparseableCommand):
+        parse_command("pick up the bowl and dance", kitchen)
+    with pytest.raises(UnparseableCommand) as caught:
+        parse_command("eat the apple", kitchen)
+    assert "eat" in caught.value.message
