@@ -82,7 +82,7 @@ def intents_to_goals(intents: Iterable[Sequence[Intent]], scene: Scene) -> GoalS
             for atom in intent_to_atoms(intent, scene):
                 clash = next((other for other in atoms if other != atom and _slots(other) & _slots(atom)), None)
                 if clash is not None:
-                    raise InvalidGoal(f"{clash} and {atom} cannot both hold at once; say them one after the other")
+                    raise InvalidGoal(_clash_message(clash, atom, scene))
                 if atom not in atoms:
                     atoms.append(atom)
         if atoms:
@@ -128,6 +128,13 @@ def intent_to_atoms(intent: Intent, scene: Scene) -> list[Atom]:
         f"the {_noun(obj, scene)} cannot be put {intent.relation or 'on'} the {_noun(target, scene)}: "
         f"it is {kind_phrase(target_kind)}, not a surface or container"
     )
+
+
+def _clash_message(first: Atom, second: Atom, scene: Scene) -> str:
+    if first.predicate == second.predicate == "holding":
+        return (f"the robot has one gripper and cannot hold the {_noun(first.args[0], scene)} and the "
+                f"{_noun(second.args[0], scene)} at once; ask for one, then the other")
+    return f"{first} and {second} cannot both hold at once; ask for one after the other"
 
 
 def kind_phrase(kind: str) -> str:
