@@ -144,6 +144,28 @@ def test_spoon_from_the_drawer_into_the_sink(backend, succeed):
     assert Atom("hand-empty") in state
 
 
+def test_cup_put_in_the_drawer_rides_in_it_when_shut(backend, succeed):
+    c = backend.client
+    drawer = backend.world.furniture["drawer"]
+    succeed(backend, "open", "drawer", "kitchen")
+    succeed(backend, "pick", "red_cup", "counter", "kitchen")
+    succeed(backend, "put-in", "red_cup", "drawer", "kitchen")
+    cup = body_of(backend, "red_cup")
+    lo, hi = p.getAABB(cup, physicsClientId=c)
+    box_lo, box_hi = p.getAABB(drawer.body, 0, physicsClientId=c)
+    assert all(box_lo[i] <= lo[i] and hi[i] <= box_hi[i] for i in (0, 1)), (lo, hi, box_lo, box_hi)
+    assert p.getContactPoints(cup, drawer.body, -1, 0, physicsClientId=c)  # standing on the drawer's bottom
+    assert Atom("in", ("red_cup", "drawer")) in backend.perceive_state()
+    before = position(backend, "red_cup")
+    succeed(backend, "close", "drawer", "kitchen")
+    after = position(backend, "red_cup")
+    nx, ny = drawer.normal
+    assert (before[0] - after[0]) * nx + (before[1] - after[1]) * ny > 0.25  # slid in with the drawer
+    state = backend.perceive_state()
+    assert Atom("in", ("red_cup", "drawer")) in state
+    assert Atom("open", ("drawer",)) not in state
+
+
 def test_sponge_wipes_the_counter_clean(backend, succeed):
     marks = list(backend.world.marks["counter"])
     assert marks

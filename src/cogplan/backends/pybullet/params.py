@@ -69,6 +69,6 @@ class SkillParams:
 class RecordParams:
     size: tuple[int, int] = (320, 240)
     every_s: float = 0.25
-    eye: tuple[float, float, float] = (5.0, -3.6, 6.2)
-    target: tuple[float, float, float] = (5.0, 2.0, 0.3)
-    fov: float = 60.0
+    eye: tuple[float, float, float] = (5.0, -2.2, 7.4)
+    target: tuple[float, float, float] = (5.0, 2.1, 0.0)
+    fov: float = 58.0

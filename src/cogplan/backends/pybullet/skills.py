@@ -203,6 +203,32 @@ def _free_spot(bk: "PyBulletBackend", surface: FurnitureBody, item: ItemBody) ->
     return (best[1][0], best[1][1], surface.shape.top)
 
 
+def _free_spot_in(bk: "PyBulletBackend", container: FurnitureBody, item: ItemBody) -> tuple[float, float, float]:
+    """A point on the interior's floor clear of the items already there, nearest its middle."""
+    c = bk.client
+    pos, orn, box = interior_box_world(c, container)
+    radius = max(item.extents[0], item.extents[1]) / 2
+    others = []
+    for other in bk.world.items.values():
+        if other.name != item.name:
+            lo, hi = p.getAABB(other.body, physicsClientId=c)
+            others.append(((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, max(hi[0] - lo[0], hi[1] - lo[1]) / 2))
+    mx, my = (box.lo[0] + box.hi[0]) / 2, (box.lo[1] + box.hi[1]) / 2
+    best = None
+    margin = radius + 0.03
+    for lx in np.arange(box.lo[0] + margin, box.hi[0] - margin + 1e-9, 0.02):
+        for ly in np.arange(box.lo[1] + margin, box.hi[1] - margin + 1e-9, 0.02):
+            x, y, z = local_to_world(pos, orn, (lx, ly, box.lo[2]))
+            if any(math.hypot(x - ox, y - oy) < radius + r + 0.02 for ox, oy, r in others):
+                continue
+            score = math.hypot(lx - mx, ly - my)
+            if best is None or score < best[0]:
+                best = (score, (x, y, z))
+    if best is None:
+        return local_to_world(pos, orn, (mx, my, box.lo[2]))  # full: drop it on top in the middle
+    return best[1]
+
+
 def _require_open(bk: "PyBulletBackend", container: FurnitureBody) -> None:
     if not perception.is_open(bk.world, container, bk.skill):
         raise SkillFailed(f"the {container.name} is closed")
@@ -258,12 +284,8 @@ def put_in(bk: "PyBulletBackend", name: str, container_name: str) -> Program:
     item = _held(bk, name)
     container = _furniture(bk, container_name)
     _require_open(bk, container)
-    pos, orn, box = interior_box_world(bk.client, container)
-    centre = local_to_world(pos, orn, ((box.lo[0] + box.hi[0]) / 2, (box.lo[1] + box.hi[1]) / 2, box.lo[2]))
-    yield from _approach(bk, container, centre[:2], name)
-    pos, orn, box = interior_box_world(bk.client, container)  # a drawer may have moved
-    centre = local_to_world(pos, orn, ((box.lo[0] + box.hi[0]) / 2, (box.lo[1] + box.hi[1]) / 2, box.lo[2]))
-    yield from _release_at(bk, item, centre, name)
+    yield from _approach(bk, container, _free_spot_in(bk, container, item)[:2], name)
+    yield from _release_at(bk, item, _free_spot_in(bk, container, item), name)  # a drawer may have moved
     if not perception.lies_in(bk.world, item, container):
         raise SkillFailed(f"the {name} did not end up in the {container_name}")
     return True

@@ -252,10 +252,15 @@ def build_world(client: int, scene: Scene, seed: int) -> World:
     waypoints.update({name: tuple(t["waypoint"]) for name, t in layout.get("locations", {}).items()})
     folder = Path(tempfile.mkdtemp(prefix="cogplan-scene-"))
 
+    xs = [r[0] for r in rooms.values()] + [r[2] for r in rooms.values()]
+    ys = [r[1] for r in rooms.values()] + [r[3] for r in rooms.values()]
+    middle = [(min(xs) + max(xs)) / 2, (min(ys) + max(ys)) / 2, -0.005]
     plane = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=client)
-    floor_visual = p.createVisualShape(p.GEOM_BOX, halfExtents=[6, 3, 0.001], rgbaColor=(0.55, 0.55, 0.52, 1), physicsClientId=client)
-    floor = p.createMultiBody(0, plane, -1, [0, 0, 0], physicsClientId=client)
-    p.createMultiBody(0, -1, floor_visual, [5, 2, -0.001], physicsClientId=client)
+    floor_visual = p.createVisualShape(
+        p.GEOM_BOX, halfExtents=[max(xs) - min(xs) + 4, max(ys) - min(ys) + 4, 0.005], rgbaColor=(0.62, 0.6, 0.56, 1),
+        visualFramePosition=middle, physicsClientId=client,
+    )
+    floor = p.createMultiBody(0, plane, floor_visual, [0, 0, 0], physicsClientId=client)
     walls = _build_walls(client, layout, rooms)
 
     furniture = {}
