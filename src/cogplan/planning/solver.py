@@ -114,9 +114,10 @@ def solve_problem(problem: Problem, planner: str = DEFAULT_PLANNER, timeout: flo
     """Solve with engine `planner` in a child process killed at `timeout`, then validate the plan."""
     if timeout <= 0:
         raise UsageError("the time limit must be positive")
-    engine_problem, back = _fit_to_engine(problem, planner)
     started = time.monotonic()
-    status, steps, log = _solve_in_child(engine_problem, planner, timeout)
+    engine_problem, back = _fit_to_engine(problem, planner)
+    remaining = max(timeout - (time.monotonic() - started), 0.1)  # compiling counts against the limit
+    status, steps, log = _solve_in_child(engine_problem, planner, remaining)
     elapsed = time.monotonic() - started
     if status == "TIMEOUT":
         raise PlanningTimeout(f"{planner} found no plan within {timeout:g} s; raise --timeout or try --planner fast-downward")
@@ -191,7 +192,7 @@ def _solve_in_child(problem: Problem, planner: str, timeout: float) -> tuple[str
     child.start()
     sender.close()
     try:
-        if receiver.poll(timeout + 1.0):
+        if receiver.poll(timeout + 0.25):
             try:
                 return receiver.recv()
             except EOFError:
