@@ -71,20 +71,23 @@ def bench_pybullet(scene: Scene, repeats: int) -> dict:
     """The first example command end to end on the PyBullet backend: wall time, simulated time, their ratio."""
     from cogplan.pipeline import run_command
 
-    walls, sims = [], []
+    walls, physics_walls, sims = [], [], []
     for seed in range(repeats):
         outcome = run_command(SEED_COMMANDS[0], scene, "pybullet", "pyperplan", 60, 3, 3, backend_options={"seed": seed})
         if not outcome.report.success:
             return {"error": f"run with seed {seed} failed: {outcome.report.error}"}
         walls.append(outcome.wall_time_s)
+        physics_walls.append(outcome.extras.get("physics_wall_time_s", 0.0))
         sims.append(outcome.extras.get("sim_time_s", 0.0))
-    wall, sim = statistics.median(walls), statistics.median(sims)
+    wall, physics_wall, sim = (statistics.median(v) for v in (walls, physics_walls, sims))
     return {
         "what": f"cogplan run {SEED_COMMANDS[0]!r} --backend pybullet (DIRECT), seeds 0..{repeats - 1}",
         "median_wall_s": round(wall, 2),
         "max_wall_s": round(max(walls), 2),
         "median_sim_s": round(sim, 2),
-        "sim_to_real_ratio": round(sim / wall, 1) if wall else None,
+        "median_physics_wall_s": round(physics_wall, 2),
+        "sim_to_real_ratio_physics": round(sim / physics_wall, 1) if physics_wall else None,
+        "sim_to_real_ratio_end_to_end": round(sim / wall, 1) if wall else None,
     }
 
 

@@ -247,7 +247,7 @@ def handle_run(args, out) -> int:
     ))
     payload.update({"plans": report.plans, "backend": outcome.backend, "ticks": report.ticks})
     payload.update(outcome.extras)
-    payload.setdefault("wall_time_s", round(outcome.wall_time_s, 3))
+    payload["wall_time_s"] = round(outcome.wall_time_s, 3)
     payload["record"] = _record(record_run, payload, report.error)
     if report.error is not None:
         if not args.json:

@@ -117,11 +117,12 @@ def run_command(
 
 
 def _backend_figures(backend) -> dict:
+    """Simulated seconds and the wall seconds spent simulating them, where the backend simulates."""
     figures = {}
-    for name in ("sim_time_s", "wall_time_s"):
+    for name, key in (("sim_time_s", "sim_time_s"), ("wall_time_s", "physics_wall_time_s")):
         value = getattr(backend, name, None)
         if value is not None:
-            figures[name] = round(float(value), 3)
+            figures[key] = round(float(value), 3)
     return figures
 
 
