@@ -55,3 +55,35 @@ def test_interjections_are_skipped_but_unknown_actions_are_not(kitchen):
     with pytest.raises(UnparseableCommand) as caught:
         parse_command("eat the apple", kitchen)
     assert "eat" in caught.value.message
+
+
+@pytest.mark.parametrize("text", ["go and grab the ball", "go get the ball", "go fetch the ball"])
+def test_a_bare_go_before_another_verb_is_part_of_it(kitchen, text):
+    assert parse_command(text, kitchen).stages == ((Intent("pick", "ball"),),)
+
+
+def test_go_with_a_verb_keeps_the_verb_not_a_destination(kitchen):
+    assert parse_command("go open the fridge", kitchen).stages == ((Intent("open", "fridge"),),)
+
+
+def test_a_trailing_first_moves_its_own_clause(kitchen):
+    in_place = parse_command("go to the kitchen first, then clean the table", kitchen)
+    assert in_place.stages == ((Intent("go", None, "kitchen"),), (Intent("clean", "table"),))
+    moved = parse_command("clean the table, pick up the blue cup first", kitchen)
+    assert moved.stages == ((Intent("pick", "blue_cup"),), (Intent("clean", "table"),))
+
+
+def test_start_by_orders_like_first(kitchen):
+    parsed = parse_command("start by opening the fridge, then take the apple", kitchen)
+    assert parsed.stages == ((Intent("open", "fridge"),), (Intent("pick", "apple"),))
+
+
+def test_a_comma_after_a_sequence_phrase_still_joins(kitchen):
+    parsed = parse_command("put the bowl in the sink. after that, clean the counter", kitchen)
+    assert parsed.stages == ((Intent("place", "bowl", "sink", "in"),), (Intent("clean", "counter"),))
+
+
+@pytest.mark.parametrize("text", ["go to the fridge and eat the apple", "go to the kitchen and make me a sandwich"])
+def test_an_unknown_action_after_and_is_refused_even_with_a_known_noun(kitchen, text):
+    with pytest.raises(UnparseableCommand):
+        parse_command(text, kitchen)

@@ -93,11 +93,15 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
     while k < len(units):
         word = units[k]
         marker = _marker_at(units, k)
-        if marker is not None and not (k > 0 and units[k - 1].lower in DETERMINERS):  # "the first cup"
+        if marker is not None and not _is_ordinal_adjective(units, k):
+            name, length = marker
+            if name == "first" and current is not None and current.sense is not None and current.args and _ends_clause(units, k + length):
+                current.marker = "first"  # "pick up the cup first": the clause it ends goes first
+                k += length
+                continue
             if current is not None and not current.empty:
                 segments.append(current)
                 current = None
-            name, length = marker
             if pending is None or _MARKER_STRENGTH[name] >= _MARKER_STRENGTH[pending]:
                 pending = name
             k += length
@@ -108,7 +112,8 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
         if current is None:
             current = _Segment(marker=pending or ("start" if not segments else "and"))
             pending = None
-        if current.empty:
+        if current.empty or _is_bare_go(current):
+            # A verb, or the verb after a bare "go": "go get the ball" gets it where it is.
             found = _verb_at(units, k, command)
             if found:
                 sense, length = found
@@ -133,9 +138,25 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
     return segments
 
 
+def _is_ordinal_adjective(units: list[Word], k: int) -> bool:
+    """ "the first cup", "the next one": a sequence word after a determiner names, not orders."""
+    return k > 0 and units[k].lower in SEQUENCE_WORDS and units[k - 1].lower in DETERMINERS
+
+
+def _ends_clause(units: list[Word], k: int) -> bool:
+    return k >= len(units) or _marker_at(units, k) is not None
+
+
+def _is_bare_go(segment: _Segment) -> bool:
+    return segment.sense is not None and segment.sense.frame == "go" and not segment.args
+
+
 def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause]:
     clauses: list[Clause] = []
-    for segment in segments:
+    for index, segment in enumerate(segments):
+        following = segments[index + 1] if index + 1 < len(segments) else None
+        if _is_bare_go(segment) and following is not None and following.sense is not None and following.marker == "and":
+            continue  # "go and grab the ball": the going is part of grabbing it
         if segment.sense is not None:
             verb_text = " ".join(w.text for w in segment.verb_words)
             clauses.append(Clause(segment.sense, verb_text, (tuple(segment.args),), segment.marker))
@@ -168,6 +189,8 @@ def _names_something(words: list[Word], command: AnnotatedCommand) -> bool:
 def _could_be_a_phrase(words: list[Word], command: AnnotatedCommand) -> bool:
     """Whether verb-less words after "and" can be more objects or a gapped clause, not a new action."""
     first = words[0]
+    if first.pos == "VERB" and not _names_something([first], command):
+        return False  # an action cogplan does not know: "... and eat the apple"
     if first.lower in _OBJECT_STARTS or first.pos in ("ADP", "DET", "PRON", "ADJ", "NUM") or first.lower in PHRASE_STARTS:
         return True
     return _names_something(words, command)

@@ -27,7 +27,8 @@ VERB_SENSES: tuple[VerbSense, ...] = tuple(
             "collect", "retrieve", "hold", "seize", "snatch", "take out", "pick out", "get out")
     + _senses("carry", "take", "move", "carry", "transport", "return", "bring back")
     + _senses("place", "put", "put down", "put away", "place", "set", "set down", "drop", "drop off",
-              "leave", "lay", "lay down", "stick", "stash", "store", "deposit", "insert", "stow")
+              "leave", "lay", "lay down", "stick", "stash", "store", "deposit", "insert", "stow",
+              "throw", "toss")
     + _senses("go", "go", "navigate", "approach", "head", "walk", "drive", "travel", "proceed",
               "visit", "enter", "roll", "make your way", "get over", "get yourself")
     + _senses("come", "come", "come back", "come over")
@@ -78,6 +79,7 @@ SEQUENCE_PHRASES = {
     ("and", "then"): "then", ("and", "next"): "then", ("and", "finally"): "then",
     ("before", "that"): "first", ("before", "this"): "first",
     ("but", "first"): "first", ("first", "of", "all"): "first",
+    ("start", "by"): "first", ("begin", "by"): "first", ("finish", "by"): "then", ("end", "by"): "then",
 }
 JOIN_WORDS = frozenset({"and", ",", ";", "plus", "but", "&"})
 SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
@@ -112,6 +114,8 @@ RELATION_PREPOSITIONS = {
 RELATIVE_WORDS = frozenset({"that", "which", "who", "is", "are", "'s", "sitting", "lying", "located",
                             "currently", "sits", "lies", "standing", "placed", "kept", "stored",
                             "right", "now", "over", "there", "found", "left", "stands", "resting"})
+# A copula ending an embedded question: "find out where the ball is".
+TRAILING_COPULAS = frozenset({"is", "are", "was", "were"})
 # Particles that may trail the object of a phrasal verb: "pick it up", "wipe it down".
 PARTICLES = frozenset({"up", "down", "away", "off", "out", "back", "over", "around", "again",
                        "too", "as", "well", "now", "please"})
