@@ -100,3 +100,21 @@ def test_unknown_objects_name_the_closest_things(kitchen):
 def test_impossible_by_type_is_invalid_goal(kitchen, text):
     with pytest.raises(InvalidGoal):
         intents_to_goals(parse_command(text, kitchen).stages, kitchen)
+
+
+def test_a_synonym_of_a_name_reads_as_that_name(kitchen):
+    assert objects_of("wipe the desk", kitchen) == ["table"]
+    assert targets_of("put the ball on the desk", kitchen) == ["table"]
+
+
+def test_a_quantifier_takes_every_object_of_the_noun_not_only_the_named_one(kitchen):
+    assert sorted(objects_of("clean every table", kitchen)) == ["coffee_table", "table"]
+
+
+def test_a_participle_introduces_a_relation(kitchen):
+    assert objects_of("grab the cup sitting on the table", kitchen) == ["blue_cup"]
+    assert objects_of("take the book lying on the coffee table", kitchen) == ["red_book"]
+
+
+def test_an_embedded_question_ends_with_its_copula(kitchen):
+    assert objects_of("find out where the ball is", kitchen) == ["ball"]

@@ -31,6 +31,7 @@ from cogplan.language.lexicon import (
     RELATION_PREPOSITIONS,
     RELATIVE_WORDS,
     TARGET_PREPOSITIONS,
+    TRAILING_COPULAS,
 )
 from cogplan.world import Atom, Scene, WorldState
 
@@ -135,8 +136,12 @@ def _is_pronoun(word: str) -> bool:
 
 def _strip_particles(words: Sequence[Word]) -> list[Word]:
     words = [w for w in words if w.pos != "PUNCT" and w.lower not in ("'", '"')]
-    while words and (words[-1].lower in PARTICLES or (len(words) > 1 and words[-1].lower in ("there", "here"))):
-        words.pop()  # "pick it up", "the ball over there"
+    while words and (
+        words[-1].lower in PARTICLES
+        or (len(words) > 1 and words[-1].lower in ("there", "here"))
+        or (len(words) > 1 and words[-1].lower in TRAILING_COPULAS)
+    ):
+        words.pop()  # "pick it up", "the ball over there", "where the ball is"
     while words and words[0].lower in PARTICLES and len(words) > 1 and words[0].lower not in ("off", "out", "over"):
         words.pop(0)
     return words
@@ -148,6 +153,9 @@ def _split_relations(body: list[Word]) -> tuple[list[Word], list[tuple[str, list
     for k in range(1, len(body)):
         if body[k].lower in ("that", "which", "who") or preposition_at(body, k, _BOUNDARY_PREPOSITIONS):
             boundary = k
+            break
+        if body[k].lower in RELATIVE_WORDS and _relation_follows(body, k + 1):
+            boundary = k  # "the cup sitting on the table"
             break
     main, rest = body[:boundary], body[boundary:]
     relations: list[tuple[str, list[Word]]] = []
@@ -166,6 +174,12 @@ def _split_relations(body: list[Word]) -> tuple[list[Word], list[tuple[str, list
         k += length
     relations = [(rel, landmark) for rel, landmark in relations if landmark]
     return main, relations, None
+
+
+def _relation_follows(body: list[Word], k: int) -> bool:
+    while k < len(body) and body[k].lower in RELATIVE_WORDS:
+        k += 1
+    return k < len(body) and preposition_at(body, k, RELATION_PREPOSITIONS) is not None
 
 
 def _ground_pronoun(
@@ -261,6 +275,13 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> _Head | Non
         head_noun = "thing"
         noun_why = f"'{last.lower}' fits any graspable object"
         plural = plural or last.lower in ("everything", "things", "objects", "items", "ones", "stuff")
+    if best is None and not plural and vocabulary.synonyms.get(last.lower) in vocabulary.name_phrases:
+        # A synonym of a name reads as that name: "the desk" is "the table", so the kitchen table first.
+        said = vocabulary.synonyms[last.lower]
+        names = vocabulary.name_phrases[said]
+        rest = tuple(n for n in noun_tier if n not in names)
+        why = f"'{last.lower}' means '{said}', an exact name"
+        return _Head((names, rest) if rest else (names,), head_noun or _noun_of(names[0], scene), why, len(main) - 1, False)
     if best is not None and not plural:
         names = command.name_spans[best]
         phrase = " ".join(w.lower for w in main if best[0] <= w.i < best[1])
@@ -300,6 +321,9 @@ def _ground_description(
             text,
             error=UnknownObject(f"there is no '{described}' in scene {scene.name!r}; {lead}: {', '.join(close)}", close),
         )
+    tiers = head.tiers
+    if plural and not head.plural and len(tiers) > 1:
+        tiers = (tuple(n for tier in tiers for n in tier),)  # "every table": the exact name and the others
     plural = plural or head.plural
     why = [head.why]
     filters: list[tuple[str, object]] = []
@@ -321,17 +345,17 @@ def _ground_description(
         filters.append(("relation", (relation, _landmark_tiers(landmark_words, context, landmark), phrase_text(landmark_words))))
     chosen: tuple[str, ...] = ()
     notes: list[str] = []
-    for number, tier in enumerate(head.tiers):
+    for number, tier in enumerate(tiers):
         chosen, notes = _apply_filters(tier, filters, context)
         if chosen:
             if number > 0:
-                why[0] = f"noun {head.noun}, since {', '.join(head.tiers[0])} (named exactly) does not fit"
+                why[0] = f"noun {head.noun}, since {', '.join(tiers[0])} (named exactly) does not fit"
             break
     if not chosen:
         wanted = " ".join(w.text for w in main) + "".join(
             f" {rel} {phrase_text(words)}" for rel, words in relations
         )
-        known = head.tiers[0]
+        known = tiers[0]
         described_known = ", ".join(describe_object(n, scene, state) for n in known)
         return Grounding(
             text,
