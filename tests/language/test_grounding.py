@@ -118,3 +118,21 @@ def test_a_participle_introduces_a_relation(kitchen):
 
 def test_an_embedded_question_ends_with_its_copula(kitchen):
     assert objects_of("find out where the ball is", kitchen) == ["ball"]
+
+
+@pytest.mark.parametrize(
+    "text, objects",
+    [
+        ("put the red and the blue cup in the sink", ["red_cup", "blue_cup"]),
+        ("put the red and blue books on the table", ["red_book", "blue_book"]),
+        ("put the red cup into the sink and the blue one on the table", ["red_cup", "blue_cup"]),
+        ("pick up the red cup and then the blue one", ["red_cup", "blue_cup"]),
+    ],
+)
+def test_a_phrase_without_a_noun_borrows_the_one_named_nearby(kitchen, text, objects):
+    assert objects_of(text, kitchen) == objects
+
+
+def test_a_colour_alone_with_no_noun_nearby_is_still_ambiguous(kitchen):
+    with pytest.raises(AmbiguousReference):
+        parse_command("grab the red thing", kitchen)

@@ -79,6 +79,7 @@ class ClauseContext:
     last_target: Grounding | None = None
     last_object: Grounding | None = None
     text_mentions: tuple[tuple[int, Mention], ...] = ()
+    elided_noun: str | None = None  # for the group being read: the noun it may leave out
 
 
 @dataclass(frozen=True)
@@ -93,7 +94,11 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
     frame = clause.sense.frame
     verb_word = clause.sense.words[0]
     records: list[PhraseRecord] = []
-    arguments = [_read_group(list(group), frame, verb_word, context) for group in clause.groups]
+    arguments = []
+    for index in range(len(clause.groups)):
+        context.elided_noun = _nearby_noun(clause.groups, index, context)
+        arguments.append(_read_group(list(clause.groups[index]), frame, verb_word, context))
+    context.elided_noun = None
     arguments = _share_arguments(arguments, frame, clause, context)
     intents: list[Intent] = []
     for args in arguments:
@@ -106,6 +111,22 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
         inherited_verb=clause.inherited_verb,
     )
     return intents, record, records
+
+
+def _nearby_noun(groups: Sequence[tuple[Word, ...]], index: int, context: ClauseContext) -> str | None:
+    """The noun of the nearest coordinated group (later ones first), else of the last object named."""
+    vocabulary = context.grounding.command.vocabulary
+    for other in [*groups[index + 1 :], *reversed(groups[:index])]:
+        for word in other:
+            noun = vocabulary.noun_for(word.lower) or vocabulary.noun_for(word.lemma)
+            if noun in vocabulary.nouns:
+                return noun
+    scene = context.grounding.scene
+    for mention in reversed(context.mentions):
+        if mention.role == "object":
+            nouns = {scene.object(n).noun for n in mention.names}
+            return nouns.pop() if len(nouns) == 1 else None
+    return None
 
 
 def _read_group(words: list[Word], frame: str, verb_word: str, context: ClauseContext) -> _Arguments:
@@ -189,12 +210,14 @@ def _split_at(words: list[Word], split: int | None, frame: str, context: ClauseC
 
 
 def _ground(words: list[Word], frame: str, context: ClauseContext) -> Grounding:
-    return ground_noun_phrase(words, _with_mentions(context), OBJECT_TYPES.get(frame))
+    return ground_noun_phrase(words, _with_mentions(context, context.elided_noun), OBJECT_TYPES.get(frame))
 
 
-def _with_mentions(context: ClauseContext) -> GroundingContext:
+def _with_mentions(context: ClauseContext, elided_noun: str | None = None) -> GroundingContext:
     base = context.grounding
-    return GroundingContext(base.command, base.scene, base.state, tuple(context.mentions), context.text_mentions)
+    return GroundingContext(
+        base.command, base.scene, base.state, tuple(context.mentions), context.text_mentions, elided_noun
+    )
 
 
 def mentions_in_text(clauses: Sequence[Clause], context: ClauseContext) -> tuple[tuple[int, Mention], ...]:

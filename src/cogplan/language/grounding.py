@@ -81,6 +81,8 @@ class GroundingContext:
     # Phrases by where they start in the text, for a pronoun whose antecedent runs later:
     # "put the apple on the table after taking it out of the fridge".
     text_mentions: Sequence[tuple[int, Mention]] = field(default_factory=tuple)
+    # The noun a phrase without one borrows: "the red [cup] and the blue cup", "the blue one".
+    elided_noun: str | None = None
 
 
 def phrase_text(words: Sequence[Word]) -> str:
@@ -262,6 +264,10 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> _Head | Non
     plural = last.is_plural_noun or (vocabulary.noun_for(last.lower) is None and head_noun is not None and last.lower != last.lemma)
     noun_tier: tuple[str, ...] = ()
     noun_why = ""
+    if head_noun is None and best is None:
+        elided = _elided_head(main, context)
+        if elided is not None:
+            return elided
     if head_noun is not None:
         if head_noun in vocabulary.nouns:
             noun_tier = vocabulary.nouns[head_noun]
@@ -294,6 +300,17 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> _Head | Non
     if last.lower in COLOURS:  # "the red" / "the red one" with "one" taken as filler
         return _Head((tuple(o.name for o in scene.of_type("item")),), "thing", "any graspable object", len(main), plural)
     return None
+
+
+def _elided_head(main: list[Word], context: GroundingContext) -> _Head | None:
+    """ "the blue one", "the red" next to "the blue cup": the head is the noun said nearby."""
+    noun = context.elided_noun
+    nouns = context.command.vocabulary.nouns
+    last = main[-1].lower
+    if noun not in nouns or not (last in ("one", "ones") or last in COLOURS):
+        return None
+    start = len(main) if last in COLOURS else len(main) - 1
+    return _Head((nouns[noun],), noun, f"'{last}' stands for '{noun}', named nearby", start, last == "ones")
 
 
 def _ground_description(
