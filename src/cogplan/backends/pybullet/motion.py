@@ -182,5 +182,5 @@ def attach(bk: "PyBulletBackend", body: int, link: int = -1, joint=p.JOINT_FIXED
     cid = p.createConstraint(
         bk.robot.body, HAND_LINK, body, link, joint, [0, 0, 0], rel_pos, [0, 0, 0], rel_orn, physicsClientId=c
     )
-    p.changeConstraint(cid, maxForce=60, physicsClientId=c)
+    p.changeConstraint(cid, maxForce=300, physicsClientId=c)
     return cid

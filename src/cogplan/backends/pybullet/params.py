@@ -30,7 +30,7 @@ class SimParams:
 
 @dataclass(frozen=True)
 class RobotParams:
-    mount_height: float = 0.62  # Panda base above the floor
+    mount_height: float = 0.7  # Panda base above the floor
     mount_forward: float = 0.15  # Panda base ahead of the mobile base's centre
     base_size: tuple[float, float] = (0.5, 0.5)
     radius: float = 0.3  # inflation of obstacles for the base's path
@@ -42,16 +42,18 @@ class RobotParams:
     arm_force: float = 240.0
     finger_force: float = 60.0
     finger_open: float = 0.04
-    home: tuple[float, ...] = (0.0, -0.77, 0.0, -2.23, 0.0, 1.46, 0.785)  # hand 0.3 m ahead, 1.15 m up
-    camera_height: float = 1.7  # above the floor, on a mast at the back of the base (above the arm)
-    camera_back: float = 0.2  # behind the base's centre
-    camera_size: tuple[int, int] = (160, 120)
+    home: tuple[float, ...] = (0.0, -0.849, 0.0, -2.132, 0.0, 1.283, 0.785)  # hand 0.25 m ahead, 1.2 m up
+    # The camera sits on a mast at the base's front right corner; the arm swings left to clear its view.
+    camera_height: float = 1.45
+    camera_offset: tuple[float, float] = (0.25, -0.24)  # ahead of, and to the left of, the base's centre
+    look_aside: float = 1.6  # first arm joint while the camera looks, so the arm is out of view
+    camera_size: tuple[int, int] = (200, 150)
     camera_fov: float = 60.0
 
 
 @dataclass(frozen=True)
 class SkillParams:
-    pregrasp_height: float = 0.12  # above the grasp point
+    pregrasp_height: float = 0.1  # above the item's top, where the hand comes down from
     lift_height: float = 0.15
     place_clearance: float = 0.012  # object bottom above the support when released
     position_tolerance: float = 0.012

@@ -62,7 +62,16 @@ class Robot:
         self._upper = [i[9] for i in info]
         self._ranges = [u - l for l, u in zip(self._lower, self._upper)]
         half = [s / 2 for s in params.base_size] + [params.mount_height / 2]
-        visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=(0.25, 0.27, 0.32, 1), physicsClientId=client)
+        mast = params.camera_height - params.mount_height
+        ahead, left = params.camera_offset
+        visual = p.createVisualShapeArray(
+            shapeTypes=[p.GEOM_BOX, p.GEOM_BOX, p.GEOM_BOX],
+            halfExtents=[half, [0.015, 0.015, mast / 2], [0.03, 0.05, 0.025]],
+            rgbaColors=[(0.25, 0.27, 0.32, 1), (0.5, 0.5, 0.5, 1), (0.1, 0.1, 0.1, 1)],
+            visualFramePositions=[[0, 0, 0], [ahead - 0.04, left, half[2] + mast / 2], [ahead, left, half[2] + mast]],
+            physicsClientId=client,
+        )
+        # Visual only: the base's footprint is kept off obstacles by the path planner, not by contacts.
         self.base_visual = p.createMultiBody(0, -1, visual, [pose.x, pose.y, half[2]], physicsClientId=client)
         self._place_base_visual(pose)
 
@@ -189,8 +198,9 @@ class Robot:
 
     def camera_position(self) -> tuple[float, float, float]:
         pose = self.base_pose()
-        back = self.params.camera_back
-        return (pose.x - math.cos(pose.yaw) * back, pose.y - math.sin(pose.yaw) * back, self.params.camera_height)
+        ahead, left = self.params.camera_offset
+        c, s = math.cos(pose.yaw), math.sin(pose.yaw)
+        return (pose.x + c * ahead - s * left, pose.y + s * ahead + c * left, self.params.camera_height)
 
     def look_at(self, target, flags: int = 0):
         """An image from the mast camera turned towards `target`: (rgb, depth, segmentation)."""

@@ -111,7 +111,12 @@ def _hold_offset(bk: "PyBulletBackend", item: ItemBody) -> float:
     return bk.robot.hand_pose()[0][2] - lo[2]
 
 
-def _approach(bk: "PyBulletBackend", furn: FurnitureBody, target_xy, what: str, reach=None) -> Generator[str, None, None]:
+def _approach(
+    bk: "PyBulletBackend", furn: FurnitureBody, target_xy, what: str, reach=None, height: float | None = None
+) -> Generator[str, None, None]:
+    """Drive to a stance in front of `furn` for work at `target_xy`; closer when the hand must go high."""
+    if reach is None and height is not None and height - bk.robot.params.mount_height > 0.45:
+        reach = bk.robot.params.reach - 0.1  # the arm reaches higher nearer its base
     stance = stance_for(bk, furn, target_xy, reach)
     yield from go_to(bk, stance.x, stance.y, stance.yaw, f"approaching the {furn.name}")
 
@@ -162,7 +167,7 @@ def _release_at(bk: "PyBulletBackend", item: ItemBody, spot, label: str) -> Gene
     yaw = p.getEulerFromQuaternion(orn)[2]
     orn = top_down(yaw)
     x, y, z = spot
-    yield from move_hand(bk, (x, y, z + offset + 0.12), orn, f"moving the {label} over its place")
+    yield from move_hand(bk, (x, y, z + offset + 0.08), orn, f"moving the {label} over its place")
     yield from move_hand(bk, (x, y, z + offset + params.place_clearance), orn, f"lowering the {label}", speed=0.15)
     bk.release()
     yield from set_fingers(bk, bk.robot.params.finger_open, f"letting go of the {label}")
@@ -255,7 +260,8 @@ def pick(bk: "PyBulletBackend", name: str, surface_name: str) -> Program:
     if perception.held_item(bk.world, bk.robot) is not None:
         raise SkillFailed("the hand is not empty")
     centre = p.getBasePositionAndOrientation(item.body, physicsClientId=bk.client)[0]
-    yield from _approach(bk, surface, centre[:2], name)
+    top = p.getAABB(item.body, physicsClientId=bk.client)[1][2]
+    yield from _approach(bk, surface, centre[:2], name, height=top + bk.skill.pregrasp_height)
     yield from _grasp(bk, item, name)
     yield from _lift_and_check(bk, item, name)
     return True
@@ -271,7 +277,7 @@ def place(bk: "PyBulletBackend", name: str, surface_name: str) -> Program:
     item = _held(bk, name)
     surface = _furniture(bk, surface_name)
     spot = _free_spot(bk, surface, item)
-    yield from _approach(bk, surface, spot[:2], name)
+    yield from _approach(bk, surface, spot[:2], name, height=spot[2] + _hold_offset(bk, item) + 0.08)
     yield from _release_at(bk, item, spot, name)
     if perception.item_held(bk.world, bk.robot, item):
         raise SkillFailed(f"the {name} stuck to the gripper")
@@ -350,8 +356,11 @@ def find(bk: "PyBulletBackend", name: str, support_name: str) -> Program:
         pos, orn, box = interior_box_world(bk.client, support)
         target = local_to_world(pos, orn, tuple((a + b) / 2 for a, b in zip(box.lo, box.hi)))
     yield from _approach(bk, support, target[:2], support_name, reach=0.7)
-    yield from wait(bk, 0.1, f"looking at the {support_name}")
+    # Swing the arm aside so that the hand is not in the mast camera's view.
+    home = bk.robot.params.home
+    yield from move_joints(bk, (bk.robot.params.look_aside,) + tuple(home[1:]), f"looking at the {support_name}")
     _, _, seg = bk.robot.look_at(target)
+    yield from tuck(bk, f"looking at the {support_name}")
     pixels = perception.pixels_of(seg, item.body)
     bk.last_view_pixels = pixels
     if pixels < bk.skill.found_min_pixels:
