@@ -264,3 +264,11 @@ def test_cancel_stops_a_skill(backend):
     assert skill.step() is SkillStatus.RUNNING
     skill.cancel()
     assert skill.step() is SkillStatus.FAILED
+
+
+def test_pick_follows_the_cup_to_another_surface(backend, succeed):
+    backend.set_object_position("red_cup", (1.3, 1.15, 0.75 + 0.05 + 0.002))  # moved to the table by hand
+    succeed(backend, "pick", "red_cup", "counter", "kitchen")
+    assert all(n > 0 for n in finger_contacts(backend, "red_cup"))
+    pose = backend.robot.base_pose()
+    assert pose.y < 2.2  # it went to the table, not to the counter

@@ -25,6 +25,17 @@ def connect(gui: bool) -> int:
         return p.connect(p.GUI if gui else p.DIRECT)
 
 
+def show_overview(client: int, view: RecordParams) -> None:
+    """Point the GUI's camera where the recordings look from, without the side panels."""
+    p.configureDebugVisualizer(p.COV_ENABLE_GUI, 0, physicsClientId=client)
+    eye, target = view.eye, view.target
+    dx, dy, dz = (e - t for e, t in zip(eye, target))
+    distance = math.sqrt(dx * dx + dy * dy + dz * dz)
+    yaw = math.degrees(math.atan2(dy, dx)) + 90.0
+    pitch = -math.degrees(math.asin(dz / distance))
+    p.resetDebugVisualizerCamera(distance, yaw, pitch, target, physicsClientId=client)
+
+
 def configure(client: int, sim: SimParams) -> None:
     p.setGravity(0, 0, -9.81, physicsClientId=client)
     p.setTimeStep(sim.time_step, physicsClientId=client)
@@ -48,6 +59,7 @@ class PyBulletBackend:
         robot: RobotParams = RobotParams(),
         skill: SkillParams = SkillParams(),
         record_params: RecordParams = RecordParams(),
+        realtime: bool | None = None,
     ):
         self.scene = scene
         self.seed = seed
@@ -55,6 +67,9 @@ class PyBulletBackend:
         self.skill = skill
         self.client = connect(gui)
         configure(self.client, sim)
+        self.realtime = gui if realtime is None else realtime  # pace the simulation to the clock, to watch it
+        if gui:
+            show_overview(self.client, record_params)
         self.found: set[str] = set()
         self.last_path: list[tuple[float, float]] = []
         self.last_view_pixels = 0
@@ -95,6 +110,8 @@ class PyBulletBackend:
             if self._recorder is not None:
                 self._recorder.maybe_capture(self.sim_time_s)
         self._wall += time.perf_counter() - started
+        if self.realtime:
+            time.sleep(max(0.0, steps * dt - (time.perf_counter() - started)))
 
     # --- what skills use --------------------------------------------------------------------
 

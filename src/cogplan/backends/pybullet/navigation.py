@@ -73,7 +73,7 @@ def _line_free(grid: Grid, a: tuple[float, float], b: tuple[float, float]) -> bo
 
 
 def plan_path(grid: Grid, start: tuple[float, float], goal: tuple[float, float]) -> list[tuple[float, float]] | None:
-    """Waypoints from `start` to `goal` (both included) avoiding blocked cells, or None."""
+    """Waypoints from `start` to `goal` (or the free point nearest it) avoiding blocked cells, or None."""
     begin = nearest_free(grid, *start, max_radius=0.5)
     end = nearest_free(grid, *goal, max_radius=0.5)
     if begin is None or end is None:
@@ -106,7 +106,8 @@ def plan_path(grid: Grid, start: tuple[float, float], goal: tuple[float, float])
         cells.append(node)
         node = came[node]
     cells.reverse()
-    points = [start] + [grid.centre(*c) for c in cells[1:-1]] + [goal]
+    # A goal inside an obstacle's margin is replaced by the nearest free point, where the base can stand.
+    points = [start] + [grid.centre(*c) for c in cells[1:-1]] + [end]
     return shortcut(grid, points)
 
 

@@ -254,9 +254,17 @@ def navigate(bk: "PyBulletBackend", start: str, goal: str) -> Program:
     return True
 
 
+def _support_of(bk: "PyBulletBackend", item: ItemBody) -> FurnitureBody | None:
+    """The furniture the item really rests on or lies in now, whatever the plan says."""
+    for furn in bk.world.furniture.values():
+        if perception.rests_on(bk.world, item, furn) or perception.lies_in(bk.world, item, furn):
+            return furn
+    return None
+
+
 def pick(bk: "PyBulletBackend", name: str, surface_name: str) -> Program:
     item = _item(bk, name)
-    surface = _furniture(bk, surface_name)
+    surface = _support_of(bk, item) or _furniture(bk, surface_name)
     if perception.held_item(bk.world, bk.robot) is not None:
         raise SkillFailed("the hand is not empty")
     centre = p.getBasePositionAndOrientation(item.body, physicsClientId=bk.client)[0]
