@@ -106,3 +106,25 @@ def test_no_robot_action_is_unparseable_with_a_hint(kitchen, text):
     with pytest.raises(UnparseableCommand) as caught:
         parse_command(text, kitchen)
     assert "pick up" in caught.value.message
+
+
+def test_for_me_please_after_fetch_still_names_the_receiver(kitchen):
+    assert parse_command("fetch the red book for me please", kitchen).stages == ((Intent("bring", "red_book"),),)
+    assert parse_command("pick up the bowl for me please", kitchen).stages == ((Intent("pick", "bowl"),),)
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["robot: open the drawer", "would it be possible to open the drawer", "could you do me a favour and open the drawer"],
+)
+def test_more_ways_of_asking_politely(kitchen, text):
+    assert parse_command(text, kitchen).stages == ((Intent("open", "drawer"),),)
+
+
+def test_a_stage_repeating_the_one_before_is_dropped(kitchen):
+    assert parse_command("where is the ball? find it", kitchen).stages == ((Intent("find", "ball"),),)
+
+
+def test_them_after_coordinated_objects_means_all_of_them(kitchen):
+    parsed = parse_command("find the red book and the blue book and put them on the sofa", kitchen)
+    assert sorted(intent.obj for intent in parsed.stages[1]) == ["blue_book", "red_book"]

@@ -103,6 +103,7 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
     intents: list[Intent] = []
     for args in arguments:
         intents.extend(_intents_for(frame, args, context, records))
+    _mention_coordinated_objects(records, context)
     record = FrameRecord(
         verb=clause.verb_text,
         sense=f"{' '.join(clause.sense.words)} -> {frame}",
@@ -111,6 +112,13 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
         inherited_verb=clause.inherited_verb,
     )
     return intents, record, records
+
+
+def _mention_coordinated_objects(records: list[PhraseRecord], context: ClauseContext) -> None:
+    """ "the red book and the blue book" are one group for a later "them"."""
+    objects = tuple(dict.fromkeys(n for r in records if r.role == "object" for n in r.names))
+    if sum(r.role == "object" for r in records) > 1 and len(objects) > 1:
+        context.mentions.append(Mention(objects, True, "object"))
 
 
 def _nearby_noun(groups: Sequence[tuple[Word, ...]], index: int, context: ClauseContext) -> str | None:

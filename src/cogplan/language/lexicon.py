@@ -57,10 +57,12 @@ FILLER_PHRASES: tuple[tuple[str, ...], ...] = tuple(
         "i 'd like you to", "i need you to", "you need to", "you should", "you must", "i want to",
         "go ahead and", "try to", "make sure to", "be sure to", "let 's", "lets", "now", "just",
         "also", "quickly", "carefully", "gently", "slowly", "immediately", "right away", "again",
-        "for me please", "thank you", "thanks", "as well", "too", "now please", "if you can",
+        "thank you", "thanks", "as well", "too", "now please", "if you can",
         "if you could", "if possible", "yourself", "so", "well", "um", "uh", "hmm", "erm", "oh", "alright",
         "all right", "i guess", "i think", "maybe", "actually", "right now", "real quick", "at once",
-        "for me , please", "when you get a chance", "when you can", "dear", "buddy",
+        "when you get a chance", "when you can", "dear", "buddy",
+        "would it be possible to", "would it be possible for you to", "is it possible to",
+        "is it possible for you to", "do me a favour and", "do me a favor and",
     )
 )
 
@@ -81,7 +83,7 @@ SEQUENCE_PHRASES = {
     ("but", "first"): "first", ("first", "of", "all"): "first",
     ("start", "by"): "first", ("begin", "by"): "first", ("finish", "by"): "then", ("end", "by"): "then",
 }
-JOIN_WORDS = frozenset({"and", ",", ";", "plus", "but", "&"})
+JOIN_WORDS = frozenset({"and", ",", ";", ":", "plus", "but", "&"})
 SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
 # Words between "after"/"when" and the clause verb: "after you have picked up the cup".
 SUBORDINATE_SUBJECT = frozenset({"you", "you've", "'ve", "have", "are", "'re", "'ve", "'re", "finish", "done", "finished", "been"})

@@ -102,8 +102,8 @@ def parse_command(
         intents = list(dict.fromkeys(intents))
         if clause.sense.frame in ("go", "come") and len(intents) > 1:
             stages.extend((intent,) for intent in intents)  # "go to the kitchen and the living room": one after the other
-        elif intents:
-            stages.append(tuple(intents))
+        elif intents and (not stages or set(stages[-1]) != set(intents)):
+            stages.append(tuple(intents))  # a stage repeating the one before adds nothing: "where is the ball? find it"
     tokens = tuple(
         TokenRecord(w.text, w.lemma, w.pos, w.dep, w.i in command.fillers) for w in command.words
     )
