@@ -136,3 +136,10 @@ def test_a_phrase_without_a_noun_borrows_the_one_named_nearby(kitchen, text, obj
 def test_a_colour_alone_with_no_noun_nearby_is_still_ambiguous(kitchen):
     with pytest.raises(AmbiguousReference):
         parse_command("grab the red thing", kitchen)
+
+
+def test_a_door_alone_is_an_openable_container_named_in_the_command(kitchen):
+    assert objects_of("take the apple out of the fridge, then shut the door", kitchen) == ["apple", "fridge"]
+    with pytest.raises(AmbiguousReference) as caught:
+        parse_command("shut the door", kitchen)
+    assert set(caught.value.candidates) == {"fridge", "drawer"}

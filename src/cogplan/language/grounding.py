@@ -21,6 +21,7 @@ from cogplan.language.lexicon import (
     COLOURS,
     DETERMINERS,
     HERE_WORDS,
+    OPENING_PARTS,
     PARTICLES,
     PART_NOUNS,
     PLACE_PRONOUNS,
@@ -247,7 +248,23 @@ def _find_head(main: list[Word], context: GroundingContext) -> _Head | None:
         whole = _find_whole_head(main[:-1], context)
         if whole is not None:
             return _Head(whole.tiers, whole.noun, f"{whole.why} ('{main[-1].text}' is part of it)", whole.start, whole.plural)
+    if head is None and main[-1].lower in OPENING_PARTS:
+        return _opening_part_head(main, context)
     return head
+
+
+def _opening_part_head(main: list[Word], context: GroundingContext) -> _Head | None:
+    """ "the door" alone: an openable container, one named elsewhere in the command first."""
+    openable = tuple(o.name for o in context.scene.objects.values() if o.properties.get("openable"))
+    if not openable:
+        return None
+    mentioned = {n for m in context.mentions for n in m.names}
+    mentioned.update(n for names in context.command.name_spans.values() for n in names)
+    first = tuple(n for n in openable if n in mentioned)
+    rest = tuple(n for n in openable if n not in first)
+    tiers = (first, rest) if first and rest else (openable,)
+    why = f"'{main[-1].text}' is part of an openable container" + (f", {', '.join(first)} named in the command" if first else "")
+    return _Head(tiers, "door", why, len(main) - 1, main[-1].lower == "doors")
 
 
 def _find_whole_head(main: list[Word], context: GroundingContext) -> _Head | None:

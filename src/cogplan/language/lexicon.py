@@ -128,6 +128,8 @@ PHRASE_STARTS = frozenset({"there", "here", "to", "into", "onto", "on", "in", "b
 
 # Parts named for the whole: "the fridge door" is the fridge.
 PART_NOUNS = frozenset({"door", "doors", "handle", "lid", "top", "surface"})
+# Parts only openable things have: "shut the door" alone means an openable container.
+OPENING_PARTS = frozenset({"door", "doors", "lid"})
 # A destination preposition left without its object means the place last mentioned: "put it inside".
 BARE_DESTINATION_WORDS = frozenset({"there", "here", "inside", "in", "into", "on", "onto"})
 
