@@ -143,3 +143,16 @@ def test_a_door_alone_is_an_openable_container_named_in_the_command(kitchen):
     with pytest.raises(AmbiguousReference) as caught:
         parse_command("shut the door", kitchen)
     assert set(caught.value.candidates) == {"fridge", "drawer"}
+
+
+@pytest.mark.parametrize(
+    "text, obj",
+    [("pick up the cup that is red", "red_cup"), ("grab the cup which is blue", "blue_cup"), ("take the book that's red", "red_book")],
+)
+def test_a_colour_in_a_relative_clause_narrows_like_an_adjective(kitchen, text, obj):
+    assert objects_of(text, kitchen) == [obj]
+
+
+@pytest.mark.parametrize("text, obj", [("search the kitchen for the spoon", "spoon"), ("look in the fridge for the apple", "apple")])
+def test_what_is_searched_for_follows_for(kitchen, text, obj):
+    assert parse_command(text, kitchen).stages == ((Intent("find", obj),),)

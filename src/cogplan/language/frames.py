@@ -146,6 +146,10 @@ def _read_group(words: list[Word], frame: str, verb_word: str, context: ClauseCo
     words = _without_instrument(words)
     if frame in ("go", "come"):
         return _read_destination_only(words, frame, context)
+    if frame == "find":
+        sought = next((k for k, w in enumerate(words) if w.lower == "for" and k > 0), None)
+        if sought is not None:  # "search the kitchen for the spoon": what is sought follows "for"
+            words = words[sought + 1 :]
     if frame in ("clean", "find", "open", "close"):
         return _Arguments(_ground(words, frame, context), None, None, recipient)
     if words and preposition_at(words, 0, TARGET_PREPOSITIONS):

@@ -165,6 +165,10 @@ def _split_relations(body: list[Word]) -> tuple[list[Word], list[tuple[str, list
     k = 0
     while k < len(rest):
         found = preposition_at(rest, k, RELATION_PREPOSITIONS)
+        if found is None and not relations and rest[k].lower in COLOURS:
+            main.insert(0, rest[k])  # "the cup that is red" is "the red cup"
+            k += 1
+            continue
         if found is None:
             if preposition_at(rest, k, TARGET_PREPOSITIONS) and rest[k].lower not in RELATIVE_WORDS:
                 return main, relations, f"cannot read '{phrase_text(rest[k:])}' as where the object is"

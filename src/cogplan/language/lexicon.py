@@ -34,7 +34,7 @@ VERB_SENSES: tuple[VerbSense, ...] = tuple(
     + _senses("come", "come", "come back", "come over")
     + _senses("clean", "clean", "clean up", "wipe", "wipe down", "wipe off", "scrub", "wash",
               "dust", "mop", "polish", "sanitize", "sanitise", "disinfect")
-    + _senses("find", "find", "look for", "look around for", "search for", "search", "locate",
+    + _senses("find", "find", "look for", "look around for", "look", "search for", "search", "locate", "check",
               "spot", "seek", "track down", "hunt for", "where is", "where are", "where 's",
               "find out where")
     + _senses("open", "open", "open up")
