@@ -9,7 +9,7 @@ from pathlib import Path
 import pybullet as p
 
 from cogplan.backends.pybullet import perception
-from cogplan.backends.pybullet.motion import SkillFailed, attach
+from cogplan.backends.pybullet.motion import attach
 from cogplan.backends.pybullet.navigation import Grid, build_grid
 from cogplan.backends.pybullet.params import Pose2D, RecordParams, RobotParams, SimParams, SkillParams
 from cogplan.backends.pybullet.quiet import stdout_to_stderr
@@ -17,12 +17,23 @@ from cogplan.backends.pybullet.recording import Recorder
 from cogplan.backends.pybullet.robot import Robot
 from cogplan.backends.pybullet.skills import GeneratorSkill, program_for, recover
 from cogplan.backends.pybullet.world import ItemBody, World, build_world
+from cogplan.errors import BackendUnavailable
 from cogplan.world import GroundAction, Scene, WorldState
 
 
 def connect(gui: bool) -> int:
+    """A new physics client: a window with `gui`, headless otherwise."""
     with stdout_to_stderr():
-        return p.connect(p.GUI if gui else p.DIRECT)
+        try:
+            client = p.connect(p.GUI if gui else p.DIRECT)
+        except p.error as exc:
+            client, reason = -1, str(exc)
+        else:
+            reason = "no client was created"
+    if client < 0:
+        hint = " Is there a display? Run without --gui to simulate headless." if gui else ""
+        raise BackendUnavailable(f"PyBullet cannot start a physics client ({reason}).{hint}")
+    return client
 
 
 def show_overview(client: int, view: RecordParams) -> None:
@@ -78,9 +89,13 @@ class PyBulletBackend:
         self._wall = 0.0
         self._grasp: tuple[int, str] | None = None  # constraint id, item held by it
         self._handle: int | None = None
-        with stdout_to_stderr():
-            self.world: World = build_world(self.client, scene, seed)
-            self.robot = Robot(self.client, robot, self._start_pose())
+        try:
+            with stdout_to_stderr():
+                self.world: World = build_world(self.client, scene, seed)
+                self.robot = Robot(self.client, robot, self._start_pose())
+        except Exception:
+            p.disconnect(physicsClientId=self.client)
+            raise
         self._recorder = Recorder(self.client, record, record_params) if record else None
         self.advance(sim.settle_steps)
 

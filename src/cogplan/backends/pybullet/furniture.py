@@ -34,7 +34,6 @@ class Shape:
     interior: Box | None = None  # in the frame of `interior_link` (-1 base, 0 the moving link)
     interior_link: int = -1
     handle: tuple[float, float, float] | None = None  # grasp point on the moving link, its frame
-    travel: float = 0.0  # how far the joint opens (m or rad)
 
 
 def _box(center, size, rgba) -> BoxPart:
@@ -103,7 +102,7 @@ def fridge(name: str, depth: float, width: float, height: float, shelf: float = 
     door = MovingLink("revolute", (depth / 2 + 0.004, -width / 2, 0.0), (0, 0, -1), (0.0, 1.75), door_parts, mass=3.0)
     inner = Box((-depth / 2 + WALL, -width / 2 + WALL, shelf), (depth / 2, width / 2 - WALL, height - WALL))
     handle = (door_t + handle_out - 0.01, handle_y, handle_z + 0.02)  # 3 cm below the knob's top
-    return Shape(FurnitureModel(name, parts, door), top=height, interior=inner, handle=handle, travel=1.75)
+    return Shape(FurnitureModel(name, parts, door), top=height, interior=inner, handle=handle)
 
 
 def drawer_cabinet(name: str, depth: float, width: float, height: float, travel: float = 0.38) -> Shape:
@@ -138,7 +137,7 @@ def drawer_cabinet(name: str, depth: float, width: float, height: float, travel:
     slide = MovingLink("prismatic", origin, (1, 0, 0), (0.0, travel), box_parts, mass=1.5)
     inner = Box((-bd / 2 + t, -bw / 2 + t, t), (bd / 2 - t, bw / 2 - t, box_h + 0.03))
     handle = (bd / 2 + 0.02 + 0.05, 0.0, front_h * 0.45 + 0.05)  # 3 cm below the knob's top
-    return Shape(FurnitureModel(name, parts, slide), top=height, interior=inner, interior_link=0, handle=handle, travel=travel)
+    return Shape(FurnitureModel(name, parts, slide), top=height, interior=inner, interior_link=0, handle=handle)
 
 
 BUILDERS = {

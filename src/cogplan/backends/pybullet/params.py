@@ -14,12 +14,6 @@ class Pose2D(NamedTuple):
     yaw: float
 
 
-class Vec3(NamedTuple):
-    x: float
-    y: float
-    z: float
-
-
 @dataclass(frozen=True)
 class SimParams:
     time_step: float = 1.0 / 240.0

@@ -16,7 +16,6 @@ from cogplan.backends.base import SkillStatus
 from cogplan.backends.pybullet import articulated, perception
 from cogplan.backends.pybullet.motion import (
     SkillFailed,
-    attach,
     go_to,
     move_hand,
     move_joints,
@@ -112,7 +111,7 @@ def _hold_offset(bk: "PyBulletBackend", item: ItemBody) -> float:
 
 
 def _approach(
-    bk: "PyBulletBackend", furn: FurnitureBody, target_xy, what: str, reach=None, height: float | None = None
+    bk: "PyBulletBackend", furn: FurnitureBody, target_xy, reach: float | None = None, height: float | None = None
 ) -> Generator[str, None, None]:
     """Drive to a stance in front of `furn` for work at `target_xy`; closer when the hand must go high."""
     if reach is None and height is not None and height - bk.robot.params.mount_height > 0.45:
@@ -269,7 +268,7 @@ def pick(bk: "PyBulletBackend", name: str, surface_name: str) -> Program:
         raise SkillFailed("the hand is not empty")
     centre = p.getBasePositionAndOrientation(item.body, physicsClientId=bk.client)[0]
     top = p.getAABB(item.body, physicsClientId=bk.client)[1][2]
-    yield from _approach(bk, surface, centre[:2], name, height=top + bk.skill.pregrasp_height)
+    yield from _approach(bk, surface, centre[:2], height=top + bk.skill.pregrasp_height)
     yield from _grasp(bk, item, name)
     yield from _lift_and_check(bk, item, name)
     return True
@@ -285,7 +284,7 @@ def place(bk: "PyBulletBackend", name: str, surface_name: str) -> Program:
     item = _held(bk, name)
     surface = _furniture(bk, surface_name)
     spot = _free_spot(bk, surface, item)
-    yield from _approach(bk, surface, spot[:2], name, height=spot[2] + _hold_offset(bk, item) + 0.08)
+    yield from _approach(bk, surface, spot[:2], height=spot[2] + _hold_offset(bk, item) + 0.08)
     yield from _release_at(bk, item, spot, name)
     if perception.item_held(bk.world, bk.robot, item):
         raise SkillFailed(f"the {name} stuck to the gripper")
@@ -298,7 +297,7 @@ def put_in(bk: "PyBulletBackend", name: str, container_name: str) -> Program:
     item = _held(bk, name)
     container = _furniture(bk, container_name)
     _require_open(bk, container)
-    yield from _approach(bk, container, _free_spot_in(bk, container, item)[:2], name)
+    yield from _approach(bk, container, _free_spot_in(bk, container, item)[:2])
     yield from _release_at(bk, item, _free_spot_in(bk, container, item), name)  # a drawer may have moved
     if not perception.lies_in(bk.world, item, container):
         raise SkillFailed(f"the {name} did not end up in the {container_name}")
@@ -329,7 +328,7 @@ def clean(bk: "PyBulletBackend", surface_name: str, tool_name: str) -> Program:
     marks = list(bk.world.marks.get(surface_name, []))
     if marks:
         centre = surface.to_world((surface.depth / 2 - 0.15, 0.0, 0.0))
-        yield from _approach(bk, surface, centre[:2], surface_name, reach=0.4)
+        yield from _approach(bk, surface, centre[:2], reach=0.4)
     offset = _hold_offset(bk, sponge)
     orn = bk.robot.hand_pose()[1]
     orn = top_down(p.getEulerFromQuaternion(orn)[2])
@@ -363,7 +362,7 @@ def find(bk: "PyBulletBackend", name: str, support_name: str) -> Program:
     else:
         pos, orn, box = interior_box_world(bk.client, support)
         target = local_to_world(pos, orn, tuple((a + b) / 2 for a, b in zip(box.lo, box.hi)))
-    yield from _approach(bk, support, target[:2], support_name, reach=0.7)
+    yield from _approach(bk, support, target[:2], reach=0.7)
     # Swing the arm aside so that the hand is not in the mast camera's view.
     home = bk.robot.params.home
     yield from move_joints(bk, (bk.robot.params.look_aside,) + tuple(home[1:]), f"looking at the {support_name}")

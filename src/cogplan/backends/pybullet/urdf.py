@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import NamedTuple
 
@@ -35,7 +35,6 @@ class FurnitureModel:
     name: str
     base_parts: tuple[BoxPart, ...]
     moving: MovingLink | None = None
-    notes: dict = field(default_factory=dict, compare=False)
 
 
 def _fmt(values) -> str:

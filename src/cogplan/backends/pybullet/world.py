@@ -112,16 +112,16 @@ def _item_extents(props: Mapping[str, Any]) -> tuple[float, float, float]:
     return tuple(size)
 
 
-def _furniture_frame(props: Mapping[str, Any]) -> tuple[float, float, float, float, float]:
+def _furniture_frame(props: Mapping[str, Any]) -> tuple[float, float, float, float]:
     """Yaw facing the approach point, and the size as depth, width, height."""
     cx, cy = props["position"]
     ax, ay = props.get("approach", (cx + 1.0, cy))
     sx, sy, sz = props["size"]
     if abs(ax - cx) >= abs(ay - cy):
         yaw = 0.0 if ax >= cx else math.pi
-        return yaw, sx, sy, sz, 0.0
+        return yaw, sx, sy, sz
     yaw = math.pi / 2 if ay >= cy else -math.pi / 2
-    return yaw, sy, sx, sz, 0.0
+    return yaw, sy, sx, sz
 
 
 def _static_box(client: int, center, size, rgba, collide: bool = True) -> int:
@@ -158,7 +158,7 @@ def _build_walls(client: int, layout: Mapping[str, Any], rooms) -> list[int]:
 
 def _build_furniture(client: int, name: str, obj, folder: Path) -> FurnitureBody:
     props = obj.properties
-    yaw, depth, width, height, _ = _furniture_frame(props)
+    yaw, depth, width, height = _furniture_frame(props)
     model = props.get("model") or shapes.default_model(obj.type, bool(props.get("openable")), height, obj.noun)
     shape = shapes.BUILDERS[model](name, depth, width, height)
     path = write_urdf(shape.model, folder)
