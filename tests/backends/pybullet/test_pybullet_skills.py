@@ -272,3 +272,13 @@ def test_pick_follows_the_cup_to_another_surface(backend, succeed):
     assert all(n > 0 for n in finger_contacts(backend, "red_cup"))
     pose = backend.robot.base_pose()
     assert pose.y < 2.2  # it went to the table, not to the counter
+
+
+def test_find_inside_sees_the_spoon_only_once_the_drawer_is_open(backend, succeed, run_skill):
+    shut = run_skill(backend, "find-inside", "spoon", "drawer", "kitchen")
+    assert shut.step() is SkillStatus.FAILED
+    assert Atom("found", ("spoon",)) not in backend.perceive_state()
+    succeed(backend, "open", "drawer", "kitchen")
+    succeed(backend, "find-inside", "spoon", "drawer", "kitchen")
+    assert backend.last_view_pixels >= backend.skill.found_min_pixels
+    assert Atom("found", ("spoon",)) in backend.perceive_state()
