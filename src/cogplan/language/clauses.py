@@ -4,7 +4,8 @@ A clause starts where a known verb phrase stands at the start of a segment (afte
 sequence word), whatever tag the model gave it: the small model reads "Clean the counter" as an
 adjective. A segment without a verb continues the previous clause after "and" or a comma (more
 objects, or a gapped verb: "... and the blue cup on the counter"), and repeats its verb after
-"then". "after X"/"before X"/"but first X" move clauses into the order they must happen in.
+"then". "after X"/"before X"/"but first X"/"X first" move clauses into the order they must
+happen in. A bare "go" before another verb ("go get the ball", "go and find it") is part of it.
 """
 
 from __future__ import annotations

@@ -5,7 +5,9 @@ longest scene name ending the phrase ("kitchen table") or else a noun, through t
 ("mug" -> cup). Candidates come in tiers: objects the head names exactly, then objects whose noun
 it is, so "the table" is the table but "the table in the living room" is the coffee table.
 Colours, room modifiers and relations ("on the table", "from the fridge", "in the kitchen")
-filter a tier against the world state; the first tier left non-empty wins.
+filter a tier against the world state; the first tier left non-empty wins. A phrase with no
+noun of its own ("the blue one", "the red" in "the red and the blue cup") borrows the noun named
+nearby, and "the door" alone is an openable container.
 """
 
 from __future__ import annotations
