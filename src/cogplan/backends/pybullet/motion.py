@@ -43,8 +43,14 @@ def _ticks_for(bk: "PyBulletBackend", seconds: float) -> int:
 def drive(bk: "PyBulletBackend", goal: Pose2D, feedback: str) -> Ticks:
     """Drive the base straight to `goal` (turning on the way) at the base's speed limits."""
     robot = bk.robot
+    now = robot.commanded
+    seconds = (
+        math.hypot(goal.x - now.x, goal.y - now.y) / robot.params.drive_speed
+        + abs(wrap_angle(goal.yaw - now.yaw)) / robot.params.turn_speed
+        + bk.skill.move_timeout_s
+    )
     robot.drive_to(goal)
-    for _ in range(_ticks_for(bk, bk.skill.move_timeout_s + 20.0)):
+    for _ in range(_ticks_for(bk, seconds)):
         yield from tick(bk, feedback)
         if robot.base_arrived(0.03):
             return

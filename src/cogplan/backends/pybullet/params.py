@@ -51,7 +51,7 @@ class SkillParams:
     lift_height: float = 0.15
     place_clearance: float = 0.012  # object bottom above the support when released
     position_tolerance: float = 0.012
-    move_timeout_s: float = 6.0
+    move_timeout_s: float = 6.0  # seconds a base move may take beyond its time at full speed
     min_lift: float = 0.06  # the object must rise this much with the hand
     found_min_pixels: int = 12
     wipe_height: float = 0.004  # sponge bottom above the surface while wiping

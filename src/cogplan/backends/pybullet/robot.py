@@ -101,6 +101,7 @@ class Robot:
         self.goal = goal
 
     def base_arrived(self, tolerance: float = 0.01) -> bool:
+        """The held pose has reached the goal and the physical base is within `tolerance` of it."""
         g, c = self.goal, self.commanded
         return math.hypot(g.x - c.x, g.y - c.y) < 1e-6 and abs(wrap_angle(g.yaw - c.yaw)) < 1e-6 and (
             math.hypot(*(np.subtract(self.base_pose()[:2], g[:2]))) < tolerance
@@ -120,8 +121,8 @@ class Robot:
             x, y = c.x + dx / dist * step, c.y + dy / dist * step
         dyaw = wrap_angle(g.yaw - c.yaw)
         turn = self.params.turn_speed * dt
-        yaw = g.yaw if abs(dyaw) <= turn else c.yaw + math.copysign(turn, dyaw)
-        self.commanded = Pose2D(x, y, wrap_angle(yaw) if (x, y, yaw) != tuple(g) else g.yaw)
+        yaw = g.yaw if abs(dyaw) <= turn else wrap_angle(c.yaw + math.copysign(turn, dyaw))
+        self.commanded = Pose2D(x, y, yaw)
         position, orientation = self._mount(self.commanded)
         p.changeConstraint(self.constraint, position, orientation, maxForce=20000, physicsClientId=self.client)
         self._place_base_visual(self.commanded)
