@@ -5,6 +5,7 @@ from __future__ import annotations
 import multiprocessing
 import os
 import signal
+import tempfile
 import time
 from dataclasses import dataclass
 from typing import Sequence
@@ -209,6 +210,10 @@ def _child_solve(problem: Problem, planner: str, timeout: float, sender) -> None
     os.setpgid(0, 0)
     devnull = os.open(os.devnull, os.O_WRONLY)
     os.dup2(devnull, 1)  # engines print progress; the parent's stdout may be JSON
+    # Engines write scratch files (Fast Downward's output.sas) into the working directory:
+    # a folder of its own keeps two runs from overwriting each other's.
+    scratch = tempfile.TemporaryDirectory(prefix="cogplan-plan-")
+    os.chdir(scratch.name)
     try:
         with OneshotPlanner(name=planner) as engine:
             engine.error_on_failed_checks = False
@@ -225,6 +230,7 @@ def _child_solve(problem: Problem, planner: str, timeout: float, sender) -> None
         sender.send(("INTERNAL_ERROR", [], f"{type(exc).__name__}: {exc}"))
     finally:
         sender.close()
+        scratch.cleanup()
 
 
 def _kill_group(child) -> None:
