@@ -189,7 +189,8 @@ def _solve_in_child(problem: Problem, planner: str, timeout: float) -> tuple[str
     """Run the engine in a forked process group, so a time limit holds even for engines that ignore it."""
     context = multiprocessing.get_context("fork")
     receiver, sender = context.Pipe(duplex=False)
-    child = context.Process(target=_child_solve, args=(problem, planner, timeout, sender), daemon=True)
+    scratch = tempfile.TemporaryDirectory(prefix="cogplan-plan-")
+    child = context.Process(target=_child_solve, args=(problem, planner, timeout, scratch.name, sender), daemon=True)
     child.start()
     sender.close()
     try:
@@ -204,16 +205,16 @@ def _solve_in_child(problem: Problem, planner: str, timeout: float) -> tuple[str
     finally:
         _kill_group(child)
         receiver.close()
+        scratch.cleanup()
 
 
-def _child_solve(problem: Problem, planner: str, timeout: float, sender) -> None:
+def _child_solve(problem: Problem, planner: str, timeout: float, scratch: str, sender) -> None:
     os.setpgid(0, 0)
     devnull = os.open(os.devnull, os.O_WRONLY)
     os.dup2(devnull, 1)  # engines print progress; the parent's stdout may be JSON
     # Engines write scratch files (Fast Downward's output.sas) into the working directory:
     # a folder of its own keeps two runs from overwriting each other's.
-    scratch = tempfile.TemporaryDirectory(prefix="cogplan-plan-")
-    os.chdir(scratch.name)
+    os.chdir(scratch)
     try:
         with OneshotPlanner(name=planner) as engine:
             engine.error_on_failed_checks = False
@@ -230,7 +231,6 @@ def _child_solve(problem: Problem, planner: str, timeout: float, sender) -> None
         sender.send(("INTERNAL_ERROR", [], f"{type(exc).__name__}: {exc}"))
     finally:
         sender.close()
-        scratch.cleanup()
 
 
 def _kill_group(child) -> None:
