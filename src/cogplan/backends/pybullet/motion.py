@@ -14,7 +14,7 @@ import pybullet as p
 
 from cogplan.backends.pybullet.navigation import nearest_free, plan_path
 from cogplan.backends.pybullet.params import Pose2D
-from cogplan.backends.pybullet.robot import HAND_LINK, wrap_angle
+from cogplan.backends.pybullet.robot import FINGERS, HAND_LINK, wrap_angle
 
 if TYPE_CHECKING:
     from cogplan.backends.pybullet.backend import PyBulletBackend
@@ -165,6 +165,32 @@ def set_fingers(bk: "PyBulletBackend", width: float, feedback: str) -> Ticks:
         if abs(gap - last) < 5e-4:
             return
         last = gap
+
+
+def let_go(bk: "PyBulletBackend", body: int, feedback: str) -> Ticks:
+    """Open the fingers fully off the item `body`, which the hand no longer holds by constraint.
+
+    A squeezed thin box can jam between the finger pads in the simulation where a real gripper
+    would let it fall: the pads lose their friction while they open, and if the item still
+    touches both, the fingers stop colliding with it until the hand has risen clear of it.
+    """
+    robot = bk.robot
+    robot.set_pad_friction(0.0)
+    try:
+        yield from set_fingers(bk, robot.params.finger_open, feedback)
+    finally:
+        robot.set_pad_friction(robot.params.pad_friction)
+    if not all(robot.fingers_touching(body)):
+        return
+    c = bk.client
+    for finger in FINGERS:
+        p.setCollisionFilterPair(robot.body, body, finger, -1, 0, physicsClientId=c)
+    try:
+        hand, orn = robot.hand_pose()
+        yield from move_hand(bk, (hand[0], hand[1], hand[2] + 0.06), orn, feedback, tolerance=0.03)
+    finally:
+        for finger in FINGERS:
+            p.setCollisionFilterPair(robot.body, body, finger, -1, 1, physicsClientId=c)
 
 
 def attach(bk: "PyBulletBackend", body: int, link: int = -1, joint=p.JOINT_FIXED) -> int:

@@ -18,7 +18,7 @@ class Pose2D(NamedTuple):
 class SimParams:
     time_step: float = 1.0 / 240.0
     steps_per_tick: int = 24  # physics steps one `Skill.step()` advances
-    solver_iterations: int = 30
+    solver_iterations: int = 15
     settle_steps: int = 120  # steps the world runs after being built, so items come to rest
 
 
@@ -34,7 +34,8 @@ class RobotParams:
     reach: float = 0.5  # Panda base to grasp point, horizontally, when it can choose
     max_reach: float = 0.78
     arm_force: float = 240.0
-    finger_force: float = 60.0
+    finger_force: float = 40.0  # newtons each finger squeezes with
+    pad_friction: float = 1.5
     finger_open: float = 0.04
     home: tuple[float, ...] = (0.0, -0.849, 0.0, -2.132, 0.0, 1.283, 0.785)  # hand 0.25 m ahead, 1.2 m up
     # The camera sits on a mast at the base's front right corner; the arm swings left to clear its view.

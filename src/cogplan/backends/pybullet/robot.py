@@ -52,7 +52,8 @@ class Robot:
             p.resetJointState(self.body, joint, q, physicsClientId=client)
         for joint in FINGERS:
             p.resetJointState(self.body, joint, params.finger_open, physicsClientId=client)
-            p.changeDynamics(self.body, joint, lateralFriction=1.5, spinningFriction=0.01, physicsClientId=client)
+            p.changeDynamics(self.body, joint, spinningFriction=0.01, physicsClientId=client)
+        self.set_pad_friction(params.pad_friction)
         self.arm_target = tuple(params.home)
         self.finger_target = params.finger_open
         self._apply_arm()
@@ -182,6 +183,10 @@ class Robot:
         """Open to `width` per finger (0 closes them)."""
         self.finger_target = width
         self._apply_fingers()
+
+    def set_pad_friction(self, friction: float) -> None:
+        for joint in FINGERS:
+            p.changeDynamics(self.body, joint, lateralFriction=friction, physicsClientId=self.client)
 
     def finger_gap(self) -> float:
         return sum(s[0] for s in p.getJointStates(self.body, FINGERS, physicsClientId=self.client))

@@ -17,6 +17,7 @@ from cogplan.backends.pybullet import articulated, perception
 from cogplan.backends.pybullet.motion import (
     SkillFailed,
     go_to,
+    let_go,
     move_hand,
     move_joints,
     set_fingers,
@@ -169,7 +170,7 @@ def _release_at(bk: "PyBulletBackend", item: ItemBody, spot, label: str) -> Gene
     yield from move_hand(bk, (x, y, z + offset + 0.08), orn, f"moving the {label} over its place")
     yield from move_hand(bk, (x, y, z + offset + params.place_clearance), orn, f"lowering the {label}", speed=0.15)
     bk.release()
-    yield from set_fingers(bk, bk.robot.params.finger_open, f"letting go of the {label}")
+    yield from let_go(bk, item.body, f"letting go of the {label}")
     yield from wait(bk, 0.2, f"letting go of the {label}")
     hand, _ = bk.robot.hand_pose()
     yield from move_hand(bk, (hand[0], hand[1], hand[2] + 0.12), orn, "withdrawing the hand", tolerance=0.03)
