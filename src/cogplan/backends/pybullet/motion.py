@@ -74,19 +74,44 @@ def follow_path(bk: "PyBulletBackend", points: Iterable[tuple[float, float]], fi
         yield from drive(bk, Pose2D(pose.x, pose.y, final_yaw), feedback)
 
 
-def go_to(bk: "PyBulletBackend", x: float, y: float, yaw: float | None, feedback: str) -> Ticks:
-    """Plan a collision-free path on the floor grid and follow it, arm tucked."""
+def go_to(
+    bk: "PyBulletBackend", x: float, y: float, yaw: float | None, feedback: str, stop_short: float = 0.0
+) -> Ticks:
+    """Plan a collision-free path on the floor grid and follow it, arm tucked.
+
+    With `stop_short` the base stops that far before (x, y) on its path, facing it, as one
+    stops in front of a person rather than on their toes.
+    """
     yield from tuck(bk, feedback)
     start = bk.robot.commanded
-    if math.hypot(x - start.x, y - start.y) < 0.02:
+    if math.hypot(x - start.x, y - start.y) < 0.02 + stop_short:
         if yaw is not None:
             yield from drive(bk, Pose2D(start.x, start.y, yaw), feedback)
         return
     path = plan_path(bk.grid(), (start.x, start.y), (x, y))
     if path is None:
         raise SkillFailed(f"{feedback}: no collision-free path to ({x:.2f}, {y:.2f})")
+    if stop_short > 0.0:
+        path = _shorten(path, stop_short)
+        end = path[-1]
+        yaw = math.atan2(y - end[1], x - end[0])
     bk.last_path = path
     yield from follow_path(bk, path, yaw, feedback)
+
+
+def _shorten(path: list[tuple[float, float]], by: float) -> list[tuple[float, float]]:
+    """The path without its last `by` metres."""
+    points = list(path)
+    while len(points) > 1 and by > 0.0:
+        (ax, ay), (bx, by_) = points[-2], points[-1]
+        length = math.hypot(bx - ax, by_ - ay)
+        if length > by:
+            t = (length - by) / length
+            points[-1] = (ax + (bx - ax) * t, ay + (by_ - ay) * t)
+            return points
+        by -= length
+        points.pop()
+    return points
 
 
 def stance_for(bk: "PyBulletBackend", furn, target_xy, reach: float | None = None) -> Pose2D:

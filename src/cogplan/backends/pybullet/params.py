@@ -60,6 +60,7 @@ class SkillParams:
     drawer_open_at: float = 0.25  # metres of slide counted as open
     door_open_at: float = 1.0  # radians of swing counted as open
     door_speed: float = 0.35  # rad/s the base walks a door round its hinge
+    hand_over_distance: float = 0.6  # the base stops this far from the user (robot-at user: within 0.8)
 
 
 @dataclass(frozen=True)

@@ -70,6 +70,7 @@ class Robot:
             halfExtents=[half, [0.015, 0.015, mast / 2], [0.03, 0.05, 0.025]],
             rgbaColors=[(0.25, 0.27, 0.32, 1), (0.5, 0.5, 0.5, 1), (0.1, 0.1, 0.1, 1)],
             visualFramePositions=[[0, 0, 0], [ahead - 0.04, left, half[2] + mast / 2], [ahead, left, half[2] + mast]],
+            visualFrameOrientations=[[0, 0, 0, 1]] * 3,
             physicsClientId=client,
         )
         # Visual only: the base's footprint is kept off obstacles by the path planner, not by contacts.

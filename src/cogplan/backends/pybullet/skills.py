@@ -382,8 +382,12 @@ def hand_over(bk: "PyBulletBackend", name: str) -> Program:
     if "user" not in bk.world.waypoints:
         raise SkillFailed("the scene has no user to hand things to")
     x, y = bk.world.waypoints["user"]
-    yield from go_to(bk, x, y, None, f"bringing the {name} to the user")
-    yield from wait(bk, 0.2, "arriving")
+    yield from go_to(bk, x, y, None, f"bringing the {name} to the user", stop_short=bk.skill.hand_over_distance)
+    hand, orn = bk.robot.hand_pose()
+    yaw = bk.robot.commanded.yaw
+    out = (hand[0] + math.cos(yaw) * 0.2, hand[1] + math.sin(yaw) * 0.2, hand[2] - 0.1)
+    yield from move_hand(bk, out, orn, f"holding the {name} out to the user", tolerance=0.03)
+    yield from wait(bk, 0.2, f"holding the {name} out to the user")
     if perception.robot_location(bk.world, bk.robot) != "user":
         raise SkillFailed("the base did not reach the user")
     if not perception.item_held(bk.world, bk.robot, item):

@@ -243,6 +243,20 @@ def _build_marks(client: int, furn: FurnitureBody) -> list[int]:
     return [p.createMultiBody(0, -1, visual, list(pos), physicsClientId=client) for pos in mark_positions(furn)]
 
 
+def _build_person(client: int, at: tuple[float, float]) -> int:
+    """A stand-in for the operator, to be seen only: the robot keeps its distance by itself."""
+    visual = p.createVisualShapeArray(
+        shapeTypes=[p.GEOM_CYLINDER, p.GEOM_SPHERE],
+        radii=[0.18, 0.12],
+        lengths=[1.45, 0.0],
+        rgbaColors=[(0.25, 0.45, 0.35, 1), (0.9, 0.75, 0.6, 1)],
+        visualFramePositions=[[0, 0, 0.725], [0, 0, 1.6]],
+        visualFrameOrientations=[[0, 0, 0, 1], [0, 0, 0, 1]],
+        physicsClientId=client,
+    )
+    return p.createMultiBody(0, -1, visual, [at[0], at[1], 0.0], physicsClientId=client)
+
+
 def build_world(client: int, scene: Scene, seed: int) -> World:
     """Create every body of `scene` in `client`; `seed` jitters item start poses by a few millimetres."""
     rng = np.random.default_rng(seed)
@@ -284,6 +298,8 @@ def build_world(client: int, scene: Scene, seed: int) -> World:
         position = _start_position(client, world, support, relation, at, half)
         world.items[obj.name] = _build_item(client, obj.name, props, position, float(rng.uniform(-0.02, 0.02)))
 
+    if "user" in waypoints:
+        _build_person(client, waypoints["user"])
     for furn in furniture.values():
         dirty = furn.kind == "surface" and scene.objects[furn.name].properties.get("dirt", False)
         if dirty and not any(a.predicate == "clean" and a.args == (furn.name,) for a in scene.initial_state):
