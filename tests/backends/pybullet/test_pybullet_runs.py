@@ -14,7 +14,7 @@ pytestmark = pytest.mark.pybullet
 
 def final_poses(backend):
     c = backend.client
-    poses = {name: p.getBasePositionAndOrientation(item.body, physicsClientId=c) for name, item in backend.world.items.items()}
+    poses = {n: p.getBasePositionAndOrientation(i.body, physicsClientId=c) for n, i in backend.world.items.items()}
     poses["robot"] = p.getBasePositionAndOrientation(backend.robot.body, physicsClientId=c)
     return {name: np.concatenate([pos, orn]) for name, (pos, orn) in poses.items()}
 

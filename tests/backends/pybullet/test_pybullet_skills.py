@@ -171,7 +171,8 @@ def test_sponge_wipes_the_counter_clean(backend, succeed):
     assert marks
     succeed(backend, "take-out", "sponge", "sink", "kitchen")
     succeed(backend, "clean", "counter", "sponge", "kitchen")
-    existing = {p.getBodyUniqueId(i, physicsClientId=backend.client) for i in range(p.getNumBodies(physicsClientId=backend.client))}
+    c = backend.client
+    existing = {p.getBodyUniqueId(i, physicsClientId=c) for i in range(p.getNumBodies(physicsClientId=c))}
     assert not existing & set(marks)
     state = backend.perceive_state()
     assert Atom("clean", ("counter",)) in state

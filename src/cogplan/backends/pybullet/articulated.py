@@ -65,7 +65,9 @@ def door_stance(bk: "PyBulletBackend", furn: FurnitureBody, angle: float) -> Pos
     return Pose2D(x, y, wrap_angle(furn.yaw - angle + math.pi))
 
 
-def _grasp_handle(bk: "PyBulletBackend", furn: FurnitureBody, position: float, yaw: float) -> Generator[str, None, None]:
+def _grasp_handle(
+    bk: "PyBulletBackend", furn: FurnitureBody, position: float, yaw: float
+) -> Generator[str, None, None]:
     handle = handle_point(furn, position)
     orn = top_down(yaw)
     yield from set_fingers(bk, bk.robot.params.finger_open, "opening the gripper")

@@ -46,9 +46,8 @@ def table(name: str, depth: float, width: float, height: float, colour=WOOD) -> 
     parts = [_box((0, 0, height - slab / 2), (depth, width, slab), colour)]
     for sx in (-1, 1):
         for sy in (-1, 1):
-            parts.append(
-                _box((sx * (depth / 2 - leg), sy * (width / 2 - leg), (height - slab) / 2), (leg, leg, height - slab), DARK)
-            )
+            centre = (sx * (depth / 2 - leg), sy * (width / 2 - leg), (height - slab) / 2)
+            parts.append(_box(centre, (leg, leg, height - slab), DARK))
     return Shape(FurnitureModel(name, tuple(parts)), top=height)
 
 

@@ -57,7 +57,9 @@ def drive(bk: "PyBulletBackend", goal: Pose2D, feedback: str) -> Ticks:
     raise SkillFailed(f"{feedback}: the base did not reach ({goal.x:.2f}, {goal.y:.2f})")
 
 
-def follow_path(bk: "PyBulletBackend", points: Iterable[tuple[float, float]], final_yaw: float | None, feedback: str) -> Ticks:
+def follow_path(
+    bk: "PyBulletBackend", points: Iterable[tuple[float, float]], final_yaw: float | None, feedback: str
+) -> Ticks:
     """Turn towards each waypoint and drive to it; end facing `final_yaw` if given."""
     robot = bk.robot
     pose = robot.commanded
@@ -125,7 +127,8 @@ def stance_for(bk: "PyBulletBackend", furn, target_xy, reach: float | None = Non
         x, y = target_xy[0] + nx * d, target_xy[1] + ny * d
         if grid.free(x, y):
             return Pose2D(x, y, math.atan2(-ny, -nx))
-    spot = nearest_free(grid, target_xy[0] + nx * (reach + robot.mount_forward), target_xy[1] + ny * (reach + robot.mount_forward))
+    d = reach + robot.mount_forward
+    spot = nearest_free(grid, target_xy[0] + nx * d, target_xy[1] + ny * d)
     if spot is None:
         raise SkillFailed(f"no free floor in front of {furn.name}")
     return Pose2D(spot[0], spot[1], math.atan2(target_xy[1] - spot[1], target_xy[0] - spot[0]))
@@ -155,7 +158,12 @@ def tuck(bk: "PyBulletBackend", feedback: str) -> Ticks:
 
 
 def move_hand(
-    bk: "PyBulletBackend", position, orientation, feedback: str, speed: float | None = None, tolerance: float | None = None
+    bk: "PyBulletBackend",
+    position,
+    orientation,
+    feedback: str,
+    speed: float | None = None,
+    tolerance: float | None = None,
 ) -> Ticks:
     """Move the grasp point in a straight line to `position` with `orientation`, by IK each tick."""
     robot = bk.robot
@@ -233,7 +241,9 @@ def attach(bk: "PyBulletBackend", body: int, link: int = -1, joint=p.JOINT_FIXED
         # Pin the grasp point only, so the handle may turn about it while the hand keeps its heading.
         inv_obj = p.invertTransform(obj_pos, obj_orn)
         child = p.multiplyTransforms(inv_obj[0], inv_obj[1], hand_pos, (0, 0, 0, 1))[0]
-        cid = p.createConstraint(bk.robot.body, HAND_LINK, body, link, joint, [0, 0, 0], [0, 0, 0], child, physicsClientId=c)
+        cid = p.createConstraint(
+            bk.robot.body, HAND_LINK, body, link, joint, [0, 0, 0], [0, 0, 0], child, physicsClientId=c
+        )
         p.changeConstraint(cid, maxForce=400, physicsClientId=c)
         return cid
     cid = p.createConstraint(

@@ -213,7 +213,9 @@ class Robot:
         """An image from the mast camera turned towards `target`: (rgb, depth, segmentation)."""
         width, height = self.params.camera_size
         view = p.computeViewMatrix(self.camera_position(), target, [0, 0, 1], physicsClientId=self.client)
-        proj = p.computeProjectionMatrixFOV(self.params.camera_fov, width / height, 0.05, 8.0, physicsClientId=self.client)
+        proj = p.computeProjectionMatrixFOV(
+            self.params.camera_fov, width / height, 0.05, 8.0, physicsClientId=self.client
+        )
         _, _, rgb, depth, seg = p.getCameraImage(
             width, height, view, proj, renderer=p.ER_TINY_RENDERER, flags=flags, physicsClientId=self.client
         )

@@ -26,6 +26,7 @@ from cogplan.backends.pybullet.motion import (
     tuck,
     wait,
 )
+from cogplan.backends.pybullet.placement import free_spot_in, free_spot_on
 from cogplan.backends.pybullet.robot import top_down, wrap_angle
 from cogplan.backends.pybullet.world import FurnitureBody, ItemBody, interior_box_world, local_to_world
 from cogplan.world import GroundAction
@@ -130,7 +131,8 @@ def _grasp(bk: "PyBulletBackend", item: ItemBody, label: str) -> Generator[str, 
     yaw = _grasp_yaw(bk, item, robot.commanded.yaw)
     orn = top_down(yaw)
     narrow = min(item.extents[0], item.extents[1])
-    yield from set_fingers(bk, min(robot.params.finger_open, narrow / 2 + 0.015), f"opening the gripper for the {label}")
+    width = min(robot.params.finger_open, narrow / 2 + 0.015)
+    yield from set_fingers(bk, width, f"opening the gripper for the {label}")
     above = (centre[0], centre[1], hi[2] + params.pregrasp_height)
     yield from move_hand(bk, above, orn, f"reaching over the {label}")
     yield from move_hand(bk, (centre[0], centre[1], grasp_z), orn, f"lowering onto the {label}", speed=0.2)
@@ -185,55 +187,6 @@ def _held(bk: "PyBulletBackend", name: str) -> ItemBody:
     return item
 
 
-def _free_spot(bk: "PyBulletBackend", surface: FurnitureBody, item: ItemBody) -> tuple[float, float, float]:
-    """A point on the top, clear of other items, nearest the middle of the front half."""
-    c = bk.client
-    radius = max(item.extents[0], item.extents[1]) / 2
-    others = []
-    for other in bk.world.items.values():
-        if other.name != item.name:
-            lo, hi = p.getAABB(other.body, physicsClientId=c)
-            others.append(((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, max(hi[0] - lo[0], hi[1] - lo[1]) / 2))
-    best = None
-    for depth in np.arange(0.12, surface.depth - 0.1, 0.04):
-        for lateral in np.arange(-surface.width / 2 + 0.1, surface.width / 2 - 0.1 + 1e-9, 0.04):
-            x, y, _ = surface.to_world((surface.depth / 2 - depth, lateral, 0.0))
-            if any(math.hypot(x - ox, y - oy) < radius + r + 0.04 for ox, oy, r in others):
-                continue
-            score = abs(depth - 0.25) + abs(lateral) * 0.5
-            if best is None or score < best[0]:
-                best = (score, (x, y))
-    if best is None:
-        raise SkillFailed(f"there is no free room on the {surface.name}")
-    return (best[1][0], best[1][1], surface.shape.top)
-
-
-def _free_spot_in(bk: "PyBulletBackend", container: FurnitureBody, item: ItemBody) -> tuple[float, float, float]:
-    """A point on the interior's floor clear of the items already there, nearest its middle."""
-    c = bk.client
-    pos, orn, box = interior_box_world(c, container)
-    radius = max(item.extents[0], item.extents[1]) / 2
-    others = []
-    for other in bk.world.items.values():
-        if other.name != item.name:
-            lo, hi = p.getAABB(other.body, physicsClientId=c)
-            others.append(((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, max(hi[0] - lo[0], hi[1] - lo[1]) / 2))
-    mx, my = (box.lo[0] + box.hi[0]) / 2, (box.lo[1] + box.hi[1]) / 2
-    best = None
-    margin = radius + 0.03
-    for lx in np.arange(box.lo[0] + margin, box.hi[0] - margin + 1e-9, 0.02):
-        for ly in np.arange(box.lo[1] + margin, box.hi[1] - margin + 1e-9, 0.02):
-            x, y, z = local_to_world(pos, orn, (lx, ly, box.lo[2]))
-            if any(math.hypot(x - ox, y - oy) < radius + r + 0.02 for ox, oy, r in others):
-                continue
-            score = math.hypot(lx - mx, ly - my)
-            if best is None or score < best[0]:
-                best = (score, (x, y, z))
-    if best is None:
-        return local_to_world(pos, orn, (mx, my, box.lo[2]))  # full: drop it on top in the middle
-    return best[1]
-
-
 def _require_open(bk: "PyBulletBackend", container: FurnitureBody) -> None:
     if not perception.is_open(bk.world, container, bk.skill):
         raise SkillFailed(f"the {container.name} is closed")
@@ -284,7 +237,7 @@ def take_out(bk: "PyBulletBackend", name: str, container_name: str) -> Program:
 def place(bk: "PyBulletBackend", name: str, surface_name: str) -> Program:
     item = _held(bk, name)
     surface = _furniture(bk, surface_name)
-    spot = _free_spot(bk, surface, item)
+    spot = free_spot_on(bk.client, bk.world, surface, item)
     yield from _approach(bk, surface, spot[:2], height=spot[2] + _hold_offset(bk, item) + 0.08)
     yield from _release_at(bk, item, spot, name)
     if perception.item_held(bk.world, bk.robot, item):
@@ -298,8 +251,9 @@ def put_in(bk: "PyBulletBackend", name: str, container_name: str) -> Program:
     item = _held(bk, name)
     container = _furniture(bk, container_name)
     _require_open(bk, container)
-    yield from _approach(bk, container, _free_spot_in(bk, container, item)[:2])
-    yield from _release_at(bk, item, _free_spot_in(bk, container, item), name)  # a drawer may have moved
+    yield from _approach(bk, container, free_spot_in(bk.client, bk.world, container, item)[:2])
+    spot = free_spot_in(bk.client, bk.world, container, item)  # again: a drawer may have moved
+    yield from _release_at(bk, item, spot, name)
     if not perception.lies_in(bk.world, item, container):
         raise SkillFailed(f"the {name} did not end up in the {container_name}")
     return True

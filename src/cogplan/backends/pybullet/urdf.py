@@ -46,10 +46,8 @@ def _parts_xml(parts: tuple[BoxPart, ...], prefix: str) -> str:
     for i, part in enumerate(parts):
         origin = f'<origin xyz="{_fmt(part.center)}" rpy="0 0 0"/>'
         geometry = f'<geometry><box size="{_fmt(part.size)}"/></geometry>'
-        chunks.append(
-            f'<visual>{origin}{geometry}<material name="{prefix}{i}"><color rgba="{_fmt(part.rgba)}"/></material></visual>'
-            f"<collision>{origin}{geometry}</collision>"
-        )
+        material = f'<material name="{prefix}{i}"><color rgba="{_fmt(part.rgba)}"/></material>'
+        chunks.append(f"<visual>{origin}{geometry}{material}</visual><collision>{origin}{geometry}</collision>")
     return "".join(chunks)
 
 

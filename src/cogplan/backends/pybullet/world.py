@@ -207,7 +207,9 @@ def _build_item(client: int, name: str, props: Mapping[str, Any], position, yaw:
     rgba = COLOURS.get(props.get("colour", ""), (0.6, 0.6, 0.6, 1.0))
     if kind == "cylinder":
         collision = p.createCollisionShape(p.GEOM_CYLINDER, radius=size[0], height=size[1], physicsClientId=client)
-        visual = p.createVisualShape(p.GEOM_CYLINDER, radius=size[0], length=size[1], rgbaColor=rgba, physicsClientId=client)
+        visual = p.createVisualShape(
+            p.GEOM_CYLINDER, radius=size[0], length=size[1], rgbaColor=rgba, physicsClientId=client
+        )
     elif kind == "sphere":
         collision = p.createCollisionShape(p.GEOM_SPHERE, radius=size[0], physicsClientId=client)
         visual = p.createVisualShape(p.GEOM_SPHERE, radius=size[0], rgbaColor=rgba, physicsClientId=client)
@@ -239,7 +241,9 @@ def mark_positions(furn: FurnitureBody, rows: tuple[float, ...] = (0.08, 0.2), c
 
 
 def _build_marks(client: int, furn: FurnitureBody) -> list[int]:
-    visual = p.createVisualShape(p.GEOM_BOX, halfExtents=[0.03, 0.03, 0.0008], rgbaColor=MARK_COLOUR, physicsClientId=client)
+    visual = p.createVisualShape(
+        p.GEOM_BOX, halfExtents=[0.03, 0.03, 0.0008], rgbaColor=MARK_COLOUR, physicsClientId=client
+    )
     return [p.createMultiBody(0, -1, visual, list(pos), physicsClientId=client) for pos in mark_positions(furn)]
 
 
