@@ -95,3 +95,11 @@ def test_registry_builds_it(kitchen):
         assert backend.name == "pybullet"
     finally:
         backend.close()
+
+
+def test_gui_without_a_display_is_refused_with_a_message(kitchen, monkeypatch):
+    from cogplan.errors import BackendUnavailable
+
+    monkeypatch.delenv("DISPLAY", raising=False)
+    with pytest.raises(BackendUnavailable, match="without --gui"):
+        PyBulletBackend(kitchen, gui=True)

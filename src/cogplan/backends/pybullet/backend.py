@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import os
+import sys
 import time
 from pathlib import Path
 
@@ -23,6 +25,9 @@ from cogplan.world import GroundAction, Scene, WorldState
 
 def connect(gui: bool) -> int:
     """A new physics client: a window with `gui`, headless otherwise."""
+    if gui and sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
+        # PyBullet's window code exits the whole process when it finds no X server.
+        raise BackendUnavailable("PyBullet cannot open a window: DISPLAY is not set. Run without --gui.")
     with stdout_to_stderr():
         try:
             client = p.connect(p.GUI if gui else p.DIRECT)
