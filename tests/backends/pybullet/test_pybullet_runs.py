@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 import pybullet as p
 import pytest
@@ -97,6 +99,7 @@ def test_registry_builds_it(kitchen):
         backend.close()
 
 
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="X11 displays are a Linux matter")
 def test_gui_without_a_display_is_refused_with_a_message(kitchen, monkeypatch):
     from cogplan.errors import BackendUnavailable
 
