@@ -101,8 +101,12 @@ class PyBulletBackend:
         except Exception:
             p.disconnect(physicsClientId=self.client)
             raise
-        self._recorder = Recorder(self.client, record, record_params) if record else None
+        self._recorder = Recorder(self.client, record, record_params, follow=self._robot_xy) if record else None
         self.advance(sim.settle_steps)
+
+    def _robot_xy(self) -> tuple[float, float]:
+        pose = self.robot.base_pose()
+        return pose.x, pose.y
 
     def _start_pose(self) -> Pose2D:
         rooms = [a.args[0] for a in self.scene.initial_state if a.predicate == "robot-at"]

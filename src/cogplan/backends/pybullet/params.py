@@ -70,3 +70,6 @@ class RecordParams:
     eye: tuple[float, float, float] = (5.0, -2.2, 7.4)
     target: tuple[float, float, float] = (5.0, 2.1, 0.0)
     fov: float = 58.0
+    close_up_offset: tuple[float, float, float] = (-1.3, -1.9, 1.5)  # eye relative to the robot
+    close_up_height: float = 0.8  # what the close-up looks at, above the robot's base
+    close_up_fov: float = 55.0

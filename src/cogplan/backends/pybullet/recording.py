@@ -1,8 +1,9 @@
-"""Pictures of a run: frames from a fixed overview camera, saved as a GIF or a folder of PNGs."""
+"""Pictures of a run: the fixed overview beside a close-up that follows the robot, saved as a GIF or PNGs."""
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 import pybullet as p
@@ -13,26 +14,52 @@ from cogplan.backends.pybullet.params import RecordParams
 
 def overview_image(client: int, params: RecordParams) -> np.ndarray:
     """An RGB image of the whole scene from the fixed overview camera (CPU renderer, works headless)."""
-    width, height = params.size
-    view = p.computeViewMatrix(params.eye, params.target, [0, 0, 1], physicsClientId=client)
-    proj = p.computeProjectionMatrixFOV(params.fov, width / height, 0.1, 30.0, physicsClientId=client)
+    return _render(client, params.eye, params.target, params.fov, params.size)
+
+
+def close_up_image(client: int, params: RecordParams, robot_xy: tuple[float, float]) -> np.ndarray:
+    """An RGB image looking at the robot from behind its front-left, close enough to see the gripper."""
+    x, y = robot_xy
+    target = (x, y, params.close_up_height)
+    eye = tuple(t + o for t, o in zip(target, params.close_up_offset))
+    return _render(client, eye, target, params.close_up_fov, params.size)
+
+
+def _render(client: int, eye, target, fov: float, size: tuple[int, int]) -> np.ndarray:
+    width, height = size
+    view = p.computeViewMatrix(eye, target, [0, 0, 1], physicsClientId=client)
+    proj = p.computeProjectionMatrixFOV(fov, width / height, 0.1, 30.0, physicsClientId=client)
     _, _, rgb, _, _ = p.getCameraImage(width, height, view, proj, renderer=p.ER_TINY_RENDERER, physicsClientId=client)
     return np.reshape(np.asarray(rgb, dtype=np.uint8), (height, width, 4))[:, :, :3]
 
 
 class Recorder:
-    """Takes a frame every `params.every_s` simulated seconds; `save()` writes them out."""
+    """Takes a frame every `params.every_s` simulated seconds; `save()` writes them out.
 
-    def __init__(self, client: int, target: str | Path, params: RecordParams = RecordParams()):
+    With `follow` (a function giving the robot's floor position) each frame shows the
+    overview on the left and a close-up of the robot on the right.
+    """
+
+    def __init__(
+        self,
+        client: int,
+        target: str | Path,
+        params: RecordParams = RecordParams(),
+        follow: Callable[[], tuple[float, float]] | None = None,
+    ):
         self.client = client
         self.target = Path(target)
         self.params = params
+        self.follow = follow
         self.frames: list[np.ndarray] = []
         self._next_at = 0.0
 
     def maybe_capture(self, sim_time: float) -> None:
         if sim_time + 1e-9 >= self._next_at:
-            self.frames.append(overview_image(self.client, self.params))
+            frame = overview_image(self.client, self.params)
+            if self.follow is not None:
+                frame = np.concatenate([frame, close_up_image(self.client, self.params, self.follow())], axis=1)
+            self.frames.append(frame)
             self._next_at = sim_time + self.params.every_s
 
     def save(self) -> Path | None:
