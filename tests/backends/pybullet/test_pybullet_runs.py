@@ -53,7 +53,7 @@ def test_recording_writes_a_gif_whose_frames_differ(kitchen, tmp_path, succeed):
         for i in (0, gif.n_frames - 1):
             gif.seek(i)
             frames.append(np.asarray(gif.convert("RGB"), dtype=int))
-    assert frames[0].shape == (240, 320, 3)
+    assert frames[0].shape == (240, 640, 3)  # the overview beside the close-up
     assert np.abs(frames[0] - frames[1]).sum() > 0
 
 
