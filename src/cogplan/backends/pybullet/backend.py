@@ -216,7 +216,10 @@ class PyBulletBackend:
         self.close()
 
 
-def render_scene_snapshot(scene: Scene, path: Path, seed: int = 0, params: RecordParams = RecordParams()) -> Path:
+SNAPSHOT_PARAMS = RecordParams(size=(960, 720))
+
+
+def render_scene_snapshot(scene: Scene, path: Path, seed: int = 0, params: RecordParams = SNAPSHOT_PARAMS) -> Path:
     """Build the scene headless and write one overview picture of it as a PNG."""
     from PIL import Image
 
