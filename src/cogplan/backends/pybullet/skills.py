@@ -38,11 +38,14 @@ Program = Generator[str, None, bool]
 
 
 class GeneratorSkill:
-    """A skill whose work is a generator: each `step()` runs it to its next yield (one tick)."""
+    """A skill whose work is a generator: each `step()` runs it to its next yield (one tick).
+
+    `feedback` is what the generator last said it is doing; the tree node already names the action.
+    """
 
     def __init__(self, label: str, program: Program):
         self.label = label
-        self.feedback = f"{label}: starting"
+        self.feedback = "starting"
         self._program = program
         self._status = SkillStatus.RUNNING
 
@@ -54,23 +57,23 @@ class GeneratorSkill:
         if self._status is not SkillStatus.RUNNING:
             return self._status
         try:
-            self.feedback = f"{self.label}: {next(self._program)}"
+            self.feedback = next(self._program)
         except StopIteration as done:
             self._status = SkillStatus.SUCCEEDED if done.value else SkillStatus.FAILED
             if done.value:
-                self.feedback = f"{self.label}: done"
+                self.feedback = "done"
             elif "failed" not in self.feedback:
-                self.feedback = f"{self.label}: failed"
+                self.feedback = "failed"
         except SkillFailed as exc:
             self._status = SkillStatus.FAILED
-            self.feedback = f"{self.label} failed: {exc}"
+            self.feedback = f"failed: {exc}"
         return self._status
 
     def cancel(self) -> None:
         if self._status is SkillStatus.RUNNING:
             self._program.close()
             self._status = SkillStatus.FAILED
-            self.feedback = f"{self.label}: cancelled"
+            self.feedback = "cancelled"
 
 
 def failed(reason: str) -> Program:
