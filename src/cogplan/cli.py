@@ -7,6 +7,7 @@ import contextlib
 import json
 import os
 import sys
+import time
 from pathlib import Path
 from typing import Any, Callable, Iterator, Sequence
 
@@ -320,12 +321,13 @@ def handle_tree(args, out) -> int:
 
 
 def handle_solve(args, out) -> int:
+    started = time.monotonic()  # reading the files counts against --timeout: the command ends in time
     from cogplan.planning import load_pddl_problem, solve_problem
 
     problem = load_pddl_problem(Path(args.domain), Path(args.problem))
     _progress(args, f"solving with {args.planner} (limit {args.timeout:g} s)...")
     try:
-        result = solve_problem(problem, args.planner, args.timeout)
+        result = solve_problem(problem, args.planner, args.timeout, started=started)
     except CogplanError as error:
         return _report_error(error, out, args.json, [], {"problem": args.problem, "plan": []})
     if args.json:

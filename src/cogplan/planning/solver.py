@@ -111,11 +111,16 @@ def unreachable_goals(problem: Problem, goals: Sequence[Atom]) -> list[Atom]:
     return unreachable
 
 
-def solve_problem(problem: Problem, planner: str = DEFAULT_PLANNER, timeout: float = DEFAULT_TIMEOUT_S) -> PlanResult:
-    """Solve with engine `planner` in a child process killed at `timeout`, then validate the plan."""
+def solve_problem(
+    problem: Problem, planner: str = DEFAULT_PLANNER, timeout: float = DEFAULT_TIMEOUT_S, started: float | None = None
+) -> PlanResult:
+    """Solve with engine `planner` in a child process killed at `timeout`, then validate the plan.
+
+    The limit runs from `started` (a time.monotonic() reading) when given, else from now.
+    """
     if timeout <= 0:
         raise UsageError("the time limit must be positive")
-    started = time.monotonic()
+    started = time.monotonic() if started is None else started
     engine_problem, back = _fit_to_engine(problem, planner)
     remaining = max(timeout - (time.monotonic() - started), 0.1)  # compiling counts against the limit
     status, steps, log = _solve_in_child(engine_problem, planner, remaining)
