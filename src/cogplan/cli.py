@@ -196,16 +196,13 @@ def handle_plan(args, out) -> int:
         result = plan_command(args.command, scene, args.planner, args.timeout, choose=_interactive_chooser(args))
     except CogplanError as error:
         return _report_error(error, out, args.json, [], base)
-    state = scene.initial_state
-    for action in result.actions:
-        state = action.apply(state)
     steps = [str(action) for action in result.actions]
     written = None
     if args.pddl:
         first_goals = result.understanding.goals.cumulative()[0] if result.understanding.goals.stages else ()
         written = write_pddl(build_problem(scene, scene.initial_state, first_goals), Path(args.pddl))
     if args.json:
-        payload = _plan_payload(args.command, result.understanding.goals, steps, state, 0, True)
+        payload = _plan_payload(args.command, result.understanding.goals, steps, result.final_state, 0, True)
         payload["tree"] = render_tree(result.tree(), "unicode")
         if written:
             payload["pddl"] = [str(p) for p in written]

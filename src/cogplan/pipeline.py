@@ -28,6 +28,7 @@ class CommandPlan:
 
     understanding: Understanding
     stage_plans: tuple[Any, ...]  # cogplan.planning.PlanResult per stage
+    final_state: WorldState  # what the plan's effects predict, not an observation
 
     @property
     def actions(self) -> tuple:
@@ -73,7 +74,7 @@ def plan_command(
         for action in plan.actions:
             state = action.apply(state)
         plans.append(plan)
-    return CommandPlan(understanding, tuple(plans))
+    return CommandPlan(understanding, tuple(plans), state)
 
 
 def run_command(

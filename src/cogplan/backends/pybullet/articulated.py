@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Generator
 
 from cogplan.backends.pybullet import perception
 from cogplan.backends.pybullet.motion import (
+    Program,
     SkillFailed,
     drive,
     go_to,
@@ -30,7 +31,6 @@ from cogplan.backends.pybullet.world import FurnitureBody
 if TYPE_CHECKING:
     from cogplan.backends.pybullet.backend import PyBulletBackend
 
-Program = Generator[str, None, bool]
 
 def door_point(furn: FurnitureBody, local, angle: float):
     """A point fixed to the door, in the world, with the hinge at `angle` (the axis points down)."""

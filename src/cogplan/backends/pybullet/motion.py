@@ -20,6 +20,7 @@ if TYPE_CHECKING:
     from cogplan.backends.pybullet.backend import PyBulletBackend
 
 Ticks = Generator[str, None, None]
+Program = Generator[str, None, bool]  # a skill's whole work: says what it does, returns success
 
 
 class SkillFailed(Exception):

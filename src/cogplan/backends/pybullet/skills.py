@@ -15,6 +15,7 @@ import pybullet as p
 from cogplan.backends.base import SkillStatus
 from cogplan.backends.pybullet import articulated, perception
 from cogplan.backends.pybullet.motion import (
+    Program,
     SkillFailed,
     go_to,
     let_go,
@@ -34,7 +35,6 @@ from cogplan.world import GroundAction
 if TYPE_CHECKING:
     from cogplan.backends.pybullet.backend import PyBulletBackend
 
-Program = Generator[str, None, bool]
 
 
 class GeneratorSkill:
