@@ -11,7 +11,7 @@ import time
 from pathlib import Path
 from typing import Any, Callable, Iterator, Sequence
 
-from cogplan.errors import CogplanError, UsageError, exit_status_for
+from cogplan.errors import CogplanError, InternalError, UsageError, exit_status_for
 
 DEFAULT_TIMEOUT_S = 60.0
 DEFAULT_BACKEND = "pybullet"
@@ -22,6 +22,24 @@ class _Parser(argparse.ArgumentParser):
 
     def error(self, message: str) -> None:  # type: ignore[override]
         raise UsageError(f"{message} (see {self.prog} --help)")
+
+
+def _number(kind: type, minimum: float, what: str) -> Callable[[str], Any]:
+    """An argparse type that reads a number no smaller than `minimum`."""
+    def read(text: str):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not {what}") from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"{text} is not {what}")
+        return value
+    return read
+
+
+_SECONDS = _number(float, 0.001, "a positive number of seconds")
+_AT_LEAST_ONE = _number(int, 1, "a whole number of at least 1")
+_NOT_NEGATIVE = _number(int, 0, "a whole number of at least 0")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -39,7 +57,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     def planning(p: argparse.ArgumentParser) -> None:
         p.add_argument("--planner", default="pyperplan", help="planning engine, e.g. pyperplan, fast-downward (default: pyperplan)")
-        p.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT_S, metavar="SECONDS", help="planning time limit (default: 60)")
+        p.add_argument("--timeout", type=_SECONDS, default=DEFAULT_TIMEOUT_S, metavar="SECONDS", help="planning time limit (default: 60)")
 
     p = sub.add_parser("plan", help="show the parsed goal, the plan and the tree for a command")
     p.add_argument("command", help="the command, in quotes")
@@ -52,8 +70,8 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
     planning(p)
     p.add_argument("--backend", default=DEFAULT_BACKEND, choices=("pybullet", "symbolic"), help=f"where to act (default: {DEFAULT_BACKEND})")
-    p.add_argument("--retries", type=int, default=3, help="attempts per step before recovery (default: 3)")
-    p.add_argument("--max-replans", type=int, default=3, help="replans allowed per run (default: 3)")
+    p.add_argument("--retries", type=_AT_LEAST_ONE, default=3, help="attempts per step before recovery (default: 3)")
+    p.add_argument("--max-replans", type=_NOT_NEGATIVE, default=3, help="replans allowed per run (default: 3)")
     p.add_argument("--fail", action="append", default=[], metavar="ACTION[=N]",
                    help="symbolic backend: make ACTION fail N times (default 1); repeatable")
     p.add_argument("--gui", action="store_true", help="pybullet: open the simulator window")
@@ -88,7 +106,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("bench", help="benchmark a stage and print medians")
     p.add_argument("what", choices=("language", "planning", "pybullet", "all"))
-    p.add_argument("--repeats", type=int, default=5, help="repetitions per case (default: 5)")
+    p.add_argument("--repeats", type=_AT_LEAST_ONE, default=5, help="repetitions per case (default: 5)")
     common(p)
     return parser
 
@@ -98,7 +116,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     wants_json = "--json" in argv
     with _stdout_for_results() as out:
         try:
-            args = build_parser().parse_args(argv)
+            try:
+                args = build_parser().parse_args(argv)
+            except UsageError as error:
+                if argv[:1] == ["run"]:  # keep what the user asked for, even when the line was wrong
+                    from cogplan.records import record_run
+
+                    record_run({"argv": argv, "command": next((a for a in argv[1:] if not a.startswith("-")), ""),
+                                "success": False, "error": error.to_json()})
+                raise
             if args.verb is None:
                 build_parser().print_help(out)
                 return 0
@@ -109,6 +135,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         except KeyboardInterrupt:
             print("cogplan: interrupted", file=sys.stderr)
             return 130
+        except Exception as exc:  # a bug in cogplan: say so in one line, keep the traceback for debugging
+            if os.environ.get("COGPLAN_DEBUG"):
+                raise
+            error = InternalError(f"internal error: {type(exc).__name__}: {exc} (set COGPLAN_DEBUG=1 for the traceback)")
+            return _report_error(error, out, wants_json, argv)
 
 
 @contextlib.contextmanager

@@ -79,6 +79,12 @@ class BackendUnavailable(CogplanError):
     kind = "backend_unavailable"
 
 
+class InternalError(CogplanError):
+    """Something went wrong inside cogplan itself; a bug to report."""
+
+    kind = "internal"
+
+
 EXIT_STATUS = {
     "usage": 2,
     "unparseable": 3,

@@ -147,3 +147,11 @@ def test_ambiguity_is_asked_about_at_a_terminal(tmp_path):
     assert "Which cup" in done.stderr and "1) " in done.stderr and "2) " in done.stderr
     chosen = "blue_cup" if "2) blue_cup" in done.stderr else "red_cup"
     assert f"(holding {chosen})" in done.stdout
+
+
+@pytest.mark.parametrize("option, value", [("--timeout", "-1"), ("--timeout", "soon"), ("--retries", "0"), ("--max-replans", "-2")])
+def test_bad_numbers_are_usage_errors_and_the_run_is_still_recorded(cogplan, option, value):
+    status, out, err = cogplan("run", "pick up the ball", "--backend", "symbolic", option, value, "--json")
+    assert status == 2 and out["error"]["kind"] == "usage" and option in err
+    records = [p.read_text() for p in cogplan.runs.glob("*.json")]
+    assert len(records) == 1 and "pick up the ball" in records[0]
