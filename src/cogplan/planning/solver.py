@@ -7,11 +7,12 @@ import os
 import signal
 import tempfile
 import time
+import warnings
 from dataclasses import dataclass
 from typing import Sequence
 
 from unified_planning.engines import CompilationKind, PlanGenerationResultStatus
-from unified_planning.engines.results import NEGATIVE_OUTCOMES, POSITIVE_OUTCOMES
+from unified_planning.engines.results import POSITIVE_OUTCOMES
 from unified_planning.model import Problem
 from unified_planning.plans import ActionInstance, SequentialPlan
 from unified_planning.shortcuts import Compiler, OneshotPlanner, PlanValidator
@@ -21,6 +22,7 @@ from cogplan.planning.problem import build_problem, goal_expression, ground_acti
 from cogplan.world import Atom, GroundAction, Scene, WorldState
 
 DEFAULT_PLANNER = "pyperplan"
+_UNSOLVABLE = (PlanGenerationResultStatus.UNSOLVABLE_PROVEN, PlanGenerationResultStatus.UNSOLVABLE_INCOMPLETELY)
 DEFAULT_TIMEOUT_S = 60.0
 
 # Compilers that bring a problem into an engine's kind, tried in this order when it lacks a feature.
@@ -125,20 +127,13 @@ def solve_problem(
     remaining = max(timeout - (time.monotonic() - started), 0.1)  # compiling counts against the limit
     status, steps, log = _solve_in_child(engine_problem, planner, remaining)
     elapsed = time.monotonic() - started
-    if status == "TIMEOUT":
+    status_enum = PlanGenerationResultStatus[status] if status != "TIMEOUT" else PlanGenerationResultStatus.TIMEOUT
+    if status_enum is PlanGenerationResultStatus.TIMEOUT:
         raise PlanningTimeout(f"{planner} found no plan within {timeout:g} s; raise --timeout or try --planner fast-downward")
-    status_enum = PlanGenerationResultStatus[status]
-    if status_enum in NEGATIVE_OUTCOMES or status_enum in (
-        PlanGenerationResultStatus.UNSOLVABLE_PROVEN,
-        PlanGenerationResultStatus.UNSOLVABLE_INCOMPLETELY,
-    ):
-        if status_enum is PlanGenerationResultStatus.TIMEOUT:
-            raise PlanningTimeout(f"{planner} found no plan within {timeout:g} s")
-        if status_enum in (PlanGenerationResultStatus.UNSOLVABLE_PROVEN, PlanGenerationResultStatus.UNSOLVABLE_INCOMPLETELY):
-            raise Unsolvable(f"{planner} found that no plan reaches the goal")
-        raise PlannerError(f"{planner} failed ({status}){': ' + log if log else ''}")
+    if status_enum in _UNSOLVABLE:
+        raise Unsolvable(f"{planner} found that no plan reaches the goal")
     if status_enum not in POSITIVE_OUTCOMES:
-        raise PlannerError(f"{planner} returned {status} without a plan{': ' + log if log else ''}")
+        raise PlannerError(f"{planner} failed ({status}) without a plan{': ' + log if log else ''}")
     plan = SequentialPlan([
         ActionInstance(engine_problem.action(name), [engine_problem.object(arg) for arg in args]) for name, args in steps
     ])
@@ -223,10 +218,10 @@ def _child_solve(problem: Problem, planner: str, timeout: float, scratch: str, s
     try:
         with OneshotPlanner(name=planner) as engine:
             engine.error_on_failed_checks = False
-            if engine.supports_timeout if hasattr(engine, "supports_timeout") else False:
+            with warnings.catch_warnings():
+                # Engines that ignore the limit say so; the parent kills them at the limit anyway.
+                warnings.simplefilter("ignore")
                 result = engine.solve(problem, timeout=timeout)
-            else:
-                result = engine.solve(problem)
         steps = [] if result.plan is None else [
             (step.action.name, [arg.object().name for arg in step.actual_parameters]) for step in result.plan.actions
         ]
