@@ -1,5 +1,6 @@
 """The CLI through the installed console script: JSON contract, exit statuses, errors without tracebacks."""
 
+import json
 import shutil
 
 import pytest
@@ -155,3 +156,24 @@ def test_bad_numbers_are_usage_errors_and_the_run_is_still_recorded(cogplan, opt
     assert status == 2 and out["error"]["kind"] == "usage" and option in err
     records = [p.read_text() for p in cogplan.runs.glob("*.json")]
     assert len(records) == 1 and "pick up the ball" in records[0]
+
+
+def test_parse_explains_grounding_and_goals(cogplan):
+    status, out, _ = cogplan("parse", "put the red mug on the kitchen table", "--json")
+    assert status == 0 and out["goals"] == [["(on red_cup table)"]]
+    text = json.dumps(out)
+    assert "red_cup" in text and "mug" in text
+
+
+def test_eval_language_reports_accuracy_per_construct(cogplan):
+    status, out, _ = cogplan("eval-language", str(PROJECT_ROOT / "tests" / "data" / "commands.jsonl"), "--json")
+    assert status == 0
+    report = out[0]
+    assert report["total"] >= 150 and report["accuracy"] >= 0.95
+    assert {"pronoun", "plural", "relation", "politeness"} <= set(report["constructs"])
+
+
+def test_bench_language_reports_medians_and_the_machine(cogplan):
+    status, out, _ = cogplan("bench", "language", "--repeats", "1", "--json")
+    assert status == 0
+    assert out["machine"]["cores"] >= 1 and out["language"]["median_ms"] > 0
