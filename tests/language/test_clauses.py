@@ -87,3 +87,8 @@ def test_a_comma_after_a_sequence_phrase_still_joins(kitchen):
 def test_an_unknown_action_after_and_is_refused_even_with_a_known_noun(kitchen, text):
     with pytest.raises(UnparseableCommand):
         parse_command(text, kitchen)
+
+
+def test_next_before_a_preposition_is_not_a_sequence_word(kitchen):
+    parsed = parse_command("grab the apple, then put it on the counter next to the bowl", kitchen)
+    assert parsed.stages == ((Intent("pick", "apple"),), (Intent("place", "apple", "counter", "on"),))

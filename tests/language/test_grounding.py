@@ -156,3 +156,32 @@ def test_a_colour_in_a_relative_clause_narrows_like_an_adjective(kitchen, text, 
 @pytest.mark.parametrize("text, obj", [("search the kitchen for the spoon", "spoon"), ("look in the fridge for the apple", "apple")])
 def test_what_is_searched_for_follows_for(kitchen, text, obj):
     assert parse_command(text, kitchen).stages == ((Intent("find", obj),),)
+
+
+def test_both_before_coordinated_phrases_pairs_them_and_counts_nothing(kitchen):
+    assert objects_of("clean both the table and the counter", kitchen) == ["table", "counter"]
+    assert objects_of("put both cups and the bowl in the sink", kitchen) == ["red_cup", "blue_cup", "bowl"]
+
+
+def test_other_excludes_what_an_earlier_group_of_the_clause_names(kitchen):
+    assert objects_of("put the red cup in the sink and the other cup on the counter", kitchen) == ["red_cup", "blue_cup"]
+
+
+def test_there_can_be_the_place_a_relation_named(kitchen):
+    assert targets_of("pick up the ball from the sofa and put the red book there", kitchen) == [None, "sofa"]
+
+
+@pytest.mark.parametrize(
+    "text, obj",
+    [("pick up the cup next to the bowl", "red_cup"), ("grab the bowl beside the red cup", "bowl")],
+)
+def test_next_to_means_sharing_a_place(kitchen, text, obj):
+    assert objects_of(text, kitchen) == [obj]
+
+
+def test_a_destination_next_to_an_object_is_what_holds_it(kitchen):
+    assert targets_of("put the apple on the counter next to the bowl", kitchen) == ["counter"]
+
+
+def test_a_destination_that_can_take_the_object_beats_a_room(kitchen):
+    assert targets_of("put the red book on the table in the living room", kitchen) == ["coffee_table"]

@@ -5,7 +5,8 @@ sequence word), whatever tag the model gave it: the small model reads "Clean the
 adjective. A segment without a verb continues the previous clause after "and" or a comma (more
 objects, or a gapped verb: "... and the blue cup on the counter"), and repeats its verb after
 "then". "after X"/"before X"/"but first X"/"X first" move clauses into the order they must
-happen in. A bare "go" before another verb ("go get the ball", "go and find it") is part of it.
+happen in; a sequence word opening a preposition ("next to the bowl") is not a marker. A bare
+"go" before another verb ("go get the ball", "go and find it") is part of it.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from cogplan.language.lexicon import (
     DETERMINERS,
     JOIN_WORDS,
     PHRASE_STARTS,
+    RELATION_PREPOSITIONS,
     SENTENCE_ENDS,
     SEQUENCE_PHRASES,
     SEQUENCE_WORDS,
@@ -94,7 +96,7 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
     while k < len(units):
         word = units[k]
         marker = _marker_at(units, k)
-        if marker is not None and not _is_ordinal_adjective(units, k):
+        if marker is not None and not _is_ordinal_adjective(units, k) and not _starts_preposition(units, k):
             name, length = marker
             if name == "first" and current is not None and current.sense is not None and current.args and _ends_clause(units, k + length):
                 current.marker = "first"  # "pick up the cup first": the clause it ends goes first
@@ -142,6 +144,13 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
 def _is_ordinal_adjective(units: list[Word], k: int) -> bool:
     """ "the first cup", "the next one": a sequence word after a determiner names, not orders."""
     return k > 0 and units[k].lower in SEQUENCE_WORDS and units[k - 1].lower in DETERMINERS
+
+
+def _starts_preposition(units: list[Word], k: int) -> bool:
+    """ "next to the bowl": a sequence word opening a longer preposition says where, not when."""
+    return any(
+        len(key) > 1 and tuple(w.lower for w in units[k : k + len(key)]) == key for key in RELATION_PREPOSITIONS
+    )
 
 
 def _ends_clause(units: list[Word], k: int) -> bool:

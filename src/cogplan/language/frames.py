@@ -2,13 +2,16 @@
 
 Where a clause has several prepositions ("put the cup on the counter in the sink") each split
 into object and destination is grounded, and the split whose destination fits the verb and whose
-object is found wins. The verb sense is then settled by what was found: "take X" picks X up,
+object is found wins, a destination that can take the object ("the table in the living room")
+before one that cannot ("the living room"). A leading "both" of coordinated groups pairs them
+("both the table and the counter"), and "other" in a later group excludes what earlier ones name.
+The verb sense is then settled by what was found: "take X" picks X up,
 "take X to the table" places it, "take X to me" brings it, "move to the kitchen" goes there.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
 from cogplan.errors import AmbiguousReference
@@ -25,6 +28,7 @@ from cogplan.language.grounding import (
 )
 from cogplan.language.lexicon import (
     BARE_DESTINATION_WORDS,
+    CORRELATIVES,
     DATIVE_FRAMES,
     INSTRUMENT_PREPOSITIONS,
     RECIPIENT_VERBS,
@@ -41,6 +45,8 @@ OBJECT_TYPES = {
     "go": ("room", "surface", "container", "location"), "come": ("room", "surface", "container", "location"),
 }
 DESTINATION_TYPES = ("surface", "container", "location", "room")
+# Destinations an object can be left at or handed over at; a room only says where to go.
+_HOLDING_TYPES = ("surface", "container", "location")
 # Prepositions that make a pick verb carry its object somewhere: "get the cup to the table".
 _CARRYING_PREPOSITIONS = {("to",), ("into",), ("onto",), ("towards",), ("toward",), ("over", "to"), ("back", "to"), ("on", "to"), ("in", "to")}
 _RECIPIENT_PREPOSITIONS = {("for",)}
@@ -80,6 +86,8 @@ class ClauseContext:
     last_object: Grounding | None = None
     text_mentions: tuple[tuple[int, Mention], ...] = ()
     elided_noun: str | None = None  # for the group being read: the noun it may leave out
+    # Objects the clause's earlier groups name, for "other" in a later one: "... and the other cup".
+    clause_mentions: list[Mention] = field(default_factory=list)
 
 
 @dataclass(frozen=True)
@@ -96,9 +104,16 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
     records: list[PhraseRecord] = []
     arguments = []
     for index in range(len(clause.groups)):
+        group = list(clause.groups[index])
+        if index == 0 and len(clause.groups) > 1 and len(group) > 1 and group[0].lower in CORRELATIVES:
+            group = group[1:]  # "both the table and the counter": "both" pairs the phrases
         context.elided_noun = _nearby_noun(clause.groups, index, context)
-        arguments.append(_read_group(list(clause.groups[index]), frame, verb_word, context))
+        args = _read_group(group, frame, verb_word, context)
+        arguments.append(args)
+        if args.obj is not None and args.obj.ok and not args.obj.ambiguous:
+            context.clause_mentions.append(Mention(args.obj.names, args.obj.plural, "object"))
     context.elided_noun = None
+    context.clause_mentions = []
     arguments = _share_arguments(arguments, frame, clause, context)
     intents: list[Intent] = []
     for args in arguments:
@@ -175,7 +190,7 @@ def _read_group(words: list[Word], frame: str, verb_word: str, context: ClauseCo
     best: tuple[tuple, _Arguments] | None = None
     for position, split in enumerate(splits):
         args = _split_at(words, split, frame, context, recipient)
-        score = _score(args, split, position)
+        score = _score(args, position, context)
         if best is None or score > best[0]:
             best = (score, args)
     assert best is not None
@@ -227,9 +242,8 @@ def _ground(words: list[Word], frame: str, context: ClauseContext) -> Grounding:
 
 def _with_mentions(context: ClauseContext, elided_noun: str | None = None) -> GroundingContext:
     base = context.grounding
-    return GroundingContext(
-        base.command, base.scene, base.state, tuple(context.mentions), context.text_mentions, elided_noun
-    )
+    mentions = (*context.mentions, *context.clause_mentions)
+    return GroundingContext(base.command, base.scene, base.state, mentions, context.text_mentions, elided_noun)
 
 
 def mentions_in_text(clauses: Sequence[Clause], context: ClauseContext) -> tuple[tuple[int, Mention], ...]:
@@ -246,12 +260,17 @@ def mentions_in_text(clauses: Sequence[Clause], context: ClauseContext) -> tuple
     return tuple(found)
 
 
-def _score(args: _Arguments, split: int | None, position: int) -> tuple:
+def _score(args: _Arguments, position: int, context: ClauseContext) -> tuple:
+    """How good a split is: no errors, a destination found, then one that can take the object ("the
+    table in the living room" over "the living room", "the counter next to the bowl" over "the
+    bowl"), a settled object and destination, lateness."""
     no_errors = all(g is None or g.error is None for g in (args.obj, args.target))
     target_fits = args.target is not None and args.target.ok
+    scene = context.grounding.scene
+    holds_things = target_fits and all(scene.object(n).type in _HOLDING_TYPES for n in args.target.names)
     object_settled = args.obj is not None and args.obj.ok and not args.obj.ambiguous
     target_settled = args.target is not None and args.target.ok and not args.target.ambiguous
-    return (no_errors, target_fits, object_settled, target_settled, position)
+    return (no_errors, target_fits, holds_things, object_settled, target_settled, position)
 
 
 def _share_arguments(arguments: list[_Arguments], frame: str, clause: Clause, context: ClauseContext) -> list[_Arguments]:
@@ -333,6 +352,8 @@ def _resolve(grounding: Grounding, role: str, context: ClauseContext, records: l
         names = (chosen,)
         why += f"; the user chose {chosen}"
     records.append(PhraseRecord(grounding.phrase, role, names, why))
+    if grounding.landmarks:  # "the ball from the sofa ... put it there": the sofa is a place mentioned
+        context.mentions.append(Mention(grounding.landmarks, len(grounding.landmarks) > 1, "landmark"))
     context.mentions.append(Mention(names, grounding.plural or len(names) > 1, role))
     return names
 

@@ -4,8 +4,10 @@ A phrase reads as ``[quantifier|determiner] [modifiers] head [relation ...]``. T
 longest scene name ending the phrase ("kitchen table") or else a noun, through the synonyms
 ("mug" -> cup). Candidates come in tiers: objects the head names exactly, then objects whose noun
 it is, so "the table" is the table but "the table in the living room" is the coffee table.
-Colours, room modifiers and relations ("on the table", "from the fridge", "in the kitchen")
-filter a tier against the world state; the first tier left non-empty wins. A phrase with no
+Colours, room modifiers and relations ("on the table", "from the fridge", "in the kitchen",
+"next to the bowl": sharing its place, or holding it) filter a tier against the world state;
+the first tier left non-empty wins, and the landmarks its relations matched are kept for a later
+"there". A phrase with no
 noun of its own ("the blue one", "the red" in "the red and the blue cup") borrows the noun named
 nearby, and "the door" alone is an openable container.
 """
@@ -63,6 +65,7 @@ class Grounding:
     noun: str = "object"  # for questions: "Which cup: ..."
     fits_role: bool = True  # some candidate has a type the role accepts
     error: CogplanError | None = None
+    landmarks: tuple[str, ...] = ()  # what its relations matched, for a later "there": "from the sofa"
 
     @property
     def ok(self) -> bool:
@@ -385,8 +388,9 @@ def _ground_description(
         filters.append(("relation", (relation, _landmark_tiers(landmark_words, context, landmark), phrase_text(landmark_words))))
     chosen: tuple[str, ...] = ()
     notes: list[str] = []
+    landmarks: tuple[str, ...] = ()
     for number, tier in enumerate(tiers):
-        chosen, notes = _apply_filters(tier, filters, context)
+        chosen, notes, landmarks = _apply_filters(tier, filters, context)
         if chosen:
             if number > 0:
                 why[0] = f"noun {head.noun}, since {', '.join(tiers[0])} (named exactly) does not fit"
@@ -412,7 +416,9 @@ def _ground_description(
             chosen = fitting
     if plural:
         why.append("plural: every one that fits")
-    return Grounding(text, chosen, plural=plural, reason="; ".join(why), noun=head.noun, fits_role=fits_role)
+    return Grounding(
+        text, chosen, plural=plural, reason="; ".join(why), noun=head.noun, fits_role=fits_role, landmarks=landmarks
+    )
 
 
 def _landmark_tiers(words: Sequence[Word], context: GroundingContext, grounded: Grounding) -> tuple[tuple[str, ...], ...]:
@@ -435,10 +441,12 @@ def _room_named_by(word: Word, main: list[Word], context: GroundingContext) -> s
 
 def _apply_filters(
     tier: tuple[str, ...], filters: list[tuple[str, object]], context: GroundingContext
-) -> tuple[tuple[str, ...], list[str]]:
+) -> tuple[tuple[str, ...], list[str], tuple[str, ...]]:
+    """The names of `tier` every filter keeps, notes on why, and the landmarks the relations matched."""
     scene, state = context.scene, context.state
     names = list(tier)
     notes: list[str] = []
+    matched: list[str] = []
     mentioned = {n for m in context.mentions for n in m.names}
     for kind, value in filters:
         if kind == "colour":
@@ -461,6 +469,7 @@ def _apply_filters(
                         if fact:
                             kept.append(name)
                             evidence.append(fact)
+                            matched.append(landmark)
                             break
                 if kept:
                     break
@@ -469,7 +478,7 @@ def _apply_filters(
                 notes.append(f"'{relation_word(relation)} {said}' matches {', '.join(evidence)}")
         if not names:
             break
-    return tuple(names), notes
+    return tuple(names), notes, tuple(dict.fromkeys(matched))
 
 
 def relation_word(relation: str) -> str:
@@ -481,17 +490,28 @@ def related(name: str, relation: str, landmark: str, scene: Scene, state: WorldS
     if name == landmark:
         return None
     kind = scene.object(landmark).type
-    if kind == "room" or relation == "near":
-        room = landmark if kind == "room" else room_of(landmark, scene, state)
-        if room is not None and room_of(name, scene, state) == room and kind == "room":
-            return f"({name} in room {room})"
-        if relation == "near" and room is not None and room_of(name, scene, state) == room:
-            return f"({name} near {landmark})"
+    if kind == "room":
+        if room_of(name, scene, state) == landmark:
+            return f"({name} in room {landmark})"
         return None
     for predicate in ("on", "in"):
         atom = Atom(predicate, (name, landmark))
         if atom in state:
             return str(atom)
+    if relation == "near":
+        return _beside(name, landmark, state)
+    return None
+
+
+def _beside(name: str, landmark: str, state: WorldState) -> str | None:
+    """ "next to the bowl": what holds the bowl ("the counter next to it"), or what shares its place."""
+    for predicate in ("on", "in"):
+        atom = Atom(predicate, (landmark, name))
+        if atom in state:
+            return str(atom)
+        for held in state.matching(predicate, landmark, None):
+            if Atom(predicate, (name, held.args[1])) in state:
+                return f"({name} beside {landmark} {predicate} {held.args[1]})"
     return None
 
 

@@ -91,6 +91,8 @@ SUBORDINATE_SUBJECT = frozenset({"you", "you've", "'ve", "have", "are", "'re", "
 DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "your", "our",
                          "some", "any", "of"})
 QUANTIFIERS = frozenset({"both", "all", "every", "each", "two", "three", "four", "several"})
+# Words that pair coordinated phrases and count nothing: "both the table and the counter".
+CORRELATIVES = frozenset({"both"})
 PRONOUNS_SINGULAR = frozenset({"it", "this", "that"})
 PRONOUNS_PLURAL = frozenset({"them", "they", "these", "those", "both"})
 PLACE_PRONOUNS = frozenset({"there"})
@@ -109,8 +111,8 @@ TARGET_PREPOSITIONS = {
 RELATION_PREPOSITIONS = {
     ("on", "top", "of"): "on", ("on",): "on", ("upon",): "on", ("in",): "in", ("inside", "of"): "in",
     ("inside",): "in", ("within",): "in", ("from",): "at", ("off", "of"): "at", ("off",): "at",
-    ("out", "of"): "in", ("at",): "at", ("by",): "at", ("near",): "at", ("next", "to"): "at",
-    ("beside",): "at", ("from", "inside"): "in", ("from", "on"): "on", ("from", "in"): "in",
+    ("out", "of"): "in", ("at",): "at", ("by",): "near", ("near",): "near", ("next", "to"): "near",
+    ("beside",): "near", ("from", "inside"): "in", ("from", "on"): "on", ("from", "in"): "in",
 }
 # Words between a noun and its relation: "the cup that is on the table", "the book lying on".
 RELATIVE_WORDS = frozenset({"that", "which", "who", "is", "are", "'s", "sitting", "lying", "located",
