@@ -185,3 +185,18 @@ def test_a_destination_next_to_an_object_is_what_holds_it(kitchen):
 
 def test_a_destination_that_can_take_the_object_beats_a_room(kitchen):
     assert targets_of("put the red book on the table in the living room", kitchen) == ["coffee_table"]
+
+
+def test_put_next_to_an_object_puts_it_where_that_object_is(kitchen):
+    assert targets_of("put the ball next to the red book", kitchen) == ["coffee_table"]
+    assert targets_of("put the spoon beside the sponge", kitchen) == ["sink"]
+    with pytest.raises(InvalidGoal):
+        parse_command("put the red cup next to the sink", kitchen)
+
+
+def test_there_with_no_place_mentioned_is_where_the_last_object_is(kitchen):
+    assert targets_of("find the ball and go there", kitchen) == [None, "sofa"]
+
+
+def test_it_before_its_reordered_clause_can_be_a_relations_landmark(kitchen):
+    assert objects_of("grab the apple out of the fridge after you open it", kitchen) == ["fridge", "apple"]

@@ -5,7 +5,7 @@ into object and destination is grounded, and the split whose destination fits th
 object is found wins, a destination that can take the object ("the table in the living room")
 before one that cannot ("the living room"). A leading "both" of coordinated groups pairs them
 ("both the table and the counter"), and "other" in a later group excludes what earlier ones name.
-The verb sense is then settled by what was found: "take X" picks X up,
+"next to X" as a destination is what holds X. The verb sense is then settled by what was found: "take X" picks X up,
 "take X to the table" places it, "take X to me" brings it, "move to the kitchen" goes there.
 """
 
@@ -14,7 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
-from cogplan.errors import AmbiguousReference
+from cogplan.errors import AmbiguousReference, InvalidGoal
 from cogplan.goals import Intent
 from cogplan.language.annotate import Word
 from cogplan.language.clauses import Clause
@@ -172,11 +172,13 @@ def _read_group(words: list[Word], frame: str, verb_word: str, context: ClauseCo
     splits: list[int | None] = [None] if frame != "place" else []
     if len(words) > 1 and words[-1].lower in BARE_DESTINATION_WORDS and frame != "pick":
         splits.append(len(words) - 1)  # "put the ball there"
+    inside_preposition = 0  # "to" of "next to" is no preposition of its own
     for k in range(len(words)):
-        found = preposition_at(words, k, TARGET_PREPOSITIONS)
+        found = preposition_at(words, k, TARGET_PREPOSITIONS) if k >= inside_preposition else None
         if found is None:
             continue
-        key, _ = found
+        key, length = found
+        inside_preposition = k + length
         loose = frame == "pick" or (frame in ("carry", "bring") and verb_word not in _PUTTING_CARRY_VERBS)
         if loose and key not in _CARRYING_PREPOSITIONS and key not in _RECIPIENT_PREPOSITIONS:
             continue  # "take the mug on the table": "on" says which mug, not where it goes
@@ -230,10 +232,26 @@ def _split_at(words: list[Word], split: int | None, frame: str, context: ClauseC
         key, length = found
         object_words, target_words = words[:split], words[split + length :]
     obj = _ground(object_words, frame, context) if object_words else None
+    relation = TARGET_PREPOSITIONS.get(key)
     target = ground_noun_phrase(target_words, _with_mentions(context), DESTINATION_TYPES) if target_words else None
     if target is not None and not target.names and target.error is None:
         target = None
-    return _Arguments(obj, target, TARGET_PREPOSITIONS.get(key), recipient)
+    if target is not None and target.ok and relation == "beside":
+        target, relation = _place_beside(target, context), None
+    return _Arguments(obj, target, relation, recipient)
+
+
+def _place_beside(landmark: Grounding, context: ClauseContext) -> Grounding:
+    """ "put the apple next to the bowl": on or in what holds the bowl; furniture has no "beside"."""
+    scene, state = context.grounding.scene, context.grounding.state
+    holders = tuple(dict.fromkeys(
+        atom.args[1] for name in landmark.names for predicate in ("on", "in") for atom in state.matching(predicate, name, None)
+    ))
+    if not holders or any(scene.object(n).type != "item" for n in landmark.names):
+        said = landmark.phrase
+        return Grounding(said, error=InvalidGoal(f"cogplan can put things on or in furniture, not next to {said}"))
+    why = f"next to {', '.join(landmark.names)}: where it is, {', '.join(holders)}"
+    return Grounding(landmark.phrase, holders, reason=why, noun=scene.object(holders[0]).noun)
 
 
 def _ground(words: list[Word], frame: str, context: ClauseContext) -> Grounding:
@@ -256,6 +274,8 @@ def mentions_in_text(clauses: Sequence[Clause], context: ClauseContext) -> tuple
             args = _read_group(list(group), clause.sense.frame, clause.sense.words[0], context)
             for grounding, role in ((args.obj, "object"), (args.target, "target")):
                 if grounding is not None and grounding.ok and not grounding.ambiguous and not grounding.reason.startswith("pronoun"):
+                    if grounding.landmarks:
+                        found.append((group[0].i, Mention(grounding.landmarks, len(grounding.landmarks) > 1, "landmark")))
                     found.append((group[0].i, Mention(grounding.names, grounding.plural, role)))
     return tuple(found)
 

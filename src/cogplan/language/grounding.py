@@ -7,7 +7,7 @@ it is, so "the table" is the table but "the table in the living room" is the cof
 Colours, room modifiers and relations ("on the table", "from the fridge", "in the kitchen",
 "next to the bowl": sharing its place, or holding it) filter a tier against the world state;
 the first tier left non-empty wins, and the landmarks its relations matched are kept for a later
-"there". A phrase with no
+"there" (with no place mentioned, "there" is where the last object named is). A phrase with no
 noun of its own ("the blue one", "the red" in "the red and the blue cup") borrows the noun named
 nearby, and "the door" alone is an openable container.
 """
@@ -216,11 +216,14 @@ def _ground_pronoun(
     fitting = [m for m in pool if role_types is None or all(scene.object(n).type in role_types for n in m.names)]
     if not fitting and position >= 0:
         earlier_in_text = [m for start, m in sorted(context.text_mentions, key=lambda sm: -sm[0]) if start < position]
-        fitting = [m for m in earlier_in_text if m.role == "object" and m not in pool and (
+        fitting = [m for m in earlier_in_text if m.role in ("object", "landmark") and m not in pool and (
             role_types is None or all(scene.object(n).type in role_types for n in m.names))]
         if fitting:
             what = "the last fitting thing before it in the text"
     chosen = (fitting or pool or [None])[0]
+    if chosen is None and word in PLACE_PRONOUNS:
+        chosen = _where_last_object_is(mentions, state)  # "find the ball and go there": where the ball is
+        what = "where the last thing mentioned is"
     if chosen is None:
         held = [a.args[0] for a in state.matching("holding", None)]
         if held and word not in PLACE_PRONOUNS:
@@ -235,6 +238,16 @@ def _ground_pronoun(
         reason=f"pronoun '{word}' -> {', '.join(chosen.names)} ({what})",
         noun=_noun_of(chosen.names[0], context.scene),
     )
+
+
+def _where_last_object_is(mentions: Sequence[Mention], state: WorldState) -> Mention | None:
+    for mention in mentions:
+        holders = tuple(dict.fromkeys(
+            atom.args[1] for name in mention.names for predicate in ("on", "in") for atom in state.matching(predicate, name, None)
+        ))
+        if holders:
+            return Mention(holders, len(holders) > 1, "landmark")
+    return None
 
 
 def _noun_of(name: str, scene: Scene) -> str:

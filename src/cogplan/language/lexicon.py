@@ -106,6 +106,7 @@ TARGET_PREPOSITIONS = {
     ("inside",): "in", ("to",): None, ("at",): None, ("towards",): None, ("toward",): None,
     ("over", "to"): None, ("back", "to"): None, ("back", "on"): "on", ("back", "in"): "in",
     ("back", "into"): "in", ("over",): None, ("for",): None, ("within",): "in",
+    ("next", "to"): "beside", ("beside",): "beside",  # where the object named is: "next to the bowl"
 }
 # Prepositions that narrow a noun phrase by where its object is: "the cup on the table".
 RELATION_PREPOSITIONS = {
