@@ -68,9 +68,6 @@ class Scene:
             return name
         return obj.room
 
-    def with_state(self, state: WorldState) -> "Scene":
-        return Scene(self.name, self.path, self.domain_path, self.objects, self.synonyms, state, self.layout)
-
 
 def resolve_scene_path(scene: str | os.PathLike) -> Path:
     """A scene given by file path or by name (looked up in every domain's scenes/ folder)."""
