@@ -131,7 +131,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             handler = _HANDLERS[args.verb]
             return handler(args, out)
         except CogplanError as error:
-            return _report_error(error, out, wants_json, argv)
+            return _report_error(error, out, wants_json)
         except KeyboardInterrupt:
             print("cogplan: interrupted", file=sys.stderr)
             return 130
@@ -139,7 +139,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             if os.environ.get("COGPLAN_DEBUG"):
                 raise
             error = InternalError(f"internal error: {type(exc).__name__}: {exc} (set COGPLAN_DEBUG=1 for the traceback)")
-            return _report_error(error, out, wants_json, argv)
+            return _report_error(error, out, wants_json)
 
 
 @contextlib.contextmanager
@@ -163,7 +163,7 @@ def _stdout_for_results() -> Iterator[Any]:
         out.close()
 
 
-def _report_error(error: CogplanError, out, wants_json: bool, argv: Sequence[str], extra: dict | None = None) -> int:
+def _report_error(error: CogplanError, out, wants_json: bool, extra: dict | None = None) -> int:
     print(f"cogplan: {error.message}", file=sys.stderr)
     if error.candidates and error.kind in ("ambiguous_reference", "unknown_object"):
         print("  candidates: " + ", ".join(error.candidates), file=sys.stderr)
@@ -226,7 +226,7 @@ def handle_plan(args, out) -> int:
         _progress(args, f"planning with {args.planner} (limit {args.timeout:g} s)...")
         result = plan_command(args.command, scene, args.planner, args.timeout, choose=_interactive_chooser(args))
     except CogplanError as error:
-        return _report_error(error, out, args.json, [], base)
+        return _report_error(error, out, args.json, base)
     steps = [str(action) for action in result.actions]
     written = None
     if args.pddl:
@@ -269,7 +269,7 @@ def handle_run(args, out) -> int:
         )
     except CogplanError as error:
         payload["record"] = _record(record_run, payload, error)
-        return _report_error(error, out, args.json, [], payload)
+        return _report_error(error, out, args.json, payload)
     report = outcome.report
     payload.update(_plan_payload(
         args.command, outcome.understanding.goals, report.executed, report.final_state, report.replans, report.success
@@ -281,7 +281,7 @@ def handle_run(args, out) -> int:
     if report.error is not None:
         if not args.json:
             print(describe_run(outcome), file=out)
-        return _report_error(report.error, out, args.json, [], payload)
+        return _report_error(report.error, out, args.json, payload)
     if args.json:
         print(json.dumps(payload), file=out)
     else:
@@ -357,7 +357,7 @@ def handle_solve(args, out) -> int:
     try:
         result = solve_problem(problem, args.planner, args.timeout, started=started)
     except CogplanError as error:
-        return _report_error(error, out, args.json, [], {"problem": args.problem, "plan": []})
+        return _report_error(error, out, args.json, {"problem": args.problem, "plan": []})
     if args.json:
         print(json.dumps({
             "domain": args.domain, "problem": args.problem, "planner": result.planner, "status": result.status,
