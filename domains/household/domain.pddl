@@ -1,12 +1,17 @@
-; cogplan household domain: a mobile manipulator with one gripper.
-; Rooms are navigation locations; furniture stands in a room; the robot
-; must be in that room to act on it. `user` is where the operator stands.
+; cogplan household domain: a mobile manipulator with one gripper in a home.
+;
+; Places are rooms, pieces of furniture and the operator's spot `user`: the robot drives
+; between them and acts on the furniture it stands at. Items lie on surfaces (each room's
+; floor is one) or in containers, and vessels (bowls, cups, plates) are items that hold
+; other items and carry them along. Appliances heat, cool, rinse and light; the words,
+; goals, skills and perception behind each name are in domain.toml beside this file.
 (define (domain household)
   (:requirements :strips :typing :negative-preconditions)
   (:types
-    location furniture item - object
-    room - location
-    surface container - furniture)
+    location item - object
+    room furniture - location
+    surface container appliance - furniture
+    vessel - item)
 
   (:constants user - location)
 
@@ -14,71 +19,128 @@
     (robot-at ?l - location)
     (hand-empty)
     (holding ?o - item)
-    (on ?o - item ?s - surface)
-    (in ?o - item ?c - container)
-    (in-room ?f - furniture ?r - room)
+    (on ?o - item ?s - object)
+    (in ?o - item ?c - object)
     (openable ?c - container)
     (open ?c - container)
-    (clean ?s - surface)
+    (clean ?x - object)
     (wipes ?t - item)
-    (found ?o - item))
+    (cuts ?t - item)
+    (sliceable ?o - item)
+    (sliced ?o - item)
+    (heats ?c - container)
+    (cools ?c - container)
+    (hot ?o - item)
+    (cold ?o - item)
+    (faucet-at ?f - appliance ?c - container)
+    (switchable ?a - furniture)
+    (switched-on ?a - furniture)
+    (found ?o - item)
+    (delivered ?o - item))
 
-  ; Drive to another room, or back from the operator.
+  ; Drive from one place to another: a room, a piece of furniture, the operator.
   (:action navigate
-    :parameters (?from - location ?to - room)
+    :parameters (?from - location ?to - location)
     :precondition (and (robot-at ?from) (not (robot-at ?to)))
     :effect (and (robot-at ?to) (not (robot-at ?from))))
 
   (:action pick
-    :parameters (?o - item ?s - surface ?r - room)
-    :precondition (and (on ?o ?s) (in-room ?s ?r) (robot-at ?r) (hand-empty))
+    :parameters (?o - item ?s - surface)
+    :precondition (and (on ?o ?s) (robot-at ?s) (hand-empty))
     :effect (and (holding ?o) (not (on ?o ?s)) (not (hand-empty))))
 
   (:action place
-    :parameters (?o - item ?s - surface ?r - room)
-    :precondition (and (holding ?o) (in-room ?s ?r) (robot-at ?r))
+    :parameters (?o - item ?s - surface)
+    :precondition (and (holding ?o) (robot-at ?s))
     :effect (and (on ?o ?s) (hand-empty) (not (holding ?o))))
 
   (:action take-out
-    :parameters (?o - item ?c - container ?r - room)
-    :precondition (and (in ?o ?c) (open ?c) (in-room ?c ?r) (robot-at ?r) (hand-empty))
+    :parameters (?o - item ?c - container)
+    :precondition (and (in ?o ?c) (open ?c) (robot-at ?c) (hand-empty))
     :effect (and (holding ?o) (not (in ?o ?c)) (not (hand-empty))))
 
   (:action put-in
-    :parameters (?o - item ?c - container ?r - room)
-    :precondition (and (holding ?o) (open ?c) (in-room ?c ?r) (robot-at ?r))
+    :parameters (?o - item ?c - container)
+    :precondition (and (holding ?o) (open ?c) (robot-at ?c))
     :effect (and (in ?o ?c) (hand-empty) (not (holding ?o))))
+
+  ; Vessels are reached where they stand: on a surface, or in an open container.
+  (:action put-in-vessel
+    :parameters (?o - item ?v - vessel ?s - surface)
+    :precondition (and (holding ?o) (on ?v ?s) (robot-at ?s))
+    :effect (and (in ?o ?v) (hand-empty) (not (holding ?o))))
+
+  (:action take-from-vessel
+    :parameters (?o - item ?v - vessel ?s - surface)
+    :precondition (and (in ?o ?v) (on ?v ?s) (robot-at ?s) (hand-empty))
+    :effect (and (holding ?o) (not (in ?o ?v)) (not (hand-empty))))
 
   ; Doors and drawers need the gripper at the handle.
   (:action open
-    :parameters (?c - container ?r - room)
-    :precondition (and (openable ?c) (not (open ?c)) (in-room ?c ?r) (robot-at ?r) (hand-empty))
+    :parameters (?c - container)
+    :precondition (and (openable ?c) (not (open ?c)) (robot-at ?c) (hand-empty))
     :effect (open ?c))
 
   (:action close
-    :parameters (?c - container ?r - room)
-    :precondition (and (openable ?c) (open ?c) (in-room ?c ?r) (robot-at ?r) (hand-empty))
+    :parameters (?c - container)
+    :precondition (and (openable ?c) (open ?c) (robot-at ?c) (hand-empty))
     :effect (not (open ?c)))
 
+  ; Wipe a surface with a held wiping tool.
   (:action clean
-    :parameters (?s - surface ?t - item ?r - room)
-    :precondition (and (holding ?t) (wipes ?t) (in-room ?s ?r) (robot-at ?r))
+    :parameters (?s - surface ?t - item)
+    :precondition (and (holding ?t) (wipes ?t) (robot-at ?s))
     :effect (clean ?s))
 
+  ; Rinse an item lying in a sink under its faucet: the skill runs the water and turns it off.
+  (:action rinse
+    :parameters (?o - item ?c - container ?f - appliance)
+    :precondition (and (in ?o ?c) (faucet-at ?f ?c) (robot-at ?c) (hand-empty))
+    :effect (clean ?o))
+
+  ; Run a closed microwave with the item inside until it is hot.
+  (:action heat
+    :parameters (?o - item ?c - container)
+    :precondition (and (in ?o ?c) (heats ?c) (not (open ?c)) (robot-at ?c) (hand-empty))
+    :effect (and (hot ?o) (not (cold ?o))))
+
+  ; Wait by the closed fridge with the item inside until it is cold.
+  (:action cool
+    :parameters (?o - item ?c - container)
+    :precondition (and (in ?o ?c) (cools ?c) (not (open ?c)) (robot-at ?c) (hand-empty))
+    :effect (and (cold ?o) (not (hot ?o))))
+
+  ; Cut an item lying on a surface with a held knife.
+  (:action slice
+    :parameters (?o - item ?s - surface ?k - item)
+    :precondition (and (on ?o ?s) (sliceable ?o) (holding ?k) (cuts ?k) (robot-at ?s))
+    :effect (sliced ?o))
+
+  ; Press an appliance's switch; a held item does not stop the robot pressing it.
+  (:action switch-on
+    :parameters (?a - furniture)
+    :precondition (and (switchable ?a) (not (switched-on ?a)) (robot-at ?a))
+    :effect (switched-on ?a))
+
+  (:action switch-off
+    :parameters (?a - furniture)
+    :precondition (and (switchable ?a) (switched-on ?a) (robot-at ?a))
+    :effect (not (switched-on ?a)))
+
   (:action find
-    :parameters (?o - item ?s - surface ?r - room)
-    :precondition (and (on ?o ?s) (in-room ?s ?r) (robot-at ?r))
+    :parameters (?o - item ?s - surface)
+    :precondition (and (on ?o ?s) (robot-at ?s))
     :effect (found ?o))
 
   (:action find-inside
-    :parameters (?o - item ?c - container ?r - room)
-    :precondition (and (in ?o ?c) (open ?c) (in-room ?c ?r) (robot-at ?r))
+    :parameters (?o - item ?c - container)
+    :precondition (and (in ?o ?c) (open ?c) (robot-at ?c))
     :effect (found ?o))
 
-  ; Carry the held object to the operator.
+  ; Give the held item to the operator, who takes it: the gripper is free again.
   (:action hand-over
-    :parameters (?o - item ?from - room)
-    :precondition (and (holding ?o) (robot-at ?from))
-    :effect (and (robot-at user) (not (robot-at ?from))))
+    :parameters (?o - item)
+    :precondition (and (holding ?o) (robot-at user))
+    :effect (and (delivered ?o) (hand-empty) (not (holding ?o))))
 
 )
