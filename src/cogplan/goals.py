@@ -1,32 +1,41 @@
 """Turns what a command asks for (intents) into PDDL goal atoms, in the user's ordered stages.
 
 An `Intent` is one verb frame with its grounded objects: ``Intent("place", "red_cup",
-"table", "on")``. Each clause of a command becomes one stage; a stage keeps the lasting
-results of the stages before it (an object put somewhere stays there) unless it changes them.
+"table", "on")``. What each intent means is declared by the domain (``domain.toml``'s
+[intents]): goal templates over the roles ``?object`` and ``?target``, the types each role
+accepts, and static facts it needs. Each clause of a command becomes one stage; a stage keeps
+the lasting results of the stages before it (an object put somewhere stays there) unless it
+changes them: the domain's [slots] say which atoms exclude each other. An intent whose object
+is any of several ("a cup") gives an `AnyOf` goal. `tidy_goals` says what to undo at the end
+so that things are left as they were found.
 """
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 from typing import Iterable, Sequence
 
 from cogplan.errors import InvalidGoal
-from cogplan.world import Atom, Scene
-
-VERBS = ("pick", "place", "go", "clean", "find", "open", "close", "bring")
+from cogplan.world import AnyOf, Atom, Goal, Scene, WorldState, goal_objects, parse_atom
 
 
 @dataclass(frozen=True)
 class Intent:
-    """One thing the user asked for, with scene object names already grounded."""
+    """One thing the user asked for, with scene object names already grounded.
+
+    `any_of` lists the objects an indefinite phrase allows ("a cup"): any one will do.
+    """
 
     verb: str
     obj: str | None = None
     target: str | None = None
     relation: str | None = None  # "on" or "in" for place
+    any_of: tuple[str, ...] = ()
 
     def __str__(self) -> str:
-        parts = [self.verb, self.obj or ""]
+        what = "any of " + "|".join(self.any_of) if self.any_of else (self.obj or "")
+        parts = [self.verb, what]
         if self.target:
             parts += [self.relation or "to", self.target]
         return " ".join(p for p in parts if p)
@@ -36,144 +45,193 @@ class Intent:
 class GoalStages:
     """Goal atoms in the order the user gave them; `stages[i]` is what clause i asks for."""
 
-    stages: tuple[tuple[Atom, ...], ...]
+    stages: tuple[tuple[Goal, ...], ...]
+    scene: Scene | None = None  # whose domain says which atoms exclude each other
 
     def as_strings(self) -> list[list[str]]:
         return [[str(atom) for atom in stage] for stage in self.stages]
 
-    def cumulative(self) -> list[tuple[Atom, ...]]:
+    def cumulative(self) -> list[tuple[Goal, ...]]:
         """What must hold after each stage: its own atoms plus earlier lasting ones it leaves alone."""
-        kept: list[Atom] = []
+        kept: list[Goal] = []
         result = []
         for stage in self.stages:
-            taken = set().union(*(_slots(atom) for atom in stage))
-            kept = [atom for atom in kept if not (_slots(atom) & taken) and _lasting(atom)]
+            taken = set().union(*(self._slots(atom) for atom in stage))
+            kept = [atom for atom in kept if not (self._slots(atom) & taken) and self._lasting(atom)]
             kept += [atom for atom in stage if atom not in kept]
             result.append(tuple(kept))
         return result
 
     @property
-    def final(self) -> tuple[Atom, ...]:
+    def final(self) -> tuple[Goal, ...]:
         return self.cumulative()[-1] if self.stages else ()
 
+    def _slots(self, goal: Goal) -> set[tuple[str, ...]]:
+        return goal_slots(goal, self.scene)
 
-def _slots(atom: Atom) -> set[tuple[str, ...]]:
+    def _lasting(self, goal: Goal) -> bool:
+        passing = self.scene.domain.passing if self.scene is not None else ("robot-at",)
+        atoms = goal.atoms if isinstance(goal, AnyOf) else (goal,)
+        return not all(atom.predicate in passing for atom in atoms)
+
+
+_DEFAULT_SLOTS = {"holding": ("where ?1", "hand"), "on": ("where ?1",), "in": ("where ?1",), "robot-at": ("robot",)}
+
+
+def goal_slots(goal: Goal, scene: Scene | None) -> set[tuple[str, ...]]:
     """Atoms sharing a slot cannot both be goals: an object is in one place, the hand holds one thing."""
-    if atom.predicate == "holding":
-        return {("where", atom.args[0]), ("hand",)}
-    if atom.predicate in ("on", "in"):
-        return {("where", atom.args[0])}
-    if atom.predicate == "robot-at":
-        return {("robot",)}
-    return {(atom.predicate, *atom.args)}
-
-
-def _lasting(atom: Atom) -> bool:
-    # Where the robot stands is a means to later steps, not a result to keep.
-    return atom.predicate != "robot-at"
+    if isinstance(goal, AnyOf):
+        return set().union(*(goal_slots(atom, scene) for atom in goal.atoms))
+    table = scene.domain.slots if scene is not None else _DEFAULT_SLOTS
+    declared = table.get(goal.predicate)
+    if declared is None:
+        return {(goal.predicate, *goal.args)}
+    slots = set()
+    for slot in declared:
+        words = slot.split()
+        slots.add(tuple(goal.args[int(w[1:]) - 1] if w.startswith("?") and w[1:].isdigit() else w for w in words))
+    return slots
 
 
 def intents_to_goals(intents: Iterable[Sequence[Intent]], scene: Scene) -> GoalStages:
     """One stage per group of intents; raises InvalidGoal for what the domain cannot express."""
     stages = []
     for group in intents:
-        atoms: list[Atom] = []
+        atoms: list[Goal] = []
         for intent in group:
             for atom in intent_to_atoms(intent, scene):
-                clash = next((other for other in atoms if other != atom and _slots(other) & _slots(atom)), None)
+                clash = next(
+                    (other for other in atoms if other != atom and goal_slots(other, scene) & goal_slots(atom, scene)),
+                    None,
+                )
                 if clash is not None:
                     raise InvalidGoal(_clash_message(clash, atom, scene))
                 if atom not in atoms:
                     atoms.append(atom)
         if atoms:
             stages.append(tuple(atoms))
-    return GoalStages(tuple(stages))
+    return GoalStages(tuple(stages), scene)
 
 
-def intent_to_atoms(intent: Intent, scene: Scene) -> list[Atom]:
+def intent_to_atoms(intent: Intent, scene: Scene) -> list[Goal]:
     """The goal atoms of one intent, checked against the types of the scene's objects."""
-    verb = intent.verb
-    if verb not in VERBS:
-        raise InvalidGoal(f"cogplan cannot {verb}; it can {', '.join(VERBS)}")
-    if verb == "go":
-        return [Atom("robot-at", (_destination(intent.target or intent.obj, scene),))]
-    obj = _need(intent.obj, verb)
-    kind = _type(obj, scene)
-    if verb == "pick":
-        _expect(obj, kind, ("item",), f"the {_noun(obj, scene)} cannot be picked up: it is {kind_phrase(kind)}")
-        return [Atom("holding", (obj,))]
-    if verb == "bring":
-        _expect(obj, kind, ("item",), f"the {_noun(obj, scene)} cannot be brought: it is {kind_phrase(kind)}")
-        return [Atom("holding", (obj,)), Atom("robot-at", ("user",))]
-    if verb == "find":
-        _expect(obj, kind, ("item",), f"cogplan finds graspable objects, and the {_noun(obj, scene)} is {kind_phrase(kind)}")
-        return [Atom("found", (obj,))]
-    if verb == "clean":
-        _expect(obj, kind, ("surface",), f"cogplan cleans surfaces, and the {_noun(obj, scene)} is {kind_phrase(kind)}")
-        return [Atom("clean", (obj,))]
-    if verb in ("open", "close"):
-        if kind != "container" or not scene.object(obj).properties.get("openable"):
-            raise InvalidGoal(f"the {_noun(obj, scene)} cannot be {'opened' if verb == 'open' else 'closed'}")
-        atom = Atom("open", (obj,))
-        return [atom if verb == "open" else atom.negate()]
-    # place
-    target = _need(intent.target, "place", "where to put it")
-    _expect(obj, kind, ("item",), f"the {_noun(obj, scene)} cannot be moved: it is {kind_phrase(kind)}")
-    target_kind = _type(target, scene)
-    if target_kind == "surface":
-        return [Atom("on", (obj, target))]
-    if target_kind == "container":
-        return [Atom("in", (obj, target))]
-    raise InvalidGoal(
-        f"the {_noun(obj, scene)} cannot be put {intent.relation or 'on'} the {_noun(target, scene)}: "
-        f"it is {kind_phrase(target_kind)}, not a surface or container"
-    )
+    domain = scene.domain
+    spec = domain.intents.get(intent.verb)
+    if spec is None or not spec.goals:
+        known = ", ".join(name for name, i in domain.intents.items() if i.goals)
+        raise InvalidGoal(f"cogplan cannot {intent.verb} in the {domain.name} domain; it can {known}")
+    if intent.any_of:
+        options = [tuple(_atoms_for(spec, Intent(intent.verb, obj, intent.target, intent.relation), scene))
+                   for obj in intent.any_of]
+        return _combine_options(options)
+    return list(_atoms_for(spec, intent, scene))
 
 
-def _clash_message(first: Atom, second: Atom, scene: Scene) -> str:
-    if first.predicate == second.predicate == "holding":
+def _combine_options(options: list[tuple[Atom, ...]]) -> list[Goal]:
+    if len(options) == 1:
+        return list(options[0])
+    return [AnyOf(tuple(options))]
+
+
+def _atoms_for(spec, intent: Intent, scene: Scene) -> list[Atom]:
+    roles = {"object": intent.obj, "target": intent.target}
+    domain = scene.domain
+    for role, allowed in (("object", spec.object_types), ("target", spec.target_types)):
+        name = roles[role]
+        if name is None:
+            continue
+        if name not in scene.objects:
+            raise InvalidGoal(f"{name!r} is not an object of scene {scene.name!r}")
+        if allowed and not scene.is_a(name, *allowed):
+            raise InvalidGoal(_refusal(spec, intent, role, scene))
+    for needed in spec.requires:
+        atom = parse_atom(_substitute(needed, roles, spec.name))
+        if atom not in scene.initial_state:
+            raise InvalidGoal(f"the {_noun(intent.obj or intent.target or '', scene)} cannot be {spec.refusal}")
+    for template in spec.goals:
+        if all(roles.get(role) is not None and scene.is_a(roles[role], kind) for role, kind in template.when.items()):
+            return [parse_atom(_substitute(text, roles, spec.name)) for text in template.atoms]
+    if intent.target is not None and any("target" in t.when for t in spec.goals):
+        target_kind = scene.object(intent.target).type
+        wanted = " or ".join(domain.phrase(t) for t in spec.target_types)
+        raise InvalidGoal(
+            f"the {_noun(intent.obj or '', scene)} cannot be put {intent.relation or 'on'} the "
+            f"{_noun(intent.target, scene)}: it is {domain.phrase(target_kind)}, not {wanted}"
+        )
+    raise InvalidGoal(f"'{intent.verb}' needs {'where to put it' if spec.target_types else 'what to act on'}")
+
+
+def _substitute(text: str, roles: dict[str, str | None], verb: str) -> str:
+    for role, name in roles.items():
+        if f"?{role}" in text:
+            if name is None:
+                what = "where to put it" if role == "target" else "what to act on"
+                raise InvalidGoal(f"'{verb}' needs {what}")
+            text = text.replace(f"?{role}", name)
+    return text
+
+
+def _refusal(spec, intent: Intent, role: str, scene: Scene) -> str:
+    name = intent.obj if role == "object" else intent.target
+    kind = scene.domain.phrase(scene.object(name).type)
+    if "{" in spec.refusal:
+        return spec.refusal.format(noun=_noun(name, scene), kind=kind)
+    if role == "target":
+        wanted = " or ".join(scene.domain.phrase(t) for t in spec.target_types)
+        return f"the {_noun(intent.obj or '', scene)} cannot be {spec.refusal} to the {_noun(name, scene)}: it is {kind}, not {wanted}"
+    return f"the {_noun(name, scene)} cannot be {spec.refusal}: it is {kind}"
+
+
+def _clash_message(first: Goal, second: Goal, scene: Scene) -> str:
+    shared = goal_slots(first, scene) & goal_slots(second, scene)
+    if ("hand",) in shared and isinstance(first, Atom) and isinstance(second, Atom):
         return (f"the robot has one gripper and cannot hold the {_noun(first.args[0], scene)} and the "
                 f"{_noun(second.args[0], scene)} at once; ask for one, then the other")
     return f"{first} and {second} cannot both hold at once; ask for one after the other"
 
 
-def kind_phrase(kind: str) -> str:
-    return {
-        "item": "a graspable object",
-        "surface": "a piece of furniture",
-        "container": "a container",
-        "room": "a room",
-        "location": "a place",
-    }.get(kind, kind)
-
-
-def _destination(name: str | None, scene: Scene) -> str:
-    name = _need(name, "go", "where to go")
-    kind = _type(name, scene)
-    if kind in ("room", "location"):
-        return name
-    room = scene.room_of(name)
-    if kind in ("surface", "container") and room:
-        return room
-    raise InvalidGoal(f"cogplan goes to rooms, furniture or the user; the {_noun(name, scene)} is {kind_phrase(kind)}")
-
-
-def _need(name: str | None, verb: str, what: str = "what to act on") -> str:
-    if not name:
-        raise InvalidGoal(f"'{verb}' needs {what}")
-    return name
-
-
-def _type(name: str, scene: Scene) -> str:
-    if name not in scene.objects:
-        raise InvalidGoal(f"{name!r} is not an object of scene {scene.name!r}")
-    return scene.object(name).type
+def kind_phrase(kind: str, scene: Scene | None = None) -> str:
+    """What a type is called in messages."""
+    if scene is not None:
+        return scene.domain.phrase(kind)
+    return {"item": "a graspable object", "surface": "a piece of furniture", "container": "a container",
+            "room": "a room", "location": "a place"}.get(kind, kind)
 
 
 def _noun(name: str, scene: Scene) -> str:
-    return scene.object(name).name.replace("_", " ")
+    return name.replace("_", " ")
 
 
-def _expect(name: str, kind: str, allowed: tuple[str, ...], message: str) -> None:
-    if kind not in allowed:
-        raise InvalidGoal(message)
+def tidy_goals(scene: Scene, initial: WorldState, final: WorldState, goals: Sequence[Goal]) -> tuple[Atom, ...]:
+    """What leaving things as found asks for after `goals` were reached (the domain's [tidy]).
+
+    Containers and appliances the run opened or switched on are closed and switched off, and
+    tools it took go back where they were, unless a goal names them; nothing when the goals
+    keep the slot the tidying needs (the hand) busy.
+    """
+    rules = scene.domain.tidy
+    if rules.needs_free and any((rules.needs_free,) in goal_slots(goal, scene) for goal in goals):
+        return ()
+    named = goal_objects(goals)
+    wanted: list[Atom] = []
+    for predicate in rules.undo:
+        for atom in final.matching(predicate):
+            if atom not in initial and not (set(atom.args) & named):
+                wanted.append(atom.negate())
+    for tool_predicate in rules.tools:
+        for tool in sorted({atom.args[0] for atom in initial.matching(tool_predicate)} - named):
+            start = [a for p in scene.domain.position for a in initial.matching(p, tool)]
+            if start and not final.holds_all(start):
+                wanted.extend(start)
+    return tuple(dict.fromkeys(wanted))
+
+
+def expand_choices(goals: Sequence[Goal], limit: int = 16) -> list[tuple[Atom, ...]] | None:
+    """Every concrete goal set the AnyOf goals allow, in order; None when there are more than `limit`."""
+    choices = [goal.options if isinstance(goal, AnyOf) else ((goal,),) for goal in goals]
+    count = 1
+    for options in choices:
+        count *= len(options)
+    if count > limit:
+        return None
+    return [tuple(dict.fromkeys(a for option in combo for a in option)) for combo in itertools.product(*choices)]

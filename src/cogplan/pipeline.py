@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
 
 from cogplan.errors import CogplanError
-from cogplan.goals import GoalStages, intents_to_goals
+from cogplan.goals import GoalStages, intents_to_goals, tidy_goals
 from cogplan.world import Atom, Scene, WorldState
 
 Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
@@ -27,8 +27,10 @@ class CommandPlan:
     """The plan of every stage, found by planning each from the state the one before leaves."""
 
     understanding: Understanding
-    stage_plans: tuple[Any, ...]  # cogplan.planning.PlanResult per stage
+    stage_plans: tuple[Any, ...]  # cogplan.planning.PlanResult per stage, the tidy stage last if any
     final_state: WorldState  # what the plan's effects predict, not an observation
+    scene: Scene | None = None
+    tidy: tuple[Atom, ...] = ()  # what the last stage undoes to leave things as found
 
     @property
     def actions(self) -> tuple:
@@ -36,9 +38,10 @@ class CommandPlan:
 
     def tree(self, retries: int | None = None):
         from cogplan.trees import compile_plan_to_tree
-        from cogplan.trees.compiler import DEFAULT_RETRIES
+        from cogplan.trees.compiler import DEFAULT_RETRIES, no_recovery
 
-        return compile_plan_to_tree(self.actions, retries=retries or DEFAULT_RETRIES)
+        recoverable = self.scene.domain.recovers if self.scene is not None else no_recovery
+        return compile_plan_to_tree(self.actions, retries=retries or DEFAULT_RETRIES, recoverable=recoverable)
 
 
 @dataclass
@@ -74,7 +77,20 @@ def plan_command(
         for action in plan.actions:
             state = action.apply(state)
         plans.append(plan)
-    return CommandPlan(understanding, tuple(plans), state)
+    final = understanding.goals.final
+    tidy = tuple(a for a in tidy_goals(scene, scene.initial_state, state, final) if a not in final)
+    if tidy:
+        from cogplan.errors import PlanningTimeout, Unsolvable
+
+        try:
+            plan = plan_for_goals(scene, state, final + tidy, planner=planner, timeout=timeout)
+        except (Unsolvable, PlanningTimeout):
+            tidy = ()
+        else:
+            for action in plan.actions:
+                state = action.apply(state)
+            plans.append(plan)
+    return CommandPlan(understanding, tuple(plans), state, scene, tidy)
 
 
 def run_command(
@@ -105,8 +121,12 @@ def run_command(
         def plan(state: WorldState, goals: Sequence[Atom]):
             return plan_for_goals(scene, state, goals, planner=planner, timeout=timeout)
 
+        def tidy(state: WorldState):
+            return tidy_goals(scene, scene.initial_state, state, understanding.goals.final)
+
         report: ExecutionReport = execute_stages(
-            understanding.goals.cumulative(), backend, plan, retries=retries, max_replans=max_replans, on_event=on_event
+            understanding.goals.cumulative(), backend, plan, retries=retries, max_replans=max_replans,
+            on_event=on_event, recoverable=scene.domain.recovers, tidy=tidy,
         )
         extras = _backend_figures(backend)
     finally:
@@ -141,6 +161,9 @@ def describe_run(outcome: RunOutcome) -> str:
         lines.append("Nothing needed doing: the goal already held." if report.success else "No step succeeded.")
     if report.replans:
         lines.append(f"Replanned {report.replans} time(s) from the observed state.")
+    if report.tidied:
+        lines.append("Left as found: " + " ".join(report.tidied) + ".")
+    lines.extend(f"Note: {note}" for note in report.notes)
     goals = outcome.understanding.goals.final
     if goals:
         held = [str(atom) for atom in goals if report.final_state.holds(atom)]

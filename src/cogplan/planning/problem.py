@@ -13,7 +13,7 @@ from unified_planning.io import PDDLReader, PDDLWriter
 from unified_planning.model import Object, Problem
 
 from cogplan.errors import InvalidGoal, UsageError
-from cogplan.world import Atom, GroundAction, Scene, WorldState
+from cogplan.world import AnyOf, Atom, Goal, GroundAction, Scene, WorldState
 
 
 def planning_environment() -> up.environment.Environment:
@@ -47,7 +47,7 @@ def domain_problem(domain_path: Path) -> Problem:
     return _domain_problem(str(path.resolve()), path.stat().st_mtime).clone()
 
 
-def build_problem(scene: Scene, state: WorldState, goals: Iterable[Atom], name: str = "cogplan") -> Problem:
+def build_problem(scene: Scene, state: WorldState, goals: Iterable[Goal], name: str = "cogplan") -> Problem:
     """The problem of reaching `goals` from `state` with the objects of `scene`."""
     problem = domain_problem(scene.domain_path)
     problem.name = name
@@ -67,8 +67,11 @@ def build_problem(scene: Scene, state: WorldState, goals: Iterable[Atom], name: 
     return problem
 
 
-def goal_expression(problem: Problem, atom: Atom):
-    """The UP expression of a goal literal; InvalidGoal when the domain cannot express it."""
+def goal_expression(problem: Problem, atom: Goal):
+    """The UP expression of a goal literal or AnyOf; InvalidGoal when the domain cannot express it."""
+    if isinstance(atom, AnyOf):
+        em = problem.environment.expression_manager
+        return em.Or(*(em.And(*(goal_expression(problem, a) for a in option)) for option in atom.options))
     try:
         expression = _expression(problem, atom.positive)
     except KeyError as exc:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import multiprocessing
 import os
 import signal
@@ -19,7 +20,8 @@ from unified_planning.shortcuts import Compiler, OneshotPlanner, PlanValidator
 
 from cogplan.errors import PlannerError, PlanningTimeout, Unsolvable, UsageError
 from cogplan.planning.problem import build_problem, goal_expression, ground_action, planning_environment
-from cogplan.world import Atom, GroundAction, Scene, WorldState
+from cogplan.goals import expand_choices
+from cogplan.world import AnyOf, Atom, Goal, GroundAction, Scene, WorldState
 
 DEFAULT_PLANNER = "pyperplan"
 _UNSOLVABLE = (PlanGenerationResultStatus.UNSOLVABLE_PROVEN, PlanGenerationResultStatus.UNSOLVABLE_INCOMPLETELY)
@@ -57,7 +59,8 @@ def available_planners() -> list[str]:
         try:
             if factory.engine(name).is_oneshot_planner():
                 names.append(name)
-        except Exception:  # an engine whose package is broken is simply not available
+        except Exception as exc:  # an engine whose package is broken is simply not available
+            logging.getLogger(__name__).debug("planning engine %s unavailable: %s", name, exc)
             continue
     return names
 
@@ -65,25 +68,56 @@ def available_planners() -> list[str]:
 def plan_for_goals(
     scene: Scene,
     state: WorldState,
-    goals: Sequence[Atom],
+    goals: Sequence[Goal],
     planner: str = DEFAULT_PLANNER,
     timeout: float = DEFAULT_TIMEOUT_S,
 ) -> PlanResult:
-    """A validated plan reaching `goals` from `state`; names the goal atom that cannot be reached."""
+    """A validated plan reaching `goals` from `state`; names the goal atom that cannot be reached.
+
+    An AnyOf goal ("a cup in the sink") is met by its cheapest option: each choice is planned
+    and the shortest plan wins (the first in order on a tie); with too many choices the
+    disjunction goes to the planner as it is.
+    """
     if state.holds_all(goals):
         return PlanResult((), planner, "ALREADY_TRUE", 0.0, "VALID")
+    if any(isinstance(goal, AnyOf) for goal in goals):
+        choices = expand_choices(goals)
+        if choices is not None:
+            return _cheapest(scene, state, choices, planner, timeout)
+    started = time.monotonic()
     problem = build_problem(scene, state, goals)
-    unreachable = unreachable_goals(problem, goals)
-    if unreachable:
-        names = " and ".join(map(str, unreachable))
-        raise Unsolvable(f"no plan reaches {names} from the current state", [str(a) for a in unreachable])
     try:
-        return solve_problem(problem, planner, timeout)
+        return solve_problem(problem, planner, timeout, started=started)
     except Unsolvable:
+        # Both engines give up at once on a goal unreachable even ignoring deletes; name it.
+        unreachable = unreachable_goals(problem, [g for g in goals if not isinstance(g, AnyOf)])
+        if unreachable:
+            names = " and ".join(map(str, unreachable))
+            raise Unsolvable(f"no plan reaches {names} from the current state", [str(a) for a in unreachable]) from None
         together = " and ".join(map(str, state.unmet(goals)))
         raise Unsolvable(
             f"each goal can be reached alone, but not all at once: {together}", [str(a) for a in state.unmet(goals)]
         ) from None
+
+
+def _cheapest(scene: Scene, state: WorldState, choices, planner: str, timeout: float) -> PlanResult:
+    started = time.monotonic()
+    best: PlanResult | None = None
+    failure: Exception | None = None
+    for goals in choices:
+        remaining = timeout - (time.monotonic() - started)
+        if remaining <= 0:
+            break
+        try:
+            result = plan_for_goals(scene, state, goals, planner, remaining)
+        except (Unsolvable, PlanningTimeout) as exc:
+            failure = failure or exc
+            continue
+        if best is None or len(result.actions) < len(best.actions):
+            best = result
+    if best is None:
+        raise failure or PlanningTimeout(f"{planner} found no plan within {timeout:g} s")
+    return best
 
 
 def unreachable_goals(problem: Problem, goals: Sequence[Atom]) -> list[Atom]:
@@ -95,7 +129,8 @@ def unreachable_goals(problem: Problem, goals: Sequence[Atom]) -> list[Atom]:
     try:
         with Compiler(name="fast-downward-reachability-grounder") as grounder:
             grounded = grounder.compile(problem, CompilationKind.GROUNDING).problem
-    except Exception:  # without the grounder the planner alone decides
+    except Exception as exc:  # without the grounder the planner's own verdict stands
+        logging.getLogger(__name__).debug("reachability grounder unavailable: %s", exc)
         return []
     added: set[str] = set()
     deleted: set[str] = set()

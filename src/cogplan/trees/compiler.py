@@ -17,7 +17,7 @@ and the root runs the steps in order, with memory.
 
 from __future__ import annotations
 
-from typing import Sequence
+from typing import Callable, Sequence
 
 import py_trees
 from py_trees.composites import Selector, Sequence as SequenceNode
@@ -27,31 +27,45 @@ from cogplan.trees.behaviours import AtomsHold, Recover, RunAction
 from cogplan.world import GroundAction
 
 DEFAULT_RETRIES = 3
-# Steps that move the arm or an object can leave the robot mid-motion: they get a recovery branch.
-RECOVERABLE_ACTIONS = frozenset({"pick", "place", "take-out", "put-in", "open", "close", "clean"})
+# Which actions get a recovery branch is the domain's to say (domain.toml's [actions] `recover`).
+Recoverable = Callable[[str], bool]
 
 
-def compile_plan_to_tree(actions: Sequence[GroundAction], retries: int = DEFAULT_RETRIES, name: str = "plan") -> py_trees.behaviour.Behaviour:
-    """The tree for a plan; an empty plan is a tree that succeeds at once."""
+def no_recovery(action_name: str) -> bool:
+    return False
+
+
+def compile_plan_to_tree(
+    actions: Sequence[GroundAction],
+    retries: int = DEFAULT_RETRIES,
+    name: str = "plan",
+    recoverable: Recoverable = no_recovery,
+) -> py_trees.behaviour.Behaviour:
+    """The tree for a plan; an empty plan is a tree that succeeds at once.
+
+    `recoverable(action_name)` says which steps get a recovery branch, e.g. ``scene.domain.recovers``.
+    """
     if retries < 1:
         raise ValueError("retries must be at least 1")
     root = SequenceNode(name=name, memory=True)
     if not actions:
         root.add_child(py_trees.behaviours.Success(name="goal already holds"))
     for index, action in enumerate(actions, start=1):
-        root.add_child(compile_step(action, index, retries))
+        root.add_child(compile_step(action, index, retries, recoverable(action.name)))
     return root
 
 
-def compile_step(action: GroundAction, index: int, retries: int = DEFAULT_RETRIES) -> py_trees.behaviour.Behaviour:
+def compile_step(
+    action: GroundAction, index: int, retries: int = DEFAULT_RETRIES, recover: bool = False
+) -> py_trees.behaviour.Behaviour:
     """The subtree of one plan step (see the module docstring)."""
     label = f"{index}. {action}"
     attempt = Retry(name=f"retry ×{retries}", child=RunAction(name=str(action), action=action), num_failures=retries)
-    if action.name in RECOVERABLE_ACTIONS:
+    if recover:
         recovery = SequenceNode(
             name="recover",
             memory=True,
-            children=[Recover(name=f"back to a safe pose", action=action), AtomsHold("done after all?", action.effects)],
+            children=[Recover(name="back to a safe pose", action=action), AtomsHold("done after all?", action.effects)],
         )
         act: py_trees.behaviour.Behaviour = Selector(name="act or recover", memory=True, children=[attempt, recovery])
     else:

@@ -9,9 +9,9 @@ import py_trees
 from py_trees.common import Status
 
 from cogplan.backends.base import Backend
-from cogplan.errors import CogplanError, ExecutionFailed
+from cogplan.errors import CogplanError, ExecutionFailed, PlanningTimeout, Unsolvable
 from cogplan.trees.behaviours import STATE_KEY, Recover, RunAction
-from cogplan.trees.compiler import DEFAULT_RETRIES, compile_plan_to_tree
+from cogplan.trees.compiler import DEFAULT_RETRIES, Recoverable, no_recovery, compile_plan_to_tree
 from cogplan.trees.render import render_tree
 from cogplan.world import Atom, GroundAction, WorldState
 
@@ -24,6 +24,8 @@ class _Plan(Protocol):
 
 
 Planner = Callable[[WorldState, Sequence[Atom]], _Plan]
+# What to undo once the stages are done (see goals.tidy_goals): the observed state -> goal atoms.
+Tidier = Callable[[WorldState], Sequence[Atom]]
 
 
 @dataclass(frozen=True)
@@ -47,6 +49,8 @@ class ExecutionReport:
     ticks: int = 0
     final_state: WorldState | None = None
     error: CogplanError | None = None
+    tidied: list[str] = field(default_factory=list)  # atoms made true again to leave things as found
+    notes: list[str] = field(default_factory=list)
 
 
 def execute_stages(
@@ -57,18 +61,26 @@ def execute_stages(
     max_replans: int = DEFAULT_MAX_REPLANS,
     max_ticks: int = DEFAULT_MAX_TICKS,
     on_event: Callable[[ExecutionEvent], None] | None = None,
+    recoverable: Recoverable = no_recovery,
+    tidy: Tidier | None = None,
 ) -> ExecutionReport:
     """Reach each stage's goals in turn; planning errors end the run, failures trigger replanning.
 
-    `stages` are the goals that must hold after each stage (see GoalStages.cumulative).
+    `stages` are the goals that must hold after each stage (see GoalStages.cumulative). With
+    `tidy`, a last stage keeps the final goals and undoes what `tidy` names (a container left
+    open); when that cannot be planned the command still counts as done, with a note.
     """
     report = ExecutionReport()
     emit = on_event or (lambda event: None)
     blackboard = py_trees.blackboard.Client(name="executor")
     blackboard.register_key(key=STATE_KEY, access=py_trees.common.Access.WRITE)
+    run = dict(backend=backend, planner=planner, retries=retries, max_replans=max_replans, max_ticks=max_ticks,
+               report=report, blackboard=blackboard, emit=emit, recoverable=recoverable)
     try:
         for index, goals in enumerate(stages):
-            _run_stage(index, tuple(goals), backend, planner, retries, max_replans, max_ticks, report, blackboard, emit)
+            _run_stage(index, tuple(goals), **run)
+        if tidy is not None and stages:
+            _tidy_up(len(stages), tuple(stages[-1]), tidy, run)
         report.success = True
     except CogplanError as error:
         report.error = error
@@ -77,7 +89,22 @@ def execute_stages(
     return report
 
 
-def _run_stage(index, goals, backend, planner, retries, max_replans, max_ticks, report, blackboard, emit) -> None:
+def _tidy_up(index: int, final: tuple, tidy: Tidier, run: dict) -> None:
+    extra = tuple(atom for atom in tidy(run["backend"].perceive_state()) if atom not in final)
+    if not extra:
+        return
+    try:
+        _run_stage(index, final + extra, name="tidy up", **run)
+    except (Unsolvable, PlanningTimeout) as error:
+        run["report"].notes.append(f"left as it is: {' '.join(map(str, extra))} ({error.message})")
+        return
+    run["report"].tidied.extend(str(atom) for atom in extra)
+
+
+def _run_stage(
+    index, goals, backend, planner, retries, max_replans, max_ticks, report, blackboard, emit, recoverable,
+    name: str | None = None,
+) -> None:
     attempts = 0
     while True:
         state = backend.perceive_state()
@@ -97,7 +124,7 @@ def _run_stage(index, goals, backend, planner, retries, max_replans, max_ticks, 
         plan = planner(state, goals)
         steps = [str(action) for action in plan.actions]
         report.plans.append(steps)
-        root = compile_plan_to_tree(plan.actions, retries=retries, name=f"stage {index + 1}")
+        root = compile_plan_to_tree(plan.actions, retries=retries, name=name or f"stage {index + 1}", recoverable=recoverable)
         tree = py_trees.trees.BehaviourTree(root)
         tree.setup(backend=backend)
         blackboard.set(STATE_KEY, state)

@@ -30,6 +30,40 @@ class Atom:
         return Atom(self.predicate, self.args, not self.negated)
 
 
+@dataclass(frozen=True, order=True)
+class AnyOf:
+    """A goal met by any one of its options, each a conjunction: "a cup in the sink".
+
+    Planning makes the choice: the cheapest option is the one carried out.
+    """
+
+    options: tuple[tuple[Atom, ...], ...]
+
+    def __str__(self) -> str:
+        parts = [str(o[0]) if len(o) == 1 else "(and " + " ".join(map(str, o)) + ")" for o in self.options]
+        return "(or " + " ".join(parts) + ")"
+
+    @property
+    def atoms(self) -> tuple[Atom, ...]:
+        return tuple(atom for option in self.options for atom in option)
+
+    @property
+    def negated(self) -> bool:
+        return False
+
+
+Goal = Atom | AnyOf
+
+
+def goal_objects(goals: Iterable[Goal]) -> set[str]:
+    """Every object a goal names, in any of its options."""
+    names: set[str] = set()
+    for goal in goals:
+        for atom in goal.atoms if isinstance(goal, AnyOf) else (goal,):
+            names.update(atom.args)
+    return names
+
+
 def parse_atom(text: str) -> Atom:
     """Read ``(pred a b)`` or ``(not (pred a b))``; raises ValueError on anything else."""
     stripped = text.strip().lower()
@@ -61,14 +95,16 @@ class WorldState:
     def __len__(self) -> int:
         return len(self.facts)
 
-    def holds(self, atom: Atom) -> bool:
-        """True when a goal literal holds: a positive atom is present, a negated one absent."""
+    def holds(self, atom: "Atom | AnyOf") -> bool:
+        """True when a goal holds: a positive atom is present, a negated one absent, an option of AnyOf holds."""
+        if isinstance(atom, AnyOf):
+            return any(self.holds_all(option) for option in atom.options)
         return (atom.positive not in self.facts) if atom.negated else (atom in self.facts)
 
-    def holds_all(self, atoms: Iterable[Atom]) -> bool:
+    def holds_all(self, atoms: Iterable["Atom | AnyOf"]) -> bool:
         return all(self.holds(atom) for atom in atoms)
 
-    def unmet(self, atoms: Iterable[Atom]) -> list[Atom]:
+    def unmet(self, atoms: Iterable["Atom | AnyOf"]) -> list:
         return [atom for atom in atoms if not self.holds(atom)]
 
     def with_changes(self, add: Iterable[Atom] = (), delete: Iterable[Atom] = ()) -> "WorldState":

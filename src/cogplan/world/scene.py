@@ -10,6 +10,7 @@ from typing import Any, Mapping
 
 from cogplan.errors import UsageError
 from cogplan.world.atoms import Atom, WorldState, parse_atom
+from cogplan.world.domain import DomainSpec, load_domain
 
 # Domain types each section of a scene file declares.
 _SECTION_TYPES = {"rooms": "room", "locations": "location", "items": "item"}
@@ -31,16 +32,12 @@ class SceneObject:
     """One named thing of the scene, with what language needs to refer to it."""
 
     name: str
-    type: str  # the domain type: room, location, surface, container, item
+    type: str  # a type of the domain's PDDL: room, surface, container, item, ...
     noun: str  # what it is called: cup, table, room, ...
     colour: str | None = None
     names: tuple[str, ...] = ()  # whole phrases that name it: "kitchen table"
     room: str | None = None
     properties: Mapping[str, Any] = field(default_factory=dict, compare=False, hash=False)
-
-    @property
-    def is_furniture(self) -> bool:
-        return self.type in ("surface", "container")
 
 
 @dataclass(frozen=True)
@@ -54,12 +51,18 @@ class Scene:
     synonyms: Mapping[str, str]
     initial_state: WorldState
     layout: Mapping[str, Any] = field(compare=False, hash=False)
+    domain: DomainSpec = field(compare=False, hash=False, default=None)  # type: ignore[assignment]
 
     def object(self, name: str) -> SceneObject:
         return self.objects[name]
 
     def of_type(self, *types: str) -> list[SceneObject]:
-        return [obj for obj in self.objects.values() if obj.type in types]
+        """The objects of any of `types` or of their subtypes (a vessel is an item)."""
+        return [obj for obj in self.objects.values() if self.domain.fits(obj.type, types)]
+
+    def is_a(self, name: str, *types: str) -> bool:
+        """Whether the object `name` is of one of `types` or of a subtype."""
+        return name in self.objects and self.domain.fits(self.objects[name].type, types)
 
     def room_of(self, name: str) -> str | None:
         """The room a thing is in, from the scene; items take the room of what holds them."""
@@ -102,12 +105,18 @@ def _scene_from_tables(path: Path, data: Mapping[str, Any]) -> Scene:
     domain_path = (path.parent.parent / "domain.pddl") if path.parent.name == "scenes" else None
     if domain_path is None or not domain_path.is_file():
         domain_path = domains_root() / domain_name / "domain.pddl"
+    if not domain_path.is_file():
+        raise ValueError(f"its domain {domain_name!r} has no {domain_path}")
+    domain = load_domain(domain_path)
     objects: dict[str, SceneObject] = {}
     for section, default_type in (*_SECTION_TYPES.items(), ("furniture", None)):
         for name, table in data.get(section, {}).items():
             obj_type = table.get("type", default_type)
             if obj_type is None:
                 raise ValueError(f"{section}.{name} needs a type")
+            if obj_type not in domain.parents:
+                known = ", ".join(sorted(domain.parents))
+                raise ValueError(f"{section}.{name} has type {obj_type!r}, which domain {domain.name!r} lacks ({known})")
             noun = table.get("noun", "room" if obj_type == "room" else name.replace("_", " "))
             objects[name] = SceneObject(
                 name=name,
@@ -119,7 +128,7 @@ def _scene_from_tables(path: Path, data: Mapping[str, Any]) -> Scene:
                 properties=dict(table),
             )
     facts = {parse_atom(text) for text in data.get("state", {}).get("facts", ())}
-    facts |= _implied_facts(objects)
+    facts |= _implied_facts(objects, domain)
     for atom in facts:
         unknown = [arg for arg in atom.args if arg not in objects]
         if unknown:
@@ -132,16 +141,18 @@ def _scene_from_tables(path: Path, data: Mapping[str, Any]) -> Scene:
         synonyms=dict(data.get("synonyms", {})),
         initial_state=WorldState(frozenset(facts)),
         layout=data,
+        domain=domain,
     )
 
 
-def _implied_facts(objects: Mapping[str, SceneObject]) -> set[Atom]:
+def _implied_facts(objects: Mapping[str, SceneObject], domain: DomainSpec) -> set[Atom]:
+    """The static facts the domain's [implied] table derives from the objects' tables."""
     facts: set[Atom] = set()
     for obj in objects.values():
-        if obj.is_furniture and obj.room:
-            facts.add(Atom("in-room", (obj.name, obj.room)))
-        if obj.properties.get("openable"):
-            facts.add(Atom("openable", (obj.name,)))
-        if obj.properties.get("wipes"):
-            facts.add(Atom("wipes", (obj.name,)))
+        for key, template in domain.implied.items():
+            value = obj.properties.get(key)
+            if value is None or value is False:
+                continue
+            text = template.replace("?self", obj.name).replace("?value", str(value))
+            facts.add(parse_atom(text))
     return facts
