@@ -20,6 +20,7 @@ def test_problem_holds_scene_objects_state_and_goal(kitchen):
 
 @pytest.mark.parametrize("goal, fragment", [
     ("(on table red_cup)", "wants a item"),
+    ("(holding sofa)", "wants a item"),
     ("(levitating red_cup)", "predicate 'levitating'"),
     ("(on red_cup garage)", "object 'garage'"),
     ("(on red_cup)", "takes 2 argument"),
@@ -44,10 +45,17 @@ def test_ground_action_substitutes_parameters(kitchen):
     problem = build_problem(kitchen, kitchen.initial_state, [parse_atom("(holding red_cup)")])
     from unified_planning.plans import ActionInstance
 
-    instance = ActionInstance(problem.action("pick"), [problem.object(n) for n in ("red_cup", "counter", "kitchen")])
+    instance = ActionInstance(problem.action("pick"), [problem.object(n) for n in ("red_cup", "counter")])
     action = ground_action(instance)
-    assert str(action) == "(pick red_cup counter kitchen)"
-    assert {str(a) for a in action.preconditions} == {
-        "(on red_cup counter)", "(in-room counter kitchen)", "(robot-at kitchen)", "(hand-empty)"}
+    assert str(action) == "(pick red_cup counter)"
+    assert {str(a) for a in action.preconditions} == {"(on red_cup counter)", "(robot-at counter)", "(hand-empty)"}
     assert [str(a) for a in action.add_effects] == ["(holding red_cup)"]
     assert {str(a) for a in action.delete_effects} == {"(on red_cup counter)", "(hand-empty)"}
+
+
+def test_any_of_goal_becomes_a_disjunction(kitchen):
+    from cogplan.world import AnyOf
+
+    goal = AnyOf(((parse_atom("(in red_cup sink)"),), (parse_atom("(in blue_cup sink)"),)))
+    problem = build_problem(kitchen, kitchen.initial_state, [goal])
+    assert [str(g) for g in problem.goals] == ["(in(red_cup, sink) or in(blue_cup, sink))"]

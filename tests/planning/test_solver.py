@@ -15,7 +15,8 @@ def goals(*texts):
 def test_kitchen_plans_validate_and_reach_the_goal(kitchen, planner):
     result = plan_for_goals(kitchen, kitchen.initial_state, goals("(on red_cup table)"), planner=planner)
     assert result.validation == "VALID"
-    assert result.as_strings() == ["(pick red_cup counter kitchen)", "(place red_cup table kitchen)"]
+    assert result.as_strings() == [
+        "(navigate kitchen counter)", "(pick red_cup counter)", "(navigate counter table)", "(place red_cup table)"]
 
 
 def test_negative_goal_is_compiled_for_pyperplan_and_mapped_back(kitchen):
@@ -25,7 +26,7 @@ def test_negative_goal_is_compiled_for_pyperplan_and_mapped_back(kitchen):
         assert action.applicable(state), action
         state = action.apply(state)
     assert state.holds_all(goals("(holding apple)", "(not (open fridge))"))
-    assert result.actions[0].name == "open"
+    assert [a.name for a in result.actions[:2]] == ["navigate", "open"]
 
 
 def test_goal_already_true_gives_an_empty_plan(kitchen):
@@ -50,3 +51,25 @@ def test_time_limit_holds_for_an_engine_without_one():
     problem = load_pddl_problem(BENCHMARKS / "depot" / "domain.pddl", BENCHMARKS / "depot" / "p04.pddl")
     with pytest.raises(PlanningTimeout):
         solve_problem(problem, "pyperplan", timeout=2)
+
+
+def test_any_of_goal_takes_the_cheapest_option(kitchen):
+    from cogplan.world import AnyOf
+
+    # The blue cup stands on the table; the red one would need a trip to the counter first.
+    goal = AnyOf(((parse_atom("(on red_cup table)"),), (parse_atom("(on blue_cup coffee_table)"),),
+                  (parse_atom("(holding blue_cup)"),)))
+    result = plan_for_goals(kitchen, kitchen.initial_state, [goal])
+    assert result.as_strings() == ["(navigate kitchen table)", "(pick blue_cup table)"]
+    state = kitchen.initial_state
+    for action in result.actions:
+        state = action.apply(state)
+    assert state.holds(goal)
+
+
+def test_any_of_goal_skips_options_that_cannot_be_reached(kitchen):
+    from cogplan.world import AnyOf
+
+    goal = AnyOf(((parse_atom("(sliced ball)"),), (parse_atom("(sliced tomato)"),)))  # a ball cannot be sliced
+    result = plan_for_goals(kitchen, kitchen.initial_state, [goal])
+    assert "(slice tomato counter knife)" in result.as_strings()

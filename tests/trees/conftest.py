@@ -16,10 +16,18 @@ def plan_in(kitchen):
 
 
 @pytest.fixture
+def at_counter(kitchen):
+    """The kitchen's start with the robot already at the counter: picking the red cup is one step."""
+    return kitchen.initial_state.with_changes(add=[parse_atom("(robot-at counter)")], delete=[parse_atom("(robot-at kitchen)")])
+
+
+@pytest.fixture
 def ticking(kitchen):
     """Set a tree up on a symbolic backend and tick it; returns (tree, backend, tick)."""
-    def make(root, **backend_options):
+    def make(root, state=None, **backend_options):
         backend = SymbolicBackend(kitchen, **backend_options)
+        if state is not None:
+            backend.state = state
         tree = py_trees.trees.BehaviourTree(root)
         tree.setup(backend=backend)
         board = py_trees.blackboard.Client(name="test")

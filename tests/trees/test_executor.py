@@ -23,7 +23,8 @@ def _run(kitchen, events=None, **backend_options):
 def test_stages_run_in_order_to_success(kitchen):
     report, _ = _run(kitchen)
     assert report.success and report.replans == 0
-    assert report.executed == ["(pick red_cup counter kitchen)", "(place red_cup table kitchen)"]
+    assert report.executed == [
+        "(navigate kitchen counter)", "(pick red_cup counter)", "(navigate counter table)", "(place red_cup table)"]
     assert parse_atom("(on red_cup table)") in report.final_state
 
 
@@ -56,5 +57,36 @@ def test_step_events_carry_the_tree_with_statuses(kitchen):
     events = []
     _run(kitchen, events)
     steps = [e for e in events if e.kind == "step"]
-    assert len(steps) == 2
-    assert "✓" in steps[0].tree_text and "(pick red_cup counter kitchen)" in steps[0].tree_text
+    assert len(steps) == 4
+    assert "✓" in steps[1].tree_text and "(pick red_cup counter)" in steps[1].tree_text
+
+
+def _tidy_run(kitchen, goals, **backend_options):
+    from cogplan.goals import tidy_goals
+
+    backend = SymbolicBackend(kitchen, ticks_per_action=0, **backend_options)
+    report = execute_stages(
+        [tuple(parse_atom(g) for g in goals)], backend, lambda state, gs: plan_for_goals(kitchen, state, gs),
+        tidy=lambda state: tidy_goals(kitchen, kitchen.initial_state, state, [parse_atom(g) for g in goals]),
+    )
+    return report
+
+
+def test_a_container_opened_on_the_way_is_closed_again(kitchen):
+    report = _tidy_run(kitchen, ["(on apple table)"])
+    assert report.success and report.tidied == ["(not (open fridge))"]
+    assert parse_atom("(open fridge)") not in report.final_state
+    assert parse_atom("(on apple table)") in report.final_state
+    assert report.executed[-1] == "(close fridge)"
+
+
+def test_a_tool_taken_goes_back_where_it_was(kitchen):
+    report = _tidy_run(kitchen, ["(clean table)"])
+    assert report.success and report.tidied == ["(in sponge sink)"]
+    assert parse_atom("(in sponge sink)") in report.final_state and parse_atom("(clean table)") in report.final_state
+
+
+def test_nothing_is_tidied_while_the_goal_keeps_the_hand_busy(kitchen):
+    report = _tidy_run(kitchen, ["(holding apple)"])
+    assert report.success and report.tidied == []
+    assert parse_atom("(open fridge)") in report.final_state

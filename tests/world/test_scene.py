@@ -7,21 +7,36 @@ from cogplan.world import Atom, load_scene
 def test_kitchen_scene_has_the_fixed_names_and_start(kitchen):
     types = {name: obj.type for name, obj in kitchen.objects.items()}
     assert {n for n, t in types.items() if t == "room"} == {"kitchen", "living_room"}
-    assert {n for n, t in types.items() if t == "surface"} == {"table", "counter", "coffee_table", "bookshelf", "sofa"}
-    assert {n for n, t in types.items() if t == "container"} == {"fridge", "drawer", "sink"}
+    assert {n for n, t in types.items() if t == "surface"} == {
+        "table", "counter", "coffee_table", "bookshelf", "sofa", "kitchen_floor", "living_room_floor"}
+    assert {n for n, t in types.items() if t == "container"} == {"fridge", "drawer", "sink", "microwave"}
+    assert {n for n, t in types.items() if t == "appliance"} == {"faucet", "lamp"}
+    assert {n for n, t in types.items() if t == "vessel"} == {"bowl", "red_cup", "blue_cup"}
     assert types["user"] == "location" and kitchen.object("user").room == "living_room"
     state = kitchen.initial_state
     for fact in ["(on red_cup counter)", "(on blue_cup table)", "(in apple fridge)", "(in sponge sink)",
-                 "(in spoon drawer)", "(robot-at kitchen)", "(hand-empty)", "(open sink)"]:
+                 "(in spoon drawer)", "(robot-at kitchen)", "(hand-empty)", "(open sink)", "(on tomato counter)",
+                 "(in knife drawer)", "(on pen coffee_table)"]:
         assert fact in state.sorted_strings()
     assert Atom("open", ("fridge",)) not in state and Atom("clean", ("counter",)) not in state
+    assert Atom("clean", ("red_cup",)) not in state and Atom("clean", ("blue_cup",)) in state
 
 
-def test_scene_implies_static_facts_from_its_tables(kitchen):
+def test_scene_implies_static_facts_from_its_tables_as_the_domain_declares(kitchen):
     facts = kitchen.initial_state.sorted_strings()
-    assert "(in-room counter kitchen)" in facts and "(in-room sofa living_room)" in facts
     assert "(openable fridge)" in facts and "(openable sink)" not in facts
-    assert "(wipes sponge)" in facts
+    assert "(wipes sponge)" in facts and "(cuts knife)" in facts
+    assert "(heats microwave)" in facts and "(cools fridge)" in facts
+    assert "(faucet-at faucet sink)" in facts
+    assert {"(switchable lamp)", "(switchable faucet)", "(switchable microwave)"} <= set(facts)
+    assert "(sliceable tomato)" in facts and "(sliceable ball)" not in facts
+
+
+def test_types_follow_the_domain_hierarchy(kitchen):
+    assert kitchen.is_a("bowl", "item") and kitchen.is_a("bowl", "vessel")
+    assert not kitchen.is_a("apple", "vessel")
+    assert kitchen.is_a("sofa", "location") and kitchen.is_a("lamp", "furniture")
+    assert {o.name for o in kitchen.of_type("item")} >= {"bowl", "apple", "knife"}
 
 
 def test_unknown_scene_name_lists_known_scenes():
@@ -34,4 +49,11 @@ def test_scene_fact_with_unknown_object_is_a_clear_error(tmp_path):
     path = tmp_path / "bad.toml"
     path.write_text('domain = "household"\n[items.cup]\nnoun = "cup"\n[state]\nfacts = ["(on cup shelf)"]\n')
     with pytest.raises(UsageError, match="shelf"):
+        load_scene(path)
+
+
+def test_scene_object_of_a_type_the_domain_lacks_is_a_clear_error(tmp_path):
+    path = tmp_path / "bad.toml"
+    path.write_text('domain = "household"\n[furniture.bench]\ntype = "pew"\nroom = "hall"\n')
+    with pytest.raises(UsageError, match="type 'pew'"):
         load_scene(path)

@@ -4,9 +4,8 @@
   (:objects
     kitchen living_room - room
     table counter - surface
-    red_cup - item)
+    red_cup - vessel)
   (:init
     (robot-at kitchen) (hand-empty)
-    (in-room table kitchen) (in-room counter kitchen)
     (on red_cup counter))
   (:goal (on red_cup table)))

@@ -8,7 +8,6 @@
     apple - item)
   (:init
     (robot-at kitchen) (hand-empty)
-    (in-room counter kitchen) (in-room fridge kitchen)
     (openable fridge)
     (in apple fridge))
-  (:goal (and (holding apple) (not (open fridge)))))
+  (:goal (and (on apple counter) (not (open fridge)))))

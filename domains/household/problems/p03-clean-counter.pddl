@@ -1,4 +1,4 @@
-; Fetch the sponge from the sink and wipe the counter.
+; Fetch the sponge from the sink, wipe the counter and put the sponge back.
 (define (problem clean-counter)
   (:domain household)
   (:objects
@@ -8,7 +8,6 @@
     sponge - item)
   (:init
     (robot-at kitchen) (hand-empty)
-    (in-room counter kitchen) (in-room sink kitchen)
     (open sink) (wipes sponge)
     (in sponge sink))
-  (:goal (clean counter)))
+  (:goal (and (clean counter) (in sponge sink))))

@@ -7,6 +7,5 @@
     blue_book red_book - item)
   (:init
     (robot-at kitchen) (hand-empty)
-    (in-room coffee_table living_room) (in-room bookshelf living_room)
     (on blue_book bookshelf) (on red_book coffee_table))
-  (:goal (and (found blue_book) (holding red_book) (robot-at user))))
+  (:goal (and (found blue_book) (delivered red_book))))

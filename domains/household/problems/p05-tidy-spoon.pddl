@@ -7,7 +7,6 @@
     spoon - item)
   (:init
     (robot-at kitchen) (hand-empty)
-    (in-room drawer kitchen) (in-room sink kitchen)
     (openable drawer) (open sink)
     (in spoon drawer))
   (:goal (and (in spoon sink) (not (open drawer)))))

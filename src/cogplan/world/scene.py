@@ -50,8 +50,8 @@ class Scene:
     objects: Mapping[str, SceneObject]
     synonyms: Mapping[str, str]
     initial_state: WorldState
-    layout: Mapping[str, Any] = field(compare=False, hash=False)
-    domain: DomainSpec = field(compare=False, hash=False, default=None)  # type: ignore[assignment]
+    layout: Mapping[str, Any] = field(compare=False, hash=False, repr=False)
+    domain: DomainSpec = field(compare=False, hash=False, repr=False, default=None)  # type: ignore[assignment]
 
     def object(self, name: str) -> SceneObject:
         return self.objects[name]
