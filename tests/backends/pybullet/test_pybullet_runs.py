@@ -22,8 +22,8 @@ def final_poses(backend):
 
 
 def cup_to_table(backend, succeed):
-    succeed(backend, "pick", "red_cup", "counter", "kitchen")
-    succeed(backend, "place", "red_cup", "table", "kitchen")
+    succeed(backend, "pick", "red_cup", "counter")
+    succeed(backend, "place", "red_cup", "table")
     return final_poses(backend)
 
 
@@ -60,7 +60,7 @@ def test_recording_writes_a_gif_whose_frames_differ(kitchen, tmp_path, succeed):
 def test_recording_into_a_folder_writes_png_frames(kitchen, tmp_path, succeed):
     backend = PyBulletBackend(kitchen, record=tmp_path / "frames")
     try:
-        succeed(backend, "pick", "red_cup", "counter", "kitchen")
+        succeed(backend, "pick", "red_cup", "counter")
     finally:
         backend.close()
     assert len(list((tmp_path / "frames").glob("frame_*.png"))) >= 5
@@ -83,7 +83,7 @@ def test_time_is_counted(backend, succeed):
 
 def test_nothing_reaches_standard_output(kitchen, capfd, succeed):
     backend = PyBulletBackend(kitchen)
-    succeed(backend, "pick", "red_cup", "counter", "kitchen")
+    succeed(backend, "pick", "red_cup", "counter")
     backend.perceive_state()
     backend.close()
     assert capfd.readouterr().out == ""

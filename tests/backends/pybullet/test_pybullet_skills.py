@@ -51,6 +51,8 @@ def resting_on(backend, item, surface):
 def test_initial_perception_matches_the_scene(backend, kitchen):
     state = backend.perceive_state()
     for atom in kitchen.initial_state:
+        if atom.predicate == "clean" and atom.args[0] in backend.world.items:
+            continue  # an item's dirt is simulated with the appliances that rinse it
         assert atom in state, atom
     assert Atom("clean", ("counter",)) not in state
     assert Atom("clean", ("table",)) not in state
@@ -58,7 +60,7 @@ def test_initial_perception_matches_the_scene(backend, kitchen):
 
 def test_pick_lifts_the_cup_in_both_fingers(backend, succeed):
     start = position(backend, "red_cup")
-    succeed(backend, "pick", "red_cup", "counter", "kitchen")
+    succeed(backend, "pick", "red_cup", "counter")
     assert position(backend, "red_cup")[2] > start[2] + 0.05
     assert all(n > 0 for n in finger_contacts(backend, "red_cup"))
     state = backend.perceive_state()
@@ -68,8 +70,8 @@ def test_pick_lifts_the_cup_in_both_fingers(backend, succeed):
 
 
 def test_place_leaves_the_cup_resting_on_the_table(backend, succeed):
-    succeed(backend, "pick", "red_cup", "counter", "kitchen")
-    succeed(backend, "place", "red_cup", "table", "kitchen")
+    succeed(backend, "pick", "red_cup", "counter")
+    succeed(backend, "place", "red_cup", "table")
     assert resting_on(backend, "red_cup", "table")
     assert finger_contacts(backend, "red_cup") == [0, 0]
     state = backend.perceive_state()
@@ -80,7 +82,7 @@ def test_place_leaves_the_cup_resting_on_the_table(backend, succeed):
 def test_pick_goes_where_the_cup_really_is(backend, succeed):
     moved = (3.85, 3.72, 0.9 + 0.05 + 0.002)  # further along and deeper on the counter
     backend.set_object_position("red_cup", moved)
-    succeed(backend, "pick", "red_cup", "counter", "kitchen")
+    succeed(backend, "pick", "red_cup", "counter")
     held = position(backend, "red_cup")
     assert np.hypot(held[0] - moved[0], held[1] - moved[1]) < 0.45  # carried from there, over the base
     assert all(n > 0 for n in finger_contacts(backend, "red_cup"))
@@ -88,40 +90,40 @@ def test_pick_goes_where_the_cup_really_is(backend, succeed):
 
 
 def test_pick_fails_when_the_cup_is_gone(backend, run_skill):
-    backend.set_object_position("red_cup", (6.0, 0.4, 0.05))  # on the living-room floor
-    skill = run_skill(backend, "pick", "red_cup", "counter", "kitchen")
+    backend.set_object_position("red_cup", (0.42, 3.2, 1.652))  # on top of the fridge, out of reach
+    skill = run_skill(backend, "pick", "red_cup", "counter")
     assert skill.step() is SkillStatus.FAILED
     assert Atom("hand-empty") in backend.perceive_state()
 
 
 def test_drawer_slides_open_and_shut(backend, succeed):
-    succeed(backend, "open", "drawer", "kitchen")
+    succeed(backend, "open", "drawer")
     assert joint(backend, "drawer") > 0.3
     assert Atom("open", ("drawer",)) in backend.perceive_state()
-    succeed(backend, "close", "drawer", "kitchen")
+    succeed(backend, "close", "drawer")
     assert joint(backend, "drawer") < 0.03
     assert Atom("open", ("drawer",)) not in backend.perceive_state()
 
 
 def test_fridge_door_swings_open_and_shut(backend, succeed):
-    succeed(backend, "open", "fridge", "kitchen")
+    succeed(backend, "open", "fridge")
     assert joint(backend, "fridge") > 1.3  # radians
     assert Atom("open", ("fridge",)) in backend.perceive_state()
-    succeed(backend, "close", "fridge", "kitchen")
+    succeed(backend, "close", "fridge")
     assert joint(backend, "fridge") < 0.03
     assert Atom("open", ("fridge",)) not in backend.perceive_state()
 
 
 def test_take_out_needs_the_fridge_open(backend, run_skill):
-    skill = run_skill(backend, "take-out", "apple", "fridge", "kitchen")
+    skill = run_skill(backend, "take-out", "apple", "fridge")
     assert skill.step() is SkillStatus.FAILED
     assert "closed" in skill.feedback
 
 
 def test_apple_out_of_the_fridge(backend, succeed):
     shelf = position(backend, "apple")[2]
-    succeed(backend, "open", "fridge", "kitchen")
-    succeed(backend, "take-out", "apple", "fridge", "kitchen")
+    succeed(backend, "open", "fridge")
+    succeed(backend, "take-out", "apple", "fridge")
     assert position(backend, "apple")[2] > shelf + 0.05
     assert all(n > 0 for n in finger_contacts(backend, "apple"))
     state = backend.perceive_state()
@@ -130,10 +132,10 @@ def test_apple_out_of_the_fridge(backend, succeed):
 
 
 def test_spoon_from_the_drawer_into_the_sink(backend, succeed):
-    succeed(backend, "open", "drawer", "kitchen")
-    succeed(backend, "take-out", "spoon", "drawer", "kitchen")
+    succeed(backend, "open", "drawer")
+    succeed(backend, "take-out", "spoon", "drawer")
     assert Atom("holding", ("spoon",)) in backend.perceive_state()
-    succeed(backend, "put-in", "spoon", "sink", "kitchen")
+    succeed(backend, "put-in", "spoon", "sink")
     lo, hi = p.getAABB(body_of(backend, "spoon"), physicsClientId=backend.client)
     sink = backend.world.furniture["sink"]
     x0, y0 = sink.center
@@ -147,9 +149,9 @@ def test_spoon_from_the_drawer_into_the_sink(backend, succeed):
 def test_cup_put_in_the_drawer_rides_in_it_when_shut(backend, succeed):
     c = backend.client
     drawer = backend.world.furniture["drawer"]
-    succeed(backend, "open", "drawer", "kitchen")
-    succeed(backend, "pick", "red_cup", "counter", "kitchen")
-    succeed(backend, "put-in", "red_cup", "drawer", "kitchen")
+    succeed(backend, "open", "drawer")
+    succeed(backend, "pick", "red_cup", "counter")
+    succeed(backend, "put-in", "red_cup", "drawer")
     cup = body_of(backend, "red_cup")
     lo, hi = p.getAABB(cup, physicsClientId=c)
     box_lo, box_hi = p.getAABB(drawer.body, 0, physicsClientId=c)
@@ -157,7 +159,7 @@ def test_cup_put_in_the_drawer_rides_in_it_when_shut(backend, succeed):
     assert p.getContactPoints(cup, drawer.body, -1, 0, physicsClientId=c)  # standing on the drawer's bottom
     assert Atom("in", ("red_cup", "drawer")) in backend.perceive_state()
     before = position(backend, "red_cup")
-    succeed(backend, "close", "drawer", "kitchen")
+    succeed(backend, "close", "drawer")
     after = position(backend, "red_cup")
     nx, ny = drawer.normal
     assert (before[0] - after[0]) * nx + (before[1] - after[1]) * ny > 0.25  # slid in with the drawer
@@ -169,8 +171,8 @@ def test_cup_put_in_the_drawer_rides_in_it_when_shut(backend, succeed):
 def test_sponge_wipes_the_counter_clean(backend, succeed):
     marks = list(backend.world.marks["counter"])
     assert marks
-    succeed(backend, "take-out", "sponge", "sink", "kitchen")
-    succeed(backend, "clean", "counter", "sponge", "kitchen")
+    succeed(backend, "take-out", "sponge", "sink")
+    succeed(backend, "clean", "counter", "sponge")
     c = backend.client
     existing = {p.getBodyUniqueId(i, physicsClientId=c) for i in range(p.getNumBodies(physicsClientId=c))}
     assert not existing & set(marks)
@@ -182,8 +184,8 @@ def test_sponge_wipes_the_counter_clean(backend, succeed):
 
 def test_find_sees_the_blue_book(backend, succeed):
     succeed(backend, "navigate", "kitchen", "living_room")
-    succeed(backend, "find", "blue_book", "bookshelf", "living_room")
-    assert backend.last_view_pixels >= backend.skill.found_min_pixels
+    succeed(backend, "find", "blue_book", "bookshelf")
+    assert backend.ctx.extras["last_view_pixels"] >= backend.skill.found_min_pixels
     assert Atom("found", ("blue_book",)) in backend.perceive_state()
     succeed(backend, "navigate", "living_room", "kitchen")
     assert Atom("found", ("blue_book",)) in backend.perceive_state()  # found stays found
@@ -192,23 +194,30 @@ def test_find_sees_the_blue_book(backend, succeed):
 def test_find_fails_when_the_book_was_moved_away(backend, succeed, run_skill):
     backend.set_object_position("blue_book", (0.5, 0.4, 0.076))  # kitchen floor, far out of view
     succeed(backend, "navigate", "kitchen", "living_room")
-    skill = run_skill(backend, "find", "blue_book", "bookshelf", "living_room")
+    skill = run_skill(backend, "find", "blue_book", "bookshelf")
     assert skill.step() is SkillStatus.FAILED
-    assert backend.last_view_pixels == 0
+    assert backend.ctx.extras["last_view_pixels"] == 0
     assert Atom("found", ("blue_book",)) not in backend.perceive_state()
 
 
 def test_red_book_handed_to_the_user(backend, succeed):
-    succeed(backend, "navigate", "kitchen", "living_room")
-    succeed(backend, "pick", "red_book", "coffee_table", "living_room")
-    succeed(backend, "hand-over", "red_book", "living_room")
-    state = backend.perceive_state()
-    assert Atom("holding", ("red_book",)) in state
-    assert Atom("robot-at", ("user",)) in state
-    assert Atom("robot-at", ("living_room",)) not in state
+    succeed(backend, "navigate", "kitchen", "coffee_table")
+    succeed(backend, "pick", "red_book", "coffee_table")
+    succeed(backend, "navigate", "coffee_table", "user")
+    succeed(backend, "hand-over", "red_book")
+    assert finger_contacts(backend, "red_book") == [0, 0]  # the gripper is free
     user = backend.world.waypoints["user"]
+    book = position(backend, "red_book")
+    assert np.hypot(book[0] - user[0], book[1] - user[1]) < 0.95 and book[2] > 0.5  # in the operator's hand
     pose = backend.robot.base_pose()
     assert np.hypot(pose.x - user[0], pose.y - user[1]) < 0.8
+    backend.advance(240)
+    assert np.allclose(position(backend, "red_book"), book, atol=0.01)  # held there, not falling
+    state = backend.perceive_state()
+    assert Atom("delivered", ("red_book",)) in state
+    assert Atom("hand-empty") in state
+    assert Atom("robot-at", ("user",)) in state
+    assert Atom("robot-at", ("living_room",)) not in state
 
 
 def test_navigate_goes_through_the_doorway(backend, succeed, kitchen):
@@ -216,7 +225,7 @@ def test_navigate_goes_through_the_doorway(backend, succeed, kitchen):
     pose = backend.robot.base_pose()
     assert 5.0 < pose.x < 10.0
     assert Atom("robot-at", ("living_room",)) in backend.perceive_state()
-    path = backend.last_path
+    path = backend.ctx.last_path
     lo, hi = kitchen.layout["walls"]["doorway"]
     for (x0, y0), (x1, y1) in zip(path, path[1:]):
         if (x0 - 5.0) * (x1 - 5.0) < 0:
@@ -225,11 +234,11 @@ def test_navigate_goes_through_the_doorway(backend, succeed, kitchen):
 
 
 def test_recover_after_a_failed_grasp_brings_the_arm_home(backend, run_skill, succeed):
-    backend.set_object_position("red_cup", (6.0, 0.4, 0.05))
-    assert run_skill(backend, "pick", "red_cup", "counter", "kitchen").step() is SkillStatus.FAILED
+    backend.set_object_position("red_cup", (0.42, 3.2, 1.652))  # out of reach
+    assert run_skill(backend, "pick", "red_cup", "counter").step() is SkillStatus.FAILED
     from cogplan.world import GroundAction
 
-    recovery = backend.recover(GroundAction("pick", ("red_cup", "counter", "kitchen")))
+    recovery = backend.recover(GroundAction("pick", ("red_cup", "counter")))
     for _ in range(500):
         if recovery.step() is not SkillStatus.RUNNING:
             break
@@ -239,10 +248,10 @@ def test_recover_after_a_failed_grasp_brings_the_arm_home(backend, run_skill, su
 
 
 def test_recover_keeps_a_grasped_item(backend, succeed):
-    succeed(backend, "pick", "red_cup", "counter", "kitchen")
+    succeed(backend, "pick", "red_cup", "counter")
     from cogplan.world import GroundAction
 
-    recovery = backend.recover(GroundAction("place", ("red_cup", "table", "kitchen")))
+    recovery = backend.recover(GroundAction("place", ("red_cup", "table")))
     for _ in range(500):
         if recovery.step() is not SkillStatus.RUNNING:
             break
@@ -269,17 +278,17 @@ def test_cancel_stops_a_skill(backend):
 
 def test_pick_follows_the_cup_to_another_surface(backend, succeed):
     backend.set_object_position("red_cup", (1.3, 1.15, 0.75 + 0.05 + 0.002))  # moved to the table by hand
-    succeed(backend, "pick", "red_cup", "counter", "kitchen")
+    succeed(backend, "pick", "red_cup", "counter")
     assert all(n > 0 for n in finger_contacts(backend, "red_cup"))
     pose = backend.robot.base_pose()
     assert pose.y < 2.2  # it went to the table, not to the counter
 
 
 def test_find_inside_sees_the_spoon_only_once_the_drawer_is_open(backend, succeed, run_skill):
-    shut = run_skill(backend, "find-inside", "spoon", "drawer", "kitchen")
+    shut = run_skill(backend, "find-inside", "spoon", "drawer")
     assert shut.step() is SkillStatus.FAILED
     assert Atom("found", ("spoon",)) not in backend.perceive_state()
-    succeed(backend, "open", "drawer", "kitchen")
-    succeed(backend, "find-inside", "spoon", "drawer", "kitchen")
-    assert backend.last_view_pixels >= backend.skill.found_min_pixels
+    succeed(backend, "open", "drawer")
+    succeed(backend, "find-inside", "spoon", "drawer")
+    assert backend.ctx.extras["last_view_pixels"] >= backend.skill.found_min_pixels
     assert Atom("found", ("spoon",)) in backend.perceive_state()

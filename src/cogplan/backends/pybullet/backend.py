@@ -5,20 +5,21 @@ from __future__ import annotations
 import math
 import os
 import sys
-import time
 from pathlib import Path
 
 import pybullet as p
 
 from cogplan.backends.pybullet import perception
-from cogplan.backends.pybullet.motion import attach
-from cogplan.backends.pybullet.navigation import Grid, build_grid
+from cogplan.backends.pybullet.context import SimContext
+from cogplan.backends.pybullet.domain import domain_of, skill_name
 from cogplan.backends.pybullet.params import Pose2D, RecordParams, RobotParams, SimParams, SkillParams
+from cogplan.backends.pybullet.program import GeneratorSkill, Program, failed
 from cogplan.backends.pybullet.quiet import stdout_to_stderr
 from cogplan.backends.pybullet.recording import Recorder
+from cogplan.backends.pybullet.registry import SETUP_HOOKS, SKILLS, load_extensions
 from cogplan.backends.pybullet.robot import Robot
-from cogplan.backends.pybullet.skills import GeneratorSkill, program_for, recover
-from cogplan.backends.pybullet.world import ItemBody, World, build_world
+from cogplan.backends.pybullet.skills.recover import RECOVER
+from cogplan.backends.pybullet.world import World, build_world
 from cogplan.errors import BackendUnavailable
 from cogplan.world import GroundAction, Scene, WorldState
 
@@ -61,7 +62,11 @@ def configure(client: int, sim: SimParams) -> None:
 
 
 class PyBulletBackend:
-    """Runs ground actions as physical skills and reports the state the physics shows."""
+    """Runs ground actions as physical skills and reports the state the physics shows.
+
+    The skill for an action is the one the domain's [actions] table names (the action's own name
+    by default), looked up in the skill registry; skills get the `SimContext`, not the backend.
+    """
 
     name = "pybullet"
 
@@ -77,126 +82,88 @@ class PyBulletBackend:
         record_params: RecordParams = RecordParams(),
         realtime: bool | None = None,
     ):
+        load_extensions()
         self.scene = scene
         self.seed = seed
-        self.sim = sim
-        self.skill = skill
+        self.recording_path: Path | None = None
         self.client = connect(gui)
         configure(self.client, sim)
-        self.realtime = gui if realtime is None else realtime  # pace the simulation to the clock, to watch it
         if gui:
             show_overview(self.client, record_params)
-        self.found: set[str] = set()
-        self.last_path: list[tuple[float, float]] = []
-        self.last_view_pixels = 0
-        self.recording_path: Path | None = None
-        self._steps = 0
-        self._wall = 0.0
-        self._grasp: tuple[int, str] | None = None  # constraint id, item held by it
-        self._handle: int | None = None
         try:
             with stdout_to_stderr():
-                self.world: World = build_world(self.client, scene, seed)
-                self.robot = Robot(self.client, robot, self._start_pose())
+                world = build_world(self.client, scene, seed)
+                bot = Robot(self.client, robot, start_pose(scene, world))
+            self.ctx = SimContext(
+                self.client, scene, domain_of(scene), world, bot, sim, skill,
+                realtime=gui if realtime is None else realtime,  # pace the simulation to the clock, to watch it
+            )
+            start = next((a.args[0] for a in scene.initial_state if a.predicate == "robot-at" and a.args), None)
+            if start is not None:
+                self.ctx.note_place(start)
+            for hook in SETUP_HOOKS:
+                hook(self.ctx)
         except Exception:
             p.disconnect(physicsClientId=self.client)
             raise
         self._recorder = Recorder(self.client, record, record_params, follow=self._robot_xy) if record else None
-        self.advance(sim.settle_steps)
+        if self._recorder is not None:
+            self.ctx.on_step.append(lambda ctx: self._recorder.maybe_capture(ctx.sim_time_s))
+        self.ctx.advance(sim.settle_steps)
+
+    # The parts of the simulation tests and tools read.
+    world = property(lambda self: self.ctx.world)
+    robot = property(lambda self: self.ctx.robot)
+    sim = property(lambda self: self.ctx.sim)
+    skill = property(lambda self: self.ctx.skill)
 
     def _robot_xy(self) -> tuple[float, float]:
-        pose = self.robot.base_pose()
+        pose = self.ctx.robot.base_pose()
         return pose.x, pose.y
-
-    def _start_pose(self) -> Pose2D:
-        rooms = [a.args[0] for a in self.scene.initial_state if a.predicate == "robot-at"]
-        x, y = self.world.waypoints.get(rooms[0] if rooms else "", (1.0, 1.0))
-        return Pose2D(x, y, 0.0)
-
-    # --- time -----------------------------------------------------------------------------------
 
     @property
     def sim_time_s(self) -> float:
-        return self._steps * self.sim.time_step
+        return self.ctx.sim_time_s
 
     @property
     def wall_time_s(self) -> float:
-        return self._wall
+        return self.ctx.wall
 
     def advance(self, steps: int) -> None:
-        """Run `steps` physics steps, moving the base's constraint towards its goal on each."""
-        started = time.perf_counter()
-        dt = self.sim.time_step
-        for _ in range(steps):
-            self.robot.advance_base(dt)
-            p.stepSimulation(physicsClientId=self.client)
-            self._steps += 1
-            if self._recorder is not None:
-                self._recorder.maybe_capture(self.sim_time_s)
-        self._wall += time.perf_counter() - started
-        if self.realtime:
-            time.sleep(max(0.0, steps * dt - (time.perf_counter() - started)))
-
-    # --- what skills use --------------------------------------------------------------------
-
-    def grid(self) -> Grid:
-        """The floor's occupancy as the static bodies stand now (doors and drawers included)."""
-        c = self.client
-        obstacles = []
-        for body in self.world.walls:
-            lo, hi = p.getAABB(body, physicsClientId=c)
-            obstacles.append((lo[0], lo[1], hi[0], hi[1]))
-        for furn in self.world.furniture.values():
-            links = [-1] + list(range(p.getNumJoints(furn.body, physicsClientId=c)))
-            for link in links:
-                lo, hi = p.getAABB(furn.body, link, physicsClientId=c)
-                obstacles.append((lo[0], lo[1], hi[0], hi[1]))
-        xmin = min(r[0] for r in self.world.rooms.values())
-        ymin = min(r[1] for r in self.world.rooms.values())
-        xmax = max(r[2] for r in self.world.rooms.values())
-        ymax = max(r[3] for r in self.world.rooms.values())
-        return build_grid((xmin, ymin, xmax, ymax), obstacles, self.robot.params.radius)
-
-    def hold(self, item: ItemBody) -> None:
-        self.release()
-        self._grasp = (attach(self, item.body), item.name)
-
-    def release(self) -> None:
-        if self._grasp is not None:
-            p.removeConstraint(self._grasp[0], physicsClientId=self.client)
-            self._grasp = None
-
-    def hold_handle(self, furn) -> None:
-        self.release_handle()
-        self._handle = attach(self, furn.body, 0, p.JOINT_POINT2POINT)
-
-    def release_handle(self) -> None:
-        if self._handle is not None:
-            p.removeConstraint(self._handle, physicsClientId=self.client)
-            self._handle = None
+        self.ctx.advance(steps)
 
     # --- the Backend protocol --------------------------------------------------------------
 
     def start(self, action: GroundAction) -> GeneratorSkill:
-        return GeneratorSkill(str(action), program_for(self, action))
+        name = skill_name(self.ctx.domain, action.name)
+        return GeneratorSkill(str(action), self._program(name, action.args, str(action)), on_cancel=self.ctx.stop)
 
     def recover(self, action: GroundAction) -> GeneratorSkill:
-        return GeneratorSkill(f"recovering from {action}", recover(self))
+        return GeneratorSkill(f"recovering from {action}", self._program(RECOVER, (), "recover"), self.ctx.stop)
+
+    def _program(self, name: str, args: tuple[str, ...], label: str) -> Program:
+        program = SKILLS.get(name)
+        if program is None:
+            return failed(f"the robot has no skill {name!r}")
+        try:
+            return program(self.ctx, *args)
+        except TypeError:
+            return failed(f"{label} has the wrong number of arguments for the skill {name!r}")
 
     def perceive_state(self) -> WorldState:
-        return perception.perceive(self.world, self.robot, self.skill, self.found, self.scene.initial_state)
+        return perception.perceive(self.ctx)
 
     def set_object_position(self, name: str, xyz) -> None:
         """Put an item somewhere by hand (at rest, upright), as a person might before a run."""
-        if name not in self.world.items:
+        if name not in self.ctx.world.items:
             raise KeyError(f"no item {name!r} in the simulation")
-        body = self.world.items[name].body
+        body = self.ctx.world.items[name].body
         p.resetBasePositionAndOrientation(body, list(xyz), (0, 0, 0, 1), physicsClientId=self.client)
         p.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), physicsClientId=self.client)
-        self.advance(self.sim.steps_per_tick)
+        self.ctx.advance(self.ctx.sim.steps_per_tick)
 
     def object_pose(self, name: str):
-        body = self.world.items[name].body
+        body = self.ctx.world.items[name].body
         return p.getBasePositionAndOrientation(body, physicsClientId=self.client)
 
     def close(self) -> None:
@@ -206,7 +173,7 @@ class PyBulletBackend:
             self.recording_path = self._recorder.save()
         with stdout_to_stderr():
             p.disconnect(physicsClientId=self.client)
-        self.world.remove_files()
+        self.ctx.world.remove_files()
         self.client = None
 
     def __enter__(self) -> "PyBulletBackend":
@@ -214,6 +181,13 @@ class PyBulletBackend:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+def start_pose(scene: Scene, world: World) -> Pose2D:
+    """Where the robot starts: the waypoint of the place the initial facts put it at."""
+    places = [a.args[0] for a in scene.initial_state if a.predicate == "robot-at"]
+    x, y = world.waypoints.get(places[0] if places else "", (1.0, 1.0))
+    return Pose2D(x, y, 0.0)
 
 
 SNAPSHOT_PARAMS = RecordParams(size=(960, 720))

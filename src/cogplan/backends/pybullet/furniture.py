@@ -7,7 +7,7 @@ into box parts, the moving link if there is one, and the boxes that count as "on
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import Callable, NamedTuple, TypeVar
 
 from cogplan.backends.pybullet.urdf import BoxPart, FurnitureModel, MovingLink
 
@@ -18,6 +18,7 @@ STEEL = (0.70, 0.72, 0.75, 1.0)
 DARK = (0.20, 0.20, 0.22, 1.0)
 FABRIC = (0.35, 0.42, 0.55, 1.0)
 WALL = 0.03  # thickness of carcass walls
+F = TypeVar("F", bound=Callable[..., "Shape"])
 
 
 class Box(NamedTuple):
@@ -139,7 +140,8 @@ def drawer_cabinet(name: str, depth: float, width: float, height: float, travel:
     return Shape(FurnitureModel(name, parts, slide), top=height, interior=inner, interior_link=0, handle=handle)
 
 
-BUILDERS = {
+# Model name (a furniture table's `model`) -> builder; a model no builder is known for is a block.
+BUILDERS: dict[str, Callable[[str, float, float, float], Shape]] = {
     "table": table,
     "block": block,
     "sofa": sofa,
@@ -147,6 +149,16 @@ BUILDERS = {
     "fridge": fridge,
     "drawer": drawer_cabinet,
 }
+
+
+def model(name: str) -> Callable[[F], F]:
+    """Register a furniture builder under a model name, from any module (see registry.py)."""
+
+    def register(builder: F) -> F:
+        BUILDERS[name] = builder
+        return builder
+
+    return register
 
 
 def default_model(kind: str, openable: bool, height: float, noun: str) -> str:

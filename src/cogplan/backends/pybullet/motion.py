@@ -7,62 +7,56 @@ physics by one slice; a primitive raises `SkillFailed` when it cannot finish.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Generator, Iterable
+from typing import Generator, Iterable
 
 import numpy as np
 import pybullet as p
 
+from cogplan.backends.pybullet.context import SimContext
+from cogplan.backends.pybullet.errors import SkillFailed
 from cogplan.backends.pybullet.navigation import nearest_free, plan_path
 from cogplan.backends.pybullet.params import Pose2D
 from cogplan.backends.pybullet.robot import FINGERS, HAND_LINK, wrap_angle
 
-if TYPE_CHECKING:
-    from cogplan.backends.pybullet.backend import PyBulletBackend
-
 Ticks = Generator[str, None, None]
-Program = Generator[str, None, bool]  # a skill's whole work: says what it does, returns success
 
 
-class SkillFailed(Exception):
-    """A skill cannot go on; the message says why, for the tree's feedback."""
-
-
-def tick(bk: "PyBulletBackend", feedback: str) -> Ticks:
-    bk.advance(bk.sim.steps_per_tick)
+def tick(ctx: SimContext, feedback: str) -> Ticks:
+    ctx.advance(ctx.sim.steps_per_tick)
     yield feedback
 
 
-def wait(bk: "PyBulletBackend", seconds: float, feedback: str) -> Ticks:
-    for _ in range(max(1, round(seconds / (bk.sim.steps_per_tick * bk.sim.time_step)))):
-        yield from tick(bk, feedback)
+def wait(ctx: SimContext, seconds: float, feedback: str) -> Ticks:
+    for _ in range(max(1, round(seconds / (ctx.sim.steps_per_tick * ctx.sim.time_step)))):
+        yield from tick(ctx, feedback)
 
 
-def _ticks_for(bk: "PyBulletBackend", seconds: float) -> int:
-    return max(1, int(seconds / (bk.sim.steps_per_tick * bk.sim.time_step)))
+def _ticks_for(ctx: SimContext, seconds: float) -> int:
+    return max(1, int(seconds / (ctx.sim.steps_per_tick * ctx.sim.time_step)))
 
 
-def drive(bk: "PyBulletBackend", goal: Pose2D, feedback: str) -> Ticks:
+def drive(ctx: SimContext, goal: Pose2D, feedback: str) -> Ticks:
     """Drive the base straight to `goal` (turning on the way) at the base's speed limits."""
-    robot = bk.robot
+    robot = ctx.robot
     now = robot.commanded
     seconds = (
         math.hypot(goal.x - now.x, goal.y - now.y) / robot.params.drive_speed
         + abs(wrap_angle(goal.yaw - now.yaw)) / robot.params.turn_speed
-        + bk.skill.move_timeout_s
+        + ctx.skill.move_timeout_s
     )
     robot.drive_to(goal)
-    for _ in range(_ticks_for(bk, seconds)):
-        yield from tick(bk, feedback)
+    for _ in range(_ticks_for(ctx, seconds)):
+        yield from tick(ctx, feedback)
         if robot.base_arrived(0.03):
             return
     raise SkillFailed(f"{feedback}: the base did not reach ({goal.x:.2f}, {goal.y:.2f})")
 
 
 def follow_path(
-    bk: "PyBulletBackend", points: Iterable[tuple[float, float]], final_yaw: float | None, feedback: str
+    ctx: SimContext, points: Iterable[tuple[float, float]], final_yaw: float | None, feedback: str
 ) -> Ticks:
     """Turn towards each waypoint and drive to it; end facing `final_yaw` if given."""
-    robot = bk.robot
+    robot = ctx.robot
     pose = robot.commanded
     for x, y in list(points)[1:]:
         if math.hypot(x - pose.x, y - pose.y) < 1e-3:
@@ -70,36 +64,63 @@ def follow_path(
         heading = math.atan2(y - pose.y, x - pose.x)
         if abs(wrap_angle(heading - pose.yaw)) > 0.05:
             pose = Pose2D(pose.x, pose.y, heading)
-            yield from drive(bk, pose, feedback)
+            yield from drive(ctx, pose, feedback)
         pose = Pose2D(x, y, heading)
-        yield from drive(bk, pose, feedback)
+        yield from drive(ctx, pose, feedback)
     if final_yaw is not None and abs(wrap_angle(final_yaw - pose.yaw)) > 1e-3:
-        yield from drive(bk, Pose2D(pose.x, pose.y, final_yaw), feedback)
+        yield from drive(ctx, Pose2D(pose.x, pose.y, final_yaw), feedback)
 
 
 def go_to(
-    bk: "PyBulletBackend", x: float, y: float, yaw: float | None, feedback: str, stop_short: float = 0.0
+    ctx: SimContext, x: float, y: float, yaw: float | None, feedback: str, stop_short: float = 0.0
 ) -> Ticks:
     """Plan a collision-free path on the floor grid and follow it, arm tucked.
 
     With `stop_short` the base stops that far before (x, y) on its path, facing it, as one
     stops in front of a person rather than on their toes.
     """
-    yield from tuck(bk, feedback)
-    start = bk.robot.commanded
+    ctx.robot.lift_to(ctx.robot.params.mount_height)  # drive with the torso up; it rises while the arm tucks
+    yield from tuck(ctx, feedback)
+    start = ctx.robot.commanded
     if math.hypot(x - start.x, y - start.y) < 0.02 + stop_short:
         if yaw is not None:
-            yield from drive(bk, Pose2D(start.x, start.y, yaw), feedback)
+            yield from drive(ctx, Pose2D(start.x, start.y, yaw), feedback)
+        yield from settle_lift(ctx, feedback)
         return
-    path = plan_path(bk.grid(), (start.x, start.y), (x, y))
+    path = plan_path(ctx.grid(), (start.x, start.y), (x, y))
     if path is None:
         raise SkillFailed(f"{feedback}: no collision-free path to ({x:.2f}, {y:.2f})")
     if stop_short > 0.0:
         path = _shorten(path, stop_short)
         end = path[-1]
         yaw = math.atan2(y - end[1], x - end[0])
-    bk.last_path = path
-    yield from follow_path(bk, path, yaw, feedback)
+    ctx.last_path = path
+    yield from follow_path(ctx, path, yaw, feedback)
+    yield from settle_lift(ctx, feedback)
+
+
+def lift(ctx: SimContext, height: float, feedback: str) -> Ticks:
+    """Move the torso lift to put the Panda's mount at `height` (within the lift's travel)."""
+    ctx.robot.lift_to(height)
+    yield from settle_lift(ctx, feedback)
+
+
+def settle_lift(ctx: SimContext, feedback: str) -> Ticks:
+    """Wait until the lift has reached its goal."""
+    params = ctx.robot.params
+    seconds = (params.lift_range[1] - params.lift_range[0]) / params.lift_speed + 1.0
+    for _ in range(_ticks_for(ctx, seconds)):
+        if ctx.robot.lift_arrived():
+            return
+        yield from tick(ctx, feedback)
+
+
+def mount_for(ctx: SimContext, work_height: float) -> float:
+    """The lift height for work with the hand at `work_height`: down for the floor, up otherwise."""
+    params = ctx.robot.params
+    if work_height < params.low_work:
+        return params.lift_range[0]
+    return params.mount_height
 
 
 def _shorten(path: list[tuple[float, float]], by: float) -> list[tuple[float, float]]:
@@ -117,12 +138,12 @@ def _shorten(path: list[tuple[float, float]], by: float) -> list[tuple[float, fl
     return points
 
 
-def stance_for(bk: "PyBulletBackend", furn, target_xy, reach: float | None = None) -> Pose2D:
+def stance_for(ctx: SimContext, furn, target_xy, reach: float | None = None) -> Pose2D:
     """Where the base stands to work at `target_xy` on `furn`: in front of it, facing it, on free floor."""
-    robot = bk.robot.params
+    robot = ctx.robot.params
     reach = robot.reach if reach is None else reach
     nx, ny = furn.normal
-    grid = bk.grid()
+    grid = ctx.grid()
     for extra in np.arange(0.0, 0.8, 0.02):
         d = reach + robot.mount_forward + extra
         x, y = target_xy[0] + nx * d, target_xy[1] + ny * d
@@ -135,31 +156,50 @@ def stance_for(bk: "PyBulletBackend", furn, target_xy, reach: float | None = Non
     return Pose2D(spot[0], spot[1], math.atan2(target_xy[1] - spot[1], target_xy[0] - spot[0]))
 
 
-def move_joints(bk: "PyBulletBackend", target, feedback: str, speed: float = 1.5) -> Ticks:
+def floor_stance(ctx: SimContext, target_xy, reach: float | None = None) -> Pose2D:
+    """Where the base stands to work at `target_xy` on open floor: on free floor, facing it.
+
+    Directions are tried from the one the robot comes from, turning away from it both ways.
+    """
+    params = ctx.robot.params
+    d = (params.reach if reach is None else reach) + params.mount_forward
+    grid = ctx.grid()
+    here = ctx.robot.commanded
+    start = math.atan2(here.y - target_xy[1], here.x - target_xy[0])
+    for k in range(12):
+        turn = (k + 1) // 2 * (math.pi / 6) * (1 if k % 2 else -1)
+        a = start + turn
+        x, y = target_xy[0] + math.cos(a) * d, target_xy[1] + math.sin(a) * d
+        if grid.free(x, y):
+            return Pose2D(x, y, wrap_angle(a + math.pi))
+    raise SkillFailed(f"no free floor to stand on near ({target_xy[0]:.2f}, {target_xy[1]:.2f})")
+
+
+def move_joints(ctx: SimContext, target, feedback: str, speed: float = 1.5) -> Ticks:
     """Interpolate the arm's joint targets to `target` at `speed` rad/s for the joint that moves most."""
-    robot = bk.robot
+    robot = ctx.robot
     start = np.asarray(robot.arm_target)
     goal = np.asarray(target)
     span = float(np.max(np.abs(goal - start)))
-    dt = bk.sim.steps_per_tick * bk.sim.time_step
+    dt = ctx.sim.steps_per_tick * ctx.sim.time_step
     n = max(1, int(math.ceil(span / (speed * dt))))
     for i in range(1, n + 1):
         robot.set_arm(start + (goal - start) * i / n)
-        yield from tick(bk, feedback)
-    for _ in range(_ticks_for(bk, 1.0)):
+        yield from tick(ctx, feedback)
+    for _ in range(_ticks_for(ctx, 1.0)):
         if np.max(np.abs(np.asarray(robot.arm_joints()) - goal)) < 0.03:
             return
-        yield from tick(bk, feedback)
+        yield from tick(ctx, feedback)
 
 
-def tuck(bk: "PyBulletBackend", feedback: str) -> Ticks:
-    robot = bk.robot
+def tuck(ctx: SimContext, feedback: str) -> Ticks:
+    robot = ctx.robot
     if np.max(np.abs(np.asarray(robot.arm_joints()) - np.asarray(robot.params.home))) > 0.05:
-        yield from move_joints(bk, robot.params.home, feedback)
+        yield from move_joints(ctx, robot.params.home, feedback)
 
 
 def move_hand(
-    bk: "PyBulletBackend",
+    ctx: SimContext,
     position,
     orientation,
     feedback: str,
@@ -167,88 +207,61 @@ def move_hand(
     tolerance: float | None = None,
 ) -> Ticks:
     """Move the grasp point in a straight line to `position` with `orientation`, by IK each tick."""
-    robot = bk.robot
+    robot = ctx.robot
     speed = speed or robot.params.hand_speed
-    tolerance = tolerance or bk.skill.position_tolerance
+    tolerance = tolerance or ctx.skill.position_tolerance
     start = np.asarray(robot.hand_pose()[0])
     goal = np.asarray(position, float)
-    dt = bk.sim.steps_per_tick * bk.sim.time_step
+    dt = ctx.sim.steps_per_tick * ctx.sim.time_step
     n = max(1, int(math.ceil(np.linalg.norm(goal - start) / (speed * dt))))
     for i in range(1, n + 1):
         robot.set_arm(robot.solve_ik(start + (goal - start) * i / n, orientation))
-        yield from tick(bk, feedback)
-    for _ in range(_ticks_for(bk, 1.5)):
+        yield from tick(ctx, feedback)
+    for _ in range(_ticks_for(ctx, 1.5)):
         error = np.linalg.norm(np.asarray(robot.hand_pose()[0]) - goal)
         if error < tolerance:
             return
         robot.set_arm(robot.solve_ik(goal, orientation))
-        yield from tick(bk, feedback)
+        yield from tick(ctx, feedback)
     error = np.linalg.norm(np.asarray(robot.hand_pose()[0]) - goal)
     if error > 3 * tolerance:
         raise SkillFailed(f"{feedback}: the hand stopped {error * 100:.0f} cm short of its goal")
 
 
-def set_fingers(bk: "PyBulletBackend", width: float, feedback: str) -> Ticks:
+def set_fingers(ctx: SimContext, width: float, feedback: str) -> Ticks:
     """Open or close the fingers and wait until they stop moving."""
-    robot = bk.robot
+    robot = ctx.robot
     robot.set_fingers(width)
     last = robot.finger_gap()
-    for _ in range(_ticks_for(bk, 1.0)):
-        yield from tick(bk, feedback)
+    for _ in range(_ticks_for(ctx, 1.0)):
+        yield from tick(ctx, feedback)
         gap = robot.finger_gap()
         if abs(gap - last) < 5e-4:
             return
         last = gap
 
 
-def let_go(bk: "PyBulletBackend", body: int, feedback: str) -> Ticks:
+def let_go(ctx: SimContext, body: int, feedback: str) -> Ticks:
     """Open the fingers fully off the item `body`, which the hand no longer holds by constraint.
 
     A squeezed thin box can jam between the finger pads in the simulation where a real gripper
     would let it fall: the pads lose their friction while they open, and if the item still
     touches both, the fingers stop colliding with it until the hand has risen clear of it.
     """
-    robot = bk.robot
+    robot = ctx.robot
     robot.set_pad_friction(0.0)
     try:
-        yield from set_fingers(bk, robot.params.finger_open, feedback)
+        yield from set_fingers(ctx, robot.params.finger_open, feedback)
     finally:
         robot.set_pad_friction(robot.params.pad_friction)
     if not all(robot.fingers_touching(body)):
         return
-    c = bk.client
+    c = ctx.client
     for finger in FINGERS:
         p.setCollisionFilterPair(robot.body, body, finger, -1, 0, physicsClientId=c)
     try:
         hand, orn = robot.hand_pose()
-        yield from move_hand(bk, (hand[0], hand[1], hand[2] + 0.06), orn, feedback, tolerance=0.03)
+        yield from move_hand(ctx, (hand[0], hand[1], hand[2] + 0.06), orn, feedback, tolerance=0.03)
     finally:
         for finger in FINGERS:
             p.setCollisionFilterPair(robot.body, body, finger, -1, 1, physicsClientId=c)
-
-
-def attach(bk: "PyBulletBackend", body: int, link: int = -1, joint=p.JOINT_FIXED) -> int:
-    """Hold `body` where it is relative to the hand (as grasps are modelled in TAMP systems)."""
-    c = bk.client
-    hand_pos, hand_orn = bk.robot.hand_pose()
-    if link == -1:
-        obj_pos, obj_orn = p.getBasePositionAndOrientation(body, physicsClientId=c)
-    else:
-        state = p.getLinkState(body, link, physicsClientId=c)
-        obj_pos, obj_orn = state[4], state[5]
-    inv_pos, inv_orn = p.invertTransform(hand_pos, hand_orn)
-    rel_pos, rel_orn = p.multiplyTransforms(inv_pos, inv_orn, obj_pos, obj_orn)
-    if joint == p.JOINT_POINT2POINT:
-        # Pin the grasp point only, so the handle may turn about it while the hand keeps its heading.
-        inv_obj = p.invertTransform(obj_pos, obj_orn)
-        child = p.multiplyTransforms(inv_obj[0], inv_obj[1], hand_pos, (0, 0, 0, 1))[0]
-        cid = p.createConstraint(
-            bk.robot.body, HAND_LINK, body, link, joint, [0, 0, 0], [0, 0, 0], child, physicsClientId=c
-        )
-        p.changeConstraint(cid, maxForce=400, physicsClientId=c)
-        return cid
-    cid = p.createConstraint(
-        bk.robot.body, HAND_LINK, body, link, joint, [0, 0, 0], rel_pos, [0, 0, 0], rel_orn, physicsClientId=c
-    )
-    p.changeConstraint(cid, maxForce=300, physicsClientId=c)
-    return cid

@@ -30,6 +30,11 @@ class RobotParams:
     radius: float = 0.3  # inflation of obstacles for the base's path
     drive_speed: float = 0.8  # m/s
     turn_speed: float = 2.0  # rad/s
+    drive_accel: float = 1.6  # m/s²
+    turn_accel: float = 4.0  # rad/s²
+    lift_range: tuple[float, float] = (0.3, 0.7)  # the torso lift's travel: the Panda's mount height
+    lift_speed: float = 0.25  # m/s
+    low_work: float = 0.45  # the lift goes down for work with the hand below this height
     hand_speed: float = 0.5  # m/s of the grasp target in straight-line moves
     reach: float = 0.5  # Panda base to grasp point, horizontally, when it can choose
     max_reach: float = 0.78

@@ -1,26 +1,45 @@
-"""The symbolic state read off the physics: contacts, bounding boxes, joint positions and the camera.
+"""The symbolic state read off the physics, one named test per predicate as domain.toml's [perception] says.
 
-Predicates map to tests as follows: `holding O` — both fingers touch O; `on O S` — O rests on the
-top of S (touching it, bottom at the top's height, centre over it); `in O C` — O's centre lies in
-C's interior box (which moves with a drawer); `open C` — the joint is past its open threshold (a
-container with no joint is always open); `clean S` — S has no dirt marks left; `robot-at` — the
-room holding the base, or `user` within `USER_RADIUS` of the user's waypoint.
+    test           predicate    physical test
+    base-place     robot-at     the place last driven to or worked at while the base stays within
+                                `PLACE_RADIUS` of where it stood then (a room or floor: while it is in
+                                that room); else the furniture whose approach point is nearest within
+                                the radius; else `user` within `USER_RADIUS`; else the room of the base
+    no-grasp       hand-empty   no item touches both fingers
+    grasped        holding      both fingers touch the item
+    rests-on       on           bottom at the support's top, centre over it, touching it; for a floor,
+                                lying on the floor plane inside the room's extent
+    lies-in        in           centre inside a container's interior box (which moves with a drawer)
+                                or inside a vessel's hollow
+    joint-open     open         the door or drawer joint past its threshold (no joint: always open)
+    no-dirt        clean        a surface with no dirt marks left
+    seen           found        the mast camera saw the item during a find
+
+Static predicates (the domain's `static` list) are kept from the initial state. Other modules add
+tests with `@perception_test(name)` (registry.py); tests sharing a name contribute together.
 """
 
 from __future__ import annotations
 
 import math
+from typing import Iterable
 
 import numpy as np
 import pybullet as p
 
+from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.params import SkillParams
+from cogplan.backends.pybullet.registry import PERCEPTION_TESTS, perception_test
 from cogplan.backends.pybullet.robot import Robot
-from cogplan.backends.pybullet.world import FurnitureBody, ItemBody, World, interior_box_world
+from cogplan.backends.pybullet.world import Floor, FurnitureBody, ItemBody, World, interior_box_world
 from cogplan.world import Atom, WorldState
 
 USER_RADIUS = 0.8
-STATIC_PREDICATES = ("in-room", "openable", "wipes")
+PLACE_RADIUS = 0.6
+FLOOR_TOLERANCE = 0.02
+
+
+# --- physical tests skills use too ----------------------------------------------------------------
 
 
 def item_held(world: World, robot: Robot, item: ItemBody) -> bool:
@@ -46,6 +65,14 @@ def rests_on(world: World, item: ItemBody, surface: FurnitureBody, tolerance: fl
     return bool(p.getClosestPoints(item.body, surface.body, 0.005, physicsClientId=c))
 
 
+def rests_on_floor(world: World, item: ItemBody, floor: Floor) -> bool:
+    c = world.client
+    lo, hi = p.getAABB(item.body, physicsClientId=c)
+    if lo[2] > FLOOR_TOLERANCE or not floor.contains((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2):
+        return False
+    return bool(p.getClosestPoints(item.body, world.floor, 0.005, physicsClientId=c))
+
+
 def lies_in(world: World, item: ItemBody, container: FurnitureBody, margin: float = 0.01) -> bool:
     if container.shape.interior is None:
         return False
@@ -55,6 +82,23 @@ def lies_in(world: World, item: ItemBody, container: FurnitureBody, margin: floa
     inv_pos, inv_orn = p.invertTransform(pos, orn)
     local = p.multiplyTransforms(inv_pos, inv_orn, centre, (0, 0, 0, 1))[0]
     return all(lo - margin <= v <= hi + margin for v, lo, hi in zip(local, box.lo, box.hi))
+
+
+def lies_in_vessel(world: World, item: ItemBody, vessel: ItemBody) -> bool:
+    """The item's centre is inside the vessel's hollow: within its wall, above its bottom, below the rim."""
+    hollow = vessel.hollow
+    if hollow is None or item.name == vessel.name:
+        return False
+    c = world.client
+    centre = p.getBasePositionAndOrientation(item.body, physicsClientId=c)[0]
+    pos, orn = p.getBasePositionAndOrientation(vessel.body, physicsClientId=c)
+    inv_pos, inv_orn = p.invertTransform(pos, orn)
+    x, y, z = p.multiplyTransforms(inv_pos, inv_orn, centre, (0, 0, 0, 1))[0]
+    return math.hypot(x, y) < hollow.radius and hollow.bottom <= z <= hollow.rim + 0.01
+
+
+def vessel_holding(world: World, item: ItemBody) -> ItemBody | None:
+    return next((v for v in world.items.values() if lies_in_vessel(world, item, v)), None)
 
 
 def joint_position(world: World, furn: FurnitureBody) -> float:
@@ -76,12 +120,35 @@ def room_of_point(world: World, x: float, y: float) -> str | None:
     return None
 
 
-def robot_location(world: World, robot: Robot) -> str | None:
-    pose = robot.base_pose()
+def near_user(world: World, robot: Robot) -> bool:
     user = world.waypoints.get("user")
-    if user is not None and math.hypot(pose.x - user[0], pose.y - user[1]) <= USER_RADIUS:
+    pose = robot.base_pose()
+    return user is not None and math.hypot(pose.x - user[0], pose.y - user[1]) <= USER_RADIUS
+
+
+def robot_place(ctx: SimContext) -> str | None:
+    """The place the base stands at (see the module docstring for the order of the rules)."""
+    world, pose = ctx.world, ctx.robot.base_pose()
+    room = room_of_point(world, pose.x, pose.y)
+    note = ctx.place
+    if note is not None:
+        if note.name in world.rooms and room == note.name:
+            return note.name
+        if note.name in world.floors and world.floors[note.name].contains(pose.x, pose.y):
+            return note.name
+        if note.name == "user" and near_user(world, ctx.robot):
+            return "user"
+        if note.name in world.furniture and ctx.distance_to(note.xy) <= PLACE_RADIUS:
+            return note.name
+    nearest = min(
+        ((ctx.distance_to(xy), name) for name, xy in world.approaches.items() if name in world.furniture),
+        default=None,
+    )
+    if nearest is not None and nearest[0] <= PLACE_RADIUS:
+        return nearest[1]
+    if near_user(world, ctx.robot):
         return "user"
-    return room_of_point(world, pose.x, pose.y)
+    return room
 
 
 def pixels_of(segmentation: np.ndarray, body: int) -> int:
@@ -91,25 +158,81 @@ def pixels_of(segmentation: np.ndarray, body: int) -> int:
     return int(np.count_nonzero(ids == body))
 
 
-def perceive(world: World, robot: Robot, params: SkillParams, found: set[str], static: WorldState) -> WorldState:
-    facts: set[Atom] = {a for a in static if a.predicate in STATIC_PREDICATES}
-    location = robot_location(world, robot)
-    if location:
-        facts.add(Atom("robot-at", (location,)))
-    held = held_item(world, robot)
-    facts.add(Atom("holding", (held.name,)) if held else Atom("hand-empty"))
-    for item in world.items.values():
-        if held is not None and item.name == held.name:
-            continue
+# --- the named tests --------------------------------------------------------------------------------
+
+
+@perception_test("base-place")
+def _base_place(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
+    place = robot_place(ctx)
+    return [(place,)] if place else []
+
+
+@perception_test("no-grasp")
+def _no_grasp(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
+    return [] if held_item(ctx.world, ctx.robot) else [()]
+
+
+@perception_test("grasped")
+def _grasped(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
+    held = held_item(ctx.world, ctx.robot)
+    return [(held.name,)] if held else []
+
+
+def _loose_items(ctx: SimContext) -> list[ItemBody]:
+    held = held_item(ctx.world, ctx.robot)
+    return [item for item in ctx.world.items.values() if held is None or item.name != held.name]
+
+
+@perception_test("rests-on")
+def _rests_on(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
+    world = ctx.world
+    for item in _loose_items(ctx):
+        if vessel_holding(world, item) is not None:
+            continue  # in a bowl, on whatever the bowl is on
         for furn in world.furniture.values():
             if furn.kind == "surface" and rests_on(world, item, furn):
-                facts.add(Atom("on", (item.name, furn.name)))
-            elif furn.kind == "container" and lies_in(world, item, furn):
-                facts.add(Atom("in", (item.name, furn.name)))
-    for furn in world.furniture.values():
-        if furn.kind == "container" and is_open(world, furn, params):
-            facts.add(Atom("open", (furn.name,)))
-        if furn.kind == "surface" and not world.marks.get(furn.name):
-            facts.add(Atom("clean", (furn.name,)))
-    facts |= {Atom("found", (name,)) for name in found}
+                yield (item.name, furn.name)
+        for floor in world.floors.values():
+            if rests_on_floor(world, item, floor):
+                yield (item.name, floor.name)
+
+
+@perception_test("lies-in")
+def _lies_in(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
+    world = ctx.world
+    for item in _loose_items(ctx):
+        for furn in world.furniture.values():
+            if furn.kind == "container" and lies_in(world, item, furn):
+                yield (item.name, furn.name)
+        vessel = vessel_holding(world, item)
+        if vessel is not None:
+            yield (item.name, vessel.name)
+
+
+@perception_test("joint-open")
+def _joint_open(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
+    for furn in ctx.world.furniture.values():
+        if furn.kind == "container" and is_open(ctx.world, furn, ctx.skill):
+            yield (furn.name,)
+
+
+@perception_test("no-dirt")
+def _no_dirt(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
+    for furn in ctx.world.furniture.values():
+        if furn.kind == "surface" and not ctx.world.marks.get(furn.name):
+            yield (furn.name,)
+
+
+@perception_test("seen")
+def _seen(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
+    return [(name,) for name in sorted(ctx.found)]
+
+
+def perceive(ctx: SimContext) -> WorldState:
+    """The state the physics shows now: each perceived predicate by its tests, static facts as given."""
+    static = set(ctx.domain.static)
+    facts: set[Atom] = {atom for atom in ctx.scene.initial_state if atom.predicate in static}
+    for predicate, test_name in ctx.domain.perception.items():
+        for test in PERCEPTION_TESTS.get(test_name, ()):
+            facts.update(Atom(predicate, tuple(args)) for args in test(ctx, predicate))
     return WorldState(frozenset(facts))

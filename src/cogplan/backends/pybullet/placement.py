@@ -1,4 +1,4 @@
-"""Where to put an item down: a free spot on a surface's top or on a container's floor."""
+"""Where to put an item down: a free spot on a surface's top, a container's floor or a room's floor."""
 
 from __future__ import annotations
 
@@ -7,8 +7,9 @@ import math
 import numpy as np
 import pybullet as p
 
-from cogplan.backends.pybullet.motion import SkillFailed
-from cogplan.backends.pybullet.world import FurnitureBody, ItemBody, World, interior_box_world, local_to_world
+from cogplan.backends.pybullet.errors import SkillFailed
+from cogplan.backends.pybullet.navigation import Grid
+from cogplan.backends.pybullet.world import Floor, FurnitureBody, ItemBody, World, interior_box_world, local_to_world
 
 
 def _footprints(client: int, world: World, leaving_out: str) -> list[tuple[float, float, float]]:
@@ -62,3 +63,24 @@ def free_spot_in(client: int, world: World, container: FurnitureBody, item: Item
     if best is None:
         return local_to_world(pos, orn, (mx, my, box.lo[2]))  # full: it goes on top, in the middle
     return best[1]
+
+
+def free_spot_on_floor(
+    client: int, world: World, floor: Floor, item: ItemBody, grid: Grid, near: tuple[float, float]
+) -> tuple[float, float, float]:
+    """A point of the room's floor nearest `near` where the base could also stand (so away from
+    furniture and walls), clear of other items."""
+    radius = max(item.extents[0], item.extents[1]) / 2
+    others = _footprints(client, world, item.name)
+    best = None
+    for dx in np.arange(-1.0, 1.0 + 1e-9, 0.05):
+        for dy in np.arange(-1.0, 1.0 + 1e-9, 0.05):
+            x, y = near[0] + dx, near[1] + dy
+            if not floor.contains(x, y) or not grid.free(x, y) or not _clear(x, y, radius, others, 0.04):
+                continue
+            score = math.hypot(dx, dy)
+            if best is None or score < best[0]:
+                best = (score, (x, y))
+    if best is None:
+        raise SkillFailed(f"there is no free room on the {floor.name.replace('_', ' ')}")
+    return (best[1][0], best[1][1], 0.0)

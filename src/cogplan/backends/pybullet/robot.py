@@ -34,6 +34,10 @@ class Robot:
         self.params = params
         self.commanded = pose  # where the base is being held now
         self.goal = pose  # where the base is driving to
+        self.mount = params.mount_height  # the torso lift: the Panda's base above the floor now
+        self.mount_goal = params.mount_height
+        self._speed = 0.0  # of the held pose, m/s and rad/s, ramped by the acceleration limits
+        self._turn = 0.0
         position, orientation = self._mount(pose)
         with stdout_to_stderr():
             self.body = p.loadURDF(
@@ -82,7 +86,7 @@ class Robot:
     def _mount(self, pose: Pose2D):
         c, s = math.cos(pose.yaw), math.sin(pose.yaw)
         f = self.params.mount_forward
-        return [pose.x + c * f, pose.y + s * f, self.params.mount_height], p.getQuaternionFromEuler([0, 0, pose.yaw])
+        return [pose.x + c * f, pose.y + s * f, self.mount], p.getQuaternionFromEuler([0, 0, pose.yaw])
 
     def _place_base_visual(self, pose: Pose2D) -> None:
         p.resetBasePositionAndOrientation(
@@ -102,6 +106,21 @@ class Robot:
     def drive_to(self, goal: Pose2D) -> None:
         self.goal = goal
 
+    def lift_to(self, height: float) -> None:
+        """Raise or lower the Panda's mount to `height`, at the lift's speed, over the next steps."""
+        lo, hi = self.params.lift_range
+        self.mount_goal = min(max(height, lo), hi)
+
+    def lift_arrived(self) -> bool:
+        return abs(self.mount - self.mount_goal) < 1e-6
+
+    def halt(self) -> None:
+        """Stop where the base is held now: no further drive, lift or arm motion."""
+        self.goal = self.commanded
+        self.mount_goal = self.mount
+        self._speed = self._turn = 0.0
+        self.set_arm(self.arm_joints())
+
     def base_arrived(self, tolerance: float = 0.01) -> bool:
         """The held pose has reached the goal and the physical base is within `tolerance` of it."""
         g, c = self.goal, self.commanded
@@ -110,20 +129,36 @@ class Robot:
         )
 
     def advance_base(self, dt: float) -> None:
-        """Move the held base pose towards the goal by at most one step of the speed limits."""
+        """Move the held base pose and the lift towards their goals by one step of the limits.
+
+        Speeds ramp up and down at the acceleration limits (stopping at the goal), so that what
+        stands loose in a carried bowl is not thrown out by a jump in speed.
+        """
         c, g = self.commanded, self.goal
-        if c == g:
+        if c == g and self.mount == self.mount_goal:
             return
+        params = self.params
         dx, dy = g.x - c.x, g.y - c.y
         dist = math.hypot(dx, dy)
-        step = self.params.drive_speed * dt
-        if dist <= step:
+        self._speed = min(params.drive_speed, self._speed + params.drive_accel * dt,
+                          math.sqrt(2 * params.drive_accel * dist))
+        step = self._speed * dt
+        if dist <= max(step, 1e-9):
             x, y = g.x, g.y
+            self._speed = 0.0 if dist <= step else self._speed
         else:
             x, y = c.x + dx / dist * step, c.y + dy / dist * step
         dyaw = wrap_angle(g.yaw - c.yaw)
-        turn = self.params.turn_speed * dt
-        yaw = g.yaw if abs(dyaw) <= turn else wrap_angle(c.yaw + math.copysign(turn, dyaw))
+        self._turn = min(params.turn_speed, self._turn + params.turn_accel * dt,
+                         math.sqrt(2 * params.turn_accel * abs(dyaw)))
+        turn = self._turn * dt
+        if abs(dyaw) <= max(turn, 1e-9):
+            yaw, self._turn = g.yaw, 0.0
+        else:
+            yaw = wrap_angle(c.yaw + math.copysign(turn, dyaw))
+        lift = params.lift_speed * dt
+        dz = self.mount_goal - self.mount
+        self.mount = self.mount_goal if abs(dz) <= lift else self.mount + math.copysign(lift, dz)
         self.commanded = Pose2D(x, y, yaw)
         position, orientation = self._mount(self.commanded)
         p.changeConstraint(self.constraint, position, orientation, maxForce=20000, physicsClientId=self.client)

@@ -70,15 +70,39 @@ class FurnitureBody:
 
 
 @dataclass(frozen=True)
+class Hollow:
+    """A vessel's inside, in the item's frame (origin at its centre): a cylinder above its bottom."""
+
+    radius: float  # inner radius of the wall
+    bottom: float  # z of the inner bottom
+    rim: float  # z of the wall's top
+    wall: float  # thickness of the wall
+
+
+@dataclass(frozen=True)
 class ItemBody:
     name: str
     body: int
-    shape: str  # box, cylinder, sphere
+    shape: str  # box, cylinder, sphere, bowl
     extents: tuple[float, float, float]  # full size along the item's own axes
+    hollow: Hollow | None = None  # what a bowl holds
 
     @property
     def height(self) -> float:
         return self.extents[2]
+
+
+@dataclass(frozen=True)
+class Floor:
+    """A room's floor as a surface: the floor plane within the room's extent."""
+
+    name: str
+    room: str
+    extent: tuple[float, float, float, float]
+
+    def contains(self, x: float, y: float) -> bool:
+        xmin, ymin, xmax, ymax = self.extent
+        return xmin <= x < xmax and ymin <= y < ymax
 
 
 @dataclass
@@ -92,6 +116,9 @@ class World:
     rooms: dict[str, tuple[float, float, float, float]]
     waypoints: dict[str, tuple[float, float]]
     approaches: dict[str, tuple[float, float]]
+    floors: dict[str, Floor] = field(default_factory=dict)
+    person: int | None = None  # the operator's stand-in (visual only)
+    keep_out: list[tuple[float, float, float, float]] = field(default_factory=list)  # floor the base avoids
     _folder: Path = field(repr=False, default=Path("."))
 
     def body_names(self) -> dict[int, str]:
@@ -105,7 +132,7 @@ class World:
 
 def _item_extents(props: Mapping[str, Any]) -> tuple[float, float, float]:
     size = props["size"]
-    if props["shape"] == "cylinder":
+    if props["shape"] in ("cylinder", "bowl"):
         return (2 * size[0], 2 * size[0], size[1])
     if props["shape"] == "sphere":
         return (2 * size[0],) * 3
@@ -160,7 +187,7 @@ def _build_furniture(client: int, name: str, obj, folder: Path) -> FurnitureBody
     props = obj.properties
     yaw, depth, width, height = _furniture_frame(props)
     model = props.get("model") or shapes.default_model(obj.type, bool(props.get("openable")), height, obj.noun)
-    shape = shapes.BUILDERS[model](name, depth, width, height)
+    shape = shapes.BUILDERS.get(model, shapes.block)(name, depth, width, height)
     path = write_urdf(shape.model, folder)
     cx, cy = props["position"]
     with stdout_to_stderr():
@@ -192,6 +219,14 @@ def local_to_world(frame_pos, frame_orn, local) -> tuple[float, float, float]:
 
 
 def _start_position(client: int, world: World, support: str, relation: str, at, half_height: float):
+    if support in world.floors:
+        x, y = world.approaches[support]
+        return (x + at[0], y + at[1], half_height + 0.002)
+    if support in world.items:
+        vessel = world.items[support]
+        (x, y, z), _ = p.getBasePositionAndOrientation(vessel.body, physicsClientId=client)
+        bottom = vessel.hollow.bottom if vessel.hollow else vessel.height / 2
+        return (x, y, z + bottom + half_height + 0.002)
     furn = world.furniture[support]
     if relation == "on":
         return (furn.center[0] + at[0], furn.center[1] + at[1], furn.shape.top + half_height + 0.002)
@@ -201,11 +236,47 @@ def _start_position(client: int, world: World, support: str, relation: str, at, 
     return (x + at[0], y + at[1], z + half_height + 0.002)
 
 
+BOWL_WALL = 0.008
+BOWL_BOTTOM = 0.012
+BOWL_SEGMENTS = 16
+
+
+def _bowl_shapes(client: int, radius: float, height: float, rgba) -> tuple[int, int, Hollow]:
+    """A bottom disc and a ring of wall boxes, one compound body: it holds what is put in it."""
+    n = BOWL_SEGMENTS
+    t, b = BOWL_WALL, BOWL_BOTTOM
+    wall_h = height - b
+    ring = radius - t / 2
+    length = 2 * radius * math.tan(math.pi / n) + 0.002
+    types = [p.GEOM_CYLINDER] + [p.GEOM_BOX] * n
+    half = [[0, 0, 0]] + [[t / 2, length / 2, wall_h / 2]] * n
+    positions = [[0, 0, -height / 2 + b / 2]]
+    orientations = [[0, 0, 0, 1]]
+    for i in range(n):
+        a = 2 * math.pi * i / n
+        positions.append([ring * math.cos(a), ring * math.sin(a), -height / 2 + b + wall_h / 2])
+        orientations.append(p.getQuaternionFromEuler([0, 0, a]))
+    radii = [radius - t / 2] + [0.0] * n
+    lengths = [b] + [0.0] * n
+    collision = p.createCollisionShapeArray(
+        types, radii=radii, halfExtents=half, lengths=lengths, collisionFramePositions=positions,
+        collisionFrameOrientations=orientations, physicsClientId=client,
+    )
+    visual = p.createVisualShapeArray(
+        types, radii=radii, halfExtents=half, lengths=lengths, rgbaColors=[rgba] * (n + 1),
+        visualFramePositions=positions, visualFrameOrientations=orientations, physicsClientId=client,
+    )
+    return collision, visual, Hollow(radius - t, -height / 2 + b, height / 2, t)
+
+
 def _build_item(client: int, name: str, props: Mapping[str, Any], position, yaw: float) -> ItemBody:
     kind = props["shape"]
     size = props["size"]
     rgba = COLOURS.get(props.get("colour", ""), (0.6, 0.6, 0.6, 1.0))
-    if kind == "cylinder":
+    hollow = None
+    if kind == "bowl":
+        collision, visual, hollow = _bowl_shapes(client, size[0], size[1], rgba)
+    elif kind == "cylinder":
         collision = p.createCollisionShape(p.GEOM_CYLINDER, radius=size[0], height=size[1], physicsClientId=client)
         visual = p.createVisualShape(
             p.GEOM_CYLINDER, radius=size[0], length=size[1], rgbaColor=rgba, physicsClientId=client
@@ -225,7 +296,7 @@ def _build_item(client: int, name: str, props: Mapping[str, Any], position, yaw:
         body, -1, lateralFriction=ITEM_FRICTION, spinningFriction=0.002, rollingFriction=0.0005,
         physicsClientId=client,
     )
-    return ItemBody(name, body, kind, _item_extents(props))
+    return ItemBody(name, body, kind, _item_extents(props), hollow)
 
 
 def mark_positions(furn: FurnitureBody, rows: tuple[float, ...] = (0.08, 0.2), columns: int = 4):
@@ -283,27 +354,35 @@ def build_world(client: int, scene: Scene, seed: int) -> World:
 
     furniture = {}
     approaches = {}
-    for obj in scene.of_type("surface", "container"):
-        furniture[obj.name] = _build_furniture(client, obj.name, obj, folder)
-        approaches[obj.name] = tuple(obj.properties.get("approach", obj.properties["position"]))
-    world = World(client, floor, walls, furniture, {}, {}, rooms, waypoints, approaches, folder)
+    floors = {}
+    for name in layout.get("furniture", {}):
+        obj = scene.objects[name]
+        if obj.properties.get("model") == "floor":
+            floors[name] = Floor(name, obj.room, rooms[obj.room])
+            approaches[name] = waypoints[obj.room]
+            continue
+        furniture[name] = _build_furniture(client, name, obj, folder)
+        approaches[name] = tuple(obj.properties.get("approach", obj.properties["position"]))
+    world = World(client, floor, walls, furniture, {}, {}, rooms, waypoints, approaches, floors, _folder=folder)
 
     supports = {}
     for atom in scene.initial_state:
         if atom.predicate in ("on", "in") and len(atom.args) == 2:
             supports[atom.args[0]] = (atom.predicate, atom.args[1])
-    for obj in scene.of_type("item"):
-        props = obj.properties
-        if obj.name not in supports:
+    # Items in vessels come last, once their vessel stands.
+    names = sorted(layout.get("items", {}), key=lambda n: supports.get(n, ("", ""))[1] in layout.get("items", {}))
+    for name in names:
+        props = scene.objects[name].properties
+        if name not in supports:
             continue  # an item on no support has no place to start
-        relation, support = supports[obj.name]
+        relation, support = supports[name]
         at = np.asarray(props.get("at", (0.0, 0.0)), float) + rng.uniform(-0.003, 0.003, 2)
         half = _item_extents(props)[2] / 2
         position = _start_position(client, world, support, relation, at, half)
-        world.items[obj.name] = _build_item(client, obj.name, props, position, float(rng.uniform(-0.02, 0.02)))
+        world.items[name] = _build_item(client, name, props, position, float(rng.uniform(-0.02, 0.02)))
 
     if "user" in waypoints:
-        _build_person(client, waypoints["user"])
+        world.person = _build_person(client, waypoints["user"])
     for furn in furniture.values():
         dirty = furn.kind == "surface" and scene.objects[furn.name].properties.get("dirt", False)
         if dirty and not any(a.predicate == "clean" and a.args == (furn.name,) for a in scene.initial_state):

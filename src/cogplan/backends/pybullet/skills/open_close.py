@@ -1,4 +1,4 @@
-"""Opening and closing doors and drawers by their handles, the whole robot moving with them.
+"""open and close: doors and drawers by their handles, the whole robot moving with them.
 
 The hand grasps the handle and the arm then holds still while the base drives: straight back or
 forward for a drawer, round the hinge for a door (from one place the arm could not swing a door
@@ -9,12 +9,12 @@ point-to-point constraint stands in for the grip's friction; the joint itself ha
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Generator
+from typing import Generator
 
-from cogplan.backends.pybullet import perception
+from cogplan.backends.pybullet import grasp, perception
+from cogplan.backends.pybullet.context import SimContext
+from cogplan.backends.pybullet.errors import SkillFailed
 from cogplan.backends.pybullet.motion import (
-    Program,
-    SkillFailed,
     drive,
     go_to,
     move_hand,
@@ -25,11 +25,10 @@ from cogplan.backends.pybullet.motion import (
     wait,
 )
 from cogplan.backends.pybullet.params import Pose2D
+from cogplan.backends.pybullet.program import Program
+from cogplan.backends.pybullet.registry import skill
 from cogplan.backends.pybullet.robot import top_down, wrap_angle
 from cogplan.backends.pybullet.world import FurnitureBody
-
-if TYPE_CHECKING:
-    from cogplan.backends.pybullet.backend import PyBulletBackend
 
 
 def door_point(furn: FurnitureBody, local, angle: float):
@@ -50,119 +49,123 @@ def handle_point(furn: FurnitureBody, position: float):
     return furn.to_world((ox + position + hx, oy + hy, oz + hz))
 
 
-def _front_yaw(bk: "PyBulletBackend", furn: FurnitureBody, angle: float) -> float:
+def _front_yaw(ctx: SimContext, furn: FurnitureBody, angle: float) -> float:
     """A top-down heading whose fingers close along the door or drawer front, so the hand clears it."""
     along = furn.yaw + math.pi / 2 - (angle if furn.shape.model.moving.joint_type == "revolute" else 0.0)
     yaw = math.atan2(math.cos(along), -math.sin(along))  # fingers close along (sin yaw, -cos yaw)
-    natural = bk.robot.commanded.yaw
+    natural = ctx.robot.commanded.yaw
     return min((yaw, wrap_angle(yaw + math.pi)), key=lambda a: abs(wrap_angle(a - natural)))
 
 
-def door_stance(bk: "PyBulletBackend", furn: FurnitureBody, angle: float) -> Pose2D:
+def door_stance(ctx: SimContext, furn: FurnitureBody, angle: float) -> Pose2D:
     """The base pose in front of the door's handle with the door at `angle`, facing the door."""
     hx, hy, _ = furn.shape.handle
-    x, y, _ = door_point(furn, (hx + bk.robot.params.reach + bk.robot.params.mount_forward, hy, 0.0), angle)
+    x, y, _ = door_point(furn, (hx + ctx.robot.params.reach + ctx.robot.params.mount_forward, hy, 0.0), angle)
     return Pose2D(x, y, wrap_angle(furn.yaw - angle + math.pi))
 
 
 def _grasp_handle(
-    bk: "PyBulletBackend", furn: FurnitureBody, position: float, yaw: float
+    ctx: SimContext, furn: FurnitureBody, position: float, yaw: float
 ) -> Generator[str, None, None]:
     handle = handle_point(furn, position)
     orn = top_down(yaw)
-    yield from set_fingers(bk, bk.robot.params.finger_open, "opening the gripper")
-    yield from move_hand(bk, (handle[0], handle[1], handle[2] + 0.1), orn, f"reaching for the {furn.name}'s handle")
-    yield from move_hand(bk, handle, orn, "grasping the handle", speed=0.2)
-    yield from set_fingers(bk, 0.0, "grasping the handle")
-    if not all(bk.robot.fingers_touching(furn.body, link=0)):
-        yield from set_fingers(bk, bk.robot.params.finger_open, "opening the gripper")
+    yield from set_fingers(ctx, ctx.robot.params.finger_open, "opening the gripper")
+    yield from move_hand(ctx, (handle[0], handle[1], handle[2] + 0.1), orn, f"reaching for the {furn.name}'s handle")
+    yield from move_hand(ctx, handle, orn, "grasping the handle", speed=0.2)
+    yield from set_fingers(ctx, 0.0, "grasping the handle")
+    if not all(ctx.robot.fingers_touching(furn.body, link=0)):
+        yield from set_fingers(ctx, ctx.robot.params.finger_open, "opening the gripper")
         raise SkillFailed(f"the fingers did not close on the {furn.name}'s handle")
-    bk.hold_handle(furn)
+    grasp.hold_handle(ctx, furn)
 
 
-def _let_go(bk: "PyBulletBackend", lift: float = 0.1) -> Generator[str, None, None]:
-    bk.release_handle()
-    yield from set_fingers(bk, bk.robot.params.finger_open, "letting go of the handle")
-    hand, orn = bk.robot.hand_pose()
-    yield from move_hand(bk, (hand[0], hand[1], hand[2] + lift), orn, "withdrawing the hand", tolerance=0.04)
+def _let_go(ctx: SimContext, lift: float = 0.1) -> Generator[str, None, None]:
+    grasp.release_handle(ctx)
+    yield from set_fingers(ctx, ctx.robot.params.finger_open, "letting go of the handle")
+    hand, orn = ctx.robot.hand_pose()
+    yield from move_hand(ctx, (hand[0], hand[1], hand[2] + lift), orn, "withdrawing the hand", tolerance=0.04)
 
 
-def _swing_door(bk: "PyBulletBackend", furn: FurnitureBody, goal: float, verb: str) -> Generator[str, None, None]:
+def _swing_door(ctx: SimContext, furn: FurnitureBody, goal: float, verb: str) -> Generator[str, None, None]:
     """Grasp the handle and walk the base round the hinge with the door, the arm holding still."""
-    now = perception.joint_position(bk.world, furn)
-    stance = door_stance(bk, furn, now)
-    yield from go_to(bk, stance.x, stance.y, stance.yaw, f"approaching the {furn.name}")
-    yield from _grasp_handle(bk, furn, now, _front_yaw(bk, furn, now))
-    dt = bk.sim.steps_per_tick * bk.sim.time_step
-    n = max(1, int(abs(goal - now) / (bk.skill.door_speed * dt)))
+    now = perception.joint_position(ctx.world, furn)
+    stance = door_stance(ctx, furn, now)
+    yield from go_to(ctx, stance.x, stance.y, stance.yaw, f"approaching the {furn.name}")
+    yield from _grasp_handle(ctx, furn, now, _front_yaw(ctx, furn, now))
+    dt = ctx.sim.steps_per_tick * ctx.sim.time_step
+    n = max(1, int(abs(goal - now) / (ctx.skill.door_speed * dt)))
     try:
         for i in range(1, n + 1):
-            bk.robot.drive_to(door_stance(bk, furn, now + (goal - now) * i / n))
-            yield from tick(bk, f"{verb} the {furn.name}")
+            ctx.robot.drive_to(door_stance(ctx, furn, now + (goal - now) * i / n))
+            yield from tick(ctx, f"{verb} the {furn.name}")
         for _ in range(40):
-            if bk.robot.base_arrived(0.02):
+            if ctx.robot.base_arrived(0.02):
                 break
-            yield from tick(bk, f"{verb} the {furn.name}")
-        yield from wait(bk, 0.2, f"{verb} the {furn.name}")
+            yield from tick(ctx, f"{verb} the {furn.name}")
+        yield from wait(ctx, 0.2, f"{verb} the {furn.name}")
     finally:
-        bk.release_handle()
-    yield from _let_go(bk)
-    yield from tuck(bk, "withdrawing the arm")
+        grasp.release_handle(ctx)
+    yield from _let_go(ctx)
+    yield from tuck(ctx, "withdrawing the arm")
 
 
-def _slide_drawer(bk: "PyBulletBackend", furn: FurnitureBody, goal: float, verb: str) -> Generator[str, None, None]:
-    now = perception.joint_position(bk.world, furn)
-    yield from go_to_stance(bk, furn, handle_point(furn, now)[:2])
-    yield from _grasp_handle(bk, furn, now, _front_yaw(bk, furn, now))
+def _slide_drawer(ctx: SimContext, furn: FurnitureBody, goal: float, verb: str) -> Generator[str, None, None]:
+    now = perception.joint_position(ctx.world, furn)
+    yield from go_to_stance(ctx, furn, handle_point(furn, now)[:2])
+    yield from _grasp_handle(ctx, furn, now, _front_yaw(ctx, furn, now))
     try:
         # The arm holds still and the base drives, pulling or pushing the drawer along its slide.
-        pose = bk.robot.commanded
+        pose = ctx.robot.commanded
         nx, ny = furn.normal
         shift = goal - now
-        yield from drive(bk, Pose2D(pose.x + nx * shift, pose.y + ny * shift, pose.yaw), f"{verb} the {furn.name}")
-        yield from wait(bk, 0.2, f"{verb} the {furn.name}")
+        yield from drive(ctx, Pose2D(pose.x + nx * shift, pose.y + ny * shift, pose.yaw), f"{verb} the {furn.name}")
+        yield from wait(ctx, 0.2, f"{verb} the {furn.name}")
     finally:
-        bk.release_handle()
-    yield from _let_go(bk)
-    yield from tuck(bk, "withdrawing the arm")
+        grasp.release_handle(ctx)
+    yield from _let_go(ctx)
+    yield from tuck(ctx, "withdrawing the arm")
 
 
-def go_to_stance(bk: "PyBulletBackend", furn: FurnitureBody, target_xy) -> Generator[str, None, None]:
-    stance = stance_for(bk, furn, target_xy)
-    yield from go_to(bk, stance.x, stance.y, stance.yaw, f"approaching the {furn.name}")
+def go_to_stance(ctx: SimContext, furn: FurnitureBody, target_xy) -> Generator[str, None, None]:
+    stance = stance_for(ctx, furn, target_xy)
+    yield from go_to(ctx, stance.x, stance.y, stance.yaw, f"approaching the {furn.name}")
 
 
-def _articulated(bk: "PyBulletBackend", name: str) -> FurnitureBody:
-    furn = bk.world.furniture.get(name)
+def _articulated(ctx: SimContext, name: str) -> FurnitureBody:
+    furn = ctx.world.furniture.get(name)
     if furn is None:
         raise SkillFailed(f"there is no {name} in the simulation")
     if furn.shape.model.moving is None:
         raise SkillFailed(f"the {name} has nothing to open or close")
-    if perception.held_item(bk.world, bk.robot) is not None:
+    if perception.held_item(ctx.world, ctx.robot) is not None:
         raise SkillFailed("the hand is not empty")
     return furn
 
 
-def open_container(bk: "PyBulletBackend", name: str) -> Program:
-    furn = _articulated(bk, name)
+@skill("open")
+def open_container(ctx: SimContext, name: str) -> Program:
+    furn = _articulated(ctx, name)
     moving = furn.shape.model.moving
     if moving.joint_type == "revolute":
-        yield from _swing_door(bk, furn, moving.limits[1] - 0.25, "opening")
+        yield from _swing_door(ctx, furn, moving.limits[1] - 0.25, "opening")
     else:
-        yield from _slide_drawer(bk, furn, moving.limits[1] - 0.02, "opening")
-    position = perception.joint_position(bk.world, furn)
-    if not perception.is_open(bk.world, furn, bk.skill):
+        yield from _slide_drawer(ctx, furn, moving.limits[1] - 0.02, "opening")
+    position = perception.joint_position(ctx.world, furn)
+    if not perception.is_open(ctx.world, furn, ctx.skill):
         raise SkillFailed(f"the {name} is still closed (joint at {position:.2f})")
+    ctx.note_place(name)
     return True
 
 
-def close_container(bk: "PyBulletBackend", name: str) -> Program:
-    furn = _articulated(bk, name)
+@skill("close")
+def close_container(ctx: SimContext, name: str) -> Program:
+    furn = _articulated(ctx, name)
     if furn.shape.model.moving.joint_type == "revolute":
-        yield from _swing_door(bk, furn, 0.0, "closing")
+        yield from _swing_door(ctx, furn, 0.0, "closing")
     else:
-        yield from _slide_drawer(bk, furn, 0.0, "closing")
-    position = perception.joint_position(bk.world, furn)
+        yield from _slide_drawer(ctx, furn, 0.0, "closing")
+    position = perception.joint_position(ctx.world, furn)
     if position > 0.03:
         raise SkillFailed(f"the {name} did not shut (joint at {position:.2f})")
+    ctx.note_place(name)
     return True

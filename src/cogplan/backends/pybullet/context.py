@@ -1,0 +1,109 @@
+"""What skills, motion and perception share of a running simulation: `SimContext`.
+
+The backend builds one and hands it down instead of itself, so that skills and motion depend on
+this leaf and never on the backend: the client, the world's bodies, the robot, the parameters,
+`advance(steps)`, the floor grid, the grasp constraints in force and the place last worked at.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import pybullet as p
+
+from cogplan.backends.pybullet.navigation import Grid, build_grid
+from cogplan.backends.pybullet.params import SimParams, SkillParams
+from cogplan.backends.pybullet.robot import Robot
+from cogplan.backends.pybullet.world import World
+
+
+@dataclass
+class Grasp:
+    """The constraints standing in for the grip: one on a held item, one on a handle."""
+
+    item: tuple[int, str] | None = None  # constraint id, name of the item it holds
+    handle: int | None = None
+
+
+@dataclass(frozen=True)
+class PlaceNote:
+    """Where the robot last drove to or worked: a place's name and the base's position then."""
+
+    name: str
+    xy: tuple[float, float]
+
+
+@dataclass
+class SimContext:
+    client: int
+    scene: Any
+    domain: Any
+    world: World
+    robot: Robot
+    sim: SimParams
+    skill: SkillParams
+    grasp: Grasp = field(default_factory=Grasp)
+    place: PlaceNote | None = None
+    found: set[str] = field(default_factory=set)
+    last_path: list[tuple[float, float]] = field(default_factory=list)
+    realtime: bool = False
+    steps: int = 0
+    wall: float = 0.0
+    # Called after every physics step (the recorder), and after every `advance` with its step count.
+    on_step: list[Callable[["SimContext"], None]] = field(default_factory=list)
+    tickers: list[Callable[["SimContext", int], None]] = field(default_factory=list)
+    extras: dict[str, Any] = field(default_factory=dict)  # state that extension modules keep
+
+    @property
+    def sim_time_s(self) -> float:
+        return self.steps * self.sim.time_step
+
+    def advance(self, steps: int) -> None:
+        """Run `steps` physics steps, moving the base's constraint towards its goal on each."""
+        started = time.perf_counter()
+        dt = self.sim.time_step
+        for _ in range(steps):
+            self.robot.advance_base(dt)
+            p.stepSimulation(physicsClientId=self.client)
+            self.steps += 1
+            for hook in self.on_step:
+                hook(self)
+        for ticker in self.tickers:
+            ticker(self, steps)
+        self.wall += time.perf_counter() - started
+        if self.realtime:
+            time.sleep(max(0.0, steps * dt - (time.perf_counter() - started)))
+
+    def grid(self) -> Grid:
+        """The floor's occupancy as the static bodies stand now (doors and drawers included)."""
+        c = self.client
+        obstacles = []
+        for body in self.world.walls:
+            lo, hi = p.getAABB(body, physicsClientId=c)
+            obstacles.append((lo[0], lo[1], hi[0], hi[1]))
+        for furn in self.world.furniture.values():
+            for link in [-1] + list(range(p.getNumJoints(furn.body, physicsClientId=c))):
+                lo, hi = p.getAABB(furn.body, link, physicsClientId=c)
+                obstacles.append((lo[0], lo[1], hi[0], hi[1]))
+        obstacles.extend(self.world.keep_out)
+        xmin = min(r[0] for r in self.world.rooms.values())
+        ymin = min(r[1] for r in self.world.rooms.values())
+        xmax = max(r[2] for r in self.world.rooms.values())
+        ymax = max(r[3] for r in self.world.rooms.values())
+        return build_grid((xmin, ymin, xmax, ymax), obstacles, self.robot.params.radius)
+
+    def note_place(self, name: str) -> None:
+        """Remember that the base now stands at `name` (what `robot-at` is perceived from)."""
+        pose = self.robot.base_pose()
+        self.place = PlaceNote(name, (pose.x, pose.y))
+
+    def distance_to(self, xy: tuple[float, float]) -> float:
+        pose = self.robot.base_pose()
+        return math.hypot(pose.x - xy[0], pose.y - xy[1])
+
+    def stop(self) -> None:
+        """Halt the base, the lift and the arm where they are now (a cancelled skill)."""
+        self.robot.halt()

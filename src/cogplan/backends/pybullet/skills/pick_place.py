@@ -1,0 +1,55 @@
+"""pick and place: an item off a surface (a floor included) into the hand, and down onto one."""
+
+from __future__ import annotations
+
+from cogplan.backends.pybullet import perception
+from cogplan.backends.pybullet.context import SimContext
+from cogplan.backends.pybullet.errors import SkillFailed
+from cogplan.backends.pybullet.manipulation import (
+    approach,
+    held,
+    hold_offset,
+    item_named,
+    pick_up,
+    release_at,
+    support_named,
+    support_of,
+)
+from cogplan.backends.pybullet.placement import free_spot_on, free_spot_on_floor
+from cogplan.backends.pybullet.program import Program
+from cogplan.backends.pybullet.registry import skill
+from cogplan.backends.pybullet.world import Floor
+
+
+@skill("pick")
+def pick(ctx: SimContext, name: str, surface_name: str) -> Program:
+    """Pick the item up where it really is, which may not be where the plan thinks."""
+    item = item_named(ctx, name)
+    support = support_of(ctx, item) or support_named(ctx, surface_name)
+    yield from pick_up(ctx, item, support, name)
+    return True
+
+
+def resting_on(ctx: SimContext, item, support) -> bool:
+    if isinstance(support, Floor):
+        return perception.rests_on_floor(ctx.world, item, support)
+    return perception.rests_on(ctx.world, item, support)
+
+
+@skill("place")
+def place(ctx: SimContext, name: str, surface_name: str) -> Program:
+    item = held(ctx, name)
+    surface = support_named(ctx, surface_name)
+    if isinstance(surface, Floor):
+        pose = ctx.robot.base_pose()
+        spot = free_spot_on_floor(ctx.client, ctx.world, surface, item, ctx.grid(), (pose.x, pose.y))
+    else:
+        spot = free_spot_on(ctx.client, ctx.world, surface, item)
+    yield from approach(ctx, surface, spot[:2], spot[2], spot[2] + hold_offset(ctx, item) + 0.08)
+    yield from release_at(ctx, item, spot, name)
+    ctx.note_place(surface_name)
+    if perception.item_held(ctx.world, ctx.robot, item):
+        raise SkillFailed(f"the {name} stuck to the gripper")
+    if not resting_on(ctx, item, surface):
+        raise SkillFailed(f"the {name} is not resting on the {surface_name.replace('_', ' ')}")
+    return True
