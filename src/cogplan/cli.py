@@ -14,7 +14,6 @@ from typing import Any, Callable, Iterator, Sequence
 from cogplan.errors import CogplanError, InternalError, UsageError, exit_status_for
 
 DEFAULT_TIMEOUT_S = 60.0
-DEFAULT_BACKEND = "pybullet"
 
 
 class _Parser(argparse.ArgumentParser):
@@ -69,7 +68,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("command", help="the command, in quotes")
     common(p)
     planning(p)
-    p.add_argument("--backend", default=DEFAULT_BACKEND, choices=("pybullet", "symbolic"), help=f"where to act (default: {DEFAULT_BACKEND})")
+    p.add_argument("--backend", default=None, choices=("pybullet", "symbolic"),
+                   help="where to act (default: the domain's, pybullet for the household)")
     p.add_argument("--retries", type=_AT_LEAST_ONE, default=3, help="attempts per step before recovery (default: 3)")
     p.add_argument("--max-replans", type=_NOT_NEGATIVE, default=3, help="replans allowed per run (default: 3)")
     p.add_argument("--fail", action="append", default=[], metavar="ACTION[=N]",
@@ -237,12 +237,15 @@ def handle_plan(args, out) -> int:
         payload["tree"] = render_tree(result.tree(), "unicode")
         if written:
             payload["pddl"] = [str(p) for p in written]
+        payload["tidy"] = [str(atom) for atom in result.tidy]
         print(json.dumps(payload), file=out)
         return 0
     print(f"Command: {args.command}", file=out)
     print("Goals:", file=out)
     for number, stage in enumerate(result.understanding.goals.as_strings(), start=1):
         print(f"  stage {number}: {' '.join(stage)}", file=out)
+    if result.tidy:
+        print(f"  then, to leave things as found: {' '.join(map(str, result.tidy))}", file=out)
     print(f"Plan ({len(steps)} steps, {args.planner}, validated):", file=out)
     for number, step in enumerate(steps, start=1):
         print(f"  {number}. {step}", file=out)
@@ -260,6 +263,7 @@ def handle_run(args, out) -> int:
     payload: dict = {"command": args.command, "goals": [], "plan": [], "success": False, "final_state": [], "replans": 0}
     try:
         scene = _load_scene(args)
+        args.backend = args.backend or scene.domain.default_backend
         options = _backend_options(args)
         on_event = None if (args.json or args.quiet) else _event_printer(out)
         _progress(args, f"running on the {args.backend} backend...")
@@ -274,7 +278,8 @@ def handle_run(args, out) -> int:
     payload.update(_plan_payload(
         args.command, outcome.understanding.goals, report.executed, report.final_state, report.replans, report.success
     ))
-    payload.update({"plans": report.plans, "backend": outcome.backend, "ticks": report.ticks})
+    payload.update({"plans": report.plans, "backend": outcome.backend, "ticks": report.ticks,
+                    "tidied": report.tidied, "notes": report.notes})
     payload.update(outcome.extras)
     payload["wall_time_s"] = round(outcome.wall_time_s, 3)
     payload["record"] = _record(record_run, payload, report.error)

@@ -70,6 +70,7 @@ class DomainSpec:
     path: Path
     pddl_path: Path
     description: str
+    default_backend: str  # where `cogplan run` acts unless told: a domain without physics says symbolic
     parents: Mapping[str, str]  # type -> its supertype, from the PDDL
     type_phrases: Mapping[str, str]
     roles: Mapping[str, str]
@@ -165,6 +166,7 @@ def _from_tables(spec: Path, pddl: Path, data: Mapping[str, Any]) -> DomainSpec:
         path=spec,
         pddl_path=pddl,
         description=str(data.get("description", "")),
+        default_backend=str(data.get("backend", "symbolic")),
         parents=parents,
         type_phrases=dict(data.get("types", {})),
         roles={k: str(v) for k, v in data.get("roles", {}).items()},

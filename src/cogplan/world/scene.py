@@ -12,7 +12,8 @@ from cogplan.errors import UsageError
 from cogplan.world.atoms import Atom, WorldState, parse_atom
 from cogplan.world.domain import DomainSpec, load_domain
 
-# Domain types each section of a scene file declares.
+# Domain types each section of a scene file declares by default; [furniture.*] and
+# [objects.*] tables name their own `type`, so a domain of any types uses [objects.*].
 _SECTION_TYPES = {"rooms": "room", "locations": "location", "items": "item"}
 
 
@@ -109,7 +110,7 @@ def _scene_from_tables(path: Path, data: Mapping[str, Any]) -> Scene:
         raise ValueError(f"its domain {domain_name!r} has no {domain_path}")
     domain = load_domain(domain_path)
     objects: dict[str, SceneObject] = {}
-    for section, default_type in (*_SECTION_TYPES.items(), ("furniture", None)):
+    for section, default_type in (*_SECTION_TYPES.items(), ("furniture", None), ("objects", None)):
         for name, table in data.get(section, {}).items():
             obj_type = table.get("type", default_type)
             if obj_type is None:
