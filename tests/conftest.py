@@ -1,6 +1,12 @@
-"""Shared fixtures: the real kitchen scene."""
+"""Shared fixtures: the real kitchen scene, and the installed console script."""
+
+import json
+import os
+import subprocess
 
 import pytest
+
+from paths import COGPLAN
 
 from cogplan.world import load_scene
 
@@ -8,3 +14,23 @@ from cogplan.world import load_scene
 @pytest.fixture(scope="session")
 def kitchen():
     return load_scene("kitchen")
+
+
+@pytest.fixture
+def cogplan(tmp_path):
+    """Run the installed console script; returns (exit status, parsed JSON or stdout text, stderr)."""
+    runs = tmp_path / "runs"
+
+    def run(*args, timeout=120):
+        env = {**os.environ, "COGPLAN_RUNS_DIR": str(runs)}
+        done = subprocess.run([str(COGPLAN), *args], capture_output=True, text=True, timeout=timeout,
+                              stdin=subprocess.DEVNULL, env=env)
+        assert "Traceback" not in done.stderr, done.stderr
+        out = done.stdout
+        if "--json" in args:
+            assert out.count("\n") == 1, f"--json prints one line of JSON, got: {out!r}"
+            out = json.loads(out)
+        return done.returncode, out, done.stderr
+
+    run.runs = runs
+    return run

@@ -1,6 +1,6 @@
 """The tree dumps in trees/ are regenerated and must match, so a compiler change shows in review."""
 
-from cogplan.examples import SEED_COMMANDS, dump_name, render_example_trees
+from cogplan.examples import HOUSEHOLD_COMMANDS, SEED_COMMANDS, dump_name, render_example_trees
 
 from paths import PROJECT_ROOT
 
@@ -15,6 +15,6 @@ def test_tree_dumps_are_up_to_date():
 
 
 def test_every_seed_command_has_both_dumps():
-    for command in SEED_COMMANDS:
+    for command in SEED_COMMANDS + HOUSEHOLD_COMMANDS:
         assert (PROJECT_ROOT / "trees" / f"{dump_name(command)}.txt").is_file()
         assert (PROJECT_ROOT / "trees" / f"{dump_name(command)}.dot").is_file()

@@ -13,6 +13,16 @@ SEED_COMMANDS = (
     "pick up the ball",
     "go to the kitchen",
 )
+# Commands whose trees show the household's appliances, vessels, tools and delivery.
+HOUSEHOLD_COMMANDS = (
+    "heat the tomato in the microwave and put it on the table",
+    "wash the red cup and put it on the counter",
+    "slice the tomato",
+    "turn on the lamp",
+    "put the apple in the bowl and put the bowl on the table",
+    "bring me the apple and the ball",
+    "put a cup in the sink",
+)
 
 
 def dump_name(command: str) -> str:
@@ -27,7 +37,7 @@ def render_example_trees(scene_name: str = "kitchen", planner: str = "pyperplan"
 
     scene = load_scene(scene_name)
     files = {}
-    for command in SEED_COMMANDS:
+    for command in SEED_COMMANDS + HOUSEHOLD_COMMANDS:
         tree = plan_command(command, scene, planner, timeout=60).tree()
         header = f"# cogplan tree \"{command}\" (scene {scene_name}, planner {planner})\n"
         files[f"{dump_name(command)}.txt"] = header + str(render_tree(tree, "unicode")).rstrip("\n") + "\n"

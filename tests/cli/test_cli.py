@@ -23,7 +23,8 @@ def test_run_seed_command_symbolic_json(cogplan):
     assert set(out) >= {"command", "goals", "plan", "success", "final_state", "replans", "error"}
     assert out["success"] is True and out["error"] is None
     assert out["goals"] == [["(holding red_cup)"], ["(on red_cup table)"]]
-    assert out["plan"] == ["(pick red_cup counter kitchen)", "(place red_cup table kitchen)"]
+    assert out["plan"] == ["(navigate kitchen counter)", "(pick red_cup counter)", "(navigate counter table)", "(place red_cup table)"]
+    assert out["tidied"] == [] and out["notes"] == []
     assert "(on red_cup table)" in out["final_state"] and out["final_state"] == sorted(out["final_state"])
 
 
@@ -71,15 +72,23 @@ def test_every_run_is_recorded_even_when_it_fails(cogplan):
 def test_run_text_shows_the_tree_and_an_account(cogplan):
     status, out, _ = cogplan("run", SEED, "--backend", "symbolic")
     assert status == 0
-    assert "[✓]" in out and "Done:" in out and "Carried out: (pick red_cup counter kitchen)" in out
+    assert "[✓]" in out and "Done:" in out and "Carried out: (navigate kitchen counter), (pick red_cup counter)" in out
 
 
 def test_plan_shows_goal_plan_and_tree_and_writes_pddl(cogplan, tmp_path):
     status, out, _ = cogplan("plan", SEED, "--pddl", str(tmp_path / "pddl"))
     assert status == 0
-    assert "stage 2: (on red_cup table)" in out and "1. (pick red_cup counter kitchen)" in out and "retry ×3" in out
+    assert "stage 2: (on red_cup table)" in out and "2. (pick red_cup counter)" in out and "retry ×3" in out
     status, solved, _ = cogplan("solve", str(tmp_path / "pddl" / "domain.pddl"), str(tmp_path / "pddl" / "problem.pddl"), "--json")
-    assert status == 0 and solved["plan"] == ["(pick red_cup counter kitchen)"]
+    assert status == 0 and solved["plan"] == ["(navigate kitchen counter)", "(pick red_cup counter)"]
+
+
+def test_plan_says_what_it_leaves_as_found(cogplan):
+    status, out, _ = cogplan("plan", "put the apple on the table", "--json")
+    assert status == 0 and out["tidy"] == ["(not (open fridge))"]
+    assert out["plan"][-1] == "(close fridge)"
+    status, out, _ = cogplan("run", "put the apple on the table", "--backend", "symbolic", "--json")
+    assert status == 0 and out["tidied"] == ["(not (open fridge))"] and "(open fridge)" not in out["final_state"]
 
 
 def test_solve_benchmark_with_fast_downward(cogplan):
@@ -111,7 +120,7 @@ def test_bad_arguments_are_usage_errors(cogplan):
 
 def test_tree_formats(cogplan, tmp_path):
     status, out, _ = cogplan("tree", "pick up the ball", "--format", "ascii")
-    assert status == 0 and "(pick ball sofa living_room)" in out
+    assert status == 0 and "(pick ball sofa)" in out
     status, _, _ = cogplan("tree", "pick up the ball", "--format", "dot", "-o", str(tmp_path / "t.dot"))
     assert status == 0 and (tmp_path / "t.dot").read_text().startswith("digraph")
     status, _, err = cogplan("tree", "pick up the ball", "--format", "svg", "-o", str(tmp_path / "t.svg"))
@@ -123,7 +132,7 @@ def test_tree_formats(cogplan, tmp_path):
 
 def test_scene_json_lists_objects_and_facts(cogplan):
     status, out, _ = cogplan("scene", "--json")
-    assert status == 0 and out["objects"]["red_cup"]["type"] == "item"
+    assert status == 0 and out["objects"]["red_cup"]["type"] == "vessel" and out["objects"]["apple"]["type"] == "item"
     assert "(on red_cup counter)" in out["facts"]
     status, _, err = cogplan("scene", "--scene", "garage")
     assert status == 2 and "kitchen" in err
