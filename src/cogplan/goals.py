@@ -70,20 +70,16 @@ class GoalStages:
         return goal_slots(goal, self.scene)
 
     def _lasting(self, goal: Goal) -> bool:
-        passing = self.scene.domain.passing if self.scene is not None else ("robot-at",)
+        passing = self.scene.domain.passing if self.scene is not None else ()
         atoms = goal.atoms if isinstance(goal, AnyOf) else (goal,)
         return not all(atom.predicate in passing for atom in atoms)
-
-
-_DEFAULT_SLOTS = {"holding": ("where ?1", "hand"), "on": ("where ?1",), "in": ("where ?1",), "robot-at": ("robot",)}
 
 
 def goal_slots(goal: Goal, scene: Scene | None) -> set[tuple[str, ...]]:
     """Atoms sharing a slot cannot both be goals: an object is in one place, the hand holds one thing."""
     if isinstance(goal, AnyOf):
         return set().union(*(goal_slots(atom, scene) for atom in goal.atoms))
-    table = scene.domain.slots if scene is not None else _DEFAULT_SLOTS
-    declared = table.get(goal.predicate)
+    declared = scene.domain.slots.get(goal.predicate) if scene is not None else None
     if declared is None:
         return {(goal.predicate, *goal.args)}
     slots = set()
@@ -188,14 +184,6 @@ def _clash_message(first: Goal, second: Goal, scene: Scene) -> str:
         return (f"the robot has one gripper and cannot hold the {_noun(first.args[0], scene)} and the "
                 f"{_noun(second.args[0], scene)} at once; ask for one, then the other")
     return f"{first} and {second} cannot both hold at once; ask for one after the other"
-
-
-def kind_phrase(kind: str, scene: Scene | None = None) -> str:
-    """What a type is called in messages."""
-    if scene is not None:
-        return scene.domain.phrase(kind)
-    return {"item": "a graspable object", "surface": "a piece of furniture", "container": "a container",
-            "room": "a room", "location": "a place"}.get(kind, kind)
 
 
 def _noun(name: str, scene: Scene) -> str:

@@ -1,14 +1,14 @@
 """Compiles a plan into a py_trees behaviour tree: one guarded, retried, recoverable subtree per step.
 
-Each step ``(pick red_cup counter kitchen)`` becomes::
+Each step ``(pick red_cup counter)`` becomes::
 
-    ?  (pick red_cup counter kitchen)          Selector: skip when already done
+    ?  (pick red_cup counter)                  Selector: skip when already done
     ├─ effects hold?                           AtomsHold(effects)
     └─ →  do                                   Sequence(memory)
        ├─ preconditions hold?                  AtomsHold(preconditions)
        └─ ?  act or recover                    Selector(memory)
           ├─ retry ×N → RunAction              Retry(num_failures=N)
-          └─ →  recover                        (manipulation steps only)
+          └─ →  recover                        (actions the domain marks `recover`)
              ├─ Recover                        back to a safe pose
              └─ effects hold?                  succeeded after all?
 

@@ -9,7 +9,7 @@ from cogplan.world.atoms import Atom, WorldState
 
 @dataclass(frozen=True)
 class GroundAction:
-    """One plan step, e.g. ``(pick red_cup counter kitchen)``, with the atoms it needs and changes."""
+    """One plan step, e.g. ``(pick red_cup counter)``, with the atoms it needs and changes."""
 
     name: str
     args: tuple[str, ...]
