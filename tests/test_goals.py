@@ -2,7 +2,7 @@ import pytest
 
 from cogplan.errors import InvalidGoal
 from cogplan.goals import GoalStages, Intent, intents_to_goals
-from cogplan.world import parse_atom
+from cogplan.world import AnyOf, parse_atom
 
 
 def atoms(*texts):
@@ -15,12 +15,21 @@ def test_each_verb_maps_to_its_goal_atoms(kitchen):
         Intent("place", "red_cup", "table", "on"): ["(on red_cup table)"],
         Intent("place", "spoon", "sink", "in"): ["(in spoon sink)"],
         Intent("go", target="living_room"): ["(robot-at living_room)"],
-        Intent("go", target="counter"): ["(robot-at kitchen)"],
+        Intent("go", target="counter"): ["(robot-at counter)"],
+        Intent("go", target="user"): ["(robot-at user)"],
         Intent("clean", "counter"): ["(clean counter)"],
+        Intent("clean", "apple"): ["(clean apple)"],
+        Intent("clean", "red_cup", "sink", "in"): ["(clean red_cup)"],
+        Intent("heat", "tomato", "microwave", "in"): ["(hot tomato)"],
+        Intent("cool", "tomato"): ["(cold tomato)"],
+        Intent("slice", "tomato"): ["(sliced tomato)"],
+        Intent("switch-on", "lamp"): ["(switched-on lamp)"],
+        Intent("switch-off", "faucet"): ["(not (switched-on faucet))"],
+        Intent("place", "spoon", "red_cup", "in"): ["(in spoon red_cup)"],
         Intent("find", "blue_book"): ["(found blue_book)"],
         Intent("open", "fridge"): ["(open fridge)"],
         Intent("close", "fridge"): ["(not (open fridge))"],
-        Intent("bring", "red_book"): ["(holding red_book)", "(robot-at user)"],
+        Intent("bring", "red_book"): ["(delivered red_book)"],
     }
     for intent, expected in cases.items():
         assert intents_to_goals([[intent]], kitchen).as_strings() == [expected], intent
@@ -29,7 +38,10 @@ def test_each_verb_maps_to_its_goal_atoms(kitchen):
 @pytest.mark.parametrize("intent", [
     Intent("place", "table", "red_cup", "on"),   # furniture is not graspable
     Intent("pick", "kitchen"),
-    Intent("clean", "apple"),
+    Intent("clean", "kitchen"),                  # a room is neither a surface nor an item
+    Intent("slice", "red_cup"),                  # not sliceable
+    Intent("switch-on", "table"),                # not switchable
+    Intent("heat", "tomato", "table", "on"),     # heated in a container, not on a table
     Intent("open", "table"),
     Intent("open", "sink"),                      # always open, not openable
     Intent("place", "red_cup", "kitchen", "in"),
@@ -39,14 +51,14 @@ def test_goals_impossible_by_type_are_invalid(kitchen, intent):
         intents_to_goals([[intent]], kitchen)
 
 
-def test_later_stages_keep_lasting_results_and_drop_superseded_ones():
+def test_later_stages_keep_lasting_results_and_drop_superseded_ones(kitchen):
     stages = GoalStages((
         atoms("(holding red_cup)"),
         atoms("(on red_cup table)"),
         atoms("(holding blue_cup)"),
         atoms("(on blue_cup counter)", "(robot-at kitchen)"),
         atoms("(robot-at living_room)"),
-    ))
+    ), kitchen)
     cumulative = [[str(a) for a in stage] for stage in stages.cumulative()]
     assert cumulative[0] == ["(holding red_cup)"]
     assert cumulative[1] == ["(on red_cup table)"]
@@ -55,13 +67,24 @@ def test_later_stages_keep_lasting_results_and_drop_superseded_ones():
     assert cumulative[4] == ["(on red_cup table)", "(on blue_cup counter)", "(robot-at living_room)"]
 
 
-def test_holding_lasts_until_the_hand_or_the_object_is_needed_elsewhere():
-    stages = GoalStages((atoms("(open fridge)"), atoms("(holding apple)"), atoms("(not (open fridge))")))
+def test_holding_lasts_until_the_hand_or_the_object_is_needed_elsewhere(kitchen):
+    stages = GoalStages((atoms("(open fridge)"), atoms("(holding apple)"), atoms("(not (open fridge))")), kitchen)
     assert [str(a) for a in stages.final] == ["(holding apple)", "(not (open fridge))"]
-    swapped = GoalStages((atoms("(holding red_cup)"), atoms("(holding blue_cup)")))
+    swapped = GoalStages((atoms("(holding red_cup)"), atoms("(holding blue_cup)")), kitchen)
     assert [str(a) for a in swapped.final] == ["(holding blue_cup)"]
 
 
 def test_one_stage_cannot_ask_for_two_places_of_one_object(kitchen):
     with pytest.raises(InvalidGoal, match="cannot both hold"):
         intents_to_goals([[Intent("place", "red_cup", "table", "on"), Intent("place", "red_cup", "sink", "in")]], kitchen)
+
+
+def test_an_intent_on_any_of_several_objects_is_one_any_of_goal(kitchen):
+    intent = Intent("place", "red_cup", "sink", "in", any_of=("red_cup", "blue_cup"))
+    (stage,) = intents_to_goals([[intent]], kitchen).stages
+    assert stage == (AnyOf(((parse_atom("(in red_cup sink)"),), (parse_atom("(in blue_cup sink)"),))),)
+
+
+def test_two_things_can_be_delivered_in_one_stage(kitchen):
+    stages = intents_to_goals([[Intent("bring", "apple"), Intent("bring", "ball")]], kitchen)
+    assert stages.as_strings() == [["(delivered apple)", "(delivered ball)"]]

@@ -3,7 +3,8 @@
 import json
 from pathlib import Path
 
-from cogplan.language import benchmark_parsing, evaluate_corpus
+from cogplan.language import benchmark_parsing, evaluate_corpus, parse_command
+from cogplan.language.bench import sample_commands
 from cogplan.language.corpus import read_corpus
 
 CORPUS = Path(__file__).resolve().parents[1] / "data" / "commands.jsonl"
@@ -20,11 +21,10 @@ def test_corpus_is_large_and_varied():
         assert construct in constructs
 
 
-def test_corpus_accuracy_is_at_least_95_percent(kitchen):
+def test_every_corpus_command_gives_its_expected_result(kitchen):
     report = evaluate_corpus(CORPUS, kitchen)
     failures = "\n".join(f"{r.case.command!r}: got {r.got}" for r in report.failures)
-    print(report.describe())
-    assert report.accuracy >= 0.95, failures
+    assert report.accuracy == 1.0, failures
 
 
 def test_report_json_and_table(kitchen, tmp_path):
@@ -44,4 +44,13 @@ def test_report_json_and_table(kitchen, tmp_path):
 def test_parsing_is_fast_once_loaded(kitchen):
     timing = benchmark_parsing(kitchen, ["Pick up the red cup and place it on the table", "pick up the cup"], repeats=5)
     assert timing["median_ms"] <= 20
-    assert timing["p90_ms"] >= timing["median_ms"]
+    assert timing["commands"] == 2 and timing["repeats"] == 5
+
+
+def test_the_default_benchmark_is_made_from_the_domains_intents(kitchen):
+    commands = sample_commands(kitchen)
+    intents = [name for name, intent in kitchen.domain.intents.items() if intent.words]
+    assert len(commands) == 2 * len(intents) - 1
+    assert "slice the apple" in commands and "turn on the microwave" in commands
+    for command in commands:
+        parse_command(command, kitchen)

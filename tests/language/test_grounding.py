@@ -95,7 +95,8 @@ def test_unknown_objects_name_the_closest_things(kitchen):
 
 
 @pytest.mark.parametrize(
-    "text", ["put the table on a cup", "pick up the kitchen", "clean the apple", "open the table", "clean the cup"]
+    "text", ["put the table on a cup", "pick up the kitchen", "slice the red cup", "open the table", "turn on the sofa",
+             "heat the table"]
 )
 def test_impossible_by_type_is_invalid_goal(kitchen, text):
     with pytest.raises(InvalidGoal):
@@ -138,11 +139,11 @@ def test_a_colour_alone_with_no_noun_nearby_is_still_ambiguous(kitchen):
         parse_command("grab the red thing", kitchen)
 
 
-def test_a_door_alone_is_an_openable_container_named_in_the_command(kitchen):
+def test_a_door_alone_is_a_thing_the_openable_predicate_holds_for_named_in_the_command(kitchen):
     assert objects_of("take the apple out of the fridge, then shut the door", kitchen) == ["apple", "fridge"]
     with pytest.raises(AmbiguousReference) as caught:
         parse_command("shut the door", kitchen)
-    assert set(caught.value.candidates) == {"fridge", "drawer"}
+    assert set(caught.value.candidates) == {"fridge", "drawer", "microwave"}
 
 
 @pytest.mark.parametrize(

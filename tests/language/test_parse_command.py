@@ -22,7 +22,7 @@ def goals(text, scene, **kwargs):
         ("Pick up the red cup and place it on the table", [["(holding red_cup)"], ["(on red_cup table)"]]),
         ("put both cups in the sink", [["(in red_cup sink)", "(in blue_cup sink)"]]),
         ("Go to the living room and find the blue book", [["(robot-at living_room)"], ["(found blue_book)"]]),
-        ("bring me the red book", [["(holding red_book)", "(robot-at user)"]]),
+        ("bring me the red book", [["(delivered red_book)"]]),
         (
             "Put the red cup on the table and the blue cup on the counter",
             [["(on red_cup table)", "(on blue_cup counter)"]],
@@ -35,7 +35,7 @@ def test_seed_examples(kitchen, text, expected):
 
 @pytest.mark.parametrize("verb", ["move to", "go to", "approach", "navigate to"])
 def test_every_way_of_going(kitchen, verb):
-    assert goals(f"{verb} the sofa", kitchen) == [["(robot-at living_room)"]]
+    assert goals(f"{verb} the sofa", kitchen) == [["(robot-at sofa)"]]
 
 
 @pytest.mark.parametrize("verb", ["pick up", "grasp", "grab", "get", "take"])
@@ -80,7 +80,7 @@ def test_after_puts_the_later_clause_first(kitchen):
 
 def test_politeness_and_for_me(kitchen):
     assert goals("Hey robot, could you please pick up the bowl for me?", kitchen) == [["(holding bowl)"]]
-    assert goals("fetch the bowl for me", kitchen) == [["(holding bowl)", "(robot-at user)"]]
+    assert goals("fetch the bowl for me", kitchen) == [["(delivered bowl)"]]
 
 
 def test_case_punctuation_and_whitespace_do_not_matter(kitchen):

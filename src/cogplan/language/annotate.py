@@ -1,19 +1,21 @@
 """Running spaCy once over a command and marking, with its rule matchers, what the parser needs.
 
-The pipeline gives each token its lemma, tag and dependency; a `Matcher` marks verb phrases and
-politeness fillers, a `PhraseMatcher` marks the scene's names, a `DependencyMatcher` spots verbs
+The pipeline gives each token its lemma, tag and dependency; a `Matcher` marks the domain's verb
+phrases (senses.py) and politeness fillers, a `PhraseMatcher` marks the scene's names, a `DependencyMatcher` spots verbs
 with objects that cogplan does not know (to name them in an error). Everything after this module
 works on plain `Word`s, not on spaCy objects.
 """
 
 from __future__ import annotations
 
+import functools
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Mapping
 
-from cogplan.language.lexicon import FILLER_PHRASES, VERB_SENSES, VerbSense
+from cogplan.language.lexicon import FILLER_PHRASES
 from cogplan.language.model import language_model
+from cogplan.language.senses import VerbSense, capabilities, verb_senses
 from cogplan.language.vocabulary import SceneVocabulary, build_vocabulary, scene_key
 from cogplan.world import Scene
 
@@ -47,6 +49,7 @@ class AnnotatedCommand:
     name_spans: Mapping[tuple[int, int], tuple[str, ...]]  # (start, end) -> object names
     unknown_actions: tuple[str, ...]  # lemmas of verbs with an object that no verb sense covers
     vocabulary: SceneVocabulary
+    capabilities: str  # what the domain's verbs can do, for an error that finds none
 
 
 def normalise(text: str) -> str:
@@ -63,10 +66,10 @@ def annotate_command(text: str, scene: Scene) -> AnnotatedCommand:
         Word(t.i, t.text, t.lower_, t.lemma_.lower(), t.pos_, t.tag_, t.dep_, t.head.i) for t in doc
     )
     fillers: set[int] = set()
-    verb_senses: dict[int, list[tuple[int, VerbSense]]] = {}
+    found_senses: dict[int, list[tuple[int, VerbSense]]] = {}
     for match_id, start, end in matchers.phrases(doc):
         label = nlp.vocab.strings[match_id]
-        verb_senses.setdefault(start, []).append((end, matchers.senses[label]))
+        found_senses.setdefault(start, []).append((end, matchers.senses[label]))
     for span in matchers.fillers(doc, as_spans=True, with_alignments=False):
         fillers.update(range(span.start, span.end))
     name_spans: dict[tuple[int, int], tuple[str, ...]] = {}
@@ -75,18 +78,19 @@ def annotate_command(text: str, scene: Scene) -> AnnotatedCommand:
     unknown = []
     for _, (verb_i, _obj_i) in matchers.actions(doc):
         token = doc[verb_i]
-        if token.lemma_.lower() not in matchers.known_verbs and token.lower_ not in matchers.known_verbs and token.i not in verb_senses:
+        if token.lemma_.lower() not in matchers.known_verbs and token.lower_ not in matchers.known_verbs and token.i not in found_senses:
             unknown.append(token.lemma_.lower())
     return AnnotatedCommand(
         text=text,
         words=words,
         fillers=frozenset(fillers),
         verb_senses={
-            start: tuple(sorted(set(found), key=lambda f: -(f[0] - start))) for start, found in verb_senses.items()
+            start: tuple(sorted(set(found), key=lambda f: -(f[0] - start))) for start, found in found_senses.items()
         },
         name_spans=name_spans,
         unknown_actions=tuple(unknown),
         vocabulary=matchers.vocabulary,
+        capabilities=matchers.capabilities,
     )
 
 
@@ -99,27 +103,33 @@ class _Matchers:
     senses: Mapping[str, VerbSense]
     known_verbs: frozenset[str]
     vocabulary: SceneVocabulary
+    capabilities: str
 
 
-_MATCHERS_BY_SCENE: dict[tuple, _Matchers] = {}
+@dataclass(frozen=True)
+class _KeyedScene:
+    """A scene compared by what its language depends on (scenes themselves are unhashable)."""
+
+    key: tuple
+    scene: Scene = field(compare=False, hash=False)
 
 
 def _scene_matchers(scene: Scene) -> _Matchers:
-    """The matchers of a scene, built once per scene content (scenes themselves are unhashable)."""
-    key = scene_key(scene)
-    if key not in _MATCHERS_BY_SCENE:
-        _MATCHERS_BY_SCENE[key] = _build_matchers(scene)
-    return _MATCHERS_BY_SCENE[key]
+    """The matchers of a scene, built once per scene content and domain verbs."""
+    return _build_matchers(_KeyedScene(scene_key(scene), scene))
 
 
-def _build_matchers(scene: Scene) -> _Matchers:
+@functools.lru_cache(maxsize=16)
+def _build_matchers(keyed: _KeyedScene) -> _Matchers:
     from spacy.matcher import DependencyMatcher, Matcher, PhraseMatcher
 
+    scene = keyed.scene
     nlp = language_model()
     vocabulary = build_vocabulary(scene)
     verbs = Matcher(nlp.vocab)
     senses: dict[str, VerbSense] = {}
-    for sense in VERB_SENSES:
+    all_senses = verb_senses(scene.domain)
+    for sense in all_senses:
         label = "VERB:" + " ".join(sense.words)
         tokens = [t.lower_ for t in nlp.make_doc(" ".join(sense.words))]
         rest = [{"LOWER": word} for word in tokens[1:]]
@@ -142,5 +152,5 @@ def _build_matchers(scene: Scene) -> _Matchers:
             {"LEFT_ID": "verb", "REL_OP": ">", "RIGHT_ID": "object", "RIGHT_ATTRS": {"DEP": {"IN": ["dobj", "dative"]}}},
         ]],
     )
-    known = frozenset(sense.words[0] for sense in VERB_SENSES)
-    return _Matchers(verbs, fillers, names, actions, senses, known, vocabulary)
+    known = frozenset(sense.words[0] for sense in all_senses)
+    return _Matchers(verbs, fillers, names, actions, senses, known, vocabulary, capabilities(scene.domain))

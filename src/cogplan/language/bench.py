@@ -1,4 +1,8 @@
-"""Timing parse and grounding per command, after the spaCy model has loaded."""
+"""Timing parse and grounding per command, after the spaCy model has loaded.
+
+With no commands given, the commands timed are made from the scene's domain: one per intent,
+on an object its types accept, and each pair of them joined by "then".
+"""
 
 from __future__ import annotations
 
@@ -7,26 +11,63 @@ import time
 from typing import Sequence
 
 from cogplan.errors import CogplanError
-from cogplan.world import Scene
-
-DEFAULT_COMMANDS = (
-    "Pick up the red cup and place it on the table",
-    "open the fridge, take the apple and close the fridge",
-    "Could you please put both cups in the sink?",
-    "Go to the living room and find the blue book",
-    "bring me the red book from the coffee table",
-    "Put the red cup on the table and the blue cup on the counter",
-    "wipe down the kitchen counter",
-    "pick up the cup",
-)
+from cogplan.language.lexicon import TARGET_PREPOSITIONS
+from cogplan.language.senses import destination_types, object_types, role_intent, verb_senses
+from cogplan.world import Scene, parse_atom
 
 
-def benchmark_parsing(scene: Scene, commands: Sequence[str] = DEFAULT_COMMANDS, repeats: int = 20) -> dict:
+def sample_commands(scene: Scene) -> list[str]:
+    """A command per intent of the scene's domain, on objects its roles accept, and pairs of them."""
+    counts: dict[str, int] = {}
+    for obj in scene.objects.values():
+        counts[obj.noun] = counts.get(obj.noun, 0) + 1
+
+    operator = scene.domain.role("operator")
+
+    def noun_of(types: Sequence[str] | None, requires: Sequence[str] = (), avoid: str = "") -> str | None:
+        fitting = [o for o in scene.objects.values()
+                   if (types is None or scene.is_a(o.name, *types)) and o.name not in (avoid, operator)]
+        # One its static facts allow and its noun alone names, first.
+        fitting.sort(key=lambda o: (not _holds(requires, o.name, scene), counts[o.noun] > 1))
+        return fitting[0].noun if fitting else None
+
+    commands: list[str] = []
+    seen: set[str] = set()
+    for sense in verb_senses(scene.domain):
+        if sense.intent in seen:
+            continue
+        seen.add(sense.intent)
+        verb = " ".join(sense.words)
+        obj = noun_of(object_types(sense, scene), scene.domain.intents[sense.intent].requires)
+        if sense.kind == "come":
+            commands.append(f"{verb} here")
+        elif sense.kind == "go" and obj:
+            commands.append(f"{verb} to the {obj}")
+        elif sense.kind in ("put", "carry") and obj:
+            put = role_intent(scene, "put")
+            target = noun_of(put.target_types if put else destination_types(scene), avoid=obj)
+            prep = next((p for p in scene.domain.position if (p,) in TARGET_PREPOSITIONS), "to") if sense.kind == "put" else "to"
+            commands.append(f"{verb} the {obj} {prep} the {target}" if target else f"{verb} the {obj}")
+        elif sense.kind == "give" and obj:
+            commands.append(f"{verb} me the {obj}")
+        elif obj:
+            commands.append(f"{verb} the {obj}")
+    return commands + [f"{a}, then {b}" for a, b in zip(commands, commands[1:])]
+
+
+def _holds(requires: Sequence[str], name: str, scene: Scene) -> bool:
+    try:
+        return all(parse_atom(text.replace("?object", name)) in scene.initial_state for text in requires)
+    except ValueError:
+        return False
+
+
+def benchmark_parsing(scene: Scene, commands: Sequence[str] | None = None, repeats: int = 20) -> dict:
     """Median and 90th-percentile milliseconds per command over `repeats` passes of `commands`."""
     from cogplan.language.model import language_model
     from cogplan.language.parse import parse_command
 
-    commands = list(commands) or list(DEFAULT_COMMANDS)
+    commands = list(commands or ()) or sample_commands(scene)
     language_model()
     for command in commands:  # warm the per-scene matchers and caches
         _parse_quietly(parse_command, command, scene)

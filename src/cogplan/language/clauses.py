@@ -16,7 +16,6 @@ from dataclasses import dataclass, field
 from cogplan.errors import UnparseableCommand
 from cogplan.language.annotate import AnnotatedCommand, Word
 from cogplan.language.lexicon import (
-    CAPABILITIES,
     DETERMINERS,
     JOIN_WORDS,
     PHRASE_STARTS,
@@ -25,8 +24,8 @@ from cogplan.language.lexicon import (
     SEQUENCE_PHRASES,
     SEQUENCE_WORDS,
     SUBORDINATE_SUBJECT,
-    VerbSense,
 )
+from cogplan.language.senses import VerbSense
 
 # How strongly a marker separates clauses; the strongest marker between two segments wins.
 _MARKER_STRENGTH = {"and": 0, "then": 1, "first": 2, "after": 2, "before": 2}
@@ -158,7 +157,7 @@ def _ends_clause(units: list[Word], k: int) -> bool:
 
 
 def _is_bare_go(segment: _Segment) -> bool:
-    return segment.sense is not None and segment.sense.frame == "go" and not segment.args
+    return segment.sense is not None and segment.sense.kind == "go" and not segment.args
 
 
 def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause]:
@@ -213,7 +212,7 @@ def unparseable(command: AnnotatedCommand, words: list[Word]) -> UnparseableComm
         action = verbs[0] if verbs else None
     said = " ".join(w.text for w in words) or command.text.strip()
     what = f"cogplan does not know how to '{action}'" if action else f"cogplan found no robot action in {said!r}"
-    return UnparseableCommand(f"{what}; it can {CAPABILITIES}", candidates=[])
+    return UnparseableCommand(f"{what}; it can {command.capabilities}", candidates=[])
 
 
 def _execution_order(clauses: list[Clause]) -> tuple[list[Clause], list[str]]:

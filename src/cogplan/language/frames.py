@@ -1,12 +1,21 @@
 """Turning one clause into intents: finding its object, destination and recipient, and grounding them.
 
+How a clause's words are read depends on its verb's kind (senses.py); the intent it gives is
+the verb's own, or for argument-dependent verbs the one the domain's [roles] name. Roles are
+grounded against the types the intent's ``object``/``target`` accept.
+
 Where a clause has several prepositions ("put the cup on the counter in the sink") each split
 into object and destination is grounded, and the split whose destination fits the verb and whose
 object is found wins, a destination that can take the object ("the table in the living room")
 before one that cannot ("the living room"). A leading "both" of coordinated groups pairs them
 ("both the table and the counter"), and "other" in a later group excludes what earlier ones name.
-"next to X" as a destination is what holds X. The verb sense is then settled by what was found: "take X" picks X up,
-"take X to the table" places it, "take X to me" brings it, "move to the kitchen" goes there.
+"next to X" as a destination is what holds X. The verb sense is then settled by what was found: "take X" is
+the ``take`` role, "take X to the table" ``put``, "take X to me" ``give``, "take X to the kitchen" ``take``
+then ``go`` (a room takes no objects), "move to the kitchen" ``go``. An ``act`` verb's "in the
+microwave" is kept as its target when it fits the intent's target types, else it narrows the
+object ("clean the table in the living room"). A singular indefinite phrase ("a cup") gives one
+intent whose `any_of` lists every candidate; a definite one that several objects fit asks which,
+after dropping those the intent's goal already holds for ("rinse the cup": the one not clean).
 """
 
 from __future__ import annotations
@@ -14,44 +23,45 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
-from cogplan.errors import AmbiguousReference, InvalidGoal
-from cogplan.goals import Intent
+from cogplan.errors import AmbiguousReference, CogplanError, InvalidGoal
+from cogplan.goals import Intent, intent_to_atoms
 from cogplan.language.annotate import Word
 from cogplan.language.clauses import Clause
 from cogplan.language.grounding import (
     Grounding,
     GroundingContext,
     Mention,
-    describe_object,
     ground_noun_phrase,
+    operator_grounding,
     preposition_at,
 )
 from cogplan.language.lexicon import (
     BARE_DESTINATION_WORDS,
     CORRELATIVES,
-    DATIVE_FRAMES,
+    DATIVE_KINDS,
+    FETCHING_VERBS,
     INSTRUMENT_PREPOSITIONS,
-    RECIPIENT_VERBS,
+    PUTTING_CARRY_VERBS,
     RECIPIENT_WORDS,
     TARGET_PREPOSITIONS,
 )
+from cogplan.language.senses import (
+    PLACE_KINDS,
+    VerbSense,
+    destination_types,
+    object_types,
+    role_intent_name,
+    takes_objects,
+)
+from cogplan.world.queries import describe_object, holders, is_graspable
 
 Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
 
-# The object types each role of a frame accepts; grounding prefers candidates of these types.
-OBJECT_TYPES = {
-    "pick": ("item",), "carry": ("item",), "place": ("item",), "bring": ("item",), "find": ("item",),
-    "clean": ("surface",), "open": ("container",), "close": ("container",),
-    "go": ("room", "surface", "container", "location"), "come": ("room", "surface", "container", "location"),
-}
-DESTINATION_TYPES = ("surface", "container", "location", "room")
-# Destinations an object can be left at or handed over at; a room only says where to go.
-_HOLDING_TYPES = ("surface", "container", "location")
-# Prepositions that make a pick verb carry its object somewhere: "get the cup to the table".
+# Prepositions that make a take verb carry its object somewhere: "get the cup to the table".
 _CARRYING_PREPOSITIONS = {("to",), ("into",), ("onto",), ("towards",), ("toward",), ("over", "to"), ("back", "to"), ("on", "to"), ("in", "to")}
 _RECIPIENT_PREPOSITIONS = {("for",)}
-# Carrying verbs that, like "put", take "on"/"in" as the destination: "move the cup on the table".
-_PUTTING_CARRY_VERBS = frozenset({"move", "return"})
+# Kinds whose clause can carry an object to a destination.
+_CARRYING_KINDS = frozenset({"put", "carry", "give"})
 
 
 @dataclass(frozen=True)
@@ -99,8 +109,7 @@ class _Arguments:
 
 
 def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Intent], FrameRecord, list[PhraseRecord]]:
-    frame = clause.sense.frame
-    verb_word = clause.sense.words[0]
+    sense = clause.sense
     records: list[PhraseRecord] = []
     arguments = []
     for index in range(len(clause.groups)):
@@ -108,20 +117,20 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
         if index == 0 and len(clause.groups) > 1 and len(group) > 1 and group[0].lower in CORRELATIVES:
             group = group[1:]  # "both the table and the counter": "both" pairs the phrases
         context.elided_noun = _nearby_noun(clause.groups, index, context)
-        args = _read_group(group, frame, verb_word, context)
+        args = _read_group(group, sense, context)
         arguments.append(args)
         if args.obj is not None and args.obj.ok and not args.obj.ambiguous:
-            context.clause_mentions.append(Mention(args.obj.names, args.obj.plural, "object"))
+            context.clause_mentions.append(Mention(args.obj.names, args.obj.plural, "object", args.obj.indefinite))
     context.elided_noun = None
     context.clause_mentions = []
-    arguments = _share_arguments(arguments, frame, clause, context)
+    arguments = _share_arguments(arguments, sense, clause, context)
     intents: list[Intent] = []
     for args in arguments:
-        intents.extend(_intents_for(frame, args, context, records))
+        intents.extend(_intents_for(sense, args, context, records))
     _mention_coordinated_objects(records, context)
     record = FrameRecord(
         verb=clause.verb_text,
-        sense=f"{' '.join(clause.sense.words)} -> {frame}",
+        sense=f"{' '.join(sense.words)} -> {sense.intent}",
         order=clause.marker,
         intents=tuple(str(i) for i in intents),
         inherited_verb=clause.inherited_verb,
@@ -152,25 +161,32 @@ def _nearby_noun(groups: Sequence[tuple[Word, ...]], index: int, context: Clause
     return None
 
 
-def _read_group(words: list[Word], frame: str, verb_word: str, context: ClauseContext) -> _Arguments:
+def _names_recipient(sense: VerbSense) -> bool:
+    """Whether a trailing "for me" names who receives the object rather than being polite."""
+    return sense.kind == "give" or sense.words[0] in FETCHING_VERBS
+
+
+def _read_group(words: list[Word], sense: VerbSense, context: ClauseContext) -> _Arguments:
+    kind = sense.kind
     recipient = False
-    if words and words[-2:] and [w.lower for w in words[-2:]] == ["for", "me"] and verb_word not in RECIPIENT_VERBS:
+    if words and words[-2:] and [w.lower for w in words[-2:]] == ["for", "me"] and not _names_recipient(sense):
         words = words[:-2]  # "for me" after most verbs is politeness
-    if len(words) > 1 and words[0].lower in RECIPIENT_WORDS and frame in DATIVE_FRAMES:
+    if len(words) > 1 and words[0].lower in RECIPIENT_WORDS and kind in DATIVE_KINDS:
         recipient, words = True, words[1:]
     words = _without_instrument(words)
-    if frame in ("go", "come"):
-        return _read_destination_only(words, frame, context)
-    if frame == "find":
+    if kind in PLACE_KINDS:
+        return _read_destination_only(words, sense, context)
+    if kind == "find":
         sought = next((k for k, w in enumerate(words) if w.lower == "for" and k > 0), None)
         if sought is not None:  # "search the kitchen for the spoon": what is sought follows "for"
             words = words[sought + 1 :]
-    if frame in ("clean", "find", "open", "close"):
-        return _Arguments(_ground(words, frame, context), None, None, recipient)
+        return _Arguments(_ground(words, sense, context), None, None, recipient)
+    if kind == "act":
+        return _read_act(words, sense, context)
     if words and preposition_at(words, 0, TARGET_PREPOSITIONS):
-        return _split_at(words, 0, frame, context, recipient)  # no object: "move to the kitchen"
-    splits: list[int | None] = [None] if frame != "place" else []
-    if len(words) > 1 and words[-1].lower in BARE_DESTINATION_WORDS and frame != "pick":
+        return _split_at(words, 0, sense, context, recipient)  # no object: "move to the kitchen"
+    splits: list[int | None] = [None] if kind != "put" else []
+    if len(words) > 1 and words[-1].lower in BARE_DESTINATION_WORDS and kind != "take":
         splits.append(len(words) - 1)  # "put the ball there"
     inside_preposition = 0  # "to" of "next to" is no preposition of its own
     for k in range(len(words)):
@@ -179,24 +195,41 @@ def _read_group(words: list[Word], frame: str, verb_word: str, context: ClauseCo
             continue
         key, length = found
         inside_preposition = k + length
-        loose = frame == "pick" or (frame in ("carry", "bring") and verb_word not in _PUTTING_CARRY_VERBS)
+        loose = kind == "take" or (kind in ("carry", "give") and sense.words[0] not in PUTTING_CARRY_VERBS)
         if loose and key not in _CARRYING_PREPOSITIONS and key not in _RECIPIENT_PREPOSITIONS:
             continue  # "take the mug on the table": "on" says which mug, not where it goes
-        if key in _RECIPIENT_PREPOSITIONS and verb_word not in RECIPIENT_VERBS:
+        if key in _RECIPIENT_PREPOSITIONS and not _names_recipient(sense):
             continue
-        if k == 0 and frame != "place":
+        if k == 0 and kind != "put":
             continue
         splits.append(k)
     if not splits:
         splits = [None]
     best: tuple[tuple, _Arguments] | None = None
     for position, split in enumerate(splits):
-        args = _split_at(words, split, frame, context, recipient)
+        args = _split_at(words, split, sense, context, recipient)
         score = _score(args, position, context)
         if best is None or score > best[0]:
             best = (score, args)
     assert best is not None
     return best[1]
+
+
+def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _Arguments:
+    """An object, and where or with what when a preposition's phrase fits the intent's target types."""
+    scene = context.grounding.scene
+    target_types = scene.domain.intents[sense.intent].target_types
+    for k in range(1, len(words) if target_types else 0):
+        found = preposition_at(words, k, TARGET_PREPOSITIONS)
+        if found is None or not words[k + found[1] :]:
+            continue
+        target = ground_noun_phrase(words[k + found[1] :], _with_mentions(context), target_types)
+        if not target.ok or not all(scene.is_a(n, *target_types) for n in target.names):
+            continue  # "clean the table in the living room": it says which table
+        obj = _ground(words[:k], sense, context)
+        if obj.error is None:
+            return _Arguments(obj, target, TARGET_PREPOSITIONS[found[0]], False)
+    return _Arguments(_ground(words, sense, context) if words else None, None, None, False)
 
 
 def _without_instrument(words: list[Word]) -> list[Word]:
@@ -210,30 +243,31 @@ def _without_instrument(words: list[Word]) -> list[Word]:
     return words
 
 
-def _read_destination_only(words: list[Word], frame: str, context: ClauseContext) -> _Arguments:
+def _read_destination_only(words: list[Word], sense: VerbSense, context: ClauseContext) -> _Arguments:
     found = preposition_at(words, 0, TARGET_PREPOSITIONS) if words else None
     if found is not None:
         words = words[found[1] :]
     if not words:
-        if frame == "come":
-            users = tuple(o.name for o in context.grounding.scene.of_type("location"))
-            return _Arguments(None, Grounding("", users[:1], reason="'come' means to the user", noun="user"), None, False)
+        if sense.kind == "come":
+            operator = operator_grounding("", f"'{sense.words[0]}'", context.grounding.scene)
+            return _Arguments(None, operator, None, False)
         return _Arguments(None, None, None, False)
-    return _Arguments(None, _ground(words, frame, context), None, False)
+    return _Arguments(None, _ground(words, sense, context), None, False)
 
 
-def _split_at(words: list[Word], split: int | None, frame: str, context: ClauseContext, recipient: bool) -> _Arguments:
+def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: ClauseContext, recipient: bool) -> _Arguments:
     if split is None:
-        return _Arguments(_ground(words, frame, context) if words else None, None, None, recipient)
+        return _Arguments(_ground(words, sense, context) if words else None, None, None, recipient)
     found = preposition_at(words, split, TARGET_PREPOSITIONS) if split < len(words) - 1 else None
     if found is None:  # a bare destination: "there", "here", "inside"
         key, object_words, target_words = (), words[:split], words[split:]
     else:
         key, length = found
         object_words, target_words = words[:split], words[split + length :]
-    obj = _ground(object_words, frame, context) if object_words else None
+    obj = _ground(object_words, sense, context) if object_words else None
     relation = TARGET_PREPOSITIONS.get(key)
-    target = ground_noun_phrase(target_words, _with_mentions(context), DESTINATION_TYPES) if target_words else None
+    scene = context.grounding.scene
+    target = ground_noun_phrase(target_words, _with_mentions(context), destination_types(scene)) if target_words else None
     if target is not None and not target.names and target.error is None:
         target = None
     if target is not None and target.ok and relation == "beside":
@@ -244,18 +278,17 @@ def _split_at(words: list[Word], split: int | None, frame: str, context: ClauseC
 def _place_beside(landmark: Grounding, context: ClauseContext) -> Grounding:
     """ "put the apple next to the bowl": on or in what holds the bowl; furniture has no "beside"."""
     scene, state = context.grounding.scene, context.grounding.state
-    holders = tuple(dict.fromkeys(
-        atom.args[1] for name in landmark.names for predicate in ("on", "in") for atom in state.matching(predicate, name, None)
-    ))
-    if not holders or any(scene.object(n).type != "item" for n in landmark.names):
+    found = tuple(dict.fromkeys(h for name in landmark.names for h in holders(name, scene, state)))
+    if not found or not all(is_graspable(n, scene) for n in landmark.names):
         said = landmark.phrase
-        return Grounding(said, error=InvalidGoal(f"cogplan can put things on or in furniture, not next to {said}"))
-    why = f"next to {', '.join(landmark.names)}: where it is, {', '.join(holders)}"
-    return Grounding(landmark.phrase, holders, reason=why, noun=scene.object(holders[0]).noun)
+        return Grounding(said, error=InvalidGoal(f"cogplan can put things where other things are, not next to {said}"))
+    why = f"next to {', '.join(landmark.names)}: where it is, {', '.join(found)}"
+    return Grounding(landmark.phrase, found, reason=why, noun=scene.object(found[0]).noun)
 
 
-def _ground(words: list[Word], frame: str, context: ClauseContext) -> Grounding:
-    return ground_noun_phrase(words, _with_mentions(context, context.elided_noun), OBJECT_TYPES.get(frame))
+def _ground(words: list[Word], sense: VerbSense, context: ClauseContext) -> Grounding:
+    role_types = object_types(sense, context.grounding.scene)
+    return ground_noun_phrase(words, _with_mentions(context, context.elided_noun), role_types)
 
 
 def _with_mentions(context: ClauseContext, elided_noun: str | None = None) -> GroundingContext:
@@ -271,12 +304,12 @@ def mentions_in_text(clauses: Sequence[Clause], context: ClauseContext) -> tuple
         for group in clause.groups:
             if not group:
                 continue
-            args = _read_group(list(group), clause.sense.frame, clause.sense.words[0], context)
+            args = _read_group(list(group), clause.sense, context)
             for grounding, role in ((args.obj, "object"), (args.target, "target")):
                 if grounding is not None and grounding.ok and not grounding.ambiguous and not grounding.reason.startswith("pronoun"):
                     if grounding.landmarks:
                         found.append((group[0].i, Mention(grounding.landmarks, len(grounding.landmarks) > 1, "landmark")))
-                    found.append((group[0].i, Mention(grounding.names, grounding.plural, role)))
+                    found.append((group[0].i, Mention(grounding.names, grounding.plural, role, grounding.indefinite)))
     return tuple(found)
 
 
@@ -287,27 +320,28 @@ def _score(args: _Arguments, position: int, context: ClauseContext) -> tuple:
     no_errors = all(g is None or g.error is None for g in (args.obj, args.target))
     target_fits = args.target is not None and args.target.ok
     scene = context.grounding.scene
-    holds_things = target_fits and all(scene.object(n).type in _HOLDING_TYPES for n in args.target.names)
+    holds_things = target_fits and all(takes_objects(n, scene) for n in args.target.names)
     object_settled = args.obj is not None and args.obj.ok and not args.obj.ambiguous
     target_settled = args.target is not None and args.target.ok and not args.target.ambiguous
     return (no_errors, target_fits, holds_things, object_settled, target_settled, position)
 
 
-def _share_arguments(arguments: list[_Arguments], frame: str, clause: Clause, context: ClauseContext) -> list[_Arguments]:
+def _share_arguments(arguments: list[_Arguments], sense: VerbSense, clause: Clause, context: ClauseContext) -> list[_Arguments]:
     """Coordinated groups share what they leave out: "the red cup and the blue cup in the sink"."""
     shared = list(arguments)
+    carries = sense.kind in _CARRYING_KINDS
     for k, args in enumerate(shared):
         target, obj = args.target, args.obj
-        if target is None and frame in ("place", "carry", "bring"):
+        if target is None and (carries or sense.kind == "act"):
             later = [a.target for a in shared[k + 1 :] if a.target is not None]
             earlier = [a.target for a in shared[:k] if a.target is not None]
             if later or earlier:
                 target = (later or earlier[::-1])[0]
-            elif clause.inherited_verb and context.last_target is not None:
+            elif carries and clause.inherited_verb and context.last_target is not None:
                 target = context.last_target
-        if obj is None and k > 0 and frame not in ("go", "come"):
+        if obj is None and k > 0 and sense.kind not in PLACE_KINDS:
             obj = shared[k - 1].obj
-        elif obj is None and clause.inherited_verb and frame not in ("go", "come"):
+        elif obj is None and clause.inherited_verb and sense.kind not in PLACE_KINDS:
             obj = context.last_object  # "put the apple on the table and then on the counter"
         relation = args.relation if args.target is not None else next(
             (a.relation for a in shared if a.target is target and target is not None), None
@@ -316,69 +350,121 @@ def _share_arguments(arguments: list[_Arguments], frame: str, clause: Clause, co
     return shared
 
 
-def _intents_for(frame: str, args: _Arguments, context: ClauseContext, records: list[PhraseRecord]) -> list[Intent]:
+def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, records: list[PhraseRecord]) -> list[Intent]:
     scene = context.grounding.scene
-    objects = _resolve(args.obj, "object", context, records) if args.obj is not None else ()
+    kind = sense.kind
+    known = sense.intent if kind in ("take", "give", "find", "act") else None
+    objects = _resolve(args.obj, "object", context, records, known) if args.obj is not None else ()
     if objects:
-        context.last_object = Grounding(args.obj.phrase, objects, len(objects) > 1, args.obj.reason, args.obj.noun)
+        names = tuple(n for group in objects for n in group)
+        context.last_object = Grounding(
+            args.obj.phrase, names, len(objects) > 1, args.obj.reason, args.obj.noun, indefinite=len(names) > len(objects)
+        )
     targets = _resolve(args.target, "target", context, records) if args.target is not None else ()
-    target = targets[0] if targets else None
+    target = targets[0][0] if targets else None
     if args.target is not None and target is not None:
         context.last_target = args.target
-    target_type = scene.object(target).type if target else None
-    if frame in ("go", "come"):
-        return [Intent("go", None, target)]
-    if frame in ("clean", "find", "open", "close"):
-        return [Intent(frame, o) for o in objects] or [Intent(frame, None)]
+    go, take, put, give = (role_intent_name(scene, role) for role in ("go", "take", "put", "give"))
+    if kind in PLACE_KINDS:
+        return [Intent(go, None, target)]
+    if kind in ("find", "act"):
+        relation = args.relation if target is not None else None
+        return [_intent(sense.intent, group, target, relation) for group in objects] or [Intent(sense.intent, None)]
     if not objects:
-        if target is not None and frame in ("pick", "carry"):  # "move to the kitchen", "get to the sofa"
-            return [Intent("go", None, target)]
-        return [Intent("bring" if args.recipient else _default_verb(frame), None, target, args.relation)]
+        if target is not None and kind in ("take", "carry"):  # "move to the kitchen", "get to the sofa"
+            return [Intent(go, None, target)]
+        return [Intent(give if args.recipient else _default_intent(sense, scene), None, target, args.relation)]
     intents: list[Intent] = []
-    for obj in objects:
+    for group in objects:
         if target is None:
-            verb = "bring" if args.recipient else _default_verb(frame)
-            intents.append(Intent(verb, obj, None, None) if verb != "place" else Intent("place", obj, None, args.relation))
-        elif target_type == "location":
-            intents.append(Intent("bring", obj))
-        elif target_type == "room" and frame != "place":
-            intents.extend([Intent("pick", obj), Intent("go", None, target)])
+            verb = give if args.recipient else _default_intent(sense, scene)
+            intents.append(_intent(verb, group, None, args.relation if verb == put else None))
+        elif target == scene.domain.role("operator"):
+            intents.append(_intent(give, group))
+        elif not takes_objects(target, scene) and kind != "put":
+            intents.extend([_intent(take, group), Intent(go, None, target)])  # "take the apple to the kitchen"
         else:
-            relation = {"surface": "on", "container": "in"}.get(target_type or "", args.relation)
-            intents.append(Intent("place", obj, target, relation))
+            intents.append(_intent(put, group, target, _relation(put, group[0], target, args.relation, scene)))
     return intents
 
 
-def _default_verb(frame: str) -> str:
-    """What a carrying verb means with nothing said about where: "take the apple" picks it up."""
-    return {"pick": "pick", "carry": "pick", "bring": "bring"}.get(frame, "place")
+def _intent(verb: str, group: tuple[str, ...], target: str | None = None, relation: str | None = None) -> Intent:
+    """One intent on the object `group` names, or on any one of them when it holds several."""
+    return Intent(verb, group[0], target, relation, group if len(group) > 1 else ())
 
 
-def _resolve(grounding: Grounding, role: str, context: ClauseContext, records: list[PhraseRecord]) -> tuple[str, ...]:
+def _default_intent(sense: VerbSense, scene) -> str:
+    """What a verb means with nothing said about where: "take the apple" is the take role."""
+    if sense.kind == "carry":
+        return role_intent_name(scene, "take")
+    return sense.intent
+
+
+def _relation(put: str, obj: str, target: str, said: str | None, scene) -> str | None:
+    """The position predicate the put intent's goal gives for `target` ("on" for a surface), else what was said."""
+    spec = scene.domain.intents.get(put)
+    for template in spec.goals if spec is not None else ():
+        if all(scene.is_a(target, kind) for role, kind in template.when.items() if role == "target"):
+            for atom in template.atoms:
+                predicate = atom.strip("( )").split()[0]
+                if predicate in scene.domain.position:
+                    return predicate
+    return said
+
+
+def _resolve(
+    grounding: Grounding, role: str, context: ClauseContext, records: list[PhraseRecord], intent: str | None = None
+) -> tuple[tuple[str, ...], ...]:
+    """The objects a phrase settles on, each a group any one of which will do (one name unless indefinite)."""
     scene, state = context.grounding.scene, context.grounding.state
     if grounding.error is not None:
         raise grounding.error
     names = grounding.names
     why = grounding.reason
-    if grounding.ambiguous and not grounding.fits_role:
-        names = names[:1]  # none can play this role; goals.py says why (InvalidGoal), not "which one?"
-    elif grounding.ambiguous:
+    if intent is not None and len(names) > 1 and not grounding.plural:
+        undone = tuple(n for n in names if not _goal_holds(intent, n, context))
+        if undone and len(undone) < len(names):
+            why += f"; {', '.join(n for n in names if n not in undone)} already {_participle(intent, scene)}"
+            names = undone
+    if grounding.indefinite and len(names) > 1:
+        groups: tuple[tuple[str, ...], ...] = (names,)
+    elif len(names) > 1 and not grounding.plural and not grounding.fits_role:
+        groups = ((names[0],),)  # none can play this role; goals.py says why (InvalidGoal), not "which one?"
+    elif len(names) > 1 and not grounding.plural:
         if context.choose is None:
-            raise AmbiguousReference(_question(grounding), candidates=list(names))
+            raise AmbiguousReference(_question(grounding, names), candidates=list(names))
         descriptions = [describe_object(n, scene, state) for n in names]
-        chosen = context.choose(_question(grounding), list(names), descriptions)
+        chosen = context.choose(_question(grounding, names), list(names), descriptions)
         if chosen not in names:
-            raise AmbiguousReference(f"{_question(grounding)} ({chosen!r} is not one of them)", candidates=list(names))
-        names = (chosen,)
+            raise AmbiguousReference(f"{_question(grounding, names)} ({chosen!r} is not one of them)", candidates=list(names))
+        groups = ((chosen,),)
         why += f"; the user chose {chosen}"
-    records.append(PhraseRecord(grounding.phrase, role, names, why))
+    else:
+        groups = tuple((n,) for n in names)
+    settled = tuple(n for group in groups for n in group)
+    records.append(PhraseRecord(grounding.phrase, role, settled, why))
     if grounding.landmarks:  # "the ball from the sofa ... put it there": the sofa is a place mentioned
         context.mentions.append(Mention(grounding.landmarks, len(grounding.landmarks) > 1, "landmark"))
-    context.mentions.append(Mention(names, grounding.plural or len(names) > 1, role))
-    return names
+    any_one = len(groups) == 1 and len(settled) > 1
+    context.mentions.append(Mention(settled, (grounding.plural or len(settled) > 1) and not any_one, role, any_one))
+    return groups
 
 
-def _question(grounding: Grounding) -> str:
-    names = list(grounding.names)
+def _goal_holds(intent: str, name: str, context: ClauseContext) -> bool:
+    """Whether the goal of `intent` on `name` already holds: "wash the cup" is not about a clean one."""
+    scene = context.grounding.scene
+    try:
+        goals = intent_to_atoms(Intent(intent, name), scene)
+    except CogplanError:
+        return False
+    return bool(goals) and context.grounding.state.holds_all(goals)
+
+
+def _participle(intent: str, scene) -> str:
+    spec = scene.domain.intents.get(intent)
+    return spec.refusal if spec is not None and "{" not in spec.refusal else f"{intent}ed"
+
+
+def _question(grounding: Grounding, names: Sequence[str]) -> str:
     listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + " or " + names[-1]
     return f"Which {grounding.noun}: {listed}?"

@@ -9,12 +9,17 @@ Colours, room modifiers and relations ("on the table", "from the fridge", "in th
 the first tier left non-empty wins, and the landmarks its relations matched are kept for a later
 "there" (with no place mentioned, "there" is where the last object named is). A phrase with no
 noun of its own ("the blue one", "the red" in "the red and the blue cup") borrows the noun named
-nearby, and "the door" alone is an openable container.
+nearby, and "the door" alone is one of the things the domain's ``openable`` role predicate
+holds for. A singular phrase with an indefinite determiner ("a cup", "any book") is
+`indefinite`: any of its candidates will do, so it asks no question. Types are tested through
+the domain's hierarchy (a vessel is an item); "thing" means the ``graspable`` role's type, "me"
+and "here" the ``operator``, room modifiers the ``room`` type, and relations the domain's
+position predicates (world/queries.py).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Sequence
 
 from cogplan.errors import CogplanError, UnknownObject
@@ -25,6 +30,7 @@ from cogplan.language.lexicon import (
     COLOURS,
     DETERMINERS,
     HERE_WORDS,
+    INDEFINITE_DETERMINERS,
     OPENING_PARTS,
     PARTICLES,
     PART_NOUNS,
@@ -38,7 +44,8 @@ from cogplan.language.lexicon import (
     TARGET_PREPOSITIONS,
     TRAILING_COPULAS,
 )
-from cogplan.world import Atom, Scene, WorldState
+from cogplan.world import Scene, WorldState
+from cogplan.world.queries import describe_object, held, holders, is_graspable, related, room_of
 
 _PLURAL_DETERMINERS = frozenset({"these", "those"}) | QUANTIFIERS
 # Any preposition ends the head of a noun phrase: "the cup | on the table", "the cup | to the sink".
@@ -51,7 +58,8 @@ class Mention:
 
     names: tuple[str, ...]
     plural: bool
-    role: str  # "object" or "target"
+    role: str  # "object", "target" or "landmark"
+    indefinite: bool = False  # "a cup ... put it in the sink": any of `names`
 
 
 @dataclass(frozen=True)
@@ -66,6 +74,7 @@ class Grounding:
     fits_role: bool = True  # some candidate has a type the role accepts
     error: CogplanError | None = None
     landmarks: tuple[str, ...] = ()  # what its relations matched, for a later "there": "from the sofa"
+    indefinite: bool = False  # "a cup": any of `names` will do
 
     @property
     def ok(self) -> bool:
@@ -73,7 +82,8 @@ class Grounding:
 
     @property
     def ambiguous(self) -> bool:
-        return self.ok and not self.plural and len(self.names) > 1
+        """Several candidates where one is meant and any will not do: "the cup" needs a question."""
+        return self.ok and not self.plural and not self.indefinite and len(self.names) > 1
 
 
 @dataclass(frozen=True)
@@ -113,9 +123,11 @@ def ground_noun_phrase(
     if not words:
         return Grounding(text, error=UnknownObject("a phrase names nothing", []))
     plural = False
+    indefinite = False
     k = 0
     while k < len(words) and (words[k].lower in DETERMINERS or words[k].lower in QUANTIFIERS):
         plural = plural or words[k].lower in _PLURAL_DETERMINERS
+        indefinite = indefinite or words[k].lower in INDEFINITE_DETERMINERS
         k += 1
     body = list(words[k:])
     if not body:
@@ -128,7 +140,11 @@ def ground_noun_phrase(
     main, relations, problem = _split_relations(body)
     if problem:
         return Grounding(text, error=UnknownObject(problem, []))
-    return _ground_description(text, main, relations, plural, context, role_types)
+    grounding = _ground_description(text, main, relations, plural, context, role_types)
+    if indefinite and not grounding.plural and grounding.ok:
+        reason = grounding.reason + ("; indefinite: any one will do" if len(grounding.names) > 1 else "")
+        return replace(grounding, indefinite=True, reason=reason)
+    return grounding
 
 
 def _is_pronoun(word: str) -> bool:
@@ -199,13 +215,10 @@ def _ground_pronoun(
 ) -> Grounding:
     scene, state = context.scene, context.state
     if word in RECIPIENT_WORDS or word in HERE_WORDS:
-        users = tuple(o.name for o in scene.of_type("location"))
-        return Grounding(text, users[:1], reason=f"'{word}' is the user", noun="user") if users else Grounding(
-            text, error=UnknownObject("the scene has no user location", [])
-        )
+        return operator_grounding(text, f"'{word}'", scene)
     mentions = list(reversed(context.mentions))
     if word in PLACE_PRONOUNS or word in BARE_DESTINATION_WORDS:
-        pool = [m for m in mentions if all(scene.object(n).type != "item" for n in m.names)]
+        pool = [m for m in mentions if not any(is_graspable(n, scene) for n in m.names)]
         what = "the last place mentioned"
     elif word in PRONOUNS_PLURAL:
         pool = [m for m in mentions if m.plural] + [m for m in mentions if not m.plural]
@@ -213,40 +226,49 @@ def _ground_pronoun(
     else:
         pool = [m for m in mentions if not m.plural] + [m for m in mentions if m.plural]
         what = "the last thing mentioned"
-    fitting = [m for m in pool if role_types is None or all(scene.object(n).type in role_types for n in m.names)]
+    fitting = [m for m in pool if role_types is None or all(scene.is_a(n, *role_types) for n in m.names)]
     if not fitting and position >= 0:
         earlier_in_text = [m for start, m in sorted(context.text_mentions, key=lambda sm: -sm[0]) if start < position]
         fitting = [m for m in earlier_in_text if m.role in ("object", "landmark") and m not in pool and (
-            role_types is None or all(scene.object(n).type in role_types for n in m.names))]
+            role_types is None or all(scene.is_a(n, *role_types) for n in m.names))]
         if fitting:
             what = "the last fitting thing before it in the text"
     chosen = (fitting or pool or [None])[0]
     if chosen is None and word in PLACE_PRONOUNS:
-        chosen = _where_last_object_is(mentions, state)  # "find the ball and go there": where the ball is
+        chosen = _where_last_object_is(mentions, scene, state)  # "find the ball and go there": where the ball is
         what = "where the last thing mentioned is"
     if chosen is None:
-        held = [a.args[0] for a in state.matching("holding", None)]
-        if held and word not in PLACE_PRONOUNS:
-            return Grounding(text, tuple(held), reason=f"'{word}' is what the robot holds", noun=_noun_of(held[0], scene))
+        in_hand = held(scene, state)
+        if in_hand and word not in PLACE_PRONOUNS:
+            return Grounding(text, in_hand, reason=f"'{word}' is what the robot holds", noun=_noun_of(in_hand[0], scene))
         return Grounding(text, error=UnknownObject(f"'{word}' does not refer to anything mentioned before it", []))
     if fitting and pool and fitting[0] is not pool[0] and chosen in pool:
         what += f" that fits ({', '.join(role_types or ())})"
+    if chosen.indefinite:
+        what += ", any one of them"
     return Grounding(
         text,
         chosen.names,
-        plural=chosen.plural or len(chosen.names) > 1,
+        plural=(chosen.plural or len(chosen.names) > 1) and not chosen.indefinite,
         reason=f"pronoun '{word}' -> {', '.join(chosen.names)} ({what})",
         noun=_noun_of(chosen.names[0], context.scene),
+        indefinite=chosen.indefinite,
     )
 
 
-def _where_last_object_is(mentions: Sequence[Mention], state: WorldState) -> Mention | None:
+def operator_grounding(text: str, said: str, scene: Scene) -> Grounding:
+    """The domain's operator ("me", "here"), or an error when the scene has none."""
+    operator = scene.domain.role("operator")
+    if operator in scene.objects:
+        return Grounding(text, (operator,), reason=f"{said} is the {operator}", noun=scene.object(operator).noun)
+    return Grounding(text, error=UnknownObject(f"{said} names whom the robot serves, and scene {scene.name!r} has no one", []))
+
+
+def _where_last_object_is(mentions: Sequence[Mention], scene: Scene, state: WorldState) -> Mention | None:
     for mention in mentions:
-        holders = tuple(dict.fromkeys(
-            atom.args[1] for name in mention.names for predicate in ("on", "in") for atom in state.matching(predicate, name, None)
-        ))
-        if holders:
-            return Mention(holders, len(holders) > 1, "landmark")
+        found = tuple(dict.fromkeys(h for name in mention.names for h in holders(name, scene, state)))
+        if found:
+            return Mention(found, len(found) > 1, "landmark")
     return None
 
 
@@ -276,8 +298,11 @@ def _find_head(main: list[Word], context: GroundingContext) -> _Head | None:
 
 
 def _opening_part_head(main: list[Word], context: GroundingContext) -> _Head | None:
-    """ "the door" alone: an openable container, one named elsewhere in the command first."""
-    openable = tuple(o.name for o in context.scene.objects.values() if o.properties.get("openable"))
+    """ "the door" alone: something the domain's openable predicate holds for, one named in the command first."""
+    predicate = context.scene.domain.role("openable")
+    openable = tuple(
+        o.name for o in context.scene.objects.values() if predicate and context.scene.initial_state.matching(predicate, o.name)
+    )
     if not openable:
         return None
     mentioned = {n for m in context.mentions for n in m.names}
@@ -285,7 +310,7 @@ def _opening_part_head(main: list[Word], context: GroundingContext) -> _Head | N
     first = tuple(n for n in openable if n in mentioned)
     rest = tuple(n for n in openable if n not in first)
     tiers = (first, rest) if first and rest else (openable,)
-    why = f"'{main[-1].text}' is part of an openable container" + (f", {', '.join(first)} named in the command" if first else "")
+    why = f"'{main[-1].text}' is part of something {predicate}" + (f", {', '.join(first)} named in the command" if first else "")
     return _Head(tiers, "door", why, len(main) - 1, main[-1].lower == "doors")
 
 
@@ -316,7 +341,7 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> _Head | Non
             noun_tier = (head_noun,)
             noun_why = f"'{last.lower}' names {head_noun}"
     elif last.lower in ANY_ITEM_NOUNS or last.lemma in ANY_ITEM_NOUNS:
-        noun_tier = tuple(o.name for o in scene.of_type("item"))
+        noun_tier = _graspable(scene)
         head_noun = "thing"
         noun_why = f"'{last.lower}' fits any graspable object"
         plural = plural or last.lower in ("everything", "things", "objects", "items", "ones", "stuff")
@@ -337,8 +362,13 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> _Head | Non
     if noun_tier:
         return _Head((noun_tier,), head_noun or "object", noun_why, len(main) - 1, plural)
     if last.lower in COLOURS:  # "the red" / "the red one" with "one" taken as filler
-        return _Head((tuple(o.name for o in scene.of_type("item")),), "thing", "any graspable object", len(main), plural)
+        return _Head((_graspable(scene),), "thing", "any graspable object", len(main), plural)
     return None
+
+
+def _graspable(scene: Scene) -> tuple[str, ...]:
+    kind = scene.domain.role("graspable")
+    return tuple(o.name for o in scene.of_type(kind)) if kind else ()
 
 
 def _elided_head(main: list[Word], context: GroundingContext) -> _Head | None:
@@ -366,11 +396,11 @@ def _ground_description(
         word = main[-1].lower
         close = [
             n for n in context.command.vocabulary.closest_names(word)
-            if role_types is None or scene.object(n).type in role_types
+            if role_types is None or scene.is_a(n, *role_types)
         ]
         lead = "did you mean"
         if not close:
-            close = [o.name for o in scene.objects.values() if role_types is None or o.type in role_types]
+            close = [o.name for o in scene.objects.values() if role_types is None or scene.is_a(o.name, *role_types)]
             lead = "it knows"
         described = " ".join(w.text for w in main)
         return Grounding(
@@ -422,7 +452,7 @@ def _ground_description(
     why.extend(notes)
     fits_role = True
     if role_types:
-        fitting = tuple(n for n in chosen if scene.object(n).type in role_types)
+        fitting = tuple(n for n in chosen if scene.is_a(n, *role_types))
         fits_role = bool(fitting)
         if fitting and len(fitting) < len(chosen):
             why.append(f"kept the {' or '.join(role_types)} ones")
@@ -446,8 +476,9 @@ def _landmark_tiers(words: Sequence[Word], context: GroundingContext, grounded: 
 
 
 def _room_named_by(word: Word, main: list[Word], context: GroundingContext) -> str | None:
+    room_type = context.scene.domain.role("room")
     for (start, end), names in context.command.name_spans.items():
-        if start <= word.i < end and all(context.scene.object(n).type == "room" for n in names):
+        if start <= word.i < end and room_type and all(context.scene.is_a(n, room_type) for n in names):
             return names[0]
     return None
 
@@ -496,66 +527,3 @@ def _apply_filters(
 
 def relation_word(relation: str) -> str:
     return {"at": "at/from", "near": "near"}.get(relation, relation)
-
-
-def related(name: str, relation: str, landmark: str, scene: Scene, state: WorldState) -> str | None:
-    """The fact that puts `name` in `relation` to `landmark`, as text, or None."""
-    if name == landmark:
-        return None
-    kind = scene.object(landmark).type
-    if kind == "room":
-        if room_of(name, scene, state) == landmark:
-            return f"({name} in room {landmark})"
-        return None
-    for predicate in ("on", "in"):
-        atom = Atom(predicate, (name, landmark))
-        if atom in state:
-            return str(atom)
-    if relation == "near":
-        return _beside(name, landmark, state)
-    return None
-
-
-def _beside(name: str, landmark: str, state: WorldState) -> str | None:
-    """ "next to the bowl": what holds the bowl ("the counter next to it"), or what shares its place."""
-    for predicate in ("on", "in"):
-        atom = Atom(predicate, (landmark, name))
-        if atom in state:
-            return str(atom)
-        for held in state.matching(predicate, landmark, None):
-            if Atom(predicate, (name, held.args[1])) in state:
-                return f"({name} beside {landmark} {predicate} {held.args[1]})"
-    return None
-
-
-def room_of(name: str, scene: Scene, state: WorldState) -> str | None:
-    """The room a thing is in now: furniture by the scene, items by what holds them in `state`."""
-    obj = scene.object(name)
-    if obj.type == "room":
-        return name
-    if obj.type != "item":
-        return obj.room
-    for predicate in ("on", "in"):
-        for atom in state.matching(predicate, name, None):
-            if len(atom.args) == 2 and atom.args[1] in scene.objects:
-                return room_of(atom.args[1], scene, state)
-    if state.matching("holding", name):
-        at = state.matching("robot-at", None)
-        if at:
-            return room_of(at[0].args[0], scene, state)
-    return None
-
-
-def describe_object(name: str, scene: Scene, state: WorldState) -> str:
-    """Where an object is, for questions and errors: "red_cup on the counter"."""
-    obj = scene.object(name)
-    if obj.type == "item":
-        for predicate in ("on", "in"):
-            for atom in state.matching(predicate, name, None):
-                return f"{name} {predicate} the {atom.args[1].replace('_', ' ')}"
-        if state.matching("holding", name):
-            return f"{name} in the robot's hand"
-        return name
-    if obj.type in ("surface", "container") and obj.room:
-        return f"{name} in the {obj.room.replace('_', ' ')}"
-    return f"{name} (a {obj.type})"

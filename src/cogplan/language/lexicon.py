@@ -1,51 +1,19 @@
-"""The words the language layer knows: verb phrases and their frames, fillers, connectors, prepositions."""
+"""The English the language layer knows whatever the domain: fillers, connectors, determiners, prepositions.
+
+Verbs and what they mean come from the domain's declaration (see senses.py); the words here
+are about English, not about any domain.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
-
-@dataclass(frozen=True)
-class VerbSense:
-    """What a verb phrase asks for; `frame` is refined by the arguments it meets (see frames.py).
-
-    Frames: pick, place, go, clean, find, open, close, bring, and two that depend on their
-    arguments: ``carry`` (take/move/carry: with a destination it places or brings, without one
-    it picks up; with no object it goes) and ``come`` (goes to the user unless told where).
-    """
-
-    words: tuple[str, ...]
-    frame: str
-
-
-def _senses(frame: str, *phrases: str) -> list[VerbSense]:
-    return [VerbSense(tuple(phrase.split()), frame) for phrase in phrases]
-
-
-VERB_SENSES: tuple[VerbSense, ...] = tuple(
-    _senses("pick", "pick up", "pick", "grab", "grasp", "get", "fetch", "lift", "lift up",
-            "collect", "retrieve", "hold", "seize", "snatch", "take out", "pick out", "get out")
-    + _senses("carry", "take", "move", "carry", "transport", "return", "bring back")
-    + _senses("place", "put", "put down", "put away", "place", "set", "set down", "drop", "drop off",
-              "leave", "lay", "lay down", "stick", "stash", "store", "deposit", "insert", "stow",
-              "throw", "toss")
-    + _senses("go", "go", "navigate", "approach", "head", "walk", "drive", "travel", "proceed",
-              "visit", "enter", "roll", "make your way", "get over", "get yourself")
-    + _senses("come", "come", "come back", "come over")
-    + _senses("clean", "clean", "clean up", "wipe", "wipe down", "wipe off", "scrub", "wash",
-              "dust", "mop", "polish", "sanitize", "sanitise", "disinfect")
-    + _senses("find", "find", "look for", "look around for", "look", "search for", "search", "locate", "check",
-              "spot", "seek", "track down", "hunt for", "where is", "where are", "where 's",
-              "find out where")
-    + _senses("open", "open", "open up")
-    + _senses("close", "close", "shut", "close up")
-    + _senses("bring", "bring", "give", "hand", "hand over", "pass", "deliver", "bring over")
-)
-
-# Verbs after which a trailing "for me" names who receives the object, not politeness.
-RECIPIENT_VERBS = frozenset({"bring", "give", "fetch", "hand", "pass", "deliver"})
-# Pick and carry verbs that turn into "bring" with a dative: "get me the apple".
-DATIVE_FRAMES = frozenset({"pick", "carry", "bring"})
+# English verbs that mean going for something and bringing it back: after them a trailing
+# "for me" names who receives it ("fetch the bowl for me"); after the domain's give verbs too.
+FETCHING_VERBS = frozenset({"fetch"})
+# Kinds of verb (see senses.py) that a dative turns into giving: "get me the apple".
+DATIVE_KINDS = frozenset({"take", "carry", "give"})
+# English verbs of moving that, like "put", read "on"/"in" as where the object ends up:
+# "move the cup on the table"; after "take" it says which cup.
+PUTTING_CARRY_VERBS = frozenset({"move", "return"})
 
 # Whole phrases that carry no meaning for the robot, removed before parsing.
 FILLER_PHRASES: tuple[tuple[str, ...], ...] = tuple(
@@ -90,6 +58,8 @@ SUBORDINATE_SUBJECT = frozenset({"you", "you've", "'ve", "have", "are", "'re", "
 
 DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "your", "our",
                          "some", "any", "of"})
+# Determiners that let any fitting object do: "put a cup in the sink" (with a singular noun).
+INDEFINITE_DETERMINERS = frozenset({"a", "an", "any", "some"})
 QUANTIFIERS = frozenset({"both", "all", "every", "each", "two", "three", "four", "several"})
 # Words that pair coordinated phrases and count nothing: "both the table and the counter".
 CORRELATIVES = frozenset({"both"})
@@ -141,9 +111,3 @@ COLOURS = frozenset({"red", "blue", "green", "yellow", "orange", "purple", "pink
 # Nouns that fit any graspable object: "the red thing", "everything on the counter".
 ANY_ITEM_NOUNS = frozenset({"thing", "object", "item", "stuff", "things", "objects", "items",
                             "everything", "one", "ones"})
-
-# What to tell a user whose command has no action in it.
-CAPABILITIES = (
-    "pick up X, put X on/in Y, go to a room or furniture, clean a surface, find X, "
-    "open/close the fridge or drawer, bring me X"
-)

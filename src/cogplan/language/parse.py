@@ -11,6 +11,7 @@ from cogplan.language.clauses import split_clauses
 from cogplan.language.clauses import Clause
 from cogplan.language.frames import ClauseContext, FrameRecord, PhraseRecord, clause_to_intents, mentions_in_text
 from cogplan.language.grounding import GroundingContext
+from cogplan.language.senses import PLACE_KINDS
 from cogplan.world import Scene, WorldState
 
 
@@ -100,7 +101,7 @@ def parse_command(
         frames.append(frame)
         phrases.extend(records)
         intents = list(dict.fromkeys(intents))
-        if clause.sense.frame in ("go", "come") and len(intents) > 1:
+        if clause.sense.kind in PLACE_KINDS and len(intents) > 1:
             stages.extend((intent,) for intent in intents)  # "go to the kitchen and the living room": one after the other
         elif intents and (not stages or set(stages[-1]) != set(intents)):
             stages.append(tuple(intents))  # a stage repeating the one before adds nothing: "where is the ball? find it"

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from typing import Mapping
 
 from cogplan.world import Scene
+from cogplan.world.queries import is_graspable
 
 
 @dataclass(frozen=True)
@@ -51,8 +52,8 @@ def build_vocabulary(scene: Scene) -> SceneVocabulary:
     nouns: dict[str, list[str]] = {}
     for obj in scene.objects.values():
         phrases = [" ".join(phrase.lower().split()) for phrase in obj.names]
-        if obj.type != "item":
-            # Furniture and rooms are also named by their identifier: "coffee table", "living room".
+        if not is_graspable(obj.name, scene):
+            # Places are also named by their identifier: "coffee table", "living room".
             phrases.append(obj.name.replace("_", " "))
         for phrase in phrases:
             if obj.name not in name_phrases.setdefault(phrase, []):
@@ -74,8 +75,11 @@ def build_vocabulary(scene: Scene) -> SceneVocabulary:
 
 def scene_key(scene: Scene) -> tuple:
     """A hashable summary of what a scene's language depends on, for caching per scene."""
+    domain = scene.domain
     return (
         scene.name,
+        (domain.name, str(domain.path), tuple((i.name, i.kind, i.words) for i in domain.intents.values()),
+         tuple(sorted(domain.roles.items()))),
         tuple((o.name, o.type, o.noun, o.colour, o.names, o.room) for o in scene.objects.values()),
         tuple(sorted(scene.synonyms.items())),
     )
