@@ -1,0 +1,81 @@
+"""heat and cool: wait by a closed appliance with the item inside until the item's temperature is reached.
+
+heat presses the microwave's switch, waits while the simulated temperature rises and presses it
+again; cool stands by the closed fridge. Both read the temperature appliances.py simulates, and
+fail at once if the door is open or the item is not inside.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Callable
+
+from cogplan.backends.pybullet import perception
+from cogplan.backends.pybullet.appliances import Appliances, appliances_of
+from cogplan.backends.pybullet.context import SimContext
+from cogplan.backends.pybullet.errors import SkillFailed
+from cogplan.backends.pybullet.manipulation import furniture_named, item_named
+from cogplan.backends.pybullet.motion import Ticks, go_to, tick
+from cogplan.backends.pybullet.program import Program
+from cogplan.backends.pybullet.registry import skill
+from cogplan.backends.pybullet.skills.switch import switch_to
+from cogplan.backends.pybullet.world import FurnitureBody
+
+WAIT_LIMIT_S = 30.0  # simulated seconds an item may take to get hot or cold
+
+
+def _inside_closed(ctx: SimContext, state: Appliances, name: str, container: FurnitureBody) -> None:
+    if not perception.lies_in(ctx.world, item_named(ctx, name), container):
+        raise SkillFailed(f"the {name.replace('_', ' ')} is not in the {container.name}")
+    if not state.is_closed(container):
+        raise SkillFailed(f"the {container.name}'s door is open")
+
+
+def _closed_with(ctx: SimContext, name: str, container_name: str, kind: str, verb: str):
+    """The simulation and the container, checked to be one that does `verb` and to hold the item, shut."""
+    state = appliances_of(ctx)
+    container = furniture_named(ctx, container_name)
+    if container_name not in getattr(state, kind):
+        raise SkillFailed(f"the {container_name} does not {verb}")
+    _inside_closed(ctx, state, name, container)
+    return state, container
+
+
+def wait_for(
+    ctx: SimContext, state: Appliances, name: str, container: FurnitureBody, done: Callable[[], bool], verb: str
+) -> Ticks:
+    """Tick until `done()`, failing if the door opens or the item leaves the container meanwhile."""
+    label = name.replace("_", " ")
+    for _ in range(int(WAIT_LIMIT_S / (ctx.sim.steps_per_tick * ctx.sim.time_step))):
+        if done():
+            return
+        _inside_closed(ctx, state, name, container)
+        yield from tick(ctx, f"{verb} the {label} ({state.temperature(name):.0f} °C)")
+    raise SkillFailed(f"the {label} is still at {state.temperature(name):.0f} °C after {WAIT_LIMIT_S:.0f} s")
+
+
+@skill("heat")
+def heat(ctx: SimContext, name: str, oven_name: str) -> Program:
+    state, oven = _closed_with(ctx, name, oven_name, "heaters", "heat")
+    target = state.params.heat_to
+    yield from switch_to(ctx, oven_name, True)
+    try:
+        yield from wait_for(ctx, state, name, oven, lambda: state.temperature(name) >= target, "heating")
+    except SkillFailed:
+        yield from switch_to(ctx, oven_name, False)  # not left running empty or open
+        raise
+    yield from switch_to(ctx, oven_name, False)
+    ctx.note_place(oven_name)
+    return state.is_hot(name)
+
+
+@skill("cool")
+def cool(ctx: SimContext, name: str, fridge_name: str) -> Program:
+    state, fridge = _closed_with(ctx, name, fridge_name, "coolers", "cool")
+    x, y = ctx.world.approaches[fridge_name]
+    nx, ny = fridge.normal
+    yield from go_to(ctx, x, y, math.atan2(-ny, -nx), f"going to the {fridge_name}")
+    ctx.note_place(fridge_name)
+    target = state.params.cool_to
+    yield from wait_for(ctx, state, name, fridge, lambda: state.temperature(name) <= target, "chilling")
+    return state.is_cold(name)
