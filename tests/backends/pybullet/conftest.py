@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import pytest
 
 from cogplan.backends.base import SkillStatus
@@ -12,6 +15,7 @@ pytest.importorskip("pybullet")
 from cogplan.backends.pybullet import PyBulletBackend  # noqa: E402
 
 MAX_TICKS = 3000
+sys.path.insert(0, str(Path(__file__).parent))  # the tests here share checks.py
 
 
 @pytest.fixture

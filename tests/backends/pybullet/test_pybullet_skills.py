@@ -7,45 +7,10 @@ import pybullet as p
 import pytest
 
 from cogplan.backends.base import SkillStatus
-from cogplan.backends.pybullet.robot import FINGERS
 from cogplan.world import Atom
+from checks import body_of, finger_contacts, joint, position, resting_on
 
 pytestmark = pytest.mark.pybullet
-
-
-def body_of(backend, name):
-    if name in backend.world.items:
-        return backend.world.items[name].body
-    return backend.world.furniture[name].body
-
-
-def position(backend, name):
-    return np.array(p.getBasePositionAndOrientation(body_of(backend, name), physicsClientId=backend.client)[0])
-
-
-def finger_contacts(backend, item):
-    c, robot, body = backend.client, backend.robot.body, body_of(backend, item)
-    return [len(p.getContactPoints(robot, body, linkIndexA=f, physicsClientId=c)) for f in FINGERS]
-
-
-def joint(backend, furniture):
-    return p.getJointState(body_of(backend, furniture), 0, physicsClientId=backend.client)[0]
-
-
-def resting_on(backend, item, surface):
-    """Touching the surface, bottom at its top, centre over it: checked without the backend's perception."""
-    c = backend.client
-    lo, hi = p.getAABB(body_of(backend, item), physicsClientId=c)
-    slo, shi = p.getAABB(body_of(backend, surface), physicsClientId=c)
-    touching = p.getContactPoints(body_of(backend, item), body_of(backend, surface), physicsClientId=c)
-    centre = (np.array(lo) + np.array(hi)) / 2
-    top = backend.world.furniture[surface].shape.top
-    return (
-        bool(touching)
-        and abs(lo[2] - top) < 0.01
-        and slo[0] <= centre[0] <= shi[0]
-        and slo[1] <= centre[1] <= shi[1]
-    )
 
 
 def test_initial_perception_matches_the_scene(backend, kitchen):
@@ -233,17 +198,24 @@ def test_navigate_goes_through_the_doorway(backend, succeed, kitchen):
             assert lo + 0.2 < y < hi - 0.2
 
 
-def test_recover_after_a_failed_grasp_brings_the_arm_home(backend, run_skill, succeed):
-    backend.set_object_position("red_cup", (0.42, 3.2, 1.652))  # out of reach
-    assert run_skill(backend, "pick", "red_cup", "counter").step() is SkillStatus.FAILED
+def test_recover_after_an_interrupted_grasp_brings_the_arm_home(backend):
     from cogplan.world import GroundAction
 
+    top = p.getAABB(body_of(backend, "red_cup"), physicsClientId=backend.client)[1][2]
+    skill = backend.start(GroundAction("pick", ("red_cup", "counter")))
+    for _ in range(400):  # until the hand is down round the cup
+        assert skill.step() is SkillStatus.RUNNING, skill.feedback
+        if backend.robot.hand_pose()[0][2] < top:
+            break
+    skill.cancel()
+    assert not np.allclose(backend.robot.arm_joints(), backend.robot.params.home, atol=0.05)
     recovery = backend.recover(GroundAction("pick", ("red_cup", "counter")))
     for _ in range(500):
         if recovery.step() is not SkillStatus.RUNNING:
             break
     assert recovery.step() is SkillStatus.SUCCEEDED
     assert np.allclose(backend.robot.arm_joints(), backend.robot.params.home, atol=0.05)
+    assert finger_contacts(backend, "red_cup") == [0, 0]
     assert Atom("hand-empty") in backend.perceive_state()
 
 
@@ -267,13 +239,22 @@ def test_unknown_action_fails_without_raising(backend, run_skill):
     assert "juggle" in skill.feedback
 
 
-def test_cancel_stops_a_skill(backend):
+def test_cancel_stops_the_base_where_it_is(backend):
     from cogplan.world import GroundAction
 
     skill = backend.start(GroundAction("navigate", ("kitchen", "living_room")))
-    assert skill.step() is SkillStatus.RUNNING
+    for _ in range(25):  # well under way
+        assert skill.step() is SkillStatus.RUNNING
     skill.cancel()
     assert skill.step() is SkillStatus.FAILED
+    c = backend.client
+    before = np.array(p.getBasePositionAndOrientation(backend.robot.body, physicsClientId=c)[0])
+    track = []
+    for _ in range(10):  # a second of whatever runs next
+        backend.advance(backend.sim.steps_per_tick)
+        track.append(np.array(p.getBasePositionAndOrientation(backend.robot.body, physicsClientId=c)[0]))
+    assert np.linalg.norm(track[-1] - before) < 0.03  # at most the lag of the base behind its held pose
+    assert np.linalg.norm(track[-1] - track[2]) < 2e-3  # and then it stands still
 
 
 def test_pick_follows_the_cup_to_another_surface(backend, succeed):

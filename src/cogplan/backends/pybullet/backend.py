@@ -11,7 +11,6 @@ import pybullet as p
 
 from cogplan.backends.pybullet import perception
 from cogplan.backends.pybullet.context import SimContext
-from cogplan.backends.pybullet.domain import domain_of, skill_name
 from cogplan.backends.pybullet.params import Pose2D, RecordParams, RobotParams, SimParams, SkillParams
 from cogplan.backends.pybullet.program import GeneratorSkill, Program, failed
 from cogplan.backends.pybullet.quiet import stdout_to_stderr
@@ -95,7 +94,7 @@ class PyBulletBackend:
                 world = build_world(self.client, scene, seed)
                 bot = Robot(self.client, robot, start_pose(scene, world))
             self.ctx = SimContext(
-                self.client, scene, domain_of(scene), world, bot, sim, skill,
+                self.client, scene, scene.domain, world, bot, sim, skill,
                 realtime=gui if realtime is None else realtime,  # pace the simulation to the clock, to watch it
             )
             start = next((a.args[0] for a in scene.initial_state if a.predicate == "robot-at" and a.args), None)
@@ -135,7 +134,7 @@ class PyBulletBackend:
     # --- the Backend protocol --------------------------------------------------------------
 
     def start(self, action: GroundAction) -> GeneratorSkill:
-        name = skill_name(self.ctx.domain, action.name)
+        name = self.ctx.domain.skill_for(action.name)
         return GeneratorSkill(str(action), self._program(name, action.args, str(action)), on_cancel=self.ctx.stop)
 
     def recover(self, action: GroundAction) -> GeneratorSkill:

@@ -152,7 +152,11 @@ def rim_grasp(ctx: SimContext, vessel: ItemBody) -> tuple[tuple[float, float, fl
         shift = np.array([cx, cy]) - np.mean([c[:2] for c in contents], axis=0)
         if np.linalg.norm(shift) > 0.01:
             direction = shift
-    direction = direction / (np.linalg.norm(direction) or 1.0)
+    # Pinch the middle of the flat wall piece nearest that side.
+    yaw = p.getEulerFromQuaternion(p.getBasePositionAndOrientation(vessel.body, physicsClientId=ctx.client)[1])[2]
+    piece = 2 * math.pi / vessel.hollow.segments
+    angle = yaw + round((math.atan2(direction[1], direction[0]) - yaw) / piece) * piece
+    direction = np.array([math.cos(angle), math.sin(angle)])
     ring = vessel.extents[0] / 2 - vessel.hollow.wall / 2
     point = (cx + direction[0] * ring, cy + direction[1] * ring, hi[2] - 0.015)
     return point, closing_along(direction, ctx.robot.commanded.yaw)

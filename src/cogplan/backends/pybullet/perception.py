@@ -190,7 +190,7 @@ def _rests_on(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
         if vessel_holding(world, item) is not None:
             continue  # in a bowl, on whatever the bowl is on
         for furn in world.furniture.values():
-            if furn.kind == "surface" and rests_on(world, item, furn):
+            if ctx.scene.is_a(furn.name, "surface") and rests_on(world, item, furn):
                 yield (item.name, furn.name)
         for floor in world.floors.values():
             if rests_on_floor(world, item, floor):
@@ -202,7 +202,7 @@ def _lies_in(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
     world = ctx.world
     for item in _loose_items(ctx):
         for furn in world.furniture.values():
-            if furn.kind == "container" and lies_in(world, item, furn):
+            if ctx.scene.is_a(furn.name, "container") and lies_in(world, item, furn):
                 yield (item.name, furn.name)
         vessel = vessel_holding(world, item)
         if vessel is not None:
@@ -212,14 +212,14 @@ def _lies_in(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
 @perception_test("joint-open")
 def _joint_open(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
     for furn in ctx.world.furniture.values():
-        if furn.kind == "container" and is_open(ctx.world, furn, ctx.skill):
+        if ctx.scene.is_a(furn.name, "container") and is_open(ctx.world, furn, ctx.skill):
             yield (furn.name,)
 
 
 @perception_test("no-dirt")
 def _no_dirt(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
     for furn in ctx.world.furniture.values():
-        if furn.kind == "surface" and not ctx.world.marks.get(furn.name):
+        if ctx.scene.is_a(furn.name, "surface") and not ctx.world.marks.get(furn.name):
             yield (furn.name,)
 
 

@@ -66,12 +66,15 @@ def free_spot_in(client: int, world: World, container: FurnitureBody, item: Item
 
 
 def free_spot_on_floor(
-    client: int, world: World, floor: Floor, item: ItemBody, grid: Grid, near: tuple[float, float]
+    client: int, world: World, floor: Floor, item: ItemBody, grid: Grid, near: tuple[float, float],
+    keep_clear: float = 0.5,
 ) -> tuple[float, float, float]:
     """A point of the room's floor nearest `near` where the base could also stand (so away from
-    furniture and walls), clear of other items."""
+    furniture and walls), clear of other items and `keep_clear` away from the places the base
+    drives to (the base would stand on it there)."""
     radius = max(item.extents[0], item.extents[1]) / 2
     others = _footprints(client, world, item.name)
+    others += [(x, y, keep_clear - radius) for x, y in list(world.waypoints.values()) + list(world.approaches.values())]
     best = None
     for dx in np.arange(-1.0, 1.0 + 1e-9, 0.05):
         for dy in np.arange(-1.0, 1.0 + 1e-9, 0.05):

@@ -40,7 +40,7 @@ class FurnitureBody:
     """A piece of furniture as built: its body, frame in the room, and the boxes that matter."""
 
     name: str
-    kind: str  # surface or container
+    kind: str  # its scene type: surface, container, appliance
     body: int
     shape: Shape
     center: tuple[float, float]
@@ -77,6 +77,7 @@ class Hollow:
     bottom: float  # z of the inner bottom
     rim: float  # z of the wall's top
     wall: float  # thickness of the wall
+    segments: int  # flat pieces of the wall, the first centred on the item's +x axis
 
 
 @dataclass(frozen=True)
@@ -238,7 +239,7 @@ def _start_position(client: int, world: World, support: str, relation: str, at, 
 
 BOWL_WALL = 0.008
 BOWL_BOTTOM = 0.012
-BOWL_SEGMENTS = 16
+BOWL_SEGMENTS = 12  # pybullet 3.2.7 crashes on visual shape arrays of more than 16 colours
 
 
 def _bowl_shapes(client: int, radius: float, height: float, rgba) -> tuple[int, int, Hollow]:
@@ -266,7 +267,7 @@ def _bowl_shapes(client: int, radius: float, height: float, rgba) -> tuple[int, 
         types, radii=radii, halfExtents=half, lengths=lengths, rgbaColors=[rgba] * (n + 1),
         visualFramePositions=positions, visualFrameOrientations=orientations, physicsClientId=client,
     )
-    return collision, visual, Hollow(radius - t, -height / 2 + b, height / 2, t)
+    return collision, visual, Hollow(radius - t, -height / 2 + b, height / 2, t, n)
 
 
 def _build_item(client: int, name: str, props: Mapping[str, Any], position, yaw: float) -> ItemBody:
@@ -336,9 +337,9 @@ def build_world(client: int, scene: Scene, seed: int) -> World:
     """Create every body of `scene` in `client`; `seed` jitters item start poses by a few millimetres."""
     rng = np.random.default_rng(seed)
     layout = scene.layout
-    rooms = {name: tuple(t["extent"]) for name, t in layout.get("rooms", {}).items()}
-    waypoints = {name: tuple(t["waypoint"]) for name, t in layout.get("rooms", {}).items()}
-    waypoints.update({name: tuple(t["waypoint"]) for name, t in layout.get("locations", {}).items()})
+    rooms = {obj.name: tuple(obj.properties["extent"]) for obj in scene.of_type("room")}
+    waypoints = {obj.name: tuple(obj.properties["waypoint"]) for obj in scene.objects.values()
+                 if "waypoint" in obj.properties}
     folder = Path(tempfile.mkdtemp(prefix="cogplan-scene-"))
 
     xs = [r[0] for r in rooms.values()] + [r[2] for r in rooms.values()]
@@ -355,8 +356,8 @@ def build_world(client: int, scene: Scene, seed: int) -> World:
     furniture = {}
     approaches = {}
     floors = {}
-    for name in layout.get("furniture", {}):
-        obj = scene.objects[name]
+    for obj in scene.of_type("furniture"):
+        name = obj.name
         if obj.properties.get("model") == "floor":
             floors[name] = Floor(name, obj.room, rooms[obj.room])
             approaches[name] = waypoints[obj.room]
@@ -370,8 +371,8 @@ def build_world(client: int, scene: Scene, seed: int) -> World:
         if atom.predicate in ("on", "in") and len(atom.args) == 2:
             supports[atom.args[0]] = (atom.predicate, atom.args[1])
     # Items in vessels come last, once their vessel stands.
-    names = sorted(layout.get("items", {}), key=lambda n: supports.get(n, ("", ""))[1] in layout.get("items", {}))
-    for name in names:
+    items = [obj.name for obj in scene.of_type("item")]
+    for name in sorted(items, key=lambda n: supports.get(n, ("", ""))[1] in items):
         props = scene.objects[name].properties
         if name not in supports:
             continue  # an item on no support has no place to start
@@ -384,7 +385,7 @@ def build_world(client: int, scene: Scene, seed: int) -> World:
     if "user" in waypoints:
         world.person = _build_person(client, waypoints["user"])
     for furn in furniture.values():
-        dirty = furn.kind == "surface" and scene.objects[furn.name].properties.get("dirt", False)
+        dirty = scene.is_a(furn.name, "surface") and scene.objects[furn.name].properties.get("dirt", False)
         if dirty and not any(a.predicate == "clean" and a.args == (furn.name,) for a in scene.initial_state):
             world.marks[furn.name] = _build_marks(client, furn)
     return world

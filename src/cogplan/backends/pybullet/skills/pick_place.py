@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from cogplan.backends.pybullet import perception
 from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.errors import SkillFailed
@@ -41,8 +43,9 @@ def place(ctx: SimContext, name: str, surface_name: str) -> Program:
     item = held(ctx, name)
     surface = support_named(ctx, surface_name)
     if isinstance(surface, Floor):
-        pose = ctx.robot.base_pose()
-        spot = free_spot_on_floor(ctx.client, ctx.world, surface, item, ctx.grid(), (pose.x, pose.y))
+        pose, ahead = ctx.robot.base_pose(), ctx.robot.params.reach + ctx.robot.params.mount_forward
+        near = (pose.x + math.cos(pose.yaw) * ahead, pose.y + math.sin(pose.yaw) * ahead)
+        spot = free_spot_on_floor(ctx.client, ctx.world, surface, item, ctx.grid(), near)
     else:
         spot = free_spot_on(ctx.client, ctx.world, surface, item)
     yield from approach(ctx, surface, spot[:2], spot[2], spot[2] + hold_offset(ctx, item) + 0.08)
