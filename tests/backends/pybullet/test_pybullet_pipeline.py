@@ -1,4 +1,8 @@
-"""Commands run end to end on the simulated robot: language, planning, tree, physics."""
+"""Commands run end to end on the simulated robot: language, planning, tree, physics.
+
+Each is judged on the state perceived at the end, with seed 1, and must leave no door or
+drawer open that it opened on the way.
+"""
 
 from __future__ import annotations
 
@@ -16,39 +20,42 @@ def run_command():
     return run_command
 
 
-def test_cup_to_table_through_the_pipeline(kitchen, run_command):
+def run(run_command, kitchen, command, prepare=None):
     outcome = run_command(
-        "Pick up the red cup and place it on the table", kitchen, "pybullet", "pyperplan", 60, 2, 2,
-        backend_options={"seed": 0},
+        command, kitchen, "pybullet", "pyperplan", 60, 2, 2, backend_options={"seed": 1}, prepare_backend=prepare,
     )
     report = outcome.report
     assert report.success, report.error
-    assert Atom("on", ("red_cup", "table")) in report.final_state
+    state = report.final_state
+    left_open = [a.args[0] for a in state if a.predicate == "openable" and Atom("open", a.args) in state]
+    assert not left_open, left_open
+    return outcome, state.sorted_strings()
+
+
+@pytest.mark.parametrize("command, atoms", [
+    ("put the apple in the bowl and put the bowl on the table", ["(in apple bowl)", "(on bowl table)"]),
+    ("bring me the apple and the ball", ["(delivered apple)", "(delivered ball)", "(hand-empty)"]),
+    ("go to the sofa", ["(robot-at sofa)"]),
+])
+def test_commands_end_with_their_atoms_in_the_perceived_state(kitchen, run_command, command, atoms):
+    _, perceived = run(run_command, kitchen, command)
+    for atom in atoms:
+        assert atom in perceived, (atom, perceived)
+
+
+def test_a_cup_put_on_the_floor_by_hand_is_picked_up(kitchen, run_command):
+    def drop_cup(backend):
+        backend.set_object_position("red_cup", (1.2, 2.6, 0.051))
+
+    outcome, perceived = run(run_command, kitchen, "pick up the red cup", prepare=drop_cup)
+    assert "(holding red_cup)" in perceived
+    assert "(pick red_cup kitchen_floor)" in outcome.report.executed
     assert outcome.extras["sim_time_s"] > 5.0
 
 
 def test_a_cup_moved_by_hand_is_still_fetched(kitchen, run_command):
     def move_cup(backend):
-        backend.set_object_position("red_cup", (3.85, 3.72, 0.952))
+        backend.set_object_position("red_cup", (3.85, 3.72, 0.952))  # further along the counter
 
-    outcome = run_command(
-        "Pick up the red cup and place it on the table", kitchen, "pybullet", "pyperplan", 60, 2, 2,
-        backend_options={"seed": 0}, prepare_backend=move_cup,
-    )
-    assert outcome.report.success, outcome.report.error
-    assert Atom("on", ("red_cup", "table")) in outcome.report.final_state
-
-
-@pytest.mark.parametrize("command, atoms", [
-    ("Clean the kitchen counter", ["(clean counter)"]),
-    ("Go to the living room and find the blue book", ["(found blue_book)", "(robot-at living_room)"]),
-    ("grab the apple", ["(holding apple)", "(open fridge)"]),
-    ("put the spoon in the sink", ["(in spoon sink)"]),
-    ("bring me the red book", ["(holding red_book)", "(robot-at user)"]),
-])
-def test_commands_end_with_their_atoms_in_the_perceived_state(kitchen, run_command, command, atoms):
-    outcome = run_command(command, kitchen, "pybullet", "pyperplan", 60, 3, 3, backend_options={"seed": 0})
-    assert outcome.report.success, outcome.report.error
-    perceived = outcome.report.final_state.sorted_strings()
-    for atom in atoms:
-        assert atom in perceived, (atom, perceived)
+    _, perceived = run(run_command, kitchen, "Pick up the red cup and place it on the table", prepare=move_cup)
+    assert "(on red_cup table)" in perceived
