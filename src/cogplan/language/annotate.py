@@ -1,7 +1,8 @@
 """Running spaCy once over a command and marking, with its rule matchers, what the parser needs.
 
 The pipeline gives each token its lemma, tag and dependency; a `Matcher` marks the domain's verb
-phrases (senses.py) and politeness fillers, a `PhraseMatcher` marks the scene's names, a `DependencyMatcher` spots verbs
+phrases (senses.py) and politeness fillers (two-word verbs whose particle may follow the object, "turn the lamp on",
+are listed by their first word), a `PhraseMatcher` marks the scene's names, a `DependencyMatcher` spots verbs
 with objects that cogplan does not know (to name them in an error). Everything after this module
 works on plain `Word`s, not on spaCy objects.
 """
@@ -13,7 +14,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Mapping
 
-from cogplan.language.lexicon import FILLER_PHRASES
+from cogplan.language.lexicon import FILLER_PHRASES, SEPARABLE_PARTICLES
 from cogplan.language.model import language_model
 from cogplan.language.senses import VerbSense, capabilities, verb_senses
 from cogplan.language.vocabulary import SceneVocabulary, build_vocabulary, scene_key
@@ -46,6 +47,8 @@ class AnnotatedCommand:
     words: tuple[Word, ...]
     fillers: frozenset[int]
     verb_senses: Mapping[int, tuple[tuple[int, VerbSense], ...]]  # start -> ((end, sense), ...) longest first
+    # word -> ((particle, sense), ...): verbs whose particle may come after the object, "turn the lamp on"
+    split_senses: Mapping[int, tuple[tuple[str, VerbSense], ...]]
     name_spans: Mapping[tuple[int, int], tuple[str, ...]]  # (start, end) -> object names
     unknown_actions: tuple[str, ...]  # lemmas of verbs with an object that no verb sense covers
     vocabulary: SceneVocabulary
@@ -87,6 +90,10 @@ def annotate_command(text: str, scene: Scene) -> AnnotatedCommand:
         verb_senses={
             start: tuple(sorted(set(found), key=lambda f: -(f[0] - start))) for start, found in found_senses.items()
         },
+        split_senses={
+            w.i: matchers.separable.get(w.lower) or matchers.separable[w.lemma]
+            for w in words if w.lower in matchers.separable or w.lemma in matchers.separable
+        },
         name_spans=name_spans,
         unknown_actions=tuple(unknown),
         vocabulary=matchers.vocabulary,
@@ -102,6 +109,7 @@ class _Matchers:
     actions: Any  # DependencyMatcher: verb with a direct object
     senses: Mapping[str, VerbSense]
     known_verbs: frozenset[str]
+    separable: Mapping[str, tuple[tuple[str, VerbSense], ...]]  # "turn" -> (("on", turn on), ("off", turn off))
     vocabulary: SceneVocabulary
     capabilities: str
 
@@ -153,4 +161,9 @@ def _build_matchers(keyed: _KeyedScene) -> _Matchers:
         ]],
     )
     known = frozenset(sense.words[0] for sense in all_senses)
-    return _Matchers(verbs, fillers, names, actions, senses, known, vocabulary, capabilities(scene.domain))
+    separable: dict[str, list[tuple[str, VerbSense]]] = {}
+    for sense in all_senses:
+        if len(sense.words) == 2 and sense.words[1] in SEPARABLE_PARTICLES:
+            separable.setdefault(sense.words[0], []).append((sense.words[1], sense))
+    split = {verb: tuple(options) for verb, options in separable.items()}
+    return _Matchers(verbs, fillers, names, actions, senses, known, split, vocabulary, capabilities(scene.domain))

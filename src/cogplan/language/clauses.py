@@ -49,6 +49,9 @@ class _Segment:
     sense: VerbSense | None = None
     verb_words: list[Word] = field(default_factory=list)
     args: list[Word] = field(default_factory=list)
+    # Two-word verbs whose first word this is, settled by a particle ending the segment: "turn it on".
+    split: tuple[tuple[str, VerbSense], ...] = ()
+    provisional: bool = False  # no verb sense but a split one: "turn" alone
 
     @property
     def empty(self) -> bool:
@@ -117,9 +120,11 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
         if current.empty or _is_bare_go(current):
             # A verb, or the verb after a bare "go": "go get the ball" gets it where it is.
             found = _verb_at(units, k, command)
-            if found:
-                sense, length = found
+            split = command.split_senses.get(units[k].i, ()) if found is None or found[1] == 1 else ()
+            if found or split:
+                sense, length = found or (split[0][1], 1)
                 current.sense, current.verb_words = sense, units[k : k + length]
+                current.split, current.provisional = split, found is None
                 k += length
                 continue
         elif current.sense is not None and current.args:
@@ -137,7 +142,22 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
         k += 1
     if current is not None and not current.empty:
         segments.append(current)
+    for segment in segments:
+        _settle_split_verb(segment)
     return segments
+
+
+def _settle_split_verb(segment: _Segment) -> None:
+    """ "turn the lamp on": a particle ending the segment completes its first verb word."""
+    if not segment.split:
+        return
+    last = segment.args[-1] if segment.args else None
+    for particle, sense in segment.split:
+        if last is not None and last.lower == particle and len(segment.args) > 1:
+            segment.sense, segment.verb_words, segment.args = sense, [*segment.verb_words, last], segment.args[:-1]
+            return
+    if segment.provisional:  # no particle: "turn" alone is no verb cogplan knows
+        segment.sense, segment.args, segment.verb_words = None, [*segment.verb_words, *segment.args], []
 
 
 def _is_ordinal_adjective(units: list[Word], k: int) -> bool:

@@ -41,6 +41,7 @@ from cogplan.language.lexicon import (
     DATIVE_KINDS,
     FETCHING_VERBS,
     INSTRUMENT_PREPOSITIONS,
+    PARTICLES,
     PUTTING_CARRY_VERBS,
     RECIPIENT_WORDS,
     TARGET_PREPOSITIONS,
@@ -247,7 +248,7 @@ def _read_destination_only(words: list[Word], sense: VerbSense, context: ClauseC
     found = preposition_at(words, 0, TARGET_PREPOSITIONS) if words else None
     if found is not None:
         words = words[found[1] :]
-    if not words:
+    if all(w.lower in PARTICLES for w in words):  # "come back", "come over"
         if sense.kind == "come":
             operator = operator_grounding("", f"'{sense.words[0]}'", context.grounding.scene)
             return _Arguments(None, operator, None, False)
@@ -422,10 +423,8 @@ def _resolve(
     names = grounding.names
     why = grounding.reason
     if intent is not None and len(names) > 1 and not grounding.plural:
-        undone = tuple(n for n in names if not _goal_holds(intent, n, context))
-        if undone and len(undone) < len(names):
-            why += f"; {', '.join(n for n in names if n not in undone)} already {_participle(intent, scene)}"
-            names = undone
+        names, note = _meaningful_candidates(intent, names, context)
+        why += note
     if grounding.indefinite and len(names) > 1:
         groups: tuple[tuple[str, ...], ...] = (names,)
     elif len(names) > 1 and not grounding.plural and not grounding.fits_role:
@@ -450,14 +449,30 @@ def _resolve(
     return groups
 
 
-def _goal_holds(intent: str, name: str, context: ClauseContext) -> bool:
-    """Whether the goal of `intent` on `name` already holds: "wash the cup" is not about a clean one."""
-    scene = context.grounding.scene
-    try:
-        goals = intent_to_atoms(Intent(intent, name), scene)
-    except CogplanError:
-        return False
-    return bool(goals) and context.grounding.state.holds_all(goals)
+def _meaningful_candidates(intent: str, names: tuple[str, ...], context: ClauseContext) -> tuple[tuple[str, ...], str]:
+    """Of several candidates, those the intent's goal makes sense for and does not hold for yet.
+
+    "prune the rose" is the prunable one, "rinse the cup" the one not clean; when the goal makes
+    sense for none, the first is kept so that the goal layer says why (InvalidGoal).
+    """
+    scene, state = context.grounding.scene, context.grounding.state
+    goals = {}
+    for name in names:
+        try:
+            goals[name] = intent_to_atoms(Intent(intent, name), scene)
+        except CogplanError:
+            pass
+    if not goals:
+        return names[:1], ""
+    note = ""
+    possible = tuple(n for n in names if n in goals)
+    if len(possible) < len(names):
+        note += f"; only {', '.join(possible)} can be {_participle(intent, scene)}"
+    undone = tuple(n for n in possible if not state.holds_all(goals[n]))
+    if undone and len(undone) < len(possible):
+        note += f"; {', '.join(n for n in possible if n not in undone)} already {_participle(intent, scene)}"
+        return undone, note
+    return possible, note
 
 
 def _participle(intent: str, scene) -> str:

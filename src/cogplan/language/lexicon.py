@@ -94,6 +94,8 @@ TRAILING_COPULAS = frozenset({"is", "are", "was", "were"})
 # Particles that may trail the object of a phrasal verb: "pick it up", "wipe it down".
 PARTICLES = frozenset({"up", "down", "away", "off", "out", "back", "over", "around", "again",
                        "too", "as", "well", "now", "please"})
+# Particles of two-word verbs that may come after the object: "turn the lamp on", "switch it off".
+SEPARABLE_PARTICLES = frozenset({"on", "off", "up", "down", "out", "over", "away", "back"})
 INSTRUMENT_PREPOSITIONS = frozenset({"with", "using"})
 
 # Words that may open a noun or prepositional phrase, so a verb-less segment is not a new action.
