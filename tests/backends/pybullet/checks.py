@@ -41,3 +41,14 @@ def resting_on(backend, item, surface):
         and slo[0] <= centre[0] <= shi[0]
         and slo[1] <= centre[1] <= shi[1]
     )
+
+
+def in_sight(backend, item) -> bool:
+    """Whether a straight line from the mast camera reaches the item before anything else."""
+    c = backend.client
+    lo, hi = (np.array(v) for v in p.getAABB(body_of(backend, item), physicsClientId=c))
+    mid = (lo + hi) / 2
+    points = [mid] + [np.array([x, y, hi[2] - 0.005]) for x in (lo[0] + 0.005, hi[0] - 0.005) for y in (lo[1] + 0.005, hi[1] - 0.005)]
+    camera = backend.robot.camera_position()
+    hits = p.rayTestBatch([camera] * len(points), [list(pt) for pt in points], physicsClientId=c)
+    return any(hit[0] == body_of(backend, item) for hit in hits)

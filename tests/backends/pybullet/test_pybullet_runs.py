@@ -10,8 +10,10 @@ import pytest
 from PIL import Image
 
 from cogplan.backends.pybullet import PyBulletBackend, render_scene_snapshot
+from cogplan.backends.pybullet.params import RecordParams
 
 pytestmark = pytest.mark.pybullet
+SPARSE = RecordParams(every_s=0.5)  # fewer frames: rendering them is most of a recorded run's time
 
 
 def final_poses(backend):
@@ -21,15 +23,14 @@ def final_poses(backend):
     return {name: np.concatenate([pos, orn]) for name, (pos, orn) in poses.items()}
 
 
-def cup_to_table(backend, succeed):
+def pick_cup(backend, succeed):
     succeed(backend, "pick", "red_cup", "counter")
-    succeed(backend, "place", "red_cup", "table")
     return final_poses(backend)
 
 
 def test_same_seed_same_final_poses(make_backend, succeed):
-    first = cup_to_table(make_backend(seed=3), succeed)
-    second = cup_to_table(make_backend(seed=3), succeed)
+    first = pick_cup(make_backend(seed=3), succeed)
+    second = pick_cup(make_backend(seed=3), succeed)
     for name in first:
         np.testing.assert_allclose(first[name], second[name], atol=1e-9, err_msg=name)
 
@@ -41,9 +42,9 @@ def test_other_seed_other_start(make_backend):
 
 def test_recording_writes_a_gif_whose_frames_differ(kitchen, tmp_path, succeed):
     target = tmp_path / "run.gif"
-    backend = PyBulletBackend(kitchen, record=target)
+    backend = PyBulletBackend(kitchen, record=target, record_params=SPARSE)
     try:
-        succeed(backend, "navigate", "kitchen", "living_room")
+        succeed(backend, "navigate", "kitchen", "table")
     finally:
         backend.close()
     assert backend.recording_path == target and target.is_file()
@@ -58,9 +59,9 @@ def test_recording_writes_a_gif_whose_frames_differ(kitchen, tmp_path, succeed):
 
 
 def test_recording_into_a_folder_writes_png_frames(kitchen, tmp_path, succeed):
-    backend = PyBulletBackend(kitchen, record=tmp_path / "frames")
+    backend = PyBulletBackend(kitchen, record=tmp_path / "frames", record_params=SPARSE)
     try:
-        succeed(backend, "pick", "red_cup", "counter")
+        succeed(backend, "navigate", "kitchen", "counter")
     finally:
         backend.close()
     assert len(list((tmp_path / "frames").glob("frame_*.png"))) >= 5

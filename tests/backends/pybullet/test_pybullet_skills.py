@@ -8,7 +8,7 @@ import pytest
 
 from cogplan.backends.base import SkillStatus
 from cogplan.world import Atom
-from checks import body_of, finger_contacts, joint, position, resting_on
+from checks import body_of, finger_contacts, in_sight, joint, position, resting_on
 
 pytestmark = pytest.mark.pybullet
 
@@ -150,7 +150,7 @@ def test_sponge_wipes_the_counter_clean(backend, succeed):
 def test_find_sees_the_blue_book(backend, succeed):
     succeed(backend, "navigate", "kitchen", "living_room")
     succeed(backend, "find", "blue_book", "bookshelf")
-    assert backend.ctx.extras["last_view_pixels"] >= backend.skill.found_min_pixels
+    assert in_sight(backend, "blue_book")
     assert Atom("found", ("blue_book",)) in backend.perceive_state()
     succeed(backend, "navigate", "living_room", "kitchen")
     assert Atom("found", ("blue_book",)) in backend.perceive_state()  # found stays found
@@ -161,7 +161,7 @@ def test_find_fails_when_the_book_was_moved_away(backend, succeed, run_skill):
     succeed(backend, "navigate", "kitchen", "living_room")
     skill = run_skill(backend, "find", "blue_book", "bookshelf")
     assert skill.step() is SkillStatus.FAILED
-    assert backend.ctx.extras["last_view_pixels"] == 0
+    assert not in_sight(backend, "blue_book")
     assert Atom("found", ("blue_book",)) not in backend.perceive_state()
 
 
@@ -271,5 +271,5 @@ def test_find_inside_sees_the_spoon_only_once_the_drawer_is_open(backend, succee
     assert Atom("found", ("spoon",)) not in backend.perceive_state()
     succeed(backend, "open", "drawer")
     succeed(backend, "find-inside", "spoon", "drawer")
-    assert backend.ctx.extras["last_view_pixels"] >= backend.skill.found_min_pixels
+    assert in_sight(backend, "spoon")
     assert Atom("found", ("spoon",)) in backend.perceive_state()

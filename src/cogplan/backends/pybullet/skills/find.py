@@ -75,7 +75,6 @@ def find(ctx: SimContext, name: str, support_name: str) -> Program:
     else:
         pixels = _pixels(ctx, item, [_target(ctx, support)])
     yield from tuck(ctx, label)
-    ctx.extras["last_view_pixels"] = pixels
     if pixels < ctx.skill.found_min_pixels:
         raise SkillFailed(f"the camera does not see the {name} at the {support_name} ({pixels} pixels)")
     ctx.found.add(name)
