@@ -66,8 +66,11 @@ class Robot:
         self._lower = [i[8] for i in info]
         self._upper = [i[9] for i in info]
         self._ranges = [u - l for l, u in zip(self._lower, self._upper)]
-        half = [s / 2 for s in params.base_size] + [params.mount_height / 2]
-        mast = params.camera_height - params.mount_height
+        # The base is a box as high as the lift's lowest mount; a column rising out of it carries
+        # the Panda, its top at the mount height (its foot sinks below the floor as it comes down).
+        deck = params.lift_range[0]
+        half = [s / 2 for s in params.base_size] + [deck / 2]
+        mast = params.camera_height - deck
         ahead, left = params.camera_offset
         visual = p.createVisualShapeArray(
             shapeTypes=[p.GEOM_BOX, p.GEOM_BOX, p.GEOM_BOX],
@@ -79,6 +82,11 @@ class Robot:
         )
         # Visual only: the base's footprint is kept off obstacles by the path planner, not by contacts.
         self.base_visual = p.createMultiBody(0, -1, visual, [pose.x, pose.y, half[2]], physicsClientId=client)
+        column = p.createVisualShape(
+            p.GEOM_BOX, halfExtents=[0.09, 0.09, params.lift_range[1] / 2], rgbaColor=(0.55, 0.57, 0.6, 1),
+            physicsClientId=client,
+        )
+        self.column_visual = p.createMultiBody(0, -1, column, [pose.x, pose.y, 0.0], physicsClientId=client)
         self._place_base_visual(pose)
 
     # --- base ---------------------------------------------------------------------------------
@@ -89,12 +97,13 @@ class Robot:
         return [pose.x + c * f, pose.y + s * f, self.mount], p.getQuaternionFromEuler([0, 0, pose.yaw])
 
     def _place_base_visual(self, pose: Pose2D) -> None:
-        p.resetBasePositionAndOrientation(
-            self.base_visual,
-            [pose.x, pose.y, self.params.mount_height / 2],
-            p.getQuaternionFromEuler([0, 0, pose.yaw]),
-            physicsClientId=self.client,
-        )
+        c = self.client
+        orientation = p.getQuaternionFromEuler([0, 0, pose.yaw])
+        deck = self.params.lift_range[0]
+        p.resetBasePositionAndOrientation(self.base_visual, [pose.x, pose.y, deck / 2], orientation, physicsClientId=c)
+        f = self.params.mount_forward
+        foot = [pose.x + math.cos(pose.yaw) * f, pose.y + math.sin(pose.yaw) * f, self.mount - self.params.lift_range[1] / 2]
+        p.resetBasePositionAndOrientation(self.column_visual, foot, orientation, physicsClientId=c)
 
     def base_pose(self) -> Pose2D:
         """The base as the physics has it (the Panda's base minus the mount offset)."""
