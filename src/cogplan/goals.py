@@ -190,17 +190,22 @@ def _noun(name: str, scene: Scene) -> str:
     return name.replace("_", " ")
 
 
-def tidy_goals(scene: Scene, initial: WorldState, final: WorldState, goals: Sequence[Goal]) -> tuple[Atom, ...]:
-    """What leaving things as found asks for after `goals` were reached (the domain's [tidy]).
+def tidy_goals(
+    scene: Scene, initial: WorldState, now: WorldState, goals: Sequence[Goal], named: Iterable[str] | None = None
+) -> tuple[Atom, ...]:
+    """What leaving things as found asks for, from state `now`, along with `goals` (the domain's [tidy]).
 
-    Containers and appliances the run opened or switched on are closed and switched off, and
-    tools it took go back where they were, unless a goal names them; nothing when the goals
-    keep the slot the tidying needs (the hand) busy.
+    Containers and appliances opened or switched on since `initial` are closed and switched
+    off, and tools taken go back where they were, unless `named` (by default the objects the
+    goals name) holds them; nothing while the goals keep the slot the tidying needs (the hand)
+    busy. Asked before each later stage as well as at the end, so that a tool is put back
+    rather than disposed of on the way.
     """
     rules = scene.domain.tidy
     if rules.needs_free and any((rules.needs_free,) in goal_slots(goal, scene) for goal in goals):
         return ()
-    named = goal_objects(goals)
+    named = set(goal_objects(goals) if named is None else named)
+    final = now
     wanted: list[Atom] = []
     for predicate in rules.undo:
         for atom in final.matching(predicate):

@@ -8,7 +8,7 @@ from typing import Any, Callable, Sequence
 
 from cogplan.errors import CogplanError
 from cogplan.goals import GoalStages, intents_to_goals, tidy_goals
-from cogplan.world import Atom, Scene, WorldState
+from cogplan.world import Atom, Scene, WorldState, goal_objects
 
 Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
 
@@ -69,28 +69,31 @@ def plan_command(
     """Plan every stage of a command from the scene's initial state."""
     from cogplan.planning import plan_for_goals
 
+    from cogplan.errors import PlanningTimeout, Unsolvable
+
     understanding = understand(command, scene, choose=choose)
+    named = goal_objects(a for stage in understanding.goals.stages for a in stage)
     state = scene.initial_state
     plans = []
-    for goals in understanding.goals.cumulative():
-        plan = plan_for_goals(scene, state, goals, planner=planner, timeout=timeout)
+    tidied: list[Atom] = []
+    stages = understanding.goals.cumulative()
+    # Each later stage also undoes what the ones before left, and a last stage what the last left.
+    for index, goals in enumerate([*stages, stages[-1]] if stages else []):
+        tidy = () if index == 0 else tuple(
+            a for a in tidy_goals(scene, scene.initial_state, state, goals, named) if a not in goals)
+        if index == len(stages) and not tidy:
+            break
+        try:
+            plan = plan_for_goals(scene, state, goals + tidy, planner=planner, timeout=timeout)
+        except (Unsolvable, PlanningTimeout):
+            if index == len(stages):
+                break
+            plan, tidy = plan_for_goals(scene, state, goals, planner=planner, timeout=timeout), ()
         for action in plan.actions:
             state = action.apply(state)
         plans.append(plan)
-    final = understanding.goals.final
-    tidy = tuple(a for a in tidy_goals(scene, scene.initial_state, state, final) if a not in final)
-    if tidy:
-        from cogplan.errors import PlanningTimeout, Unsolvable
-
-        try:
-            plan = plan_for_goals(scene, state, final + tidy, planner=planner, timeout=timeout)
-        except (Unsolvable, PlanningTimeout):
-            tidy = ()
-        else:
-            for action in plan.actions:
-                state = action.apply(state)
-            plans.append(plan)
-    return CommandPlan(understanding, tuple(plans), state, scene, tidy)
+        tidied.extend(a for a in tidy if a not in tidied)
+    return CommandPlan(understanding, tuple(plans), state, scene, tuple(tidied))
 
 
 def run_command(
@@ -121,8 +124,10 @@ def run_command(
         def plan(state: WorldState, goals: Sequence[Atom]):
             return plan_for_goals(scene, state, goals, planner=planner, timeout=timeout)
 
-        def tidy(state: WorldState):
-            return tidy_goals(scene, scene.initial_state, state, understanding.goals.final)
+        named = goal_objects(a for stage in understanding.goals.stages for a in stage)
+
+        def tidy(state: WorldState, goals: Sequence[Atom]):
+            return tidy_goals(scene, scene.initial_state, state, goals, named)
 
         report: ExecutionReport = execute_stages(
             understanding.goals.cumulative(), backend, plan, retries=retries, max_replans=max_replans,

@@ -67,7 +67,7 @@ def _tidy_run(kitchen, goals, **backend_options):
     backend = SymbolicBackend(kitchen, ticks_per_action=0, **backend_options)
     report = execute_stages(
         [tuple(parse_atom(g) for g in goals)], backend, lambda state, gs: plan_for_goals(kitchen, state, gs),
-        tidy=lambda state: tidy_goals(kitchen, kitchen.initial_state, state, [parse_atom(g) for g in goals]),
+        tidy=lambda state, gs: tidy_goals(kitchen, kitchen.initial_state, state, gs),
     )
     return report
 

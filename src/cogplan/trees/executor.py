@@ -24,8 +24,8 @@ class _Plan(Protocol):
 
 
 Planner = Callable[[WorldState, Sequence[Atom]], _Plan]
-# What to undo once the stages are done (see goals.tidy_goals): the observed state -> goal atoms.
-Tidier = Callable[[WorldState], Sequence[Atom]]
+# What to undo to leave things as found (see goals.tidy_goals): (observed state, stage goals) -> atoms.
+Tidier = Callable[[WorldState, Sequence[Atom]], Sequence[Atom]]
 
 
 @dataclass(frozen=True)
@@ -67,8 +67,9 @@ def execute_stages(
     """Reach each stage's goals in turn; planning errors end the run, failures trigger replanning.
 
     `stages` are the goals that must hold after each stage (see GoalStages.cumulative). With
-    `tidy`, a last stage keeps the final goals and undoes what `tidy` names (a container left
-    open); when that cannot be planned the command still counts as done, with a note.
+    `tidy`, each later stage also undoes what the stages before it left (a container open, a
+    tool out), and a last stage what the last one left; a stage that cannot be planned with
+    them runs without them, and the command still counts as done, with a note.
     """
     report = ExecutionReport()
     emit = on_event or (lambda event: None)
@@ -78,9 +79,12 @@ def execute_stages(
                report=report, blackboard=blackboard, emit=emit, recoverable=recoverable)
     try:
         for index, goals in enumerate(stages):
-            _run_stage(index, tuple(goals), **run)
+            if tidy is None or index == 0:
+                _run_stage(index, tuple(goals), **run)
+            else:
+                _tidy_stage(index, tuple(goals), tidy, run)
         if tidy is not None and stages:
-            _tidy_up(len(stages), tuple(stages[-1]), tidy, run)
+            _tidy_stage(len(stages), tuple(stages[-1]), tidy, run, name="tidy up")
         report.success = True
     except CogplanError as error:
         report.error = error
@@ -89,16 +93,21 @@ def execute_stages(
     return report
 
 
-def _tidy_up(index: int, final: tuple, tidy: Tidier, run: dict) -> None:
-    extra = tuple(atom for atom in tidy(run["backend"].perceive_state()) if atom not in final)
+def _tidy_stage(index: int, goals: tuple, tidy: Tidier, run: dict, name: str | None = None) -> None:
+    """Run a stage with what tidying adds to it; without the additions when they cannot be planned."""
+    extra = tuple(atom for atom in tidy(run["backend"].perceive_state(), goals) if atom not in goals)
     if not extra:
+        if name is None:
+            _run_stage(index, goals, **run)
         return
     try:
-        _run_stage(index, final + extra, name="tidy up", **run)
+        _run_stage(index, goals + extra, name=name, **run)
     except (Unsolvable, PlanningTimeout) as error:
         run["report"].notes.append(f"left as it is: {' '.join(map(str, extra))} ({error.message})")
+        if name is None:
+            _run_stage(index, goals, **run)
         return
-    run["report"].tidied.extend(str(atom) for atom in extra)
+    run["report"].tidied.extend(str(atom) for atom in extra if str(atom) not in run["report"].tidied)
 
 
 def _run_stage(
