@@ -95,6 +95,7 @@ class ClauseContext:
     mentions: list[Mention]
     last_target: Grounding | None = None
     last_object: Grounding | None = None
+    last_recipient: bool = False  # the last clause named a recipient: "get me ..."
     text_mentions: tuple[tuple[int, Mention], ...] = ()
     elided_noun: str | None = None  # for the group being read: the noun it may leave out
     # Objects the clause's earlier groups name, for "other" in a later one: "... and the other cup".
@@ -347,7 +348,9 @@ def _share_arguments(arguments: list[_Arguments], sense: VerbSense, clause: Clau
         relation = args.relation if args.target is not None else next(
             (a.relation for a in shared if a.target is target and target is not None), None
         )
-        shared[k] = _Arguments(obj, target, relation, args.recipient)
+        # "get me the ball and the pen", "grab me the ball, then the pen"
+        recipient = args.recipient or (shared[k - 1].recipient if k > 0 else clause.inherited_verb and context.last_recipient)
+        shared[k] = _Arguments(obj, target, relation, recipient)
     return shared
 
 
@@ -365,6 +368,7 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
     target = targets[0][0] if targets else None
     if args.target is not None and target is not None:
         context.last_target = args.target
+    context.last_recipient = args.recipient
     go, take, put, give = (role_intent_name(scene, role) for role in ("go", "take", "put", "give"))
     if kind in PLACE_KINDS:
         return [Intent(go, None, target)]
