@@ -93,15 +93,15 @@ class PyBulletBackend:
             with stdout_to_stderr():
                 world = build_world(self.client, scene, seed)
                 bot = Robot(self.client, robot, start_pose(scene, world))
-            self.ctx = SimContext(
-                self.client, scene, scene.domain, world, bot, sim, skill,
-                realtime=gui if realtime is None else realtime,  # pace the simulation to the clock, to watch it
-            )
-            start = next((a.args[0] for a in scene.initial_state if a.predicate == "robot-at" and a.args), None)
-            if start is not None:
-                self.ctx.note_place(start)
-            for hook in SETUP_HOOKS:
-                hook(self.ctx)
+                self.ctx = SimContext(
+                    self.client, scene, scene.domain, world, bot, sim, skill,
+                    realtime=gui if realtime is None else realtime,  # pace the simulation to the clock, to watch it
+                )
+                start = next((a.args[0] for a in scene.initial_state if a.predicate == "robot-at" and a.args), None)
+                if start is not None:
+                    self.ctx.note_place(start)
+                for hook in SETUP_HOOKS:
+                    hook(self.ctx)
         except Exception:
             p.disconnect(physicsClientId=self.client)
             raise

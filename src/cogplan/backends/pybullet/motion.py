@@ -16,7 +16,7 @@ from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.errors import SkillFailed
 from cogplan.backends.pybullet.navigation import nearest_free, plan_path
 from cogplan.backends.pybullet.params import Pose2D
-from cogplan.backends.pybullet.robot import FINGERS, HAND_LINK, wrap_angle
+from cogplan.backends.pybullet.robot import FINGERS, wrap_angle
 
 Ticks = Generator[str, None, None]
 

@@ -47,10 +47,13 @@ def item_held(world: World, robot: Robot, item: ItemBody) -> bool:
 
 
 def held_item(world: World, robot: Robot) -> ItemBody | None:
-    for item in world.items.values():
-        if item_held(world, robot, item):
-            return item
-    return None
+    """The item between both fingers; of two (an apple gripped in a bowl), the one nearer the grip."""
+    held = [item for item in world.items.values() if item_held(world, robot, item)]
+    if len(held) > 1:
+        hand = np.asarray(robot.hand_pose()[0])
+        held.sort(key=lambda i: float(np.linalg.norm(
+            np.asarray(p.getBasePositionAndOrientation(i.body, physicsClientId=world.client)[0]) - hand)))
+    return held[0] if held else None
 
 
 def rests_on(world: World, item: ItemBody, surface: FurnitureBody, tolerance: float = 0.02) -> bool:
