@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+
 import pybullet as p
 
 from cogplan.backends.pybullet import perception
@@ -43,7 +44,7 @@ class ApplianceParams:
     oven_c: float = 100.0  # what the running microwave heats an item towards
     fridge_c: float = 3.0
     heat_rate: float = 0.3  # 1/s: 20 -> 65 C in about 2.8 s in the running microwave
-    cool_rate: float = 0.6  # 1/s: 20 -> 6 C in about 3.3 s in the closed fridge
+    cool_rate: float = 0.6  # 1/s: 20 -> 6 C in about 2.9 s in the closed fridge
     drift_rate: float = 0.003  # 1/s: a hot item stays hot for a few minutes in the room
     hot_at: float = 40.0  # (hot X) above this
     cold_at: float = 10.0  # (cold X) below this

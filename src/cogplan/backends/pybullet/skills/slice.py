@@ -70,6 +70,14 @@ def _blade_through(ctx: SimContext, knife: ItemBody, item: ItemBody, centre) -> 
     return inside and p.getAABB(knife.body, physicsClientId=c)[0][2] < centre[2]
 
 
+def _passing_through(ctx: SimContext, knife: ItemBody, item: ItemBody, passing: bool) -> None:
+    """Let the knife and the hand pass through the item while it is cut, or stop them again."""
+    c = ctx.client
+    p.setCollisionFilterPair(knife.body, item.body, -1, -1, int(not passing), physicsClientId=c)
+    for link in range(-1, p.getNumJoints(ctx.robot.body, physicsClientId=c)):
+        p.setCollisionFilterPair(ctx.robot.body, item.body, link, -1, int(not passing), physicsClientId=c)
+
+
 def _slice_bodies(ctx: SimContext, item: ItemBody, surface: FurnitureBody, centre, across) -> list[ItemBody]:
     """Round slices of the item's volume and mass, lying flat on the surface on both sides of the cut."""
     c = ctx.client
@@ -119,16 +127,13 @@ def slice_item(ctx: SimContext, name: str, surface_name: str, knife_name: str) -
     above = _hand_for(blade, orn, (centre[0], centre[1], top + 0.04))
     bottom = _hand_for(blade, orn, (centre[0], centre[1], surface.shape.top + 0.004))
     yield from move_hand(ctx, above, orn, f"holding the {knife_name} over the {label}")
-    c = ctx.client
-    links = range(-1, p.getNumJoints(ctx.robot.body, physicsClientId=c))
-    p.setCollisionFilterPair(knife.body, item.body, -1, -1, 0, physicsClientId=c)
-    for link in links:
-        p.setCollisionFilterPair(ctx.robot.body, item.body, link, -1, 0, physicsClientId=c)
-    yield from move_hand(ctx, bottom, orn, f"cutting the {label}", speed=0.08, tolerance=0.01)
-    if not _blade_through(ctx, knife, item, centre_of(ctx, item.body)):
-        p.setCollisionFilterPair(knife.body, item.body, -1, -1, 1, physicsClientId=c)
-        for link in links:
-            p.setCollisionFilterPair(ctx.robot.body, item.body, link, -1, 1, physicsClientId=c)
+    _passing_through(ctx, knife, item, True)
+    try:
+        yield from move_hand(ctx, bottom, orn, f"cutting the {label}", speed=0.08, tolerance=0.01)
+        through = _blade_through(ctx, knife, item, centre_of(ctx, item.body))
+    finally:
+        _passing_through(ctx, knife, item, False)
+    if not through:
         raise SkillFailed(f"the {knife_name} did not go through the {label}")
     state.replace_by_pieces(name, _slice_bodies(ctx, item, surface, centre_of(ctx, item.body), _cut_across(ctx, knife)))
     yield from move_hand(ctx, above, orn, f"lifting the {knife_name}", tolerance=0.03)
