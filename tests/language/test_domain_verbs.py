@@ -180,6 +180,8 @@ def test_capabilities_are_a_sentence_from_the_domains_intents(kitchen, garden):
         ("cool the apple in the fridge", Intent("cool", "apple", "fridge", "in"), "(cold apple)"),
         ("wash the red cup", Intent("clean", "red_cup"), "(clean red_cup)"),
         ("rinse the red cup in the sink", Intent("clean", "red_cup", "sink", "in"), "(clean red_cup)"),
+        ("heat the tomato with the microwave", Intent("heat", "tomato", "microwave", "with"), "(hot tomato)"),
+        ("wash the red cup with the sponge", Intent("clean", "red_cup"), "(clean red_cup)"),  # a tool, not where
         ("slice the tomato", Intent("slice", "tomato"), "(sliced tomato)"),
         ("turn on the lamp", Intent("switch-on", "lamp"), "(switched-on lamp)"),
         ("switch off the faucet", Intent("switch-off", "faucet"), "(not (switched-on faucet))"),

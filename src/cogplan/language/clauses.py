@@ -6,7 +6,8 @@ adjective. A segment without a verb continues the previous clause after "and" or
 objects, or a gapped verb: "... and the blue cup on the counter"), and repeats its verb after
 "then". "after X"/"before X"/"but first X"/"X first" move clauses into the order they must
 happen in; a sequence word opening a preposition ("next to the bowl") is not a marker. A bare
-"go" before another verb ("go get the ball", "go and find it") is part of it.
+"go" before another verb ("go get the ball", "go and find it") is part of it. A two-word verb
+whose particle ends the segment ("turn the lamp on", "switch it off") is that verb.
 """
 
 from __future__ import annotations

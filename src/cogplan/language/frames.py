@@ -12,29 +12,24 @@ before one that cannot ("the living room"). A leading "both" of coordinated grou
 "next to X" as a destination is what holds X. The verb sense is then settled by what was found: "take X" is
 the ``take`` role, "take X to the table" ``put``, "take X to me" ``give``, "take X to the kitchen" ``take``
 then ``go`` (a room takes no objects), "move to the kitchen" ``go``. An ``act`` verb's "in the
-microwave" is kept as its target when it fits the intent's target types, else it narrows the
-object ("clean the table in the living room"). A singular indefinite phrase ("a cup") gives one
-intent whose `any_of` lists every candidate; a definite one that several objects fit asks which,
-after dropping those the intent's goal already holds for ("rinse the cup": the one not clean).
+microwave" (or "with the microwave") is kept as its target when it fits the intent's target
+types, else it narrows the object ("clean the table in the living room"). A recipient ("get me
+...") is shared by coordinated and repeated objects. Phrases are settled by settling.py; an
+indefinite one ("a cup") gives one intent whose `any_of` lists every candidate.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
+from typing import Sequence
 
-from cogplan.errors import AmbiguousReference, CogplanError, InvalidGoal
-from cogplan.goals import Intent, intent_to_atoms
+from cogplan.errors import InvalidGoal
+from cogplan.goals import Intent
 from cogplan.language.annotate import Word
 from cogplan.language.clauses import Clause
-from cogplan.language.grounding import (
-    Grounding,
-    GroundingContext,
-    Mention,
-    ground_noun_phrase,
-    operator_grounding,
-    preposition_at,
-)
+from cogplan.language.grounding import ground_noun_phrase
+from cogplan.language.pronouns import operator_grounding
+from cogplan.language.references import Grounding, GroundingContext, Mention, preposition_at
 from cogplan.language.lexicon import (
     BARE_DESTINATION_WORDS,
     CORRELATIVES,
@@ -46,6 +41,7 @@ from cogplan.language.lexicon import (
     RECIPIENT_WORDS,
     TARGET_PREPOSITIONS,
 )
+from cogplan.language.settling import Chooser, settle_grounding
 from cogplan.language.senses import (
     PLACE_KINDS,
     VerbSense,
@@ -54,9 +50,7 @@ from cogplan.language.senses import (
     role_intent_name,
     takes_objects,
 )
-from cogplan.world.queries import describe_object, holders, is_graspable
-
-Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
+from cogplan.world.queries import holders, is_graspable
 
 # Prepositions that make a take verb carry its object somewhere: "get the cup to the table".
 _CARRYING_PREPOSITIONS = {("to",), ("into",), ("onto",), ("towards",), ("toward",), ("over", "to"), ("back", "to"), ("on", "to"), ("in", "to")}
@@ -175,6 +169,8 @@ def _read_group(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
         words = words[:-2]  # "for me" after most verbs is politeness
     if len(words) > 1 and words[0].lower in RECIPIENT_WORDS and kind in DATIVE_KINDS:
         recipient, words = True, words[1:]
+    if kind == "act":
+        return _read_act(words, sense, context)
     words = _without_instrument(words)
     if kind in PLACE_KINDS:
         return _read_destination_only(words, sense, context)
@@ -183,8 +179,6 @@ def _read_group(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
         if sought is not None:  # "search the kitchen for the spoon": what is sought follows "for"
             words = words[sought + 1 :]
         return _Arguments(_ground(words, sense, context), None, None, recipient)
-    if kind == "act":
-        return _read_act(words, sense, context)
     if words and preposition_at(words, 0, TARGET_PREPOSITIONS):
         return _split_at(words, 0, sense, context, recipient)  # no object: "move to the kitchen"
     splits: list[int | None] = [None] if kind != "put" else []
@@ -218,19 +212,28 @@ def _read_group(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
 
 
 def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _Arguments:
-    """An object, and where or with what when a preposition's phrase fits the intent's target types."""
+    """An object, and where or with what ("in the microwave", "with the microwave") when that
+    phrase fits the intent's target types; an instrument that does not fit is left out."""
     scene = context.grounding.scene
     target_types = scene.domain.intents[sense.intent].target_types
     for k in range(1, len(words) if target_types else 0):
-        found = preposition_at(words, k, TARGET_PREPOSITIONS)
-        if found is None or not words[k + found[1] :]:
+        if words[k].lower in INSTRUMENT_PREPOSITIONS:
+            key, length, relation = (words[k].lower,), 1, words[k].lower
+        elif (found := preposition_at(words, k, TARGET_PREPOSITIONS)) is not None:
+            key, length = found
+            relation = TARGET_PREPOSITIONS[key]
+        else:
             continue
-        target = ground_noun_phrase(words[k + found[1] :], _with_mentions(context), target_types)
+        place = _without_instrument(words[k + length :])
+        if not place:
+            continue
+        target = ground_noun_phrase(place, _with_mentions(context), target_types)
         if not target.ok or not all(scene.is_a(n, *target_types) for n in target.names):
             continue  # "clean the table in the living room": it says which table
-        obj = _ground(words[:k], sense, context)
+        obj = _ground(_without_instrument(words[:k]), sense, context)
         if obj.error is None:
-            return _Arguments(obj, target, TARGET_PREPOSITIONS[found[0]], False)
+            return _Arguments(obj, target, relation, False)
+    words = _without_instrument(words)
     return _Arguments(_ground(words, sense, context) if words else None, None, None, False)
 
 
@@ -420,30 +423,8 @@ def _relation(put: str, obj: str, target: str, said: str | None, scene) -> str |
 def _resolve(
     grounding: Grounding, role: str, context: ClauseContext, records: list[PhraseRecord], intent: str | None = None
 ) -> tuple[tuple[str, ...], ...]:
-    """The objects a phrase settles on, each a group any one of which will do (one name unless indefinite)."""
-    scene, state = context.grounding.scene, context.grounding.state
-    if grounding.error is not None:
-        raise grounding.error
-    names = grounding.names
-    why = grounding.reason
-    if intent is not None and len(names) > 1 and not grounding.plural:
-        names, note = _meaningful_candidates(intent, names, context)
-        why += note
-    if grounding.indefinite and len(names) > 1:
-        groups: tuple[tuple[str, ...], ...] = (names,)
-    elif len(names) > 1 and not grounding.plural and not grounding.fits_role:
-        groups = ((names[0],),)  # none can play this role; goals.py says why (InvalidGoal), not "which one?"
-    elif len(names) > 1 and not grounding.plural:
-        if context.choose is None:
-            raise AmbiguousReference(_question(grounding, names), candidates=list(names))
-        descriptions = [describe_object(n, scene, state) for n in names]
-        chosen = context.choose(_question(grounding, names), list(names), descriptions)
-        if chosen not in names:
-            raise AmbiguousReference(f"{_question(grounding, names)} ({chosen!r} is not one of them)", candidates=list(names))
-        groups = ((chosen,),)
-        why += f"; the user chose {chosen}"
-    else:
-        groups = tuple((n,) for n in names)
+    """Settle a phrase (settling.py), record why, and remember what it named for later pronouns."""
+    groups, why = settle_grounding(grounding, context.grounding, context.choose, intent)
     settled = tuple(n for group in groups for n in group)
     records.append(PhraseRecord(grounding.phrase, role, settled, why))
     if grounding.landmarks:  # "the ball from the sofa ... put it there": the sofa is a place mentioned
@@ -451,39 +432,3 @@ def _resolve(
     any_one = len(groups) == 1 and len(settled) > 1
     context.mentions.append(Mention(settled, (grounding.plural or len(settled) > 1) and not any_one, role, any_one))
     return groups
-
-
-def _meaningful_candidates(intent: str, names: tuple[str, ...], context: ClauseContext) -> tuple[tuple[str, ...], str]:
-    """Of several candidates, those the intent's goal makes sense for and does not hold for yet.
-
-    "prune the rose" is the prunable one, "rinse the cup" the one not clean; when the goal makes
-    sense for none, the first is kept so that the goal layer says why (InvalidGoal).
-    """
-    scene, state = context.grounding.scene, context.grounding.state
-    goals = {}
-    for name in names:
-        try:
-            goals[name] = intent_to_atoms(Intent(intent, name), scene)
-        except CogplanError:
-            pass
-    if not goals:
-        return names[:1], ""
-    note = ""
-    possible = tuple(n for n in names if n in goals)
-    if len(possible) < len(names):
-        note += f"; only {', '.join(possible)} can be {_participle(intent, scene)}"
-    undone = tuple(n for n in possible if not state.holds_all(goals[n]))
-    if undone and len(undone) < len(possible):
-        note += f"; {', '.join(n for n in possible if n not in undone)} already {_participle(intent, scene)}"
-        return undone, note
-    return possible, note
-
-
-def _participle(intent: str, scene) -> str:
-    spec = scene.domain.intents.get(intent)
-    return spec.refusal if spec is not None and "{" not in spec.refusal else f"{intent}ed"
-
-
-def _question(grounding: Grounding, names: Sequence[str]) -> str:
-    listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + " or " + names[-1]
-    return f"Which {grounding.noun}: {listed}?"

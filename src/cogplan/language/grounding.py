@@ -1,123 +1,47 @@
-"""Grounding a noun phrase to scene objects: names, nouns, colours, rooms, relations and pronouns.
+"""Grounding a noun phrase to scene objects: its determiners, head, modifiers and relations.
 
-A phrase reads as ``[quantifier|determiner] [modifiers] head [relation ...]``. The head is the
-longest scene name ending the phrase ("kitchen table") or else a noun, through the synonyms
-("mug" -> cup). Candidates come in tiers: objects the head names exactly, then objects whose noun
-it is, so "the table" is the table but "the table in the living room" is the coffee table.
-Colours, room modifiers and relations ("on the table", "from the fridge", "in the kitchen",
-"next to the bowl": sharing its place, or holding it) filter a tier against the world state;
-the first tier left non-empty wins, and the landmarks its relations matched are kept for a later
-"there" (with no place mentioned, "there" is where the last object named is). A phrase with no
-noun of its own ("the blue one", "the red" in "the red and the blue cup") borrows the noun named
-nearby, and "the door" alone is one of the things the domain's ``openable`` role predicate
-holds for. A singular phrase with an indefinite determiner ("a cup", "any book") is
-`indefinite`: any of its candidates will do, so it asks no question. Types are tested through
-the domain's hierarchy (a vessel is an item); "thing" means the ``graspable`` role's type, "me"
-and "here" the ``operator``, room modifiers the ``room`` type, and relations the domain's
-position predicates (world/queries.py).
+A phrase reads as ``[quantifier|determiner] [modifiers] head [relation ...]``; pronouns are read
+by pronouns.py, the head and its tiers of candidates by heads.py. Colours, room modifiers (the
+domain's ``room`` type) and relations ("on the table", "from the fridge", "in the kitchen",
+"next to the bowl": sharing its place, or holding it; the domain's position predicates, through
+world/queries.py) filter a tier against the world state; the first tier left non-empty wins, and
+the landmarks its relations matched are kept for a later "there". A singular phrase with an
+indefinite determiner ("a cup", "any book") is `indefinite`: any of its candidates will do.
+Role types are tested through the domain's type hierarchy (a vessel is an item).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from typing import Sequence
 
-from cogplan.errors import CogplanError, UnknownObject
-from cogplan.language.annotate import AnnotatedCommand, Word
+from cogplan.errors import UnknownObject
+from cogplan.language.annotate import Word
+from cogplan.language.heads import find_head
 from cogplan.language.lexicon import (
-    ANY_ITEM_NOUNS,
-    BARE_DESTINATION_WORDS,
     COLOURS,
     DETERMINERS,
-    HERE_WORDS,
     INDEFINITE_DETERMINERS,
-    OPENING_PARTS,
     PARTICLES,
-    PART_NOUNS,
-    PLACE_PRONOUNS,
-    PRONOUNS_PLURAL,
-    PRONOUNS_SINGULAR,
     QUANTIFIERS,
-    RECIPIENT_WORDS,
     RELATION_PREPOSITIONS,
     RELATIVE_WORDS,
     TARGET_PREPOSITIONS,
     TRAILING_COPULAS,
 )
-from cogplan.world import Scene, WorldState
-from cogplan.world.queries import describe_object, held, holders, is_graspable, related, room_of
+from cogplan.language.pronouns import ground_pronoun, is_pronoun
+from cogplan.language.references import Grounding, GroundingContext, phrase_text, preposition_at
+from cogplan.world.queries import describe_object, related, room_of
 
 _PLURAL_DETERMINERS = frozenset({"these", "those"}) | QUANTIFIERS
 # Any preposition ends the head of a noun phrase: "the cup | on the table", "the cup | to the sink".
 _BOUNDARY_PREPOSITIONS = {**TARGET_PREPOSITIONS, **RELATION_PREPOSITIONS}
 
 
-@dataclass(frozen=True)
-class Mention:
-    """Objects named earlier in the command, for pronouns: "it", "them", "there"."""
-
-    names: tuple[str, ...]
-    plural: bool
-    role: str  # "object", "target" or "landmark"
-    indefinite: bool = False  # "a cup ... put it in the sink": any of `names`
-
-
-@dataclass(frozen=True)
-class Grounding:
-    """What a noun phrase refers to: candidate objects, or the error it would raise."""
-
-    phrase: str
-    names: tuple[str, ...] = ()
-    plural: bool = False
-    reason: str = ""
-    noun: str = "object"  # for questions: "Which cup: ..."
-    fits_role: bool = True  # some candidate has a type the role accepts
-    error: CogplanError | None = None
-    landmarks: tuple[str, ...] = ()  # what its relations matched, for a later "there": "from the sofa"
-    indefinite: bool = False  # "a cup": any of `names` will do
-
-    @property
-    def ok(self) -> bool:
-        return self.error is None and bool(self.names)
-
-    @property
-    def ambiguous(self) -> bool:
-        """Several candidates where one is meant and any will not do: "the cup" needs a question."""
-        return self.ok and not self.plural and not self.indefinite and len(self.names) > 1
-
-
-@dataclass(frozen=True)
-class GroundingContext:
-    """The scene and state phrases are grounded against, and the mentions before this phrase."""
-
-    command: AnnotatedCommand
-    scene: Scene
-    state: WorldState
-    mentions: Sequence[Mention] = field(default_factory=tuple)
-    # Phrases by where they start in the text, for a pronoun whose antecedent runs later:
-    # "put the apple on the table after taking it out of the fridge".
-    text_mentions: Sequence[tuple[int, Mention]] = field(default_factory=tuple)
-    # The noun a phrase without one borrows: "the red [cup] and the blue cup", "the blue one".
-    elided_noun: str | None = None
-
-
-def phrase_text(words: Sequence[Word]) -> str:
-    return " ".join(w.text for w in words)
-
-
-def preposition_at(words: Sequence[Word], k: int, table: dict) -> tuple[tuple[str, ...], int] | None:
-    """The longest preposition of `table` starting at words[k], and its length."""
-    for length in (3, 2, 1):
-        key = tuple(w.lower for w in words[k : k + length])
-        if len(key) == length and key in table:
-            return key, length
-    return None
-
-
 def ground_noun_phrase(
     words: Sequence[Word], context: GroundingContext, role_types: Sequence[str] | None = None
 ) -> Grounding:
-    """Ground one noun phrase; never raises, the error is in the result (see `resolve_grounding`)."""
+    """Ground one noun phrase; never raises: the error is in the result, raised when frames.py settles it."""
     words = _strip_particles(words)
     text = phrase_text(words)
     if not words:
@@ -132,11 +56,11 @@ def ground_noun_phrase(
     body = list(words[k:])
     if not body:
         if plural:  # "put both in the sink", "pick up all"
-            return _ground_pronoun(text, "them", context, role_types)
+            return ground_pronoun(text, "them", context, role_types)
         return Grounding(text, error=UnknownObject(f"'{text}' names no object", []))
-    if _is_pronoun(body[0].lower) and (len(body) == 1 or preposition_at(body, 1, _BOUNDARY_PREPOSITIONS)):
+    if is_pronoun(body[0].lower) and (len(body) == 1 or preposition_at(body, 1, _BOUNDARY_PREPOSITIONS)):
         # "it", and "it out of the fridge": where a pronoun's object is adds nothing to what it names
-        return _ground_pronoun(text, body[0].lower, context, role_types, body[0].i)
+        return ground_pronoun(text, body[0].lower, context, role_types, body[0].i)
     main, relations, problem = _split_relations(body)
     if problem:
         return Grounding(text, error=UnknownObject(problem, []))
@@ -145,17 +69,6 @@ def ground_noun_phrase(
         reason = grounding.reason + ("; indefinite: any one will do" if len(grounding.names) > 1 else "")
         return replace(grounding, indefinite=True, reason=reason)
     return grounding
-
-
-def _is_pronoun(word: str) -> bool:
-    return (
-        word in PRONOUNS_SINGULAR
-        or word in PRONOUNS_PLURAL
-        or word in PLACE_PRONOUNS
-        or word in HERE_WORDS
-        or word in RECIPIENT_WORDS
-        or word in BARE_DESTINATION_WORDS  # alone only as a destination: "put the spoon inside"
-    )
 
 
 def _strip_particles(words: Sequence[Word]) -> list[Word]:
@@ -210,178 +123,6 @@ def _relation_follows(body: list[Word], k: int) -> bool:
     return k < len(body) and preposition_at(body, k, RELATION_PREPOSITIONS) is not None
 
 
-def _ground_pronoun(
-    text: str, word: str, context: GroundingContext, role_types: Sequence[str] | None, position: int = -1
-) -> Grounding:
-    scene, state = context.scene, context.state
-    if word in RECIPIENT_WORDS or word in HERE_WORDS:
-        return operator_grounding(text, f"'{word}'", scene)
-    mentions = list(reversed(context.mentions))
-    if word in PLACE_PRONOUNS or word in BARE_DESTINATION_WORDS:
-        pool = [m for m in mentions if not any(is_graspable(n, scene) for n in m.names)]
-        what = "the last place mentioned"
-    elif word in PRONOUNS_PLURAL:
-        pool = [m for m in mentions if m.plural] + [m for m in mentions if not m.plural]
-        what = "the last group mentioned"
-    else:
-        pool = [m for m in mentions if not m.plural] + [m for m in mentions if m.plural]
-        what = "the last thing mentioned"
-    fitting = [m for m in pool if role_types is None or all(scene.is_a(n, *role_types) for n in m.names)]
-    if not fitting and position >= 0:
-        earlier_in_text = [m for start, m in sorted(context.text_mentions, key=lambda sm: -sm[0]) if start < position]
-        fitting = [m for m in earlier_in_text if m.role in ("object", "landmark") and m not in pool and (
-            role_types is None or all(scene.is_a(n, *role_types) for n in m.names))]
-        if fitting:
-            what = "the last fitting thing before it in the text"
-    chosen = (fitting or pool or [None])[0]
-    if chosen is None and word in PLACE_PRONOUNS:
-        chosen = _where_last_object_is(mentions, scene, state)  # "find the ball and go there": where the ball is
-        what = "where the last thing mentioned is"
-    if chosen is None:
-        in_hand = held(scene, state)
-        if in_hand and word not in PLACE_PRONOUNS:
-            return Grounding(text, in_hand, reason=f"'{word}' is what the robot holds", noun=_noun_of(in_hand[0], scene))
-        return Grounding(text, error=UnknownObject(f"'{word}' does not refer to anything mentioned before it", []))
-    if fitting and pool and fitting[0] is not pool[0] and chosen in pool:
-        what += f" that fits ({', '.join(role_types or ())})"
-    if chosen.indefinite:
-        what += ", any one of them"
-    return Grounding(
-        text,
-        chosen.names,
-        plural=(chosen.plural or len(chosen.names) > 1) and not chosen.indefinite,
-        reason=f"pronoun '{word}' -> {', '.join(chosen.names)} ({what})",
-        noun=_noun_of(chosen.names[0], context.scene),
-        indefinite=chosen.indefinite,
-    )
-
-
-def operator_grounding(text: str, said: str, scene: Scene) -> Grounding:
-    """The domain's operator ("me", "here"), or an error when the scene has none."""
-    operator = scene.domain.role("operator")
-    if operator in scene.objects:
-        return Grounding(text, (operator,), reason=f"{said} is the {operator}", noun=scene.object(operator).noun)
-    return Grounding(text, error=UnknownObject(f"{said} names whom the robot serves, and scene {scene.name!r} has no one", []))
-
-
-def _where_last_object_is(mentions: Sequence[Mention], scene: Scene, state: WorldState) -> Mention | None:
-    for mention in mentions:
-        found = tuple(dict.fromkeys(h for name in mention.names for h in holders(name, scene, state)))
-        if found:
-            return Mention(found, len(found) > 1, "landmark")
-    return None
-
-
-def _noun_of(name: str, scene: Scene) -> str:
-    return scene.object(name).noun if name in scene.objects else "object"
-
-
-@dataclass(frozen=True)
-class _Head:
-    tiers: tuple[tuple[str, ...], ...]
-    noun: str
-    why: str
-    start: int  # index in main where the head phrase begins
-    plural: bool
-
-
-def _find_head(main: list[Word], context: GroundingContext) -> _Head | None:
-    command, scene = context.command, context.scene
-    head = _find_whole_head(main, context)
-    if head is None and len(main) > 1 and main[-1].lower in PART_NOUNS:
-        whole = _find_whole_head(main[:-1], context)
-        if whole is not None:
-            return _Head(whole.tiers, whole.noun, f"{whole.why} ('{main[-1].text}' is part of it)", whole.start, whole.plural)
-    if head is None and main[-1].lower in OPENING_PARTS:
-        return _opening_part_head(main, context)
-    return head
-
-
-def _opening_part_head(main: list[Word], context: GroundingContext) -> _Head | None:
-    """ "the door" alone: something the domain's openable predicate holds for, one named in the command first."""
-    predicate = context.scene.domain.role("openable")
-    openable = tuple(
-        o.name for o in context.scene.objects.values() if predicate and context.scene.initial_state.matching(predicate, o.name)
-    )
-    if not openable:
-        return None
-    mentioned = {n for m in context.mentions for n in m.names}
-    mentioned.update(n for names in context.command.name_spans.values() for n in names)
-    first = tuple(n for n in openable if n in mentioned)
-    rest = tuple(n for n in openable if n not in first)
-    tiers = (first, rest) if first and rest else (openable,)
-    why = f"'{main[-1].text}' is part of something {predicate}" + (f", {', '.join(first)} named in the command" if first else "")
-    return _Head(tiers, "door", why, len(main) - 1, main[-1].lower == "doors")
-
-
-def _find_whole_head(main: list[Word], context: GroundingContext) -> _Head | None:
-    command, scene = context.command, context.scene
-    vocabulary = command.vocabulary
-    last = main[-1]
-    indices = [w.i for w in main]
-    best: tuple[int, int] | None = None
-    for (start, end), _names in command.name_spans.items():
-        if end == last.i + 1 and start in indices and indices[-(end - start):] == list(range(start, end)):
-            if best is None or end - start > best[1] - best[0]:
-                best = (start, end)
-    head_noun = vocabulary.noun_for(last.lower) or vocabulary.noun_for(last.lemma)
-    plural = last.is_plural_noun or (vocabulary.noun_for(last.lower) is None and head_noun is not None and last.lower != last.lemma)
-    noun_tier: tuple[str, ...] = ()
-    noun_why = ""
-    if head_noun is None and best is None:
-        elided = _elided_head(main, context)
-        if elided is not None:
-            return elided
-    if head_noun is not None:
-        if head_noun in vocabulary.nouns:
-            noun_tier = vocabulary.nouns[head_noun]
-            word = last.lower if vocabulary.noun_for(last.lower) else last.lemma
-            noun_why = f"noun {head_noun}" if word == head_noun else f"'{word}' means {head_noun}"
-        else:  # a synonym naming one object: "lounge" -> living_room
-            noun_tier = (head_noun,)
-            noun_why = f"'{last.lower}' names {head_noun}"
-    elif last.lower in ANY_ITEM_NOUNS or last.lemma in ANY_ITEM_NOUNS:
-        noun_tier = _graspable(scene)
-        head_noun = "thing"
-        noun_why = f"'{last.lower}' fits any graspable object"
-        plural = plural or last.lower in ("everything", "things", "objects", "items", "ones", "stuff")
-    if best is None and not plural and vocabulary.synonyms.get(last.lower) in vocabulary.name_phrases:
-        # A synonym of a name reads as that name: "the desk" is "the table", so the kitchen table first.
-        said = vocabulary.synonyms[last.lower]
-        names = vocabulary.name_phrases[said]
-        rest = tuple(n for n in noun_tier if n not in names)
-        why = f"'{last.lower}' means '{said}', an exact name"
-        return _Head((names, rest) if rest else (names,), head_noun or _noun_of(names[0], scene), why, len(main) - 1, False)
-    if best is not None and not plural:
-        names = command.name_spans[best]
-        phrase = " ".join(w.lower for w in main if best[0] <= w.i < best[1])
-        # Only a bare noun that is also a name ("table") may fall back to others of that noun.
-        rest = tuple(n for n in noun_tier if n not in names) if best[1] - best[0] == 1 else ()
-        noun = head_noun or _noun_of(names[0], scene)
-        return _Head((names, rest) if rest else (names,), noun, f"exact name '{phrase}'", indices.index(best[0]), False)
-    if noun_tier:
-        return _Head((noun_tier,), head_noun or "object", noun_why, len(main) - 1, plural)
-    if last.lower in COLOURS:  # "the red" / "the red one" with "one" taken as filler
-        return _Head((_graspable(scene),), "thing", "any graspable object", len(main), plural)
-    return None
-
-
-def _graspable(scene: Scene) -> tuple[str, ...]:
-    kind = scene.domain.role("graspable")
-    return tuple(o.name for o in scene.of_type(kind)) if kind else ()
-
-
-def _elided_head(main: list[Word], context: GroundingContext) -> _Head | None:
-    """ "the blue one", "the red" next to "the blue cup": the head is the noun said nearby."""
-    noun = context.elided_noun
-    nouns = context.command.vocabulary.nouns
-    last = main[-1].lower
-    if noun not in nouns or not (last in ("one", "ones") or last in COLOURS):
-        return None
-    start = len(main) if last in COLOURS else len(main) - 1
-    return _Head((nouns[noun],), noun, f"'{last}' stands for '{noun}', named nearby", start, last == "ones")
-
-
 def _ground_description(
     text: str,
     main: list[Word],
@@ -391,7 +132,7 @@ def _ground_description(
     role_types: Sequence[str] | None,
 ) -> Grounding:
     scene, state = context.scene, context.state
-    head = _find_head(main, context)
+    head = find_head(main, context)
     if head is None:
         word = main[-1].lower
         close = [
@@ -467,7 +208,7 @@ def _ground_description(
 def _landmark_tiers(words: Sequence[Word], context: GroundingContext, grounded: Grounding) -> tuple[tuple[str, ...], ...]:
     """Exact-name landmarks first, then others of the same noun ("on the table" may mean the coffee table)."""
     main = [w for w in _strip_particles(words) if w.lower not in DETERMINERS and w.lower not in QUANTIFIERS]
-    head = _find_head(main, context) if main else None
+    head = find_head(main, context) if main else None
     if head is None or len(head.tiers) == 1:
         return (grounded.names,)
     first = tuple(n for n in grounded.names if n in head.tiers[0]) or grounded.names

@@ -10,7 +10,7 @@ from cogplan.language.annotate import annotate_command
 from cogplan.language.clauses import split_clauses
 from cogplan.language.clauses import Clause
 from cogplan.language.frames import ClauseContext, FrameRecord, PhraseRecord, clause_to_intents, mentions_in_text
-from cogplan.language.grounding import GroundingContext
+from cogplan.language.references import GroundingContext
 from cogplan.language.senses import PLACE_KINDS
 from cogplan.world import Scene, WorldState
 

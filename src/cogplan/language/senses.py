@@ -18,7 +18,9 @@ act      an object, and optionally where or with what (the intent's target types
 =======  ====================================================================================
 
 The intents that argument-dependent verbs become are the domain's [roles] ``take``, ``put``,
-``give`` and ``go``.
+``give`` and ``go``; their object and target types are what phrases are grounded against.
+`capabilities` is the sentence, one phrase per intent, that a command with no known verb is
+told.
 """
 
 from __future__ import annotations

@@ -1,0 +1,127 @@
+"""Finding the head of a noun phrase and the candidate objects it names, in tiers.
+
+The head is the longest scene name ending the phrase ("kitchen table") or else a noun, through
+the synonyms ("mug" -> cup). Candidates come in tiers: objects the head names exactly, then
+objects whose noun it is, so "the table" is the table but "the table in the living room" can be
+the coffee table. "thing", "everything" are any object of the domain's ``graspable`` type; a
+part ("the fridge door") names its whole; "the door" alone is one of the things the domain's
+``openable`` predicate holds for, one named in the command first; a phrase with no noun ("the
+blue one") borrows the noun named nearby.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from cogplan.language.annotate import Word
+from cogplan.language.lexicon import ANY_ITEM_NOUNS, COLOURS, OPENING_PARTS, PART_NOUNS
+from cogplan.language.references import GroundingContext, noun_of
+from cogplan.world import Scene
+
+
+@dataclass(frozen=True)
+class Head:
+    """A phrase's head: its candidates in tiers (exact names first), the noun for questions, and why."""
+
+    tiers: tuple[tuple[str, ...], ...]
+    noun: str
+    why: str
+    start: int  # index in main where the head phrase begins
+    plural: bool
+
+
+def find_head(main: list[Word], context: GroundingContext) -> Head | None:
+    command, scene = context.command, context.scene
+    head = _find_whole_head(main, context)
+    if head is None and len(main) > 1 and main[-1].lower in PART_NOUNS:
+        whole = _find_whole_head(main[:-1], context)
+        if whole is not None:
+            return Head(whole.tiers, whole.noun, f"{whole.why} ('{main[-1].text}' is part of it)", whole.start, whole.plural)
+    if head is None and main[-1].lower in OPENING_PARTS:
+        return _opening_part_head(main, context)
+    return head
+
+
+def _opening_part_head(main: list[Word], context: GroundingContext) -> Head | None:
+    """ "the door" alone: something the domain's openable predicate holds for, one named in the command first."""
+    predicate = context.scene.domain.role("openable")
+    openable = tuple(
+        o.name for o in context.scene.objects.values() if predicate and context.scene.initial_state.matching(predicate, o.name)
+    )
+    if not openable:
+        return None
+    mentioned = {n for m in context.mentions for n in m.names}
+    mentioned.update(n for names in context.command.name_spans.values() for n in names)
+    first = tuple(n for n in openable if n in mentioned)
+    rest = tuple(n for n in openable if n not in first)
+    tiers = (first, rest) if first and rest else (openable,)
+    why = f"'{main[-1].text}' is part of something {predicate}" + (f", {', '.join(first)} named in the command" if first else "")
+    return Head(tiers, "door", why, len(main) - 1, main[-1].lower == "doors")
+
+
+def _find_whole_head(main: list[Word], context: GroundingContext) -> Head | None:
+    command, scene = context.command, context.scene
+    vocabulary = command.vocabulary
+    last = main[-1]
+    indices = [w.i for w in main]
+    best: tuple[int, int] | None = None
+    for (start, end), _names in command.name_spans.items():
+        if end == last.i + 1 and start in indices and indices[-(end - start):] == list(range(start, end)):
+            if best is None or end - start > best[1] - best[0]:
+                best = (start, end)
+    head_noun = vocabulary.noun_for(last.lower) or vocabulary.noun_for(last.lemma)
+    plural = last.is_plural_noun or (vocabulary.noun_for(last.lower) is None and head_noun is not None and last.lower != last.lemma)
+    noun_tier: tuple[str, ...] = ()
+    noun_why = ""
+    if head_noun is None and best is None:
+        elided = _elided_head(main, context)
+        if elided is not None:
+            return elided
+    if head_noun is not None:
+        if head_noun in vocabulary.nouns:
+            noun_tier = vocabulary.nouns[head_noun]
+            word = last.lower if vocabulary.noun_for(last.lower) else last.lemma
+            noun_why = f"noun {head_noun}" if word == head_noun else f"'{word}' means {head_noun}"
+        else:  # a synonym naming one object: "lounge" -> living_room
+            noun_tier = (head_noun,)
+            noun_why = f"'{last.lower}' names {head_noun}"
+    elif last.lower in ANY_ITEM_NOUNS or last.lemma in ANY_ITEM_NOUNS:
+        noun_tier = graspable_names(scene)
+        head_noun = "thing"
+        noun_why = f"'{last.lower}' fits any graspable object"
+        plural = plural or last.lower in ("everything", "things", "objects", "items", "ones", "stuff")
+    if best is None and not plural and vocabulary.synonyms.get(last.lower) in vocabulary.name_phrases:
+        # A synonym of a name reads as that name: "the desk" is "the table", so the kitchen table first.
+        said = vocabulary.synonyms[last.lower]
+        names = vocabulary.name_phrases[said]
+        rest = tuple(n for n in noun_tier if n not in names)
+        why = f"'{last.lower}' means '{said}', an exact name"
+        return Head((names, rest) if rest else (names,), head_noun or noun_of(names[0], scene), why, len(main) - 1, False)
+    if best is not None and not plural:
+        names = command.name_spans[best]
+        phrase = " ".join(w.lower for w in main if best[0] <= w.i < best[1])
+        # Only a bare noun that is also a name ("table") may fall back to others of that noun.
+        rest = tuple(n for n in noun_tier if n not in names) if best[1] - best[0] == 1 else ()
+        noun = head_noun or noun_of(names[0], scene)
+        return Head((names, rest) if rest else (names,), noun, f"exact name '{phrase}'", indices.index(best[0]), False)
+    if noun_tier:
+        return Head((noun_tier,), head_noun or "object", noun_why, len(main) - 1, plural)
+    if last.lower in COLOURS:  # "the red" / "the red one" with "one" taken as filler
+        return Head((graspable_names(scene),), "thing", "any graspable object", len(main), plural)
+    return None
+
+
+def graspable_names(scene: Scene) -> tuple[str, ...]:
+    kind = scene.domain.role("graspable")
+    return tuple(o.name for o in scene.of_type(kind)) if kind else ()
+
+
+def _elided_head(main: list[Word], context: GroundingContext) -> Head | None:
+    """ "the blue one", "the red" next to "the blue cup": the head is the noun said nearby."""
+    noun = context.elided_noun
+    nouns = context.command.vocabulary.nouns
+    last = main[-1].lower
+    if noun not in nouns or not (last in ("one", "ones") or last in COLOURS):
+        return None
+    start = len(main) if last in COLOURS else len(main) - 1
+    return Head((nouns[noun],), noun, f"'{last}' stands for '{noun}', named nearby", start, last == "ones")

@@ -1,0 +1,99 @@
+"""Pronouns and deictic words: "it", "them", "there", "here", "me".
+
+"it" is the last singular thing mentioned that fits the role (then a plural one), "them" the last
+group; "there" and a bare "inside" the last place mentioned, or with none, where the last object
+named is. A pronoun whose antecedent comes later in the text (a reordered clause) may take a
+fitting phrase that starts before it. "me", "us" and "here" are the domain's ``operator``; "it"
+with nothing mentioned is what the robot holds. A mention of any one of several ("a cup")
+keeps that reading: "pick up a cup and put it in the sink".
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+from cogplan.errors import UnknownObject
+from cogplan.language.lexicon import (
+    BARE_DESTINATION_WORDS,
+    HERE_WORDS,
+    PLACE_PRONOUNS,
+    PRONOUNS_PLURAL,
+    PRONOUNS_SINGULAR,
+    RECIPIENT_WORDS,
+)
+from cogplan.language.references import Grounding, GroundingContext, Mention, noun_of
+from cogplan.world import Scene, WorldState
+from cogplan.world.queries import held, holders, is_graspable
+
+
+def is_pronoun(word: str) -> bool:
+    return (
+        word in PRONOUNS_SINGULAR
+        or word in PRONOUNS_PLURAL
+        or word in PLACE_PRONOUNS
+        or word in HERE_WORDS
+        or word in RECIPIENT_WORDS
+        or word in BARE_DESTINATION_WORDS  # alone only as a destination: "put the spoon inside"
+    )
+
+
+def ground_pronoun(
+    text: str, word: str, context: GroundingContext, role_types: Sequence[str] | None, position: int = -1
+) -> Grounding:
+    scene, state = context.scene, context.state
+    if word in RECIPIENT_WORDS or word in HERE_WORDS:
+        return operator_grounding(text, f"'{word}'", scene)
+    mentions = list(reversed(context.mentions))
+    if word in PLACE_PRONOUNS or word in BARE_DESTINATION_WORDS:
+        pool = [m for m in mentions if not any(is_graspable(n, scene) for n in m.names)]
+        what = "the last place mentioned"
+    elif word in PRONOUNS_PLURAL:
+        pool = [m for m in mentions if m.plural] + [m for m in mentions if not m.plural]
+        what = "the last group mentioned"
+    else:
+        pool = [m for m in mentions if not m.plural] + [m for m in mentions if m.plural]
+        what = "the last thing mentioned"
+    fitting = [m for m in pool if role_types is None or all(scene.is_a(n, *role_types) for n in m.names)]
+    if not fitting and position >= 0:
+        earlier_in_text = [m for start, m in sorted(context.text_mentions, key=lambda sm: -sm[0]) if start < position]
+        fitting = [m for m in earlier_in_text if m.role in ("object", "landmark") and m not in pool and (
+            role_types is None or all(scene.is_a(n, *role_types) for n in m.names))]
+        if fitting:
+            what = "the last fitting thing before it in the text"
+    chosen = (fitting or pool or [None])[0]
+    if chosen is None and word in PLACE_PRONOUNS:
+        chosen = _where_last_object_is(mentions, scene, state)  # "find the ball and go there": where the ball is
+        what = "where the last thing mentioned is"
+    if chosen is None:
+        in_hand = held(scene, state)
+        if in_hand and word not in PLACE_PRONOUNS:
+            return Grounding(text, in_hand, reason=f"'{word}' is what the robot holds", noun=noun_of(in_hand[0], scene))
+        return Grounding(text, error=UnknownObject(f"'{word}' does not refer to anything mentioned before it", []))
+    if fitting and pool and fitting[0] is not pool[0] and chosen in pool:
+        what += f" that fits ({', '.join(role_types or ())})"
+    if chosen.indefinite:
+        what += ", any one of them"
+    return Grounding(
+        text,
+        chosen.names,
+        plural=(chosen.plural or len(chosen.names) > 1) and not chosen.indefinite,
+        reason=f"pronoun '{word}' -> {', '.join(chosen.names)} ({what})",
+        noun=noun_of(chosen.names[0], context.scene),
+        indefinite=chosen.indefinite,
+    )
+
+
+def operator_grounding(text: str, said: str, scene: Scene) -> Grounding:
+    """The domain's operator ("me", "here"), or an error when the scene has none."""
+    operator = scene.domain.role("operator")
+    if operator in scene.objects:
+        return Grounding(text, (operator,), reason=f"{said} is the {operator}", noun=scene.object(operator).noun)
+    return Grounding(text, error=UnknownObject(f"{said} names whom the robot serves, and scene {scene.name!r} has no one", []))
+
+
+def _where_last_object_is(mentions: Sequence[Mention], scene: Scene, state: WorldState) -> Mention | None:
+    for mention in mentions:
+        found = tuple(dict.fromkeys(h for name in mention.names for h in holders(name, scene, state)))
+        if found:
+            return Mention(found, len(found) > 1, "landmark")
+    return None
