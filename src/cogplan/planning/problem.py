@@ -47,17 +47,22 @@ def domain_problem(domain_path: Path) -> Problem:
     return _domain_problem(str(path.resolve()), path.stat().st_mtime).clone()
 
 
-def build_problem(scene: Scene, state: WorldState, goals: Iterable[Goal], name: str = "cogplan") -> Problem:
-    """The problem of reaching `goals` from `state` with the objects of `scene`."""
+def build_problem(
+    scene: Scene, state: WorldState, goals: Iterable[Goal], name: str = "cogplan", objects: Iterable[str] | None = None
+) -> Problem:
+    """The problem of reaching `goals` from `state` with the objects of `scene` (only `objects`, if given)."""
     problem = domain_problem(scene.domain_path)
     problem.name = name
+    kept = None if objects is None else set(objects)
     for obj in scene.objects.values():
-        if problem.has_object(obj.name):
-            continue  # a domain constant such as `user`
+        if problem.has_object(obj.name) or (kept is not None and obj.name not in kept):
+            continue  # a domain constant such as `user`, or an object that cannot matter
         if not problem.has_type(obj.type):
             raise UsageError(f"scene object {obj.name} has type {obj.type!r}, which domain {scene.domain_path} lacks")
         problem.add_object(Object(obj.name, problem.user_type(obj.type)))
     for atom in state.facts:
+        if kept is not None and not all(arg in kept or problem.has_object(arg) for arg in atom.args):
+            continue
         try:
             problem.set_initial_value(_expression(problem, atom), True)
         except (UPException, KeyError, ValueError) as exc:

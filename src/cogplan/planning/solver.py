@@ -20,6 +20,7 @@ from unified_planning.shortcuts import Compiler, OneshotPlanner, PlanValidator
 
 from cogplan.errors import PlannerError, PlanningTimeout, Unsolvable, UsageError
 from cogplan.planning.problem import build_problem, goal_expression, ground_action, planning_environment
+from cogplan.planning.relevance import cached_shape, relevant_objects
 from cogplan.goals import expand_choices
 from cogplan.world import AnyOf, Atom, Goal, GroundAction, Scene, WorldState
 
@@ -71,10 +72,12 @@ def plan_for_goals(
     goals: Sequence[Goal],
     planner: str = DEFAULT_PLANNER,
     timeout: float = DEFAULT_TIMEOUT_S,
+    prune: bool = True,
 ) -> PlanResult:
     """A validated plan reaching `goals` from `state`; names the goal atom that cannot be reached.
 
-    An AnyOf goal ("a cup in the sink") is met by its cheapest option: each choice is planned
+    With `prune`, objects that cannot matter to the goals are left out of the problem first
+    (see relevance.py); the plan is valid in the full problem either way. An AnyOf goal ("a cup in the sink") is met by its cheapest option: each choice is planned
     and the shortest plan wins (the first in order on a tie); with too many choices the
     disjunction goes to the planner as it is.
     """
@@ -83,8 +86,15 @@ def plan_for_goals(
     if any(isinstance(goal, AnyOf) for goal in goals):
         choices = expand_choices(goals)
         if choices is not None:
-            return _cheapest(scene, state, choices, planner, timeout)
+            return _cheapest(scene, state, choices, planner, timeout, prune)
     started = time.monotonic()
+    if prune:
+        kept = relevant_objects(_shape(scene), scene, state, goals)
+        if len(kept) < len(scene.objects):
+            try:
+                return solve_problem(build_problem(scene, state, goals, objects=kept), planner, timeout, started=started)
+            except Unsolvable:
+                pass  # the pruned problem lost a way the full one has: plan in full
     problem = build_problem(scene, state, goals)
     try:
         return solve_problem(problem, planner, timeout, started=started)
@@ -100,7 +110,12 @@ def plan_for_goals(
         ) from None
 
 
-def _cheapest(scene: Scene, state: WorldState, choices, planner: str, timeout: float) -> PlanResult:
+def _shape(scene: Scene):
+    path = scene.domain_path
+    return cached_shape(str(path.resolve()), path.stat().st_mtime)
+
+
+def _cheapest(scene: Scene, state: WorldState, choices, planner: str, timeout: float, prune: bool) -> PlanResult:
     started = time.monotonic()
     best: PlanResult | None = None
     failure: Exception | None = None
@@ -109,7 +124,7 @@ def _cheapest(scene: Scene, state: WorldState, choices, planner: str, timeout: f
         if remaining <= 0:
             break
         try:
-            result = plan_for_goals(scene, state, goals, planner, remaining)
+            result = plan_for_goals(scene, state, goals, planner, remaining, prune)
         except (Unsolvable, PlanningTimeout) as exc:
             failure = failure or exc
             continue
