@@ -11,7 +11,7 @@ import pybullet as p
 
 from cogplan.backends.pybullet import perception
 from cogplan.backends.pybullet.context import SimContext
-from cogplan.backends.pybullet.params import Pose2D, RecordParams, RobotParams, SimParams, SkillParams
+from cogplan.backends.pybullet.params import XYZ, Pose2D, Quaternion, RecordParams, RobotParams, SimParams, SkillParams
 from cogplan.backends.pybullet.program import GeneratorSkill, Program, failed
 from cogplan.backends.pybullet.quiet import stdout_to_stderr
 from cogplan.backends.pybullet.recording import Recorder
@@ -152,7 +152,7 @@ class PyBulletBackend:
     def perceive_state(self) -> WorldState:
         return perception.perceive(self.ctx)
 
-    def set_object_position(self, name: str, xyz) -> None:
+    def set_object_position(self, name: str, xyz: XYZ) -> None:
         """Put an item somewhere by hand (at rest, upright), as a person might before a run."""
         if name not in self.ctx.world.items:
             raise KeyError(f"no item {name!r} in the simulation")
@@ -161,7 +161,7 @@ class PyBulletBackend:
         p.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), physicsClientId=self.client)
         self.ctx.advance(self.ctx.sim.steps_per_tick)
 
-    def object_pose(self, name: str):
+    def object_pose(self, name: str) -> tuple[XYZ, Quaternion]:
         body = self.ctx.world.items[name].body
         return p.getBasePositionAndOrientation(body, physicsClientId=self.client)
 

@@ -27,6 +27,7 @@ from cogplan.backends.pybullet.motion import (
     tuck,
     wait,
 )
+from cogplan.backends.pybullet.params import XY, XYZ
 from cogplan.backends.pybullet.robot import top_down, wrap_angle
 from cogplan.backends.pybullet.world import Floor, FurnitureBody, ItemBody
 
@@ -97,7 +98,7 @@ def hold_offset(ctx: SimContext, item: ItemBody) -> float:
 
 
 def approach(
-    ctx: SimContext, support: Support, target_xy, low: float, high: float, reach: float | None = None
+    ctx: SimContext, support: Support, target_xy: XY, low: float, high: float, reach: float | None = None
 ) -> Ticks:
     """Drive to a stance for work at `target_xy` between heights `low` and `high`, and set the
     torso lift for it: closer in when the hand must go high, anywhere free on a floor."""
@@ -133,7 +134,7 @@ def nearest_heading(yaw: float, natural: float) -> float:
     return wrap_angle(min(options, key=lambda a: abs(wrap_angle(a - natural))))
 
 
-def closing_along(direction_xy, natural: float) -> float:
+def closing_along(direction_xy: XY, natural: float) -> float:
     """The heading whose fingers close along `direction_xy`."""
     dx, dy = direction_xy
     return nearest_heading(math.atan2(dx, -dy), natural)
@@ -226,7 +227,7 @@ def pick_up(ctx: SimContext, item: ItemBody, support: Support, label: str) -> Ti
     ctx.note_place(support.name)
 
 
-def release_at(ctx: SimContext, item: ItemBody, spot, label: str) -> Ticks:
+def release_at(ctx: SimContext, item: ItemBody, spot: XYZ, label: str) -> Ticks:
     """Lower the held item until its bottom is just over `spot` (x, y, support height), centred on
     it, and let go; then withdraw the hand and tuck the arm."""
     params = ctx.skill

@@ -7,7 +7,7 @@ physics by one slice; a primitive raises `SkillFailed` when it cannot finish.
 from __future__ import annotations
 
 import math
-from typing import Generator, Iterable
+from typing import Generator, Iterable, Sequence
 
 import numpy as np
 import pybullet as p
@@ -15,7 +15,8 @@ import pybullet as p
 from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.errors import SkillFailed
 from cogplan.backends.pybullet.navigation import nearest_free, plan_path
-from cogplan.backends.pybullet.params import Pose2D
+from cogplan.backends.pybullet.params import XY, XYZ, Pose2D, Quaternion
+from cogplan.backends.pybullet.world import FurnitureBody
 from cogplan.backends.pybullet.robot import FINGERS, wrap_angle
 
 Ticks = Generator[str, None, None]
@@ -138,7 +139,7 @@ def _shorten(path: list[tuple[float, float]], by: float) -> list[tuple[float, fl
     return points
 
 
-def stance_for(ctx: SimContext, furn, target_xy, reach: float | None = None) -> Pose2D:
+def stance_for(ctx: SimContext, furn: FurnitureBody, target_xy: XY, reach: float | None = None) -> Pose2D:
     """Where the base stands to work at `target_xy` on `furn`: in front of it, facing it, on free floor."""
     robot = ctx.robot.params
     reach = robot.reach if reach is None else reach
@@ -156,7 +157,7 @@ def stance_for(ctx: SimContext, furn, target_xy, reach: float | None = None) -> 
     return Pose2D(spot[0], spot[1], math.atan2(target_xy[1] - spot[1], target_xy[0] - spot[0]))
 
 
-def floor_stance(ctx: SimContext, target_xy, reach: float | None = None) -> Pose2D:
+def floor_stance(ctx: SimContext, target_xy: XY, reach: float | None = None) -> Pose2D:
     """Where the base stands to work at `target_xy` on open floor: on free floor, facing it.
 
     Directions are tried from the one the robot comes from, turning away from it both ways.
@@ -175,7 +176,7 @@ def floor_stance(ctx: SimContext, target_xy, reach: float | None = None) -> Pose
     raise SkillFailed(f"no free floor to stand on near ({target_xy[0]:.2f}, {target_xy[1]:.2f})")
 
 
-def move_joints(ctx: SimContext, target, feedback: str, speed: float = 1.5) -> Ticks:
+def move_joints(ctx: SimContext, target: Sequence[float], feedback: str, speed: float = 1.5) -> Ticks:
     """Interpolate the arm's joint targets to `target` at `speed` rad/s for the joint that moves most."""
     robot = ctx.robot
     start = np.asarray(robot.arm_target)
@@ -200,8 +201,8 @@ def tuck(ctx: SimContext, feedback: str) -> Ticks:
 
 def move_hand(
     ctx: SimContext,
-    position,
-    orientation,
+    position: XYZ,
+    orientation: Quaternion,
     feedback: str,
     speed: float | None = None,
     tolerance: float | None = None,

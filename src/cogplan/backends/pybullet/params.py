@@ -3,7 +3,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import NamedTuple, Sequence
+
+
+XY = Sequence[float]  # a point on the floor
+XYZ = Sequence[float]  # a point in the room
+Quaternion = Sequence[float]  # x, y, z, w
 
 
 class Pose2D(NamedTuple):

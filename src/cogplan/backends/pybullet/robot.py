@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import math
+from typing import Sequence
 
 import numpy as np
 import pybullet as p
 import pybullet_data
 
-from cogplan.backends.pybullet.params import Pose2D, RobotParams
+from cogplan.backends.pybullet.params import XYZ, Pose2D, Quaternion, RobotParams
 from cogplan.backends.pybullet.quiet import stdout_to_stderr
 
 ARM_JOINTS = tuple(range(7))
@@ -196,14 +197,14 @@ class Robot:
             physicsClientId=self.client,
         )
 
-    def set_arm(self, joints) -> None:
+    def set_arm(self, joints: Sequence[float]) -> None:
         self.arm_target = tuple(joints)
         self._apply_arm()
 
     def arm_joints(self) -> tuple[float, ...]:
         return tuple(s[0] for s in p.getJointStates(self.body, ARM_JOINTS, physicsClientId=self.client))
 
-    def solve_ik(self, position, orientation) -> tuple[float, ...]:
+    def solve_ik(self, position: XYZ, orientation: Quaternion) -> tuple[float, ...]:
         rest = list(self.arm_joints())
         q = p.calculateInverseKinematics(
             self.body,
@@ -220,7 +221,7 @@ class Robot:
         )
         return tuple(q[:7])
 
-    def hand_pose(self):
+    def hand_pose(self) -> tuple[XYZ, Quaternion]:
         state = p.getLinkState(self.body, HAND_LINK, computeForwardKinematics=True, physicsClientId=self.client)
         return state[4], state[5]
 
@@ -253,7 +254,7 @@ class Robot:
         c, s = math.cos(pose.yaw), math.sin(pose.yaw)
         return (pose.x + c * ahead - s * left, pose.y + s * ahead + c * left, self.params.camera_height)
 
-    def look_at(self, target, flags: int = 0):
+    def look_at(self, target: XYZ, flags: int = 0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """An image from the mast camera turned towards `target`: (rgb, depth, segmentation)."""
         width, height = self.params.camera_size
         view = p.computeViewMatrix(self.camera_position(), target, [0, 0, 1], physicsClientId=self.client)

@@ -18,6 +18,7 @@ import pybullet as p
 
 from cogplan.backends.pybullet import furniture as shapes
 from cogplan.backends.pybullet.furniture import Box, Shape
+from cogplan.backends.pybullet.params import XYZ, Quaternion
 from cogplan.backends.pybullet.quiet import stdout_to_stderr
 from cogplan.backends.pybullet.urdf import write_urdf
 from cogplan.world import Scene
@@ -215,7 +216,7 @@ def interior_box_world(client: int, furn: FurnitureBody) -> tuple[tuple, tuple, 
     return pos, orn, furn.shape.interior
 
 
-def local_to_world(frame_pos, frame_orn, local) -> tuple[float, float, float]:
+def local_to_world(frame_pos: XYZ, frame_orn: Quaternion, local: XYZ) -> tuple[float, float, float]:
     return p.multiplyTransforms(frame_pos, frame_orn, local, (0, 0, 0, 1))[0]
 
 
@@ -300,7 +301,9 @@ def _build_item(client: int, name: str, props: Mapping[str, Any], position, yaw:
     return ItemBody(name, body, kind, _item_extents(props), hollow)
 
 
-def mark_positions(furn: FurnitureBody, rows: tuple[float, ...] = (0.08, 0.2), columns: int = 4):
+def mark_positions(
+    furn: FurnitureBody, rows: tuple[float, ...] = (0.08, 0.2), columns: int = 4
+) -> list[tuple[float, float, float]]:
     """Where dirt lies: a band along the front of the top, the part a robot standing there reaches."""
     inset = 0.15
     span = furn.width - 2 * inset

@@ -24,14 +24,14 @@ from cogplan.backends.pybullet.motion import (
     tuck,
     wait,
 )
-from cogplan.backends.pybullet.params import Pose2D
+from cogplan.backends.pybullet.params import XY, XYZ, Pose2D
 from cogplan.backends.pybullet.program import Program
 from cogplan.backends.pybullet.registry import skill
 from cogplan.backends.pybullet.robot import top_down, wrap_angle
 from cogplan.backends.pybullet.world import FurnitureBody
 
 
-def door_point(furn: FurnitureBody, local, angle: float):
+def door_point(furn: FurnitureBody, local: XYZ, angle: float) -> XYZ:
     """A point fixed to the door, in the world, with the hinge at `angle` (the axis points down)."""
     ox, oy, oz = furn.shape.model.moving.origin
     x, y, z = local
@@ -39,7 +39,7 @@ def door_point(furn: FurnitureBody, local, angle: float):
     return furn.to_world((ox + c * x - s * y, oy + s * x + c * y, oz + z))
 
 
-def handle_point(furn: FurnitureBody, position: float):
+def handle_point(furn: FurnitureBody, position: float) -> XYZ:
     """The handle's grasp point with the joint at `position`."""
     moving = furn.shape.model.moving
     if moving.joint_type == "revolute":
@@ -126,7 +126,7 @@ def _slide_drawer(ctx: SimContext, furn: FurnitureBody, goal: float, verb: str) 
     yield from tuck(ctx, "withdrawing the arm")
 
 
-def go_to_stance(ctx: SimContext, furn: FurnitureBody, target_xy) -> Generator[str, None, None]:
+def go_to_stance(ctx: SimContext, furn: FurnitureBody, target_xy: XY) -> Generator[str, None, None]:
     stance = stance_for(ctx, furn, target_xy)
     yield from go_to(ctx, stance.x, stance.y, stance.yaw, f"approaching the {furn.name}")
 

@@ -10,6 +10,7 @@ from cogplan.backends.pybullet.errors import SkillFailed
 from cogplan.backends.pybullet.manipulation import (
     approach,
     held,
+    Support,
     hold_offset,
     item_named,
     pick_up,
@@ -20,7 +21,7 @@ from cogplan.backends.pybullet.manipulation import (
 from cogplan.backends.pybullet.placement import free_spot_on, free_spot_on_floor
 from cogplan.backends.pybullet.program import Program
 from cogplan.backends.pybullet.registry import skill
-from cogplan.backends.pybullet.world import Floor
+from cogplan.backends.pybullet.world import Floor, ItemBody
 
 
 @skill("pick")
@@ -32,7 +33,7 @@ def pick(ctx: SimContext, name: str, surface_name: str) -> Program:
     return True
 
 
-def resting_on(ctx: SimContext, item, support) -> bool:
+def resting_on(ctx: SimContext, item: ItemBody, support: Support) -> bool:
     if isinstance(support, Floor):
         return perception.rests_on_floor(ctx.world, item, support)
     return perception.rests_on(ctx.world, item, support)
