@@ -54,15 +54,21 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--scene", default="kitchen", help="scene name or .toml file (default: kitchen)")
         p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
 
-    def planning(p: argparse.ArgumentParser) -> None:
+    def planning(p: argparse.ArgumentParser, timeout: float = DEFAULT_TIMEOUT_S) -> None:
         p.add_argument("--planner", default="pyperplan", help="planning engine, e.g. pyperplan, fast-downward (default: pyperplan)")
-        p.add_argument("--timeout", type=_SECONDS, default=DEFAULT_TIMEOUT_S, metavar="SECONDS", help="planning time limit (default: 60)")
+        p.add_argument("--timeout", type=_SECONDS, default=timeout, metavar="SECONDS", help=f"planning time limit (default: {timeout:g})")
+
+    def choosing(p: argparse.ArgumentParser, default: str = "ask") -> None:
+        p.add_argument("--choose", default=default, choices=("ask", "nearest"),
+                       help="an ambiguous reference: ask at a terminal, or take the candidate with the cheapest plan "
+                       f"(default: {default})")
 
     p = sub.add_parser("plan", help="show the parsed goal, the plan and the tree for a command")
     p.add_argument("command", help="the command, in quotes")
     common(p)
     planning(p)
     p.add_argument("--pddl", metavar="DIR", help="also write domain.pddl and problem.pddl of the first stage to DIR")
+    choosing(p)
 
     p = sub.add_parser("run", help="plan, compile and execute a command, showing the tree as it runs")
     p.add_argument("command", help="the command, in quotes")
@@ -78,6 +84,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--record", metavar="FILE.gif|DIR", help="pybullet: record the run as a GIF or a folder of PNG frames")
     p.add_argument("--seed", type=int, default=0, help="pybullet: random seed (default: 0)")
     p.add_argument("--quiet", action="store_true", help="print only the account at the end")
+    choosing(p)
 
     p = sub.add_parser("tree", help="render the behaviour tree of a command")
     p.add_argument("command", help="the command, in quotes")
@@ -108,6 +115,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("what", choices=("language", "planning", "pybullet", "all"))
     p.add_argument("--repeats", type=_AT_LEAST_ONE, default=5, help="repetitions per case (default: 5)")
     common(p)
+
+    alfred = sub.add_parser("alfred", help="ALFRED household tasks: import them as scenes, evaluate on them")
+    tasks = alfred.add_subparsers(dest="alfred_verb", metavar="ACTION", parser_class=_Parser, required=True)
+    p = tasks.add_parser("import", help="write one symbolic scene per task: DIR/<id with / as __>.toml")
+    p.add_argument("tasks", metavar="TASKS.jsonl[.gz]")
+    p.add_argument("--out", required=True, metavar="DIR", help="folder for the scene files")
+    p.add_argument("--limit", type=_AT_LEAST_ONE, metavar="N", help="only the first N tasks")
+    p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    p = tasks.add_parser("eval", help="understand, plan and run every description in its task's room (symbolic)")
+    p.add_argument("tasks", metavar="TASKS.jsonl[.gz]")
+    p.add_argument("--limit", type=_AT_LEAST_ONE, metavar="N", help="only the first N tasks")
+    p.add_argument("--workers", type=_AT_LEAST_ONE, metavar="K", help="worker processes (default: min(2, cores))")
+    p.add_argument("--output", metavar="RESULTS.jsonl", help="write one result line per description, as they come")
+    p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
+    planning(p, timeout=20.0)
+    choosing(p, default="nearest")
     return parser
 
 
@@ -197,6 +220,14 @@ def _interactive_chooser(args) -> Callable | None:
     return choose
 
 
+def _chooser(args, scene) -> Callable | None:
+    if getattr(args, "choose", "ask") == "nearest":
+        from cogplan.choosing import nearest_chooser
+
+        return nearest_chooser(args.command, scene, args.planner, args.timeout)
+    return _interactive_chooser(args)
+
+
 def _load_scene(args):
     from cogplan.world import load_scene
 
@@ -224,7 +255,7 @@ def handle_plan(args, out) -> int:
     base = {"command": args.command, "goals": [], "plan": [], "success": False, "final_state": [], "replans": 0}
     try:
         _progress(args, f"planning with {args.planner} (limit {args.timeout:g} s)...")
-        result = plan_command(args.command, scene, args.planner, args.timeout, choose=_interactive_chooser(args))
+        result = plan_command(args.command, scene, args.planner, args.timeout, choose=_chooser(args, scene))
     except CogplanError as error:
         return _report_error(error, out, args.json, base)
     steps = [str(action) for action in result.actions]
@@ -263,13 +294,14 @@ def handle_run(args, out) -> int:
     payload: dict = {"command": args.command, "goals": [], "plan": [], "success": False, "final_state": [], "replans": 0}
     try:
         scene = _load_scene(args)
-        args.backend = args.backend or scene.domain.default_backend
+        args.backend = args.backend or scene.layout.get("backend") or scene.domain.default_backend
+        _check_layout(scene, args.backend)
         options = _backend_options(args)
         on_event = None if (args.json or args.quiet) else _event_printer(out)
         _progress(args, f"running on the {args.backend} backend...")
         outcome = run_command(
             args.command, scene, args.backend, args.planner, args.timeout, args.retries, args.max_replans,
-            backend_options=options, on_event=on_event, choose=_interactive_chooser(args),
+            backend_options=options, on_event=on_event, choose=_chooser(args, scene),
         )
     except CogplanError as error:
         payload["record"] = _record(record_run, payload, error)
@@ -294,6 +326,15 @@ def handle_run(args, out) -> int:
         if "recording" in outcome.extras:
             print(f"Recording written to {outcome.extras['recording']}", file=out)
     return 0
+
+
+def _check_layout(scene, backend: str) -> None:
+    """A scene without furniture positions (an imported ALFRED room) cannot be built by the physics."""
+    if backend == "pybullet" and not any("position" in t for t in scene.layout.get("furniture", {}).values()):
+        from cogplan.errors import BackendUnavailable
+
+        raise BackendUnavailable(f"scene {scene.name!r} has no physical layout (no furniture positions), so the pybullet "
+                                 "backend cannot build it; run it with --backend symbolic")
 
 
 def _record(record_run, payload: dict, error: CogplanError | None) -> str | None:
@@ -460,6 +501,47 @@ def _progress(args, message: str) -> None:
         print(f"cogplan: {message}", file=sys.stderr)
 
 
+def handle_alfred(args, out) -> int:
+    from cogplan.alfred.tasks import read_tasks
+
+    tasks = read_tasks(args.tasks, args.limit)
+    if args.alfred_verb == "import":
+        from cogplan.alfred import write_scenes
+
+        written = write_scenes(tasks, args.out, source=args.tasks)
+        if args.json:
+            print(json.dumps({"out": args.out, "scenes": [str(p) for p in written], "success": True, "error": None}), file=out)
+        else:
+            print(f"wrote {len(written)} scene(s) to {args.out} (symbolic backend: they have no physical layout)", file=out)
+        return 0
+    from cogplan.alfred.evaluate import EvalOptions, describe_summary, evaluate, summarize
+
+    options = EvalOptions(planner=args.planner, timeout=args.timeout, choose=args.choose)
+    bar = _progress_bar() if not args.json and sys.stderr.isatty() else None
+    run = evaluate(tasks, options, workers=args.workers, output=args.output, on_result=bar)
+    if bar is not None:
+        print(file=sys.stderr)
+    summary = {**summarize(run, options), "output": args.output, "success": True, "error": None}
+    if args.json:
+        print(json.dumps(summary), file=out)
+    else:
+        print(describe_summary(summary), file=out)
+        if args.output:
+            print(f"results: {args.output}", file=out)
+    return 0
+
+
+def _progress_bar(width: int = 30) -> Callable:
+    started = time.monotonic()
+
+    def show(result: dict, done: int, total: int) -> None:
+        filled = width * done // max(total, 1)
+        elapsed = time.monotonic() - started
+        print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} {elapsed:5.0f} s", end="", file=sys.stderr, flush=True)
+
+    return show
+
+
 _HANDLERS = {
     "plan": handle_plan,
     "run": handle_run,
@@ -469,6 +551,7 @@ _HANDLERS = {
     "parse": handle_parse,
     "eval-language": handle_eval_language,
     "bench": handle_bench,
+    "alfred": handle_alfred,
 }
 
 

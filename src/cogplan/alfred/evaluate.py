@@ -1,0 +1,289 @@
+"""Batch evaluation: every description of every task understood, planned and run on the symbolic backend.
+
+Each task's scene is written from the task without its ``goal`` and ``id`` (scenes.py), in a
+worker process; each distinct description of the task is run there with cogplan's pipeline,
+an ambiguous reference answered by the chooser `choose` names (``nearest``: the cheapest
+plan; ``ask``: none, so it is an ``ambiguous_reference`` error). The parent scores each
+result with the task's goal (goals.py) when it has one, appends it to the results file as
+it comes, and sums the results up per task type.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import queue
+import signal
+import tempfile
+import time
+from collections import Counter
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any, Callable, Iterable, Iterator, Mapping, Sequence
+
+from cogplan.alfred.goals import TASK_TYPES, achieved, achieved_strict
+from cogplan.alfred.scenes import load_catalog, scene_tables, scene_text
+from cogplan.errors import CogplanError, InternalError, UsageError
+
+CHOOSE_MODES = ("ask", "nearest")
+DEFAULT_TIMEOUT_S = 20.0  # per planning call, so that one slow description does not stall the run
+
+
+@dataclass(frozen=True)
+class EvalOptions:
+    planner: str = "pyperplan"
+    timeout: float = DEFAULT_TIMEOUT_S
+    choose: str = "nearest"
+    retries: int = 3
+    max_replans: int = 3
+
+
+def default_workers() -> int:
+    return max(1, min(2, multiprocessing.cpu_count()))
+
+
+def distinct(descriptions: Iterable[str]) -> list[str]:
+    """A task's descriptions without repeats, in their order (a repeat is scored once)."""
+    return list(dict.fromkeys(descriptions))
+
+
+# --- in a worker -----------------------------------------------------------------------------
+
+
+def run_task(job: Mapping[str, Any], options: EvalOptions) -> list[dict]:
+    """The result of each description of one task (a job holds the task without goal and id)."""
+    from cogplan.world import load_scene
+
+    with tempfile.TemporaryDirectory(prefix="cogplan-alfred-") as folder:
+        path = Path(folder) / f"task{job['index']}.toml"
+        try:
+            path.write_text(scene_text(scene_tables(job["task"], load_catalog(), name=path.stem)))
+            scene = load_scene(path)
+        except CogplanError as error:
+            return [_failed(job, text, error) for text in job["descriptions"]]
+        return [run_description(job, text, scene, options) for text in job["descriptions"]]
+
+
+def run_description(job: Mapping[str, Any], text: str, scene, options: EvalOptions) -> dict:
+    from cogplan.choosing import nearest_chooser
+    from cogplan.pipeline import run_command
+
+    started = time.monotonic()
+    chooser = nearest_chooser(text, scene, options.planner, options.timeout) if options.choose == "nearest" else None
+    try:
+        outcome = run_command(text, scene, "symbolic", options.planner, options.timeout, options.retries,
+                              options.max_replans, choose=chooser)
+    except CogplanError as error:
+        return _failed(job, text, error, chooser, started)
+    except Exception as exc:  # a bug in cogplan: count it and go on with the next description
+        return _failed(job, text, InternalError(f"internal error: {type(exc).__name__}: {exc}"), chooser, started)
+    report = outcome.report
+    ran = report.final_state is not None and (bool(report.executed) or report.error is None)
+    return {
+        "index": job["index"],
+        "description": text,
+        "success": bool(report.success),
+        "goals": outcome.understanding.goals.as_strings(),
+        "plan": list(report.executed),
+        "final_state": report.final_state.sorted_strings() if ran else [],
+        "error": _error_json(report.error),
+        "chosen": [choice.to_json() for choice in chooser.choices] if chooser else [],
+        "replans": report.replans,
+        "wall_time_s": round(time.monotonic() - started, 3),
+    }
+
+
+def _failed(job, text: str, error: CogplanError, chooser=None, started: float | None = None) -> dict:
+    return {
+        "index": job["index"], "description": text, "success": False, "goals": [], "plan": [], "final_state": [],
+        "error": _error_json(error), "chosen": [choice.to_json() for choice in chooser.choices] if chooser else [],
+        "replans": 0, "wall_time_s": round(time.monotonic() - started, 3) if started else 0.0,
+    }
+
+
+def _error_json(error: CogplanError | None) -> dict | None:
+    if error is None:
+        return None
+    payload = error.to_json()
+    return {"kind": payload["kind"], "message": payload["message"], **({"candidates": payload["candidates"]}
+                                                                        if payload["candidates"] else {})}
+
+
+def _worker(jobs, results, options: EvalOptions) -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when to stop
+    for job in iter(jobs.get, None):
+        results.put(run_task(job, options))
+
+
+# --- in the parent ---------------------------------------------------------------------------
+
+
+def make_jobs(tasks: Sequence[Mapping[str, Any]]) -> list[dict]:
+    """What a worker is given of each task: its room and objects and its descriptions, no goal, no id."""
+    jobs = []
+    for index, task in enumerate(tasks):
+        seen = {key: task[key] for key in ("room", "floorplan", "receptacles", "items") if key in task}
+        jobs.append({"index": index, "task": seen, "descriptions": distinct(task["descriptions"])})
+    return jobs
+
+
+def _task_results(jobs: list[dict], options: EvalOptions, workers: int) -> Iterator[list[dict]]:
+    """Each task's results as soon as a worker finishes it; workers are ended when this ends."""
+    if workers <= 1 or len(jobs) <= 1:
+        for job in jobs:
+            yield run_task(job, options)
+        return
+    context = multiprocessing.get_context("fork")
+    todo, done = context.Queue(), context.Queue()
+    # Not daemons: the planner runs in a child process of its own.
+    processes = [context.Process(target=_worker, args=(todo, done, options)) for _ in range(workers)]
+    for process in processes:
+        process.start()
+    try:
+        for job in jobs:
+            todo.put(job)
+        for _ in processes:
+            todo.put(None)
+        for _ in jobs:
+            while True:
+                try:
+                    yield done.get(timeout=1.0)
+                    break
+                except queue.Empty:
+                    if not any(p.is_alive() for p in processes):
+                        raise InternalError("every evaluation worker stopped before the tasks were done") from None
+    finally:
+        for process in processes:
+            if process.is_alive():
+                process.terminate()
+        for process in processes:
+            process.join(timeout=5)
+
+
+@dataclass
+class EvalRun:
+    results: list[dict]
+    wall_time_s: float
+    workers: int
+    tasks: int
+
+
+def evaluate(
+    tasks: Sequence[Mapping[str, Any]],
+    options: EvalOptions = EvalOptions(),
+    workers: int | None = None,
+    output: str | Path | None = None,
+    on_result: Callable[[dict, int, int], None] | None = None,
+) -> EvalRun:
+    """Run every distinct description of `tasks`; each result is scored and appended to `output` as it comes.
+
+    `on_result(result, done, total)` is called after each description's result (for a progress bar).
+    """
+    if options.choose not in CHOOSE_MODES:
+        raise UsageError(f"--choose takes {' or '.join(CHOOSE_MODES)}, not {options.choose!r}")
+    workers = workers or default_workers()
+    started = time.monotonic()
+    jobs = make_jobs(tasks)
+    total = sum(len(job["descriptions"]) for job in jobs)
+    results: list[dict] = []
+    sink = _open_output(output)
+    try:
+        for batch in _task_results(jobs, options, workers):
+            for raw in batch:
+                result = _scored(tasks[raw.pop("index")], raw)
+                results.append(result)
+                if sink is not None:
+                    sink.write(json.dumps(result) + "\n")
+                    sink.flush()
+                if on_result is not None:
+                    on_result(result, len(results), total)
+    finally:
+        if sink is not None:
+            sink.close()
+    return EvalRun(results, time.monotonic() - started, workers, len(tasks))
+
+
+def _open_output(output: str | Path | None):
+    if output is None:
+        return None
+    try:
+        return open(output, "w", encoding="utf-8")
+    except OSError as exc:
+        raise UsageError(f"cannot write results to {output}: {exc.strerror}") from exc
+
+
+def _scored(task: Mapping[str, Any], raw: dict) -> dict:
+    """The result line: the task's id first, its type and the verdicts when the task has a goal."""
+    result = {"id": task["id"], **raw}
+    goal = task.get("goal")
+    if goal is not None and goal.get("task_type") in TASK_TYPES:
+        result["task_type"] = goal["task_type"]
+        result["achieved"] = achieved(task, raw["final_state"])
+        result["achieved_strict"] = result["achieved"] and achieved_strict(task, raw["final_state"])
+    return result
+
+
+# --- the summary -----------------------------------------------------------------------------
+
+
+def summarize(run: EvalRun, options: EvalOptions = EvalOptions()) -> dict:
+    """Share achieved per task type (lenient, strict), the count of each error kind, time and workers."""
+    per_type: dict[str, dict] = {}
+    errors: Counter = Counter()
+    misses: Counter = Counter()
+    unscored = 0
+    for result in run.results:
+        kind = (result.get("error") or {}).get("kind")
+        if kind:
+            errors[kind] += 1
+        if "task_type" not in result:
+            unscored += 1
+            continue
+        row = per_type.setdefault(result["task_type"], {"descriptions": 0, "achieved": 0, "strict": 0})
+        row["descriptions"] += 1
+        row["achieved"] += result["achieved"]
+        row["strict"] += result["achieved_strict"]
+        if not result["achieved"]:
+            misses[kind or "wrong_goal"] += 1
+    for row in per_type.values():
+        row["lenient_share"] = round(row["achieved"] / row["descriptions"], 4)
+        row["strict_share"] = round(row["strict"] / row["descriptions"], 4)
+    scored = sum(row["descriptions"] for row in per_type.values())
+    total = len(run.results)
+    return {
+        "tasks": run.tasks,
+        "descriptions": total,
+        "scored": scored,
+        "unscored": unscored,
+        "per_type": dict(sorted(per_type.items())),
+        "lenient": round(sum(r["achieved"] for r in per_type.values()) / scored, 4) if scored else None,
+        "strict": round(sum(r["strict"] for r in per_type.values()) / scored, 4) if scored else None,
+        "succeeded": sum(bool(r.get("success")) for r in run.results),
+        "errors": dict(errors.most_common()),
+        "misses": dict(misses.most_common()),
+        "nearest_choices": sum(bool(r.get("chosen")) for r in run.results),
+        "wall_time_s": round(run.wall_time_s, 1),
+        "workers": run.workers,
+        "options": asdict(options),
+        "note": (f"{unscored} description(s) of tasks without a goal could not be scored" if unscored else None),
+    }
+
+
+def describe_summary(summary: Mapping[str, Any]) -> str:
+    """The summary as a few lines of text, one row per task type."""
+    lines = []
+    for task_type, row in summary["per_type"].items():
+        lines.append(f"  {task_type:36s} {row['achieved']:4d}/{row['descriptions']:<4d} "
+                     f"{row['lenient_share']:6.1%}  strict {row['strict_share']:6.1%}")
+    if summary["scored"]:
+        lines.append(f"alfred: {summary['scored']} descriptions scored: {summary['lenient']:.1%} lenient, "
+                     f"{summary['strict']:.1%} strict")
+    if summary["note"]:
+        lines.append(f"note: {summary['note']}")
+    lines.append(f"cogplan reported success on {summary['succeeded']} of {summary['descriptions']} descriptions "
+                 f"of {summary['tasks']} tasks; nearest chose for {summary['nearest_choices']}")
+    lines.append("errors by kind: " + (", ".join(f"{k} {n}" for k, n in summary["errors"].items()) or "none"))
+    if summary["misses"]:
+        lines.append("misses by kind: " + ", ".join(f"{k} {n}" for k, n in summary["misses"].items()))
+    lines.append(f"time: {summary['wall_time_s']:.1f} s with {summary['workers']} worker(s)")
+    return "\n".join(lines)

@@ -1,0 +1,251 @@
+"""ALFRED tasks as household scenes: one room, its receptacles and items, the words for each, the initial facts.
+
+A task's receptacle of ALFRED type T becomes a ``[furniture.NAME]`` table and its item a
+``[items.NAME]`` table, with the household type, noun, names and properties the catalog
+(``domains/household/alfred.toml``) gives T. The room, its floor (``ROOM_floor``) and the
+operator's spot ``user`` are added. The facts: the robot in the room with its hand empty,
+each item ``(on ITEM R)`` on a surface or ``(in ITEM R)`` in a container, containers without a
+door open. The scenes have no physical layout, so they declare ``backend = "symbolic"``.
+The task's ``goal`` is never read here.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import re
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+from cogplan.alfred.tasks import task_slug
+from cogplan.errors import UsageError
+from cogplan.world.scene import domains_root
+
+DOMAIN = "household"
+CATALOG_FILE = "alfred.toml"
+_CONTAINERS = ("container",)
+_SURFACES = ("surface",)
+
+
+@dataclass(frozen=True)
+class TypeEntry:
+    """How one ALFRED type appears in a household scene."""
+
+    alfred_type: str
+    type: str
+    noun: str
+    names: tuple[str, ...] = ()
+    synonyms: tuple[str, ...] = ()
+    properties: Mapping[str, Any] = field(default_factory=dict)
+    faucet_of: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Catalog:
+    """The whole of alfred.toml: types, rooms and the scene-wide settings."""
+
+    types: Mapping[str, TypeEntry]
+    rooms: Mapping[str, tuple[str, ...]]
+    clean_items: bool
+    floor_noun: str
+    floor_names: tuple[str, ...]
+    user_names: tuple[str, ...]
+
+    def entry(self, alfred_type: str, receptacle: bool) -> TypeEntry:
+        """The catalog's entry, or one made from the type's words: a surface or an item."""
+        if alfred_type in self.types:
+            return self.types[alfred_type]
+        words = _words(alfred_type)
+        return TypeEntry(alfred_type, "surface" if receptacle else "item", words[-1], (" ".join(words),))
+
+
+def catalog_path() -> Path:
+    return domains_root() / DOMAIN / CATALOG_FILE
+
+
+def load_catalog(path: str | Path | None = None) -> Catalog:
+    """Read the ALFRED type catalog; a missing or malformed one is a UsageError naming the problem."""
+    path = Path(path) if path is not None else catalog_path()
+    try:
+        return _load_catalog(str(path.resolve()), path.stat().st_mtime)
+    except OSError as exc:
+        raise UsageError(f"cannot read the ALFRED type catalog {path}: {exc.strerror}") from exc
+
+
+@functools.lru_cache(maxsize=4)
+def _load_catalog(path: str, _stamp: float) -> Catalog:
+    try:
+        data = tomllib.loads(Path(path).read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise UsageError(f"the ALFRED type catalog {path} is malformed: {exc}") from exc
+    try:
+        types = {
+            name: TypeEntry(
+                name, str(table["type"]), str(table["noun"]), tuple(table.get("names", ())),
+                tuple(table.get("synonyms", ())), dict(table.get("properties", {})), tuple(table.get("faucet_of", ())),
+            )
+            for name, table in data.get("types", {}).items()
+        }
+        scene = data.get("scene", {})
+        return Catalog(
+            types=types,
+            rooms={name: tuple(table.get("names", ())) for name, table in data.get("rooms", {}).items()},
+            clean_items=bool(scene.get("clean_items", False)),
+            floor_noun=str(scene.get("floor_noun", "floor")),
+            floor_names=tuple(scene.get("floor_names", ())),
+            user_names=tuple(scene.get("user_names", ("user", "me"))),
+        )
+    except (KeyError, TypeError, ValueError) as exc:
+        raise UsageError(f"the ALFRED type catalog {path} is malformed: {exc!r}") from exc
+
+
+def _words(camel: str) -> list[str]:
+    """'CounterTop' -> ['counter', 'top']."""
+    return [w.lower() for w in re.findall(r"[A-Z]+(?![a-z])|[A-Z]?[a-z]+|\d+", camel)] or [camel.lower()]
+
+
+def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: str | None = None) -> dict:
+    """The tables of a household scene file for one task (see the module docstring)."""
+    catalog = catalog or load_catalog()
+    room = task["room"]
+    floor = f"{room}_floor"
+    furniture: dict[str, dict] = {}
+    items: dict[str, dict] = {}
+    present: list[TypeEntry] = []
+    for receptacle in task["receptacles"]:
+        entry = catalog.entry(receptacle["type"], receptacle=True)
+        present.append(entry)
+        table = {"type": entry.type, "noun": entry.noun, "alfred_type": entry.alfred_type, "room": room}
+        if entry.names:
+            table["names"] = list(entry.names)
+        table.update(entry.properties)
+        if entry.type in _CONTAINERS:
+            table["openable"] = bool(receptacle.get("openable", entry.properties.get("openable", False)))
+        furniture[receptacle["name"]] = table
+    furniture[floor] = {"type": "surface", "noun": catalog.floor_noun, "room": room,
+                        "names": [f"{room.replace('_', ' ')} {catalog.floor_noun}", *catalog.floor_names]}
+    _connect_faucets(task["receptacles"], furniture, catalog)
+    for item in task["items"]:
+        entry = catalog.entry(item["type"], receptacle=False)
+        present.append(entry)
+        table = {"type": entry.type, "noun": entry.noun, "alfred_type": entry.alfred_type}
+        if entry.names:
+            table["names"] = list(entry.names)
+        table.update(entry.properties)
+        items[item["name"]] = table
+    facts = [f"(robot-at {room})", "(hand-empty)"]
+    for item in task["items"]:
+        support = furniture[item["at"]]
+        facts.append(f"({'in' if support['type'] in _CONTAINERS else 'on'} {item['name']} {item['at']})")
+    facts += [f"(open {name})" for name, table in furniture.items()
+              if table["type"] in _CONTAINERS and not table.get("openable")]
+    if catalog.clean_items:
+        facts += [f"(clean {name})" for name in items]
+    for table in furniture.values():  # False keys imply nothing; leave them out of the file
+        for key in [k for k, v in table.items() if v is False]:
+            del table[key]
+    return {
+        "name": name or task_slug(task["id"]),
+        "domain": DOMAIN,
+        "backend": "symbolic",
+        "description": f"ALFRED {task.get('floorplan', '')} {room}: no physical layout, for the symbolic backend".replace("  ", " "),
+        "synonyms": _synonyms(present, furniture, items),
+        "rooms": {room: {"names": list(catalog.rooms.get(room, (room.replace("_", " "),)))}},
+        "locations": {"user": {"names": list(catalog.user_names), "room": room}},
+        "furniture": furniture,
+        "items": items,
+        "state": {"facts": facts},
+    }
+
+
+def _connect_faucets(receptacles: Iterable[Mapping], furniture: dict[str, dict], catalog: Catalog) -> None:
+    """The room's k-th faucet runs into its k-th basin of the first type its catalog entry names."""
+    used: dict[str, int] = {}
+    for receptacle in receptacles:
+        entry = catalog.entry(receptacle["type"], receptacle=True)
+        for basin_type in entry.faucet_of:
+            basins = [r["name"] for r in receptacles if r["type"] == basin_type]
+            if basins:
+                index = used.get(basin_type, 0)
+                furniture[receptacle["name"]]["faucet_of"] = basins[min(index, len(basins) - 1)]
+                used[basin_type] = index + 1
+                break
+
+
+def _synonyms(present: list[TypeEntry], furniture: Mapping, items: Mapping) -> dict[str, str]:
+    """word -> noun for the types in the scene; a word that is some object's noun is left to mean that."""
+    nouns = {table["noun"] for table in (*furniture.values(), *items.values())}
+    synonyms: dict[str, str] = {}
+    for entry in present:
+        for word in entry.synonyms:
+            if word not in nouns and word not in synonyms and word != entry.noun:
+                synonyms[word] = entry.noun
+    return synonyms
+
+
+# --- writing TOML ----------------------------------------------------------------------------
+
+_BARE_KEY = re.compile(r"^[A-Za-z0-9_-]+$")
+
+
+def scene_text(tables: Mapping[str, Any], source: str = "") -> str:
+    """A scene's tables as a TOML file, scalars first, then one [section.name] table per object."""
+    lines = [f"# {tables.get('description', 'An ALFRED task')}"]
+    if source:
+        lines.append(f"# Written by `cogplan alfred import` from {source}.")
+    lines.append("")
+    nested = {}
+    for key, value in tables.items():
+        if isinstance(value, dict):
+            nested[key] = value
+        else:
+            lines.append(f"{_key(key)} = {_value(value)}")
+    for section, table in nested.items():
+        scalars = {k: v for k, v in table.items() if not isinstance(v, dict)}
+        if scalars or not table:
+            lines += ["", f"[{_key(section)}]"]
+            lines += [f"{_key(k)} = {_value(v)}" for k, v in scalars.items()]
+        for name, sub in table.items():
+            if isinstance(sub, dict):
+                lines += ["", f"[{_key(section)}.{_key(name)}]"]
+                lines += [f"{_key(k)} = {_value(v)}" for k, v in sub.items()]
+    return "\n".join(lines) + "\n"
+
+
+def _key(key: str) -> str:
+    return key if _BARE_KEY.match(key) else json.dumps(key)
+
+
+def _value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float)):
+        return repr(value)
+    if isinstance(value, str):
+        return json.dumps(value, ensure_ascii=False)
+    if isinstance(value, (list, tuple)):
+        if len(value) > 4:
+            return "[\n" + "".join(f"  {_value(v)},\n" for v in value) + "]"
+        return "[" + ", ".join(_value(v) for v in value) + "]"
+    raise TypeError(f"cannot write {value!r} to TOML")
+
+
+def write_scenes(tasks: Iterable[Mapping[str, Any]], out: str | Path, source: str = "") -> list[Path]:
+    """One scene file per task, ``OUT/<slug>.toml``; the folder is made if need be."""
+    out = Path(out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UsageError(f"cannot make the folder {out}: {exc.strerror}") from exc
+    catalog = load_catalog()
+    written = []
+    for task in tasks:
+        path = out / f"{task_slug(task['id'])}.toml"
+        try:
+            path.write_text(scene_text(scene_tables(task, catalog), source))
+        except OSError as exc:
+            raise UsageError(f"cannot write {path}: {exc.strerror}") from exc
+        written.append(path)
+    return written
