@@ -208,9 +208,10 @@ class Appliances:
         return (x, y, self.params.stream_reach)
 
     def is_closed(self, furn: FurnitureBody) -> bool:
+        """The door is shut: at its stop, not open and not forced in past it."""
         if furn.shape.model.moving is None:
             return False
-        return perception.joint_position(self.world, furn) < self.params.closed_below
+        return abs(perception.joint_position(self.world, furn)) < self.params.closed_below
 
     # --- changes -----------------------------------------------------------------------------
 
