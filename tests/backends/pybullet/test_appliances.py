@@ -186,3 +186,13 @@ def test_a_switch_is_pressed_with_an_item_in_the_hand(backend, succeed):
     succeed(backend, "switch-on", "microwave")
     perceived = backend.perceive_state()
     assert Atom("switched-on", ("microwave",)) in perceived and Atom("holding", ("red_cup",)) in perceived
+
+
+def test_a_switch_is_pressed_and_left_alone_with_the_knife_in_the_hand(backend, succeed):
+    """The long knife must not brush the button again while the arm folds after the press."""
+    counter = backend.world.furniture["counter"]
+    backend.set_object_position("knife", (3.02, 3.5, counter.shape.top + 0.015))
+    succeed(backend, "pick", "knife", "counter")
+    succeed(backend, "slice", "tomato", "counter", "knife")
+    succeed(backend, "switch-on", "lamp")
+    assert state_of(backend).is_on("lamp") and Atom("holding", ("knife",)) in backend.perceive_state()

@@ -94,7 +94,7 @@ def _slice_bodies(ctx: SimContext, item: ItemBody, surface: FurnitureBody, centr
         collision = p.createCollisionShape(p.GEOM_CYLINDER, radius=radius, height=thickness, physicsClientId=c)
         visual = p.createVisualShapeArray(
             [p.GEOM_CYLINDER, p.GEOM_CYLINDER], radii=[radius, radius * 0.85], lengths=[thickness, 0.002],
-            rgbaColors=[rgba, FLESH], visualFramePositions=[[0, 0, 0], [0, 0, thickness / 2]], physicsClientId=c,
+            rgbaColors=[rgba, FLESH], visualFramePositions=[[0, 0, 0], [0, 0, thickness / 2 + 0.0008]], physicsClientId=c,
         )
         body = p.createMultiBody(mass, collision, visual, [x, y, surface.shape.top + thickness / 2 + 0.001],
                                  physicsClientId=c)

@@ -27,6 +27,7 @@ HOUSING_CENTRE = 0.075  # the hand's housing, what pushes, this far above the gr
 HOUSING_HALF = (0.105, 0.035)  # half its size along the fingers' closing line, and across it
 STANDOFF = 0.05  # the hand starts this far short of the button
 PRESS_SPEED = 0.04  # m/s
+WITHDRAW = 0.1  # after a press the hand draws back and up this much before the arm folds
 
 
 def appliance_named(ctx: SimContext, name: str) -> tuple[Appliances, ApplianceBody]:
@@ -68,6 +69,9 @@ def press(ctx: SimContext, state: Appliances, app: ApplianceBody) -> Ticks:
         if app.on != was:
             break
     yield from move_hand(ctx, start, orn, "drawing the hand back", tolerance=0.03)
+    # Clear of the front before the arm folds, so that folding does not sweep the hand across the button.
+    clear = np.array([*(start[:2] - d * WITHDRAW), z + WITHDRAW])
+    yield from move_hand(ctx, clear, orn, "drawing the hand back", tolerance=0.04)
     if not holding:
         yield from set_fingers(ctx, robot.params.finger_open, "opening the hand")
     if app.on == was:
@@ -88,7 +92,7 @@ def switch_to(ctx: SimContext, name: str, on: bool) -> Ticks:
     yield from press(ctx, state, app)
     yield from tuck(ctx, "withdrawing the arm")
     if app.on != on:
-        raise SkillFailed(f"the {name.replace('_', ' ')} is still {'off' if not on else 'on'}")
+        raise SkillFailed(f"the {name.replace('_', ' ')} is still {'off' if on else 'on'}")
 
 
 @skill("switch-on")
