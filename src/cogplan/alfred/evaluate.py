@@ -190,7 +190,7 @@ def evaluate(
     try:
         for batch in _task_results(jobs, options, workers):
             for raw in batch:
-                result = _scored(tasks[raw.pop("index")], raw)
+                result = score_result(tasks[raw.pop("index")], raw)
                 results.append(result)
                 if sink is not None:
                     sink.write(json.dumps(result) + "\n")
@@ -212,7 +212,7 @@ def _open_output(output: str | Path | None):
         raise UsageError(f"cannot write results to {output}: {exc.strerror}") from exc
 
 
-def _scored(task: Mapping[str, Any], raw: dict) -> dict:
+def score_result(task: Mapping[str, Any], raw: dict) -> dict:
     """The result line: the task's id first, its type and the verdicts when the task has a goal."""
     result = {"id": task["id"], **raw}
     goal = task.get("goal")

@@ -151,7 +151,7 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
         "domain": DOMAIN,
         "backend": "symbolic",
         "description": f"ALFRED {task.get('floorplan', '')} {room}: no physical layout, for the symbolic backend".replace("  ", " "),
-        "synonyms": _synonyms(present, furniture, items),
+        "synonyms": _synonyms(present, furniture, items, catalog),
         "rooms": {room: {"names": list(catalog.rooms.get(room, (room.replace("_", " "),)))}},
         "locations": {"user": {"names": list(catalog.user_names), "room": room}},
         "furniture": furniture,
@@ -174,11 +174,13 @@ def _connect_faucets(receptacles: Iterable[Mapping], furniture: dict[str, dict],
                 break
 
 
-def _synonyms(present: list[TypeEntry], furniture: Mapping, items: Mapping) -> dict[str, str]:
+def _synonyms(present: list[TypeEntry], furniture: Mapping, items: Mapping, catalog: Catalog) -> dict[str, str]:
     """word -> noun for the types in the scene; a word that is some object's noun is left to mean that."""
     nouns = {table["noun"] for table in (*furniture.values(), *items.values())}
+    order = {name: index for index, name in enumerate(catalog.types)}
     synonyms: dict[str, str] = {}
-    for entry in present:
+    unique = {entry.alfred_type: entry for entry in present}.values()
+    for entry in sorted(unique, key=lambda e: order.get(e.alfred_type, len(order))):
         for word in entry.synonyms:
             if word not in nouns and word not in synonyms and word != entry.noun:
                 synonyms[word] = entry.noun

@@ -1,0 +1,85 @@
+"""Importing ALFRED tasks: loadable symbolic scenes with the household types, words and facts of each object."""
+
+import pytest
+
+from alfred.helpers import small_task, train_tasks, write_tasks
+
+from cogplan.alfred import read_tasks, scene_tables, task_slug, write_scenes
+from cogplan.errors import UsageError
+from cogplan.world import load_scene
+
+
+def test_small_task_becomes_a_scene_with_types_properties_and_facts(tmp_path):
+    (path,) = write_scenes([small_task()], tmp_path)
+    assert path.name == "train__pick_and_place_simple-Apple-None-CounterTop-1__trial_T1.toml"
+    scene = load_scene(path)
+    types = {name: obj.type for name, obj in scene.objects.items()}
+    assert types == {"kitchen": "room", "user": "location", "counter_top_1": "surface", "fridge_1": "container",
+                     "microwave_1": "container", "sink_basin_1": "container", "faucet_1": "appliance",
+                     "dining_table_1": "surface", "kitchen_floor": "surface", "apple_1": "item", "apple_2": "item",
+                     "mug_1": "vessel", "knife_1": "item", "dish_sponge_1": "item"}
+    facts = set(scene.initial_state.sorted_strings())
+    assert {"(robot-at kitchen)", "(hand-empty)", "(in apple_1 fridge_1)", "(on apple_2 counter_top_1)",
+            "(in dish_sponge_1 sink_basin_1)", "(open sink_basin_1)", "(openable fridge_1)", "(cools fridge_1)",
+            "(heats microwave_1)", "(switchable microwave_1)", "(faucet-at faucet_1 sink_basin_1)",
+            "(switchable faucet_1)", "(sliceable apple_1)", "(cuts knife_1)", "(wipes dish_sponge_1)"} <= facts
+    assert "(open fridge_1)" not in facts and "(open microwave_1)" not in facts
+    assert not any(f.startswith("(clean ") for f in facts), "items start dirty: a (clean X) goal needs a rinse"
+    assert scene.layout["backend"] == "symbolic"
+    assert scene.object("counter_top_1").noun == "counter" and "island" in scene.object("counter_top_1").names
+    assert scene.synonyms["refrigerator"] == "fridge" and scene.synonyms["cup"] == "mug"
+
+
+def test_a_synonym_never_hides_a_noun_of_the_scene():
+    task = small_task(items=[{"name": "mug_1", "type": "Mug", "at": "counter_top_1"},
+                             {"name": "cup_1", "type": "Cup", "at": "counter_top_1"}])
+    synonyms = scene_tables(task)["synonyms"]
+    assert "cup" not in synonyms and "mug" not in synonyms and synonyms["glass"] == "cup"
+
+
+def test_the_first_training_tasks_load_with_their_names(tmp_path):
+    tasks = train_tasks(3)
+    for task, path in zip(tasks, write_scenes(tasks, tmp_path)):
+        assert path.stem == task_slug(task["id"])
+        scene = load_scene(path)
+        names = {x["name"] for x in task["receptacles"] + task["items"]}
+        assert set(scene.objects) == names | {task["room"], f"{task['room']}_floor", "user"}
+        for item in task["items"]:
+            support = scene.object(item["at"]).type
+            relation = "in" if support == "container" else "on"
+            assert f"({relation} {item['name']} {item['at']})" in scene.initial_state.sorted_strings()
+
+
+def test_cli_import_and_a_scene_refused_by_the_physics(cogplan, tmp_path, small_file):
+    status, out, _ = cogplan("alfred", "import", small_file, "--out", str(tmp_path / "scenes"), "--json")
+    assert status == 0 and len(out["scenes"]) == 1
+    scene = out["scenes"][0]
+    status, out, err = cogplan("run", "put the mug on the table", "--scene", scene, "--backend", "pybullet", "--json")
+    assert status == 11 and out["error"]["kind"] == "backend_unavailable" and "--backend symbolic" in err
+    status, out, _ = cogplan("run", "put the mug on the table", "--scene", scene, "--json")  # the scene's own backend
+    assert status == 0 and out["backend"] == "symbolic" and "(on mug_1 dining_table_1)" in out["final_state"]
+
+
+@pytest.mark.parametrize("content, says", [
+    ('{"id": "x", "room": "kitchen"\n', "line 1 is not JSON"),
+    ('[1, 2]\n', "line 1 is not a JSON object"),
+    ('{"id": "x", "room": "kitchen", "receptacles": [], "items": [{"name": "a", "type": "Apple", "at": "b"}], '
+     '"descriptions": []}\n', "no receptacle"),
+])
+def test_malformed_task_files_name_the_line(tmp_path, cogplan, content, says):
+    path = tmp_path / "bad.jsonl"
+    path.write_text(content)
+    with pytest.raises(UsageError, match=says):
+        read_tasks(path)
+    status, _, err = cogplan("alfred", "import", str(path), "--out", str(tmp_path / "out"))
+    assert status == 2 and says in err
+
+
+def test_a_missing_task_file_is_a_usage_error(cogplan, tmp_path):
+    status, out, err = cogplan("alfred", "eval", str(tmp_path / "none.jsonl"), "--json")
+    assert status == 2 and out["error"]["kind"] == "usage" and "does not exist" in err
+
+
+def test_write_tasks_helper_round_trips(tmp_path):
+    path = write_tasks(tmp_path / "t.jsonl", [small_task(), small_task(id="train/b")])
+    assert [t["id"] for t in read_tasks(path, limit=1)] == [small_task()["id"]]
