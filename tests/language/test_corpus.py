@@ -12,12 +12,13 @@ CORPUS = Path(__file__).resolve().parents[1] / "data" / "commands.jsonl"
 
 def test_corpus_is_large_and_varied():
     cases = read_corpus(CORPUS)
-    assert len(cases) >= 150
+    assert len(cases) >= 1100
     assert sum(1 for case in cases if case.error) >= 25
     assert {case.error for case in cases if case.error} == {"unparseable", "unknown_object", "ambiguous_reference", "invalid_goal"}
     constructs = {c for case in cases for c in case.constructs}
     for construct in ("politeness", "verb_synonym", "coordination", "order", "gapping", "pronoun",
-                      "attribute", "synonym", "relation", "location", "exact_name", "plural", "case_punct"):
+                      "attribute", "synonym", "relation", "location", "exact_name", "plural", "case_punct",
+                      "heat", "chill", "wash", "slice", "switch", "go_furniture", "indefinite", "bring_two", "floor"):
         assert construct in constructs
 
 

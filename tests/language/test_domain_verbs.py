@@ -208,7 +208,8 @@ def test_of_several_candidates_the_ones_the_goal_makes_sense_for_and_does_not_ho
 @pytest.mark.parametrize(
     "split, joined",
     [("turn the lamp on", "turn on the lamp"), ("switch the faucet off", "switch off the faucet"),
-     ("switch the microwave on, then heat the tomato in it", "switch on the microwave, then heat the tomato in it")],
+     ("switch the microwave on, then heat the tomato in it", "switch on the microwave, then heat the tomato in it"),
+     ("could you turn the lamp on for me", "turn on the lamp")],
 )
 def test_a_verbs_particle_may_follow_its_object(kitchen, split, joined):
     assert stages(split, kitchen) == stages(joined, kitchen)

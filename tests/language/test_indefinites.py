@@ -75,3 +75,16 @@ def test_floors_are_surfaces_named_floor(kitchen):
     )
     with pytest.raises(AmbiguousReference):
         parse_command("mop the floor", kitchen)
+
+
+@pytest.mark.parametrize(
+    "text, intent",
+    [
+        ("grab one of the cups", Intent("pick", "red_cup", any_of=("red_cup", "blue_cup"))),
+        ("grab either cup", Intent("pick", "red_cup", any_of=("red_cup", "blue_cup"))),
+        ("bring me something red", Intent("bring", "red_cup", any_of=("red_cup", "red_book", "tomato"))),
+        ("pick something up from the counter", Intent("pick", "red_cup", any_of=("red_cup", "bowl", "tomato"))),
+    ],
+)
+def test_one_of_either_and_something_are_indefinite(kitchen, text, intent):
+    assert stages(text, kitchen) == ((intent,),)

@@ -152,10 +152,12 @@ def _settle_split_verb(segment: _Segment) -> None:
     """ "turn the lamp on": a particle ending the segment completes its first verb word."""
     if not segment.split:
         return
-    last = segment.args[-1] if segment.args else None
+    args = segment.args
+    end = len(args) - 2 if [w.lower for w in args[-2:]] == ["for", "me"] else len(args)  # "turn it on for me"
+    last = args[end - 1] if end > 1 else None
     for particle, sense in segment.split:
-        if last is not None and last.lower == particle and len(segment.args) > 1:
-            segment.sense, segment.verb_words, segment.args = sense, [*segment.verb_words, last], segment.args[:-1]
+        if last is not None and last.lower == particle:
+            segment.sense, segment.verb_words, segment.args = sense, [*segment.verb_words, last], args[: end - 1] + args[end:]
             return
     if segment.provisional:  # no particle: "turn" alone is no verb cogplan knows
         segment.sense, segment.args, segment.verb_words = None, [*segment.verb_words, *segment.args], []

@@ -19,9 +19,11 @@ from cogplan.errors import UnknownObject
 from cogplan.language.annotate import Word
 from cogplan.language.heads import find_head
 from cogplan.language.lexicon import (
+    CHOICE_PHRASES,
     COLOURS,
     DETERMINERS,
     INDEFINITE_DETERMINERS,
+    INDEFINITE_PRONOUNS,
     PARTICLES,
     QUANTIFIERS,
     RELATION_PREPOSITIONS,
@@ -47,7 +49,10 @@ def ground_noun_phrase(
     if not words:
         return Grounding(text, error=UnknownObject("a phrase names nothing", []))
     plural = False
-    indefinite = False
+    indefinite = any(w.lower in INDEFINITE_PRONOUNS for w in words)  # "something red"
+    one_of = len(words) > 2 and (words[0].lower, words[1].lower) in CHOICE_PHRASES  # "one of the cups"
+    if one_of:
+        indefinite, words = True, words[2:]
     k = 0
     while k < len(words) and (words[k].lower in DETERMINERS or words[k].lower in QUANTIFIERS):
         plural = plural or words[k].lower in _PLURAL_DETERMINERS
@@ -58,13 +63,18 @@ def ground_noun_phrase(
         if plural:  # "put both in the sink", "pick up all"
             return ground_pronoun(text, "them", context, role_types)
         return Grounding(text, error=UnknownObject(f"'{text}' names no object", []))
-    if is_pronoun(body[0].lower) and (len(body) == 1 or preposition_at(body, 1, _BOUNDARY_PREPOSITIONS)):
+    located = len(body) == 1 or preposition_at(body, 1, _BOUNDARY_PREPOSITIONS) or (
+        body[1].lower in PARTICLES and preposition_at(body, 2, _BOUNDARY_PREPOSITIONS)  # "it up from the counter"
+    )
+    if is_pronoun(body[0].lower) and located:
         # "it", and "it out of the fridge": where a pronoun's object is adds nothing to what it names
         return ground_pronoun(text, body[0].lower, context, role_types, body[0].i)
     main, relations, problem = _split_relations(body)
     if problem:
         return Grounding(text, error=UnknownObject(problem, []))
     grounding = _ground_description(text, main, relations, plural, context, role_types)
+    if one_of and grounding.ok:
+        grounding = replace(grounding, plural=False)
     if indefinite and not grounding.plural and grounding.ok:
         reason = grounding.reason + ("; indefinite: any one will do" if len(grounding.names) > 1 else "")
         return replace(grounding, indefinite=True, reason=reason)
@@ -95,6 +105,8 @@ def _split_relations(body: list[Word]) -> tuple[list[Word], list[tuple[str, list
             boundary = k  # "the cup sitting on the table"
             break
     main, rest = body[:boundary], body[boundary:]
+    while len(main) > 1 and rest and main[-1].lower in PARTICLES:
+        main.pop()  # "pick something up from the counter"
     relations: list[tuple[str, list[Word]]] = []
     k = 0
     while k < len(rest):

@@ -57,9 +57,13 @@ SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
 SUBORDINATE_SUBJECT = frozenset({"you", "you've", "'ve", "have", "are", "'re", "'ve", "'re", "finish", "done", "finished", "been"})
 
 DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "your", "our",
-                         "some", "any", "of"})
+                         "some", "any", "either", "of"})
 # Determiners that let any fitting object do: "put a cup in the sink" (with a singular noun).
-INDEFINITE_DETERMINERS = frozenset({"a", "an", "any", "some"})
+INDEFINITE_DETERMINERS = frozenset({"a", "an", "any", "some", "either"})
+# Words that stand for any one fitting object: "bring me something red".
+INDEFINITE_PRONOUNS = frozenset({"something", "anything"})
+# Phrases that pick any one of a plural: "grab one of the cups", "either of the books".
+CHOICE_PHRASES = frozenset({("one", "of"), ("any", "of"), ("either", "of")})
 QUANTIFIERS = frozenset({"both", "all", "every", "each", "two", "three", "four", "several"})
 # Words that pair coordinated phrases and count nothing: "both the table and the counter".
 CORRELATIVES = frozenset({"both"})
@@ -112,4 +116,4 @@ COLOURS = frozenset({"red", "blue", "green", "yellow", "orange", "purple", "pink
                      "brown", "grey", "gray", "silver", "gold", "golden", "violet", "cyan", "magenta"})
 # Nouns that fit any graspable object: "the red thing", "everything on the counter".
 ANY_ITEM_NOUNS = frozenset({"thing", "object", "item", "stuff", "things", "objects", "items",
-                            "everything", "one", "ones"})
+                            "everything", "one", "ones", "something", "anything"})
