@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import multiprocessing
+import os
 import queue
 import signal
 import tempfile
@@ -109,9 +110,11 @@ def _error_json(error: CogplanError | None) -> dict | None:
                                                                         if payload["candidates"] else {})}
 
 
-def _worker(jobs, results, options: EvalOptions) -> None:
+def _worker(jobs, results, options: EvalOptions, parent: int) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when to stop
     for job in iter(jobs.get, None):
+        if os.getppid() != parent:  # the parent was killed: nobody reads the results
+            return
         results.put(run_task(job, options))
 
 
@@ -136,7 +139,7 @@ def _task_results(jobs: list[dict], options: EvalOptions, workers: int) -> Itera
     context = multiprocessing.get_context("fork")
     todo, done = context.Queue(), context.Queue()
     # Not daemons: the planner runs in a child process of its own.
-    processes = [context.Process(target=_worker, args=(todo, done, options)) for _ in range(workers)]
+    processes = [context.Process(target=_worker, args=(todo, done, options, os.getpid())) for _ in range(workers)]
     for process in processes:
         process.start()
     try:
