@@ -11,7 +11,7 @@ import pytest
 from cogplan.goals import tidy_goals
 from cogplan.planning import plan_for_goals
 from cogplan.trees import execute_stages
-from cogplan.world import parse_atom
+from cogplan.world import goal_objects, parse_atom
 
 pytestmark = [pytest.mark.pybullet, pytest.mark.slow]
 
@@ -34,8 +34,10 @@ def test_appliance_goals_hold_in_the_perceived_final_state(kitchen, make_backend
     def plan(state, stage_goals):
         return plan_for_goals(kitchen, state, stage_goals, timeout=60)
 
-    def tidy(state):
-        return tidy_goals(kitchen, kitchen.initial_state, state, goals[-1])
+    named = goal_objects(atom for stage in goals for atom in stage)
+
+    def tidy(state, stage_goals):
+        return tidy_goals(kitchen, kitchen.initial_state, state, stage_goals, named)
 
     report = execute_stages(goals, backend, plan, recoverable=kitchen.domain.recovers, tidy=tidy)
     assert report.success, report.error
