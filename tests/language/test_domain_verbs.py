@@ -140,7 +140,7 @@ def test_verb_senses_are_the_domains_words_with_their_intent_and_kind(kitchen):
     "text, expected",
     [
         ("dig up the fern", [Intent("lift", "fern")]),
-        ("haul the fern to the north bed", [Intent("plant", "fern", "north_bed", "planted")]),
+        ("haul the fern to the north bed", [Intent("plant", "fern", "north_bed")]),
         ("move the fern to the yard", [Intent("lift", "fern"), Intent("drive", None, "yard")]),
         ("bring me the fern", [Intent("handover", "fern")]),
         ("haul the fern to me", [Intent("handover", "fern")]),

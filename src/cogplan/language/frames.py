@@ -50,7 +50,8 @@ from cogplan.language.senses import (
     role_intent_name,
     takes_objects,
 )
-from cogplan.world.queries import holders, is_graspable
+from cogplan.world import Scene
+from cogplan.world.queries import holders, is_graspable, template_predicate
 
 # Prepositions that make a take verb carry its object somewhere: "get the cup to the table".
 _CARRYING_PREPOSITIONS = {("to",), ("into",), ("onto",), ("towards",), ("toward",), ("over", "to"), ("back", "to"), ("on", "to"), ("in", "to")}
@@ -392,7 +393,7 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
         elif not takes_objects(target, scene) and kind != "put":
             intents.extend([_intent(take, group), Intent(go, None, target)])  # "take the apple to the kitchen"
         else:
-            intents.append(_intent(put, group, target, _relation(put, group[0], target, args.relation, scene)))
+            intents.append(_intent(put, group, target, _relation(put, target, args.relation, scene)))
     return intents
 
 
@@ -401,21 +402,22 @@ def _intent(verb: str, group: tuple[str, ...], target: str | None = None, relati
     return Intent(verb, group[0], target, relation, group if len(group) > 1 else ())
 
 
-def _default_intent(sense: VerbSense, scene) -> str:
+def _default_intent(sense: VerbSense, scene: Scene) -> str:
     """What a verb means with nothing said about where: "take the apple" is the take role."""
     if sense.kind == "carry":
         return role_intent_name(scene, "take")
     return sense.intent
 
 
-def _relation(put: str, obj: str, target: str, said: str | None, scene) -> str | None:
-    """The position predicate the put intent's goal gives for `target` ("on" for a surface), else what was said."""
+def _relation(put: str, target: str, said: str | None, scene: Scene) -> str | None:
+    """The position the put intent's goal gives for `target` ("on" for a surface) when its predicate is
+    a preposition, else the relation the words said."""
     spec = scene.domain.intents.get(put)
     for template in spec.goals if spec is not None else ():
         if all(scene.is_a(target, kind) for role, kind in template.when.items() if role == "target"):
             for atom in template.atoms:
-                predicate = atom.strip("( )").split()[0]
-                if predicate in scene.domain.position:
+                predicate = template_predicate(atom)
+                if predicate in scene.domain.position and (predicate,) in TARGET_PREPOSITIONS:
                     return predicate
     return said
 

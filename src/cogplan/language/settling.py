@@ -15,6 +15,7 @@ from typing import Callable, Sequence
 from cogplan.errors import AmbiguousReference, CogplanError
 from cogplan.goals import Intent, intent_to_atoms
 from cogplan.language.references import Grounding, GroundingContext
+from cogplan.world import Scene
 from cogplan.world.queries import describe_object
 
 # choose(question, names, descriptions) -> the name the user picked
@@ -73,7 +74,7 @@ def _meaningful_candidates(intent: str, names: tuple[str, ...], context: Groundi
     return possible, note
 
 
-def _participle(intent: str, scene) -> str:
+def _participle(intent: str, scene: Scene) -> str:
     spec = scene.domain.intents.get(intent)
     return spec.refusal if spec is not None and "{" not in spec.refusal else f"{intent}ed"
 

@@ -19,14 +19,18 @@ from cogplan.world.atoms import Atom, WorldState
 from cogplan.world.scene import Scene
 
 
+def template_predicate(template: str) -> str:
+    """The predicate of a goal template's atom: ``(not (open ?object))`` -> open."""
+    words = [w for w in template.replace("(", " ").replace(")", " ").split() if w != "not"]
+    return words[0] if words else ""
+
+
 def role_predicate(scene: Scene, role: str) -> str | None:
     """The predicate of the first goal atom of the intent that a [roles] entry names, if any."""
     intent = scene.domain.intents.get(scene.domain.role(role))
     if intent is None or not intent.goals or not intent.goals[0].atoms:
         return None
-    words = intent.goals[0].atoms[0].replace("(", " ").replace(")", " ").split()
-    words = [w for w in words if w != "not"]
-    return words[0] if words else None
+    return template_predicate(intent.goals[0].atoms[0]) or None
 
 
 def is_graspable(name: str, scene: Scene) -> bool:
