@@ -253,3 +253,10 @@ def test_the_door_alone_is_what_the_openable_predicate_holds_for(kitchen):
     with pytest.raises(AmbiguousReference) as caught:
         parse_command("open the door", kitchen)
     assert set(caught.value.candidates) == {"fridge", "drawer", "microwave"}
+
+
+def test_a_domain_without_an_operator_refuses_to_hand_things_over():
+    warehouse = load_scene("warehouse")
+    assert goals("move the blue crate to dock 1", warehouse) == [["(stored blue_crate dock_1)"]]
+    with pytest.raises(InvalidGoal, match="no one to hand things to"):
+        parse_command("bring me the red crate", warehouse)

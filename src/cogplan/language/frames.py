@@ -374,6 +374,8 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
         context.last_target = args.target
     context.last_recipient = args.recipient
     go, take, put, give = (role_intent_name(scene, role) for role in ("go", "take", "put", "give"))
+    if (args.recipient or target == scene.domain.role("operator")) and give not in scene.domain.intents:
+        raise InvalidGoal(f"the {scene.domain.name} domain has no one to hand things to; it can {context.grounding.command.capabilities}")
     if kind in PLACE_KINDS:
         return [Intent(go, None, target)]
     if kind in ("find", "act"):
