@@ -21,9 +21,7 @@ OPENABLE = ("fridge", "drawer", "microwave")
 @pytest.mark.parametrize("stages", [
     [["(hot tomato)"], ["(hot tomato)", "(on tomato table)"]],
     [["(clean red_cup)"], ["(clean red_cup)", "(on red_cup counter)"]],
-    pytest.param([["(cold tomato)"], ["(cold tomato)", "(in tomato bowl)"]], marks=pytest.mark.xfail(
-        strict=True, reason="the fridge's approach point [1.5, 2.8] is where its open door swings: driving there "
-        "pushes the door half shut and put-in cannot reach inside; [1.5, 3.3] lets this pass")),
+    [["(cold tomato)"], ["(cold tomato)", "(in tomato bowl)"]],
     [["(sliced tomato)"]],
     [["(switched-on lamp)"]],
 ], ids=["heat", "wash", "chill", "slice", "lamp"])
