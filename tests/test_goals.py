@@ -88,3 +88,9 @@ def test_an_intent_on_any_of_several_objects_is_one_any_of_goal(kitchen):
 def test_two_things_can_be_delivered_in_one_stage(kitchen):
     stages = intents_to_goals([[Intent("bring", "apple"), Intent("bring", "ball")]], kitchen)
     assert stages.as_strings() == [["(delivered apple)", "(delivered ball)"]]
+
+
+def test_an_intent_with_any_of_several_targets_is_one_any_of_goal(kitchen):
+    intent = Intent("place", "spoon", "red_cup", "in", any_target=("red_cup", "blue_cup"))
+    assert str(intent) == "place spoon in any of red_cup|blue_cup"
+    assert intents_to_goals([[intent]], kitchen).as_strings() == [["(or (in spoon red_cup) (in spoon blue_cup))"]]

@@ -24,7 +24,8 @@ from cogplan.world import AnyOf, Atom, Goal, Scene, WorldState, goal_objects, pa
 class Intent:
     """One thing the user asked for, with scene object names already grounded.
 
-    `any_of` lists the objects an indefinite phrase allows ("a cup"): any one will do.
+    `any_of` lists the objects an indefinite phrase allows ("a cup"): any one will do;
+    `any_target` likewise the destinations ("put the spoon in a cup").
     """
 
     verb: str
@@ -32,12 +33,14 @@ class Intent:
     target: str | None = None
     relation: str | None = None  # "on" or "in" for place
     any_of: tuple[str, ...] = ()
+    any_target: tuple[str, ...] = ()
 
     def __str__(self) -> str:
         what = "any of " + "|".join(self.any_of) if self.any_of else (self.obj or "")
         parts = [self.verb, what]
         if self.target:
-            parts += [self.relation or "to", self.target]
+            where = "any of " + "|".join(self.any_target) if self.any_target else self.target
+            parts += [self.relation or "to", where]
         return " ".join(p for p in parts if p)
 
 
@@ -116,9 +119,9 @@ def intent_to_atoms(intent: Intent, scene: Scene) -> list[Goal]:
     if spec is None or not spec.goals:
         known = ", ".join(name for name, i in domain.intents.items() if i.goals)
         raise InvalidGoal(f"cogplan cannot {intent.verb} in the {domain.name} domain; it can {known}")
-    if intent.any_of:
-        options = [tuple(_atoms_for(spec, Intent(intent.verb, obj, intent.target, intent.relation), scene))
-                   for obj in intent.any_of]
+    if intent.any_of or intent.any_target:
+        options = [tuple(_atoms_for(spec, Intent(intent.verb, obj, target, intent.relation), scene))
+                   for obj in intent.any_of or (intent.obj,) for target in intent.any_target or (intent.target,)]
         return _combine_options(options)
     return list(_atoms_for(spec, intent, scene))
 

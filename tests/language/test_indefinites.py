@@ -88,3 +88,11 @@ def test_floors_are_surfaces_named_floor(kitchen):
 )
 def test_one_of_either_and_something_are_indefinite(kitchen, text, intent):
     assert stages(text, kitchen) == ((intent,),)
+
+
+def test_an_indefinite_destination_is_any_of_its_candidates(kitchen):
+    (intent,) = stages("put the spoon in a cup", kitchen)[0]
+    assert (intent.target, intent.any_target) == ("red_cup", ("red_cup", "blue_cup"))
+    assert intents_to_goals([[intent]], kitchen).as_strings() == [["(or (in spoon red_cup) (in spoon blue_cup))"]]
+    # "a table" is any table, not only the one named "table" exactly
+    assert stages("go to a table", kitchen) == ((Intent("go", None, "table", any_target=("table", "coffee_table")),),)

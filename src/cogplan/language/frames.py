@@ -370,6 +370,7 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
         )
     targets = _resolve(args.target, "target", context, records) if args.target is not None else ()
     target = targets[0][0] if targets else None
+    anywhere = targets[0] if len(targets) == 1 and len(targets[0]) > 1 else ()  # "in a cup"
     if args.target is not None and target is not None:
         context.last_target = args.target
     context.last_recipient = args.recipient
@@ -377,13 +378,13 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
     if (args.recipient or target == scene.domain.role("operator")) and give not in scene.domain.intents:
         raise InvalidGoal(f"the {scene.domain.name} domain has no one to hand things to; it can {context.grounding.command.capabilities}")
     if kind in PLACE_KINDS:
-        return [Intent(go, None, target)]
+        return [Intent(go, None, target, any_target=anywhere)]
     if kind in ("find", "act"):
         relation = args.relation if target is not None else None
         return [_intent(sense.intent, group, target, relation) for group in objects] or [Intent(sense.intent, None)]
     if not objects:
         if target is not None and kind in ("take", "carry"):  # "move to the kitchen", "get to the sofa"
-            return [Intent(go, None, target)]
+            return [Intent(go, None, target, any_target=anywhere)]
         return [Intent(give if args.recipient else _default_intent(sense, scene), None, target, args.relation)]
     intents: list[Intent] = []
     for group in objects:
@@ -393,15 +394,17 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
         elif target == scene.domain.role("operator"):
             intents.append(_intent(give, group))
         elif not takes_objects(target, scene) and kind != "put":
-            intents.extend([_intent(take, group), Intent(go, None, target)])  # "take the apple to the kitchen"
+            intents.extend([_intent(take, group), Intent(go, None, target, any_target=anywhere)])  # "to the kitchen"
         else:
-            intents.append(_intent(put, group, target, _relation(put, target, args.relation, scene)))
+            intents.append(_intent(put, group, target, _relation(put, target, args.relation, scene), anywhere))
     return intents
 
 
-def _intent(verb: str, group: tuple[str, ...], target: str | None = None, relation: str | None = None) -> Intent:
+def _intent(
+    verb: str, group: tuple[str, ...], target: str | None = None, relation: str | None = None, anywhere: tuple[str, ...] = ()
+) -> Intent:
     """One intent on the object `group` names, or on any one of them when it holds several."""
-    return Intent(verb, group[0], target, relation, group if len(group) > 1 else ())
+    return Intent(verb, group[0], target, relation, group if len(group) > 1 else (), anywhere)
 
 
 def _default_intent(sense: VerbSense, scene: Scene) -> str:

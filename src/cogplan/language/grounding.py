@@ -72,7 +72,7 @@ def ground_noun_phrase(
     main, relations, problem = _split_relations(body)
     if problem:
         return Grounding(text, error=UnknownObject(problem, []))
-    grounding = _ground_description(text, main, relations, plural, context, role_types)
+    grounding = _ground_description(text, main, relations, plural, context, role_types, widen=indefinite)
     if one_of and grounding.ok:
         grounding = replace(grounding, plural=False)
     if indefinite and not grounding.plural and grounding.ok:
@@ -142,6 +142,7 @@ def _ground_description(
     plural: bool,
     context: GroundingContext,
     role_types: Sequence[str] | None,
+    widen: bool = False,
 ) -> Grounding:
     scene, state = context.scene, context.state
     head = find_head(main, context)
@@ -161,8 +162,8 @@ def _ground_description(
             error=UnknownObject(f"there is no '{described}' in scene {scene.name!r}; {lead}: {', '.join(close)}", close),
         )
     tiers = head.tiers
-    if plural and not head.plural and len(tiers) > 1:
-        tiers = (tuple(n for tier in tiers for n in tier),)  # "every table": the exact name and the others
+    if (plural or widen) and not head.plural and len(tiers) > 1:
+        tiers = (tuple(n for tier in tiers for n in tier),)  # "every table", "a table": the exact name and the others
     plural = plural or head.plural
     why = [head.why]
     filters: list[tuple[str, object]] = []
