@@ -102,6 +102,10 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("scene", help="show the scene's objects and facts")
     common(p)
     p.add_argument("--snapshot", metavar="FILE.png", help="render the scene with the physics backend to a PNG")
+    p.add_argument("--generate", type=_number(int, 7, "a whole number of at least 7"), metavar="N",
+                   help="write a made-up household scene of N objects (the kitchen's, then more rooms) instead")
+    p.add_argument("--seed", type=int, default=0, help="with --generate: random seed (default: 0)")
+    p.add_argument("-o", "--output", metavar="FILE", help="with --generate: write the scene to FILE, not standard output")
 
     p = sub.add_parser("parse", help="explain how a command is understood: tokens, verb frames, grounding, goals")
     p.add_argument("command", help="the command, in quotes")
@@ -419,6 +423,8 @@ def handle_solve(args, out) -> int:
 
 
 def handle_scene(args, out) -> int:
+    if args.generate is not None:
+        return _generate_scene(args, out)
     scene = _load_scene(args)
     if args.snapshot:
         from cogplan.backends.pybullet import render_scene_snapshot
@@ -445,6 +451,27 @@ def handle_scene(args, out) -> int:
     print("Facts:", file=out)
     for fact in scene.initial_state.sorted_strings():
         print(f"  {fact}", file=out)
+    return 0
+
+
+def _generate_scene(args, out) -> int:
+    from cogplan.world import load_scene
+    from cogplan.world.generate import generate_scene_tables, scene_toml
+
+    text = scene_toml(generate_scene_tables(args.generate, args.seed))
+    if not args.output:
+        print(text, end="", file=out)
+        return 0
+    try:
+        Path(args.output).write_text(text)
+    except OSError as exc:
+        raise UsageError(f"cannot write {args.output}: {exc.strerror}") from exc
+    scene = load_scene(args.output)  # what was written reads back as a scene
+    if args.json:
+        print(json.dumps({"scene": args.output, "objects": len(scene.objects), "seed": args.seed,
+                          "backend": scene.layout.get("backend"), "success": True, "error": None}), file=out)
+    else:
+        print(f"wrote {args.output}: {len(scene.objects)} objects, seed {args.seed}, symbolic backend", file=out)
     return 0
 
 
