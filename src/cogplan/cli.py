@@ -56,7 +56,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     def planning(p: argparse.ArgumentParser, timeout: float = DEFAULT_TIMEOUT_S) -> None:
         p.add_argument("--planner", default="pyperplan", help="planning engine, e.g. pyperplan, fast-downward (default: pyperplan)")
-        p.add_argument("--timeout", type=_SECONDS, default=timeout, metavar="SECONDS", help=f"planning time limit (default: {timeout:g})")
+        p.add_argument("--timeout", type=_SECONDS, default=timeout, metavar="SECONDS", help=f"planning time limit per call (default: {timeout:g})")
 
     def choosing(p: argparse.ArgumentParser, default: str = "ask") -> None:
         p.add_argument("--choose", default=default, choices=("ask", "nearest"),
@@ -292,7 +292,7 @@ def handle_plan(args, out) -> int:
 
 
 def handle_run(args, out) -> int:
-    from cogplan.pipeline import describe_run, run_command
+    from cogplan.pipeline import describe_run, run_command, run_payload
     from cogplan.records import record_run
 
     payload: dict = {"command": args.command, "goals": [], "plan": [], "success": False, "final_state": [], "replans": 0}
@@ -311,13 +311,7 @@ def handle_run(args, out) -> int:
         payload["record"] = _record(record_run, payload, error)
         return _report_error(error, out, args.json, payload)
     report = outcome.report
-    payload.update(_plan_payload(
-        args.command, outcome.understanding.goals, report.executed, report.final_state, report.replans, report.success
-    ))
-    payload.update({"plans": report.plans, "backend": outcome.backend, "ticks": report.ticks,
-                    "tidied": report.tidied, "notes": report.notes})
-    payload.update(outcome.extras)
-    payload["wall_time_s"] = round(outcome.wall_time_s, 3)
+    payload.update(run_payload(outcome))
     payload["record"] = _record(record_run, payload, report.error)
     if report.error is not None:
         if not args.json:

@@ -67,10 +67,3 @@ def test_eval_asks_nobody_and_counts_how_often_nearest_chose():
     assert asked["error"]["kind"] == "ambiguous_reference" and set(asked["error"]["candidates"]) == {"apple_1", "apple_2"}
     run = evaluate([task], EvalOptions(choose="nearest"), workers=1)
     assert run.results[0]["chosen"][0]["chosen"] == "apple_2" and summarize(run)["nearest_choices"] == 1
-
-
-def test_cli_choose_on_plan(cogplan, tmp_path):
-    path = tmp_path / "kitchen.toml"
-    path.write_text(scene_text(scene_tables(small_task())))
-    status, out, _ = cogplan("plan", "pick up the apple", "--scene", str(path), "--choose", "nearest", "--json")
-    assert status == 0 and out["plan"][-1] == "(pick apple_2 counter_top_1)"

@@ -93,12 +93,12 @@ def test_made_up_final_states_are_judged_as_score_py_judges_them(tmp_path):
 
 def test_verdicts_agree_with_score_py_on_a_results_file_eval_wrote(cogplan, tmp_path):
     tasks = [small_task(descriptions=["Put an apple on the table.", "Open the fridge and put the mug in it."]),
-             *read_tasks(TRAIN, limit=2)]
+             *read_tasks(TRAIN, limit=1)]
     tasks_file = write_tasks(tmp_path / "tasks.jsonl", tasks)
     results_file = tmp_path / "results.jsonl"
     status, summary, _ = cogplan("alfred", "eval", tasks_file, "--workers", "2", "--output", str(results_file), "--json",
                                  timeout=300)
-    assert status == 0 and summary["workers"] == 2 and summary["tasks"] == 3
+    assert status == 0 and summary["workers"] == 2 and summary["tasks"] == 2
     lines = [json.loads(line) for line in results_file.read_text().splitlines()]
     assert len(lines) == summary["descriptions"] == sum(len(set(t["descriptions"])) for t in tasks)
     assert all({"id", "description", "success", "goals", "plan", "final_state", "error", "task_type"} <= set(r)

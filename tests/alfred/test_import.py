@@ -56,8 +56,9 @@ def test_cli_import_and_a_scene_refused_by_the_physics(cogplan, tmp_path, small_
     scene = out["scenes"][0]
     status, out, err = cogplan("run", "put the mug on the table", "--scene", scene, "--backend", "pybullet", "--json")
     assert status == 11 and out["error"]["kind"] == "backend_unavailable" and "--backend symbolic" in err
-    status, out, _ = cogplan("run", "put the mug on the table", "--scene", scene, "--json")  # the scene's own backend
-    assert status == 0 and out["backend"] == "symbolic" and "(on mug_1 dining_table_1)" in out["final_state"]
+    # The scene's own backend; the apple on the counter is nearer than the one in the closed fridge.
+    status, out, _ = cogplan("run", "pick up the apple", "--scene", scene, "--choose", "nearest", "--json")
+    assert status == 0 and out["backend"] == "symbolic" and out["plan"][-1] == "(pick apple_2 counter_top_1)"
 
 
 @pytest.mark.parametrize("content, says", [

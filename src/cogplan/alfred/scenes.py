@@ -2,10 +2,10 @@
 
 A task's receptacle of ALFRED type T becomes a ``[furniture.NAME]`` table and its item a
 ``[items.NAME]`` table, with the household type, noun, names and properties the catalog
-(``domains/household/alfred.toml``) gives T. The room, its floor (``ROOM_floor``) and the
-operator's spot ``user`` are added. The facts: the robot in the room with its hand empty,
-each item ``(on ITEM R)`` on a surface or ``(in ITEM R)`` in a container, containers without a
-door open. The scenes have no physical layout, so they declare ``backend = "symbolic"``.
+(``domains/household/alfred.toml``) gives T; furniture is also named by room and noun
+("kitchen shelf"). The room, its floor (``ROOM_floor``) and the operator's spot ``user`` are
+added. The facts: the robot in the room with its hand empty, each item ``(on ITEM R)`` on a
+surface or ``(in ITEM R)`` in a container, containers without a door open. The scenes have no physical layout, so they declare ``backend = "symbolic"``.
 The task's ``goal`` is never read here.
 """
 
@@ -111,6 +111,7 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
     catalog = catalog or load_catalog()
     room = task["room"]
     floor = f"{room}_floor"
+    room_words = catalog.rooms.get(room, (room.replace("_", " "),))[0]
     furniture: dict[str, dict] = {}
     items: dict[str, dict] = {}
     present: list[TypeEntry] = []
@@ -118,14 +119,13 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
         entry = catalog.entry(receptacle["type"], receptacle=True)
         present.append(entry)
         table = {"type": entry.type, "noun": entry.noun, "alfred_type": entry.alfred_type, "room": room}
-        if entry.names:
-            table["names"] = list(entry.names)
+        table["names"] = list(dict.fromkeys([*entry.names, f"{room_words} {entry.noun}"]))
         table.update(entry.properties)
         if entry.type in _CONTAINERS:
             table["openable"] = bool(receptacle.get("openable", entry.properties.get("openable", False)))
         furniture[receptacle["name"]] = table
     furniture[floor] = {"type": "surface", "noun": catalog.floor_noun, "room": room,
-                        "names": [f"{room.replace('_', ' ')} {catalog.floor_noun}", *catalog.floor_names]}
+                        "names": [f"{room_words} {catalog.floor_noun}", *catalog.floor_names]}
     _connect_faucets(task["receptacles"], furniture, catalog)
     for item in task["items"]:
         entry = catalog.entry(item["type"], receptacle=False)
