@@ -215,6 +215,10 @@ def test_a_verbs_particle_may_follow_its_object(kitchen, split, joined):
     assert stages(split, kitchen) == stages(joined, kitchen)
 
 
+def test_a_verb_that_has_a_sense_alone_keeps_it_whatever_particle_follows(kitchen):
+    assert stages("get the ball over", kitchen) == ((Intent("pick", "ball"),),)  # not "get over" (go)
+
+
 def test_a_separable_verb_without_its_particle_is_no_verb(kitchen):
     with pytest.raises(UnparseableCommand) as caught:
         parse_command("turn the lamp", kitchen)

@@ -50,9 +50,8 @@ class _Segment:
     sense: VerbSense | None = None
     verb_words: list[Word] = field(default_factory=list)
     args: list[Word] = field(default_factory=list)
-    # Two-word verbs whose first word this is, settled by a particle ending the segment: "turn it on".
+    # Two-word verbs whose first word alone is no verb, settled by a particle ending the segment: "turn it on".
     split: tuple[tuple[str, VerbSense], ...] = ()
-    provisional: bool = False  # no verb sense but a split one: "turn" alone
 
     @property
     def empty(self) -> bool:
@@ -121,11 +120,11 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
         if current.empty or _is_bare_go(current):
             # A verb, or the verb after a bare "go": "go get the ball" gets it where it is.
             found = _verb_at(units, k, command)
-            split = command.split_senses.get(units[k].i, ()) if found is None or found[1] == 1 else ()
+            # A verb that has no sense alone may be completed by a later particle: "turn the lamp on".
+            split = command.split_senses.get(units[k].i, ()) if found is None else ()
             if found or split:
                 sense, length = found or (split[0][1], 1)
-                current.sense, current.verb_words = sense, units[k : k + length]
-                current.split, current.provisional = split, found is None
+                current.sense, current.verb_words, current.split = sense, units[k : k + length], split
                 k += length
                 continue
         elif current.sense is not None and current.args:
@@ -159,8 +158,8 @@ def _settle_split_verb(segment: _Segment) -> None:
         if last is not None and last.lower == particle:
             segment.sense, segment.verb_words, segment.args = sense, [*segment.verb_words, last], args[: end - 1] + args[end:]
             return
-    if segment.provisional:  # no particle: "turn" alone is no verb cogplan knows
-        segment.sense, segment.args, segment.verb_words = None, [*segment.verb_words, *segment.args], []
+    # no particle: "turn" alone is no verb cogplan knows
+    segment.sense, segment.args, segment.verb_words = None, [*segment.verb_words, *segment.args], []
 
 
 def _is_ordinal_adjective(units: list[Word], k: int) -> bool:

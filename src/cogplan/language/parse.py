@@ -10,7 +10,7 @@ from cogplan.language.annotate import annotate_command
 from cogplan.language.clauses import split_clauses
 from cogplan.language.clauses import Clause
 from cogplan.language.frames import ClauseContext, FrameRecord, PhraseRecord, clause_to_intents, mentions_in_text
-from cogplan.language.references import GroundingContext
+from cogplan.language.references import GroundingContext, Mention
 from cogplan.language.senses import PLACE_KINDS
 from cogplan.world import Scene, WorldState
 
@@ -43,6 +43,8 @@ class ParsedCommand:
     text: str
     stages: tuple[tuple[Intent, ...], ...]
     explanation: Explanation
+    # What the command named, in order, for pronouns in the next command: "now put it on the table".
+    mentions: tuple[Mention, ...] = ()
 
     def to_json(self) -> dict:
         return {
@@ -81,8 +83,11 @@ def parse_command(
     scene: Scene,
     state: WorldState | None = None,
     choose: Callable[[str, Sequence[str], Sequence[str]], str] | None = None,
+    mentions: Sequence[Mention] = (),
 ) -> ParsedCommand:
     """Parse and ground `text` against `scene` (relations against `state`, default the initial one).
+
+    `mentions` are what earlier commands named (their ParsedCommand.mentions), for pronouns.
 
     Raises UnparseableCommand, UnknownObject, AmbiguousReference (unless `choose` picks one) or
     InvalidGoal; `choose(question, names, descriptions)` is asked when a phrase fits several objects.
@@ -90,7 +95,7 @@ def parse_command(
     state = scene.initial_state if state is None else state
     command = annotate_command(text, scene)
     clauses, notes = split_clauses(command)
-    context = ClauseContext(GroundingContext(command, scene, state), choose, mentions=[])
+    context = ClauseContext(GroundingContext(command, scene, state), choose, mentions=list(mentions))
     if len(clauses) > 1 and notes:  # clauses were reordered: a pronoun may point back in the text
         context.text_mentions = mentions_in_text(sorted(clauses, key=_first_word), context)
     stages: list[tuple[Intent, ...]] = []
@@ -108,4 +113,5 @@ def parse_command(
     tokens = tuple(
         TokenRecord(w.text, w.lemma, w.pos, w.dep, w.i in command.fillers) for w in command.words
     )
-    return ParsedCommand(text, tuple(stages), Explanation(tokens, tuple(frames), tuple(phrases), tuple(notes)))
+    explanation = Explanation(tokens, tuple(frames), tuple(phrases), tuple(notes))
+    return ParsedCommand(text, tuple(stages), explanation, tuple(context.mentions))
