@@ -245,7 +245,7 @@ def _apply_filters(
     names = list(tier)
     notes: list[str] = []
     matched: list[str] = []
-    mentioned = {n for m in context.mentions for n in m.names}
+    mentioned = {n for m in context.mentions if not m.indefinite for n in m.names}  # "a cup" names none of them
     for kind, value in filters:
         if kind == "colour":
             names = [n for n in names if (scene.object(n).colour or "").lower() == value]
