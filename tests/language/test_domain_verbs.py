@@ -264,3 +264,9 @@ def test_a_domain_without_an_operator_refuses_to_hand_things_over():
     assert goals("move the blue crate to dock 1", warehouse) == [["(stored blue_crate dock_1)"]]
     with pytest.raises(InvalidGoal, match="no one to hand things to"):
         parse_command("bring me the red crate", warehouse)
+
+
+def test_there_can_be_a_vessel_something_was_put_in(kitchen):
+    assert goals("put the apple in the bowl, then put the spoon in there", kitchen) == [["(in apple bowl)"], ["(in spoon bowl)"]]
+    with pytest.raises(InvalidGoal, match="itself"):
+        parse_command("put the apple in the bowl and put the bowl there", kitchen)

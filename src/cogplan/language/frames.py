@@ -395,6 +395,8 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
             intents.append(_intent(give, group))
         elif not takes_objects(target, scene) and kind != "put":
             intents.extend([_intent(take, group), Intent(go, None, target, any_target=anywhere)])  # "to the kitchen"
+        elif target in group:
+            raise InvalidGoal(f"the {scene.object(target).noun} cannot be put in or on itself")
         else:
             intents.append(_intent(put, group, target, _relation(put, target, args.relation, scene), anywhere))
     return intents

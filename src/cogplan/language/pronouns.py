@@ -45,7 +45,8 @@ def ground_pronoun(
         return operator_grounding(text, f"'{word}'", scene)
     mentions = list(reversed(context.mentions))
     if word in PLACE_PRONOUNS or word in BARE_DESTINATION_WORDS:
-        pool = [m for m in mentions if not any(is_graspable(n, scene) for n in m.names)]
+        # a place, or a thing something was put in or on: "put the apple in the bowl and the spoon in there"
+        pool = [m for m in mentions if m.role in ("target", "landmark") or not any(is_graspable(n, scene) for n in m.names)]
         what = "the last place mentioned"
     elif word in PRONOUNS_PLURAL:
         pool = [m for m in mentions if m.plural] + [m for m in mentions if not m.plural]
