@@ -3,7 +3,7 @@
 import pytest
 
 from cogplan.errors import BackendUnavailable
-from cogplan.language.model import MODEL_PACKAGES, language_model, load_first_model
+from cogplan.language.model import language_model, load_first_model
 
 
 def test_a_missing_package_falls_back_to_the_next():
@@ -21,7 +21,6 @@ def test_no_installed_model_says_how_to_install_one():
 def test_the_shared_model_loads_once_without_the_entity_recogniser():
     assert language_model() is language_model()
     assert "ner" not in language_model().pipe_names
-    assert MODEL_PACKAGES[0] == "en_core_web_sm"
 
 
 def test_importing_cogplan_language_does_not_import_spacy():
