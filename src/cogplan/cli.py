@@ -70,21 +70,30 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--pddl", metavar="DIR", help="also write domain.pddl and problem.pddl of the first stage to DIR")
     choosing(p)
 
+    def executing(p: argparse.ArgumentParser, per: str) -> None:
+        p.add_argument("--backend", default=None, choices=("pybullet", "symbolic"),
+                       help="where to act (default: the scene's or the domain's, pybullet for the household)")
+        p.add_argument("--retries", type=_AT_LEAST_ONE, default=3, help="attempts per step before recovery (default: 3)")
+        p.add_argument("--max-replans", type=_NOT_NEGATIVE, default=3, help=f"replans allowed per {per} (default: 3)")
+        p.add_argument("--fail", action="append", default=[], metavar="ACTION[=N]",
+                       help=f"symbolic backend: make ACTION fail N times in the {per} (default 1); repeatable")
+        p.add_argument("--gui", action="store_true", help="pybullet: open the simulator window")
+        p.add_argument("--seed", type=int, default=0, help="pybullet: random seed (default: 0)")
+        p.add_argument("--quiet", action="store_true", help=f"print only the account at the end of the {per}")
+
     p = sub.add_parser("run", help="plan, compile and execute a command, showing the tree as it runs")
     p.add_argument("command", help="the command, in quotes")
     common(p)
     planning(p)
-    p.add_argument("--backend", default=None, choices=("pybullet", "symbolic"),
-                   help="where to act (default: the domain's, pybullet for the household)")
-    p.add_argument("--retries", type=_AT_LEAST_ONE, default=3, help="attempts per step before recovery (default: 3)")
-    p.add_argument("--max-replans", type=_NOT_NEGATIVE, default=3, help="replans allowed per run (default: 3)")
-    p.add_argument("--fail", action="append", default=[], metavar="ACTION[=N]",
-                   help="symbolic backend: make ACTION fail N times (default 1); repeatable")
-    p.add_argument("--gui", action="store_true", help="pybullet: open the simulator window")
+    executing(p, "run")
     p.add_argument("--record", metavar="FILE.gif|DIR", help="pybullet: record the run as a GIF or a folder of PNG frames")
-    p.add_argument("--seed", type=int, default=0, help="pybullet: random seed (default: 0)")
-    p.add_argument("--quiet", action="store_true", help="print only the account at the end")
     choosing(p)
+
+    p = sub.add_parser("shell", help="an interactive session: the world, the backend and what was said carry over")
+    common(p)
+    planning(p)
+    executing(p, "command")
+    p.set_defaults(record=None)
 
     p = sub.add_parser("tree", help="render the behaviour tree of a command")
     p.add_argument("command", help="the command, in quotes")
@@ -324,6 +333,30 @@ def handle_run(args, out) -> int:
         if "recording" in outcome.extras:
             print(f"Recording written to {outcome.extras['recording']}", file=out)
     return 0
+
+
+def handle_shell(args, out) -> int:
+    from cogplan.pipeline import describe_run
+    from cogplan.records import record_run
+    from cogplan.shell import Session, interact
+
+    scene = _load_scene(args)
+    args.backend = args.backend or scene.layout.get("backend") or scene.domain.default_backend
+    _check_layout(scene, args.backend)
+    _progress(args, f"starting the {args.backend} backend and loading the language model...")
+    session = Session(scene, args.backend, args.planner, args.timeout, args.retries, args.max_replans,
+                      _backend_options(args), choose=_interactive_chooser(args))
+    try:
+        session.warm_up()
+        on_event = None if (args.json or args.quiet) else _event_printer(out)
+
+        def record(payload: dict) -> str | None:
+            path = record_run({"argv": ["shell", payload["command"]], **payload})
+            return str(path) if path else None
+
+        return interact(session, out, args.json, on_event, describe=None if args.json else describe_run, record=record)
+    finally:
+        session.close()
 
 
 def _check_layout(scene, backend: str) -> None:
@@ -566,6 +599,7 @@ def _progress_bar(width: int = 30) -> Callable:
 _HANDLERS = {
     "plan": handle_plan,
     "run": handle_run,
+    "shell": handle_shell,
     "tree": handle_tree,
     "solve": handle_solve,
     "scene": handle_scene,

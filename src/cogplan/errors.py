@@ -79,6 +79,12 @@ class BackendUnavailable(CogplanError):
     kind = "backend_unavailable"
 
 
+class Interrupted(CogplanError):
+    """The user stopped a command with Ctrl-C; the world is as the robot left it."""
+
+    kind = "interrupted"
+
+
 class InternalError(CogplanError):
     """Something went wrong inside cogplan itself; a bug to report."""
 
@@ -96,6 +102,7 @@ EXIT_STATUS = {
     "planner_error": 9,
     "execution_failed": 10,
     "backend_unavailable": 11,
+    "interrupted": 130,
 }
 
 

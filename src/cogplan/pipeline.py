@@ -55,32 +55,36 @@ class RunOutcome:
     extras: dict = field(default_factory=dict)
 
 
-def understand(command: str, scene: Scene, state: WorldState | None = None, choose: Chooser | None = None) -> Understanding:
-    """Parse and ground a command, then turn it into goal stages."""
+def understand(
+    command: str, scene: Scene, state: WorldState | None = None, choose: Chooser | None = None, mentions: Sequence = ()
+) -> Understanding:
+    """Parse and ground a command, then turn it into goal stages; `mentions` are an earlier command's, for "it"."""
     from cogplan.language import parse_command
 
-    parsed = parse_command(command, scene, state or scene.initial_state, choose=choose)
+    parsed = parse_command(command, scene, state or scene.initial_state, choose=choose, mentions=mentions)
     return Understanding(command, parsed, intents_to_goals(parsed.stages, scene))
 
 
 def plan_command(
-    command: str, scene: Scene, planner: str, timeout: float, choose: Chooser | None = None
+    command: str, scene: Scene, planner: str, timeout: float, choose: Chooser | None = None,
+    state: WorldState | None = None, mentions: Sequence = (),
 ) -> CommandPlan:
-    """Plan every stage of a command from the scene's initial state."""
+    """Plan every stage of a command from `state` (the scene's initial state by default), leaving things as there."""
     from cogplan.planning import plan_for_goals
 
     from cogplan.errors import PlanningTimeout, Unsolvable
 
-    understanding = understand(command, scene, choose=choose)
+    found = scene.initial_state if state is None else state
+    understanding = understand(command, scene, found, choose=choose, mentions=mentions)
     named = goal_objects(a for stage in understanding.goals.stages for a in stage)
-    state = scene.initial_state
+    state = found
     plans = []
     tidied: list[Atom] = []
     stages = understanding.goals.cumulative()
     # Each later stage also undoes what the ones before left, and a last stage what the last left.
     for index, goals in enumerate([*stages, stages[-1]] if stages else []):
         tidy = () if index == 0 else tuple(
-            a for a in tidy_goals(scene, scene.initial_state, state, goals, named) if a not in goals)
+            a for a in tidy_goals(scene, found, state, goals, named) if a not in goals)
         if index == len(stages) and not tidy:
             break
         try:
@@ -109,10 +113,8 @@ def run_command(
     choose: Chooser | None = None,
     prepare_backend: Callable | None = None,
 ) -> RunOutcome:
-    """Understand, then plan and execute stage after stage on a backend, replanning on failure."""
+    """Understand, then plan and execute stage after stage on a new backend, replanning on failure."""
     from cogplan.backends import create_backend
-    from cogplan.planning import plan_for_goals
-    from cogplan.trees import ExecutionReport, execute_stages
 
     started = time.monotonic()
     understanding = understand(command, scene, choose=choose)
@@ -120,19 +122,8 @@ def run_command(
     try:
         if prepare_backend is not None:
             prepare_backend(backend)
-
-        def plan(state: WorldState, goals: Sequence[Atom]):
-            return plan_for_goals(scene, state, goals, planner=planner, timeout=timeout)
-
-        named = goal_objects(a for stage in understanding.goals.stages for a in stage)
-
-        def tidy(state: WorldState, goals: Sequence[Atom]):
-            return tidy_goals(scene, scene.initial_state, state, goals, named)
-
-        report: ExecutionReport = execute_stages(
-            understanding.goals.cumulative(), backend, plan, retries=retries, max_replans=max_replans,
-            on_event=on_event, recoverable=scene.domain.recovers, tidy=tidy,
-        )
+        report = execute_understanding(
+            understanding, scene, backend, planner, timeout, retries, max_replans, scene.initial_state, on_event)
         extras = _backend_figures(backend)
     finally:
         backend.close()
@@ -140,6 +131,58 @@ def run_command(
     if recording:
         extras["recording"] = str(recording)
     return RunOutcome(understanding, report, backend_name, time.monotonic() - started, extras)
+
+
+def execute_understanding(
+    understanding: Understanding,
+    scene: Scene,
+    backend,
+    planner: str,
+    timeout: float,
+    retries: int,
+    max_replans: int,
+    found: WorldState,
+    on_event: Callable | None = None,
+):
+    """Plan and execute an understood command on a backend that is already running (an ExecutionReport).
+
+    What the command opens or takes on the way is put back as it was in `found`.
+    """
+    from cogplan.planning import plan_for_goals
+    from cogplan.trees import execute_stages
+
+    def plan(state: WorldState, goals: Sequence[Atom]):
+        return plan_for_goals(scene, state, goals, planner=planner, timeout=timeout)
+
+    named = goal_objects(a for stage in understanding.goals.stages for a in stage)
+
+    def tidy(state: WorldState, goals: Sequence[Atom]):
+        return tidy_goals(scene, found, state, goals, named)
+
+    return execute_stages(
+        understanding.goals.cumulative(), backend, plan, retries=retries, max_replans=max_replans,
+        on_event=on_event, recoverable=scene.domain.recovers, tidy=tidy,
+    )
+
+
+def run_payload(outcome: RunOutcome) -> dict:
+    """The JSON object `cogplan run --json` prints for a finished run (without its record's path)."""
+    report = outcome.report
+    goals = outcome.understanding.goals if outcome.understanding is not None else None
+    payload = {
+        "command": outcome.understanding.command if outcome.understanding is not None else "",
+        "goals": goals.as_strings() if goals is not None else [],
+        "plan": report.executed,
+        "success": report.success,
+        "final_state": report.final_state.sorted_strings() if report.final_state is not None else [],
+        "replans": report.replans,
+        "error": None,
+        "plans": report.plans, "backend": outcome.backend, "ticks": report.ticks,
+        "tidied": report.tidied, "notes": report.notes,
+    }
+    payload.update(outcome.extras)
+    payload["wall_time_s"] = round(outcome.wall_time_s, 3)
+    return payload
 
 
 def _backend_figures(backend) -> dict:

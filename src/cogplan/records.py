@@ -9,13 +9,18 @@ import time
 from pathlib import Path
 
 
+def state_directory() -> Path:
+    """$XDG_STATE_HOME/cogplan (~/.local/state/cogplan): runs and the shell's history."""
+    state_home = os.environ.get("XDG_STATE_HOME") or str(Path.home() / ".local" / "state")
+    return Path(state_home) / "cogplan"
+
+
 def runs_directory() -> Path:
     """$COGPLAN_RUNS_DIR, else $XDG_STATE_HOME/cogplan/runs (~/.local/state/cogplan/runs)."""
     configured = os.environ.get("COGPLAN_RUNS_DIR")
     if configured:
         return Path(configured)
-    state_home = os.environ.get("XDG_STATE_HOME") or str(Path.home() / ".local" / "state")
-    return Path(state_home) / "cogplan" / "runs"
+    return state_directory() / "runs"
 
 
 def record_run(payload: dict) -> Path | None:

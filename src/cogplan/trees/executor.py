@@ -138,7 +138,11 @@ def _run_stage(
         tree.setup(backend=backend)
         blackboard.set(STATE_KEY, state)
         emit(ExecutionEvent("plan", index, "plan: " + " ".join(steps), render_tree(root)))
-        _tick_until_done(tree, root, plan.actions, max_ticks, report, index, emit)
+        try:
+            _tick_until_done(tree, root, plan.actions, max_ticks, report, index, emit)
+        except KeyboardInterrupt:  # Ctrl-C: the running skill is cancelled and the robot halts where it is
+            root.stop(Status.INVALID)
+            raise
         tree.shutdown()
 
 

@@ -1,0 +1,134 @@
+"""`cogplan shell`: commands in one session share the world, the backend and what was said."""
+
+import json
+import os
+import subprocess
+
+import pytest
+
+from paths import COGPLAN
+
+from cogplan.backends import SkillStatus
+from cogplan.backends.symbolic import SymbolicBackend, _SymbolicSkill
+from cogplan.shell import Session
+
+
+def shell(tmp_path, lines, *args, timeout=240):
+    """Pipe `lines` into the console script; returns (exit status, JSON objects printed, stderr)."""
+    env = {**os.environ, "COGPLAN_RUNS_DIR": str(tmp_path / "runs")}
+    done = subprocess.run([str(COGPLAN), "shell", *args], input="".join(f"{line}\n" for line in lines),
+                          capture_output=True, text=True, timeout=timeout, env=env)
+    assert "Traceback" not in done.stderr, done.stderr
+    results = [json.loads(line) for line in done.stdout.splitlines()] if "--json" in args else done.stdout
+    return done.returncode, results, done.stderr
+
+
+def test_it_in_the_second_command_is_what_the_first_picked_up(tmp_path):
+    status, results, _ = shell(tmp_path, ["pick up the red cup", "put it on the table"], "--backend", "symbolic", "--json")
+    assert status == 0
+    assert [r["command"] for r in results] == ["pick up the red cup", "put it on the table"]
+    first, second = results
+    assert first["success"] and "(holding red_cup)" in first["final_state"]
+    assert second["success"] and "(on red_cup table)" in second["final_state"]
+    assert second["plan"] == ["(navigate counter table)", "(place red_cup table)"]  # from where the first left the robot
+    assert set(first) >= {"goals", "plan", "final_state", "replans", "plans", "backend", "ticks", "record"}
+    assert len(list((tmp_path / "runs").glob("*.json"))) == 2  # every command is recorded
+
+
+def test_a_line_in_error_prints_its_error_and_the_session_goes_on(tmp_path):
+    lines = ["pick up the cup", "pick up the unicorn", "put the red cup on the table"]
+    status, results, stderr = shell(tmp_path, lines, "--backend", "symbolic", "--json")
+    assert status == 0
+    assert [r["error"]["kind"] if r["error"] else None for r in results] == ["ambiguous_reference", "unknown_object", None]
+    assert "(on red_cup counter)" in results[0]["final_state"]  # the state now, though nothing ran
+    assert "(on red_cup table)" in results[2]["final_state"]
+
+
+def test_meta_commands_show_the_state_and_the_plan_and_reset(tmp_path):
+    lines = [":help", "pick up the ball", ":plan", ":state", ":tree", ":reset", ":state", ":nonsense"]
+    status, results, _ = shell(tmp_path, lines, "--backend", "symbolic", "--json")
+    assert status == 0
+    help_, picked, plan, state, tree, reset, after, wrong = results
+    assert set(help_["commands"]) >= {":state", ":plan", ":tree", ":reset", ":help", ":quit"}
+    assert plan["plans"] == picked["plans"] and plan["executed"] == picked["plan"]
+    assert "(holding ball)" in state["state"] and "(cuts knife)" not in state["state"]  # static facts left out
+    assert "(pick ball sofa)" in tree["tree"] and "✓" in tree["tree"]
+    assert reset["reset"] and "(on ball sofa)" in after["state"]
+    assert wrong["error"]["kind"] == "usage"
+
+
+def test_text_mode_prints_the_account_of_each_command(tmp_path):
+    status, out, _ = shell(tmp_path, ["pick up the red cup", "put it on the table", ":quit", "go to the sofa"],
+                           "--backend", "symbolic", "--quiet")
+    assert status == 0
+    assert "Done: 'pick up the red cup'" in out and "Now true: (on red_cup table)." in out
+    assert "go to the sofa" not in out  # nothing after :quit runs
+
+
+@pytest.fixture
+def session(kitchen):
+    made = Session(kitchen, "symbolic", timeout=30)
+    yield made
+    made.close()
+
+
+def test_a_pronoun_reaches_back_to_the_command_before(session):
+    assert session.run("find the ball").report.success
+    outcome = session.run("pick it up")  # nothing is held: only the last command's mention says what "it" is
+    assert outcome.understanding.goals.as_strings() == [["(holding ball)"]]
+    assert outcome.report.success
+
+
+def test_leaving_things_as_found_means_as_at_the_start_of_the_command(session):
+    session.run("open the fridge")
+    outcome = session.run("put the apple on the table")
+    assert outcome.report.success and outcome.report.tidied == []
+    assert session.state.holds_all([*outcome.understanding.goals.final]) and "(open fridge)" in session.state.sorted_strings()
+    session.reset()
+    outcome = session.run("put the apple on the table")
+    assert outcome.report.tidied == ["(not (open fridge))"]
+
+
+class _InterruptingSkill(_SymbolicSkill):
+    """A skill during which Ctrl-C is pressed: it runs one tick, then the interrupt comes."""
+
+    def step(self):
+        if self.feedback:
+            raise KeyboardInterrupt
+        self.feedback = "on its way"
+        return SkillStatus.RUNNING
+
+    def cancel(self) -> None:
+        self.backend.cancelled.append(str(self.action))
+        super().cancel()
+
+
+class _InterruptedOnce(SymbolicBackend):
+    """A symbolic world whose first skill is interrupted."""
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        self.cancelled: list[str] = []
+
+    def start(self, action):
+        if not self.cancelled:
+            return _InterruptingSkill(self, action, self.ticks_per_action, False)
+        return super().start(action)
+
+
+def test_ctrl_c_stops_the_running_command_and_not_the_session(kitchen):
+    session = Session(kitchen, "symbolic")
+    session.backend = _InterruptedOnce(kitchen)
+    stopped = session.run("pick up the red cup")
+    assert stopped.report.error.kind == "interrupted" and not stopped.report.success
+    assert session.backend.cancelled == ["(navigate kitchen counter)"]  # the tree was stopped: its skill cancelled
+    assert session.run("pick up the red cup").report.success
+
+
+@pytest.mark.pybullet
+def test_the_same_session_on_the_physics(tmp_path):
+    status, results, _ = shell(tmp_path, ["pick up the red cup", "put it on the table"], "--backend", "pybullet", "--json")
+    assert status == 0
+    assert [r["success"] for r in results] == [True, True]
+    assert results[1]["backend"] == "pybullet" and "(on red_cup table)" in results[1]["final_state"]
+    assert results[1]["sim_time_s"] > 0  # this command's simulated time, not the session's
