@@ -92,3 +92,14 @@ def test_an_unknown_action_after_and_is_refused_even_with_a_known_noun(kitchen, 
 def test_next_before_a_preposition_is_not_a_sequence_word(kitchen):
     parsed = parse_command("grab the apple, then put it on the counter next to the bowl", kitchen)
     assert parsed.stages == ((Intent("pick", "apple"),), (Intent("place", "apple", "counter", "on"),))
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("slice and heat the tomato in the microwave", ((Intent("slice", "tomato"),), (Intent("heat", "tomato", "microwave", "in"),))),
+        ("wash and put the red cup in the drawer", ((Intent("clean", "red_cup"),), (Intent("place", "red_cup", "drawer", "in"),))),
+    ],
+)
+def test_a_verb_with_no_words_of_its_own_shares_the_next_verbs_object(kitchen, text, expected):
+    assert parse_command(text, kitchen).stages == expected

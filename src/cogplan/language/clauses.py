@@ -6,7 +6,9 @@ adjective. A segment without a verb continues the previous clause after "and" or
 objects, or a gapped verb: "... and the blue cup on the counter"), and repeats its verb after
 "then". "after X"/"before X"/"but first X"/"X first" move clauses into the order they must
 happen in; a sequence word opening a preposition ("next to the bowl") is not a marker. A bare
-"go" before another verb ("go get the ball", "go and find it") is part of it. A two-word verb
+"go" before another verb ("go get the ball", "go and find it") is part of it, and another verb
+with no words of its own shares the object of the verb it is joined to ("slice and heat the
+tomato"). A two-word verb
 whose particle ends the segment ("turn the lamp on", "switch it off") is that verb.
 """
 
@@ -26,7 +28,7 @@ from cogplan.language.lexicon import (
     SEQUENCE_WORDS,
     SUBORDINATE_SUBJECT,
 )
-from cogplan.language.senses import VerbSense
+from cogplan.language.senses import OBJECT_KINDS, VerbSense
 
 # How strongly a marker separates clauses; the strongest marker between two segments wins.
 _MARKER_STRENGTH = {"and": 0, "then": 1, "first": 2, "after": 2, "before": 2}
@@ -42,6 +44,8 @@ class Clause:
     groups: tuple[tuple[Word, ...], ...]  # one per coordinated object/destination pair
     marker: str  # start, and, then, first, after, before: how it was joined to the text before
     inherited_verb: bool = False  # the verb was gapped and repeated from the clause before
+    # The verb whose words `groups` are, when this verb shares its object: "slice and heat the tomato".
+    object_of: VerbSense | None = None
 
 
 @dataclass
@@ -190,6 +194,9 @@ def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause
             continue  # "go and grab the ball": the going is part of grabbing it
         if segment.sense is not None:
             verb_text = " ".join(w.text for w in segment.verb_words)
+            if _shares_object(segment, following):  # "slice and heat the tomato": slice it too
+                clauses.append(Clause(segment.sense, verb_text, (tuple(following.args),), segment.marker, False, following.sense))
+                continue
             clauses.append(Clause(segment.sense, verb_text, (tuple(segment.args),), segment.marker))
             continue
         if not segment.args:
@@ -208,6 +215,15 @@ def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause
     if not clauses:
         raise unparseable(command, [w for w in command.words if w.i not in command.fillers])
     return clauses
+
+
+def _shares_object(segment: _Segment, following: _Segment | None) -> bool:
+    """A verb with no words of its own joined by "and" to one with an object: "wash and rinse the cup"."""
+    return (
+        not segment.args and following is not None and following.sense is not None and following.marker == "and"
+        and bool(following.args) and segment.sense is not None
+        and segment.sense.kind in OBJECT_KINDS and following.sense.kind in OBJECT_KINDS
+    )
 
 
 def _names_something(words: list[Word], command: AnnotatedCommand) -> bool:

@@ -114,7 +114,10 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
         if index == 0 and len(clause.groups) > 1 and len(group) > 1 and group[0].lower in CORRELATIVES:
             group = group[1:]  # "both the table and the counter": "both" pairs the phrases
         context.elided_noun = _nearby_noun(clause.groups, index, context)
-        args = _read_group(group, sense, context)
+        if clause.object_of is not None:  # "slice and heat the tomato": the words are heat's, the object slice's too
+            args = _Arguments(_read_group(group, clause.object_of, context).obj, None, None, False)
+        else:
+            args = _read_group(group, sense, context)
         arguments.append(args)
         if args.obj is not None and args.obj.ok and not args.obj.ambiguous:
             context.clause_mentions.append(Mention(args.obj.names, args.obj.plural, "object", args.obj.indefinite))
