@@ -132,3 +132,12 @@ def test_the_same_session_on_the_physics(tmp_path):
     assert [r["success"] for r in results] == [True, True]
     assert results[1]["backend"] == "pybullet" and "(on red_cup table)" in results[1]["final_state"]
     assert results[1]["sim_time_s"] > 0  # this command's simulated time, not the session's
+
+
+def test_the_session_benchmark_times_every_example_command(kitchen):
+    from cogplan.bench import bench_shell
+    from cogplan.examples import SEED_COMMANDS
+
+    result = bench_shell(kitchen, repeats=1)
+    assert set(result["median_ms"]) == set(SEED_COMMANDS)
+    assert all(ms >= 0 for ms in result["median_ms"].values())

@@ -6,6 +6,7 @@ import os
 import platform
 import statistics
 import time
+from pathlib import Path
 from typing import Callable
 
 from cogplan.examples import SEED_COMMANDS
@@ -91,15 +92,155 @@ def bench_pybullet(scene: Scene, repeats: int) -> dict:
     }
 
 
-_BENCHMARKS = {"language": bench_language, "planning": bench_planning, "pybullet": bench_pybullet}
+SCALE_COMMAND = "put the red cup on the table"
+SCALE_SIZES = (20, 50, 100, 200, 500, 1000)
+SCALE_LIMIT_S = 30.0
+
+
+def bench_scale(scene: Scene, repeats: int, sizes=SCALE_SIZES, limit_s: float = SCALE_LIMIT_S, seed: int = 0,
+                progress: Progress = lambda message: None) -> dict:
+    """Planning time of SCALE_COMMAND's goal against scene size, with and without relevance pruning.
+
+    Each size is a generated scene (world/generate.py); the command is understood once, then its goal
+    stages are planned from the scene's start, pruned and unpruned in turn, `repeats` times each. The
+    unpruned time is None from the first size where it passes `limit_s`. `scene` is not used: the
+    scenes are generated.
+    """
+    import tempfile
+
+    from cogplan.errors import PlanningTimeout
+    from cogplan.pipeline import understand
+    from cogplan.planning import plan_for_goals
+    from cogplan.planning.relevance import relevant_objects
+    from cogplan.planning.solver import _shape
+    from cogplan.world import load_scene
+    from cogplan.world.generate import write_generated_scene
+
+    points = []
+    unpruned_too = True
+    with tempfile.TemporaryDirectory(prefix="cogplan-scale-") as folder:
+        for size in sizes:
+            world = load_scene(write_generated_scene(size, seed, Path(folder) / f"scale-{size}.toml"))
+            stages = understand(SCALE_COMMAND, world).goals.cumulative()
+            progress(f"scale: {size} objects ...")
+
+            def plan(prune: bool, limit: float) -> float:
+                started = time.perf_counter()
+                for goals in stages:
+                    plan_for_goals(world, world.initial_state, goals, timeout=limit, prune=prune)
+                return time.perf_counter() - started
+
+            if not points:
+                plan(True, limit_s)  # warm-up: the domain read, the engines loaded
+            pruned, unpruned = [], []
+            for _ in range(repeats):
+                pruned.append(plan(True, limit_s))
+                if unpruned_too:
+                    try:
+                        unpruned.append(plan(False, limit_s))
+                    except PlanningTimeout:
+                        unpruned_too = False
+                    else:
+                        unpruned_too = unpruned[-1] <= limit_s
+            kept = max(len(relevant_objects(_shape(world), world, world.initial_state, g)) for g in stages)
+            points.append({
+                "objects": len(world.objects),
+                "pruned_s": round(statistics.median(pruned), 3),
+                "unpruned_s": round(statistics.median(unpruned), 3) if unpruned_too and unpruned else None,
+                "kept_objects": kept,
+            })
+    return {"what": f"plan {SCALE_COMMAND!r} on generated scenes (seed {seed}), median of {repeats} (s); "
+                    f"unpruned null past {limit_s:g} s",
+            "command": SCALE_COMMAND, "planner": "pyperplan", "time_limit_s": limit_s, "points": points}
+
+
+def plot_scale(result: dict, path: str | Path, machine: dict | None = None) -> Path:
+    """A PNG of planning time against scene size, pruned and unpruned, on log axes."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.ticker import FuncFormatter, NullFormatter
+
+    points = result["points"]
+    figure, axes = plt.subplots(figsize=(7.5, 5.0), dpi=120)
+    objects = [p["objects"] for p in points]
+    axes.plot(objects, [p["pruned_s"] for p in points], "o-", color="#1f77b4", linewidth=2, label="with relevance pruning (objects kept)")
+    timed = [p for p in points if p["unpruned_s"] is not None]
+    axes.plot([p["objects"] for p in timed], [p["unpruned_s"] for p in timed], "s--", color="#d62728", linewidth=2,
+              label="without pruning")
+    beyond = [p["objects"] for p in points if p["unpruned_s"] is None]
+    if beyond:
+        axes.plot(beyond, [result["time_limit_s"]] * len(beyond), "x", color="#d62728", markersize=10, mew=2,
+                  label=f"without pruning: over {result['time_limit_s']:g} s")
+    axes.set_xscale("log")
+    axes.set_yscale("log")
+    axes.set_ylim(bottom=min(p["pruned_s"] for p in points) * 0.7)  # room for the labels under the lowest points
+    axes.set_xticks(objects)
+    axes.set_xticklabels([str(n) for n in objects])
+    axes.xaxis.set_minor_formatter(NullFormatter())
+    axes.yaxis.set_major_formatter(FuncFormatter(lambda value, _: f"{value:g}"))
+    # Of the minor ticks only 2 and 5 of each decade are labelled, so the labels do not run together.
+    axes.yaxis.set_minor_formatter(FuncFormatter(lambda value, _: f"{value:g}" if f"{value:.0e}"[0] in "25" else ""))
+    for point in points:
+        if "kept_objects" in point:
+            axes.annotate(f"{point['kept_objects']} kept", (point["objects"], point["pruned_s"]), textcoords="offset points",
+                          xytext=(0, -14), ha="center", fontsize=7, color="#1f77b4")
+    axes.set_xlabel("objects in the scene (generated household scenes)")
+    axes.set_ylabel("planning time, median (s)")
+    axes.set_title(f"cogplan: planning \"{result['command']}\" ({result['planner']})")
+    axes.grid(True, which="both", alpha=0.3)
+    axes.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, fontsize=8, frameon=False)
+    if machine:
+        figure.text(0.99, 0.01, f"{machine['cpu']}, {machine['cores']} cores", ha="right", va="bottom", fontsize=7, color="grey")
+    figure.tight_layout()
+    path = Path(path)
+    figure.savefig(path)
+    plt.close(figure)
+    return path
+
+
+def bench_shell(scene: Scene, repeats: int) -> dict:
+    """In one `cogplan shell` session on the symbolic backend, after warm-up: understand, plan and compile each
+    example command from the session's state (median ms per command); nothing is executed."""
+    from cogplan.shell import Session
+
+    session = Session(scene, "symbolic")
+    try:
+        session.warm_up()
+        for command in SEED_COMMANDS:  # warm-up: the parser's and planner's caches
+            session.plan(command).tree()
+        times: dict[str, list[float]] = {command: [] for command in SEED_COMMANDS}
+        for _ in range(repeats):
+            for command in SEED_COMMANDS:
+                started = time.perf_counter()
+                session.plan(command).tree()
+                times[command].append(time.perf_counter() - started)
+    finally:
+        session.close()
+    medians = {command: round(statistics.median(samples) * 1000, 1) for command, samples in times.items()}
+    return {"what": "understand + plan + compile each example command in one session, symbolic (median ms)",
+            "median_ms": medians, "median_of_medians_ms": round(statistics.median(medians.values()), 1)}
+
+
+_BENCHMARKS = {"language": bench_language, "planning": bench_planning, "pybullet": bench_pybullet, "scale": bench_scale,
+               "shell": bench_shell}
 
 
 def describe_results(results: dict) -> str:
     machine = results["machine"]
     lines = [f"Machine: {machine['cpu']}, {machine['cores']} cores, {machine['memory_gib']} GiB, Python {machine['python']}"]
-    for name in ("language", "planning", "pybullet"):
+    for name in ("language", "planning", "pybullet", "shell"):
         if name in results:
             lines.append(f"{name}:")
             for key, value in results[name].items():
                 lines.append(f"  {key}: {value}")
+    if "points" in results:
+        lines.append(f"scale: {results['what']}")
+        lines.append(f"  {'objects':>8} {'pruned s':>9} {'unpruned s':>11} {'kept':>5}")
+        for point in results["points"]:
+            unpruned = "-" if point["unpruned_s"] is None else f"{point['unpruned_s']:.3f}"
+            lines.append(f"  {point['objects']:>8} {point['pruned_s']:>9.3f} {unpruned:>11} {point['kept_objects']:>5}")
+    if "plot" in results:
+        lines.append(f"plot: {results['plot']}")
     return "\n".join(lines)

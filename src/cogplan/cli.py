@@ -125,8 +125,11 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
 
     p = sub.add_parser("bench", help="benchmark a stage and print medians")
-    p.add_argument("what", choices=("language", "planning", "pybullet", "all"))
+    p.add_argument("what", choices=("language", "planning", "pybullet", "scale", "shell", "all"),
+                   help="scale: planning time against scene size, with and without pruning; shell: understanding, "
+                   "planning and compiling in one session (neither is part of all)")
     p.add_argument("--repeats", type=_AT_LEAST_ONE, default=5, help="repetitions per case (default: 5)")
+    p.add_argument("--plot", metavar="FILE.png", help="scale: also plot the times to FILE.png")
     common(p)
 
     alfred = sub.add_parser("alfred", help="ALFRED household tasks: import them as scenes, evaluate on them")
@@ -540,7 +543,17 @@ def handle_eval_language(args, out) -> int:
 def handle_bench(args, out) -> int:
     from cogplan.bench import run_benchmarks
 
+    if args.plot and args.what != "scale":
+        raise UsageError("--plot draws the scale benchmark: cogplan bench scale --plot FILE.png")
     results = run_benchmarks(args.what, _load_scene(args), repeats=args.repeats, progress=lambda m: _progress(args, m))
+    if args.what == "scale":  # its points at the top: {"points": [...], "machine": ...}
+        scale = results.pop("scale")
+        results = {**results, **scale}
+        if args.plot:
+            from cogplan.bench import plot_scale
+
+            plot_scale(results, args.plot, results["machine"])
+            results["plot"] = args.plot
     if args.json:
         print(json.dumps(results), file=out)
     else:

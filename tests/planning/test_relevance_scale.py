@@ -76,3 +76,16 @@ def test_the_kitchen_command_means_the_same_in_every_generated_scene(generated):
 
     understanding = understand("put the red cup on the table", generated)
     assert understanding.goals.as_strings()[-1] == ["(on red_cup table)"]
+
+
+def test_the_scale_benchmark_gives_a_point_per_size_and_a_plot(tmp_path):
+    from cogplan.bench import bench_scale, plot_scale
+
+    result = bench_scale(None, repeats=1, sizes=(20, 40), limit_s=20)
+    assert [p["objects"] for p in result["points"]] == [20, 40]
+    for point in result["points"]:
+        assert point["pruned_s"] > 0 and point["kept_objects"] < point["objects"]
+        assert point["unpruned_s"] is None or point["unpruned_s"] > 0
+    picture = plot_scale({**result, "points": [*result["points"], {"objects": 80, "pruned_s": 0.3, "unpruned_s": None}]},
+                         tmp_path / "scale.png")
+    assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
