@@ -128,3 +128,34 @@ def test_a_stage_repeating_the_one_before_is_dropped(kitchen):
 def test_them_after_coordinated_objects_means_all_of_them(kitchen):
     parsed = parse_command("find the red book and the blue book and put them on the sofa", kitchen)
     assert sorted(intent.obj for intent in parsed.stages[1]) == ["blue_book", "red_book"]
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("To cool the tomato.", ((Intent("cool", "tomato"),),)),
+        ("The robot should pick up the apple.", ((Intent("pick", "apple"),),)),
+        ("look at the red book", ((Intent("find", "red_book"),),)),
+        ("chill the tomato briefly", ((Intent("cool", "tomato"),),)),
+        ("put 2 books on the sofa", ((Intent("place", "blue_book", "sofa", "on"), Intent("place", "red_book", "sofa", "on")),)),
+    ],
+)
+def test_ways_people_write_tasks_down(kitchen, text, expected):
+    assert parse_command(text, kitchen).stages == expected
+
+
+def test_a_colour_is_ignored_only_where_the_scene_gives_nothing_a_colour(kitchen, tmp_path):
+    from cogplan.world import load_scene
+
+    (tmp_path / "scenes").mkdir()
+    scene_file = tmp_path / "scenes" / "plain.toml"
+    scene_file.write_text(
+        'name = "plain"\ndomain = "warehouse"\n'
+        '[objects.rack_a]\ntype = "rack"\nnoun = "rack"\n'
+        '[objects.crate]\ntype = "crate"\nnoun = "crate"\n'
+        '[state]\nfacts = ["(robot-in rack_a)", "(forks-free)", "(stored crate rack_a)"]\n'
+    )
+    plain = load_scene(scene_file)
+    assert parse_command("lift the grey crate", plain).stages == ((Intent("lift", "crate"),),)
+    with pytest.raises(UnknownObject):
+        parse_command("put the red cup on the green table", kitchen)  # the kitchen knows its colours

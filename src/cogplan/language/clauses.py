@@ -121,6 +121,9 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
         if current is None:
             current = _Segment(marker=pending or ("start" if not segments else "and"))
             pending = None
+        if current.empty and word.lower == "to" and _verb_at(units, k + 1, command):
+            k += 1  # an infinitive stating the task: "To cool the bread."
+            continue
         if current.empty or _is_bare_go(current):
             # A verb, or the verb after a bare "go": "go get the ball" gets it where it is.
             found = _verb_at(units, k, command)

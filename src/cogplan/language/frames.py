@@ -179,6 +179,8 @@ def _read_group(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
     if kind in PLACE_KINDS:
         return _read_destination_only(words, sense, context)
     if kind == "find":
+        if len(words) > 1 and words[0].lower in ("at", "for"):
+            words = words[1:]  # "look at the book"
         sought = next((k for k, w in enumerate(words) if w.lower == "for" and k > 0), None)
         if sought is not None:  # "search the kitchen for the spoon": what is sought follows "for"
             words = words[sought + 1 :]

@@ -87,8 +87,9 @@ def _strip_particles(words: Sequence[Word]) -> list[Word]:
         words[-1].lower in PARTICLES
         or (len(words) > 1 and words[-1].lower in ("there", "here"))
         or (len(words) > 1 and words[-1].lower in TRAILING_COPULAS)
+        or (len(words) > 1 and words[-1].tag == "RB" and words[-1].lower.endswith("ly"))
     ):
-        words.pop()  # "pick it up", "the ball over there", "where the ball is"
+        words.pop()  # "pick it up", "the ball over there", "where the ball is", "chill it briefly"
     while words and words[0].lower in PARTICLES and len(words) > 1 and words[0].lower not in ("off", "out", "over"):
         words.pop(0)
     return words
@@ -247,7 +248,9 @@ def _apply_filters(
     matched: list[str] = []
     mentioned = {n for m in context.mentions if not m.indefinite for n in m.names}  # "a cup" names none of them
     for kind, value in filters:
-        if kind == "colour":
+        if kind == "colour" and not any(o.colour for o in scene.objects.values()):
+            notes.append(f"colour {value} ignored: scene {scene.name!r} gives nothing a colour")
+        elif kind == "colour":
             names = [n for n in names if (scene.object(n).colour or "").lower() == value]
             notes.append(f"colour {value}")
         elif kind == "room":

@@ -31,6 +31,7 @@ FILLER_PHRASES: tuple[tuple[str, ...], ...] = tuple(
         "when you get a chance", "when you can", "dear", "buddy",
         "would it be possible to", "would it be possible for you to", "is it possible to",
         "is it possible for you to", "do me a favour and", "do me a favor and",
+        "the robot should", "the robot needs to", "the robot must", "this time", "in order to",
     )
 )
 
@@ -64,7 +65,7 @@ INDEFINITE_DETERMINERS = frozenset({"a", "an", "any", "some", "either"})
 INDEFINITE_PRONOUNS = frozenset({"something", "anything"})
 # Phrases that pick any one of a plural: "grab one of the cups", "either of the books".
 CHOICE_PHRASES = frozenset({("one", "of"), ("any", "of"), ("either", "of")})
-QUANTIFIERS = frozenset({"both", "all", "every", "each", "two", "three", "four", "several"})
+QUANTIFIERS = frozenset({"both", "all", "every", "each", "two", "three", "four", "several", "2", "3", "4"})
 # Words that pair coordinated phrases and count nothing: "both the table and the counter".
 CORRELATIVES = frozenset({"both"})
 PRONOUNS_SINGULAR = frozenset({"it", "this", "that"})
