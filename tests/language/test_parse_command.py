@@ -138,6 +138,7 @@ def test_them_after_coordinated_objects_means_all_of_them(kitchen):
         ("look at the red book", ((Intent("find", "red_book"),),)),
         ("chill the tomato briefly", ((Intent("cool", "tomato"),),)),
         ("put 2 books on the sofa", ((Intent("place", "blue_book", "sofa", "on"), Intent("place", "red_book", "sofa", "on")),)),
+        ("put the bowl with the apple in it in the sink", ((Intent("place", "bowl", "sink", "in"),),)),
     ],
 )
 def test_ways_people_write_tasks_down(kitchen, text, expected):

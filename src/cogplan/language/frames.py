@@ -244,11 +244,16 @@ def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _A
 
 
 def _without_instrument(words: list[Word]) -> list[Word]:
+    """The words without "with the sponge", and without a description of what an object holds:
+    "the bowl with a spoon in it" is the bowl (whether the spoon is in it yet or not)."""
     for k, word in enumerate(words):
         if word.lower in INSTRUMENT_PREPOSITIONS and k > 0:
             rest = words[k + 1 :]
             for j in range(len(rest)):
-                if preposition_at(rest, j, TARGET_PREPOSITIONS):
+                found = preposition_at(rest, j, TARGET_PREPOSITIONS)
+                if found and j + found[1] < len(rest) and rest[j + found[1]].lower in ("it", "them"):
+                    return words[:k] + _without_instrument(rest[j + found[1] + 1 :])  # "with keys on it"
+                if found:
                     return words[:k] + rest[j:]
             return words[:k]
     return words
