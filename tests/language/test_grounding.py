@@ -201,3 +201,11 @@ def test_there_with_no_place_mentioned_is_where_the_last_object_is(kitchen):
 
 def test_it_before_its_reordered_clause_can_be_a_relations_landmark(kitchen):
     assert objects_of("grab the apple out of the fridge after you open it", kitchen) == ["fridge", "apple"]
+
+
+def test_a_definite_phrase_several_fit_means_the_one_mentioned_before(kitchen):
+    assert objects_of("pick up the red cup and put the cup in the sink", kitchen) == ["red_cup", "red_cup"]
+    any_cup = parse_command("pick up a cup and put the cup in the sink", kitchen).stages
+    assert [stage[0].any_of for stage in any_cup] == [("red_cup", "blue_cup"), ("red_cup", "blue_cup")]
+    with pytest.raises(AmbiguousReference):
+        parse_command("pick up the ball and put the cup in the sink", kitchen)

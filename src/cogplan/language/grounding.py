@@ -75,9 +75,26 @@ def ground_noun_phrase(
     grounding = _ground_description(text, main, relations, plural, context, role_types, widen=indefinite)
     if one_of and grounding.ok:
         grounding = replace(grounding, plural=False)
+    if not indefinite:
+        grounding = _as_mentioned(grounding, context)
     if indefinite and not grounding.plural and grounding.ok:
         reason = grounding.reason + ("; indefinite: any one will do" if len(grounding.names) > 1 else "")
         return replace(grounding, indefinite=True, reason=reason)
+    return grounding
+
+
+def _as_mentioned(grounding: Grounding, context: GroundingContext) -> Grounding:
+    """ "pick up the red cup and put the cup in the sink": a definite phrase that several objects fit
+    means the one named last among them (any of them, when that was "a cup")."""
+    if not grounding.ok or grounding.plural or len(grounding.names) < 2:
+        return grounding
+    for mention in reversed(context.mentions):
+        named = tuple(n for n in grounding.names if n in mention.names)
+        if named and (len(named) < len(grounding.names) or mention.indefinite):
+            why = f"{grounding.reason}; the {grounding.noun} mentioned before: {', '.join(named)}"
+            return replace(grounding, names=named, reason=why, indefinite=mention.indefinite and len(named) > 1)
+        if named:
+            return grounding
     return grounding
 
 
