@@ -6,8 +6,10 @@ domain's ``room`` type) and relations ("on the table", "from the fridge", "in th
 "next to the bowl": sharing its place, or holding it; the domain's position predicates, through
 world/queries.py) filter a tier against the world state; the first tier left non-empty wins, and
 the landmarks its relations matched are kept for a later "there". A singular phrase with an
-indefinite determiner ("a cup", "any book") is `indefinite`: any of its candidates will do.
-Role types are tested through the domain's type hierarchy (a vessel is an item).
+indefinite determiner ("a cup", "any book", "one of the cups", "something red") is
+`indefinite`: any of its candidates will do; a definite one that several fit means the one
+mentioned before ("the red cup ... the cup"). Role types are tested through the domain's type
+hierarchy (a vessel is an item). A scene that gives nothing a colour ignores colour words.
 """
 
 from __future__ import annotations
