@@ -103,3 +103,15 @@ def test_next_before_a_preposition_is_not_a_sequence_word(kitchen):
 )
 def test_a_verb_with_no_words_of_its_own_shares_the_next_verbs_object(kitchen, text, expected):
     assert parse_command(text, kitchen).stages == expected
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("slice the tomato and cool in the fridge", ((Intent("slice", "tomato"),), (Intent("cool", "tomato", "fridge", "in"),))),
+        ("heat the red cup and put in the drawer", ((Intent("heat", "red_cup"),), (Intent("place", "red_cup", "drawer", "in"),))),
+        ("pick up the ball and move to the kitchen", ((Intent("pick", "ball"),), (Intent("go", None, "kitchen"),))),
+    ],
+)
+def test_a_put_or_act_verb_with_only_a_destination_takes_the_last_object(kitchen, text, expected):
+    assert parse_command(text, kitchen).stages == expected

@@ -222,7 +222,7 @@ def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _A
     phrase fits the intent's target types; an instrument that does not fit is left out."""
     scene = context.grounding.scene
     target_types = scene.domain.intents[sense.intent].target_types
-    for k in range(1, len(words) if target_types else 0):
+    for k in range(0, len(words) if target_types else 0):
         if words[k].lower in INSTRUMENT_PREPOSITIONS:
             key, length, relation = (words[k].lower,), 1, words[k].lower
         elif (found := preposition_at(words, k, TARGET_PREPOSITIONS)) is not None:
@@ -236,8 +236,8 @@ def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _A
         target = ground_noun_phrase(place, _with_mentions(context), target_types)
         if not target.ok or not all(scene.is_a(n, *target_types) for n in target.names):
             continue  # "clean the table in the living room": it says which table
-        obj = _ground(_without_instrument(words[:k]), sense, context)
-        if obj.error is None:
+        obj = _ground(_without_instrument(words[:k]), sense, context) if k else None  # "and cool in the fridge"
+        if obj is None or obj.error is None:
             return _Arguments(obj, target, relation, False)
     words = _without_instrument(words)
     return _Arguments(_ground(words, sense, context) if words else None, None, None, False)
@@ -359,6 +359,8 @@ def _share_arguments(arguments: list[_Arguments], sense: VerbSense, clause: Clau
             obj = shared[k - 1].obj
         elif obj is None and clause.inherited_verb and sense.kind not in PLACE_KINDS:
             obj = context.last_object  # "put the apple on the table and then on the counter"
+        elif obj is None and args.target is not None and sense.kind in ("put", "act"):
+            obj = context.last_object  # "heat the cup and put in the cabinet": the object goes without saying
         relation = args.relation if args.target is not None else next(
             (a.relation for a in shared if a.target is target and target is not None), None
         )
