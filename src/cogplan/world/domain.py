@@ -133,18 +133,23 @@ def load_domain(pddl_path: str | Path) -> DomainSpec:
     return _load(str(path.resolve()), stamp)
 
 
+def read_tables(path: Path, what: str, build):
+    """`build(tables)` of the TOML file at `path`; unreadable or malformed, a UsageError naming `what`."""
+    try:
+        data = tomllib.loads(path.read_text())
+    except (OSError, tomllib.TOMLDecodeError) as exc:
+        raise UsageError(f"cannot read {what} {path}: {exc}") from exc
+    try:
+        return build(data)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise UsageError(f"{what} {path} is malformed: {exc}") from exc
+
+
 @functools.lru_cache(maxsize=16)
 def _load(pddl_path: str, stamp: tuple[float, float]) -> DomainSpec:
     path = Path(pddl_path)
     spec = spec_path_for(path)
-    try:
-        data = tomllib.loads(spec.read_text())
-    except (OSError, tomllib.TOMLDecodeError) as exc:
-        raise UsageError(f"cannot read domain declaration {spec}: {exc}") from exc
-    try:
-        return _from_tables(spec, path, data)
-    except (KeyError, TypeError, ValueError) as exc:
-        raise UsageError(f"domain declaration {spec} is malformed: {exc}") from exc
+    return read_tables(spec, "domain declaration", lambda data: _from_tables(spec, path, data))
 
 
 def _from_tables(spec: Path, pddl: Path, data: Mapping[str, Any]) -> DomainSpec:

@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import os
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
 from cogplan.errors import UsageError
 from cogplan.world.atoms import Atom, WorldState, parse_atom
-from cogplan.world.domain import DomainSpec, load_domain
+from cogplan.world.domain import DomainSpec, load_domain, read_tables
 
 # Domain types each section of a scene file declares by default; [furniture.*] and
 # [objects.*] tables name their own `type`, so a domain of any types uses [objects.*].
@@ -91,14 +90,7 @@ def resolve_scene_path(scene: str | os.PathLike) -> Path:
 def load_scene(scene: str | os.PathLike = "kitchen") -> Scene:
     """Read a scene file; a malformed file is a UsageError naming what is wrong."""
     path = resolve_scene_path(scene)
-    try:
-        data = tomllib.loads(path.read_text())
-    except (OSError, tomllib.TOMLDecodeError) as exc:
-        raise UsageError(f"cannot read scene file {path}: {exc}") from exc
-    try:
-        return _scene_from_tables(path, data)
-    except (KeyError, TypeError, ValueError) as exc:
-        raise UsageError(f"scene file {path} is malformed: {exc}") from exc
+    return read_tables(path, "scene file", lambda data: _scene_from_tables(path, data))
 
 
 def _scene_from_tables(path: Path, data: Mapping[str, Any]) -> Scene:
