@@ -137,6 +137,7 @@ def test_them_after_coordinated_objects_means_all_of_them(kitchen):
         ("The robot should pick up the apple.", ((Intent("pick", "apple"),),)),
         ("look at the red book", ((Intent("find", "red_book"),),)),
         ("chill the tomato briefly", ((Intent("cool", "tomato"),),)),
+        ("Briefly chill the tomato.", ((Intent("cool", "tomato"),),)),
         ("put 2 books on the sofa", ((Intent("place", "blue_book", "sofa", "on"), Intent("place", "red_book", "sofa", "on")),)),
         ("put the bowl with the apple in it in the sink", ((Intent("place", "bowl", "sink", "in"),),)),
     ],

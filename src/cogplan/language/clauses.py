@@ -121,8 +121,8 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
         if current is None:
             current = _Segment(marker=pending or ("start" if not segments else "and"))
             pending = None
-        if current.empty and word.lower == "to" and _verb_at(units, k + 1, command):
-            k += 1  # an infinitive stating the task: "To cool the bread."
+        if current.empty and (word.lower == "to" or _is_manner_adverb(word)) and _verb_at(units, k + 1, command):
+            k += 1  # an infinitive stating the task, an adverb before the verb: "To cool the bread.", "Briefly chill it"
             continue
         if current.empty or _is_bare_go(current):
             # A verb, or the verb after a bare "go": "go get the ball" gets it where it is.
@@ -167,6 +167,10 @@ def _settle_split_verb(segment: _Segment) -> None:
             return
     # no particle: "turn" alone is no verb cogplan knows
     segment.sense, segment.args, segment.verb_words = None, [*segment.verb_words, *segment.args], []
+
+
+def _is_manner_adverb(word: Word) -> bool:
+    return word.pos == "ADV" and word.lower.endswith("ly") and word.lower not in SEQUENCE_WORDS
 
 
 def _is_ordinal_adjective(units: list[Word], k: int) -> bool:
