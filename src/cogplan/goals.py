@@ -31,7 +31,7 @@ class Intent:
     verb: str
     obj: str | None = None
     target: str | None = None
-    relation: str | None = None  # "on" or "in" for place
+    relation: str | None = None  # the preposition before the target: "on"/"in" for place, "in"/"with" for act
     any_of: tuple[str, ...] = ()
     any_target: tuple[str, ...] = ()
 
@@ -144,9 +144,12 @@ def _atoms_for(spec, intent: Intent, scene: Scene) -> list[Atom]:
         if allowed and not scene.is_a(name, *allowed):
             raise InvalidGoal(_refusal(spec, intent, role, scene))
     for needed in spec.requires:
+        if any(f"?{role}" in needed and name is None for role, name in roles.items()):
+            continue  # about a role the command left out: "heat the tomato" names no oven
         atom = parse_atom(_substitute(needed, roles, spec.name))
         if atom not in scene.initial_state:
-            raise InvalidGoal(f"the {_noun(intent.obj or intent.target or '', scene)} cannot be {spec.refusal}")
+            where = f" {intent.relation or 'in'} the {_noun(intent.target, scene)}" if "?target" in needed else ""
+            raise InvalidGoal(f"the {_noun(intent.obj or intent.target or '', scene)} cannot be {spec.refusal}{where}")
     for template in spec.goals:
         if all(roles.get(role) is not None and scene.is_a(roles[role], kind) for role, kind in template.when.items()):
             return [parse_atom(_substitute(text, roles, spec.name)) for text in template.atoms]

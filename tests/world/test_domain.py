@@ -66,3 +66,13 @@ def test_a_missing_declaration_is_named(tmp_path):
 def test_a_malformed_declaration_says_what_is_wrong(tmp_path, toml, fragment):
     with pytest.raises(UsageError, match=fragment):
         load_domain(write_domain(tmp_path / "d", toml))
+
+
+def test_a_requirement_on_a_named_place_is_checked_and_on_a_missing_one_is_not(kitchen):
+    from cogplan.errors import InvalidGoal
+    from cogplan.goals import Intent, intent_to_atoms
+
+    assert [str(a) for a in intent_to_atoms(Intent("heat", "tomato", "microwave", "in"), kitchen)] == ["(hot tomato)"]
+    assert [str(a) for a in intent_to_atoms(Intent("heat", "tomato"), kitchen)] == ["(hot tomato)"]
+    with pytest.raises(InvalidGoal, match="cannot be heated in the fridge"):
+        intent_to_atoms(Intent("heat", "tomato", "fridge", "in"), kitchen)
