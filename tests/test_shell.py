@@ -141,3 +141,58 @@ def test_the_session_benchmark_times_every_example_command(kitchen):
     result = bench_shell(kitchen, repeats=1)
     assert set(result["median_ms"]) == set(SEED_COMMANDS)
     assert all(ms >= 0 for ms in result["median_ms"].values())
+
+
+@pytest.mark.pybullet
+def test_ctrl_c_in_the_shell_process_stops_the_command_on_the_physics(tmp_path):
+    import signal
+
+    env = {**os.environ, "COGPLAN_RUNS_DIR": str(tmp_path / "runs")}
+    proc = subprocess.Popen([str(COGPLAN), "shell", "--backend", "pybullet"], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    proc.stdin.write("put the apple on the table\npick up the red cup\n")
+    proc.stdin.close()
+    out = []
+    for line in proc.stdout:  # the first line of feedback: the robot is on its way
+        out.append(line)
+        if line.startswith("   …") and sum(l.startswith("   …") for l in out) == 1:
+            proc.send_signal(signal.SIGINT)
+    assert proc.wait(timeout=240) == 0
+    text = "".join(out)
+    assert "Not done: 'put the apple on the table'" in text and "stopped 'put the apple on the table'" in text
+    assert "Done: 'pick up the red cup'" in text  # the session went on
+    assert "Traceback" not in proc.stderr.read()
+
+
+def test_at_a_terminal_it_prompts_asks_and_keeps_a_history(tmp_path):
+    import pty
+    import select
+    import time
+
+    env = {**os.environ, "COGPLAN_RUNS_DIR": str(tmp_path / "runs"), "XDG_STATE_HOME": str(tmp_path / "state"),
+           "TERM": "dumb"}
+    pid, fd = pty.fork()
+    if pid == 0:  # the child: the shell on the pseudo-terminal
+        os.execve(str(COGPLAN), [str(COGPLAN), "shell", "--backend", "symbolic", "--quiet"], env)
+
+    def until(marker: str) -> str:
+        seen, deadline = b"", time.monotonic() + 120
+        while marker.encode() not in seen and time.monotonic() < deadline:
+            if select.select([fd], [], [], 0.2)[0]:
+                seen += os.read(fd, 4096)
+        return seen.decode(errors="replace")
+
+    assert "cogplan> " in until("cogplan> ")
+    os.write(fd, b"pick up the cup\r")
+    assert "1) red_cup on the counter" in until("choose 1-2: ")  # a person is there to ask
+    os.write(fd, b"1\r")
+    assert "Now true: (holding red_cup)." in until("cogplan> ")
+    os.write(fd, b"half a line\x03")  # Ctrl-C at the prompt drops the line, not the session
+    until("cogplan> ")
+    os.write(fd, b":plan\r")
+    assert "stage 1: (holding red_cup)" in until("cogplan> ")
+    os.write(fd, b"\x04")  # Ctrl-D ends it
+    _, status = os.waitpid(pid, 0)
+    os.close(fd)
+    assert os.waitstatus_to_exitcode(status) == 0
+    assert (tmp_path / "state" / "cogplan" / "history").read_text().split() == ["pick", "up", "the", "cup", ":plan"]

@@ -231,7 +231,7 @@ def _prompted_lines(prompt: str = "cogplan> ") -> Iterator[str]:
     try:
         while True:
             try:
-                yield input(prompt)
+                yield _read_line(prompt)
             except KeyboardInterrupt:  # at the prompt, Ctrl-C drops the line, as in Python's own shell
                 print(file=sys.stderr)
             except EOFError:
@@ -239,6 +239,15 @@ def _prompted_lines(prompt: str = "cogplan> ") -> Iterator[str]:
                 return
     finally:
         _save_history(history)
+
+
+def _read_line(prompt: str) -> str:
+    """input() with readline: it edits only when sys.stdout is the process's fd 1, which the CLI has moved."""
+    results, sys.stdout = sys.stdout, sys.__stdout__ or sys.stdout
+    try:
+        return input(prompt)
+    finally:
+        sys.stdout = results
 
 
 def _start_history():
@@ -250,7 +259,9 @@ def _start_history():
 
     path = state_directory() / "history"
     try:
-        readline.read_history_file(path)
+        # Only a file that is there: after a failed read, GNU readline left Ctrl-C waiting for the next key.
+        if path.is_file():
+            readline.read_history_file(path)
     except OSError:
         pass
     readline.set_history_length(HISTORY_LENGTH)
