@@ -79,6 +79,14 @@ def test_a_pronoun_reaches_back_to_the_command_before(session):
     assert outcome.report.success
 
 
+def test_that_one_and_it_keep_pointing_back_past_a_command_that_names_only_a_place(session):
+    session.run("find the blue book")
+    assert session.run("pick up that one").understanding.goals.as_strings() == [["(holding blue_book)"]]
+    session.run("go to the kitchen")
+    outcome = session.run("bring it to me")
+    assert outcome.understanding.goals.as_strings() == [["(delivered blue_book)"]] and outcome.report.success
+
+
 def test_leaving_things_as_found_means_as_at_the_start_of_the_command(session):
     session.run("open the fridge")
     outcome = session.run("put the apple on the table")

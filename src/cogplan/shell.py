@@ -31,6 +31,7 @@ META_COMMANDS = {
 }
 _QUIT = (":quit", ":exit", ":q")
 HISTORY_LENGTH = 1000
+MENTIONS_KEPT = 20  # what earlier commands named, for pronouns: enough to reach back, not the whole session
 
 
 class Session:
@@ -96,7 +97,7 @@ class Session:
 
         try:
             understanding = understand(command, self.scene, found, choose=self.choose, mentions=self.mentions)
-            self.mentions = understanding.parsed.mentions or self.mentions
+            self.mentions = (understanding.parsed.mentions or self.mentions)[-MENTIONS_KEPT:]
             report = execute_understanding(understanding, self.scene, self.backend, self.planner, self.timeout,
                                            self.retries, self.max_replans, found, watch)
         except KeyboardInterrupt:
