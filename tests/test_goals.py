@@ -94,3 +94,24 @@ def test_an_intent_with_any_of_several_targets_is_one_any_of_goal(kitchen):
     intent = Intent("place", "spoon", "red_cup", "in", any_target=("red_cup", "blue_cup"))
     assert str(intent) == "place spoon in any of red_cup|blue_cup"
     assert intents_to_goals([[intent]], kitchen).as_strings() == [["(or (in spoon red_cup) (in spoon blue_cup))"]]
+
+
+def test_states_an_object_phrase_asks_for_join_its_goal(kitchen):
+    chilled = Intent("place", "apple", "sink", "in", states=("(cold ?object)",))
+    assert intents_to_goals([[chilled]], kitchen).stages == (atoms("(in apple sink)", "(cold apple)"),)
+    any_apple = Intent("pick", "apple", any_of=("apple", "tomato"), states=("(hot ?object)",))
+    (goal,) = intents_to_goals([[any_apple]], kitchen).stages[0]
+    assert goal == AnyOf((atoms("(holding apple)", "(hot apple)"), atoms("(holding tomato)", "(hot tomato)")))
+
+
+def test_a_state_whose_intent_the_object_cannot_take_describes_it(kitchen):
+    # the spoon is not sliceable: "the sliced spoon" asks for nothing more
+    sliced = Intent("pick", "spoon", states=("(sliced ?object)",))
+    assert intents_to_goals([[sliced]], kitchen).stages == (atoms("(holding spoon)"),)
+
+
+def test_examine_holds_the_object_and_switches_on_the_lamp_named(kitchen):
+    assert intents_to_goals([[Intent("examine", "pen", "lamp", "under")]], kitchen).stages == (
+        atoms("(holding pen)", "(switched-on lamp)"),
+    )
+    assert intents_to_goals([[Intent("examine", "pen")]], kitchen).stages == (atoms("(holding pen)"),)

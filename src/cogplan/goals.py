@@ -34,10 +34,12 @@ class Intent:
     relation: str | None = None  # the preposition before the target: "on"/"in" for place, "in"/"with" for act
     any_of: tuple[str, ...] = ()
     any_target: tuple[str, ...] = ()
+    # Goal templates over ?object that its phrase asks for too (the domain's [states]): "a chilled apple".
+    states: tuple[str, ...] = ()
 
     def __str__(self) -> str:
         what = "any of " + "|".join(self.any_of) if self.any_of else (self.obj or "")
-        parts = [self.verb, what]
+        parts = [self.verb, *(s.strip("()").split()[0] for s in self.states), what]
         if self.target:
             where = "any of " + "|".join(self.any_target) if self.any_target else self.target
             parts += [self.relation or "to", where]
@@ -120,10 +122,23 @@ def intent_to_atoms(intent: Intent, scene: Scene) -> list[Goal]:
         known = ", ".join(name for name, i in domain.intents.items() if i.goals)
         raise InvalidGoal(f"cogplan cannot {intent.verb} in the {domain.name} domain; it can {known}")
     if intent.any_of or intent.any_target:
-        options = [tuple(_atoms_for(spec, Intent(intent.verb, obj, target, intent.relation), scene))
+        options = [tuple(_atoms_for(spec, Intent(intent.verb, obj, target, intent.relation, states=intent.states), scene))
                    for obj in intent.any_of or (intent.obj,) for target in intent.any_target or (intent.target,)]
         return _combine_options(options)
     return list(_atoms_for(spec, intent, scene))
+
+
+def _state_atoms(intent: Intent, scene: Scene) -> list[Atom]:
+    """The states the object's phrase asks for, but none that an intent giving it needs and lacks
+    ("the sliced bread" of bread that cannot be sliced describes it)."""
+    atoms = []
+    for template in intent.states:
+        atom = parse_atom(template.replace("?object", intent.obj or ""))
+        needed = [parse_atom(r.replace("?object", intent.obj or "")) for i in scene.domain.intents.values()
+                  if any(template in t.atoms for t in i.goals) for r in i.requires if "?target" not in r]
+        if intent.obj is not None and all(n in scene.initial_state for n in needed):
+            atoms.append(atom)
+    return atoms
 
 
 def _combine_options(options: list[tuple[Atom, ...]]) -> list[Goal]:
@@ -152,7 +167,8 @@ def _atoms_for(spec, intent: Intent, scene: Scene) -> list[Atom]:
             raise InvalidGoal(f"the {_noun(intent.obj or intent.target or '', scene)} cannot be {spec.refusal}{where}")
     for template in spec.goals:
         if all(roles.get(role) is not None and scene.is_a(roles[role], kind) for role, kind in template.when.items()):
-            return [parse_atom(_substitute(text, roles, spec.name)) for text in template.atoms]
+            atoms = [parse_atom(_substitute(text, roles, spec.name)) for text in template.atoms]
+            return atoms + [a for a in _state_atoms(intent, scene) if a not in atoms]
     if intent.target is not None and any("target" in t.when for t in spec.goals):
         target_kind = scene.object(intent.target).type
         wanted = " or ".join(domain.phrase(t) for t in spec.target_types)

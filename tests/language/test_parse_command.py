@@ -135,7 +135,7 @@ def test_them_after_coordinated_objects_means_all_of_them(kitchen):
     [
         ("To cool the tomato.", ((Intent("cool", "tomato"),),)),
         ("The robot should pick up the apple.", ((Intent("pick", "apple"),),)),
-        ("look at the red book", ((Intent("find", "red_book"),),)),
+        ("look at the red book", ((Intent("examine", "red_book"),),)),
         ("chill the tomato briefly", ((Intent("cool", "tomato"),),)),
         ("Briefly chill the tomato.", ((Intent("cool", "tomato"),),)),
         ("put 2 books on the sofa", ((Intent("place", "blue_book", "sofa", "on"), Intent("place", "red_book", "sofa", "on")),)),

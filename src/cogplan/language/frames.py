@@ -36,10 +36,12 @@ from cogplan.language.lexicon import (
     DATIVE_KINDS,
     FETCHING_VERBS,
     INSTRUMENT_PREPOSITIONS,
+    NEAR_PREPOSITIONS,
     PARTICLES,
     PUTTING_CARRY_VERBS,
     RECIPIENT_WORDS,
     TARGET_PREPOSITIONS,
+    WORKING_WORDS,
 )
 from cogplan.language.settling import Chooser, settle_grounding
 from cogplan.language.senses import (
@@ -223,7 +225,7 @@ def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _A
     scene = context.grounding.scene
     target_types = scene.domain.intents[sense.intent].target_types
     for k in range(0, len(words) if target_types else 0):
-        if words[k].lower in INSTRUMENT_PREPOSITIONS:
+        if words[k].lower in INSTRUMENT_PREPOSITIONS or (words[k].lower in NEAR_PREPOSITIONS and k > 0):
             key, length, relation = (words[k].lower,), 1, words[k].lower
         elif (found := preposition_at(words, k, TARGET_PREPOSITIONS)) is not None:
             key, length = found
@@ -231,6 +233,8 @@ def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _A
         else:
             continue
         place = _without_instrument(words[k + length :])
+        while len(place) > 1 and place[-1].lower in WORKING_WORDS:
+            place = place[:-1]  # "with the lamp on"
         if not place:
             continue
         target = ground_noun_phrase(place, _with_mentions(context), target_types)
@@ -391,9 +395,11 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
         raise InvalidGoal(f"the {scene.domain.name} domain has no one to hand things to; it can {context.grounding.command.capabilities}")
     if kind in PLACE_KINDS:
         return [Intent(go, None, target, any_target=anywhere)]
+    # "put a chilled apple in the sink": the states its words ask for, not when it is only sought
+    states = args.obj.states if args.obj is not None and kind != "find" else ()
     if kind in ("find", "act"):
         relation = args.relation if target is not None else None
-        return [_intent(sense.intent, group, target, relation) for group in objects] or [Intent(sense.intent, None)]
+        return [_intent(sense.intent, group, target, relation, states=states) for group in objects] or [Intent(sense.intent, None)]
     if not objects:
         if target is not None and kind in ("take", "carry"):  # "move to the kitchen", "get to the sofa"
             return [Intent(go, None, target, any_target=anywhere)]
@@ -402,23 +408,24 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
     for group in objects:
         if target is None:
             verb = give if args.recipient else _default_intent(sense, scene)
-            intents.append(_intent(verb, group, None, args.relation if verb == put else None))
+            intents.append(_intent(verb, group, None, args.relation if verb == put else None, states=states))
         elif target == scene.domain.role("operator"):
-            intents.append(_intent(give, group))
+            intents.append(_intent(give, group, states=states))
         elif not takes_objects(target, scene) and kind != "put":
-            intents.extend([_intent(take, group), Intent(go, None, target, any_target=anywhere)])  # "to the kitchen"
+            intents.extend([_intent(take, group, states=states), Intent(go, None, target, any_target=anywhere)])  # "to the kitchen"
         elif target in group:
             raise InvalidGoal(f"the {scene.object(target).noun} cannot be put in or on itself")
         else:
-            intents.append(_intent(put, group, target, _relation(put, target, args.relation, scene), anywhere))
+            intents.append(_intent(put, group, target, _relation(put, target, args.relation, scene), anywhere, states))
     return intents
 
 
 def _intent(
-    verb: str, group: tuple[str, ...], target: str | None = None, relation: str | None = None, anywhere: tuple[str, ...] = ()
+    verb: str, group: tuple[str, ...], target: str | None = None, relation: str | None = None,
+    anywhere: tuple[str, ...] = (), states: tuple[str, ...] = (),
 ) -> Intent:
     """One intent on the object `group` names, or on any one of them when it holds several."""
-    return Intent(verb, group[0], target, relation, group if len(group) > 1 else (), anywhere)
+    return Intent(verb, group[0], target, relation, group if len(group) > 1 else (), anywhere, states)
 
 
 def _default_intent(sense: VerbSense, scene: Scene) -> str:

@@ -196,6 +196,8 @@ def _ground_description(
                 filters.append(("room", room))
         elif word.lower == "other":
             filters.append(("other", None))
+        elif word.lower in scene.domain.states:
+            why.append(f"'{word.text}' asks for {scene.domain.states[word.lower]}")
         elif word.lower not in DETERMINERS:
             why.append(f"'{word.text}' ignored")
     for relation, landmark_words in relations:
@@ -233,8 +235,10 @@ def _ground_description(
             chosen = fitting
     if plural:
         why.append("plural: every one that fits")
+    states = tuple(dict.fromkeys(scene.domain.states[w.lower] for w in main if w.lower in scene.domain.states))
     return Grounding(
-        text, chosen, plural=plural, reason="; ".join(why), noun=head.noun, fits_role=fits_role, landmarks=landmarks
+        text, chosen, plural=plural, reason="; ".join(why), noun=head.noun, fits_role=fits_role, landmarks=landmarks,
+        states=states,
     )
 
 

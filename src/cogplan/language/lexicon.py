@@ -102,6 +102,10 @@ PARTICLES = frozenset({"up", "down", "away", "off", "out", "back", "over", "arou
 # Particles of two-word verbs that may come after the object: "turn the lamp on", "switch it off".
 SEPARABLE_PARTICLES = frozenset({"on", "off", "up", "down", "out", "over", "away", "back"})
 INSTRUMENT_PREPOSITIONS = frozenset({"with", "using"})
+# Prepositions that name where an act verb acts, besides the target ones: "examine the book under the lamp".
+NEAR_PREPOSITIONS = frozenset({"under", "underneath", "beneath", "below", "by", "near", "beside"})
+# Words after an instrument saying it is working: "look at it with the lamp on", "by a lit lamp".
+WORKING_WORDS = frozenset({"on", "lit", "switched", "turned"})
 
 # Words that may open a noun or prepositional phrase, so a verb-less segment is not a new action.
 PHRASE_STARTS = frozenset({"there", "here", "to", "into", "onto", "on", "in", "both", "all", "every", "each", "them", "it", "me"})

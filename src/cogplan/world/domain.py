@@ -83,6 +83,8 @@ class DomainSpec:
     intents: Mapping[str, IntentSpec]
     actions: Mapping[str, ActionSpec]
     perception: Mapping[str, str]
+    # Words before a noun that ask for a state of its object: "a chilled apple" -> "(cold ?object)".
+    states: Mapping[str, str] = field(default_factory=dict)
 
     def is_a(self, kind: str, ancestor: str) -> bool:
         """Whether type `kind` is `ancestor` or one of its subtypes."""
@@ -184,6 +186,7 @@ def _from_tables(spec: Path, pddl: Path, data: Mapping[str, Any]) -> DomainSpec:
         intents=intents,
         actions=actions,
         perception={k: str(v) for k, v in data.get("perception", {}).items()},
+        states={k.lower(): str(v) for k, v in data.get("states", {}).items()},
     )
 
 
