@@ -87,13 +87,23 @@ def build_parser() -> argparse.ArgumentParser:
     planning(p)
     executing(p, "run")
     p.add_argument("--record", metavar="FILE.gif|DIR", help="pybullet: record the run as a GIF or a folder of PNG frames")
+    p.add_argument("--inject", action="append", default=[], metavar="FAULT=P",
+                   help="pybullet: stage FAULT with probability P (default 1) in this seeded run; repeatable; faults: "
+                   "grasp-slip, grasp-miss, object-moved, knocked-to-floor, door-closed, nav-blocked, perception-miss")
+    p.add_argument("--trace", metavar="FILE.jsonl", help="write the run's events there as they happen "
+                   "(default: beside the run record)")
     choosing(p)
+
+    p = sub.add_parser("trace", help="show a run's trace as a timeline, or plot it")
+    p.add_argument("file", metavar="FILE.jsonl", help="a trace written by cogplan run")
+    p.add_argument("--plot", metavar="FILE.png", help="draw the steps against simulated time, faults and replans marked")
+    p.add_argument("--json", action="store_true", help="print the events as one JSON list")
 
     p = sub.add_parser("shell", help="an interactive session: the world, the backend and what was said carry over")
     common(p)
     planning(p)
     executing(p, "command")
-    p.set_defaults(record=None)
+    p.set_defaults(record=None, inject=[])
 
     p = sub.add_parser("tree", help="render the behaviour tree of a command")
     p.add_argument("command", help="the command, in quotes")
@@ -313,12 +323,35 @@ def handle_run(args, out) -> int:
         args.backend = args.backend or scene.layout.get("backend") or scene.domain.default_backend
         _check_layout(scene, args.backend)
         options = _backend_options(args)
-        on_event = None if (args.json or args.quiet) else _event_printer(out)
+        printer = None if (args.json or args.quiet) else _event_printer(out)
+        trace = _open_trace(args)
+        payload["trace"] = str(trace.path)
+        trace.write("run_start", command=args.command, scene=scene.name, backend=args.backend, seed=args.seed,
+                    inject=options.get("faults", {}))
+
+        def on_event(event) -> None:
+            trace.event(event)
+            if printer is not None:
+                printer(event)
+
         _progress(args, f"running on the {args.backend} backend...")
-        outcome = run_command(
-            args.command, scene, args.backend, args.planner, args.timeout, args.retries, args.max_replans,
-            backend_options=options, on_event=on_event, choose=_chooser(args, scene),
-        )
+        try:
+            outcome = run_command(
+                args.command, scene, args.backend, args.planner, args.timeout, args.retries, args.max_replans,
+                backend_options=options, on_event=on_event, choose=_chooser(args, scene),
+            )
+        except KeyboardInterrupt:  # the tree has stopped its running skill; the recording is saved
+            trace.write("interrupted", message="interrupted by the operator (Ctrl-C)")
+            raise
+        except CogplanError as error:
+            trace.write("run_end", success=False, message=error.message)
+            raise
+        finally:
+            if not trace.closed and "outcome" in locals():
+                report = outcome.report
+                trace.write("run_end", success=report.success, replans=report.replans, retries=report.retries,
+                            message=report.error.message if report.error else "")
+            trace.close()
     except CogplanError as error:
         payload["record"] = _record(record_run, payload, error)
         return _report_error(error, out, args.json, payload)
@@ -380,6 +413,8 @@ def _backend_options(args) -> dict:
     if args.backend == "symbolic":
         if args.gui or args.record:
             raise UsageError("--gui and --record need the pybullet backend")
+        if getattr(args, "inject", None):
+            raise UsageError("--inject stages faults in the physics: it needs the pybullet backend (use --fail here)")
         failures: dict[str, int] = {}
         for spec in args.fail:
             name, _, count = spec.partition("=")
@@ -389,7 +424,55 @@ def _backend_options(args) -> dict:
         return {"failures": failures}
     if args.fail:
         raise UsageError("--fail injects failures into the symbolic backend only (add --backend symbolic)")
-    return {"gui": args.gui, "seed": args.seed, "record": args.record}
+    options = {"gui": args.gui, "seed": args.seed, "record": args.record}
+    if getattr(args, "inject", None):
+        from cogplan.backends.pybullet.faults import parse_injections
+
+        try:
+            options["faults"] = parse_injections(args.inject)
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
+    return options
+
+
+def _open_trace(args):
+    """The run's trace: --trace FILE, else beside the run records (a folder that cannot be written: a usage error)."""
+    from cogplan.records import runs_directory
+    from cogplan.trace import TraceWriter
+
+    if args.trace:
+        path = Path(args.trace)
+    else:
+        import re
+
+        slug = re.sub(r"[^a-z0-9]+", "-", args.command.lower()).strip("-")[:40] or "run"
+        path = runs_directory() / f"{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}-{slug}.trace.jsonl"
+    try:
+        return TraceWriter(path)
+    except OSError as exc:
+        raise UsageError(f"cannot write the trace {path}: {exc.strerror or exc}") from None
+
+
+def handle_trace(args, out) -> int:
+    from cogplan.trace import describe_trace, plot_trace, read_trace
+
+    path = Path(args.file)
+    if not path.is_file():
+        raise UsageError(f"trace file {path} does not exist")
+    events = read_trace(path)
+    if not events:
+        raise UsageError(f"{path} holds no trace events (is it a trace written by cogplan run?)")
+    if args.plot:
+        try:
+            plot_trace(events, args.plot)
+        except OSError as exc:
+            raise UsageError(f"cannot write {args.plot}: {exc.strerror or exc}") from None
+        print(f"wrote {args.plot}", file=sys.stderr)
+    if args.json:
+        print(json.dumps(events), file=out)
+    elif not args.plot:
+        print(describe_trace(events), file=out)
+    return 0
 
 
 def _event_printer(out) -> Callable:
@@ -612,6 +695,7 @@ def _progress_bar(width: int = 30) -> Callable:
 _HANDLERS = {
     "plan": handle_plan,
     "run": handle_run,
+    "trace": handle_trace,
     "shell": handle_shell,
     "tree": handle_tree,
     "solve": handle_solve,

@@ -179,6 +179,7 @@ def run_payload(outcome: RunOutcome) -> dict:
         "error": None,
         "plans": report.plans, "backend": outcome.backend, "ticks": report.ticks,
         "tidied": report.tidied, "notes": report.notes,
+        "retries": getattr(report, "retries", 0), "incidents": getattr(report, "incidents", []),
     }
     payload.update(outcome.extras)
     payload["wall_time_s"] = round(outcome.wall_time_s, 3)
@@ -195,6 +196,17 @@ def _backend_figures(backend) -> dict:
     return figures
 
 
+def _runs_of(texts: Sequence[str]) -> list[tuple[str, int]]:
+    """Consecutive repeats folded: ["a", "a", "b"] -> [("a", 2), ("b", 1)]."""
+    runs: list[tuple[str, int]] = []
+    for text in texts:
+        if runs and runs[-1][0] == text:
+            runs[-1] = (text, runs[-1][1] + 1)
+        else:
+            runs.append((text, 1))
+    return runs
+
+
 def describe_run(outcome: RunOutcome) -> str:
     """A short account for the operator of what was done."""
     report = outcome.report
@@ -209,6 +221,11 @@ def describe_run(outcome: RunOutcome) -> str:
         lines.append("Nothing needed doing: the goal already held." if report.success else "No step succeeded.")
     if report.replans:
         lines.append(f"Replanned {report.replans} time(s) from the observed state.")
+    incidents = getattr(report, "incidents", [])
+    if incidents:
+        lines.append("What went wrong on the way, and what was done about it:")
+        for text, count in _runs_of(incidents):
+            lines.append(f"  - {text}" + (f" ({count} times)" if count > 1 else ""))
     if report.tidied:
         lines.append("Left as found: " + " ".join(report.tidied) + ".")
     lines.extend(f"Note: {note}" for note in report.notes)

@@ -4,7 +4,7 @@ import py_trees
 from py_trees.common import Status
 
 from cogplan.trees import compile_plan_to_tree
-from cogplan.trees.behaviours import RunAction
+from cogplan.trees.behaviours import RunAction, TimeLimit
 from cogplan.world import parse_atom
 
 
@@ -22,7 +22,8 @@ def test_plan_compiles_to_one_guarded_subtree_per_step(kitchen, plan_in):
     assert isinstance(step, py_trees.composites.Selector)
     assert step.children[0].name == "already done?"
     retry = _find(step, py_trees.decorators.Retry)[0]
-    assert retry.num_failures == 3 and isinstance(retry.decorated, RunAction)
+    assert retry.num_failures == 3 and isinstance(retry.decorated, TimeLimit)
+    assert isinstance(retry.decorated.decorated, RunAction) and retry.decorated.seconds > 0
     assert _find(step, py_trees.composites.Sequence, "recover")
 
 
@@ -96,3 +97,25 @@ def test_halting_a_running_tree_cancels_the_skill(plan_in, ticking, kitchen, at_
     root.stop(Status.INVALID)
     assert skill.done is not None and action.skill is None
     assert parse_atom("(holding red_cup)") not in backend.state
+
+
+def test_an_action_that_outlasts_its_time_limit_fails_and_is_cancelled():
+    from cogplan.trees.behaviours import TimeLimit
+
+    class Clock:  # a backend clock the test moves by hand
+        sim_time_s = 0.0
+
+    never_done = py_trees.behaviours.Running(name="never done")
+    limit = TimeLimit("within 5 s", never_done, seconds=5.0)
+    clock = Clock()
+    limit.setup(backend=clock)
+    limit.tick_once()
+    assert limit.status is Status.RUNNING
+    clock.sim_time_s = 4.0
+    limit.tick_once()
+    assert limit.status is Status.RUNNING
+    clock.sim_time_s = 5.5
+    limit.tick_once()
+    assert limit.status is Status.FAILURE and limit.timed_out
+    assert never_done.status is Status.INVALID  # pre-empted, so a real skill is cancelled
+    assert "timed out" in limit.feedback_message

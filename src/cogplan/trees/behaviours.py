@@ -60,7 +60,10 @@ class _SkillBehaviour(py_trees.behaviour.Behaviour):
     def start_skill(self) -> Skill:
         raise NotImplementedError
 
+    starts = 0  # how many times the tree has started this behaviour (a retry starts it again)
+
     def initialise(self) -> None:
+        self.starts += 1
         self.skill = self.start_skill()
         self.feedback_message = "started"
 
@@ -104,3 +107,41 @@ class Recover(_SkillBehaviour):
 
     def start_skill(self) -> Skill:
         return self.backend.recover(self.action)
+
+
+class TimeLimit(py_trees.decorators.Decorator):
+    """Fails its child, cancelling it, once it has run `seconds` on the backend's clock.
+
+    The clock is the backend's simulated time (`sim_time_s`) where it simulates, so the limit
+    means the same on a loaded machine; a backend without one counts one second per tick.
+    """
+
+    def __init__(self, name: str, child: py_trees.behaviour.Behaviour, seconds: float) -> None:
+        super().__init__(name=name, child=child)
+        self.seconds = seconds
+        self.timed_out = False
+        self._backend: Any = None
+        self._ticks = 0
+        self._started = 0.0
+
+    def setup(self, **kwargs: Any) -> None:
+        self._backend = kwargs.get("backend")
+
+    def _now(self) -> float:
+        clock = getattr(self._backend, "sim_time_s", None)
+        return float(clock) if clock is not None else float(self._ticks)
+
+    def initialise(self) -> None:
+        self.timed_out = False
+        self._started = self._now()
+        self.feedback_message = ""
+
+    def update(self) -> Status:
+        self._ticks += 1
+        used = self._now() - self._started
+        if self.decorated.status is Status.RUNNING and used > self.seconds:
+            self.timed_out = True
+            self.feedback_message = f"timed out after {used:.0f} s (limit {self.seconds:g} s)"
+            self.decorated.stop(Status.INVALID)  # cancels the skill: the robot stops where it is
+            return Status.FAILURE
+        return self.decorated.status

@@ -7,12 +7,13 @@ Each step ``(pick red_cup counter)`` becomes::
     └─ →  do                                   Sequence(memory)
        ├─ preconditions hold?                  AtomsHold(preconditions)
        └─ ?  act or recover                    Selector(memory)
-          ├─ retry ×N → RunAction              Retry(num_failures=N)
+          ├─ retry ×N → within T s → RunAction Retry(num_failures=N), TimeLimit(T)
           └─ →  recover                        (actions the domain marks `recover`)
              ├─ Recover                        back to a safe pose
              └─ effects hold?                  succeeded after all?
 
-and the root runs the steps in order, with memory.
+and the root runs the steps in order, with memory. T, an attempt's limit in the backend's
+(simulated) seconds, is sized to the action: `time_limit_for`.
 """
 
 from __future__ import annotations
@@ -23,10 +24,19 @@ import py_trees
 from py_trees.composites import Selector, Sequence as SequenceNode
 from py_trees.decorators import Retry
 
-from cogplan.trees.behaviours import AtomsHold, Recover, RunAction
+from cogplan.trees.behaviours import AtomsHold, Recover, RunAction, TimeLimit
 from cogplan.world import GroundAction
 
 DEFAULT_RETRIES = 3
+# Simulated seconds one attempt of an action may take: a few times what it takes in the household
+# scene, so a stuck skill is cut off while a long drive or a slow appliance is not.
+TIME_LIMITS_S = {"navigate": 60.0, "find": 45.0, "find-inside": 45.0, "heat": 180.0, "cool": 240.0,
+                 "rinse": 120.0, "clean": 120.0, "slice": 120.0}
+DEFAULT_TIME_LIMIT_S = 90.0
+
+
+def time_limit_for(action: GroundAction) -> float:
+    return TIME_LIMITS_S.get(action.name, DEFAULT_TIME_LIMIT_S)
 # Which actions get a recovery branch is the domain's to say (domain.toml's [actions] `recover`).
 Recoverable = Callable[[str], bool]
 
@@ -60,7 +70,9 @@ def compile_step(
 ) -> py_trees.behaviour.Behaviour:
     """The subtree of one plan step (see the module docstring)."""
     label = f"{index}. {action}"
-    attempt = Retry(name=f"retry ×{retries}", child=RunAction(name=str(action), action=action), num_failures=retries)
+    limit = time_limit_for(action)
+    timed = TimeLimit(name=f"within {limit:g} s", child=RunAction(name=str(action), action=action), seconds=limit)
+    attempt = Retry(name=f"retry ×{retries}", child=timed, num_failures=retries)
     if recover:
         recovery = SequenceNode(
             name="recover",

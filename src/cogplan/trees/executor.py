@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Callable, Protocol, Sequence
+from typing import Any, Callable, Protocol, Sequence
 
 import py_trees
 from py_trees.common import Status
 
 from cogplan.backends.base import Backend
 from cogplan.errors import CogplanError, ExecutionFailed, PlanningTimeout, Unsolvable
-from cogplan.trees.behaviours import STATE_KEY, Recover, RunAction
+from cogplan.trees.behaviours import STATE_KEY, Recover, RunAction, TimeLimit
 from cogplan.trees.compiler import DEFAULT_RETRIES, Recoverable, no_recovery, compile_plan_to_tree
 from cogplan.trees.render import render_tree
 from cogplan.world import Atom, GroundAction, WorldState
@@ -30,12 +30,20 @@ Tidier = Callable[[WorldState, Sequence[Atom]], Sequence[Atom]]
 
 @dataclass(frozen=True)
 class ExecutionEvent:
-    """Something the operator may want to see: a new plan, a finished step, a replan."""
+    """Something the operator may want to see, or a trace keep: a new plan, a finished step, a replan.
 
-    kind: str  # "plan", "feedback" (what the running action is doing), "step", "replan", "stage_done"
+    Kinds: "plan", "feedback" (what the running action is doing), "step", "replan", "stage_done",
+    and for the trace "action_start", "action_end", "retry", "recovery" (a recovery branch or a
+    skill's own), "timeout", "fault" (the world changed under the run: an injected fault) and
+    "state" (what perception saw change). `data` holds the figures (the backend's simulated
+    time `t` where it has one, the action, added and removed atoms).
+    """
+
+    kind: str
     stage: int
     message: str
     tree_text: str = ""
+    data: dict = field(default_factory=dict)
 
 
 @dataclass
@@ -51,6 +59,8 @@ class ExecutionReport:
     error: CogplanError | None = None
     tidied: list[str] = field(default_factory=list)  # atoms made true again to leave things as found
     notes: list[str] = field(default_factory=list)
+    retries: int = 0  # attempts of a step after its first
+    incidents: list[str] = field(default_factory=list)  # what went wrong, and what was done, in plain words
 
 
 def execute_stages(
@@ -72,7 +82,7 @@ def execute_stages(
     them runs without them, and the command still counts as done, with a note.
     """
     report = ExecutionReport()
-    emit = on_event or (lambda event: None)
+    emit = _timestamped(on_event or (lambda event: None), backend)
     blackboard = py_trees.blackboard.Client(name="executor")
     blackboard.register_key(key=STATE_KEY, access=py_trees.common.Access.WRITE)
     run = dict(backend=backend, planner=planner, retries=retries, max_replans=max_replans, max_ticks=max_ticks,
@@ -128,31 +138,131 @@ def _run_stage(
                     [str(atom) for atom in state.unmet(goals)],
                 )
             report.replans += 1
-            emit(ExecutionEvent("replan", index, f"replanning from the observed state (replan {report.replans})"))
+            emit(ExecutionEvent("replan", index, f"replanning from the observed state (replan {report.replans})",
+                                data={"replan": report.replans, "unmet": [str(a) for a in state.unmet(goals)]}))
         attempts += 1
         plan = planner(state, goals)
         steps = [str(action) for action in plan.actions]
         report.plans.append(steps)
+        if attempts > 1:
+            report.incidents.append(
+                "the robot replanned from what it saw and went on with " + (", ".join(steps) or "nothing left to do"))
         root = compile_plan_to_tree(plan.actions, retries=retries, name=name or f"stage {index + 1}", recoverable=recoverable)
         tree = py_trees.trees.BehaviourTree(root)
         tree.setup(backend=backend)
         blackboard.set(STATE_KEY, state)
-        emit(ExecutionEvent("plan", index, "plan: " + " ".join(steps), render_tree(root)))
+        emit(ExecutionEvent("plan", index, "plan: " + " ".join(steps), render_tree(root), data={"steps": steps}))
+        monitor = _Monitor(root, backend, report, index, emit, state)
         try:
-            _tick_until_done(tree, root, plan.actions, max_ticks, report, index, emit)
+            _tick_until_done(tree, root, plan.actions, max_ticks, report, index, emit, monitor)
         except KeyboardInterrupt:  # Ctrl-C: the running skill is cancelled and the robot halts where it is
             root.stop(Status.INVALID)
+            monitor.after_tick()
             raise
         tree.shutdown()
 
 
-def _tick_until_done(tree, root, actions, max_ticks, report, index, emit) -> Status:
+def _timestamped(emit: Callable[[ExecutionEvent], None], backend: Backend) -> Callable[[ExecutionEvent], None]:
+    """`emit` with the backend's simulated time put in each event's data (where it simulates)."""
+    def stamped(event: ExecutionEvent) -> None:
+        clock = getattr(backend, "sim_time_s", None)
+        if clock is not None and "t" not in event.data:
+            event.data["t"] = round(float(clock), 3)
+        emit(event)
+    return stamped
+
+
+class _Monitor:
+    """Turns what changed in the tree and the world during a tick into events and incidents:
+    actions started and ended, retries, recoveries, time-outs, faults the backend reports and
+    atoms perception saw appear or vanish."""
+
+    def __init__(self, root, backend: Backend, report: ExecutionReport, stage: int, emit, state: WorldState):
+        self.root, self.backend, self.report, self.stage, self.emit = root, backend, report, stage, emit
+        self.seen: dict[Any, tuple[int, Status]] = {}
+        self._before: dict[Any, tuple[int, Status]] = {}
+        self.state = state
+        self.last_failure: dict[Any, str] = {}
+
+    def after_tick(self) -> None:
+        # In the order things happened: ends of what ran on, starts, what the world did, quick ends.
+        changed = [node for node in self.root.iterate()
+                   if isinstance(node, (RunAction, Recover)) and self._changed(node)]
+        for node in changed:
+            if node.starts == self._before[node.id][0]:
+                self._ended(node)
+        started = [node for node in changed if node.starts > self._before[node.id][0]]
+        for node in started:
+            self._started(node)
+        for incident in getattr(self.backend, "take_incidents", lambda: [])():
+            kind = incident.get("kind", "fault")
+            self.emit(ExecutionEvent(kind, self.stage, incident["message"], data=dict(incident)))
+            self.report.incidents.append(incident["message"])
+        for node in started:
+            self._ended(node)
+        for node in self.root.iterate():
+            if isinstance(node, TimeLimit) and node.timed_out and self.seen.get(node.id) != (0, Status.FAILURE):
+                self.seen[node.id] = (0, Status.FAILURE)
+                self.emit(ExecutionEvent("timeout", self.stage, f"{node.decorated.name}: {node.feedback_message}",
+                                         data={"action": node.decorated.name}))
+                self.report.incidents.append(f"{node.decorated.name} ran past its time limit and was stopped")
+
+    @staticmethod
+    def _label(node) -> str:
+        return f"recovering from {node.action}" if isinstance(node, Recover) else str(node.action)
+
+    def _changed(self, node) -> bool:
+        before = self.seen.get(node.id, (0, Status.INVALID))
+        now = (node.starts, node.status)
+        self._before[node.id] = before
+        self.seen[node.id] = now
+        return now != before
+
+    def _started(self, node) -> None:
+        action = str(node.action)
+        if isinstance(node, Recover):
+            self.emit(ExecutionEvent("recovery", self.stage, f"{action}: back to a safe pose",
+                                     data={"action": action}))
+            self.report.incidents.append(f"after {action} failed, the arm went back to a safe pose")
+        elif node.starts > 1:
+            self.report.retries += 1
+            why = self.last_failure.get(node.id, "it failed")
+            self.emit(ExecutionEvent("retry", self.stage, f"{action}: attempt {node.starts}",
+                                     data={"action": action, "attempt": node.starts}))
+            self.report.incidents.append(f"{action} was tried again after {why}")
+        self.emit(ExecutionEvent("action_start", self.stage, self._label(node),
+                                 data={"action": action, "attempt": node.starts, "recover": isinstance(node, Recover)}))
+
+    def _ended(self, node) -> None:
+        before = self._before[node.id]
+        action = str(node.action)
+        if node.status in (Status.SUCCESS, Status.FAILURE) or (node.status is Status.INVALID and before[1] is Status.RUNNING):
+            status = "cancelled" if node.status is Status.INVALID else node.status.value.lower()
+            if node.status is Status.FAILURE:
+                self.last_failure[node.id] = "it failed: " + node.feedback_message.removeprefix("failed: ")
+            self.emit(ExecutionEvent("action_end", self.stage, f"{self._label(node)}: {status} ({node.feedback_message})",
+                                     data={"action": action, "status": status, "feedback": node.feedback_message,
+                                           "recover": isinstance(node, Recover)}))
+            self._state_change()
+
+    def _state_change(self) -> None:
+        state = self.backend.perceive_state()
+        added = sorted(str(a) for a in state.facts - self.state.facts)
+        removed = sorted(str(a) for a in self.state.facts - state.facts)
+        self.state = state
+        if added or removed:
+            self.emit(ExecutionEvent("state", self.stage, " ".join([f"+{a}" for a in added] + [f"-{a}" for a in removed]),
+                                     data={"added": added, "removed": removed}))
+
+
+def _tick_until_done(tree, root, actions, max_ticks, report, index, emit, monitor: _Monitor) -> Status:
     finished: set = set()
     steps = list(zip(root.children, actions))  # the compiler makes one child per action, in order
     last_feedback = ""
     while True:
         tree.tick()
         report.ticks += 1
+        monitor.after_tick()
         tip = root.tip()
         if isinstance(tip, (RunAction, Recover)) and tip.status is Status.RUNNING and tip.feedback_message != last_feedback:
             last_feedback = tip.feedback_message

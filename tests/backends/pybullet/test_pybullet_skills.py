@@ -257,12 +257,13 @@ def test_cancel_stops_the_base_where_it_is(backend):
     assert np.linalg.norm(track[-1] - track[2]) < 2e-3  # and then it stands still
 
 
-def test_pick_follows_the_cup_to_another_surface(backend, succeed):
+def test_pick_fails_when_the_cup_is_on_another_surface(backend, run_skill):
+    # The skill acts on the surface its action names: the executor replans to fetch it from the table.
     backend.set_object_position("red_cup", (1.3, 1.15, 0.75 + 0.05 + 0.002))  # moved to the table by hand
-    succeed(backend, "pick", "red_cup", "counter")
-    assert all(n > 0 for n in finger_contacts(backend, "red_cup"))
-    pose = backend.robot.base_pose()
-    assert pose.y < 2.2  # it went to the table, not to the counter
+    skill = run_skill(backend, "pick", "red_cup", "counter")
+    assert skill.step() is SkillStatus.FAILED
+    assert "not on the counter" in skill.feedback and "table" in skill.feedback
+    assert Atom("hand-empty") in backend.perceive_state()
 
 
 def test_find_inside_sees_the_spoon_only_once_the_drawer_is_open(backend, succeed, run_skill):

@@ -6,6 +6,7 @@ import math
 import os
 import sys
 from pathlib import Path
+from typing import Mapping
 
 import pybullet as p
 
@@ -80,6 +81,7 @@ class PyBulletBackend:
         skill: SkillParams = SkillParams(),
         record_params: RecordParams = RecordParams(),
         realtime: bool | None = None,
+        faults: Mapping[str, float] | None = None,
     ):
         load_extensions()
         self.scene = scene
@@ -102,6 +104,12 @@ class PyBulletBackend:
                     self.ctx.note_place(start)
                 for hook in SETUP_HOOKS:
                     hook(self.ctx)
+                self.faults = None
+                if faults:
+                    from cogplan.backends.pybullet.faults import FaultInjector
+
+                    self.faults = FaultInjector.drawn(faults, seed)
+                    self.ctx.tickers.append(self.faults.tick)
         except Exception:
             p.disconnect(physicsClientId=self.client)
             raise
@@ -135,6 +143,8 @@ class PyBulletBackend:
 
     def start(self, action: GroundAction) -> GeneratorSkill:
         name = self.ctx.domain.skill_for(action.name)
+        if self.faults is not None:
+            self.faults.on_action_start(self.ctx, action)
         return GeneratorSkill(str(action), self._program(name, action.args, str(action)), on_cancel=self.ctx.stop)
 
     def recover(self, action: GroundAction) -> GeneratorSkill:
@@ -151,6 +161,11 @@ class PyBulletBackend:
 
     def perceive_state(self) -> WorldState:
         return perception.perceive(self.ctx)
+
+    def take_incidents(self) -> list[dict]:
+        """What went wrong (injected faults) or was put right inside a skill since the last call."""
+        taken, self.ctx.incidents = self.ctx.incidents, []
+        return taken
 
     def set_object_position(self, name: str, xyz: XYZ) -> None:
         """Put an item somewhere by hand (at rest, upright), as a person might before a run."""

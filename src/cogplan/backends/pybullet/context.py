@@ -56,6 +56,13 @@ class SimContext:
     on_step: list[Callable[["SimContext"], None]] = field(default_factory=list)
     tickers: list[Callable[["SimContext", int], None]] = field(default_factory=list)
     extras: dict[str, Any] = field(default_factory=dict)  # state that extension modules keep
+    # What went wrong or was put right during a skill ({"kind": "fault"|"recovery", "message": ...}),
+    # for the executor to report; `layout_version` grows when an obstacle appears on the floor.
+    incidents: list[dict[str, Any]] = field(default_factory=list)
+    layout_version: int = 0
+
+    def note_incident(self, kind: str, message: str, **data: Any) -> None:
+        self.incidents.append({"kind": kind, "message": message, "t": round(self.sim_time_s, 3), **data})
 
     @property
     def sim_time_s(self) -> float:

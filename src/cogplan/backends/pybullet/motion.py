@@ -7,19 +7,24 @@ physics by one slice; a primitive raises `SkillFailed` when it cannot finish.
 from __future__ import annotations
 
 import math
-from typing import Generator, Iterable, Sequence
+from typing import Callable, Generator, Iterable, Sequence
 
 import numpy as np
 import pybullet as p
 
 from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.errors import SkillFailed
-from cogplan.backends.pybullet.navigation import nearest_free, plan_path
+from cogplan.backends.pybullet.navigation import line_free, nearest_free, plan_path
 from cogplan.backends.pybullet.params import XY, XYZ, Pose2D, Quaternion
 from cogplan.backends.pybullet.world import FurnitureBody
 from cogplan.backends.pybullet.robot import FINGERS, wrap_angle
 
 Ticks = Generator[str, None, None]
+REROUTES = 2  # times a drive plans a new path when something turns up on the one it follows
+
+
+class PathBlocked(SkillFailed):
+    """Something now stands on the rest of the path the base is following."""
 
 
 def tick(ctx: SimContext, feedback: str) -> Ticks:
@@ -36,8 +41,9 @@ def _ticks_for(ctx: SimContext, seconds: float) -> int:
     return max(1, int(seconds / (ctx.sim.steps_per_tick * ctx.sim.time_step)))
 
 
-def drive(ctx: SimContext, goal: Pose2D, feedback: str) -> Ticks:
-    """Drive the base straight to `goal` (turning on the way) at the base's speed limits."""
+def drive(ctx: SimContext, goal: Pose2D, feedback: str, watch: Callable[[], None] | None = None) -> Ticks:
+    """Drive the base straight to `goal` (turning on the way) at the base's speed limits;
+    `watch()` is called after every tick and may raise to stop the drive."""
     robot = ctx.robot
     now = robot.commanded
     seconds = (
@@ -48,6 +54,8 @@ def drive(ctx: SimContext, goal: Pose2D, feedback: str) -> Ticks:
     robot.drive_to(goal)
     for _ in range(_ticks_for(ctx, seconds)):
         yield from tick(ctx, feedback)
+        if watch is not None:
+            watch()
         if robot.base_arrived(0.03):
             return
     raise SkillFailed(f"{feedback}: the base did not reach ({goal.x:.2f}, {goal.y:.2f})")
@@ -56,18 +64,38 @@ def drive(ctx: SimContext, goal: Pose2D, feedback: str) -> Ticks:
 def follow_path(
     ctx: SimContext, points: Iterable[tuple[float, float]], final_yaw: float | None, feedback: str
 ) -> Ticks:
-    """Turn towards each waypoint and drive to it; end facing `final_yaw` if given."""
+    """Turn towards each waypoint and drive to it; end facing `final_yaw` if given.
+
+    Raises `PathBlocked`, the base halted, when an obstacle appears on the rest of the path.
+    """
     robot = ctx.robot
     pose = robot.commanded
-    for x, y in list(points)[1:]:
+    points = list(points)
+    version = ctx.layout_version
+    ahead: list[tuple[float, float]] = []
+
+    def watch() -> None:
+        nonlocal version
+        if ctx.layout_version == version:
+            return
+        version = ctx.layout_version
+        grid = ctx.grid()
+        here = robot.commanded
+        route = [(here.x, here.y)] + ahead
+        if not all(line_free(grid, a, b) for a, b in zip(route, route[1:])):
+            robot.halt()
+            raise PathBlocked(f"{feedback}: something blocks the path")
+
+    for index, (x, y) in enumerate(points[1:], start=1):
+        ahead = points[index:]
         if math.hypot(x - pose.x, y - pose.y) < 1e-3:
             continue
         heading = math.atan2(y - pose.y, x - pose.x)
         if abs(wrap_angle(heading - pose.yaw)) > 0.05:
             pose = Pose2D(pose.x, pose.y, heading)
-            yield from drive(ctx, pose, feedback)
+            yield from drive(ctx, pose, feedback, watch)
         pose = Pose2D(x, y, heading)
-        yield from drive(ctx, pose, feedback)
+        yield from drive(ctx, pose, feedback, watch)
     if final_yaw is not None and abs(wrap_angle(final_yaw - pose.yaw)) > 1e-3:
         yield from drive(ctx, Pose2D(pose.x, pose.y, final_yaw), feedback)
 
@@ -88,15 +116,25 @@ def go_to(
             yield from drive(ctx, Pose2D(start.x, start.y, yaw), feedback)
         yield from settle_lift(ctx, feedback)
         return
-    path = plan_path(ctx.grid(), (start.x, start.y), (x, y))
-    if path is None:
-        raise SkillFailed(f"{feedback}: no collision-free path to ({x:.2f}, {y:.2f})")
-    if stop_short > 0.0:
-        path = _shorten(path, stop_short)
-        end = path[-1]
-        yaw = math.atan2(y - end[1], x - end[0])
-    ctx.last_path = path
-    yield from follow_path(ctx, path, yaw, feedback)
+    for attempt in range(REROUTES + 1):
+        path = plan_path(ctx.grid(), (start.x, start.y), (x, y))
+        if path is None:
+            raise SkillFailed(f"{feedback}: no collision-free path to ({x:.2f}, {y:.2f})")
+        heading = yaw
+        if stop_short > 0.0:
+            path = _shorten(path, stop_short)
+            end = path[-1]
+            heading = math.atan2(y - end[1], x - end[0])
+        ctx.last_path = path
+        try:
+            yield from follow_path(ctx, path, heading, feedback)
+            break
+        except PathBlocked:
+            if attempt == REROUTES:
+                raise
+            ctx.note_incident("recovery", "an obstacle turned up on the path; the robot stopped and re-routed round it")
+            yield from wait(ctx, 0.2, f"{feedback}: re-routing round an obstacle")
+            start = ctx.robot.commanded
     yield from settle_lift(ctx, feedback)
 
 

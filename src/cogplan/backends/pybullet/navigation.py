@@ -67,7 +67,7 @@ def nearest_free(grid: Grid, x: float, y: float, max_radius: float = 1.0) -> tup
     return best[1] if best else None
 
 
-def _line_free(grid: Grid, a: tuple[float, float], b: tuple[float, float]) -> bool:
+def line_free(grid: Grid, a: tuple[float, float], b: tuple[float, float]) -> bool:
     n = max(2, int(math.hypot(b[0] - a[0], b[1] - a[1]) / (grid.resolution / 2)))
     return all(grid.free(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t) for t in np.linspace(0, 1, n))
 
@@ -117,7 +117,7 @@ def shortcut(grid: Grid, points: list[tuple[float, float]]) -> list[tuple[float,
     i = 0
     while i < len(points) - 1:
         j = len(points) - 1
-        while j > i + 1 and not _line_free(grid, points[i], points[j]):
+        while j > i + 1 and not line_free(grid, points[i], points[j]):
             j -= 1
         out.append(points[j])
         i = j

@@ -75,6 +75,8 @@ def find(ctx: SimContext, name: str, support_name: str) -> Program:
     else:
         pixels = _pixels(ctx, item, [_target(ctx, support)])
     yield from tuck(ctx, label)
+    if ctx.extras.pop("miss_sight_of", None) == name:  # an injected perception miss (faults.py)
+        pixels = 0
     if pixels < ctx.skill.found_min_pixels:
         raise SkillFailed(f"the camera does not see the {name} at the {support_name} ({pixels} pixels)")
     ctx.found.add(name)

@@ -26,9 +26,14 @@ from cogplan.backends.pybullet.world import Floor, ItemBody
 
 @skill("pick")
 def pick(ctx: SimContext, name: str, surface_name: str) -> Program:
-    """Pick the item up where it really is, which may not be where the plan thinks."""
+    """Pick the item up from the surface the action names; fail when it is not there, so that the
+    executor replans from what is perceived rather than the skill fetching it from elsewhere."""
     item = item_named(ctx, name)
-    support = support_of(ctx, item) or support_named(ctx, surface_name)
+    support = support_named(ctx, surface_name)
+    found = support_of(ctx, item)
+    if found is None or found.name != support.name:
+        where = f"on the {found.name.replace('_', ' ')}" if found is not None else "nowhere the robot can reach"
+        raise SkillFailed(f"the {name.replace('_', ' ')} is not on the {surface_name.replace('_', ' ')}: it is {where}")
     yield from pick_up(ctx, item, support, name)
     return True
 
