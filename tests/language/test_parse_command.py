@@ -139,7 +139,9 @@ def test_them_after_coordinated_objects_means_all_of_them(kitchen):
         ("chill the tomato briefly", ((Intent("cool", "tomato"),),)),
         ("Briefly chill the tomato.", ((Intent("cool", "tomato"),),)),
         ("put 2 books on the sofa", ((Intent("place", "blue_book", "sofa", "on"), Intent("place", "red_book", "sofa", "on")),)),
-        ("put the bowl with the apple in it in the sink", ((Intent("place", "bowl", "sink", "in"),),)),
+        ("put the bowl with the apple in it in the sink", ((Intent("place", "apple", "bowl", "in"), Intent("place", "bowl", "sink", "in")),)),
+        ("place a bowl containing an apple on the table", ((Intent("place", "apple", "bowl", "in"), Intent("place", "bowl", "table", "on")),)),
+        ("put the knife with the spoon in the drawer", ((Intent("place", "knife", "drawer", "in"),),)),
     ],
 )
 def test_ways_people_write_tasks_down(kitchen, text, expected):

@@ -20,7 +20,7 @@ indefinite one ("a cup") gives one intent whose `any_of` lists every candidate.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Sequence
 
 from cogplan.errors import InvalidGoal
@@ -32,6 +32,8 @@ from cogplan.language.pronouns import operator_grounding
 from cogplan.language.references import Grounding, GroundingContext, Mention, preposition_at
 from cogplan.language.lexicon import (
     BARE_DESTINATION_WORDS,
+    CONTENT_VERBS,
+    CONTENT_WORDS,
     CORRELATIVES,
     DATIVE_KINDS,
     FETCHING_VERBS,
@@ -105,6 +107,9 @@ class _Arguments:
     target: Grounding | None
     relation: str | None
     recipient: bool
+    # What the object, a vessel, holds or is to hold: "a mug with a fork in it", and how ("in").
+    contents: Grounding | None = None
+    contents_relation: str | None = None
 
 
 def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Intent], FrameRecord, list[PhraseRecord]]:
@@ -177,6 +182,7 @@ def _read_group(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
         recipient, words = True, words[1:]
     if kind == "act":
         return _read_act(words, sense, context)
+    words, held, held_relation = _split_contents(words) if kind in _CARRYING_KINDS | {"take"} else (words, [], None)
     words = _without_instrument(words)
     if kind in PLACE_KINDS:
         return _read_destination_only(words, sense, context)
@@ -216,7 +222,44 @@ def _read_group(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
         if best is None or score > best[0]:
             best = (score, args)
     assert best is not None
-    return best[1]
+    return _with_contents(best[1], held, held_relation, sense, context)
+
+
+def _split_contents(words: list[Word]) -> tuple[list[Word], list[Word], str | None]:
+    """The words without what a vessel holds, those words, and the relation said: "a mug with a fork
+    in it on the counter" -> "a mug on the counter", "a fork", "in"."""
+    for k in range(1, len(words) - 1):
+        skip = 1 if words[k].lower in CONTENT_WORDS else 0
+        if words[k].lower in ("that", "which") and words[k + 1].lower in CONTENT_VERBS:
+            skip = 2
+        if not skip:
+            continue
+        rest = words[k + skip :]
+        for j in range(1, len(rest)):
+            found = preposition_at(rest, j, TARGET_PREPOSITIONS)
+            if found is None:
+                continue
+            after = j + found[1]
+            if after < len(rest) and rest[after].lower in ("it", "them"):  # "with a fork in it"
+                return words[:k] + rest[after + 1 :], rest[:j], TARGET_PREPOSITIONS[found[0]]
+            return words[:k] + rest[j:], rest[:j], None
+        return words[:k], rest, None
+    return words, [], None
+
+
+def _with_contents(
+    args: _Arguments, held: list[Word], relation: str | None, sense: VerbSense, context: ClauseContext
+) -> _Arguments:
+    """Keep what the object holds when the object is a vessel and the words name graspable things."""
+    if not held or args.obj is None or not args.obj.ok:
+        return args
+    scene = context.grounding.scene
+    if not all(takes_objects(n, scene) and is_graspable(n, scene) for n in args.obj.names):
+        return args  # "put the knife with the fork in the drawer": together, not inside
+    contents = ground_noun_phrase(held, _with_mentions(context), object_types(sense, scene))
+    if not contents.ok or not all(is_graspable(n, scene) for n in contents.names):
+        return args
+    return replace(args, contents=contents, contents_relation=relation)
 
 
 def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _Arguments:
@@ -370,7 +413,7 @@ def _share_arguments(arguments: list[_Arguments], sense: VerbSense, clause: Clau
         )
         # "get me the ball and the pen", "grab me the ball, then the pen"
         recipient = args.recipient or (shared[k - 1].recipient if k > 0 else clause.inherited_verb and context.last_recipient)
-        shared[k] = _Arguments(obj, target, relation, recipient)
+        shared[k] = replace(args, obj=obj, target=target, relation=relation, recipient=recipient)
     return shared
 
 
@@ -406,6 +449,9 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
         return [Intent(give if args.recipient else _default_intent(sense, scene), None, target, args.relation)]
     intents: list[Intent] = []
     for group in objects:
+        if args.contents is not None:
+            group, held = _contents_intents(args, group, put, context, records)
+            intents.extend(held)
         if target is None:
             verb = give if args.recipient else _default_intent(sense, scene)
             intents.append(_intent(verb, group, None, args.relation if verb == put else None, states=states))
@@ -418,6 +464,25 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
         else:
             intents.append(_intent(put, group, target, _relation(put, target, args.relation, scene), anywhere, states))
     return intents
+
+
+def _contents_intents(
+    args: _Arguments, group: tuple[str, ...], put: str, context: ClauseContext, records: list[PhraseRecord]
+) -> tuple[tuple[str, ...], list[Intent]]:
+    """ "a mug with a fork in it": one mug (one that holds a fork already, else the first) and the fork in it."""
+    scene, state = context.grounding.scene, context.grounding.state
+    assert args.contents is not None
+    contents = _resolve(args.contents, "object", context, records)
+    if len(group) > 1:
+        inside = [n for n in group if any(state.matching(p, c, n) for p in scene.domain.position for g in contents for c in g)]
+        group = (inside or list(group))[:1]
+        group = tuple(group)
+    vessel = group[0]
+    intents = [
+        _intent(put, held, vessel, _relation(put, vessel, args.contents_relation, scene), states=args.contents.states)
+        for held in contents if vessel not in held
+    ]
+    return group, intents
 
 
 def _intent(

@@ -102,6 +102,9 @@ PARTICLES = frozenset({"up", "down", "away", "off", "out", "back", "over", "arou
 # Particles of two-word verbs that may come after the object: "turn the lamp on", "switch it off".
 SEPARABLE_PARTICLES = frozenset({"on", "off", "up", "down", "out", "over", "away", "back"})
 INSTRUMENT_PREPOSITIONS = frozenset({"with", "using"})
+# Words after a vessel that name what is in it: "a mug with a fork in it", "a bowl containing an apple".
+CONTENT_WORDS = frozenset({"with", "holding", "containing", "carrying", "having"})
+CONTENT_VERBS = frozenset({"has", "have", "holds", "contains", "carries"})  # "a pan that has a spatula in it"
 # Prepositions that name where an act verb acts, besides the target ones: "examine the book under the lamp".
 NEAR_PREPOSITIONS = frozenset({"under", "underneath", "beneath", "below", "by", "near", "beside"})
 # Words after an instrument saying it is working: "look at it with the lamp on", "by a lit lamp".
