@@ -135,11 +135,15 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
 
     p = sub.add_parser("bench", help="benchmark a stage and print medians")
-    p.add_argument("what", choices=("language", "planning", "pybullet", "scale", "shell", "all"),
+    p.add_argument("what", choices=("language", "planning", "pybullet", "scale", "shell", "faults", "all"),
                    help="scale: planning time against scene size, with and without pruning; shell: understanding, "
                    "planning and compiling in one session (neither is part of all)")
     p.add_argument("--repeats", type=_AT_LEAST_ONE, default=5, help="repetitions per case (default: 5)")
     p.add_argument("--plot", metavar="FILE.png", help="scale: also plot the times to FILE.png")
+    p.add_argument("--episodes", type=_AT_LEAST_ONE, default=10, help="faults: seeded episodes to run (default: 10)")
+    p.add_argument("--inject", action="append", default=[], metavar="FAULT=P", help="faults: as for run; repeatable")
+    p.add_argument("--no-recovery", action="store_true", help="faults: one attempt per step, no recovery, no replans")
+    p.add_argument("--seed", type=int, default=0, help="faults: the first episode's seed (default: 0)")
     common(p)
 
     alfred = sub.add_parser("alfred", help="ALFRED household tasks: import them as scenes, evaluate on them")
@@ -628,6 +632,10 @@ def handle_bench(args, out) -> int:
 
     if args.plot and args.what != "scale":
         raise UsageError("--plot draws the scale benchmark: cogplan bench scale --plot FILE.png")
+    if args.what == "faults":
+        return _bench_faults(args, out)
+    if args.inject or args.no_recovery:
+        raise UsageError("--inject and --no-recovery are for cogplan bench faults")
     results = run_benchmarks(args.what, _load_scene(args), repeats=args.repeats, progress=lambda m: _progress(args, m))
     if args.what == "scale":  # its points at the top: {"points": [...], "machine": ...}
         scale = results.pop("scale")
@@ -643,6 +651,28 @@ def handle_bench(args, out) -> int:
         from cogplan.bench import describe_results
 
         print(describe_results(results), file=out)
+    return 0
+
+
+def _bench_faults(args, out) -> int:
+    from cogplan.backends.pybullet.faults import parse_injections
+    from cogplan.fault_bench import bench_faults, describe_fault_bench
+
+    try:
+        chances = parse_injections(args.inject)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    scene = _load_scene(args)
+    _check_layout(scene, "pybullet")
+    bar = _progress_bar() if not args.json and sys.stderr.isatty() else None
+    summary = bench_faults(scene, chances, args.episodes, seed=args.seed, recovery=not args.no_recovery,
+                           on_episode=bar)
+    if bar is not None:
+        print(file=sys.stderr)
+    if args.json:
+        print(json.dumps({**summary, "success": True, "error": None}), file=out)
+    else:
+        print(describe_fault_bench(summary), file=out)
     return 0
 
 

@@ -143,10 +143,12 @@ def execute_understanding(
     max_replans: int,
     found: WorldState,
     on_event: Callable | None = None,
+    recover: bool = True,
 ):
     """Plan and execute an understood command on a backend that is already running (an ExecutionReport).
 
-    What the command opens or takes on the way is put back as it was in `found`.
+    What the command opens or takes on the way is put back as it was in `found`; without
+    `recover`, no step gets a recovery branch.
     """
     from cogplan.planning import plan_for_goals
     from cogplan.trees import execute_stages
@@ -161,7 +163,7 @@ def execute_understanding(
 
     return execute_stages(
         understanding.goals.cumulative(), backend, plan, retries=retries, max_replans=max_replans,
-        on_event=on_event, recoverable=scene.domain.recovers, tidy=tidy,
+        on_event=on_event, recoverable=scene.domain.recovers if recover else (lambda name: False), tidy=tidy,
     )
 
 

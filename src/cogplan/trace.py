@@ -105,7 +105,7 @@ def plot_trace(events: list[dict], path: str | Path) -> Path:
             bars.append((key, start, max(when(event) - start, 0.15), event.get("status", "")))
     colours = {"success": "#3a9a4a", "failure": "#d0402b", "cancelled": "#888888"}
     end = max((when(e) for e in events), default=1.0)
-    fig, ax = plt.subplots(figsize=(10, 1.2 + 0.42 * max(len(rows), 1)))
+    fig, ax = plt.subplots(figsize=(11, 1.4 + 0.42 * max(len(rows), 1)))
     index = {name: i for i, name in enumerate(rows)}
     for name, start, width, status in bars:
         ax.barh(index[name], width, left=start, height=0.6, color=colours.get(status, "#5577aa"), edgecolor="black",
@@ -122,8 +122,7 @@ def plot_trace(events: list[dict], path: str | Path) -> Path:
         elif kind in ("fault", "timeout", "interrupted"):
             ax.axvline(when(event), color="#d0402b", linestyle=":", linewidth=1.5,
                        label=None if kind in shown else kind.replace("_", " "))
-            ax.text(when(event), len(rows) - 0.4, " " + (event.get("fault") or kind), color="#d0402b", fontsize=8,
-                    rotation=0, va="bottom")
+            ax.text(when(event), -0.55, " " + (event.get("fault") or kind), color="#d0402b", fontsize=8, va="top")
             shown.add(kind)
     ax.set_yticks(range(len(rows)))
     ax.set_yticklabels(rows, fontsize=8)
@@ -138,7 +137,7 @@ def plot_trace(events: list[dict], path: str | Path) -> Path:
 
     handles = [Patch(color=c, label=s) for s, c in colours.items() if any(b[3] == s for b in bars)]
     existing, _ = ax.get_legend_handles_labels()
-    ax.legend(handles=handles + existing, loc="lower right", fontsize=8, framealpha=0.9)
+    ax.legend(handles=handles + existing, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     ax.grid(axis="x", alpha=0.3)
     fig.tight_layout()
     path = Path(path)

@@ -87,3 +87,29 @@ def test_injections_are_read_with_messages():
     for bad in (["slippery=1"], ["grasp-slip=2"], ["grasp-slip=nan"], ["grasp-slip=x"]):
         with pytest.raises(ValueError, match="fault|probability"):
             parse_injections(bad)
+
+
+def test_a_navigation_cut_off_by_its_time_limit_leaves_the_base_standing_still(backend):
+    import numpy as np
+    import py_trees
+    from py_trees.common import Status
+
+    from cogplan.trees.behaviours import RunAction, TimeLimit
+    from cogplan.world import GroundAction
+
+    action = GroundAction("navigate", ("kitchen", "living_room"))
+    limit = TimeLimit("within 2 s", RunAction(str(action), action), seconds=2.0)
+    tree = py_trees.trees.BehaviourTree(limit)
+    tree.setup(backend=backend)
+    for _ in range(100):
+        tree.tick()
+        if limit.status is not Status.RUNNING:
+            break
+    assert limit.status is Status.FAILURE and limit.timed_out
+    track = []
+    for _ in range(10):  # a second of whatever runs next
+        backend.advance(backend.sim.steps_per_tick)
+        pose = backend.robot.base_pose()
+        track.append(np.array([pose.x, pose.y]))
+    assert np.linalg.norm(track[-1] - track[2]) < 2e-3
+    assert backend.robot.goal == backend.robot.commanded  # no drive left pending for the next skill
