@@ -8,7 +8,9 @@ are those the goals name, those the analysis cannot do without, and the ones hol
   ``heat ?o ?c`` when the goal is ``(hot tomato)``) must be found among the objects that satisfy
   its static preconditions (``(heats ?c)``): every such object is kept; a fluent precondition
   of one argument on such a parameter keeps the objects it holds for now (where the robot
-  stands for ``navigate ?from``, what it holds for ``place ?o`` to free the hand);
+  stands for ``navigate ?from``, what it holds for ``place ?o`` to free the hand), except on
+  a parameter a fluent precondition ties to a bound one (the container in ``(in ?o ?c)``):
+  the holders below find that one;
 - whatever holds a kept object by a position predicate (``on``, ``in``) is kept, transitively.
 
 Dropping objects is sound: a plan over the kept objects is applicable in the full problem
@@ -111,13 +113,31 @@ def relevant_objects(shape: DomainShape, scene: Scene, state: WorldState, goals:
         facts_by_predicate.setdefault(atom.predicate, []).append(atom)
     for action, bound in relevant_actions:
         free = set(action.parameters) - bound
+        tied = _tied(action, bound, shape)
         for pre in action.preconditions:
-            if not pre.positive or not free & set(pre.args):
+            args = set(pre.args)
+            if not pre.positive or not free & args:
                 continue
-            if pre.predicate in shape.static or len(pre.args) == 1:
+            if pre.predicate in shape.static or (len(pre.args) == 1 and not args & tied):
                 for fact in facts_by_predicate.get(pre.predicate, ()):
                     keep.update(fact.args)
     return _with_holders(keep, scene, state)
+
+
+def _tied(action: _Action, bound: set[str], shape: DomainShape) -> set[str]:
+    """The parameters a fluent precondition ties to the bound ones: the container of
+    ``take-out ?o ?c`` is wherever ``(in ?o ?c)`` puts the item, found by following its holders."""
+    determined = set(bound)
+    grew = True
+    while grew:
+        grew = False
+        for pre in action.preconditions:
+            if pre.positive and pre.predicate not in shape.static and len(pre.args) > 1 and determined & set(pre.args):
+                new = set(pre.args) - determined
+                if new & set(action.parameters):
+                    determined |= new
+                    grew = True
+    return determined - bound
 
 
 def _goal_literals(goals: Iterable[Goal]) -> list[Atom]:
