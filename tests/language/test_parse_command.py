@@ -163,3 +163,17 @@ def test_a_colour_is_ignored_only_where_the_scene_gives_nothing_a_colour(kitchen
     assert parse_command("lift the grey crate", plain).stages == ((Intent("lift", "crate"),),)
     with pytest.raises(UnknownObject):
         parse_command("put the red cup on the green table", kitchen)  # the kitchen knows its colours
+
+
+def test_while_keeps_two_clauses_in_one_stage(kitchen):
+    parsed = parse_command("turn on the lamp while holding the red book", kitchen)
+    assert parsed.stages == ((Intent("switch-on", "lamp"), Intent("pick", "red_book")),)
+    parsed = parse_command("while holding the pen, switch on the lamp", kitchen)
+    assert parsed.stages == ((Intent("pick", "pen"), Intent("switch-on", "lamp")),)
+
+
+def test_state_words_and_examine(kitchen):
+    parsed = parse_command("put a chilled apple in the sink", kitchen)
+    assert parsed.stages == ((Intent("place", "apple", "sink", "in", states=("(cold ?object)",)),),)
+    parsed = parse_command("examine the pen under the lamp", kitchen)
+    assert parsed.stages == ((Intent("examine", "pen", "lamp", "under"),),)

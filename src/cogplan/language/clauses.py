@@ -31,7 +31,9 @@ from cogplan.language.lexicon import (
 from cogplan.language.senses import OBJECT_KINDS, VerbSense
 
 # How strongly a marker separates clauses; the strongest marker between two segments wins.
-_MARKER_STRENGTH = {"and": 0, "then": 1, "first": 2, "after": 2, "before": 2}
+_MARKER_STRENGTH = {"and": 0, "while": 1, "then": 1, "first": 2, "after": 2, "before": 2}
+# Words that may follow a particle set after its verb's object: "turn the lamp on in the corner".
+_AFTER_PARTICLE = frozenset({"that", "which", "in", "with", "while", "using", "by", "near", "for", "and", "then"})
 _OBJECT_STARTS = DETERMINERS | {"it", "them", "both", "all", "every", "each", "me"}
 
 
@@ -114,7 +116,7 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
             if pending is None or _MARKER_STRENGTH[name] >= _MARKER_STRENGTH[pending]:
                 pending = name
             k += length
-            if name in ("after", "before"):
+            if name in ("after", "before", "while"):
                 while k < len(units) and units[k].lower in SUBORDINATE_SUBJECT:
                     k += 1
             continue
@@ -165,6 +167,11 @@ def _settle_split_verb(segment: _Segment) -> None:
         if last is not None and last.lower == particle:
             segment.sense, segment.verb_words, segment.args = sense, [*segment.verb_words, last], args[: end - 1] + args[end:]
             return
+    for j in range(1, end - 1):  # "turn the lamp on in the corner", "turn the light on that is on the desk"
+        for particle, sense in segment.split:
+            if args[j].lower == particle and args[j + 1].lower in _AFTER_PARTICLE:
+                segment.sense, segment.verb_words, segment.args = sense, [*segment.verb_words, args[j]], args[:j] + args[j + 1 :]
+                return
     # no particle: "turn" alone is no verb cogplan knows
     segment.sense, segment.args, segment.verb_words = None, [*segment.verb_words, *segment.args], []
 

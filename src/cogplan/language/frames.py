@@ -62,6 +62,8 @@ _CARRYING_PREPOSITIONS = {("to",), ("into",), ("onto",), ("towards",), ("toward"
 _RECIPIENT_PREPOSITIONS = {("for",)}
 # Kinds whose clause can carry an object to a destination.
 _CARRYING_KINDS = frozenset({"put", "carry", "give"})
+# What "with X in ..." ends on when it says what holds X, not where: "with keys on it", "with a plate in hand".
+_HELD_WORDS = frozenset({"it", "them", "hand", "hands"})
 
 
 @dataclass(frozen=True)
@@ -298,7 +300,7 @@ def _without_instrument(words: list[Word]) -> list[Word]:
             rest = words[k + 1 :]
             for j in range(len(rest)):
                 found = preposition_at(rest, j, TARGET_PREPOSITIONS)
-                if found and j + found[1] < len(rest) and rest[j + found[1]].lower in ("it", "them"):
+                if found and j + found[1] < len(rest) and rest[j + found[1]].lower in _HELD_WORDS:
                     return words[:k] + _without_instrument(rest[j + found[1] + 1 :])  # "with keys on it"
                 if found:
                     return words[:k] + rest[j:]

@@ -97,7 +97,7 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> Head | None
         rest = tuple(n for n in noun_tier if n not in names)
         why = f"'{last.lower}' means '{said}', an exact name"
         return Head((names, rest) if rest else (names,), head_noun or noun_of(names[0], scene), why, len(main) - 1, False)
-    if best is not None and not plural:
+    if best is not None:  # a name is what it names, even in the plural: "the keys", "tomato slices"
         names = command.name_spans[best]
         phrase = " ".join(w.lower for w in main if best[0] <= w.i < best[1])
         # Only a bare noun that is also a name ("table") may fall back to others of that noun.

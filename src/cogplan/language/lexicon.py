@@ -43,6 +43,7 @@ SEQUENCE_WORDS = {
     "first": "first", "firstly": "first",
     "after": "after", "once": "after", "when": "after",
     "before": "before",
+    "while": "while", "whilst": "while",  # "turn on the lamp while holding the book": one stage
 }
 # Two-word sequence markers: "after that" is "then", "before that" puts the clause first.
 SEQUENCE_PHRASES = {
@@ -50,6 +51,7 @@ SEQUENCE_PHRASES = {
     ("and", "then"): "then", ("and", "next"): "then", ("and", "finally"): "then",
     ("before", "that"): "first", ("before", "this"): "first",
     ("but", "first"): "first", ("first", "of", "all"): "first",
+    ("as", "you"): "while", ("at", "the", "same", "time", "as"): "while",
     ("start", "by"): "first", ("begin", "by"): "first", ("finish", "by"): "then", ("end", "by"): "then",
 }
 JOIN_WORDS = frozenset({"and", ",", ";", ":", "plus", "but", "&"})

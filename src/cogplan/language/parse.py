@@ -101,11 +101,17 @@ def parse_command(
     stages: list[tuple[Intent, ...]] = []
     frames: list[FrameRecord] = []
     phrases: list[PhraseRecord] = []
+    together = False  # "turn on the lamp while holding the book": both hold at once, in one stage
     for clause in clauses:
         intents, frame, records = clause_to_intents(clause, context)
         frames.append(frame)
         phrases.extend(records)
         intents = list(dict.fromkeys(intents))
+        if intents and (together or clause.marker == "while") and stages and clause is not clauses[0]:
+            stages[-1] = tuple(dict.fromkeys((*stages[-1], *intents)))
+            together = False
+            continue
+        together = clause.marker == "while" and clause is clauses[0]
         if clause.sense.kind in PLACE_KINDS and len(intents) > 1:
             stages.extend((intent,) for intent in intents)  # "go to the kitchen and the living room": one after the other
         elif intents and (not stages or set(stages[-1]) != set(intents)):
