@@ -13,6 +13,8 @@ are those the goals name, those the analysis cannot do without, and the ones hol
   the holders below find that one;
 - whatever holds a kept object by a position predicate (``on``, ``in``) is kept, transitively.
 
+A fact of no arguments that holds already (``hand-empty``) keeps nothing through its achievers.
+
 Dropping objects is sound: a plan over the kept objects is applicable in the full problem
 because every condition it meets mentions only kept objects, whose facts are unchanged. It may
 lose completeness, so a pruned problem found unsolvable is planned again in full.
@@ -103,7 +105,12 @@ def relevant_objects(shape: DomainShape, scene: Scene, state: WorldState, goals:
             if key in seen_actions:
                 continue
             seen_actions.add(key)
-            relevant_actions.append((action, bound))
+            if not (achieved[0].args or (Atom(predicate) in state.facts) != positive):
+                # A fact of no arguments that holds now (the hand is empty): its achievers matter
+                # only after something undoes it, with objects kept for that something.
+                relevant_actions.append((action, set(action.parameters)))
+            else:
+                relevant_actions.append((action, bound))
             for pre in action.preconditions:
                 if (pre.predicate, pre.positive) not in wanted:
                     wanted.add((pre.predicate, pre.positive))
