@@ -388,7 +388,8 @@ def _score(args: _Arguments, position: int, context: ClauseContext) -> tuple:
     holds_things = target_fits and all(takes_objects(n, scene) for n in args.target.names)
     object_settled = args.obj is not None and args.obj.ok and not args.obj.ambiguous
     target_settled = args.target is not None and args.target.ok and not args.target.ambiguous
-    return (no_errors, target_fits, holds_things, object_settled, target_settled, position)
+    exact = not any(g is not None and g.relaxed for g in (args.obj, args.target))
+    return (no_errors, exact, target_fits, holds_things, object_settled, target_settled, position)
 
 
 def _share_arguments(arguments: list[_Arguments], sense: VerbSense, clause: Clause, context: ClauseContext) -> list[_Arguments]:

@@ -35,7 +35,7 @@ from cogplan.language.lexicon import (
 )
 from cogplan.language.pronouns import ground_pronoun, is_pronoun
 from cogplan.language.references import Grounding, GroundingContext, phrase_text, preposition_at
-from cogplan.world.queries import describe_object, related, room_of
+from cogplan.world.queries import describe_object, is_graspable, related, room_of
 
 _PLURAL_DETERMINERS = frozenset({"these", "those"}) | QUANTIFIERS
 # Any preposition ends the head of a noun phrase: "the cup | on the table", "the cup | to the sink".
@@ -200,8 +200,12 @@ def _ground_description(
             why.append(f"'{word.text}' asks for {scene.domain.states[word.lower]}")
         elif word.lower not in DETERMINERS:
             why.append(f"'{word.text}' ignored")
+    loosely = widen or not any(is_graspable(n, scene) for tier in tiers for n in tier)
     for relation, landmark_words in relations:
         landmark = ground_noun_phrase(landmark_words, context)
+        if landmark.error is not None and loosely:
+            why.append(f"'{phrase_text(landmark_words)}' names nothing here: left out")  # "the table by the window"
+            continue
         if landmark.error is not None:
             return Grounding(text, error=landmark.error)
         filters.append(("relation", (relation, _landmark_tiers(landmark_words, context, landmark), phrase_text(landmark_words))))
@@ -214,6 +218,17 @@ def _ground_description(
             if number > 0:
                 why[0] = f"noun {head.noun}, since {', '.join(tiers[0])} (named exactly) does not fit"
             break
+    relaxed = False
+    if not chosen and any(kind == "relation" for kind, _ in filters) and loosely:
+        # Where a place stands is not known, and "a cup on the sofa" lets any cup do: keep what the
+        # words name without where they said it is ("the lamp on the chest of drawers", "a card from the tv").
+        loose = [f for f in filters if f[0] != "relation"]
+        for tier in tiers:
+            found, found_notes, _ = _apply_filters(tier, loose, context)
+            if found:
+                said = "; ".join(f"{rel} {phrase_text(words)}" for rel, words in relations)
+                chosen, notes, landmarks, relaxed = found, [*found_notes, f"'{said}' fits none: left out"], (), True
+                break
     if not chosen:
         wanted = " ".join(w.text for w in main) + "".join(
             f" {rel} {phrase_text(words)}" for rel, words in relations
@@ -238,7 +253,7 @@ def _ground_description(
     states = tuple(dict.fromkeys(scene.domain.states[w.lower] for w in main if w.lower in scene.domain.states))
     return Grounding(
         text, chosen, plural=plural, reason="; ".join(why), noun=head.noun, fits_role=fits_role, landmarks=landmarks,
-        states=states,
+        states=states, relaxed=relaxed,
     )
 
 

@@ -39,7 +39,8 @@ class Grounding:
     error: CogplanError | None = None
     landmarks: tuple[str, ...] = ()  # what its relations matched, for a later "there": "from the sofa"
     indefinite: bool = False  # "a cup": any of `names` will do
-    states: tuple[str, ...] = ()  # goal templates its words ask for (the domain's [states]): "a chilled apple"
+    states: tuple[str, ...] = ()
+    relaxed: bool = False  # where it was said to be fits none: "the watch from the tv stand" with the watch elsewhere  # goal templates its words ask for (the domain's [states]): "a chilled apple"
 
     @property
     def ok(self) -> bool:
