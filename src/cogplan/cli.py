@@ -188,6 +188,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         except KeyboardInterrupt:
             print("cogplan: interrupted", file=sys.stderr)
             return 130
+        except BrokenPipeError:  # the reader of standard output left; as a shell's SIGPIPE does
+            return 141
         except Exception as exc:  # a bug in cogplan: say so in one line, keep the traceback for debugging
             if os.environ.get("COGPLAN_DEBUG"):
                 raise
@@ -210,7 +212,12 @@ def _stdout_for_results() -> Iterator[Any]:
     try:
         yield out
     finally:
-        out.flush()
+        try:
+            out.flush()
+        except BrokenPipeError:  # the reader left (`cogplan scene | head`): nothing more to say
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, out.fileno())
+            os.close(devnull)
         sys.stdout = python_stdout
         os.dup2(out.fileno(), 1)
         out.close()

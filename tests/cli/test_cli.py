@@ -186,3 +186,18 @@ def test_bench_language_reports_medians_and_the_machine(cogplan):
     status, out, _ = cogplan("bench", "language", "--repeats", "1", "--json")
     assert status == 0
     assert out["machine"]["cores"] >= 1 and out["language"]["median_ms"] > 0
+
+
+def test_a_reader_leaving_early_gets_no_traceback():
+    """`cogplan scene | head -1`: the pipe closes before cogplan is done writing."""
+    import subprocess
+
+    from paths import COGPLAN
+
+    done = subprocess.Popen([str(COGPLAN), "scene"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    done.stdout.read(10)
+    done.stdout.close()
+    err = done.stderr.read().decode()
+    done.wait(timeout=60)
+    assert "Traceback" not in err and "BrokenPipeError" not in err
+    assert done.returncode in (0, 141)
