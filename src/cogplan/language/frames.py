@@ -54,7 +54,7 @@ from cogplan.language.senses import (
     role_intent_name,
     takes_objects,
 )
-from cogplan.world import Scene
+from cogplan.world import Scene, parse_atom
 from cogplan.world.queries import holders, is_graspable, template_predicate
 
 # Prepositions that make a take verb carry its object somewhere: "get the cup to the table".
@@ -283,13 +283,19 @@ def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _A
         if not place:
             continue
         target = ground_noun_phrase(place, _with_mentions(context), target_types)
-        if not target.ok or not all(scene.is_a(n, *target_types) for n in target.names):
-            continue  # "clean the table in the living room": it says which table
+        if not target.ok or not all(scene.is_a(n, *target_types) and _can_act_with(sense, n, scene) for n in target.names):
+            continue  # "clean the table in the living room", "heat the egg in the bin": it says which one
         obj = _ground(_without_instrument(words[:k]), sense, context) if k else None  # "and cool in the fridge"
         if obj is None or obj.error is None:
             return _Arguments(obj, target, relation, False)
     words = _without_instrument(words)
     return _Arguments(_ground(words, sense, context) if words else None, None, None, False)
+
+
+def _can_act_with(sense: VerbSense, target: str, scene: Scene) -> bool:
+    """Whether the intent's static needs of its target hold: only what heats can heat."""
+    needs = [r.replace("?target", target) for r in scene.domain.intents[sense.intent].requires if "?target" in r]
+    return all(parse_atom(r) in scene.initial_state for r in needs if "?" not in r)
 
 
 def _without_instrument(words: list[Word]) -> list[Word]:

@@ -11,6 +11,7 @@ blue one") borrows the noun named nearby.
 
 from __future__ import annotations
 
+import difflib
 from dataclasses import dataclass
 
 from cogplan.language.annotate import Word
@@ -39,7 +40,36 @@ def find_head(main: list[Word], context: GroundingContext) -> Head | None:
             return Head(whole.tiers, whole.noun, f"{whole.why} ('{main[-1].text}' is part of it)", whole.start, whole.plural)
     if head is None and main[-1].lower in OPENING_PARTS:
         return _opening_part_head(main, context)
+    if head is None and len(main) > 1 and _unknown(main[-1], context):
+        # A noun followed by a word the scene does not know: "the counter space", "the island bar"
+        shorter = _find_whole_head(main[:-1], context)
+        if shorter is not None and shorter.noun != "thing":
+            return Head(shorter.tiers, shorter.noun, f"{shorter.why} ('{main[-1].text}' left out)", shorter.start, shorter.plural)
+    if head is None and _unknown(main[-1], context):
+        return _misspelt_head(main, context)
     return head
+
+
+def _unknown(word: Word, context: GroundingContext) -> bool:
+    vocabulary = context.command.vocabulary
+    return not (vocabulary.noun_for(word.lower) or vocabulary.noun_for(word.lemma) or word.lower in ANY_ITEM_NOUNS
+                or word.lower in COLOURS or any(start <= word.i < end for start, end in context.command.name_spans))
+
+
+def _misspelt_head(main: list[Word], context: GroundingContext) -> Head | None:
+    """A word spelled very like one noun of the scene: "the self" for the shelf, "a plan" for a pan."""
+    vocabulary = context.command.vocabulary
+    word = main[-1].lower
+    if len(word) < 4:
+        return None
+    words = [w for w in (*vocabulary.nouns, *vocabulary.synonyms) if " " not in w and vocabulary.noun_for(w)]
+    close = difflib.get_close_matches(word, words, n=2, cutoff=0.85)
+    nouns = {vocabulary.noun_for(c) for c in close}
+    if len(nouns) != 1:
+        return None
+    noun = nouns.pop()
+    tier = vocabulary.nouns.get(noun) or (noun,)
+    return Head((tier,), noun, f"'{word}' read as '{close[0]}', spelled alike", len(main) - 1, main[-1].is_plural_noun)
 
 
 def _opening_part_head(main: list[Word], context: GroundingContext) -> Head | None:
