@@ -2,7 +2,8 @@
 
 The backend builds one and hands it down instead of itself, so that skills and motion depend on
 this leaf and never on the backend: the client, the world's bodies, the robot, the parameters,
-`advance(steps)`, the floor grid, the grasp constraints in force and the place last worked at.
+`advance(steps)`, the floor grid, the grasp constraints in force, the place last worked at and
+the incidents (faults, a skill's own recoveries) the executor has not yet taken.
 """
 
 from __future__ import annotations

@@ -73,6 +73,7 @@ class FaultInjector:
     skill: str = ""
     previous: tuple[str, tuple[str, ...]] | None = None  # the skill and arguments of the action before
     started_step: int = 0
+    path_at_start: list = field(default_factory=list)  # the path driven before this action began
     staged: list[str] = field(default_factory=list)
 
     @classmethod
@@ -90,6 +91,7 @@ class FaultInjector:
         if self.action is not None:
             self.previous = (self.skill, self.action.args)
         self.action, self.skill, self.started_step = action, ctx.domain.skill_for(action.name), ctx.steps
+        self.path_at_start = ctx.last_path
         if not self.armed:
             return
         if self.skill == "pick" and action.args:
@@ -110,7 +112,8 @@ class FaultInjector:
         if "grasp-miss" in self.armed and self.skill == "pick" and ctx.grasp.item is None:
             if ctx.robot.finger_target == 0.0:
                 self._miss(ctx, self.action.args[0])
-        if "nav-blocked" in self.armed and self.skill in ("navigate", "find") and len(ctx.last_path) > 1:
+        fresh_path = ctx.last_path is not self.path_at_start and len(ctx.last_path) > 1
+        if "nav-blocked" in self.armed and self.skill in ("navigate", "find") and fresh_path:
             if ctx.robot.commanded != ctx.robot.goal:  # under way along the path it planned
                 self._block(ctx)
 
