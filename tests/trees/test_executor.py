@@ -90,3 +90,22 @@ def test_nothing_is_tidied_while_the_goal_keeps_the_hand_busy(kitchen):
     report = _tidy_run(kitchen, ["(holding apple)"])
     assert report.success and report.tidied == []
     assert parse_atom("(open fridge)") in report.final_state
+
+
+def test_the_events_say_when_each_action_started_and_ended_and_what_was_retried(kitchen):
+    events = []
+    report, _ = _run(kitchen, events, failures={"pick": 1})
+    assert report.success and report.retries == 1
+    picks = [(e.kind, e.data.get("status")) for e in events
+             if e.kind in ("action_start", "action_end", "retry") and e.data.get("action") == "(pick red_cup counter)"]
+    assert picks == [("action_start", None), ("action_end", "failure"), ("retry", None), ("action_start", None),
+                     ("action_end", "success")]
+    states = [e for e in events if e.kind == "state"]
+    assert any("(holding red_cup)" in e.data["added"] for e in states)
+    assert any("tried again" in text and "(pick red_cup counter)" in text for text in report.incidents)
+
+
+def test_a_replan_is_told_in_plain_words(kitchen):
+    report, _ = _run(kitchen, failures={"pick": 3})
+    assert any(text.startswith("the robot replanned from what it saw") for text in report.incidents)
+    assert not any("back to a safe pose" in text for text in report.incidents)  # no recovery branches here
