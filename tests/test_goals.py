@@ -115,3 +115,13 @@ def test_examine_holds_the_object_and_switches_on_the_lamp_named(kitchen):
         atoms("(holding pen)", "(switched-on lamp)"),
     )
     assert intents_to_goals([[Intent("examine", "pen")]], kitchen).stages == (atoms("(holding pen)"),)
+
+
+def test_a_count_is_any_that_many_of_the_objects(kitchen):
+    two = Intent("place", "apple", "sofa", "on", any_of=("apple", "ball", "pen"), count=2)
+    (goal,) = intents_to_goals([[two]], kitchen).stages[0]
+    assert goal == AnyOf((
+        atoms("(on apple sofa)", "(on ball sofa)"),
+        atoms("(on apple sofa)", "(on pen sofa)"),
+        atoms("(on ball sofa)", "(on pen sofa)"),
+    ))

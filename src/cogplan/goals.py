@@ -36,9 +36,12 @@ class Intent:
     any_target: tuple[str, ...] = ()
     # Goal templates over ?object that its phrase asks for too (the domain's [states]): "a chilled apple".
     states: tuple[str, ...] = ()
+    # How many of `any_of` together: "put two apples in the sink" is any two of them.
+    count: int = 1
 
     def __str__(self) -> str:
         what = "any of " + "|".join(self.any_of) if self.any_of else (self.obj or "")
+        what = f"{self.count} of {what}" if self.count > 1 else what
         parts = [self.verb, *(s.strip("()").split()[0] for s in self.states), what]
         if self.target:
             where = "any of " + "|".join(self.any_target) if self.any_target else self.target
@@ -121,6 +124,8 @@ def intent_to_atoms(intent: Intent, scene: Scene) -> list[Goal]:
     if spec is None or not spec.goals:
         known = ", ".join(name for name, i in domain.intents.items() if i.goals)
         raise InvalidGoal(f"cogplan cannot {intent.verb} in the {domain.name} domain; it can {known}")
+    if intent.count > 1 and len(intent.any_of) > intent.count:
+        return _count_options(spec, intent, scene)
     if intent.any_of or intent.any_target:
         options = [tuple(_atoms_for(spec, Intent(intent.verb, obj, target, intent.relation, states=intent.states), scene))
                    for obj in intent.any_of or (intent.obj,) for target in intent.any_target or (intent.target,)]
@@ -139,6 +144,21 @@ def _state_atoms(intent: Intent, scene: Scene) -> list[Atom]:
         if intent.obj is not None and all(n in scene.initial_state for n in needed):
             atoms.append(atom)
     return atoms
+
+
+# At most this many ways to choose `count` objects are offered: the planner takes the cheapest.
+MAX_COUNT_OPTIONS = 6
+
+
+def _count_options(spec, intent: Intent, scene: Scene) -> list[Goal]:
+    """Any `count` of the objects, each with the intent's atoms: an AnyOf over the first few choices."""
+    options = []
+    for chosen in itertools.islice(itertools.combinations(intent.any_of, intent.count), MAX_COUNT_OPTIONS):
+        for target in intent.any_target or (intent.target,):
+            atoms = [a for obj in chosen
+                     for a in _atoms_for(spec, Intent(intent.verb, obj, target, intent.relation, states=intent.states), scene)]
+            options.append(tuple(dict.fromkeys(atoms)))
+    return _combine_options(options)
 
 
 def _combine_options(options: list[tuple[Atom, ...]]) -> list[Goal]:

@@ -22,7 +22,7 @@ def test_explanation_names_tokens_frames_and_reasons(kitchen):
 def test_to_json_is_serialisable_and_describe_is_readable(kitchen):
     parsed = parse_command("bring me the red book", kitchen)
     data = json.loads(json.dumps(parsed.to_json()))
-    assert data["stages"] == [[{"verb": "bring", "obj": "red_book", "target": None, "relation": None, "any_of": [], "any_target": [], "states": []}]]
+    assert data["stages"] == [[{"verb": "bring", "obj": "red_book", "target": None, "relation": None, "any_of": [], "any_target": [], "states": [], "count": 1}]]
     text = parsed.describe()
     assert "stage 1: bring red_book" in text
     assert "red_book" in text and "colour red" in text

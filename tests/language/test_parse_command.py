@@ -177,3 +177,8 @@ def test_state_words_and_examine(kitchen):
     assert parsed.stages == ((Intent("place", "apple", "sink", "in", states=("(cold ?object)",)),),)
     parsed = parse_command("examine the pen under the lamp", kitchen)
     assert parsed.stages == ((Intent("examine", "pen", "lamp", "under"),),)
+
+
+def test_a_count_of_fewer_than_fit_is_any_that_many(kitchen):
+    (intent,) = parse_command("put two things on the sofa", kitchen).stages[0]
+    assert intent.count == 2 and len(intent.any_of) > 2 and intent.target == "sofa"

@@ -457,6 +457,13 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
             return [Intent(go, None, target, any_target=anywhere)]
         return [Intent(give if args.recipient else _default_intent(sense, scene), None, target, args.relation)]
     intents: list[Intent] = []
+    count = args.obj.count if args.obj is not None else 0
+    if count > 1 and len(objects) > count and all(len(g) == 1 for g in objects) and target is not None and kind != "give":
+        # "put two apples in the sink": any two of them, as one intent
+        names = tuple(g[0] for g in objects)
+        if takes_objects(target, scene) and target not in names:
+            put_relation = _relation(put, target, args.relation, scene)
+            return [Intent(put, names[0], target, put_relation, names, anywhere, states, count)]
     for group in objects:
         if args.contents is not None:
             group, held = _contents_intents(args, group, put, context, records)

@@ -23,6 +23,7 @@ from cogplan.language.heads import find_head
 from cogplan.language.lexicon import (
     CHOICE_PHRASES,
     COLOURS,
+    COUNTS,
     DETERMINERS,
     INDEFINITE_DETERMINERS,
     INDEFINITE_PRONOUNS,
@@ -56,7 +57,9 @@ def ground_noun_phrase(
     if one_of:
         indefinite, words = True, words[2:]
     k = 0
+    count = 0
     while k < len(words) and (words[k].lower in DETERMINERS or words[k].lower in QUANTIFIERS):
+        count = COUNTS.get(words[k].lower, count)
         plural = plural or words[k].lower in _PLURAL_DETERMINERS
         indefinite = indefinite or words[k].lower in INDEFINITE_DETERMINERS
         k += 1
@@ -75,6 +78,8 @@ def ground_noun_phrase(
     if problem:
         return Grounding(text, error=UnknownObject(problem, []))
     grounding = _ground_description(text, main, relations, plural, context, role_types, widen=indefinite)
+    if count and grounding.ok and grounding.plural:
+        grounding = replace(grounding, count=count)
     if one_of and grounding.ok:
         grounding = replace(grounding, plural=False)
     if not indefinite:

@@ -68,6 +68,8 @@ INDEFINITE_PRONOUNS = frozenset({"something", "anything"})
 # Phrases that pick any one of a plural: "grab one of the cups", "either of the books".
 CHOICE_PHRASES = frozenset({("one", "of"), ("any", "of"), ("either", "of")})
 QUANTIFIERS = frozenset({"both", "all", "every", "each", "two", "three", "four", "several", "2", "3", "4"})
+# Quantifiers that say how many: "put two apples in the sink" is any two of them.
+COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
 # Words that pair coordinated phrases and count nothing: "both the table and the counter".
 CORRELATIVES = frozenset({"both"})
 PRONOUNS_SINGULAR = frozenset({"it", "this", "that"})

@@ -40,6 +40,7 @@ class Grounding:
     landmarks: tuple[str, ...] = ()  # what its relations matched, for a later "there": "from the sofa"
     indefinite: bool = False  # "a cup": any of `names` will do
     states: tuple[str, ...] = ()
+    count: int = 0  # how many the phrase asks for: "two apples"
     relaxed: bool = False  # where it was said to be fits none: "the watch from the tv stand" with the watch elsewhere  # goal templates its words ask for (the domain's [states]): "a chilled apple"
 
     @property
