@@ -288,8 +288,32 @@ def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _A
         obj = _ground(_without_instrument(words[:k]), sense, context) if k else None  # "and cool in the fridge"
         if obj is None or obj.error is None:
             return _Arguments(obj, target, relation, False)
+    words, held = _held_in_hand(words, context)
     words = _without_instrument(words)
-    return _Arguments(_ground(words, sense, context) if words else None, None, None, False)
+    return _Arguments(_ground(words, sense, context) if words else None, None, None, False, held)
+
+
+def _held_in_hand(words: list[Word], context: ClauseContext) -> tuple[list[Word], Grounding | None]:
+    """ "turn on the lamp with a book in hand": the words without it, and the book, to be held meanwhile."""
+    for k in range(1, len(words) - 2):
+        if words[k].lower != "with":
+            continue
+        for j in range(k + 2, len(words)):
+            if words[j].lower in ("hand", "hands") and words[j - 1].lower in ("in", "your", "the", "its", "my"):
+                start = j - 1 if words[j - 1].lower == "in" else j - 2
+                if start <= k + 1 or words[start].lower != "in":
+                    break
+                scene = context.grounding.scene
+                held = ground_noun_phrase(words[k + 1 : start], _with_mentions(context), object_types(_take_sense(scene), scene))
+                if held.ok and all(is_graspable(n, scene) for n in held.names):
+                    return words[:k] + words[j + 1 :], held
+                break
+    return words, None
+
+
+def _take_sense(scene: Scene) -> VerbSense:
+    take = role_intent_name(scene, "take")
+    return VerbSense((take,), take, scene.domain.intents[take].kind)
 
 
 def _can_act_with(sense: VerbSense, target: str, scene: Scene) -> bool:
@@ -451,7 +475,12 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
     states = args.obj.states if args.obj is not None and kind != "find" else ()
     if kind in ("find", "act"):
         relation = args.relation if target is not None else None
-        return [_intent(sense.intent, group, target, relation, states=states) for group in objects] or [Intent(sense.intent, None)]
+        held = []  # "with a book in hand": the book is held as well, in the same stage
+        if args.contents is not None and kind == "act":
+            take = role_intent_name(scene, "take")
+            held = [_intent(take, group) for group in _resolve(args.contents, "object", context, records)]
+        acts = [_intent(sense.intent, group, target, relation, states=states) for group in objects] or [Intent(sense.intent, None)]
+        return acts + held
     if not objects:
         if target is not None and kind in ("take", "carry"):  # "move to the kitchen", "get to the sofa"
             return [Intent(go, None, target, any_target=anywhere)]

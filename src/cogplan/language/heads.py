@@ -127,6 +127,12 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> Head | None
         rest = tuple(n for n in noun_tier if n not in names)
         why = f"'{last.lower}' means '{said}', an exact name"
         return Head((names, rest) if rest else (names,), head_noun or noun_of(names[0], scene), why, len(main) - 1, False)
+    if best is None and plural and len(main) > 1:  # "salt shakers": the plural of a name, every one it names
+        for n in (3, 2):
+            said = " ".join([*(w.lower for w in main[-n:-1]), last.lemma])
+            if len(main) >= n and said in vocabulary.name_phrases:
+                names = vocabulary.name_phrases[said]
+                return Head((names,), head_noun or noun_of(names[0], scene), f"plural of the name '{said}'", len(main) - n, True)
     if best is not None:  # a name is what it names, even in the plural: "the keys", "tomato slices"
         names = command.name_spans[best]
         phrase = " ".join(w.lower for w in main if best[0] <= w.i < best[1])
