@@ -1,7 +1,7 @@
 import pytest
 
 from cogplan.errors import InvalidGoal
-from cogplan.goals import GoalStages, Intent, intents_to_goals
+from cogplan.goals import GoalStages, Intent, intents_to_goals, tidy_goals
 from cogplan.world import AnyOf, parse_atom
 
 
@@ -125,3 +125,12 @@ def test_a_count_is_any_that_many_of_the_objects(kitchen):
         atoms("(on apple sofa)", "(on pen sofa)"),
         atoms("(on ball sofa)", "(on pen sofa)"),
     ))
+
+
+def test_a_container_things_are_only_put_in_is_shut_again(kitchen):
+    initial = kitchen.initial_state
+    opened = initial.with_changes(add=[parse_atom("(open fridge)")])
+    put = atoms("(in tomato fridge)")
+    assert tidy_goals(kitchen, initial, opened, put) == atoms("(not (open fridge))")
+    asked = atoms("(in tomato fridge)", "(open fridge)")
+    assert tidy_goals(kitchen, initial, opened, asked) == ()

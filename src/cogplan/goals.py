@@ -249,9 +249,15 @@ def tidy_goals(
     named = set(goal_objects(goals) if named is None else named)
     final = now
     wanted: list[Atom] = []
+    literals = [a for goal in goals for option in (goal.options if isinstance(goal, AnyOf) else ((goal,),))
+                for a in option]
+    # A place things are only put in is shut again ("put the apple in the fridge"); one the goals open stays open.
+    places = {a.args[-1] for a in literals if a.predicate in scene.domain.position and not a.negated} - {
+        a.args[0] for a in literals if a.predicate in rules.undo and a.args
+    }
     for predicate in rules.undo:
         for atom in final.matching(predicate):
-            if atom not in initial and not (set(atom.args) & named):
+            if atom not in initial and not (set(atom.args) & (named - places)):
                 wanted.append(atom.negate())
     for tool_predicate in rules.tools:
         for tool in sorted({atom.args[0] for atom in initial.matching(tool_predicate)} - named):
