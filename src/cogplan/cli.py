@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import math
 import os
 import sys
 import time
@@ -30,10 +31,35 @@ def _number(kind: type, minimum: float, what: str) -> Callable[[str], Any]:
             value = kind(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{text!r} is not {what}") from None
-        if value < minimum:
+        if not math.isfinite(value) or value < minimum:
             raise argparse.ArgumentTypeError(f"{text} is not {what}")
         return value
     return read
+
+
+def _output(kind: str) -> Callable[[str], str]:
+    """An argparse type for a file or folder cogplan will write: refused now if it cannot be, not after the work."""
+    def check(text: str) -> str:
+        path = Path(text)
+        if not text.strip():
+            raise argparse.ArgumentTypeError("an empty path cannot be written")
+        if path.exists():
+            if kind == "file" and path.is_dir():
+                raise argparse.ArgumentTypeError(f"{text} is a folder, not a file")
+            if not os.access(path, os.W_OK):
+                raise argparse.ArgumentTypeError(f"{text} cannot be written (no permission)")
+            return text
+        parent = path.absolute().parent
+        while not parent.exists():
+            parent = parent.parent
+        if not parent.is_dir() or not os.access(parent, os.W_OK | os.X_OK):
+            raise argparse.ArgumentTypeError(f"{text} cannot be written: {parent} is not a writable folder")
+        return text
+    return check
+
+
+_FILE_OUT = _output("file")
+_ANY_OUT = _output("file or folder")
 
 
 _SECONDS = _number(float, 0.001, "a positive number of seconds")
@@ -67,7 +93,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("command", help="the command, in quotes")
     common(p)
     planning(p)
-    p.add_argument("--pddl", metavar="DIR", help="also write domain.pddl and problem.pddl of the first stage to DIR")
+    p.add_argument("--pddl", type=_ANY_OUT, metavar="DIR", help="also write domain.pddl and problem.pddl of the first stage to DIR")
     choosing(p)
 
     def executing(p: argparse.ArgumentParser, per: str) -> None:
@@ -86,17 +112,17 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
     planning(p)
     executing(p, "run")
-    p.add_argument("--record", metavar="FILE.gif|DIR", help="pybullet: record the run as a GIF or a folder of PNG frames")
+    p.add_argument("--record", type=_ANY_OUT, metavar="FILE.gif|DIR", help="pybullet: record the run as a GIF or a folder of PNG frames")
     p.add_argument("--inject", action="append", default=[], metavar="FAULT=P",
                    help="pybullet: stage FAULT with probability P (default 1) in this seeded run; repeatable; faults: "
                    "grasp-slip, grasp-miss, object-moved, knocked-to-floor, door-closed, nav-blocked, perception-miss")
-    p.add_argument("--trace", metavar="FILE.jsonl", help="write the run's events there as they happen "
+    p.add_argument("--trace", type=_FILE_OUT, metavar="FILE.jsonl", help="write the run's events there as they happen "
                    "(default: beside the run record)")
     choosing(p)
 
     p = sub.add_parser("trace", help="show a run's trace as a timeline, or plot it")
     p.add_argument("file", metavar="FILE.jsonl", help="a trace written by cogplan run")
-    p.add_argument("--plot", metavar="FILE.png", help="draw the steps against simulated time, faults and replans marked")
+    p.add_argument("--plot", type=_FILE_OUT, metavar="FILE.png", help="draw the steps against simulated time, faults and replans marked")
     p.add_argument("--json", action="store_true", help="print the events as one JSON list")
 
     p = sub.add_parser("shell", help="an interactive session: the world, the backend and what was said carry over")
@@ -110,7 +136,7 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
     planning(p)
     p.add_argument("--format", default="unicode", choices=("ascii", "unicode", "dot", "svg", "png"), help="(default: unicode)")
-    p.add_argument("-o", "--output", metavar="FILE", help="write to FILE instead of standard output")
+    p.add_argument("-o", "--output", type=_FILE_OUT, metavar="FILE", help="write to FILE instead of standard output")
 
     p = sub.add_parser("solve", help="plan any PDDL problem, validate and print the plan")
     p.add_argument("domain", help="DOMAIN.pddl")
@@ -120,11 +146,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("scene", help="show the scene's objects and facts")
     common(p)
-    p.add_argument("--snapshot", metavar="FILE.png", help="render the scene with the physics backend to a PNG")
+    p.add_argument("--snapshot", type=_FILE_OUT, metavar="FILE.png", help="render the scene with the physics backend to a PNG")
     p.add_argument("--generate", type=_number(int, 7, "a whole number of at least 7"), metavar="N",
                    help="write a made-up household scene of N objects (the kitchen's, then more rooms) instead")
     p.add_argument("--seed", type=int, default=0, help="with --generate: random seed (default: 0)")
-    p.add_argument("-o", "--output", metavar="FILE", help="with --generate: write the scene to FILE, not standard output")
+    p.add_argument("-o", "--output", type=_FILE_OUT, metavar="FILE", help="with --generate: write the scene to FILE, not standard output")
 
     p = sub.add_parser("parse", help="explain how a command is understood: tokens, verb frames, grounding, goals")
     p.add_argument("command", help="the command, in quotes")
@@ -139,7 +165,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="scale: planning time against scene size, with and without pruning; shell: understanding, "
                    "planning and compiling in one session (neither is part of all)")
     p.add_argument("--repeats", type=_AT_LEAST_ONE, default=5, help="repetitions per case (default: 5)")
-    p.add_argument("--plot", metavar="FILE.png", help="scale: also plot the times to FILE.png")
+    p.add_argument("--plot", type=_FILE_OUT, metavar="FILE.png", help="scale: also plot the times to FILE.png")
     p.add_argument("--episodes", type=_AT_LEAST_ONE, default=10, help="faults: seeded episodes to run (default: 10)")
     p.add_argument("--inject", action="append", default=[], metavar="FAULT=P", help="faults: as for run; repeatable")
     p.add_argument("--no-recovery", action="store_true", help="faults: one attempt per step, no recovery, no replans")
@@ -150,14 +176,14 @@ def build_parser() -> argparse.ArgumentParser:
     tasks = alfred.add_subparsers(dest="alfred_verb", metavar="ACTION", parser_class=_Parser, required=True)
     p = tasks.add_parser("import", help="write one symbolic scene per task: DIR/<id with / as __>.toml")
     p.add_argument("tasks", metavar="TASKS.jsonl[.gz]")
-    p.add_argument("--out", required=True, metavar="DIR", help="folder for the scene files")
+    p.add_argument("--out", type=_ANY_OUT, required=True, metavar="DIR", help="folder for the scene files")
     p.add_argument("--limit", type=_AT_LEAST_ONE, metavar="N", help="only the first N tasks")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     p = tasks.add_parser("eval", help="understand, plan and run every description in its task's room (symbolic)")
     p.add_argument("tasks", metavar="TASKS.jsonl[.gz]")
     p.add_argument("--limit", type=_AT_LEAST_ONE, metavar="N", help="only the first N tasks")
     p.add_argument("--workers", type=_AT_LEAST_ONE, metavar="K", help="worker processes (default: min(2, cores))")
-    p.add_argument("--output", metavar="RESULTS.jsonl", help="write one result line per description, as they come")
+    p.add_argument("--output", type=_FILE_OUT, metavar="RESULTS.jsonl", help="write one result line per description, as they come")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     planning(p, timeout=20.0)
     choosing(p, default="nearest")
@@ -625,7 +651,13 @@ def handle_eval_language(args, out) -> int:
         path = Path(name)
         if not path.is_file():
             raise UsageError(f"corpus file {path} does not exist")
-        reports.append(evaluate_corpus(path, scene))
+        try:
+            report = evaluate_corpus(path, scene)
+        except UnicodeDecodeError as exc:
+            raise UsageError(f"corpus file {path} is not UTF-8 text ({exc.reason} at byte {exc.start})") from exc
+        if not report.results:
+            raise UsageError(f"corpus file {path} holds no commands (one JSON object a line: command, goals or error)")
+        reports.append(report)
     if args.json:
         print(json.dumps([report.to_json() for report in reports]), file=out)
     else:
@@ -692,6 +724,8 @@ def handle_alfred(args, out) -> int:
     from cogplan.alfred.tasks import read_tasks
 
     tasks = read_tasks(args.tasks, args.limit)
+    if not tasks:
+        raise UsageError(f"task file {args.tasks} holds no tasks (one JSON object a line, as in ALFRED's README)")
     if args.alfred_verb == "import":
         from cogplan.alfred import write_scenes
 

@@ -58,9 +58,11 @@ def read_trace(path: str | Path) -> list[dict]:
     events = []
     for line in Path(path).read_text(encoding="utf-8", errors="replace").splitlines():
         try:
-            events.append(json.loads(line))
+            event = json.loads(line)
         except json.JSONDecodeError:
             continue
+        if isinstance(event, dict) and "kind" in event:  # anything else is not one of cogplan's events
+            events.append(event)
     return events
 
 

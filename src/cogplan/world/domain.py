@@ -138,7 +138,9 @@ def load_domain(pddl_path: str | Path) -> DomainSpec:
 def read_tables(path: Path, what: str, build):
     """`build(tables)` of the TOML file at `path`; unreadable or malformed, a UsageError naming `what`."""
     try:
-        data = tomllib.loads(path.read_text())
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError as exc:
+        raise UsageError(f"cannot read {what} {path}: it is not UTF-8 text ({exc.reason} at byte {exc.start})") from exc
     except (OSError, tomllib.TOMLDecodeError) as exc:
         raise UsageError(f"cannot read {what} {path}: {exc}") from exc
     try:

@@ -94,7 +94,9 @@ def load_scene(scene: str | os.PathLike = "kitchen") -> Scene:
 
 
 def _scene_from_tables(path: Path, data: Mapping[str, Any]) -> Scene:
-    domain_name = data.get("domain", path.parent.parent.name)
+    domain_name = data.get("domain", path.parent.parent.name if path.parent.name == "scenes" else "")
+    if not domain_name:
+        raise ValueError('it names no domain: add a line such as domain = "household" (a folder of domains/)')
     domain_path = (path.parent.parent / "domain.pddl") if path.parent.name == "scenes" else None
     if domain_path is None or not domain_path.is_file():
         domain_path = domains_root() / domain_name / "domain.pddl"
