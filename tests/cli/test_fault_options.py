@@ -29,4 +29,6 @@ def test_a_trace_that_cannot_be_written_is_refused_before_the_run(capsys, tmp_pa
     blocker.write_text("")
     argv = ["run", "go to the sofa", "--backend", "symbolic", "--trace", str(blocker / "t.jsonl")]
     assert main(argv) == EXIT_STATUS["usage"]
-    assert "cannot write the trace" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "--trace" in err and "cannot be written" in err
+    assert not list(tmp_path.glob("*.jsonl"))  # refused before anything ran or was traced
