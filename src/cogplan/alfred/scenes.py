@@ -12,7 +12,6 @@ The task's ``goal`` is never read here.
 from __future__ import annotations
 
 import functools
-import json
 import re
 import tomllib
 from dataclasses import dataclass, field
@@ -21,6 +20,7 @@ from typing import Any, Iterable, Mapping
 
 from cogplan.alfred.tasks import task_slug
 from cogplan.errors import UsageError
+from cogplan.world.generate import toml_key, toml_value
 from cogplan.world.scene import domains_root
 
 DOMAIN = "household"
@@ -189,7 +189,6 @@ def _synonyms(present: list[TypeEntry], furniture: Mapping, items: Mapping, cata
 
 # --- writing TOML ----------------------------------------------------------------------------
 
-_BARE_KEY = re.compile(r"^[A-Za-z0-9_-]+$")
 
 
 def scene_text(tables: Mapping[str, Any], source: str = "") -> str:
@@ -203,35 +202,17 @@ def scene_text(tables: Mapping[str, Any], source: str = "") -> str:
         if isinstance(value, dict):
             nested[key] = value
         else:
-            lines.append(f"{_key(key)} = {_value(value)}")
+            lines.append(f"{toml_key(key)} = {toml_value(value)}")
     for section, table in nested.items():
         scalars = {k: v for k, v in table.items() if not isinstance(v, dict)}
         if scalars or not table:
-            lines += ["", f"[{_key(section)}]"]
-            lines += [f"{_key(k)} = {_value(v)}" for k, v in scalars.items()]
+            lines += ["", f"[{toml_key(section)}]"]
+            lines += [f"{toml_key(k)} = {toml_value(v)}" for k, v in scalars.items()]
         for name, sub in table.items():
             if isinstance(sub, dict):
-                lines += ["", f"[{_key(section)}.{_key(name)}]"]
-                lines += [f"{_key(k)} = {_value(v)}" for k, v in sub.items()]
+                lines += ["", f"[{toml_key(section)}.{toml_key(name)}]"]
+                lines += [f"{toml_key(k)} = {toml_value(v)}" for k, v in sub.items()]
     return "\n".join(lines) + "\n"
-
-
-def _key(key: str) -> str:
-    return key if _BARE_KEY.match(key) else json.dumps(key)
-
-
-def _value(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, (int, float)):
-        return repr(value)
-    if isinstance(value, str):
-        return json.dumps(value, ensure_ascii=False)
-    if isinstance(value, (list, tuple)):
-        if len(value) > 4:
-            return "[\n" + "".join(f"  {_value(v)},\n" for v in value) + "]"
-        return "[" + ", ".join(_value(v) for v in value) + "]"
-    raise TypeError(f"cannot write {value!r} to TOML")
 
 
 def write_scenes(tasks: Iterable[Mapping[str, Any]], out: str | Path, source: str = "") -> list[Path]:

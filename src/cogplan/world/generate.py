@@ -177,29 +177,31 @@ _BARE_KEY = re.compile(r"^[A-Za-z0-9_-]+$")
 def scene_toml(tables: Mapping[str, Any]) -> str:
     """The tables as a scene file: top-level keys, [synonyms], then one [section.name] table per object."""
     lines = [f"# {tables.get('description', 'A generated scene')}", "# Written by `cogplan scene --generate`.", ""]
-    lines += [f"{key} = {_toml(value)}" for key, value in tables.items() if not isinstance(value, dict)]
+    lines += [f"{key} = {toml_value(value)}" for key, value in tables.items() if not isinstance(value, dict)]
     for section, table in tables.items():
         if not isinstance(table, dict):
             continue
         if section in ("synonyms", "state"):
-            lines += ["", f"[{section}]", *(f"{_key(k)} = {_toml(v)}" for k, v in table.items())]
+            lines += ["", f"[{section}]", *(f"{toml_key(k)} = {toml_value(v)}" for k, v in table.items())]
             continue
         for name, fields in table.items():
-            lines += ["", f"[{section}.{_key(name)}]", *(f"{_key(k)} = {_toml(v)}" for k, v in fields.items())]
+            lines += ["", f"[{section}.{toml_key(name)}]", *(f"{toml_key(k)} = {toml_value(v)}" for k, v in fields.items())]
     return "\n".join(lines) + "\n"
 
 
-def _key(key: str) -> str:
+def toml_key(key: str) -> str:
+    """A TOML key: bare when it can be, quoted otherwise."""
     return key if _BARE_KEY.match(key) else json.dumps(key)
 
 
-def _toml(value: Any) -> str:
+def toml_value(value: Any) -> str:
+    """A TOML value for the scalars and lists scene files hold; a long list one item a line."""
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, (int, float, str)):
         return json.dumps(value, ensure_ascii=False)
     if isinstance(value, (list, tuple)):
-        inner = [_toml(v) for v in value]
+        inner = [toml_value(v) for v in value]
         return "[\n" + "".join(f"  {v},\n" for v in inner) + "]" if len(inner) > 4 else "[" + ", ".join(inner) + "]"
     raise TypeError(f"cannot write {value!r} to TOML")
 
