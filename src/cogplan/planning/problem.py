@@ -47,10 +47,35 @@ def domain_problem(domain_path: Path) -> Problem:
     return _domain_problem(str(path.resolve()), path.stat().st_mtime).clone()
 
 
+class BuiltProblem(Problem):
+    """A problem cogplan has finished building, whose kind is worked out once.
+
+    UP recomputes `Problem.kind` by walking every expression on each access, and a solve asks
+    for it about nine times (engine check, compiler, planner, validator, simulator). cogplan
+    never changes a problem once built, so the first answer stands.
+    """
+
+    @property
+    def kind(self) -> "up.model.ProblemKind":
+        kind = self.__dict__.get("_cogplan_kind")
+        if kind is None:
+            kind = self.__dict__["_cogplan_kind"] = Problem.kind.fget(self)
+        return kind
+
+
+def finished(problem: Problem) -> Problem:
+    """Mark `problem` as built: no more changes, so its kind can be kept (see BuiltProblem)."""
+    if type(problem) is Problem:
+        problem.__class__ = BuiltProblem  # UP's clone() and compilers make plain Problems
+    return problem
+
+
 def build_problem(
-    scene: Scene, state: WorldState, goals: Iterable[Goal], name: str = "cogplan", objects: Iterable[str] | None = None
+    scene: Scene, state: WorldState, goals: Iterable[Goal], name: str = "cogplan", objects: Iterable[str] | None = None,
+    actions: Iterable[str] | None = None,
 ) -> Problem:
-    """The problem of reaching `goals` from `state` with the objects of `scene` (only `objects`, if given)."""
+    """The problem of reaching `goals` from `state` with the objects of `scene` (only `objects`, if given)
+    and the domain's actions (only those named in `actions`, if given)."""
     problem = domain_problem(scene.domain_path)
     problem.name = name
     kept = None if objects is None else set(objects)
@@ -69,7 +94,22 @@ def build_problem(
             raise UsageError(f"fact {atom} does not fit the domain: {exc}") from exc
     for atom in goals:
         problem.add_goal(goal_expression(problem, atom))
-    return problem
+    if actions is not None or objects is not None:
+        _keep_actions(problem, None if actions is None else set(actions))
+    return finished(problem)
+
+
+def _keep_actions(problem: Problem, wanted: set[str] | None) -> None:
+    """Keep the actions named in `wanted` (all if None) that some objects of the problem can ground:
+    one with a parameter no object can fill is in no plan."""
+    filled = {obj.type for obj in problem.all_objects}
+
+    kept = [action for action in problem.actions
+            if (wanted is None or action.name in wanted)
+            and all(any(param.type.is_compatible(t) for t in filled) for param in action.parameters)]
+    if len(kept) < len(problem.actions):
+        problem.clear_actions()
+        problem.add_actions(kept)
 
 
 def goal_expression(problem: Problem, atom: Goal):
@@ -110,7 +150,7 @@ def load_pddl_problem(domain_file: Path, problem_file: Path) -> Problem:
         if not Path(path).is_file():
             raise UsageError(f"PDDL file {path} does not exist")
     try:
-        return PDDLReader().parse_problem(str(domain_file), str(problem_file))
+        return finished(PDDLReader().parse_problem(str(domain_file), str(problem_file)))
     except Exception as exc:  # pyparsing and UP raise many kinds; all mean "cannot read"
         raise UsageError(f"cannot read {domain_file} / {problem_file}: {exc}") from exc
 

@@ -86,8 +86,26 @@ def _name(arg) -> str:
     return arg.parameter().name if arg.is_parameter_exp() else arg.object().name
 
 
+@dataclass(frozen=True)
+class Relevance:
+    """What a plan for the goals can need: the objects, and the actions that can achieve a needed literal."""
+
+    objects: frozenset[str]
+    actions: frozenset[str]
+
+
 def relevant_objects(shape: DomainShape, scene: Scene, state: WorldState, goals: Sequence[Goal]) -> set[str]:
     """The objects of `scene` a plan for `goals` from `state` can need (see the module docstring)."""
+    return set(relevance(shape, scene, state, goals).objects)
+
+
+def relevance(shape: DomainShape, scene: Scene, state: WorldState, goals: Sequence[Goal]) -> Relevance:
+    """The objects and actions a plan for `goals` from `state` can need.
+
+    An action none of whose effects is a needed literal (a goal, or a precondition of a needed
+    action, with its sign) can be cut from any plan without breaking it, so leaving such actions
+    out loses no plan; it only makes the problem smaller to check, compile, ground and validate.
+    """
     literals = _goal_literals(goals)
     keep = {arg for atom in literals for arg in atom.args}
     wanted = {(atom.predicate, not atom.negated) for atom in literals}
@@ -128,7 +146,8 @@ def relevant_objects(shape: DomainShape, scene: Scene, state: WorldState, goals:
             if pre.predicate in shape.static or (len(pre.args) == 1 and not args & tied):
                 for fact in facts_by_predicate.get(pre.predicate, ()):
                     keep.update(fact.args)
-    return _with_holders(keep, scene, state)
+    actions = frozenset(action.name for action, _ in relevant_actions)
+    return Relevance(frozenset(_with_holders(keep, scene, state)), actions)
 
 
 def _tied(action: _Action, bound: set[str], shape: DomainShape) -> set[str]:

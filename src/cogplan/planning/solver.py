@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
 import logging
 import multiprocessing
 import os
 import signal
 import tempfile
+import threading
 import time
 import warnings
 from dataclasses import dataclass
@@ -19,14 +22,16 @@ from unified_planning.plans import ActionInstance, SequentialPlan
 from unified_planning.shortcuts import Compiler, OneshotPlanner, PlanValidator
 
 from cogplan.errors import PlannerError, PlanningTimeout, Unsolvable, UsageError
-from cogplan.planning.problem import build_problem, goal_expression, ground_action, planning_environment
-from cogplan.planning.relevance import cached_shape, relevant_objects
+from cogplan.planning.problem import build_problem, finished, goal_expression, ground_action, planning_environment
+from cogplan.planning.relevance import cached_shape, relevance
 from cogplan.goals import expand_choices
 from cogplan.world import AnyOf, Atom, Goal, GroundAction, Scene, WorldState
 
 DEFAULT_PLANNER = "pyperplan"
 _UNSOLVABLE = (PlanGenerationResultStatus.UNSOLVABLE_PROVEN, PlanGenerationResultStatus.UNSOLVABLE_INCOMPLETELY)
 DEFAULT_TIMEOUT_S = 60.0
+# Engines written in Python, which an alarm signal can stop mid-search (see _solve_with_limit).
+_IN_PROCESS_ENGINES = frozenset({"pyperplan", "pyperplan-opt"})
 
 # Compilers that bring a problem into an engine's kind, tried in this order when it lacks a feature.
 _COMPILATIONS = {
@@ -89,10 +94,11 @@ def plan_for_goals(
             return _cheapest(scene, state, choices, planner, timeout, prune)
     started = time.monotonic()
     if prune:
-        kept = relevant_objects(_shape(scene), scene, state, goals)
-        if len(kept) < len(scene.objects):
+        needed = relevance(_shape(scene), scene, state, goals)
+        if len(needed.objects) < len(scene.objects) or len(needed.actions) < len(_shape(scene).actions):
+            pruned = build_problem(scene, state, goals, objects=needed.objects, actions=needed.actions)
             try:
-                return solve_problem(build_problem(scene, state, goals, objects=kept), planner, timeout, started=started)
+                return solve_problem(pruned, planner, timeout, started=started)
             except Unsolvable:
                 pass  # the pruned problem lost a way the full one has: plan in full
     problem = build_problem(scene, state, goals)
@@ -175,7 +181,7 @@ def solve_problem(
     started = time.monotonic() if started is None else started
     engine_problem, back = _fit_to_engine(problem, planner)
     remaining = max(timeout - (time.monotonic() - started), 0.1)  # compiling counts against the limit
-    status, steps, log = _solve_in_child(engine_problem, planner, remaining)
+    status, steps, log = _solve_with_limit(engine_problem, planner, remaining)
     elapsed = time.monotonic() - started
     status_enum = PlanGenerationResultStatus[status] if status != "TIMEOUT" else PlanGenerationResultStatus.TIMEOUT
     if status_enum is PlanGenerationResultStatus.TIMEOUT:
@@ -220,8 +226,9 @@ def _fit_to_engine(problem: Problem, planner: str):
     compiled_problem, maps_back = problem, []
     for compilation in compilations:
         with Compiler(problem_kind=compiled_problem.kind, compilation_kind=compilation) as compiler:
+            compiler.skip_checks = True  # the factory chose it for this kind
             result = compiler.compile(compiled_problem, compilation)
-        compiled_problem = result.problem
+        compiled_problem = finished(result.problem)
         maps_back.append(result.map_back_action_instance)
     if not engine.supports(compiled_problem.kind):
         still = sorted(compiled_problem.kind.features - engine.supported_kind().features)
@@ -233,6 +240,36 @@ def _fit_to_engine(problem: Problem, planner: str):
         return instance
 
     return compiled_problem, map_back
+
+
+class _OutOfTime(BaseException):
+    """Raised by the alarm inside an engine running in this process; a BaseException, so the
+    engine's own `except Exception` cannot swallow it."""
+
+
+def _solve_with_limit(problem: Problem, planner: str, timeout: float) -> tuple[str, list, str]:
+    """The engine's answer as (status name, steps, log), or TIMEOUT once `timeout` seconds pass.
+
+    Pure-Python engines run here, stopped by an alarm signal (the main thread only): a forked
+    child would cost more than planning a pruned household problem. Others, which may ignore
+    the limit inside native code or write scratch files, run in a child process.
+    """
+    if planner not in _IN_PROCESS_ENGINES or threading.current_thread() is not threading.main_thread():
+        return _solve_in_child(problem, planner, timeout)
+    previous = signal.signal(signal.SIGALRM, _raise_out_of_time)
+    signal.setitimer(signal.ITIMER_REAL, timeout)
+    try:
+        with contextlib.redirect_stdout(io.StringIO()):  # engines print progress; stdout may be JSON
+            return _engine_answer(problem, planner, timeout)
+    except _OutOfTime:
+        return "TIMEOUT", [], ""
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def _raise_out_of_time(signum, frame) -> None:
+    raise _OutOfTime
 
 
 def _solve_in_child(problem: Problem, planner: str, timeout: float) -> tuple[str, list, str]:
@@ -266,21 +303,28 @@ def _child_solve(problem: Problem, planner: str, timeout: float, scratch: str, s
     # a folder of its own keeps two runs from overwriting each other's.
     os.chdir(scratch)
     try:
-        with OneshotPlanner(name=planner) as engine:
-            engine.error_on_failed_checks = False
-            with warnings.catch_warnings():
-                # Engines that ignore the limit say so; the parent kills them at the limit anyway.
-                warnings.simplefilter("ignore")
-                result = engine.solve(problem, timeout=timeout)
-        steps = [] if result.plan is None else [
-            (step.action.name, [arg.object().name for arg in step.actual_parameters]) for step in result.plan.actions
-        ]
-        log = "; ".join(message.message for message in result.log_messages or [])[:500]
-        sender.send((result.status.name, steps, log))
-    except Exception as exc:  # reported to the parent as an engine failure
-        sender.send(("INTERNAL_ERROR", [], f"{type(exc).__name__}: {exc}"))
+        sender.send(_engine_answer(problem, planner, timeout))
     finally:
         sender.close()
+
+
+def _engine_answer(problem: Problem, planner: str, timeout: float) -> tuple[str, list, str]:
+    """Run the engine once: (status name, steps as (action, argument names), log); engine failures
+    come back as INTERNAL_ERROR with the exception's text."""
+    try:
+        with OneshotPlanner(name=planner) as engine:
+            engine.skip_checks = True  # _fit_to_engine brought the problem into the engine's kind
+            with warnings.catch_warnings():
+                # Engines that ignore the limit say so; the caller stops them at the limit anyway.
+                warnings.simplefilter("ignore")
+                result = engine.solve(problem, timeout=timeout)
+    except Exception as exc:  # reported to the caller as an engine failure
+        return "INTERNAL_ERROR", [], f"{type(exc).__name__}: {exc}"
+    steps = [] if result.plan is None else [
+        (step.action.name, [arg.object().name for arg in step.actual_parameters]) for step in result.plan.actions
+    ]
+    log = "; ".join(message.message for message in result.log_messages or [])[:500]
+    return result.status.name, steps, log
 
 
 def _kill_group(child) -> None:
@@ -295,6 +339,7 @@ def _kill_group(child) -> None:
 
 def _validate(problem: Problem, plan: SequentialPlan, planner: str) -> str:
     with PlanValidator(problem_kind=problem.kind, plan_kind=plan.kind) as validator:
+        validator.skip_checks = True  # chosen by the factory for these kinds
         result = validator.validate(problem, plan)
     if result.status.name != "VALID":
         reason = getattr(result, "reason", None) or getattr(result, "inapplicable_action", None) or ""
