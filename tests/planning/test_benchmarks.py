@@ -26,7 +26,9 @@ def test_fast_downward_matches_expected_plan_length(row):
     assert len(result.actions) == int(row["fd_plan_length"])
 
 
-PYPERPLAN_ROWS = [r for r in ROWS if (r["domain"], r["problem"]) not in beyond_pyperplan()]
+# pyperplan takes 15-30 s on depot p05 on a 2-core machine: `cogplan bench plan` runs it, the suite does not.
+SLOW_FOR_THE_SUITE = {("depot", "p05")}
+PYPERPLAN_ROWS = [r for r in ROWS if (r["domain"], r["problem"]) not in beyond_pyperplan() | SLOW_FOR_THE_SUITE]
 
 
 @pytest.mark.parametrize("row", PYPERPLAN_ROWS, ids=[f"{r['domain']}-{r['problem']}" for r in PYPERPLAN_ROWS])

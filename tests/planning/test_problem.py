@@ -59,3 +59,19 @@ def test_any_of_goal_becomes_a_disjunction(kitchen):
     goal = AnyOf(((parse_atom("(in red_cup sink)"),), (parse_atom("(in blue_cup sink)"),)))
     problem = build_problem(kitchen, kitchen.initial_state, [goal])
     assert [str(g) for g in problem.goals] == ["(in(red_cup, sink) or in(blue_cup, sink))"]
+
+
+def test_a_pruned_problem_keeps_only_the_actions_its_objects_can_ground(kitchen):
+    kept = {"red_cup", "table", "counter", "kitchen"}
+    problem = build_problem(kitchen, kitchen.initial_state, [parse_atom("(on red_cup table)")], objects=kept,
+                            actions={"navigate", "pick", "place", "heat", "open"})
+    # heat needs an appliance and open a container: none is among the kept objects.
+    assert sorted(action.name for action in problem.actions) == ["navigate", "pick", "place"]
+    full = build_problem(kitchen, kitchen.initial_state, [parse_atom("(on red_cup table)")])
+    assert {"heat", "open"} <= {action.name for action in full.actions}
+
+
+def test_a_built_problem_works_out_its_kind_once(kitchen):
+    problem = build_problem(kitchen, kitchen.initial_state, [parse_atom("(on red_cup table)")])
+    assert problem.kind is problem.kind
+    assert problem.kind.has_negative_conditions()

@@ -11,6 +11,7 @@ import unified_planning as up
 from unified_planning.exceptions import UPException
 from unified_planning.io import PDDLReader, PDDLWriter
 from unified_planning.model import Object, Problem
+from unified_planning.model.metrics import MinimizeSequentialPlanLength
 
 from cogplan.errors import InvalidGoal, UsageError
 from cogplan.world import AnyOf, Atom, Goal, GroundAction, Scene, WorldState
@@ -94,6 +95,9 @@ def build_problem(
             raise UsageError(f"fact {atom} does not fit the domain: {exc}") from exc
     for atom in goals:
         problem.add_goal(goal_expression(problem, atom))
+    # Every step costs the robot time alike: a shorter plan is a better one, which lets an
+    # optimal engine say its plan is the shortest.
+    problem.add_quality_metric(MinimizeSequentialPlanLength())
     if actions is not None or objects is not None:
         _keep_actions(problem, None if actions is None else set(actions))
     return finished(problem)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import functools
 import io
 import logging
 import multiprocessing
@@ -18,6 +19,7 @@ from typing import Sequence
 from unified_planning.engines import CompilationKind, PlanGenerationResultStatus
 from unified_planning.engines.results import POSITIVE_OUTCOMES
 from unified_planning.model import Problem
+from unified_planning.model.metrics import MinimizeSequentialPlanLength
 from unified_planning.plans import ActionInstance, SequentialPlan
 from unified_planning.shortcuts import Compiler, OneshotPlanner, PlanValidator
 
@@ -27,19 +29,28 @@ from cogplan.planning.relevance import cached_shape, relevance
 from cogplan.goals import expand_choices
 from cogplan.world import AnyOf, Atom, Goal, GroundAction, Scene, WorldState
 
-DEFAULT_PLANNER = "pyperplan"
+AUTO = "auto"
+DEFAULT_PLANNER = AUTO
 _UNSOLVABLE = (PlanGenerationResultStatus.UNSOLVABLE_PROVEN, PlanGenerationResultStatus.UNSOLVABLE_INCOMPLETELY)
 DEFAULT_TIMEOUT_S = 60.0
+# `auto` tries optimal engines first, within OPTIMAL_BUDGET_S of the time limit (at most half
+# of it): pyperplan's A* with LM-cut runs in this process and settles a pruned household problem
+# in milliseconds; Fast Downward's A* with LM-cut starts a separate program but searches far
+# faster. Each takes its share of the budget; then a satisficing engine has the rest.
+OPTIMAL_BUDGET_S = 5.0
+_OPTIMAL_PORTFOLIO = (("pyperplan-opt", 0.25), ("fast-downward-opt", 1.0))  # share of what budget is left
+_SATISFICING_FALLBACK = ("fast-downward", "pyperplan")
 # Engines written in Python, which an alarm signal can stop mid-search (see _solve_with_limit).
 _IN_PROCESS_ENGINES = frozenset({"pyperplan", "pyperplan-opt"})
 
-# Compilers that bring a problem into an engine's kind, tried in this order when it lacks a feature.
+# Compilers that bring a problem into an engine's kind, tried in this order when it lacks a
+# feature; named, because choosing one by kind asks every installed engine.
 _COMPILATIONS = {
-    "NEGATIVE_CONDITIONS": CompilationKind.NEGATIVE_CONDITIONS_REMOVING,
-    "DISJUNCTIVE_CONDITIONS": CompilationKind.DISJUNCTIVE_CONDITIONS_REMOVING,
-    "CONDITIONAL_EFFECTS": CompilationKind.CONDITIONAL_EFFECTS_REMOVING,
-    "EXISTENTIAL_CONDITIONS": CompilationKind.QUANTIFIERS_REMOVING,
-    "UNIVERSAL_CONDITIONS": CompilationKind.QUANTIFIERS_REMOVING,
+    "NEGATIVE_CONDITIONS": (CompilationKind.NEGATIVE_CONDITIONS_REMOVING, "up_negative_conditions_remover"),
+    "DISJUNCTIVE_CONDITIONS": (CompilationKind.DISJUNCTIVE_CONDITIONS_REMOVING, "up_disjunctive_conditions_remover"),
+    "CONDITIONAL_EFFECTS": (CompilationKind.CONDITIONAL_EFFECTS_REMOVING, "up_conditional_effects_remover"),
+    "EXISTENTIAL_CONDITIONS": (CompilationKind.QUANTIFIERS_REMOVING, "up_quantifiers_remover"),
+    "UNIVERSAL_CONDITIONS": (CompilationKind.QUANTIFIERS_REMOVING, "up_quantifiers_remover"),
 }
 
 
@@ -52,6 +63,8 @@ class PlanResult:
     status: str
     planning_time_s: float
     validation: str
+    optimal: bool = False  # proven shortest by an optimal search
+
 
     def as_strings(self) -> list[str]:
         return [str(action) for action in self.actions]
@@ -59,6 +72,11 @@ class PlanResult:
 
 def available_planners() -> list[str]:
     """Names of the installed engines that can solve a problem in one shot."""
+    return list(_installed_planners())
+
+
+@functools.lru_cache(maxsize=1)
+def _installed_planners() -> tuple[str, ...]:
     factory = planning_environment().factory
     names = []
     for name in factory.engines:
@@ -68,7 +86,7 @@ def available_planners() -> list[str]:
         except Exception as exc:  # an engine whose package is broken is simply not available
             logging.getLogger(__name__).debug("planning engine %s unavailable: %s", name, exc)
             continue
-    return names
+    return tuple(names)
 
 
 def plan_for_goals(
@@ -87,7 +105,7 @@ def plan_for_goals(
     disjunction goes to the planner as it is.
     """
     if state.holds_all(goals):
-        return PlanResult((), planner, "ALREADY_TRUE", 0.0, "VALID")
+        return PlanResult((), planner, "ALREADY_TRUE", 0.0, "VALID", optimal=True)
     if any(isinstance(goal, AnyOf) for goal in goals):
         choices = expand_choices(goals)
         if choices is not None:
@@ -170,15 +188,54 @@ def unreachable_goals(problem: Problem, goals: Sequence[Atom]) -> list[Atom]:
 
 
 def solve_problem(
-    problem: Problem, planner: str = DEFAULT_PLANNER, timeout: float = DEFAULT_TIMEOUT_S, started: float | None = None
+    problem: Problem, planner: str = DEFAULT_PLANNER, timeout: float = DEFAULT_TIMEOUT_S, started: float | None = None,
+    optimal_budget: float = OPTIMAL_BUDGET_S,
 ) -> PlanResult:
-    """Solve with engine `planner` in a child process killed at `timeout`, then validate the plan.
+    """Solve with engine `planner` (or `auto`) within `timeout` seconds, then validate the plan.
 
     The limit runs from `started` (a time.monotonic() reading) when given, else from now.
+    `auto` gives an optimal plan when an optimal engine proves one within `optimal_budget`
+    seconds (and half the limit), else the plan of a satisficing engine; `optimal` says which.
     """
     if timeout <= 0:
         raise UsageError("the time limit must be positive")
     started = time.monotonic() if started is None else started
+    if planner == AUTO:
+        return _solve_auto(problem, timeout, started, optimal_budget)
+    return _solve_with(problem, planner, timeout, started)
+
+
+def _solve_auto(problem: Problem, timeout: float, started: float, optimal_budget: float) -> PlanResult:
+    installed = set(available_planners())
+    measured = _with_length_metric(problem)  # without a metric, engines never report an optimal plan
+    budget_ends = started + min(optimal_budget, timeout / 2)
+    for engine, share in _OPTIMAL_PORTFOLIO:
+        left = budget_ends - time.monotonic()
+        if engine not in installed or left <= 0.05:
+            continue
+        try:
+            return _solve_with(measured, engine, left * share, time.monotonic())
+        except (PlanningTimeout, PlannerError):
+            continue  # the next engine, or a satisficing one, may still find a plan
+    engine = next((name for name in _SATISFICING_FALLBACK if name in installed), None)
+    if engine is None:
+        raise UsageError(f"--planner auto needs one of {', '.join(_SATISFICING_FALLBACK)} installed")
+    try:
+        return _solve_with(measured, engine, timeout - (time.monotonic() - started), time.monotonic())
+    except PlanningTimeout:
+        raise PlanningTimeout(f"no engine found a plan within {timeout:g} s; raise --timeout") from None
+
+
+def _with_length_metric(problem: Problem) -> Problem:
+    if problem.quality_metrics:
+        return problem
+    measured = problem.clone()
+    measured.add_quality_metric(MinimizeSequentialPlanLength())
+    return finished(measured)
+
+
+def _solve_with(problem: Problem, planner: str, timeout: float, started: float) -> PlanResult:
+    """One engine's plan, validated."""
     engine_problem, back = _fit_to_engine(problem, planner)
     remaining = max(timeout - (time.monotonic() - started), 0.1)  # compiling counts against the limit
     status, steps, log = _solve_with_limit(engine_problem, planner, remaining)
@@ -196,7 +253,8 @@ def solve_problem(
     if back is not None:
         plan = plan.replace_action_instances(back)
     validation = _validate(problem, plan, planner)
-    return PlanResult(tuple(ground_action(step) for step in plan.actions), planner, status, elapsed, validation)
+    optimal = status_enum is PlanGenerationResultStatus.SOLVED_OPTIMALLY
+    return PlanResult(tuple(ground_action(step) for step in plan.actions), planner, status, elapsed, validation, optimal)
 
 
 def _fit_to_engine(problem: Problem, planner: str):
@@ -204,7 +262,8 @@ def _fit_to_engine(problem: Problem, planner: str):
     factory = planning_environment().factory
     if planner not in factory.engines:
         raise UsageError(
-            f"unknown planner {planner!r}; installed: {', '.join(available_planners())}", available_planners()
+            f"unknown planner {planner!r}; choose auto or an installed one: {', '.join(available_planners())}",
+            [AUTO, *available_planners()]
         )
     engine = factory.engine(planner)
     if not engine.is_oneshot_planner():
@@ -224,9 +283,9 @@ def _fit_to_engine(problem: Problem, planner: str):
         if compilation not in compilations:
             compilations.append(compilation)
     compiled_problem, maps_back = problem, []
-    for compilation in compilations:
-        with Compiler(problem_kind=compiled_problem.kind, compilation_kind=compilation) as compiler:
-            compiler.skip_checks = True  # the factory chose it for this kind
+    for compilation, compiler_name in compilations:
+        with Compiler(name=compiler_name) as compiler:
+            compiler.skip_checks = True  # it takes any classical problem
             result = compiler.compile(compiled_problem, compilation)
         compiled_problem = finished(result.problem)
         maps_back.append(result.map_back_action_instance)
@@ -338,8 +397,8 @@ def _kill_group(child) -> None:
 
 
 def _validate(problem: Problem, plan: SequentialPlan, planner: str) -> str:
-    with PlanValidator(problem_kind=problem.kind, plan_kind=plan.kind) as validator:
-        validator.skip_checks = True  # chosen by the factory for these kinds
+    with PlanValidator(name="sequential_plan_validator") as validator:
+        validator.skip_checks = True  # it takes any sequential plan of a classical problem
         result = validator.validate(problem, plan)
     if result.status.name != "VALID":
         reason = getattr(result, "reason", None) or getattr(result, "inapplicable_action", None) or ""
