@@ -84,6 +84,14 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--planner", default="pyperplan", help="planning engine, e.g. pyperplan, fast-downward (default: pyperplan)")
         p.add_argument("--timeout", type=_SECONDS, default=timeout, metavar="SECONDS", help=f"planning time limit per call (default: {timeout:g})")
 
+    def reading(p: argparse.ArgumentParser) -> None:
+        from cogplan.language.llm import READERS
+
+        p.add_argument("--nlu", choices=READERS, default=None,
+                       help="who reads the command: spacy (the rules), llm (a language model at OPENAI_BASE_URL, "
+                       "checked, the rules when it fails) or auto (the model only for what the rules refuse) "
+                       "(default: $COGPLAN_NLU, else spacy)")
+
     def choosing(p: argparse.ArgumentParser, default: str = "ask") -> None:
         p.add_argument("--choose", default=default, choices=("ask", "nearest"),
                        help="an ambiguous reference: ask at a terminal, or take the candidate with the cheapest plan "
@@ -95,6 +103,7 @@ def build_parser() -> argparse.ArgumentParser:
     planning(p)
     p.add_argument("--pddl", type=_ANY_OUT, metavar="DIR", help="also write domain.pddl and problem.pddl of the first stage to DIR")
     choosing(p)
+    reading(p)
 
     def executing(p: argparse.ArgumentParser, per: str) -> None:
         p.add_argument("--backend", default=None, choices=("pybullet", "symbolic"),
@@ -119,6 +128,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--trace", type=_FILE_OUT, metavar="FILE.jsonl", help="write the run's events there as they happen "
                    "(default: beside the run record)")
     choosing(p)
+    reading(p)
 
     p = sub.add_parser("trace", help="show a run's trace as a timeline, or plot it")
     p.add_argument("file", metavar="FILE.jsonl", help="a trace written by cogplan run")
@@ -129,6 +139,7 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
     planning(p)
     executing(p, "command")
+    reading(p)
     p.set_defaults(record=None, inject=[])
 
     p = sub.add_parser("tree", help="render the behaviour tree of a command")
@@ -137,6 +148,7 @@ def build_parser() -> argparse.ArgumentParser:
     planning(p)
     p.add_argument("--format", default="unicode", choices=("ascii", "unicode", "dot", "svg", "png"), help="(default: unicode)")
     p.add_argument("-o", "--output", type=_FILE_OUT, metavar="FILE", help="write to FILE instead of standard output")
+    reading(p)
 
     p = sub.add_parser("solve", help="plan any PDDL problem, validate and print the plan")
     p.add_argument("domain", help="DOMAIN.pddl")
@@ -155,6 +167,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("parse", help="explain how a command is understood: tokens, verb frames, grounding, goals")
     p.add_argument("command", help="the command, in quotes")
     common(p)
+    reading(p)
 
     p = sub.add_parser("eval-language", help="measure language understanding on a corpus of commands")
     p.add_argument("files", nargs="+", metavar="FILE", help="corpus files (JSON lines)")
@@ -187,6 +200,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     planning(p, timeout=20.0)
     choosing(p, default="nearest")
+    reading(p)
     return parser
 
 
@@ -253,8 +267,12 @@ def _report_error(error: CogplanError, out, wants_json: bool, extra: dict | None
     print(f"cogplan: {error.message}", file=sys.stderr)
     if error.candidates and error.kind in ("ambiguous_reference", "unknown_object"):
         print("  candidates: " + ", ".join(error.candidates), file=sys.stderr)
+    if error.reader_note:
+        print(f"cogplan: note: {error.reader_note}", file=sys.stderr)
     if wants_json:
         payload = dict(extra or {})
+        if error.reader_note:
+            payload.update(reader="spacy", reader_note=error.reader_note)
         payload.setdefault("success", False)
         payload["error"] = error.to_json()
         print(json.dumps(payload), file=out)
@@ -291,6 +309,21 @@ def _chooser(args, scene) -> Callable | None:
     return _interactive_chooser(args)
 
 
+def _nlu(args) -> str:
+    """The reader --nlu names, else COGPLAN_NLU's, else spacy."""
+    from cogplan.language.llm import reader_from_environment
+
+    return args.nlu or reader_from_environment()
+
+
+def _tell_reader(understanding) -> None:
+    """On stderr, for a person: that the model read the command, or why its goals were not used."""
+    if understanding.reader == "llm":
+        print("cogplan: the goals are the language model's, checked against the domain and the room", file=sys.stderr)
+    if understanding.reader_note:
+        print(f"cogplan: note: {understanding.reader_note}", file=sys.stderr)
+
+
 def _load_scene(args):
     from cogplan.world import load_scene
 
@@ -318,9 +351,11 @@ def handle_plan(args, out) -> int:
     base = {"command": args.command, "goals": [], "plan": [], "success": False, "final_state": [], "replans": 0}
     try:
         _progress(args, f"planning with {args.planner} (limit {args.timeout:g} s)...")
-        result = plan_command(args.command, scene, args.planner, args.timeout, choose=_chooser(args, scene))
+        result = plan_command(args.command, scene, args.planner, args.timeout, choose=_chooser(args, scene),
+                              nlu=_nlu(args))
     except CogplanError as error:
         return _report_error(error, out, args.json, base)
+    _tell_reader(result.understanding)
     steps = [str(action) for action in result.actions]
     written = None
     if args.pddl:
@@ -332,6 +367,7 @@ def handle_plan(args, out) -> int:
         if written:
             payload["pddl"] = [str(p) for p in written]
         payload["tidy"] = [str(atom) for atom in result.tidy]
+        payload.update(result.understanding.reader_fields())
         print(json.dumps(payload), file=out)
         return 0
     print(f"Command: {args.command}", file=out)
@@ -375,7 +411,7 @@ def handle_run(args, out) -> int:
         try:
             outcome = run_command(
                 args.command, scene, args.backend, args.planner, args.timeout, args.retries, args.max_replans,
-                backend_options=options, on_event=on_event, choose=_chooser(args, scene),
+                backend_options=options, on_event=on_event, choose=_chooser(args, scene), nlu=_nlu(args),
             )
         except KeyboardInterrupt:  # the tree has stopped its running skill; the recording is saved
             trace.write("interrupted", message="interrupted by the operator (Ctrl-C)")
@@ -390,9 +426,12 @@ def handle_run(args, out) -> int:
                             message=report.error.message if report.error else "")
             trace.close()
     except CogplanError as error:
+        if error.reader_note:
+            payload.update(reader="spacy", reader_note=error.reader_note)
         payload["record"] = _record(record_run, payload, error)
         return _report_error(error, out, args.json, payload)
     report = outcome.report
+    _tell_reader(outcome.understanding)
     payload.update(run_payload(outcome))
     payload["record"] = _record(record_run, payload, report.error)
     if report.error is not None:
@@ -418,7 +457,7 @@ def handle_shell(args, out) -> int:
     _check_layout(scene, args.backend)
     _progress(args, f"starting the {args.backend} backend and loading the language model...")
     session = Session(scene, args.backend, args.planner, args.timeout, args.retries, args.max_replans,
-                      _backend_options(args), choose=_interactive_chooser(args))
+                      _backend_options(args), choose=_interactive_chooser(args), nlu=_nlu(args))
     try:
         session.warm_up()
         on_event = None if (args.json or args.quiet) else _event_printer(out)
@@ -531,7 +570,9 @@ def handle_tree(args, out) -> int:
     from cogplan.trees import render_tree
 
     scene = _load_scene(args)
-    result = plan_command(args.command, scene, args.planner, args.timeout, choose=_interactive_chooser(args))
+    result = plan_command(args.command, scene, args.planner, args.timeout, choose=_interactive_chooser(args),
+                          nlu=_nlu(args))
+    _tell_reader(result.understanding)
     rendered = render_tree(result.tree(), args.format)
     if args.output:
         path = Path(args.output)
@@ -629,13 +670,16 @@ def handle_parse(args, out) -> int:
     from cogplan.pipeline import understand
 
     scene = _load_scene(args)
-    understanding = understand(args.command, scene, choose=_interactive_chooser(args))
+    understanding = understand(args.command, scene, choose=_interactive_chooser(args), nlu=_nlu(args))
+    _tell_reader(understanding)
+    parsed = understanding.parsed
     if args.json:
-        payload = understanding.parsed.to_json()
+        payload = parsed.to_json() if parsed is not None else {"text": args.command, "stages": [], "explanation": None}
         payload["goals"] = understanding.goals.as_strings()
+        payload.update(understanding.reader_fields())
         print(json.dumps(payload), file=out)
         return 0
-    print(understanding.parsed.describe(), file=out)
+    print(parsed.describe() if parsed is not None else f"command: {args.command}\nread by the language model", file=out)
     print("Goal stages:", file=out)
     for number, stage in enumerate(understanding.goals.as_strings(), start=1):
         print(f"  {number}. {' '.join(stage)}", file=out)
@@ -737,7 +781,7 @@ def handle_alfred(args, out) -> int:
         return 0
     from cogplan.alfred.evaluate import EvalOptions, describe_summary, evaluate, summarize
 
-    options = EvalOptions(planner=args.planner, timeout=args.timeout, choose=args.choose)
+    options = EvalOptions(planner=args.planner, timeout=args.timeout, choose=args.choose, nlu=_nlu(args))
     bar = _progress_bar() if not args.json and sys.stderr.isatty() else None
     run = evaluate(tasks, options, workers=args.workers, output=args.output, on_result=bar)
     if bar is not None:

@@ -9,6 +9,8 @@ class CogplanError(Exception):
     """Base of every error a user can cause or meet; `kind` names it in JSON output."""
 
     kind = "error"
+    # Why a second reader (cogplan.language.llm) did not answer in the rules' place, for the CLI to show.
+    reader_note: str | None = None
 
     def __init__(self, message: str, candidates: Sequence[str] = ()) -> None:
         super().__init__(message)
@@ -83,6 +85,18 @@ class Interrupted(CogplanError):
     """The user stopped a command with Ctrl-C; the world is as the robot left it."""
 
     kind = "interrupted"
+
+
+class ModelReaderFailed(CogplanError):
+    """The language model gave no usable goals (no endpoint, no reply in time); the rules answer instead."""
+
+    kind = "llm_failed"
+
+
+class ModelReplyRejected(ModelReaderFailed):
+    """The language model's reply was not goals the domain and the room allow; the rules answer instead."""
+
+    kind = "llm_rejected"
 
 
 class InternalError(CogplanError):

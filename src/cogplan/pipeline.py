@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Callable, Sequence
 
-from cogplan.errors import CogplanError
+from cogplan.errors import CogplanError, ModelReaderFailed, UsageError
 from cogplan.goals import GoalStages, intents_to_goals, tidy_goals
 from cogplan.world import Atom, Scene, WorldState, goal_objects
 
@@ -18,8 +18,14 @@ class Understanding:
     """A command as cogplan understood it: the parse and the goal stages it yields."""
 
     command: str
-    parsed: Any  # cogplan.language.ParsedCommand
+    parsed: Any  # cogplan.language.ParsedCommand; None when the language model read the command
     goals: GoalStages
+    reader: str = "spacy"  # which reader produced the goals: "spacy" (the rules) or "llm"
+    reader_note: str | None = None  # why the model's goals were not taken, when it was asked
+
+    def reader_fields(self) -> dict:
+        """What the JSON output says of the reader."""
+        return {"reader": self.reader, **({"reader_note": self.reader_note} if self.reader_note else {})}
 
 
 @dataclass(frozen=True)
@@ -56,18 +62,50 @@ class RunOutcome:
 
 
 def understand(
-    command: str, scene: Scene, state: WorldState | None = None, choose: Chooser | None = None, mentions: Sequence = ()
+    command: str, scene: Scene, state: WorldState | None = None, choose: Chooser | None = None, mentions: Sequence = (),
+    nlu: str = "spacy",
 ) -> Understanding:
-    """Parse and ground a command, then turn it into goal stages; `mentions` are an earlier command's, for "it"."""
+    """Parse and ground a command, then turn it into goal stages; `mentions` are an earlier command's, for "it".
+
+    `nlu` names the reader: ``spacy`` the rules; ``llm`` the language model first, the rules when its
+    goals fail the checks; ``auto`` the model only for a command the rules refuse as unparseable or
+    naming an unknown object. Whenever the model's goals are not taken, the rules' answer (or
+    error) stands, with a `reader_note` saying why.
+    """
+    from cogplan.language.llm import ASKED_KINDS, READERS, read_with_model
+
+    if nlu not in READERS:
+        raise UsageError(f"--nlu takes {', '.join(READERS)}, not {nlu!r}")
+    state = state or scene.initial_state
+    note = None
+    if nlu == "llm":
+        try:
+            return Understanding(command, None, read_with_model(command, scene, state), reader="llm")
+        except ModelReaderFailed as failure:
+            note = f"the language model's goals were not used: {failure.message}"
+    try:
+        return replace(_read_by_rules(command, scene, state, choose, mentions), reader_note=note)
+    except CogplanError as refusal:
+        if nlu == "auto" and refusal.kind in ASKED_KINDS:
+            try:
+                return Understanding(command, None, read_with_model(command, scene, state), reader="llm")
+            except ModelReaderFailed as failure:
+                note = f"the language model's goals were not used: {failure.message}"
+        refusal.reader_note = note
+        raise
+
+
+def _read_by_rules(command: str, scene: Scene, state: WorldState, choose: Chooser | None,
+                   mentions: Sequence) -> Understanding:
     from cogplan.language import parse_command
 
-    parsed = parse_command(command, scene, state or scene.initial_state, choose=choose, mentions=mentions)
+    parsed = parse_command(command, scene, state, choose=choose, mentions=mentions)
     return Understanding(command, parsed, intents_to_goals(parsed.stages, scene))
 
 
 def plan_command(
     command: str, scene: Scene, planner: str, timeout: float, choose: Chooser | None = None,
-    state: WorldState | None = None, mentions: Sequence = (),
+    state: WorldState | None = None, mentions: Sequence = (), nlu: str = "spacy",
 ) -> CommandPlan:
     """Plan every stage of a command from `state` (the scene's initial state by default), leaving things as there."""
     from cogplan.planning import plan_for_goals
@@ -75,7 +113,7 @@ def plan_command(
     from cogplan.errors import PlanningTimeout, Unsolvable
 
     found = scene.initial_state if state is None else state
-    understanding = understand(command, scene, found, choose=choose, mentions=mentions)
+    understanding = understand(command, scene, found, choose=choose, mentions=mentions, nlu=nlu)
     named = goal_objects(a for stage in understanding.goals.stages for a in stage)
     state = found
     plans = []
@@ -112,12 +150,13 @@ def run_command(
     on_event: Callable | None = None,
     choose: Chooser | None = None,
     prepare_backend: Callable | None = None,
+    nlu: str = "spacy",
 ) -> RunOutcome:
     """Understand, then plan and execute stage after stage on a new backend, replanning on failure."""
     from cogplan.backends import create_backend
 
     started = time.monotonic()
-    understanding = understand(command, scene, choose=choose)
+    understanding = understand(command, scene, choose=choose, nlu=nlu)
     backend = create_backend(backend_name, scene, **(backend_options or {}))
     try:
         if prepare_backend is not None:
@@ -182,6 +221,7 @@ def run_payload(outcome: RunOutcome) -> dict:
         "plans": report.plans, "backend": outcome.backend, "ticks": report.ticks,
         "tidied": report.tidied, "notes": report.notes,
         "retries": getattr(report, "retries", 0), "incidents": getattr(report, "incidents", []),
+        **(outcome.understanding.reader_fields() if outcome.understanding is not None else {}),
     }
     payload.update(outcome.extras)
     payload["wall_time_s"] = round(outcome.wall_time_s, 3)

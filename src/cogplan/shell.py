@@ -47,8 +47,10 @@ class Session:
         max_replans: int = 3,
         backend_options: dict | None = None,
         choose: Chooser | None = None,
+        nlu: str = "spacy",
     ) -> None:
         self.scene = scene
+        self.nlu = nlu
         self.backend_name = backend_name
         self.planner, self.timeout, self.retries, self.max_replans = planner, timeout, retries, max_replans
         self.backend_options = dict(backend_options or {})
@@ -96,8 +98,10 @@ class Session:
                 on_event(event)
 
         try:
-            understanding = understand(command, self.scene, found, choose=self.choose, mentions=self.mentions)
-            self.mentions = (understanding.parsed.mentions or self.mentions)[-MENTIONS_KEPT:]
+            understanding = understand(command, self.scene, found, choose=self.choose, mentions=self.mentions,
+                                       nlu=self.nlu)
+            if understanding.parsed is not None:  # the model's goals name no phrases for "it"
+                self.mentions = (understanding.parsed.mentions or self.mentions)[-MENTIONS_KEPT:]
             report = execute_understanding(understanding, self.scene, self.backend, self.planner, self.timeout,
                                            self.retries, self.max_replans, found, watch)
         except KeyboardInterrupt:
@@ -113,7 +117,7 @@ class Session:
     def plan(self, command: str) -> CommandPlan:
         """Understand and plan `command` from the observed state, without running it (for benchmarks)."""
         return plan_command(command, self.scene, self.planner, self.timeout, choose=self.choose,
-                            state=self.state, mentions=self.mentions)
+                            state=self.state, mentions=self.mentions, nlu=self.nlu)
 
     def reset(self) -> None:
         """Back to the scene's start: a new backend, nothing mentioned, no last command."""
@@ -168,6 +172,8 @@ def interact(
             print(f"cogplan: {error['message']}", file=sys.stderr)
             if error.get("candidates"):
                 print("  candidates: " + ", ".join(error["candidates"]), file=sys.stderr)
+        if payload.get("reader_note") and not json_mode:
+            print(f"cogplan: note: {payload['reader_note']}", file=sys.stderr)
     return 0
 
 
@@ -178,9 +184,10 @@ def _command_payload(session: Session, line: str, on_event: Callable | None) -> 
     try:
         outcome = session.run(line, on_event)
     except CogplanError as error:
+        notes = {"reader": "spacy", "reader_note": error.reader_note} if error.reader_note else {}
         return {"command": line, "goals": [], "plan": [], "success": False,
                 "final_state": session.state.sorted_strings(), "replans": 0, "error": error.to_json(),
-                "backend": session.backend_name}, None
+                "backend": session.backend_name, **notes}, None
     payload = run_payload(outcome)
     payload["error"] = outcome.report.error.to_json() if outcome.report.error is not None else None
     return payload, outcome

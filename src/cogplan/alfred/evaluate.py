@@ -37,6 +37,7 @@ class EvalOptions:
     choose: str = "nearest"
     retries: int = 3
     max_replans: int = 3
+    nlu: str = "spacy"  # the reader (cogplan.pipeline.understand): spacy, llm or auto
 
 
 def default_workers() -> int:
@@ -73,7 +74,7 @@ def run_description(job: Mapping[str, Any], text: str, scene, options: EvalOptio
     chooser = nearest_chooser(text, scene, options.planner, options.timeout) if options.choose == "nearest" else None
     try:
         outcome = run_command(text, scene, "symbolic", options.planner, options.timeout, options.retries,
-                              options.max_replans, choose=chooser)
+                              options.max_replans, choose=chooser, nlu=options.nlu)
     except CogplanError as error:
         return _failed(job, text, error, chooser, started)
     except Exception as exc:  # a bug in cogplan: count it and go on with the next description
@@ -91,6 +92,7 @@ def run_description(job: Mapping[str, Any], text: str, scene, options: EvalOptio
         "chosen": [choice.to_json() for choice in chooser.choices] if chooser else [],
         "replans": report.replans,
         "wall_time_s": round(time.monotonic() - started, 3),
+        **outcome.understanding.reader_fields(),
     }
 
 
@@ -99,6 +101,7 @@ def _failed(job, text: str, error: CogplanError, chooser=None, started: float | 
         "index": job["index"], "description": text, "success": False, "goals": [], "plan": [], "final_state": [],
         "error": _error_json(error), "chosen": [choice.to_json() for choice in chooser.choices] if chooser else [],
         "replans": 0, "wall_time_s": round(time.monotonic() - started, 3) if started else 0.0,
+        "reader": "spacy", **({"reader_note": error.reader_note} if error.reader_note else {}),
     }
 
 
@@ -182,8 +185,12 @@ def evaluate(
 
     `on_result(result, done, total)` is called after each description's result (for a progress bar).
     """
+    from cogplan.language.llm import READERS
+
     if options.choose not in CHOOSE_MODES:
         raise UsageError(f"--choose takes {' or '.join(CHOOSE_MODES)}, not {options.choose!r}")
+    if options.nlu not in READERS:
+        raise UsageError(f"--nlu takes {', '.join(READERS)}, not {options.nlu!r}")
     workers = workers or default_workers()
     started = time.monotonic()
     jobs = make_jobs(tasks)
@@ -234,8 +241,10 @@ def summarize(run: EvalRun, options: EvalOptions = EvalOptions()) -> dict:
     per_type: dict[str, dict] = {}
     errors: Counter = Counter()
     misses: Counter = Counter()
+    readers: Counter = Counter()
     unscored = 0
     for result in run.results:
+        readers[result.get("reader", "spacy")] += 1
         kind = (result.get("error") or {}).get("kind")
         if kind:
             errors[kind] += 1
@@ -265,6 +274,8 @@ def summarize(run: EvalRun, options: EvalOptions = EvalOptions()) -> dict:
         "errors": dict(errors.most_common()),
         "misses": dict(misses.most_common()),
         "nearest_choices": sum(bool(r.get("chosen")) for r in run.results),
+        "readers": dict(readers.most_common()),
+        "reader_notes": sum(bool(r.get("reader_note")) for r in run.results),
         "wall_time_s": round(run.wall_time_s, 1),
         "workers": run.workers,
         "options": asdict(options),
@@ -285,6 +296,8 @@ def describe_summary(summary: Mapping[str, Any]) -> str:
         lines.append(f"note: {summary['note']}")
     lines.append(f"cogplan reported success on {summary['succeeded']} of {summary['descriptions']} descriptions "
                  f"of {summary['tasks']} tasks; nearest chose for {summary['nearest_choices']}")
+    lines.append("goals read by: " + (", ".join(f"{k} {n}" for k, n in summary["readers"].items()) or "none")
+                 + (f"; the model's goals not used for {summary['reader_notes']}" if summary["reader_notes"] else ""))
     lines.append("errors by kind: " + (", ".join(f"{k} {n}" for k, n in summary["errors"].items()) or "none"))
     if summary["misses"]:
         lines.append("misses by kind: " + ", ".join(f"{k} {n}" for k, n in summary["misses"].items()))
