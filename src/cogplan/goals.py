@@ -6,8 +6,9 @@ An `Intent` is one verb frame with its grounded objects: ``Intent("place", "red_
 accepts, and static facts it needs. Each clause of a command becomes one stage; a stage keeps
 the lasting results of the stages before it (an object put somewhere stays there) unless it
 changes them: the domain's [slots] say which atoms exclude each other. An intent whose object
-is any of several ("a cup") gives an `AnyOf` goal. `tidy_goals` says what to undo at the end
-so that things are left as they were found.
+is any of several ("a cup") gives an `AnyOf` goal; AnyOfs choosing among the same objects, in
+one stage or successive ones, are one choice ("heat a cup and put it in the sink": the same
+cup). `tidy_goals` says what to undo at the end so that things are left as they were found.
 """
 
 from __future__ import annotations
@@ -64,11 +65,48 @@ class GoalStages:
         kept: list[Goal] = []
         result = []
         for stage in self.stages:
+            stage, kept = self._link_choices(stage, kept)
             taken = set().union(*(self._slots(atom) for atom in stage))
             kept = [atom for atom in kept if not (self._slots(atom) & taken) and self._lasting(atom)]
             kept += [atom for atom in stage if atom not in kept]
             result.append(tuple(kept))
         return result
+
+    def _link_choices(self, stage: tuple[Goal, ...], kept: list[Goal]) -> tuple[tuple[Goal, ...], list[Goal]]:
+        """AnyOfs choosing among the same objects are one choice ("heat an egg and put it on the
+        table": the egg heated is the one put there; "put two plates on a table": the same table).
+        A stage's AnyOf linked to an earlier one, kept from a stage before or of this stage, becomes
+        one AnyOf of the pairs of options that choose alike; from a stage before, only the lasting
+        atoms the later option leaves alone stay."""
+        kept, linked = list(kept), []
+        for goal in stage:
+            earlier = next((k for k in reversed([*kept, *linked]) if _same_choice(k, goal)), None)
+            if earlier is None:
+                linked.append(goal)
+                continue
+            before = any(k is earlier for k in kept)
+            options, over = [], []
+            for chosen, option in zip(goal.over, goal.options):
+                taken = set().union(*(self._slots(atom) for atom in option))
+                for earlier_chosen, earlier_option in zip(earlier.over, earlier.options):
+                    clash = not before and any(a not in option and self._slots(a) & taken for a in earlier_option)
+                    if not chosen & earlier_chosen or clash:
+                        continue  # "a cup in the sink and a cup on the table": not the same cup
+                    carried = [a for a in earlier_option if a not in option and (
+                        not before or (not (self._slots(a) & taken) and self._lasting(a)))]
+                    options.append(tuple(dict.fromkeys((*carried, *option))))
+                    over.append(chosen | earlier_chosen)
+            if not options:
+                linked.append(goal)
+                continue
+            merged = _combine_options(options, tuple(over))
+            if before:
+                kept = [k for k in kept if k is not earlier]
+                linked.extend(merged)
+            else:
+                at = next(i for i, g in enumerate(linked) if g is earlier)
+                linked[at : at + 1] = merged
+        return tuple(linked), kept
 
     @property
     def final(self) -> tuple[Goal, ...]:
@@ -81,6 +119,13 @@ class GoalStages:
         passing = self.scene.domain.passing if self.scene is not None else ()
         atoms = goal.atoms if isinstance(goal, AnyOf) else (goal,)
         return not all(atom.predicate in passing for atom in atoms)
+
+
+def _same_choice(earlier: Goal, later: Goal) -> bool:
+    """Whether two AnyOfs choose among shared objects, each later option agreeing with some earlier one."""
+    if not (isinstance(earlier, AnyOf) and isinstance(later, AnyOf) and earlier.over and later.over):
+        return False
+    return all(any(chosen & other for other in earlier.over) for chosen in later.over)
 
 
 def goal_slots(goal: Goal, scene: Scene | None) -> set[tuple[str, ...]]:
@@ -127,9 +172,12 @@ def intent_to_atoms(intent: Intent, scene: Scene) -> list[Goal]:
     if intent.count > 1 and len(intent.any_of) > intent.count:
         return _count_options(spec, intent, scene)
     if intent.any_of or intent.any_target:
+        pairs = [(obj, target) for obj in intent.any_of or (intent.obj,) for target in intent.any_target or (intent.target,)]
         options = [tuple(_atoms_for(spec, Intent(intent.verb, obj, target, intent.relation, states=intent.states), scene))
-                   for obj in intent.any_of or (intent.obj,) for target in intent.any_target or (intent.target,)]
-        return _combine_options(options)
+                   for obj, target in pairs]
+        over = [frozenset(n for n, varies in ((obj, intent.any_of), (target, intent.any_target)) if varies)
+                for obj, target in pairs]
+        return _combine_options(options, tuple(over))
     return list(_atoms_for(spec, intent, scene))
 
 
@@ -152,19 +200,20 @@ MAX_COUNT_OPTIONS = 6
 
 def _count_options(spec, intent: Intent, scene: Scene) -> list[Goal]:
     """Any `count` of the objects, each with the intent's atoms: an AnyOf over the first few choices."""
-    options = []
+    options, over = [], []
     for chosen in itertools.islice(itertools.combinations(intent.any_of, intent.count), MAX_COUNT_OPTIONS):
         for target in intent.any_target or (intent.target,):
             atoms = [a for obj in chosen
                      for a in _atoms_for(spec, Intent(intent.verb, obj, target, intent.relation, states=intent.states), scene)]
             options.append(tuple(dict.fromkeys(atoms)))
-    return _combine_options(options)
+            over.append(frozenset((*chosen, *((target,) if intent.any_target else ()))))
+    return _combine_options(options, tuple(over))
 
 
-def _combine_options(options: list[tuple[Atom, ...]]) -> list[Goal]:
+def _combine_options(options: list[tuple[Atom, ...]], over: tuple[frozenset[str], ...] = ()) -> list[Goal]:
     if len(options) == 1:
         return list(options[0])
-    return [AnyOf(tuple(options))]
+    return [AnyOf(tuple(options), over)]
 
 
 def _atoms_for(spec, intent: Intent, scene: Scene) -> list[Atom]:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Iterable, Iterator
 
 _ATOM_RE = re.compile(r"^\(\s*([A-Za-z][\w-]*)((?:\s+[\w-]+)*)\s*\)$")
@@ -34,10 +34,13 @@ class Atom:
 class AnyOf:
     """A goal met by any one of its options, each a conjunction: "a cup in the sink".
 
-    Planning makes the choice: the cheapest option is the one carried out.
+    Planning makes the choice: the cheapest option is the one carried out. `over` names, per
+    option, the objects chosen in it ({cup_1}, {cup_2}): goals choosing among the same objects
+    make one choice ("heat a cup and put it in the sink": the cup heated is the one put there).
     """
 
     options: tuple[tuple[Atom, ...], ...]
+    over: tuple[frozenset[str], ...] = field(default=(), compare=False)
 
     def __str__(self) -> str:
         parts = [str(o[0]) if len(o) == 1 else "(and " + " ".join(map(str, o)) + ")" for o in self.options]
