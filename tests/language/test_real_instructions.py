@@ -28,11 +28,15 @@ _TASK = {
 }
 
 
+def _written(tmp_path_factory, task: dict, name: str):
+    path = tmp_path_factory.mktemp("alfred") / f"{name}.toml"
+    path.write_text(scene_text(scene_tables(task, load_catalog(), name=name)))
+    return load_scene(path)
+
+
 @pytest.fixture(scope="module")
 def room(tmp_path_factory):
-    path = tmp_path_factory.mktemp("alfred") / "room.toml"
-    path.write_text(scene_text(scene_tables(_TASK, load_catalog(), name="room")))
-    return load_scene(path)
+    return _written(tmp_path_factory, _TASK, "room")
 
 
 def goals(text, scene):
@@ -60,3 +64,77 @@ def test_two_of_three_watches_is_any_pair(room):
     (stage,) = goals("put two watches on the sofa", room)
     (goal,) = stage
     assert goal.startswith("(or (and") and goal.count("(and") == 3
+
+
+def _room_task(room: str, receptacles: str, items: str) -> dict:
+    """A task from "name:Type" words (a trailing "+" opens, a trailing "!" switches) and "name:Type@place" words."""
+    def receptacle(word: str) -> dict:
+        name, kind = word.rstrip("+!").split(":")
+        return {"name": name, "type": kind, "openable": word.endswith("+"), **({"appliance": True} if word.endswith("!") else {})}
+
+    placed = [word.replace("@", ":").split(":") for word in items.split()]
+    return {"room": room, "receptacles": [receptacle(w) for w in receptacles.split()],
+            "items": [{"name": n, "type": t, "at": at} for n, t, at in placed], "descriptions": []}
+
+
+_KITCHEN = _room_task(
+    "kitchen",
+    "counter_top_1:CounterTop dining_table_1:DiningTable side_table_1:SideTable cabinet_1:Cabinet+ "
+    "sink_basin_1:SinkBasin microwave_1:Microwave+ fridge_1:Fridge+ garbage_can_1:GarbageCan faucet_1:Faucet!",
+    "egg_1:Egg@counter_top_1 egg_2:Egg@dining_table_1 plate_1:Plate@counter_top_1 plate_2:Plate@counter_top_1 "
+    "tissue_box_1:TissueBox@counter_top_1 salt_shaker_1:SaltShaker@cabinet_1 salt_shaker_2:SaltShaker@counter_top_1",
+)
+
+
+@pytest.fixture(scope="module")
+def kitchen(tmp_path_factory):
+    return _written(tmp_path_factory, _KITCHEN, "kitchen")
+
+
+def final_goals(text, scene):
+    parsed = parse_command(text, scene, choose=lambda question, names, descriptions: names[0])
+    return [str(goal) for goal in intents_to_goals(parsed.stages, scene).final]
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # a verb whose destination goes without saying, and its particle after the object
+        ("Throw away the tissue box.", [["(in tissue_box_1 garbage_can_1)"]]),
+        ("throw the tissue box out", [["(in tissue_box_1 garbage_can_1)"]]),
+        ("discard the tissue box in the sink", [["(in tissue_box_1 sink_basin_1)"]]),
+        # where a place stands, which no fact tests, is left out: the cabinet, not the sink
+        ("Put the tissue box in the cabinet under the sink.", [["(in tissue_box_1 cabinet_1)"]]),
+        ("put the tissue box on the counter to the left of the sink", [["(on tissue_box_1 counter_top_1)"]]),
+        # "left of" after a comma opens a phrase, not the verb "leave"
+        ("Put the tissue box on the table, left of the egg.", [["(on tissue_box_1 dining_table_1)"]]),
+        # what a phrase's object is for, a vessel's contents, a stray control character: none of them says which
+        ("Heat the egg on the table for breakfast.", [["(hot egg_2)"]]),
+        ("Put a plate of eggs in the sink.", [["(or (in plate_1 sink_basin_1) (in plate_2 sink_basin_1))"]]),
+        ("\x08Put the tissue box in the sink.", [["(in tissue_box_1 sink_basin_1)"]]),
+        ("Move two saltshakers to the side table.", [["(on salt_shaker_1 side_table_1)", "(on salt_shaker_2 side_table_1)"]]),
+        # a vessel destination that is not where the words say goes there too
+        ("Place the tissue box on the plate on the dining table.",
+         [["(in tissue_box_1 plate_1)", "(on plate_1 dining_table_1)"]]),
+        ("Put the tissue box on a plate on the dining table.",
+         [["(or (in tissue_box_1 plate_1) (in tissue_box_1 plate_2))",
+           "(or (on plate_1 dining_table_1) (on plate_2 dining_table_1))"]]),
+    ],
+)
+def test_kitchen_constructs(kitchen, text, expected):
+    assert goals(text, kitchen) == expected
+
+
+def test_the_egg_heated_is_the_egg_put_on_the_table(kitchen):
+    assert final_goals("Heat an egg and put it on the side table.", kitchen) == [
+        "(or (and (hot egg_1) (on egg_1 side_table_1)) (and (hot egg_2) (on egg_2 side_table_1)))"]
+
+
+def test_two_plates_on_a_table_are_on_the_same_table(kitchen):
+    (goal,) = final_goals("Put two plates on a table.", kitchen)
+    assert goal == ("(or (and (on plate_1 dining_table_1) (on plate_2 dining_table_1))"
+                    " (and (on plate_1 side_table_1) (on plate_2 side_table_1)))")
+
+
+def test_one_names_any_one(kitchen):
+    assert goals("Place one egg in the sink.", kitchen) == [["(or (in egg_1 sink_basin_1) (in egg_2 sink_basin_1))"]]

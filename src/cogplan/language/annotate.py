@@ -58,6 +58,7 @@ class AnnotatedCommand:
 def normalise(text: str) -> str:
     """Lower case with single spaces: the small model tags lower-case imperatives more reliably."""
     text = re.sub(r"[\u2018\u2019]", "'", text)
+    text = re.sub(r"[\x00-\x1f\x7f]", " ", text)  # a stray backspace or tab from a copied text
     return " ".join(text.lower().split())
 
 

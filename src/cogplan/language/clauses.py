@@ -9,7 +9,9 @@ happen in; a sequence word opening a preposition ("next to the bowl") is not a m
 "go" before another verb ("go get the ball", "go and find it") is part of it, and another verb
 with no words of its own shares the object of the verb it is joined to ("slice and heat the
 tomato"). A two-word verb
-whose particle ends the segment ("turn the lamp on", "switch it off") is that verb.
+whose particle ends the segment ("turn the lamp on", "switch it off") is that verb, also where
+its first word is a verb of the same kind alone ("throw the can away"); a segment opening with
+a preposition ("left of the mug") starts with no verb.
 """
 
 from __future__ import annotations
@@ -58,6 +60,7 @@ class _Segment:
     args: list[Word] = field(default_factory=list)
     # Two-word verbs whose first word alone is no verb, settled by a particle ending the segment: "turn it on".
     split: tuple[tuple[str, VerbSense], ...] = ()
+    alone: bool = False  # the first verb word is a verb without its particle too: "throw" (the can away)
 
     @property
     def empty(self) -> bool:
@@ -128,12 +131,16 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
             continue
         if current.empty or _is_bare_go(current):
             # A verb, or the verb after a bare "go": "go get the ball" gets it where it is.
-            found = _verb_at(units, k, command)
-            # A verb that has no sense alone may be completed by a later particle: "turn the lamp on".
-            split = command.split_senses.get(units[k].i, ()) if found is None else ()
+            # "left of the computer" opens a preposition, not the verb "leave"
+            found = _verb_at(units, k, command) if not _starts_preposition(units, k) else None
+            # A verb may be completed by a later particle: "turn the lamp on", "throw the can away".
+            split = command.split_senses.get(units[k].i, ()) if found is None or found[1] == 1 else ()
+            if found is not None:  # one with a sense alone only to a sense read alike: not "get the ball over"
+                split = tuple((particle, other) for particle, other in split if other.kind == found[0].kind)
             if found or split:
                 sense, length = found or (split[0][1], 1)
                 current.sense, current.verb_words, current.split = sense, units[k : k + length], split
+                current.alone = found is not None
                 k += length
                 continue
         elif current.sense is not None and current.args:
@@ -172,6 +179,8 @@ def _settle_split_verb(segment: _Segment) -> None:
             if args[j].lower == particle and args[j + 1].lower in _AFTER_PARTICLE:
                 segment.sense, segment.verb_words, segment.args = sense, [*segment.verb_words, args[j]], args[:j] + args[j + 1 :]
                 return
+    if segment.alone:
+        return  # "throw the can in the bin": the verb alone
     # no particle: "turn" alone is no verb cogplan knows
     segment.sense, segment.args, segment.verb_words = None, [*segment.verb_words, *segment.args], []
 
@@ -250,6 +259,8 @@ def _names_something(words: list[Word], command: AnnotatedCommand) -> bool:
 def _could_be_a_phrase(words: list[Word], command: AnnotatedCommand) -> bool:
     """Whether verb-less words after "and" can be more objects or a gapped clause, not a new action."""
     first = words[0]
+    if _starts_preposition(words, 0):
+        return True  # "..., left of the computer"
     if first.pos == "VERB" and not _names_something([first], command):
         return False  # an action cogplan does not know: "... and eat the apple"
     if first.lower in _OBJECT_STARTS or first.pos in ("ADP", "DET", "PRON", "ADJ", "NUM") or first.lower in PHRASE_STARTS:

@@ -9,7 +9,10 @@ into object and destination is grounded, and the split whose destination fits th
 object is found wins, a destination that can take the object ("the table in the living room")
 before one that cannot ("the living room"). A leading "both" of coordinated groups pairs them
 ("both the table and the counter"), and "other" in a later group excludes what earlier ones name.
-"next to X" as a destination is what holds X. The verb sense is then settled by what was found: "take X" is
+"next to X" (or "behind X", "left of X") as a destination is what holds X; a later group that
+only says so ("on the desk, left of the laptop") adds nothing. A vessel destination said to be
+where it is not ("on the plate on the table") goes there too. A put verb that names no place
+goes to its intent's declared destination ("throw away the can": a bin). The verb sense is then settled by what was found: "take X" is
 the ``take`` role, "take X to the table" ``put``, "take X to me" ``give``, "take X to the kitchen" ``take``
 then ``go`` (a room takes no objects), "move to the kitchen" ``go``. An ``act`` verb's "in the
 microwave" (or "with the microwave") is kept as its target when it fits the intent's target
@@ -23,7 +26,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from typing import Sequence
 
-from cogplan.errors import InvalidGoal
+from cogplan.errors import InvalidGoal, UnknownObject
 from cogplan.goals import Intent
 from cogplan.language.annotate import Word
 from cogplan.language.clauses import Clause
@@ -112,6 +115,8 @@ class _Arguments:
     # What the object, a vessel, holds or is to hold: "a mug with a fork in it", and how ("in").
     contents: Grounding | None = None
     contents_relation: str | None = None
+    # Where the destination, a vessel, goes in turn: "put the pen in the mug on the desk" (mug on desk).
+    onward: Grounding | None = None
 
 
 def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Intent], FrameRecord, list[PhraseRecord]]:
@@ -122,6 +127,8 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
         group = list(clause.groups[index])
         if index == 0 and len(clause.groups) > 1 and len(group) > 1 and group[0].lower in CORRELATIVES:
             group = group[1:]  # "both the table and the counter": "both" pairs the phrases
+        if arguments and arguments[-1].target is not None and _says_beside(group):
+            continue  # "on the desk, left of the computer": where on the desk, which no fact tests
         context.elided_noun = _nearby_noun(clause.groups, index, context)
         if clause.object_of is not None:  # "slice and heat the tomato": the words are heat's, the object slice's too
             args = _Arguments(_read_group(group, clause.object_of, context).obj, None, None, False)
@@ -145,6 +152,11 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
         inherited_verb=clause.inherited_verb,
     )
     return intents, record, records
+
+
+def _says_beside(words: Sequence[Word]) -> bool:
+    found = preposition_at(words, 0, TARGET_PREPOSITIONS)
+    return found is not None and TARGET_PREPOSITIONS[found[0]] == "beside"
 
 
 def _mention_coordinated_objects(records: list[PhraseRecord], context: ClauseContext) -> None:
@@ -367,7 +379,27 @@ def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: C
         target = None
     if target is not None and target.ok and relation == "beside":
         target, relation = _place_beside(target, context), None
+    if target is not None and (target.error is not None or target.relaxed) and sense.kind in _CARRYING_KINDS:
+        chained = _chained_destination(target_words, context)
+        if chained is not None:
+            return _Arguments(obj, chained[0], relation, recipient, onward=chained[1])
     return _Arguments(obj, target, relation, recipient)
+
+
+def _chained_destination(words: list[Word], context: ClauseContext) -> tuple[Grounding, Grounding] | None:
+    """ "the plate on the table" where no plate is on the table: a vessel, and where it goes in turn."""
+    scene = context.grounding.scene
+    for k in range(1, len(words) - 1):
+        found = preposition_at(words, k, TARGET_PREPOSITIONS)
+        if found is None or TARGET_PREPOSITIONS[found[0]] not in ("on", "in"):
+            continue
+        vessel = ground_noun_phrase(words[:k], _with_mentions(context), destination_types(scene))
+        if not vessel.ok or not all(takes_objects(n, scene) and is_graspable(n, scene) for n in vessel.names):
+            continue
+        place = ground_noun_phrase(words[k + found[1] :], _with_mentions(context), destination_types(scene))
+        if place.ok and all(takes_objects(n, scene) and n not in vessel.names for n in place.names):
+            return vessel, place
+    return None
 
 
 def _place_beside(landmark: Grounding, context: ClauseContext) -> Grounding:
@@ -460,6 +492,8 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
         context.last_object = Grounding(
             args.obj.phrase, names, len(objects) > 1, args.obj.reason, args.obj.noun, indefinite=len(names) > len(objects)
         )
+    if args.target is None and kind == "put" and args.obj is not None:
+        args = replace(args, target=_unsaid_destination(sense, context))
     targets = _resolve(args.target, "target", context, records) if args.target is not None else ()
     target = targets[0][0] if targets else None
     anywhere = targets[0] if len(targets) == 1 and len(targets[0]) > 1 else ()  # "in a cup"
@@ -508,7 +542,28 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
             raise InvalidGoal(f"the {scene.object(target).noun} cannot be put in or on itself")
         else:
             intents.append(_intent(put, group, target, _relation(put, target, args.relation, scene), anywhere, states))
+            if args.onward is not None:  # "in the mug on the desk": the mug goes on the desk too
+                for place in _resolve(args.onward, "target", context, records):
+                    vessels = anywhere or (target,)
+                    intents.append(Intent(put, vessels[0], place[0], _relation(put, place[0], None, scene),
+                                          vessels if len(vessels) > 1 else (), place if len(place) > 1 else ()))
     return intents
+
+
+def _unsaid_destination(sense: VerbSense, context: ClauseContext) -> Grounding | None:
+    """ "throw away the can": where the verb's declared destination noun names, any one will do."""
+    phrase = context.grounding.scene.domain.intents[sense.intent].destination
+    if not phrase:
+        return None
+    vocabulary, scene = context.grounding.command.vocabulary, context.grounding.scene
+    noun = vocabulary.noun_for(phrase)
+    names = vocabulary.name_phrases.get(phrase) or (vocabulary.nouns.get(noun, ()) if noun else ())
+    verb = " ".join(sense.words)
+    if not names:
+        return Grounding(phrase, error=UnknownObject(
+            f"'{verb}' puts things in the {phrase}, and scene {scene.name!r} has none; say where", []))
+    why = f"'{verb}' puts it in the {phrase}" + ("; any one will do" if len(names) > 1 else "")
+    return Grounding(phrase, names, reason=why, noun=noun or scene.object(names[0]).noun, indefinite=len(names) > 1)
 
 
 def _contents_intents(

@@ -28,9 +28,11 @@ from cogplan.language.lexicon import (
     INDEFINITE_DETERMINERS,
     INDEFINITE_PRONOUNS,
     PARTICLES,
+    PURPOSE_WORDS,
     QUANTIFIERS,
     RELATION_PREPOSITIONS,
     RELATIVE_WORDS,
+    SINGLE_WORDS,
     TARGET_PREPOSITIONS,
     TRAILING_COPULAS,
 )
@@ -56,6 +58,8 @@ def ground_noun_phrase(
     one_of = len(words) > 2 and (words[0].lower, words[1].lower) in CHOICE_PHRASES  # "one of the cups"
     if one_of:
         indefinite, words = True, words[2:]
+    elif len(words) > 1 and words[0].lower in SINGLE_WORDS and words[1].lower not in DETERMINERS:
+        indefinite, words = True, words[1:]  # "place one tissue box on the plate"
     k = 0
     count = 0
     while k < len(words) and (words[k].lower in DETERMINERS or words[k].lower in QUANTIFIERS):
@@ -140,6 +144,8 @@ def _split_relations(body: list[Word]) -> tuple[list[Word], list[tuple[str, list
             main.insert(0, rest[k])  # "the cup that is red" is "the red cup"
             k += 1
             continue
+        if found is None and rest[k].lower in PURPOSE_WORDS:
+            break  # "a mug for coffee": what it is for says nothing of which one
         if found is None:
             if preposition_at(rest, k, TARGET_PREPOSITIONS) and rest[k].lower not in RELATIVE_WORDS:
                 return main, relations, f"cannot read '{phrase_text(rest[k:])}' as where the object is"

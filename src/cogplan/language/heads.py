@@ -18,6 +18,7 @@ from cogplan.language.annotate import Word
 from cogplan.language.lexicon import ANY_ITEM_NOUNS, COLOURS, OPENING_PARTS, PART_NOUNS
 from cogplan.language.references import GroundingContext, noun_of
 from cogplan.world import Scene
+from cogplan.world.queries import is_graspable
 
 
 @dataclass(frozen=True)
@@ -33,7 +34,7 @@ class Head:
 
 def find_head(main: list[Word], context: GroundingContext) -> Head | None:
     command, scene = context.command, context.scene
-    head = _find_whole_head(main, context)
+    head = _measure_head(main, context) or _find_whole_head(main, context)
     if head is None and len(main) > 1 and main[-1].lower in PART_NOUNS:
         whole = _find_whole_head(main[:-1], context)
         if whole is not None:
@@ -48,6 +49,19 @@ def find_head(main: list[Word], context: GroundingContext) -> Head | None:
     if head is None and _unknown(main[-1], context):
         return _misspelt_head(main, context)
     return head
+
+
+def _measure_head(main: list[Word], context: GroundingContext) -> Head | None:
+    """ "a bowl of water", "a bottle of perfume": a graspable thing named before "of", whatever it holds."""
+    spans = context.command.name_spans
+    for k in range(1, len(main) - 1):
+        if main[k].lower != "of" or any(s <= main[k].i < e for s, e in spans):
+            continue
+        before = _find_whole_head(main[:k], context)
+        if before is not None and all(is_graspable(n, context.scene) for tier in before.tiers for n in tier):
+            said = " ".join(w.text for w in main[k:])
+            return Head(before.tiers, before.noun, f"{before.why} ('{said}' left out)", before.start, before.plural)
+    return None
 
 
 def _unknown(word: Word, context: GroundingContext) -> bool:

@@ -67,6 +67,8 @@ INDEFINITE_DETERMINERS = frozenset({"a", "an", "any", "some", "either"})
 INDEFINITE_PRONOUNS = frozenset({"something", "anything"})
 # Phrases that pick any one of a plural: "grab one of the cups", "either of the books".
 CHOICE_PHRASES = frozenset({("one", "of"), ("any", "of"), ("either", "of")})
+# Words before a singular noun that ask for any one: "place one tissue box on the plate".
+SINGLE_WORDS = frozenset({"one", "1", "single"})
 QUANTIFIERS = frozenset({"both", "all", "every", "each", "two", "three", "four", "several", "2", "3", "4"})
 # Quantifiers that say how many: "put two apples in the sink" is any two of them.
 COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
@@ -86,13 +88,25 @@ TARGET_PREPOSITIONS = {
     ("over", "to"): None, ("back", "to"): None, ("back", "on"): "on", ("back", "in"): "in",
     ("back", "into"): "in", ("over",): None, ("for",): None, ("within",): "in",
     ("next", "to"): "beside", ("beside",): "beside",  # where the object named is: "next to the bowl"
+    **{tuple(words.split()): "beside" for words in (  # where it is too: "behind the laptop", "left of the cup"
+        "behind", "in front of", "left of", "right of", "to the left of", "to the right of", "on the left of",
+        "on the right of", "on the left side of", "on the right side of", "to the side of", "by", "near",
+        "close to", "alongside", "beside of")},
 }
+# Spatial words no fact of the state tests ("the cabinet under the sink", "the counter left of the
+# stove"): a relation that holds what it stands beside, or shares its place; a place it fits not is left out.
+SIDE_PREPOSITIONS = {tuple(words.split()): "near" for words in (
+    "under", "underneath", "beneath", "below", "above", "behind", "in front of", "left of", "right of",
+    "to the left of", "to the right of", "on the left of", "on the right of", "on the left side of",
+    "on the right side of", "to the side of", "across from", "opposite", "opposite of", "against", "close to",
+    "alongside", "nearest", "closest to", "nearest to", "by the side of", "at the back of", "at the front of")}
 # Prepositions that narrow a noun phrase by where its object is: "the cup on the table".
 RELATION_PREPOSITIONS = {
     ("on", "top", "of"): "on", ("on",): "on", ("upon",): "on", ("in",): "in", ("inside", "of"): "in",
     ("inside",): "in", ("within",): "in", ("from",): "at", ("off", "of"): "at", ("off",): "at",
     ("out", "of"): "in", ("at",): "at", ("by",): "near", ("near",): "near", ("next", "to"): "near",
     ("beside",): "near", ("from", "inside"): "in", ("from", "on"): "on", ("from", "in"): "in",
+    **SIDE_PREPOSITIONS,
 }
 # Words between a noun and its relation: "the cup that is on the table", "the book lying on".
 RELATIVE_WORDS = frozenset({"that", "which", "who", "is", "are", "'s", "sitting", "lying", "located",
@@ -106,6 +120,8 @@ PARTICLES = frozenset({"up", "down", "away", "off", "out", "back", "over", "arou
 # Particles of two-word verbs that may come after the object: "turn the lamp on", "switch it off".
 SEPARABLE_PARTICLES = frozenset({"on", "off", "up", "down", "out", "over", "away", "back"})
 INSTRUMENT_PREPOSITIONS = frozenset({"with", "using"})
+# Words after a noun phrase that say what its object is for, not which it is: "a mug for coffee".
+PURPOSE_WORDS = frozenset({"for"})
 # Words after a vessel that name what is in it: "a mug with a fork in it", "a bowl containing an apple".
 CONTENT_WORDS = frozenset({"with", "holding", "containing", "carrying", "having"})
 CONTENT_VERBS = frozenset({"has", "have", "holds", "contains", "carries"})  # "a pan that has a spatula in it"

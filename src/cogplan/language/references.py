@@ -74,7 +74,7 @@ def phrase_text(words: Sequence[Word]) -> str:
 
 def preposition_at(words: Sequence[Word], k: int, table: dict) -> tuple[tuple[str, ...], int] | None:
     """The longest preposition of `table` starting at words[k], and its length."""
-    for length in (3, 2, 1):
+    for length in (5, 4, 3, 2, 1):
         key = tuple(w.lower for w in words[k : k + length])
         if len(key) == length and key in table:
             return key, length

@@ -106,7 +106,7 @@ def capabilities(domain: DomainSpec) -> str:
         verb = " ".join(intent.words[0])
         phrase = {
             "take": f"{verb} X",
-            "put": f"{verb} X {relations} Y",
+            "put": f"{verb} X" if intent.destination else f"{verb} X {relations} Y",
             "carry": f"{verb} X to Y",
             "go": f"{verb} to {places}",
             "come": f"{verb} here",

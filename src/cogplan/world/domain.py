@@ -42,6 +42,8 @@ class IntentSpec:
     goals: tuple[GoalTemplate, ...] = ()
     requires: tuple[str, ...] = ()
     refusal: str = ""  # participle: "the kitchen cannot be picked up: it is a room"
+    # Put verbs: the noun of where the object goes when the command says nowhere ("throw away the can": a bin).
+    destination: str = ""
 
 
 @dataclass(frozen=True)
@@ -211,6 +213,7 @@ def _intent(name: str, table: Mapping[str, Any]) -> IntentSpec:
         goals=tuple(goals),
         requires=tuple(table.get("requires", ())),
         refusal=str(table.get("refusal", name)),
+        destination=str(table.get("destination", "")),
     )
 
 
