@@ -81,7 +81,10 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
 
     def planning(p: argparse.ArgumentParser, timeout: float = DEFAULT_TIMEOUT_S) -> None:
-        p.add_argument("--planner", default="pyperplan", help="planning engine, e.g. pyperplan, fast-downward (default: pyperplan)")
+        p.add_argument("--planner", default="auto",
+                       help="planning engine: auto (an optimal plan when an optimal search finishes within a few seconds, "
+                            "else a satisficing one), or an engine such as pyperplan, fast-downward, fast-downward-opt "
+                            "(default: auto)")
         p.add_argument("--timeout", type=_SECONDS, default=timeout, metavar="SECONDS", help=f"planning time limit per call (default: {timeout:g})")
 
     def reading(p: argparse.ArgumentParser) -> None:
@@ -174,10 +177,19 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
 
     p = sub.add_parser("bench", help="benchmark a stage and print medians")
-    p.add_argument("what", choices=("language", "planning", "pybullet", "scale", "shell", "faults", "all"),
+    p.add_argument("what", choices=("language", "planning", "pybullet", "scale", "shell", "faults", "plan", "optimal", "all"),
                    help="scale: planning time against scene size, with and without pruning; shell: understanding, "
-                   "planning and compiling in one session (neither is part of all)")
-    p.add_argument("--repeats", type=_AT_LEAST_ONE, default=5, help="repetitions per case (default: 5)")
+                   "planning and compiling in one session; plan: cogplan against the bare engines on the benchmark "
+                   "PDDL files; optimal: --planner auto's plan lengths against expected.csv (none of these is part of all)")
+    p.add_argument("--repeats", type=_AT_LEAST_ONE, default=None,
+                   help="repetitions per case (default: 5; 1 for plan, whose median is over problems)")
+    p.add_argument("--benchmarks", metavar="DIR",
+                   help="plan, optimal: IPC problems as <domain>/pNN.pddl with expected.csv (default: $COGPLAN_BENCHMARKS, "
+                   "./benchmarks or ../shared/benchmarks); the domains' own problems are always run")
+    p.add_argument("--engine", action="append", metavar="NAME",
+                   help="plan: an engine to compare, repeatable (default: pyperplan and fast-downward)")
+    p.add_argument("--limit", type=_SECONDS, default=20.0, metavar="SECONDS",
+                   help="plan, optimal: time limit per run (default: 20)")
     p.add_argument("--plot", type=_FILE_OUT, metavar="FILE.png", help="scale: also plot the times to FILE.png")
     p.add_argument("--episodes", type=_AT_LEAST_ONE, default=10, help="faults: seeded episodes to run (default: 10)")
     p.add_argument("--inject", action="append", default=[], metavar="FAULT=P", help="faults: as for run; repeatable")
@@ -367,6 +379,8 @@ def handle_plan(args, out) -> int:
         if written:
             payload["pddl"] = [str(p) for p in written]
         payload["tidy"] = [str(atom) for atom in result.tidy]
+        payload["engines"] = [plan.planner for plan in result.stage_plans]
+        payload["optimal"] = result.optimal
         payload.update(result.understanding.reader_fields())
         print(json.dumps(payload), file=out)
         return 0
@@ -376,7 +390,9 @@ def handle_plan(args, out) -> int:
         print(f"  stage {number}: {' '.join(stage)}", file=out)
     if result.tidy:
         print(f"  then, to leave things as found: {' '.join(map(str, result.tidy))}", file=out)
-    print(f"Plan ({len(steps)} steps, {args.planner}, validated):", file=out)
+    engines = ", ".join(dict.fromkeys(plan.planner for plan in result.stage_plans)) or args.planner
+    quality = "proven optimal" if result.optimal else "not proven optimal"
+    print(f"Plan ({len(steps)} steps, {engines}, {quality}, validated):", file=out)
     for number, step in enumerate(steps, start=1):
         print(f"  {number}. {step}", file=out)
     print("Tree:", file=out)
@@ -603,12 +619,13 @@ def handle_solve(args, out) -> int:
         print(json.dumps({
             "domain": args.domain, "problem": args.problem, "planner": result.planner, "status": result.status,
             "plan": result.as_strings(), "length": len(result.actions), "validation": result.validation,
-            "planning_time_s": round(result.planning_time_s, 3), "success": True, "error": None,
+            "optimal": result.optimal, "planning_time_s": round(result.planning_time_s, 3), "success": True, "error": None,
         }), file=out)
         return 0
     for step in result.as_strings():
         print(step, file=out)
-    print(f"; {len(result.actions)} steps, {result.planner}, {result.status}, plan {result.validation} "
+    quality = "proven optimal" if result.optimal else "not proven optimal"
+    print(f"; {len(result.actions)} steps, {result.planner}, {quality}, plan {result.validation} "
           f"({result.planning_time_s:.2f} s)", file=out)
     return 0
 
@@ -719,7 +736,12 @@ def handle_bench(args, out) -> int:
         return _bench_faults(args, out)
     if args.inject or args.no_recovery:
         raise UsageError("--inject and --no-recovery are for cogplan bench faults")
-    results = run_benchmarks(args.what, _load_scene(args), repeats=args.repeats, progress=lambda m: _progress(args, m))
+    if args.what in ("plan", "optimal"):
+        return _bench_engines(args, out)
+    if args.benchmarks or args.engine:
+        raise UsageError("--benchmarks and --engine are for cogplan bench plan and bench optimal")
+    results = run_benchmarks(args.what, _load_scene(args), repeats=args.repeats or 5,
+                             progress=lambda m: _progress(args, m))
     if args.what == "scale":  # its points at the top: {"points": [...], "machine": ...}
         scale = results.pop("scale")
         results = {**results, **scale}
@@ -734,6 +756,38 @@ def handle_bench(args, out) -> int:
         from cogplan.bench import describe_results
 
         print(describe_results(results), file=out)
+    return 0
+
+
+def _bench_engines(args, out) -> int:
+    from cogplan import engine_bench as bench
+    from cogplan.bench import machine_description
+    from cogplan.planning import available_planners
+    from cogplan.world.scene import domains_root
+
+    folder = Path(args.benchmarks) if args.benchmarks else bench.default_benchmarks_dir()
+    if args.benchmarks and not folder.is_dir():
+        raise UsageError(f"benchmark folder {folder} does not exist")
+    problems = bench.benchmark_problems(folder, domains_root())
+    if not problems:
+        raise UsageError("no PDDL problems found: give --benchmarks DIR")
+    if folder is None:
+        _progress(args, "no benchmark folder found (give --benchmarks DIR): the domains' own problems only")
+    progress = lambda message: _progress(args, message)  # noqa: E731
+    if args.what == "plan":
+        engines = args.engine or list(bench.ENGINES)
+        for engine in engines:
+            if engine not in bench.ENGINES or engine not in available_planners():
+                raise UsageError(f"cannot compare {engine!r}: choose from {', '.join(bench.ENGINES)}", list(bench.ENGINES))
+        result = bench.bench_engines(problems, engines, args.repeats or 1, args.limit, progress)
+        describe = bench.describe_engines
+    else:
+        if args.engine:
+            raise UsageError("--engine is for cogplan bench plan; bench optimal runs --planner auto")
+        result = bench.bench_optimality(problems, bench.expected_lengths(folder), args.limit, progress)
+        describe = bench.describe_optimality
+    result = {"machine": machine_description(), "benchmarks": None if folder is None else str(folder), **result}
+    print(json.dumps(result) if args.json else describe(result), file=out)
     return 0
 
 

@@ -42,6 +42,11 @@ class CommandPlan:
     def actions(self) -> tuple:
         return tuple(action for plan in self.stage_plans for action in plan.actions)
 
+    @property
+    def optimal(self) -> bool:
+        """Every stage's plan proven shortest (the whole may still be longer than one plan for all stages)."""
+        return all(plan.optimal for plan in self.stage_plans)
+
     def tree(self, retries: int | None = None):
         from cogplan.trees import compile_plan_to_tree
         from cogplan.trees.compiler import DEFAULT_RETRIES, no_recovery

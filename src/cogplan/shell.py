@@ -41,7 +41,7 @@ class Session:
         self,
         scene: Scene,
         backend_name: str,
-        planner: str = "pyperplan",
+        planner: str = "auto",
         timeout: float = 60.0,
         retries: int = 3,
         max_replans: int = 3,

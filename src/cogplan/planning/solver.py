@@ -41,7 +41,10 @@ OPTIMAL_BUDGET_S = 5.0
 _OPTIMAL_PORTFOLIO = (("pyperplan-opt", 0.25), ("fast-downward-opt", 1.0))  # share of what budget is left
 _SATISFICING_FALLBACK = ("fast-downward", "pyperplan")
 # Engines written in Python, which an alarm signal can stop mid-search (see _solve_with_limit).
-_IN_PROCESS_ENGINES = frozenset({"pyperplan", "pyperplan-opt"})
+_ALARM_STOPPABLE = frozenset({"pyperplan", "pyperplan-opt"})
+# Engines unified-planning runs as a program of their own and kills at the time limit; they
+# write scratch files (Fast Downward's output.sas) into the working directory.
+_OWN_PROCESS = frozenset({"fast-downward", "fast-downward-opt"})
 
 # Compilers that bring a problem into an engine's kind, tried in this order when it lacks a
 # feature; named, because choosing one by kind asks every installed engine.
@@ -309,26 +312,52 @@ class _OutOfTime(BaseException):
 def _solve_with_limit(problem: Problem, planner: str, timeout: float) -> tuple[str, list, str]:
     """The engine's answer as (status name, steps, log), or TIMEOUT once `timeout` seconds pass.
 
-    Pure-Python engines run here, stopped by an alarm signal (the main thread only): a forked
-    child would cost more than planning a pruned household problem. Others, which may ignore
-    the limit inside native code or write scratch files, run in a child process.
+    In the main thread, pure-Python engines run here, stopped by an alarm signal, and engines
+    that are programs of their own run here in a private working directory; a forked child
+    would cost more than planning a pruned household problem. Anything else runs in a child
+    process, killed at the limit.
     """
-    if planner not in _IN_PROCESS_ENGINES or threading.current_thread() is not threading.main_thread():
+    if threading.current_thread() is not threading.main_thread():
         return _solve_in_child(problem, planner, timeout)
-    previous = signal.signal(signal.SIGALRM, _raise_out_of_time)
-    signal.setitimer(signal.ITIMER_REAL, timeout)
-    try:
-        with contextlib.redirect_stdout(io.StringIO()):  # engines print progress; stdout may be JSON
+    if planner in _ALARM_STOPPABLE:
+        try:
+            with deadline(timeout), contextlib.redirect_stdout(io.StringIO()):  # stdout may be JSON
+                return _engine_answer(problem, planner, timeout)
+        except PlanningTimeout:
+            return "TIMEOUT", [], ""
+    if planner in _OWN_PROCESS:
+        with _scratch_directory():
             return _engine_answer(problem, planner, timeout)
+    return _solve_in_child(problem, planner, timeout)
+
+
+@contextlib.contextmanager
+def _scratch_directory():
+    """Work in a fresh temporary folder for the block, so two runs never share scratch files."""
+    previous = os.getcwd()
+    with tempfile.TemporaryDirectory(prefix="cogplan-plan-") as scratch:
+        os.chdir(scratch)
+        try:
+            yield
+        finally:
+            os.chdir(previous)
+
+
+@contextlib.contextmanager
+def deadline(seconds: float):
+    """Raise PlanningTimeout in the block once `seconds` pass (an alarm signal: main thread only)."""
+    def out_of_time(signum, frame) -> None:
+        raise _OutOfTime
+
+    previous = signal.signal(signal.SIGALRM, out_of_time)
+    signal.setitimer(signal.ITIMER_REAL, max(seconds, 0.001))
+    try:
+        yield
     except _OutOfTime:
-        return "TIMEOUT", [], ""
+        raise PlanningTimeout(f"no plan within {seconds:g} s") from None
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
-
-
-def _raise_out_of_time(signum, frame) -> None:
-    raise _OutOfTime
 
 
 def _solve_in_child(problem: Problem, planner: str, timeout: float) -> tuple[str, list, str]:
@@ -373,10 +402,14 @@ def _engine_answer(problem: Problem, planner: str, timeout: float) -> tuple[str,
     try:
         with OneshotPlanner(name=planner) as engine:
             engine.skip_checks = True  # _fit_to_engine brought the problem into the engine's kind
-            with warnings.catch_warnings():
-                # Engines that ignore the limit say so; the caller stops them at the limit anyway.
-                warnings.simplefilter("ignore")
-                result = engine.solve(problem, timeout=timeout)
+            try:
+                with warnings.catch_warnings():
+                    # Engines that ignore the limit say so; the caller stops them at the limit anyway.
+                    warnings.simplefilter("ignore")
+                    result = engine.solve(problem, timeout=timeout)
+            except BaseException:
+                _stop_engine_program(engine)  # Ctrl-C or the alarm: the engine's program must not run on
+                raise
     except Exception as exc:  # reported to the caller as an engine failure
         return "INTERNAL_ERROR", [], f"{type(exc).__name__}: {exc}"
     steps = [] if result.plan is None else [
@@ -384,6 +417,17 @@ def _engine_answer(problem: Problem, planner: str, timeout: float) -> tuple[str,
     ]
     log = "; ".join(message.message for message in result.log_messages or [])[:500]
     return result.status.name, steps, log
+
+
+def _stop_engine_program(engine) -> None:
+    """Kill the program an engine started (unified-planning keeps it as `_process`), with its own children."""
+    process = getattr(engine, "_process", None)
+    if process is not None and process.poll() is None:
+        try:
+            os.killpg(process.pid, signal.SIGKILL)  # it runs in a session of its own
+        except (ProcessLookupError, PermissionError):
+            process.kill()
+        process.wait()
 
 
 def _kill_group(child) -> None:
