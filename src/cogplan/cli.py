@@ -88,7 +88,7 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--timeout", type=_SECONDS, default=timeout, metavar="SECONDS", help=f"planning time limit per call (default: {timeout:g})")
 
     def reading(p: argparse.ArgumentParser) -> None:
-        from cogplan.language.llm import READERS
+        from cogplan.language import READERS
 
         p.add_argument("--nlu", choices=READERS, default=None,
                        help="who reads the command: spacy (the rules), llm (a language model at OPENAI_BASE_URL, "

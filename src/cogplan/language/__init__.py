@@ -4,7 +4,10 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-__all__ = ["parse_command", "ParsedCommand", "evaluate_corpus", "CorpusReport", "benchmark_parsing", "language_model"]
+# Who can read a command into goals (--nlu): the rules, a language model, or the model for what the rules refuse.
+READERS = ("spacy", "llm", "auto")
+
+__all__ = ["READERS", "parse_command", "ParsedCommand", "evaluate_corpus", "CorpusReport", "benchmark_parsing", "language_model"]
 
 if TYPE_CHECKING:
     from cogplan.language.bench import benchmark_parsing

@@ -28,10 +28,10 @@ from dataclasses import dataclass, field
 from typing import Mapping
 
 from cogplan.errors import ModelReaderFailed, ModelReplyRejected, UsageError
+from cogplan.language import READERS
 from cogplan.goals import GoalStages, goal_slots
 from cogplan.world import Atom, Scene, WorldState, parse_atom
 
-READERS = ("spacy", "llm", "auto")
 # The refusals of the rule-based reader that `auto` asks the model about.
 ASKED_KINDS = ("unparseable", "unknown_object")
 DEFAULT_TIMEOUT_S = 10.0
