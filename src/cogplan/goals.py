@@ -143,23 +143,48 @@ def goal_slots(goal: Goal, scene: Scene | None) -> set[tuple[str, ...]]:
 
 
 def intents_to_goals(intents: Iterable[Sequence[Intent]], scene: Scene) -> GoalStages:
-    """One stage per group of intents; raises InvalidGoal for what the domain cannot express."""
+    """One stage per group of intents; raises InvalidGoal for what the domain cannot express.
+
+    A stage whose goals cannot hold together is left out when the next one is about each of its
+    objects: "take the apples and put them in the fridge" holds them one at a time on the way.
+    """
+    groups = [tuple(group) for group in intents]
     stages = []
-    for group in intents:
-        atoms: list[Goal] = []
-        for intent in group:
-            for atom in intent_to_atoms(intent, scene):
-                clash = next(
-                    (other for other in atoms if other != atom and goal_slots(other, scene) & goal_slots(atom, scene)),
-                    None,
-                )
-                if clash is not None:
-                    raise InvalidGoal(_clash_message(clash, atom, scene))
-                if atom not in atoms:
-                    atoms.append(atom)
+    for index, group in enumerate(groups):
+        try:
+            atoms = _stage_atoms(group, scene)
+        except _Clash as clash:
+            following = {n for intent in groups[index + 1] for n in _intent_objects(intent)} if index + 1 < len(groups) else set()
+            if following and all(set(_intent_objects(intent)) <= following for intent in group):
+                continue
+            raise InvalidGoal(clash.message) from None
         if atoms:
             stages.append(tuple(atoms))
     return GoalStages(tuple(stages), scene)
+
+
+class _Clash(Exception):
+    def __init__(self, message: str):
+        self.message = message
+
+
+def _intent_objects(intent: Intent) -> tuple[str, ...]:
+    return intent.any_of or ((intent.obj,) if intent.obj else ())
+
+
+def _stage_atoms(group: Sequence[Intent], scene: Scene) -> list[Goal]:
+    atoms: list[Goal] = []
+    for intent in group:
+        for atom in intent_to_atoms(intent, scene):
+            clash = next(
+                (other for other in atoms if other != atom and goal_slots(other, scene) & goal_slots(atom, scene)),
+                None,
+            )
+            if clash is not None:
+                raise _Clash(_clash_message(clash, atom, scene))
+            if atom not in atoms:
+                atoms.append(atom)
+    return atoms
 
 
 def intent_to_atoms(intent: Intent, scene: Scene) -> list[Goal]:

@@ -81,7 +81,7 @@ _KITCHEN = _room_task(
     "kitchen",
     "counter_top_1:CounterTop dining_table_1:DiningTable side_table_1:SideTable cabinet_1:Cabinet+ "
     "sink_basin_1:SinkBasin microwave_1:Microwave+ fridge_1:Fridge+ garbage_can_1:GarbageCan faucet_1:Faucet!",
-    "egg_1:Egg@counter_top_1 egg_2:Egg@dining_table_1 plate_1:Plate@counter_top_1 plate_2:Plate@counter_top_1 "
+    "egg_1:Egg@counter_top_1 egg_2:Egg@dining_table_1 bowl_1:Bowl@dining_table_1 plate_1:Plate@counter_top_1 plate_2:Plate@counter_top_1 "
     "tissue_box_1:TissueBox@counter_top_1 salt_shaker_1:SaltShaker@cabinet_1 salt_shaker_2:SaltShaker@counter_top_1",
 )
 
@@ -113,6 +113,10 @@ def final_goals(text, scene):
         ("Put a plate of eggs in the sink.", [["(or (in plate_1 sink_basin_1) (in plate_2 sink_basin_1))"]]),
         ("\x08Put the tissue box in the sink.", [["(in tissue_box_1 sink_basin_1)"]]),
         ("Move two saltshakers to the side table.", [["(on salt_shaker_1 side_table_1)", "(on salt_shaker_2 side_table_1)"]]),
+        # "inside" is the last thing things go inside; holding several is a way to where they go
+        ("Move the bowl to the side table and put the tissue box inside.",
+         [["(on bowl_1 side_table_1)"], ["(in tissue_box_1 bowl_1)"]]),
+        ("Pick up the eggs and put them in the fridge.", [["(in egg_1 fridge_1)", "(in egg_2 fridge_1)"]]),
         # a vessel destination that is not where the words say goes there too
         ("Place the tissue box on the plate on the dining table.",
          [["(in tissue_box_1 plate_1)", "(on plate_1 dining_table_1)"]]),

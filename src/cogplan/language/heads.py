@@ -153,7 +153,9 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> Head | None
         # Only a bare noun that is also a name ("table") may fall back to others of that noun.
         rest = tuple(n for n in noun_tier if n not in names) if best[1] - best[0] == 1 else ()
         noun = head_noun or noun_of(names[0], scene)
-        return Head((names, rest) if rest else (names,), noun, f"exact name '{phrase}'", indices.index(best[0]), False)
+        said = [w for w in main if best[0] <= w.i < best[1]]
+        several = said[0].is_plural_noun and any(w.lower == "of" for w in said)  # "the heads of lettuce"
+        return Head((names, rest) if rest else (names,), noun, f"exact name '{phrase}'", indices.index(best[0]), several)
     if noun_tier:
         return Head((noun_tier,), head_noun or "object", noun_why, len(main) - 1, plural)
     if last.lower in COLOURS:  # "the red" / "the red one" with "one" taken as filler

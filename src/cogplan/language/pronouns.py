@@ -1,8 +1,8 @@
 """Pronouns and deictic words: "it", "them", "there", "here", "me".
 
 "it" is the last singular thing mentioned that fits the role (then a plural one), "them" the last
-group; "there" and a bare "inside" the last place mentioned, or with none, where the last object
-named is. A pronoun whose antecedent comes later in the text (a reordered clause) may take a
+group; "there" and a bare "inside" the last place mentioned (a bare "inside" the last thing the
+domain puts things in, a pan before a table), or with none, where the last object named is. A pronoun whose antecedent comes later in the text (a reordered clause) may take a
 fitting phrase that starts before it. "me", "us" and "here" are the domain's ``operator``; "it"
 with nothing mentioned is what the robot holds. A mention of any one of several ("a cup")
 keeps that reading: "pick up a cup and put it in the sink".
@@ -20,10 +20,11 @@ from cogplan.language.lexicon import (
     PRONOUNS_PLURAL,
     PRONOUNS_SINGULAR,
     RECIPIENT_WORDS,
+    TARGET_PREPOSITIONS,
 )
 from cogplan.language.references import Grounding, GroundingContext, Mention, noun_of
 from cogplan.world import Scene, WorldState
-from cogplan.world.queries import held, holders, is_graspable
+from cogplan.world.queries import held, holders, is_graspable, template_predicate
 
 
 def is_pronoun(word: str) -> bool:
@@ -48,6 +49,11 @@ def ground_pronoun(
         # a place, or a thing something was put in or on: "put the apple in the bowl and the spoon in there"
         pool = [m for m in mentions if m.role in ("target", "landmark") or not any(is_graspable(n, scene) for n in m.names)]
         what = "the last place mentioned"
+        relation = TARGET_PREPOSITIONS.get((word,))
+        fitting_in = [m for m in mentions if relation and m.names and all(_put_by(n, relation, scene) for n in m.names)]
+        if fitting_in and word in BARE_DESTINATION_WORDS and fitting_in[0] is not (pool or [None])[0]:
+            # "move a pan to the table and put an apple inside": the last thing things go inside
+            pool, what = [*fitting_in, *(m for m in pool if m not in fitting_in)], f"the last thing to put things {word}"
     elif word in PRONOUNS_PLURAL:
         pool = [m for m in mentions if m.plural] + [m for m in mentions if not m.plural]
         what = "the last group mentioned"
@@ -82,6 +88,15 @@ def ground_pronoun(
         noun=noun_of(chosen.names[0], context.scene),
         indefinite=chosen.indefinite,
     )
+
+
+def _put_by(name: str, relation: str, scene: Scene) -> bool:
+    """Whether the put intent puts things in `relation` ("in", "on") to `name`: "inside" fits a pan, not a table."""
+    put = scene.domain.intents.get(scene.domain.role("put"))
+    for template in put.goals if put is not None else ():
+        if all(scene.is_a(name, kind) for role, kind in template.when.items() if role == "target") and template.when:
+            return any(template_predicate(atom) == relation for atom in template.atoms)
+    return False
 
 
 def operator_grounding(text: str, said: str, scene: Scene) -> Grounding:
