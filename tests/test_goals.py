@@ -134,3 +134,17 @@ def test_a_container_things_are_only_put_in_is_shut_again(kitchen):
     assert tidy_goals(kitchen, initial, opened, put) == atoms("(not (open fridge))")
     asked = atoms("(in tomato fridge)", "(open fridge)")
     assert tidy_goals(kitchen, initial, opened, asked) == ()
+
+
+def test_a_choice_made_stays_made():
+    from cogplan.goals import settle_choices
+    from cogplan.world import WorldState
+
+    heated = WorldState(frozenset(atoms("(hot egg_2)")))
+    linked = AnyOf((atoms("(hot egg_1)", "(on egg_1 table)"), atoms("(hot egg_2)", "(on egg_2 table)"),
+                    atoms("(hot egg_3)", "(on egg_3 table)")))
+    assert settle_choices([linked], heated) == atoms("(hot egg_2)", "(on egg_2 table)")  # the egg heated
+    either = AnyOf((atoms("(on egg_1 table)"), atoms("(on egg_2 table)")))
+    on_table = WorldState(frozenset(atoms("(on egg_2 table)")))
+    assert settle_choices([either], on_table) == atoms("(on egg_2 table)")
+    assert settle_choices([either], heated) == (either,)  # nothing done yet: every option stays

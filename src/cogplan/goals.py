@@ -226,13 +226,21 @@ MAX_COUNT_OPTIONS = 6
 def _count_options(spec, intent: Intent, scene: Scene) -> list[Goal]:
     """Any `count` of the objects, each with the intent's atoms: an AnyOf over the first few choices."""
     options, over = [], []
-    for chosen in itertools.islice(itertools.combinations(intent.any_of, intent.count), MAX_COUNT_OPTIONS):
+    for chosen in itertools.islice(_alike_first(intent.any_of, intent.count, scene), MAX_COUNT_OPTIONS):
         for target in intent.any_target or (intent.target,):
             atoms = [a for obj in chosen
                      for a in _atoms_for(spec, Intent(intent.verb, obj, target, intent.relation, states=intent.states), scene)]
             options.append(tuple(dict.fromkeys(atoms)))
             over.append(frozenset((*chosen, *((target,) if intent.any_target else ()))))
     return _combine_options(options, tuple(over))
+
+
+def _alike_first(names: Sequence[str], count: int, scene: Scene) -> Iterable[tuple[str, ...]]:
+    """Ways to choose `count` of `names`, only those of one kind (named alike) when there are any:
+    "two bottles" are two soap bottles or two spray bottles, not one of each."""
+    combos = list(itertools.combinations(names, count))
+    alike = [c for c in combos if len({scene.object(n).names for n in c}) == 1]
+    return alike or combos
 
 
 def _combine_options(options: list[tuple[Atom, ...]], over: tuple[frozenset[str], ...] = ()) -> list[Goal]:
@@ -339,6 +347,27 @@ def tidy_goals(
             if start and not final.holds_all(start):
                 wanted.extend(start)
     return tuple(dict.fromkeys(wanted))
+
+
+def settle_choices(goals: Sequence[Goal], state: WorldState) -> tuple[Goal, ...]:
+    """A choice made stays made: an AnyOf one of whose options holds in `state` is that option, and
+    of the options of one linked to an earlier stage, those furthest along (most atoms holding)
+    remain: after "heat an egg", "... and put it on the table" plans only the egg heated."""
+    settled: list[Goal] = []
+    for goal in goals:
+        if not isinstance(goal, AnyOf):
+            settled.append(goal)
+            continue
+        held = next((option for option in goal.options if state.holds_all(option)), None)
+        if held is not None:
+            settled.extend(a for a in held if a not in settled)
+            continue
+        done = [sum(state.holds(atom) for atom in option) for option in goal.options]
+        furthest = [k for k, count in enumerate(done) if count == max(done) > 0] or list(range(len(done)))
+        options = tuple(goal.options[k] for k in furthest)
+        over = tuple(goal.over[k] for k in furthest) if goal.over else ()
+        settled.extend(_combine_options(list(options), over))
+    return tuple(settled)
 
 
 def expand_choices(goals: Sequence[Goal], limit: int = 16) -> list[tuple[Atom, ...]] | None:

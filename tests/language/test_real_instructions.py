@@ -82,7 +82,8 @@ _KITCHEN = _room_task(
     "counter_top_1:CounterTop dining_table_1:DiningTable side_table_1:SideTable cabinet_1:Cabinet+ "
     "sink_basin_1:SinkBasin microwave_1:Microwave+ fridge_1:Fridge+ garbage_can_1:GarbageCan faucet_1:Faucet!",
     "egg_1:Egg@counter_top_1 egg_2:Egg@dining_table_1 bowl_1:Bowl@dining_table_1 plate_1:Plate@counter_top_1 plate_2:Plate@counter_top_1 "
-    "tissue_box_1:TissueBox@counter_top_1 salt_shaker_1:SaltShaker@cabinet_1 salt_shaker_2:SaltShaker@counter_top_1",
+    "tissue_box_1:TissueBox@counter_top_1 tomato_1:Tomato@counter_top_1 pepper_shaker_1:PepperShaker@counter_top_1 "
+    "salt_shaker_1:SaltShaker@cabinet_1 salt_shaker_2:SaltShaker@counter_top_1",
 )
 
 
@@ -103,6 +104,10 @@ def final_goals(text, scene):
         ("Throw away the tissue box.", [["(in tissue_box_1 garbage_can_1)"]]),
         ("throw the tissue box out", [["(in tissue_box_1 garbage_can_1)"]]),
         ("discard the tissue box in the sink", [["(in tissue_box_1 sink_basin_1)"]]),
+        ("Throw away the tissue box on the counter.", [["(in tissue_box_1 garbage_can_1)"]]),
+        # a state word standing for what was named nearby; a verb sharing the object of the next
+        ("Slice the tomato and heat up a slice.", [["(sliced tomato_1)"], ["(hot tomato_1)", "(sliced tomato_1)"]]),
+        ("Chill then place the tomato on the side table.", [["(cold tomato_1)"], ["(on tomato_1 side_table_1)"]]),
         # where a place stands, which no fact tests, is left out: the cabinet, not the sink
         ("Put the tissue box in the cabinet under the sink.", [["(in tissue_box_1 cabinet_1)"]]),
         ("put the tissue box on the counter to the left of the sink", [["(on tissue_box_1 counter_top_1)"]]),
@@ -142,3 +147,8 @@ def test_two_plates_on_a_table_are_on_the_same_table(kitchen):
 
 def test_one_names_any_one(kitchen):
     assert goals("Place one egg in the sink.", kitchen) == [["(or (in egg_1 sink_basin_1) (in egg_2 sink_basin_1))"]]
+
+
+def test_two_of_a_noun_are_two_of_one_kind(kitchen):
+    assert final_goals("Put two shakers on the side table.", kitchen) == [  # not the pepper shaker
+        "(on salt_shaker_1 side_table_1)", "(on salt_shaker_2 side_table_1)"]

@@ -241,9 +241,9 @@ def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause
 
 
 def _shares_object(segment: _Segment, following: _Segment | None) -> bool:
-    """A verb with no words of its own joined by "and" to one with an object: "wash and rinse the cup"."""
+    """A verb with no words of its own joined to one with an object: "wash and rinse the cup", "chill then place the egg"."""
     return (
-        not segment.args and following is not None and following.sense is not None and following.marker == "and"
+        not segment.args and following is not None and following.sense is not None and following.marker in ("and", "then")
         and bool(following.args) and segment.sense is not None
         and segment.sense.kind in OBJECT_KINDS and following.sense.kind in OBJECT_KINDS
     )

@@ -209,7 +209,8 @@ def _read_group(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
         return _Arguments(_ground(words, sense, context), None, None, recipient)
     if words and preposition_at(words, 0, TARGET_PREPOSITIONS):
         return _split_at(words, 0, sense, context, recipient)  # no object: "move to the kitchen"
-    splits: list[int | None] = [None] if kind != "put" else []
+    # A put verb needs a place in the words, unless it declares where things go: "throw away the tube on the toilet"
+    splits: list[int | None] = [None] if kind != "put" or scene_intent(sense, context).destination else []
     if len(words) > 1 and words[-1].lower in BARE_DESTINATION_WORDS and kind != "take":
         splits.append(len(words) - 1)  # "put the ball there"
     inside_preposition = 0  # "to" of "next to" is no preposition of its own
@@ -232,7 +233,7 @@ def _read_group(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
     best: tuple[tuple, _Arguments] | None = None
     for position, split in enumerate(splits):
         args = _split_at(words, split, sense, context, recipient)
-        score = _score(args, position, context)
+        score = _score(args, position, context, sense)
         if best is None or score > best[0]:
             best = (score, args)
     assert best is not None
@@ -364,7 +365,8 @@ def _read_destination_only(words: list[Word], sense: VerbSense, context: ClauseC
 
 def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: ClauseContext, recipient: bool) -> _Arguments:
     if split is None:
-        return _Arguments(_ground(words, sense, context) if words else None, None, None, recipient)
+        unsaid = _unsaid_destination(sense, context) if sense.kind == "put" else None
+        return _Arguments(_ground(words, sense, context) if words else None, unsaid, None, recipient)
     found = preposition_at(words, split, TARGET_PREPOSITIONS) if split < len(words) - 1 else None
     if found is None:  # a bare destination: "there", "here", "inside"
         key, object_words, target_words = (), words[:split], words[split:]
@@ -440,10 +442,11 @@ def mentions_in_text(clauses: Sequence[Clause], context: ClauseContext) -> tuple
     return tuple(found)
 
 
-def _score(args: _Arguments, position: int, context: ClauseContext) -> tuple:
+def _score(args: _Arguments, position: int, context: ClauseContext, sense: VerbSense) -> tuple:
     """How good a split is: no errors, a destination found, then one that can take the object ("the
     table in the living room" over "the living room", "the counter next to the bowl" over "the
-    bowl"), a settled object and destination, lateness."""
+    bowl"), one of a type the verb's own intent takes ("throw away the tube on the toilet": not the
+    toilet), a settled object and destination, lateness."""
     no_errors = all(g is None or g.error is None for g in (args.obj, args.target))
     target_fits = args.target is not None and args.target.ok
     scene = context.grounding.scene
@@ -451,7 +454,9 @@ def _score(args: _Arguments, position: int, context: ClauseContext) -> tuple:
     object_settled = args.obj is not None and args.obj.ok and not args.obj.ambiguous
     target_settled = args.target is not None and args.target.ok and not args.target.ambiguous
     exact = not any(g is not None and g.relaxed for g in (args.obj, args.target))
-    return (no_errors, exact, target_fits, holds_things, object_settled, target_settled, position)
+    own_types = scene_intent(sense, context).target_types
+    verb_fits = not (target_fits and own_types) or all(scene.is_a(n, *own_types) for n in args.target.names)
+    return (no_errors, exact, target_fits, holds_things, verb_fits, object_settled, target_settled, position)
 
 
 def _share_arguments(arguments: list[_Arguments], sense: VerbSense, clause: Clause, context: ClauseContext) -> list[_Arguments]:
@@ -550,9 +555,13 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
     return intents
 
 
+def scene_intent(sense: VerbSense, context: ClauseContext):
+    return context.grounding.scene.domain.intents[sense.intent]
+
+
 def _unsaid_destination(sense: VerbSense, context: ClauseContext) -> Grounding | None:
     """ "throw away the can": where the verb's declared destination noun names, any one will do."""
-    phrase = context.grounding.scene.domain.intents[sense.intent].destination
+    phrase = scene_intent(sense, context).destination
     if not phrase:
         return None
     vocabulary, scene = context.grounding.command.vocabulary, context.grounding.scene

@@ -169,11 +169,12 @@ def graspable_names(scene: Scene) -> tuple[str, ...]:
 
 
 def _elided_head(main: list[Word], context: GroundingContext) -> Head | None:
-    """ "the blue one", "the red" next to "the blue cup": the head is the noun said nearby."""
+    """ "the blue one", "the red" next to "the blue cup", "a slice" after "slice a potato": the head is the noun said nearby."""
     noun = context.elided_noun
     nouns = context.command.vocabulary.nouns
     last = main[-1].lower
-    if noun not in nouns or not (last in ("one", "ones") or last in COLOURS):
+    state = last in context.scene.domain.states  # "slice a potato and heat a slice": a slice of it
+    if noun not in nouns or not (last in ("one", "ones") or last in COLOURS or state):
         return None
-    start = len(main) if last in COLOURS else len(main) - 1
+    start = len(main) if last in COLOURS or state else len(main) - 1
     return Head((nouns[noun],), noun, f"'{last}' stands for '{noun}', named nearby", start, last == "ones")
