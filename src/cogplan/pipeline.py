@@ -160,18 +160,20 @@ def run_command(
 ) -> RunOutcome:
     """Understand, then plan and execute stage after stage on a new backend, replanning on failure."""
     from cogplan.backends import create_backend
+    from cogplan.planning.solver import plans_remembered
 
     started = time.monotonic()
-    understanding = understand(command, scene, choose=choose, nlu=nlu)
-    backend = create_backend(backend_name, scene, **(backend_options or {}))
-    try:
-        if prepare_backend is not None:
-            prepare_backend(backend)
-        report = execute_understanding(
-            understanding, scene, backend, planner, timeout, retries, max_replans, scene.initial_state, on_event)
-        extras = _backend_figures(backend)
-    finally:
-        backend.close()
+    with plans_remembered():  # choosing a candidate plans what executing it plans again
+        understanding = understand(command, scene, choose=choose, nlu=nlu)
+        backend = create_backend(backend_name, scene, **(backend_options or {}))
+        try:
+            if prepare_backend is not None:
+                prepare_backend(backend)
+            report = execute_understanding(
+                understanding, scene, backend, planner, timeout, retries, max_replans, scene.initial_state, on_event)
+            extras = _backend_figures(backend)
+        finally:
+            backend.close()
     recording = getattr(backend, "recording_path", None)
     if recording:
         extras["recording"] = str(recording)

@@ -105,3 +105,17 @@ def test_auto_names_an_unreachable_goal_as_a_single_engine_does(kitchen):
     with pytest.raises(Unsolvable) as caught:
         plan_for_goals(kitchen, no_sponge, goals("(clean table)"), planner="auto")
     assert caught.value.candidates == ("(clean table)",)
+
+
+def test_within_plans_remembered_the_same_problem_is_planned_once(kitchen):
+    from cogplan.planning.solver import plans_remembered
+
+    wanted = goals("(on red_cup table)")
+    with plans_remembered():
+        first = plan_for_goals(kitchen, kitchen.initial_state, wanted)
+        assert plan_for_goals(kitchen, kitchen.initial_state, wanted) is first
+        moved = kitchen.initial_state
+        for action in first.actions[:2]:
+            moved = action.apply(moved)
+        assert plan_for_goals(kitchen, moved, wanted) is not first  # another state is another problem
+    assert plan_for_goals(kitchen, kitchen.initial_state, wanted) is not first  # forgotten after the block

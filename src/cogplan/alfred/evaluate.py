@@ -32,7 +32,7 @@ DEFAULT_TIMEOUT_S = 20.0  # per planning call, so that one slow description does
 
 @dataclass(frozen=True)
 class EvalOptions:
-    planner: str = "pyperplan"
+    planner: str = "auto"
     timeout: float = DEFAULT_TIMEOUT_S
     choose: str = "nearest"
     retries: int = 3

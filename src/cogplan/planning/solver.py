@@ -92,6 +92,24 @@ def _installed_planners() -> tuple[str, ...]:
     return tuple(names)
 
 
+_remembered: dict | None = None  # the plans found while plans_remembered() is in force
+
+
+@contextlib.contextmanager
+def plans_remembered():
+    """Within the block, the same goals from the same state with the same engine are planned once.
+
+    One command plans a problem more than once: choosing which cup costs a plan per candidate,
+    and executing the command plans the chosen one's stages again from the same states.
+    """
+    global _remembered
+    outer, _remembered = _remembered, ({} if _remembered is None else _remembered)
+    try:
+        yield
+    finally:
+        _remembered = outer
+
+
 def plan_for_goals(
     scene: Scene,
     state: WorldState,
@@ -100,12 +118,31 @@ def plan_for_goals(
     timeout: float = DEFAULT_TIMEOUT_S,
     prune: bool = True,
 ) -> PlanResult:
+    """A validated plan reaching `goals` from `state` (see _plan_for_goals); remembered within plans_remembered()."""
+    if _remembered is None:
+        return _plan_for_goals(scene, state, goals, planner, timeout, prune)
+    key = (id(scene), state.facts, tuple(goals), planner, prune)
+    if key not in _remembered:
+        try:
+            _remembered[key] = _plan_for_goals(scene, state, goals, planner, timeout, prune)
+        except (Unsolvable, PlanningTimeout) as failure:
+            _remembered[key] = failure
+    found = _remembered[key]
+    if isinstance(found, Exception):
+        raise found
+    return found
+
+
+def _plan_for_goals(
+    scene: Scene, state: WorldState, goals: Sequence[Goal], planner: str, timeout: float, prune: bool
+) -> PlanResult:
     """A validated plan reaching `goals` from `state`; names the goal atom that cannot be reached.
 
     With `prune`, objects that cannot matter to the goals are left out of the problem first
-    (see relevance.py); the plan is valid in the full problem either way. An AnyOf goal ("a cup in the sink") is met by its cheapest option: each choice is planned
-    and the shortest plan wins (the first in order on a tie); with too many choices the
-    disjunction goes to the planner as it is.
+    (see relevance.py); the plan is valid in the full problem either way. An AnyOf goal ("a cup
+    in the sink") is met by its cheapest option: each choice is planned and the shortest plan
+    wins (the first in order on a tie), which measured faster than one optimal search over the
+    disjunction; with too many choices the disjunction goes to the planner as it is.
     """
     if state.holds_all(goals):
         return PlanResult((), planner, "ALREADY_TRUE", 0.0, "VALID", optimal=True)
@@ -113,7 +150,12 @@ def plan_for_goals(
         choices = expand_choices(goals)
         if choices is not None:
             return _cheapest(scene, state, choices, planner, timeout, prune)
-    started = time.monotonic()
+    return _solve_goals(scene, state, goals, planner, timeout, prune, time.monotonic())
+
+
+def _solve_goals(scene: Scene, state: WorldState, goals: Sequence[Goal], planner: str, timeout: float, prune: bool,
+                 started: float) -> PlanResult:
+    """The goals planned in the pruned problem, else in the full one; an unreachable goal is named."""
     if prune:
         needed = relevance(_shape(scene), scene, state, goals)
         if len(needed.objects) < len(scene.objects) or len(needed.actions) < len(_shape(scene).actions):
