@@ -198,7 +198,8 @@ def test_at_a_terminal_it_prompts_asks_and_keeps_a_history(tmp_path):
     os.write(fd, b"half a line\x03")  # Ctrl-C at the prompt drops the line, not the session
     until("cogplan> ")
     os.write(fd, b":plan\r")
-    assert "stage 1: (holding red_cup)" in until("cogplan> ")
+    # Wait for the answer itself: a prompt redrawn after Ctrl-C may still be on its way.
+    assert "stage 1: (holding red_cup)" in until("stage 1: (holding red_cup)")
     os.write(fd, b"\x04")  # Ctrl-D ends it
     _, status = os.waitpid(pid, 0)
     os.close(fd)

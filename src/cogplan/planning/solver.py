@@ -38,7 +38,7 @@ DEFAULT_TIMEOUT_S = 60.0
 # in milliseconds; Fast Downward's A* with LM-cut starts a separate program but searches far
 # faster. Each takes its share of the budget; then a satisficing engine has the rest.
 OPTIMAL_BUDGET_S = 5.0
-_OPTIMAL_PORTFOLIO = (("pyperplan-opt", 0.25), ("fast-downward-opt", 1.0))  # share of what budget is left
+_OPTIMAL_PORTFOLIO = (("pyperplan-opt", 0.2), ("fast-downward-opt", 1.0))  # share of what budget is left
 _SATISFICING_FALLBACK = ("fast-downward", "pyperplan")
 # Engines written in Python, which an alarm signal can stop mid-search (see _solve_with_limit).
 _ALARM_STOPPABLE = frozenset({"pyperplan", "pyperplan-opt"})
