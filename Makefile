@@ -24,7 +24,7 @@ demo: $(STAMP)
 	$(BIN)/cogplan run "$(DEMO_COMMAND)" --record demo.gif
 
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n auto
 
 trees: $(STAMP)
 	$(BIN)/python -m cogplan.examples trees
