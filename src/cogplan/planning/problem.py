@@ -49,19 +49,33 @@ def domain_problem(domain_path: Path) -> Problem:
 
 
 class BuiltProblem(Problem):
-    """A problem cogplan has finished building, whose kind is worked out once.
+    """A problem cogplan has finished building, whose kind, initial values and static fluents
+    are worked out once.
 
-    UP recomputes `Problem.kind` by walking every expression on each access, and a solve asks
-    for it about nine times (engine check, compiler, planner, validator, simulator). cogplan
-    never changes a problem once built, so the first answer stands.
+    UP recomputes each on every access (its own docs ask to call `kind` and `initial_values`
+    "as seldom as possible"), and one solve asks for them again and again: the engine check,
+    the compiler, the planner's conversion, the validator and its simulator. cogplan never
+    changes a problem once built, so the first answers stand.
     """
 
     @property
     def kind(self) -> "up.model.ProblemKind":
-        kind = self.__dict__.get("_cogplan_kind")
-        if kind is None:
-            kind = self.__dict__["_cogplan_kind"] = Problem.kind.fget(self)
-        return kind
+        return self._once("kind", lambda: Problem.kind.fget(self))
+
+    @property
+    def initial_values(self) -> dict:
+        # UP fills its own table of explicit values and returns it; so does this, once.
+        return self._once("initial_values", lambda: Problem.initial_values.fget(self))
+
+    def _get_static_and_unused_fluents(self):
+        static, unused = self._once("static_and_unused", lambda: Problem._get_static_and_unused_fluents(self))
+        return set(static), set(unused)  # callers may change the sets they get
+
+    def _once(self, name: str, compute):
+        cache = self.__dict__.setdefault("_cogplan_once", {})
+        if name not in cache:
+            cache[name] = compute()
+        return cache[name]
 
 
 def finished(problem: Problem) -> Problem:
