@@ -122,6 +122,13 @@ def final_goals(text, scene):
         ("Move the bowl to the side table and put the tissue box inside.",
          [["(on bowl_1 side_table_1)"], ["(in tissue_box_1 bowl_1)"]]),
         ("Pick up the eggs and put them in the fridge.", [["(in egg_1 fridge_1)", "(in egg_2 fridge_1)"]]),
+        # commas inside one phrase: modifiers, contents, a vessel's own destination
+        ("Put a cooked, sliced tomato on the side table.",
+         [["(on tomato_1 side_table_1)", "(hot tomato_1)", "(sliced tomato_1)"]]),
+        ("Put the bowl, with the tissue box in it, on the side table.",
+         [["(in tissue_box_1 bowl_1)", "(on bowl_1 side_table_1)"]]),
+        ("Put the tissue box in the bowl, on the side table.", [["(in tissue_box_1 bowl_1)", "(on bowl_1 side_table_1)"]]),
+        ("robot should put the tissue box in the sink", [["(in tissue_box_1 sink_basin_1)"]]),
         # a vessel destination that is not where the words say goes there too
         ("Place the tissue box on the plate on the dining table.",
          [["(in tissue_box_1 plate_1)", "(on plate_1 dining_table_1)"]]),

@@ -53,6 +53,7 @@ class AnnotatedCommand:
     unknown_actions: tuple[str, ...]  # lemmas of verbs with an object that no verb sense covers
     vocabulary: SceneVocabulary
     capabilities: str  # what the domain's verbs can do, for an error that finds none
+    states: frozenset[str] = frozenset()  # the domain's state words: "chilled", "sliced"
 
 
 def normalise(text: str) -> str:
@@ -99,6 +100,7 @@ def annotate_command(text: str, scene: Scene) -> AnnotatedCommand:
         unknown_actions=tuple(unknown),
         vocabulary=matchers.vocabulary,
         capabilities=matchers.capabilities,
+        states=frozenset(scene.domain.states),
     )
 
 

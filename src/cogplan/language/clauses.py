@@ -107,6 +107,9 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
     while k < len(units):
         word = units[k]
         marker = _marker_at(units, k)
+        if marker is not None and _joins_states(units, k, command):
+            k += 1  # "a cooked, sliced piece of bread", "a cut and washed apple": one phrase
+            continue
         if marker is not None and not _is_ordinal_adjective(units, k) and not _starts_preposition(units, k):
             name, length = marker
             if name == "first" and current is not None and current.sense is not None and current.args and _ends_clause(units, k + length):
@@ -183,6 +186,13 @@ def _settle_split_verb(segment: _Segment) -> None:
         return  # "throw the can in the bin": the verb alone
     # no particle: "turn" alone is no verb cogplan knows
     segment.sense, segment.args, segment.verb_words = None, [*segment.verb_words, *segment.args], []
+
+
+def _joins_states(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
+    """A comma or "and" between two of the domain's state words joins modifiers of one noun."""
+    states = command.states
+    return (0 < k < len(units) - 1 and units[k].lower in (",", "and") and units[k - 1].lower in states
+            and units[k + 1].lower in states)
 
 
 def _is_manner_adverb(word: Word) -> bool:

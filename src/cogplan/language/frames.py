@@ -123,13 +123,14 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
     sense = clause.sense
     records: list[PhraseRecord] = []
     arguments = []
-    for index in range(len(clause.groups)):
-        group = list(clause.groups[index])
-        if index == 0 and len(clause.groups) > 1 and len(group) > 1 and group[0].lower in CORRELATIVES:
+    groups = _with_contents_joined(clause.groups)
+    for index in range(len(groups)):
+        group = list(groups[index])
+        if index == 0 and len(groups) > 1 and len(group) > 1 and group[0].lower in CORRELATIVES:
             group = group[1:]  # "both the table and the counter": "both" pairs the phrases
         if arguments and arguments[-1].target is not None and _says_beside(group):
             continue  # "on the desk, left of the computer": where on the desk, which no fact tests
-        context.elided_noun = _nearby_noun(clause.groups, index, context)
+        context.elided_noun = _nearby_noun(groups, index, context)
         if clause.object_of is not None:  # "slice and heat the tomato": the words are heat's, the object slice's too
             args = _Arguments(_read_group(group, clause.object_of, context).obj, None, None, False)
         else:
@@ -152,6 +153,17 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
         inherited_verb=clause.inherited_verb,
     )
     return intents, record, records
+
+
+def _with_contents_joined(groups: Sequence[tuple[Word, ...]]) -> list[tuple[Word, ...]]:
+    """ "put a pan, with a spoon in it, on the table": a group saying what the one before holds is part of it."""
+    joined: list[tuple[Word, ...]] = []
+    for group in groups:
+        if joined and len(group) > 1 and group[0].lower in CONTENT_WORDS:
+            joined[-1] = (*joined[-1], *group)
+        else:
+            joined.append(tuple(group))
+    return joined
 
 
 def _says_beside(words: Sequence[Word]) -> bool:
@@ -460,7 +472,24 @@ def _score(args: _Arguments, position: int, context: ClauseContext, sense: VerbS
 
 
 def _share_arguments(arguments: list[_Arguments], sense: VerbSense, clause: Clause, context: ClauseContext) -> list[_Arguments]:
-    """Coordinated groups share what they leave out: "the red cup and the blue cup in the sink"."""
+    """Coordinated groups share what they leave out: "the red cup and the blue cup in the sink".
+
+    A group that is only a destination, after one whose destination is a vessel, is where the
+    vessel goes ("put a pen in a mug, on the desk"); after one with none, it is that one's
+    ("put a plate with a pen on it, on the desk")."""
+    arguments = list(arguments)
+    scene = context.grounding.scene
+    for k in range(len(arguments) - 1, 0, -1):
+        args, before = arguments[k], arguments[k - 1]
+        if args.obj is not None or args.target is None or sense.kind not in _CARRYING_KINDS:
+            continue
+        if before.target is None:
+            arguments[k - 1] = replace(before, target=args.target, relation=args.relation)
+            del arguments[k]
+        elif before.target.ok and before.onward is None and all(
+                is_graspable(n, scene) and takes_objects(n, scene) for n in before.target.names):
+            arguments[k - 1] = replace(before, onward=args.target)
+            del arguments[k]
     shared = list(arguments)
     carries = sense.kind in _CARRYING_KINDS
     for k, args in enumerate(shared):

@@ -32,6 +32,8 @@ FILLER_PHRASES: tuple[tuple[str, ...], ...] = tuple(
         "would it be possible to", "would it be possible for you to", "is it possible to",
         "is it possible for you to", "do me a favour and", "do me a favor and",
         "the robot should", "the robot needs to", "the robot must", "this time", "in order to",
+        "robot should", "robot must", "robot needs to", "robot will", "how to", "you will", "you have to",
+        "we need to", "need to", "have to",
     )
 )
 
