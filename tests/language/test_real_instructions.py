@@ -115,6 +115,9 @@ def final_goals(text, scene):
         ("Put the tissue box on the table, left of the egg.", [["(on tissue_box_1 dining_table_1)"]]),
         # what a phrase's object is for, a vessel's contents, a stray control character: none of them says which
         ("Heat the egg on the table for breakfast.", [["(hot egg_2)"]]),
+        ("Chill the tomato to be sliced.", [["(cold tomato_1)"]]),
+        # a count says how many; where they were said to be may fit none
+        ("Put two eggs from the fridge on the side table.", [["(on egg_1 side_table_1)", "(on egg_2 side_table_1)"]]),
         ("Put a plate of eggs in the sink.", [["(or (in plate_1 sink_basin_1) (in plate_2 sink_basin_1))"]]),
         ("\x08Put the tissue box in the sink.", [["(in tissue_box_1 sink_basin_1)"]]),
         ("Move two saltshakers to the side table.", [["(on salt_shaker_1 side_table_1)", "(on salt_shaker_2 side_table_1)"]]),

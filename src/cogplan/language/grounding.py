@@ -8,7 +8,9 @@ world/queries.py) filter a tier against the world state; the first tier left non
 the landmarks its relations matched are kept for a later "there". A singular phrase with an
 indefinite determiner ("a cup", "any book", "one of the cups", "something red") is
 `indefinite`: any of its candidates will do; a definite one that several fit means the one
-mentioned before ("the red cup ... the cup"). Role types are tested through the domain's type
+mentioned before ("the red cup ... the cup"). A counted phrase ("two bottles on the sink") may
+be where its words say or not; what a phrase says its object is for ("for coffee", "to be
+sliced") is left out. Role types are tested through the domain's type
 hierarchy (a vessel is an item). A scene that gives nothing a colour ignores colour words.
 """
 
@@ -81,7 +83,8 @@ def ground_noun_phrase(
     main, relations, problem = _split_relations(body)
     if problem:
         return Grounding(text, error=UnknownObject(problem, []))
-    grounding = _ground_description(text, main, relations, plural, context, role_types, widen=indefinite)
+    # "two bottles on the sink": a count says how many; where they were said to be may fit none
+    grounding = _ground_description(text, main, relations, plural, context, role_types, widen=indefinite or count > 1)
     if count and grounding.ok and grounding.plural:
         grounding = replace(grounding, count=count)
     if one_of and grounding.ok:
@@ -144,8 +147,8 @@ def _split_relations(body: list[Word]) -> tuple[list[Word], list[tuple[str, list
             main.insert(0, rest[k])  # "the cup that is red" is "the red cup"
             k += 1
             continue
-        if found is None and rest[k].lower in PURPOSE_WORDS:
-            break  # "a mug for coffee": what it is for says nothing of which one
+        if found is None and any(tuple(w.lower for w in rest[k : k + len(p)]) == p for p in PURPOSE_WORDS):
+            break  # "a mug for coffee", "the bread to be chilled": what it is for says nothing of which one
         if found is None:
             if preposition_at(rest, k, TARGET_PREPOSITIONS) and rest[k].lower not in RELATIVE_WORDS:
                 return main, relations, f"cannot read '{phrase_text(rest[k:])}' as where the object is"

@@ -122,8 +122,8 @@ PARTICLES = frozenset({"up", "down", "away", "off", "out", "back", "over", "arou
 # Particles of two-word verbs that may come after the object: "turn the lamp on", "switch it off".
 SEPARABLE_PARTICLES = frozenset({"on", "off", "up", "down", "out", "over", "away", "back"})
 INSTRUMENT_PREPOSITIONS = frozenset({"with", "using"})
-# Words after a noun phrase that say what its object is for, not which it is: "a mug for coffee".
-PURPOSE_WORDS = frozenset({"for"})
+# Phrases after a noun phrase that say what its object is for, not which it is: "a mug for coffee".
+PURPOSE_WORDS = frozenset({("for",), ("to", "be"), ("so", "that"), ("in", "order", "to")})
 # Words after a vessel that name what is in it: "a mug with a fork in it", "a bowl containing an apple".
 CONTENT_WORDS = frozenset({"with", "holding", "containing", "carrying", "having"})
 CONTENT_VERBS = frozenset({"has", "have", "holds", "contains", "carries"})  # "a pan that has a spatula in it"
