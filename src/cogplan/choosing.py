@@ -5,7 +5,8 @@ definite phrase ("the egg") fits several objects. `nearest_chooser` answers by p
 whole command once per candidate, from the scene's initial state, with that candidate chosen
 (and any later question answered by the first name in order); the candidate with the fewest
 steps wins, ties going to the first name in order, so the answer is deterministic. A
-candidate whose command cannot be planned costs more than any that can.
+candidate whose command cannot be planned costs more than any that can; candidates in the same
+situation (alike in type, names and every initial fact about them) are planned once.
 """
 
 from __future__ import annotations
@@ -46,9 +47,13 @@ class NearestChooser:
         answered = [choice.chosen for choice in self.choices]
         started = time.monotonic()
         costs = []
+        planned: dict[tuple, float] = {}  # candidates alike in every fact cost the same: plan one of them
         for name in sorted(names):
-            remaining = self.timeout - (time.monotonic() - started)
-            costs.append((name, self._cost([*answered, name], remaining) if remaining > 0 else math.inf))
+            alike = _situation(name, self.scene)
+            if alike not in planned:
+                remaining = self.timeout - (time.monotonic() - started)
+                planned[alike] = self._cost([*answered, name], remaining) if remaining > 0 else math.inf
+            costs.append((name, planned[alike]))
         chosen = min(costs, key=lambda pair: pair[1])[0]  # min keeps the first of equal costs: name order
         self.choices.append(Choice(question, chosen, tuple(costs)))
         return chosen
@@ -61,6 +66,16 @@ class NearestChooser:
         except CogplanError:
             return math.inf
         return float(len(plan.actions))
+
+
+def _situation(name: str, scene: Scene) -> tuple:
+    """What an object is and every initial fact about it, with its own name left out: two closed,
+    empty cabinets, or two eggs on one counter, are in the same situation and cost the same."""
+    obj = scene.object(name)
+    facts = sorted((atom.predicate, tuple("?" if arg == name else arg for arg in atom.args))
+                   for atom in scene.initial_state.facts if name in atom.args)
+    return (obj.type, obj.noun, obj.colour, obj.names, obj.room, tuple(sorted(map(str, obj.properties.items()))),
+            tuple(facts))
 
 
 def _answering(answers: Sequence[str]):

@@ -61,6 +61,18 @@ def test_nearest_picks_the_candidate_with_the_cheaper_plan(tmp_path):
     assert [str(a) for a in plan.actions][-1] == "(pick apple_2 counter_top_1)"
 
 
+def test_nearest_plans_once_for_candidates_in_the_same_situation(tmp_path, monkeypatch):
+    task = small_task()
+    task["items"][0]["at"] = "counter_top_1"  # both apples on the counter: neither is nearer
+    path = tmp_path / "kitchen.toml"
+    path.write_text(scene_text(scene_tables(task)))
+    chooser = nearest_chooser("pick up the apple", load_scene(path), "pyperplan", 20)
+    planned = []
+    monkeypatch.setattr(type(chooser), "_cost", lambda self, answers, timeout: planned.append(answers) or 2.0)
+    assert chooser("Which apple?", ["apple_2", "apple_1"]) == "apple_1"
+    assert planned == [["apple_1"]] and dict(chooser.choices[0].costs) == {"apple_1": 2.0, "apple_2": 2.0}
+
+
 def test_eval_asks_nobody_and_counts_how_often_nearest_chose():
     task = small_task(descriptions=["Pick up the apple."])
     asked = evaluate([task], EvalOptions(choose="ask"), workers=1).results[0]
