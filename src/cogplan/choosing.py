@@ -18,6 +18,7 @@ from typing import Sequence
 
 from cogplan.errors import CogplanError
 from cogplan.world import Scene
+from cogplan.world.queries import situation
 
 
 @dataclass(frozen=True)
@@ -49,7 +50,7 @@ class NearestChooser:
         costs = []
         planned: dict[tuple, float] = {}  # candidates alike in every fact cost the same: plan one of them
         for name in sorted(names):
-            alike = _situation(name, self.scene)
+            alike = situation(name, self.scene, self.scene.initial_state)
             if alike not in planned:
                 remaining = self.timeout - (time.monotonic() - started)
                 planned[alike] = self._cost([*answered, name], remaining) if remaining > 0 else math.inf
@@ -66,16 +67,6 @@ class NearestChooser:
         except CogplanError:
             return math.inf
         return float(len(plan.actions))
-
-
-def _situation(name: str, scene: Scene) -> tuple:
-    """What an object is and every initial fact about it, with its own name left out: two closed,
-    empty cabinets, or two eggs on one counter, are in the same situation and cost the same."""
-    obj = scene.object(name)
-    facts = sorted((atom.predicate, tuple("?" if arg == name else arg for arg in atom.args))
-                   for atom in scene.initial_state.facts if name in atom.args)
-    return (obj.type, obj.noun, obj.colour, obj.names, obj.room, tuple(sorted(map(str, obj.properties.items()))),
-            tuple(facts))
 
 
 def _answering(answers: Sequence[str]):

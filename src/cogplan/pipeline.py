@@ -126,7 +126,7 @@ def plan_command(
     stages = understanding.goals.cumulative()
     # Each later stage also undoes what the ones before left, and a last stage what the last left.
     for index, goals in enumerate([*stages, stages[-1]] if stages else []):
-        goals = settle_choices(goals, state)
+        goals = settle_choices(goals, state, scene)
         tidy = () if index == 0 else tuple(
             a for a in tidy_goals(scene, found, state, goals, named) if a not in goals)
         if index == len(stages) and not tidy:
@@ -201,7 +201,7 @@ def execute_understanding(
     from cogplan.trees import execute_stages
 
     def plan(state: WorldState, goals: Sequence[Atom]):
-        return plan_for_goals(scene, state, settle_choices(goals, state), planner=planner, timeout=timeout)
+        return plan_for_goals(scene, state, settle_choices(goals, state, scene), planner=planner, timeout=timeout)
 
     named = goal_objects(a for stage in understanding.goals.stages for a in stage)
 

@@ -134,3 +134,13 @@ def describe_object(name: str, scene: Scene, state: WorldState) -> str:
     if obj.room and not (room_type and scene.is_a(name, room_type)):
         return f"{name} in the {obj.room.replace('_', ' ')}"
     return f"{name} ({scene.domain.phrase(obj.type)})"
+
+
+def situation(name: str, scene: Scene, state: WorldState) -> tuple:
+    """What an object is and every fact about it in `state`, with its own name left out: two closed,
+    empty cabinets, or two eggs on one counter, are in the same situation."""
+    obj = scene.object(name)
+    facts = sorted((atom.predicate, tuple("?" if arg == name else arg for arg in atom.args))
+                   for atom in state.facts if name in atom.args)
+    return (obj.type, obj.noun, obj.colour, obj.names, obj.room, tuple(sorted(map(str, obj.properties.items()))),
+            tuple(facts))
