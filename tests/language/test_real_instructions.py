@@ -119,6 +119,8 @@ def final_goals(text, scene):
         # a count says how many; where they were said to be may fit none
         ("Put two eggs from the fridge on the side table.", [["(on egg_1 side_table_1)", "(on egg_2 side_table_1)"]]),
         ("Put a plate of eggs in the sink.", [["(or (in plate_1 sink_basin_1) (in plate_2 sink_basin_1))"]]),
+        ("Put the tissue box in the cabinet of the kitchen counter.", [["(in tissue_box_1 cabinet_1)"]]),
+        ("Put the tissue box on the top of the counter.", [["(on tissue_box_1 counter_top_1)"]]),
         ("\x08Put the tissue box in the sink.", [["(in tissue_box_1 sink_basin_1)"]]),
         ("Move two saltshakers to the side table.", [["(on salt_shaker_1 side_table_1)", "(on salt_shaker_2 side_table_1)"]]),
         # "inside" is the last thing things go inside; holding several is a way to where they go

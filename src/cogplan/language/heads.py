@@ -1,7 +1,8 @@
 """Finding the head of a noun phrase and the candidate objects it names, in tiers.
 
 The head is the longest scene name ending the phrase ("kitchen table") or else a noun, through
-the synonyms ("mug" -> cup). Candidates come in tiers: objects the head names exactly, then
+the synonyms ("mug" -> cup); a noun before "of" that names something is the head ("a bowl of
+water", "the drawer of the desk"), a part before it is not ("the top of the counter"). Candidates come in tiers: objects the head names exactly, then
 objects whose noun it is, so "the table" is the table but "the table in the living room" can be
 the coffee table. "thing", "everything" are any object of the domain's ``graspable`` type; a
 part ("the fridge door") names its whole; "the door" alone is one of the things the domain's
@@ -18,7 +19,6 @@ from cogplan.language.annotate import Word
 from cogplan.language.lexicon import ANY_ITEM_NOUNS, COLOURS, OPENING_PARTS, PART_NOUNS
 from cogplan.language.references import GroundingContext, noun_of
 from cogplan.world import Scene
-from cogplan.world.queries import is_graspable
 
 
 @dataclass(frozen=True)
@@ -52,13 +52,13 @@ def find_head(main: list[Word], context: GroundingContext) -> Head | None:
 
 
 def _measure_head(main: list[Word], context: GroundingContext) -> Head | None:
-    """ "a bowl of water", "a bottle of perfume": a graspable thing named before "of", whatever it holds."""
+    """ "a bowl of water", "the drawer of the desk": a thing named before "of", whatever it holds or is part of."""
     spans = context.command.name_spans
     for k in range(1, len(main) - 1):
-        if main[k].lower != "of" or any(s <= main[k].i < e for s, e in spans):
+        if main[k].lower != "of" or any(s <= main[k].i < e for s, e in spans) or main[k - 1].lower in PART_NOUNS:
             continue
         before = _find_whole_head(main[:k], context)
-        if before is not None and all(is_graspable(n, context.scene) for tier in before.tiers for n in tier):
+        if before is not None and before.noun != "thing":
             said = " ".join(w.text for w in main[k:])
             return Head(before.tiers, before.noun, f"{before.why} ('{said}' left out)", before.start, before.plural)
     return None
