@@ -111,6 +111,9 @@ def final_goals(text, scene):
         # where a place stands, which no fact tests, is left out: the cabinet, not the sink
         ("Put the tissue box in the cabinet under the sink.", [["(in tissue_box_1 cabinet_1)"]]),
         ("put the tissue box on the counter to the left of the sink", [["(on tissue_box_1 counter_top_1)"]]),
+        # next to a piece of furniture: where its scene says things beside it stand
+        ("Put the tissue box by the sink.", [["(on tissue_box_1 counter_top_1)"]]),
+        ("Place the tissue box in front of the microwave.", [["(on tissue_box_1 counter_top_1)"]]),
         # "left of" after a comma opens a phrase, not the verb "leave"
         ("Put the tissue box on the table, left of the egg.", [["(on tissue_box_1 dining_table_1)"]]),
         # what a phrase's object is for, a vessel's contents, a stray control character: none of them says which

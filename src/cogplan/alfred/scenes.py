@@ -40,6 +40,7 @@ class TypeEntry:
     synonyms: tuple[str, ...] = ()
     properties: Mapping[str, Any] = field(default_factory=dict)
     faucet_of: tuple[str, ...] = ()
+    beside: tuple[str, ...] = ()  # the surface types something put next to it stands on, in order
 
 
 @dataclass(frozen=True)
@@ -85,6 +86,7 @@ def _load_catalog(path: str, _stamp: float) -> Catalog:
             name: TypeEntry(
                 name, str(table["type"]), str(table["noun"]), tuple(table.get("names", ())),
                 tuple(table.get("synonyms", ())), dict(table.get("properties", {})), tuple(table.get("faucet_of", ())),
+                tuple(table.get("beside", ())),
             )
             for name, table in data.get("types", {}).items()
         }
@@ -127,6 +129,7 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
     furniture[floor] = {"type": "surface", "noun": catalog.floor_noun, "room": room,
                         "names": [f"{room_words} {catalog.floor_noun}", *catalog.floor_names]}
     _connect_faucets(task["receptacles"], furniture, catalog)
+    _place_besides(task["receptacles"], furniture, catalog)
     for item in task["items"]:
         entry = catalog.entry(item["type"], receptacle=False)
         present.append(entry)
@@ -158,6 +161,16 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
         "items": items,
         "state": {"facts": facts},
     }
+
+
+def _place_besides(receptacles: Iterable[Mapping], furniture: dict[str, dict], catalog: Catalog) -> None:
+    """What is put next to a sink or a microwave stands on the room's first surface of the types its entry names."""
+    for receptacle in receptacles:
+        for surface_type in catalog.entry(receptacle["type"], receptacle=True).beside:
+            surfaces = [r["name"] for r in receptacles if r["type"] == surface_type]
+            if surfaces:
+                furniture[receptacle["name"]]["beside"] = surfaces[0]
+                break
 
 
 def _connect_faucets(receptacles: Iterable[Mapping], furniture: dict[str, dict], catalog: Catalog) -> None:

@@ -417,10 +417,14 @@ def _chained_destination(words: list[Word], context: ClauseContext) -> tuple[Gro
 
 
 def _place_beside(landmark: Grounding, context: ClauseContext) -> Grounding:
-    """ "put the apple next to the bowl": on or in what holds the bowl; furniture has no "beside"."""
+    """ "put the apple next to the bowl": on or in what holds the bowl; next to furniture, the place its
+    scene says things beside it stand on ("by the sink": the counter), if it says one."""
     scene, state = context.grounding.scene, context.grounding.state
     found = tuple(dict.fromkeys(h for name in landmark.names for h in holders(name, scene, state)))
-    if not found or not all(is_graspable(n, scene) for n in landmark.names):
+    if not all(is_graspable(n, scene) for n in landmark.names):
+        found = tuple(dict.fromkeys(str(scene.object(n).properties.get("beside", "")) for n in landmark.names))
+        found = found if all(n in scene.objects for n in found) else ()
+    if not found:
         said = landmark.phrase
         return Grounding(said, error=InvalidGoal(f"cogplan can put things where other things are, not next to {said}"))
     why = f"next to {', '.join(landmark.names)}: where it is, {', '.join(found)}"

@@ -109,7 +109,10 @@ def related(name: str, relation: str, landmark: str, scene: Scene, state: WorldS
 
 
 def _beside(name: str, landmark: str, scene: Scene, state: WorldState) -> str | None:
-    """ "next to the bowl": what holds the bowl ("the counter next to it"), or what shares its place."""
+    """ "next to the bowl": what holds the bowl ("the counter next to it"), or what shares its place;
+    "by the sink": the place the scene says things beside the sink stand on."""
+    if landmark in scene.objects and scene.object(landmark).properties.get("beside") == name:
+        return f"({name} beside {landmark})"
     for predicate in scene.domain.position:
         atom = Atom(predicate, (landmark, name))
         if atom in state:
