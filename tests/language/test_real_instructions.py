@@ -121,6 +121,11 @@ def final_goals(text, scene):
         ("Chill the tomato to be sliced.", [["(cold tomato_1)"]]),
         # a count says how many; where they were said to be may fit none
         ("Put two eggs from the fridge on the side table.", [["(on egg_1 side_table_1)", "(on egg_2 side_table_1)"]]),
+        ("Put two eggs from the counter on the side table.", [["(on egg_1 side_table_1)", "(on egg_2 side_table_1)"]]),
+        ("put two eggs inside of the cabinet on the floor", [["(in egg_1 cabinet_1)", "(in egg_2 cabinet_1)"]]),
+        # what goes into a vessel goes where the vessel goes next
+        ("Put the tissue box in the bowl and place on the side table.",
+         [["(in tissue_box_1 bowl_1)"], ["(on bowl_1 side_table_1)"]]),
         ("Put a plate of eggs in the sink.", [["(or (in plate_1 sink_basin_1) (in plate_2 sink_basin_1))"]]),
         ("Put the tissue box in the cabinet of the kitchen counter.", [["(in tissue_box_1 cabinet_1)"]]),
         ("Put the tissue box on the top of the counter.", [["(on tissue_box_1 counter_top_1)"]]),
@@ -167,3 +172,7 @@ def test_one_names_any_one(kitchen):
 def test_two_of_a_noun_are_two_of_one_kind(kitchen):
     assert final_goals("Put two shakers on the side table.", kitchen) == [  # not the pepper shaker
         "(on salt_shaker_1 side_table_1)", "(on salt_shaker_2 side_table_1)"]
+
+
+def test_heating_ends_being_cold(kitchen):
+    assert final_goals("Chill the tomato, then heat it.", kitchen) == ["(hot tomato_1)"]

@@ -469,7 +469,9 @@ def _score(args: _Arguments, position: int, context: ClauseContext, sense: VerbS
     holds_things = target_fits and all(takes_objects(n, scene) for n in args.target.names)
     object_settled = args.obj is not None and args.obj.ok and not args.obj.ambiguous
     target_settled = args.target is not None and args.target.ok and not args.target.ambiguous
-    exact = not any(g is not None and g.relaxed for g in (args.obj, args.target))
+    # where the object was said to be is kept before where its destination was ("two CDs inside of the
+    # safe on the ground": the safe, wherever it stands)
+    exact = tuple(g is None or not g.relaxed for g in (args.obj, args.target))
     own_types = scene_intent(sense, context).target_types
     verb_fits = not (target_fits and own_types) or all(scene.is_a(n, *own_types) for n in args.target.names)
     return (no_errors, exact, target_fits, holds_things, verb_fits, object_settled, target_settled, position)
@@ -509,6 +511,8 @@ def _share_arguments(arguments: list[_Arguments], sense: VerbSense, clause: Clau
             obj = shared[k - 1].obj
         elif obj is None and clause.inherited_verb and sense.kind not in PLACE_KINDS:
             obj = context.last_object  # "put the apple on the table and then on the counter"
+        elif obj is None and args.target is not None and sense.kind == "put" and _holds_last_object(context):
+            obj = context.last_target  # "put the phone in the bowl and place on the desk": the bowl, phone and all
         elif obj is None and args.target is not None and sense.kind in ("put", "act"):
             obj = context.last_object  # "heat the cup and put in the cabinet": the object goes without saying
         relation = args.relation if args.target is not None else next(
@@ -518,6 +522,13 @@ def _share_arguments(arguments: list[_Arguments], sense: VerbSense, clause: Clau
         recipient = args.recipient or (shared[k - 1].recipient if k > 0 else clause.inherited_verb and context.last_recipient)
         shared[k] = replace(args, obj=obj, target=target, relation=relation, recipient=recipient)
     return shared
+
+
+def _holds_last_object(context: ClauseContext) -> bool:
+    """Whether the last destination is a graspable vessel: what was put in it goes where it goes."""
+    scene, target = context.grounding.scene, context.last_target
+    return target is not None and target.ok and context.last_object is not None and all(
+        is_graspable(n, scene) and takes_objects(n, scene) for n in target.names)
 
 
 def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, records: list[PhraseRecord]) -> list[Intent]:

@@ -84,7 +84,8 @@ def ground_noun_phrase(
     if problem:
         return Grounding(text, error=UnknownObject(problem, []))
     # "two bottles on the sink": a count says how many; where they were said to be may fit none
-    grounding = _ground_description(text, main, relations, plural, context, role_types, widen=indefinite or count > 1)
+    grounding = _ground_description(text, main, relations, plural, context, role_types, widen=indefinite or count > 1,
+                                    count=count)
     if count and grounding.ok and grounding.plural:
         grounding = replace(grounding, count=count)
     if one_of and grounding.ok:
@@ -177,6 +178,7 @@ def _ground_description(
     context: GroundingContext,
     role_types: Sequence[str] | None,
     widen: bool = False,
+    count: int = 0,
 ) -> Grounding:
     scene, state = context.scene, context.state
     head = find_head(main, context)
@@ -233,15 +235,16 @@ def _ground_description(
                 why[0] = f"noun {head.noun}, since {', '.join(tiers[0])} (named exactly) does not fit"
             break
     relaxed = False
-    if not chosen and any(kind == "relation" for kind, _ in filters) and loosely:
+    if len(chosen) < max(count, 1) and any(kind == "relation" for kind, _ in filters) and loosely:
         # Where a place stands is not known, and "a cup on the sofa" lets any cup do: keep what the
         # words name without where they said it is ("the lamp on the chest of drawers", "a card from the tv").
         loose = [f for f in filters if f[0] != "relation"]
         for tier in tiers:
             found, found_notes, _ = _apply_filters(tier, loose, context)
-            if found:
+            if len(found) >= max(count, 1):
                 said = "; ".join(f"{rel} {phrase_text(words)}" for rel, words in relations)
-                chosen, notes, landmarks, relaxed = found, [*found_notes, f"'{said}' fits none: left out"], (), True
+                fits = "too few" if chosen else "none"
+                chosen, notes, landmarks, relaxed = found, [*found_notes, f"'{said}' fits {fits}: left out"], (), True
                 break
     if not chosen:
         wanted = " ".join(w.text for w in main) + "".join(
