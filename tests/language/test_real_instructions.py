@@ -80,7 +80,8 @@ def _room_task(room: str, receptacles: str, items: str) -> dict:
 _KITCHEN = _room_task(
     "kitchen",
     "counter_top_1:CounterTop dining_table_1:DiningTable side_table_1:SideTable cabinet_1:Cabinet+ "
-    "sink_basin_1:SinkBasin microwave_1:Microwave+ fridge_1:Fridge+ garbage_can_1:GarbageCan faucet_1:Faucet!",
+    "sink_basin_1:SinkBasin microwave_1:Microwave+ fridge_1:Fridge+ garbage_can_1:GarbageCan faucet_1:Faucet! "
+    "desk_lamp_1:DeskLamp! floor_lamp_1:FloorLamp!",
     "egg_1:Egg@counter_top_1 egg_2:Egg@dining_table_1 bowl_1:Bowl@dining_table_1 plate_1:Plate@counter_top_1 plate_2:Plate@counter_top_1 "
     "tissue_box_1:TissueBox@counter_top_1 tomato_1:Tomato@counter_top_1 pepper_shaker_1:PepperShaker@counter_top_1 "
     "salt_shaker_1:SaltShaker@cabinet_1 salt_shaker_2:SaltShaker@counter_top_1",
@@ -126,6 +127,7 @@ def final_goals(text, scene):
         # what goes into a vessel goes where the vessel goes next
         ("Put the tissue box in the bowl and place on the side table.",
          [["(in tissue_box_1 bowl_1)"], ["(on bowl_1 side_table_1)"]]),
+        ("Examine the tissue box by the light of the tall lamp.", [["(holding tissue_box_1)", "(switched-on floor_lamp_1)"]]),
         ("Put a plate of eggs in the sink.", [["(or (in plate_1 sink_basin_1) (in plate_2 sink_basin_1))"]]),
         ("Put the tissue box in the cabinet of the kitchen counter.", [["(in tissue_box_1 cabinet_1)"]]),
         ("Put the tissue box on the top of the counter.", [["(on tissue_box_1 counter_top_1)"]]),

@@ -52,13 +52,17 @@ def find_head(main: list[Word], context: GroundingContext) -> Head | None:
 
 
 def _measure_head(main: list[Word], context: GroundingContext) -> Head | None:
-    """ "a bowl of water", "the drawer of the desk": a thing named before "of", whatever it holds or is part of."""
+    """ "a bowl of water", "the drawer of the desk": a thing named before "of", whatever it holds or is part
+    of, unless what follows names some of the same things more closely ("the light of the tall lamp")."""
     spans = context.command.name_spans
     for k in range(1, len(main) - 1):
         if main[k].lower != "of" or any(s <= main[k].i < e for s, e in spans) or main[k - 1].lower in PART_NOUNS:
             continue
         before = _find_whole_head(main[:k], context)
-        if before is not None and before.noun != "thing":
+        if before is None or before.noun == "thing":
+            continue
+        after = _find_whole_head(main[k + 1 :], context)
+        if after is None or not set(after.tiers[0]) & {n for tier in before.tiers for n in tier}:
             said = " ".join(w.text for w in main[k:])
             return Head(before.tiers, before.noun, f"{before.why} ('{said}' left out)", before.start, before.plural)
     return None
