@@ -188,6 +188,7 @@ def test_at_a_terminal_it_prompts_asks_and_keeps_a_history(tmp_path):
         while marker.encode() not in seen and time.monotonic() < deadline:
             if select.select([fd], [], [], 0.2)[0]:
                 seen += os.read(fd, 4096)
+        assert marker.encode() in seen, f"waited 120 s for {marker!r}; the terminal showed {seen!r}"
         return seen.decode(errors="replace")
 
     assert "cogplan> " in until("cogplan> ")
@@ -195,7 +196,9 @@ def test_at_a_terminal_it_prompts_asks_and_keeps_a_history(tmp_path):
     assert "1) red_cup on the counter" in until("choose 1-2: ")  # a person is there to ask
     os.write(fd, b"1\r")
     assert "Now true: (holding red_cup)." in until("cogplan> ")
-    os.write(fd, b"half a line\x03")  # Ctrl-C at the prompt drops the line, not the session
+    os.write(fd, b"half a line")
+    until("half a line")  # echoed: the shell has it before Ctrl-C comes
+    os.write(fd, b"\x03")  # Ctrl-C at the prompt drops the line, not the session
     until("cogplan> ")
     os.write(fd, b":plan\r")
     # Wait for the answer itself: a prompt redrawn after Ctrl-C may still be on its way.

@@ -119,3 +119,25 @@ def test_within_plans_remembered_the_same_problem_is_planned_once(kitchen):
             moved = action.apply(moved)
         assert plan_for_goals(kitchen, moved, wanted) is not first  # another state is another problem
     assert plan_for_goals(kitchen, kitchen.initial_state, wanted) is not first  # forgotten after the block
+
+
+def test_the_deadline_lands_even_when_the_alarm_first_strikes_inside_a_callback(capsys):
+    import time
+    import weakref
+
+    from cogplan.planning.solver import deadline
+
+    class Thing:
+        pass
+
+    started = time.monotonic()
+    with pytest.raises(PlanningTimeout):
+        with deadline(0.2):
+            refs = []
+            while time.monotonic() - started < 30:  # work whose callbacks swallow an exception raised in them
+                thing = Thing()
+                refs.append(weakref.ref(thing, lambda ref: sum(range(500))))
+                del thing
+                refs = refs[-100:]
+    assert time.monotonic() - started < 10
+    assert "OutOfTime" not in capsys.readouterr().err  # swallowed ones are not reported as errors

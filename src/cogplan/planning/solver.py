@@ -9,6 +9,7 @@ import logging
 import multiprocessing
 import os
 import signal
+import sys
 import tempfile
 import threading
 import time
@@ -387,12 +388,22 @@ def _scratch_directory():
 
 @contextlib.contextmanager
 def deadline(seconds: float):
-    """Raise PlanningTimeout in the block once `seconds` pass (an alarm signal: main thread only)."""
+    """Raise PlanningTimeout in the block once `seconds` pass (an alarm signal: main thread only).
+
+    The alarm repeats every 50 ms after the limit: an exception raised while Python runs a
+    finaliser or a weakref callback is swallowed there (quietly), and the next one lands in
+    the search.
+    """
     def out_of_time(signum, frame) -> None:
         raise _OutOfTime
 
-    previous = signal.signal(signal.SIGALRM, out_of_time)
-    signal.setitimer(signal.ITIMER_REAL, max(seconds, 0.001))
+    def unraisable(report) -> None:
+        if not isinstance(report.exc_value, _OutOfTime):
+            outer_hook(report)
+
+    previous, outer_hook = signal.signal(signal.SIGALRM, out_of_time), sys.unraisablehook
+    sys.unraisablehook = unraisable
+    signal.setitimer(signal.ITIMER_REAL, max(seconds, 0.001), 0.05)
     try:
         yield
     except _OutOfTime:
@@ -400,6 +411,7 @@ def deadline(seconds: float):
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
+        sys.unraisablehook = outer_hook
 
 
 def _solve_in_child(problem: Problem, planner: str, timeout: float) -> tuple[str, list, str]:
