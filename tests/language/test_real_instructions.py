@@ -127,6 +127,7 @@ def final_goals(text, scene):
         # what goes into a vessel goes where the vessel goes next
         ("Put the tissue box in the bowl and place on the side table.",
          [["(in tissue_box_1 bowl_1)"], ["(on bowl_1 side_table_1)"]]),
+        ("pick up the tissue box turn on the tall lamp", [["(holding tissue_box_1)"], ["(switched-on floor_lamp_1)"]]),
         ("Examine the tissue box by the light of the tall lamp.", [["(holding tissue_box_1)", "(switched-on floor_lamp_1)"]]),
         ("Put a plate of eggs in the sink.", [["(or (in plate_1 sink_basin_1) (in plate_2 sink_basin_1))"]]),
         ("Put the tissue box in the cabinet of the kitchen counter.", [["(in tissue_box_1 cabinet_1)"]]),

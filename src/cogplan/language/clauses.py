@@ -149,8 +149,11 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
         elif current.sense is not None and current.args:
             # A new verb without a join word: "go to the kitchen to get the apple", "pick it up put it ...".
             purpose = word.lower == "to" and _verb_at(units, k + 1, command)
-            bare = _verb_at(units, k, command) if word.pos == "VERB" and word.tag in ("VB", "VBP", "VBD") else None
-            next_word = units[k + 1].lower if k + 1 < len(units) else ""
+            bare = _verb_at(units, k, command)
+            if bare and bare[1] == 1 and not (word.pos == "VERB" and word.tag in ("VB", "VBP", "VBD")):
+                bare = None  # a one-word verb only where tagged one; "turn on" whatever the tag
+            after = k + (bare[1] if bare else 1)  # "pick up the laptop turn on the lamp": after "turn on"
+            next_word = units[after].lower if after < len(units) else ""
             if purpose or (bare and next_word in _OBJECT_STARTS and units[k - 1].lower not in DETERMINERS):
                 segments.append(current)
                 current = _Segment(marker="then")
