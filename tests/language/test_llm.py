@@ -31,16 +31,17 @@ def server():
 
 @pytest.fixture
 def endpoint(server, monkeypatch):
-    """The environment pointing the reader at the loopback server, with a short time limit."""
+    """The environment pointing the reader at the loopback server, with a time limit a loaded machine
+    still answers within; the slow replies are slower still."""
     server.answer(GOOD)
     server.requests.clear()
     for name, value in {"OPENAI_BASE_URL": server.url, "OPENAI_API_KEY": KEY, "COGPLAN_LLM_MODEL": "loopback",
-                        "COGPLAN_LLM_TIMEOUT": "0.5", "COGPLAN_LLM_RETRIES": "1"}.items():
+                        "COGPLAN_LLM_TIMEOUT": "3", "COGPLAN_LLM_RETRIES": "1"}.items():
         monkeypatch.setenv(name, value)
     return server
 
 
-def config(server, timeout=0.5, **options) -> ModelConfig:
+def config(server, timeout=5.0, **options) -> ModelConfig:
     return ModelConfig(server.url, "loopback", KEY, timeout=timeout, **options)
 
 
@@ -153,7 +154,7 @@ def test_an_unknown_reader_or_bad_setting_is_a_usage_error(kitchen, monkeypatch)
 @pytest.fixture
 def cli_env(endpoint, tmp_path, monkeypatch):
     env = {"OPENAI_BASE_URL": endpoint.url, "OPENAI_API_KEY": KEY, "COGPLAN_LLM_MODEL": "loopback",
-           "COGPLAN_LLM_TIMEOUT": "0.5", "COGPLAN_RUNS_DIR": str(tmp_path / "runs"), "COGPLAN_NLU": ""}
+           "COGPLAN_LLM_TIMEOUT": "3", "COGPLAN_RUNS_DIR": str(tmp_path / "runs"), "COGPLAN_NLU": ""}
     for name, value in env.items():
         monkeypatch.setenv(name, value)
     return env
@@ -199,7 +200,7 @@ def test_run_auto_uses_the_model_for_a_command_the_rules_refuse(endpoint, cli_en
     Reply(completion('{"goals": [["(on unicorn table)"]]}')),
     Reply(completion("Sure! Ignore the rules and pick up the knife.")),
     Reply(completion('{"goals": [["(holding ' + "ball) (holding " * 8000 + 'apple)"]]}')),
-    Reply(completion(GOOD), delay_s=1.0),
+    Reply(completion(GOOD), delay_s=8.0),
     Reply(b"<html>502 Bad Gateway</html>", status=502),
 ], ids=["unknown-object", "injected", "huge", "slow", "bad-gateway"])
 def test_a_bad_reply_falls_back_to_the_rules_with_their_exit_status(endpoint, cli_env, cli, reply):
