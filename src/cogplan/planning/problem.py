@@ -78,10 +78,16 @@ class BuiltProblem(Problem):
         return cache[name]
 
 
-def finished(problem: Problem) -> Problem:
-    """Mark `problem` as built: no more changes, so its kind can be kept (see BuiltProblem)."""
+def finished(problem: Problem, kind: "up.model.ProblemKind | None" = None) -> Problem:
+    """Mark `problem` as built: no more changes, so what it is can be kept (see BuiltProblem).
+
+    `kind`, when given, is taken as the problem's kind without working it out: a compiler's
+    own account of the kind it produces.
+    """
     if type(problem) is Problem:
         problem.__class__ = BuiltProblem  # UP's clone() and compilers make plain Problems
+    if kind is not None and isinstance(problem, BuiltProblem):
+        problem._once("kind", lambda: kind)
     return problem
 
 

@@ -333,7 +333,9 @@ def _fit_to_engine(problem: Problem, planner: str):
         with Compiler(name=compiler_name) as compiler:
             compiler.skip_checks = True  # it takes any classical problem
             result = compiler.compile(compiled_problem, compilation)
-        compiled_problem = finished(result.problem)
+            # The compiler's own statement of the kind it makes, rather than walking the result again.
+            made = compiler.resulting_problem_kind(compiled_problem.kind, compilation)
+        compiled_problem = finished(result.problem, kind=made)
         maps_back.append(result.map_back_action_instance)
     if not engine.supports(compiled_problem.kind):
         still = sorted(compiled_problem.kind.features - engine.supported_kind().features)
