@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import functools
 import io
 import logging
@@ -36,10 +37,11 @@ _UNSOLVABLE = (PlanGenerationResultStatus.UNSOLVABLE_PROVEN, PlanGenerationResul
 DEFAULT_TIMEOUT_S = 60.0
 # `auto` tries optimal engines first, within OPTIMAL_BUDGET_S of the time limit (at most half
 # of it): pyperplan's A* with LM-cut runs in this process and settles a pruned household problem
-# in milliseconds; Fast Downward's A* with LM-cut starts a separate program but searches far
-# faster. Each takes its share of the budget; then a satisficing engine has the rest.
+# in milliseconds, so it gets a short first try; Fast Downward's A* with LM-cut starts a
+# separate program but searches far faster, and gets the rest of the budget. Then a satisficing
+# engine has what is left of the limit.
 OPTIMAL_BUDGET_S = 5.0
-_OPTIMAL_PORTFOLIO = (("pyperplan-opt", 0.2), ("fast-downward-opt", 1.0))  # share of what budget is left
+_OPTIMAL_PORTFOLIO = (("pyperplan-opt", 0.5), ("fast-downward-opt", None))  # seconds at most; None: the rest
 _SATISFICING_FALLBACK = ("fast-downward", "pyperplan")
 # Engines written in Python, which an alarm signal can stop mid-search (see _solve_with_limit).
 _ALARM_STOPPABLE = frozenset({"pyperplan", "pyperplan-opt"})
@@ -255,19 +257,21 @@ def _solve_auto(problem: Problem, timeout: float, started: float, optimal_budget
     installed = set(available_planners())
     measured = _with_length_metric(problem)  # without a metric, engines never report an optimal plan
     budget_ends = started + min(optimal_budget, timeout / 2)
-    for engine, share in _OPTIMAL_PORTFOLIO:
+    for engine, cap in _OPTIMAL_PORTFOLIO:
         left = budget_ends - time.monotonic()
         if engine not in installed or left <= 0.05:
             continue
         try:
-            return _solve_with(measured, engine, left * share, time.monotonic())
+            result = _solve_with(measured, engine, left if cap is None else min(left, cap), time.monotonic())
+            return dataclasses.replace(result, planning_time_s=time.monotonic() - started)
         except (PlanningTimeout, PlannerError):
             continue  # the next engine, or a satisficing one, may still find a plan
     engine = next((name for name in _SATISFICING_FALLBACK if name in installed), None)
     if engine is None:
         raise UsageError(f"--planner auto needs one of {', '.join(_SATISFICING_FALLBACK)} installed")
     try:
-        return _solve_with(measured, engine, timeout - (time.monotonic() - started), time.monotonic())
+        result = _solve_with(measured, engine, timeout - (time.monotonic() - started), time.monotonic())
+        return dataclasses.replace(result, planning_time_s=time.monotonic() - started)  # every attempt counts
     except PlanningTimeout:
         raise PlanningTimeout(f"no engine found a plan within {timeout:g} s; raise --timeout") from None
 
