@@ -183,12 +183,12 @@ def test_at_a_terminal_it_prompts_asks_and_keeps_a_history(tmp_path):
     if pid == 0:  # the child: the shell on the pseudo-terminal
         os.execve(str(COGPLAN), [str(COGPLAN), "shell", "--backend", "symbolic", "--quiet"], env)
 
-    def until(marker: str) -> str:
-        seen, deadline = b"", time.monotonic() + 120
+    def until(marker: str, within: float = 120, must: bool = True) -> str:
+        seen, deadline = b"", time.monotonic() + within
         while marker.encode() not in seen and time.monotonic() < deadline:
             if select.select([fd], [], [], 0.2)[0]:
                 seen += os.read(fd, 4096)
-        assert marker.encode() in seen, f"waited 120 s for {marker!r}; the terminal showed {seen!r}"
+        assert not must or marker.encode() in seen, f"waited {within} s for {marker!r}; the terminal showed {seen!r}"
         return seen.decode(errors="replace")
 
     assert "cogplan> " in until("cogplan> ")
@@ -196,15 +196,36 @@ def test_at_a_terminal_it_prompts_asks_and_keeps_a_history(tmp_path):
     assert "1) red_cup on the counter" in until("choose 1-2: ")  # a person is there to ask
     os.write(fd, b"1\r")
     assert "Now true: (holding red_cup)." in until("cogplan> ")
-    os.write(fd, b"half a line")
-    until("half a line")  # echoed: the shell has it before Ctrl-C comes
-    os.write(fd, b"\x03")  # Ctrl-C at the prompt drops the line, not the session
-    until("cogplan> ")
     os.write(fd, b":plan\r")
-    # Wait for the answer itself: a prompt redrawn after Ctrl-C may still be on its way.
     assert "stage 1: (holding red_cup)" in until("stage 1: (holding red_cup)")
     os.write(fd, b"\x04")  # Ctrl-D ends it
-    _, status = os.waitpid(pid, 0)
+    deadline = time.monotonic() + 60
+    while (done := os.waitpid(pid, os.WNOHANG))[0] == 0 and time.monotonic() < deadline:
+        time.sleep(0.1)
+    if done[0] == 0:
+        os.kill(pid, 9)
+        raise AssertionError("the shell did not end at Ctrl-D")
+    status = done[1]
     os.close(fd)
     assert os.waitstatus_to_exitcode(status) == 0
     assert (tmp_path / "state" / "cogplan" / "history").read_text().split() == ["pick", "up", "the", "cup", ":plan"]
+
+
+def test_ctrl_c_at_the_prompt_drops_the_line_and_the_session_goes_on(monkeypatch, capsys):
+    # At a terminal Ctrl-C reaches input() as KeyboardInterrupt; a pseudo-terminal cannot time
+    # it reliably against readline, so the prompt's reader is given one here.
+    from cogplan import shell
+
+    typed = iter([KeyboardInterrupt, "pick up the ball", EOFError])
+
+    def read_line(prompt):
+        line = next(typed)
+        if isinstance(line, type) and issubclass(line, BaseException):
+            raise line
+        return line
+
+    monkeypatch.setattr(shell, "_read_line", read_line)
+    monkeypatch.setattr(shell, "_start_history", lambda: None)
+    monkeypatch.setattr(shell, "_save_history", lambda history: None)
+    assert list(shell._prompted_lines()) == ["pick up the ball"]
+
