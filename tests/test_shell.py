@@ -183,13 +183,17 @@ def test_at_a_terminal_it_prompts_asks_and_keeps_a_history(tmp_path):
     if pid == 0:  # the child: the shell on the pseudo-terminal
         os.execve(str(COGPLAN), [str(COGPLAN), "shell", "--backend", "symbolic", "--quiet"], env)
 
-    def until(marker: str, within: float = 120, must: bool = True) -> str:
-        seen, deadline = b"", time.monotonic() + within
+    unread = [b""]  # what the terminal showed after the last marker waited for
+
+    def until(marker: str, within: float = 120) -> str:
+        seen, deadline = unread[0], time.monotonic() + within
         while marker.encode() not in seen and time.monotonic() < deadline:
             if select.select([fd], [], [], 0.2)[0]:
                 seen += os.read(fd, 4096)
-        assert not must or marker.encode() in seen, f"waited {within} s for {marker!r}; the terminal showed {seen!r}"
-        return seen.decode(errors="replace")
+        assert marker.encode() in seen, f"waited {within} s for {marker!r}; the terminal showed {seen!r}"
+        end = seen.index(marker.encode()) + len(marker.encode())
+        unread[0] = seen[end:]
+        return seen[:end].decode(errors="replace")
 
     assert "cogplan> " in until("cogplan> ")
     os.write(fd, b"pick up the cup\r")
@@ -198,6 +202,7 @@ def test_at_a_terminal_it_prompts_asks_and_keeps_a_history(tmp_path):
     assert "Now true: (holding red_cup)." in until("cogplan> ")
     os.write(fd, b":plan\r")
     assert "stage 1: (holding red_cup)" in until("stage 1: (holding red_cup)")
+    until("cogplan> ")  # Ctrl-D at the prompt, once readline reads keys
     os.write(fd, b"\x04")  # Ctrl-D ends it
     deadline = time.monotonic() + 60
     while (done := os.waitpid(pid, os.WNOHANG))[0] == 0 and time.monotonic() < deadline:
