@@ -155,15 +155,13 @@ def bench_engines(problems: Sequence[BenchProblem], engines: Iterable[str] = ENG
                 order = (time_cogplan, time_direct) if (repeat + number) % 2 == 0 else (time_direct, time_cogplan)
                 for run in order:
                     if run is time_cogplan:
-                        seconds, steps, failure = time_cogplan(case, engine, limit, problem)
-                    else:
-                        seconds, steps, failure = time_direct(case, engine, limit)
-                    if run is time_cogplan:
+                        seconds, length, failure = time_cogplan(case, engine, limit, problem)
                         ours.append(seconds)
-                        length, note = steps, note or (failure and f"cogplan: {failure}")
+                        note = note or (failure and f"cogplan: {failure}")
                     else:
+                        seconds, direct_length, failure = time_direct(case, engine, limit)
                         bare.append(seconds)
-                        direct_length, note = steps, note or (failure and f"direct: {failure}")
+                        note = note or (failure and f"direct: {failure}")
                 if length is None or direct_length is None:
                     break
             solved = length is not None and direct_length is not None
