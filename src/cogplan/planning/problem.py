@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import itertools
 import warnings
 from pathlib import Path
 from typing import Iterable
@@ -10,7 +11,8 @@ from typing import Iterable
 import unified_planning as up
 from unified_planning.exceptions import UPException
 from unified_planning.io import PDDLReader, PDDLWriter
-from unified_planning.model import Object, Problem
+from unified_planning.model import Object, OperatorKind, Problem
+from unified_planning.model.types import domain_item, domain_size
 from unified_planning.model.metrics import MinimizeSequentialPlanLength
 
 from cogplan.errors import InvalidGoal, UsageError
@@ -25,8 +27,19 @@ def planning_environment() -> up.environment.Environment:
         # PDDL keeps actions and predicates apart: `open` and `clean` are both.
         env.error_used_name = False
         warnings.filterwarnings("ignore", message="Name .* already defined", category=UserWarning)
+        _register_engines(env)
         env._cogplan_ready = True
     return env
+
+
+def _register_engines(env: up.environment.Environment) -> None:
+    """Put cogplan's subclasses of installed engines (cogplan.planning.engines) in their place."""
+    try:
+        from cogplan.planning.engines import ENGINES
+    except ImportError:  # up-fast-downward is not installed: UP's factory lists no such engine
+        return
+    for name, class_name in ENGINES.items():
+        env.factory.add_engine(name, "cogplan.planning.engines", class_name)
 
 
 @functools.lru_cache(maxsize=8)
@@ -64,8 +77,7 @@ class BuiltProblem(Problem):
 
     @property
     def initial_values(self) -> dict:
-        # UP fills its own table of explicit values and returns it; so does this, once.
-        return self._once("initial_values", lambda: Problem.initial_values.fget(self))
+        return self._once("initial_values", lambda: every_initial_value(self))
 
     def _get_static_and_unused_fluents(self):
         static, unused = self._once("static_and_unused", lambda: Problem._get_static_and_unused_fluents(self))
@@ -76,6 +88,36 @@ class BuiltProblem(Problem):
         if name not in cache:
             cache[name] = compute()
         return cache[name]
+
+
+def every_initial_value(problem: Problem) -> dict:
+    """UP's `initial_values` (each grounded fluent's value, defaults included), in its order.
+
+    UP's own builds every ground fluent through type-checked calls and then copies the
+    defaults into the problem's explicit values, so that every state a simulator starts from
+    the explicit values carries them all. This builds the same table from UP's expression
+    manager directly and leaves the explicit values as they were set.
+    """
+    manager = problem.environment.expression_manager
+    values = dict(problem.explicit_initial_values)
+    defaults = problem.fluents_defaults
+    for fluent in problem.fluents:
+        default = defaults.get(fluent)
+        if default is None:
+            continue  # without a default, only the explicit values exist
+        domains = [_domain(problem, parameter.type) for parameter in fluent.signature]
+        # UP numbers groundings with the first parameter varying fastest.
+        for reversed_args in itertools.product(*reversed(domains)):
+            ground = manager.create_node(OperatorKind.FLUENT_EXP, tuple(reversed(reversed_args)), payload=fluent)
+            values.setdefault(ground, default)
+    return values
+
+
+def _domain(problem: Problem, parameter_type) -> list:
+    if parameter_type.is_user_type():
+        manager = problem.environment.expression_manager
+        return [manager.ObjectExp(obj) for obj in problem.objects(parameter_type)]
+    return [domain_item(problem, parameter_type, index) for index in range(domain_size(problem, parameter_type))]
 
 
 def finished(problem: Problem, kind: "up.model.ProblemKind | None" = None) -> Problem:

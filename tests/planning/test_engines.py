@@ -1,0 +1,26 @@
+from unified_planning.shortcuts import OneshotPlanner
+
+from cogplan.planning import build_problem, plan_for_goals
+from cogplan.planning.engines import FastDownward, _plan_reader
+from cogplan.planning.problem import planning_environment
+from cogplan.world import parse_atom
+
+
+def test_fast_downward_by_name_is_the_engine_that_keeps_one_plan_reader(kitchen):
+    planning_environment()
+    problem = build_problem(kitchen, kitchen.initial_state, [parse_atom("(on red_cup table)")])
+    _plan_reader.cache_clear()
+    with OneshotPlanner(name="fast-downward") as engine:
+        assert isinstance(engine, FastDownward)
+        first = engine.solve(problem)
+        second = engine.solve(problem)
+    assert _plan_reader.cache_info().misses == 1 and _plan_reader.cache_info().hits == 1
+    assert [str(step) for step in first.plan.actions] == [str(step) for step in second.plan.actions]
+    assert first.plan.actions[-1].action.name == "place"
+
+
+def test_plans_read_back_from_fast_downward_validate(kitchen):
+    for planner in ("fast-downward", "fast-downward-opt"):
+        result = plan_for_goals(kitchen, kitchen.initial_state, [parse_atom("(in apple sink)")], planner=planner)
+        assert result.validation == "VALID"
+        assert result.as_strings()[-1] == "(put-in apple sink)"
