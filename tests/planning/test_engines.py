@@ -24,3 +24,17 @@ def test_plans_read_back_from_fast_downward_validate(kitchen):
         result = plan_for_goals(kitchen, kitchen.initial_state, [parse_atom("(in apple sink)")], planner=planner)
         assert result.validation == "VALID"
         assert result.as_strings()[-1] == "(put-in apple sink)"
+
+
+def test_the_optimal_engine_works_out_the_kind_of_the_problem_it_writes_once(kitchen, monkeypatch):
+    from unified_planning.model import Problem
+
+    problem = build_problem(kitchen, kitchen.initial_state, [parse_atom("(on red_cup table)")])
+    problem.kind  # the built problem's own kind, worked out before counting
+    counted = []
+    original = Problem.kind.fget
+    monkeypatch.setattr(Problem, "kind", property(lambda self: counted.append(self.name) or original(self)))
+    with OneshotPlanner(name="fast-downward-opt") as engine:
+        result = engine.solve(problem)
+    assert result.status.name == "SOLVED_OPTIMALLY" and len(result.plan.actions) == 4
+    assert len(counted) == 1  # the problem with the goal action, once

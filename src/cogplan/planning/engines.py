@@ -1,11 +1,15 @@
-"""Fast Downward as unified-planning runs it, reading each plan back without building a new PDDL grammar."""
+"""Fast Downward as unified-planning runs it, without rebuilding a PDDL grammar or a problem's kind per plan."""
 
 from __future__ import annotations
 
 import functools
 
+from unified_planning.engines.pddl_planner import PDDLPlanner
 from unified_planning.io import PDDLReader
 from up_fast_downward import FastDownwardOptimalPDDLPlanner, FastDownwardPDDLPlanner
+from up_fast_downward.utils import introduce_artificial_goal_action
+
+from cogplan.planning.problem import finished
 
 # Registered in the UP factory under the engines' own names (see planning_environment).
 ENGINES = {"fast-downward": "FastDownward", "fast-downward-opt": "FastDownwardOptimal"}
@@ -29,3 +33,9 @@ class FastDownward(_OneReader, FastDownwardPDDLPlanner):
 
 class FastDownwardOptimal(_OneReader, FastDownwardOptimalPDDLPlanner):
     """UP's Fast Downward with A* and LM-cut."""
+
+    def _solve(self, problem, heuristic=None, timeout=None, output_stream=None):
+        # As UP's engine does, the goal becomes the precondition of one last action; the problem
+        # that makes is marked finished, or writing it as PDDL works out its kind five times.
+        with_goal_action, _, _ = introduce_artificial_goal_action(problem)
+        return PDDLPlanner._solve(self, finished(with_goal_action), heuristic, timeout, output_stream)
