@@ -118,7 +118,7 @@ def _worker(jobs, results, options: EvalOptions, parent: int) -> None:
     for job in iter(jobs.get, None):
         if os.getppid() != parent:  # the parent was killed: nobody reads the results
             return
-        results.put(run_task(job, options))
+        results.put((os.getpid(), run_task(job, options)))
 
 
 # --- in the parent ---------------------------------------------------------------------------
@@ -139,31 +139,83 @@ def _task_results(jobs: list[dict], options: EvalOptions, workers: int) -> Itera
         for job in jobs:
             yield run_task(job, options)
         return
-    context = multiprocessing.get_context("fork")
-    todo, done = context.Queue(), context.Queue()
-    # Not daemons: the planner runs in a child process of its own.
-    processes = [context.Process(target=_worker, args=(todo, done, options, os.getpid())) for _ in range(workers)]
-    for process in processes:
-        process.start()
+    crew = _Crew(options, list(jobs))
     try:
-        for job in jobs:
-            todo.put(job)
-        for _ in processes:
-            todo.put(None)
-        for _ in jobs:
-            while True:
-                try:
-                    yield done.get(timeout=1.0)
-                    break
-                except queue.Empty:
-                    if not any(p.is_alive() for p in processes):
-                        raise InternalError("every evaluation worker stopped before the tasks were done") from None
+        yield from crew.results(workers)
     finally:
-        for process in processes:
-            if process.is_alive():
-                process.terminate()
-        for process in processes:
-            process.join(timeout=5)
+        crew.dismiss()
+
+
+@dataclass
+class _Worker:
+    process: Any
+    todo: Any  # this worker's own queue: it is given one task at a time
+    job: dict | None = None
+
+
+class _Crew:
+    """Worker processes, each given the next task when it hands in one; a worker that dies
+    (killed, out of memory) has its task reported as an internal error and is replaced,
+    so a long evaluation runs to its end."""
+
+    def __init__(self, options: EvalOptions, jobs: list[dict]):
+        self.context = multiprocessing.get_context("fork")
+        self.done = self.context.Queue()
+        self.options = options
+        self.waiting = list(reversed(jobs))  # the next task is popped from the end
+        self.outstanding = len(jobs)
+        self.workers: dict[int, _Worker] = {}
+
+    def results(self, size: int) -> Iterator[list[dict]]:
+        for _ in range(min(size, len(self.waiting))):
+            self._give_next(self._hire())
+        while self.outstanding:
+            try:
+                pid, batch = self.done.get(timeout=1.0)
+            except queue.Empty:
+                yield from self._replace_the_dead()
+                continue
+            worker = self.workers.get(pid)
+            if worker is None:
+                continue  # a dead worker's last words, after its task was reported lost
+            self.outstanding -= 1
+            self._give_next(worker)
+            yield batch
+
+    def _hire(self) -> _Worker:
+        todo = self.context.Queue()
+        # Not a daemon: the planner may run in a child process of its own.
+        process = self.context.Process(target=_worker, args=(todo, self.done, self.options, os.getpid()))
+        process.start()
+        self.workers[process.pid] = worker = _Worker(process, todo)
+        return worker
+
+    def _give_next(self, worker: _Worker) -> None:
+        worker.job = self.waiting.pop() if self.waiting else None
+        worker.todo.put(worker.job)  # None: no more tasks, the worker ends
+
+    def _replace_the_dead(self) -> Iterator[list[dict]]:
+        for pid, worker in list(self.workers.items()):
+            if worker.process.is_alive():
+                continue
+            del self.workers[pid]
+            if worker.job is None:
+                continue
+            self.outstanding -= 1
+            lost = InternalError(f"the evaluation worker stopped (exit status {worker.process.exitcode}) "
+                                 "while running this task")
+            yield [_failed(worker.job, text, lost) for text in worker.job["descriptions"]]
+            if self.waiting:
+                self._give_next(self._hire())
+        if not self.workers and self.outstanding:
+            raise InternalError("every evaluation worker stopped before the tasks were done")
+
+    def dismiss(self) -> None:
+        for worker in self.workers.values():
+            if worker.process.is_alive():
+                worker.process.terminate()
+        for worker in self.workers.values():
+            worker.process.join(timeout=5)
 
 
 @dataclass
