@@ -1,9 +1,11 @@
 from unified_planning.shortcuts import OneshotPlanner
 
-from cogplan.planning import build_problem, plan_for_goals
+from cogplan.planning import build_problem, load_pddl_problem, plan_for_goals
 from cogplan.planning.engines import FastDownward, _plan_reader
 from cogplan.planning.problem import planning_environment
 from cogplan.world import parse_atom
+
+from paths import BENCHMARKS
 
 
 def test_fast_downward_by_name_is_the_engine_that_keeps_one_plan_reader(kitchen):
@@ -38,3 +40,20 @@ def test_the_optimal_engine_works_out_the_kind_of_the_problem_it_writes_once(kit
         result = engine.solve(problem)
     assert result.status.name == "SOLVED_OPTIMALLY" and len(result.plan.actions) == 4
     assert len(counted) == 1  # the problem with the goal action, once
+
+
+def test_pyperplan_starts_from_the_same_true_facts_without_walking_every_ground_fluent():
+    from up_pyperplan.engine import EngineImpl
+
+    from cogplan.planning.engines import Pyperplan
+
+    problem = load_pddl_problem(BENCHMARKS / "satellite" / "domain.pddl", BENCHMARKS / "satellite" / "p01.pddl")
+    def true_facts(engine, problem):
+        engine.pyp_types = {}
+        engine._convert_domain(problem)  # as the engine's own solve does first
+        return [str(fact) for fact in engine._convert_initial_values(problem)]
+
+    assert true_facts(Pyperplan(), problem) == true_facts(EngineImpl(), problem.clone())
+    assert len(problem.explicit_initial_values) < len(problem.initial_values)  # it did skip the false ones
+    with OneshotPlanner(name="pyperplan") as engine:
+        assert isinstance(engine, Pyperplan)

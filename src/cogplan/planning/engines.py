@@ -1,4 +1,10 @@
-"""Fast Downward as unified-planning runs it, without rebuilding a PDDL grammar or a problem's kind per plan."""
+"""The installed engines as unified-planning runs them, without the work a plan does not need.
+
+Each class here is UP's own engine with one step made cheaper and the same answer: Fast
+Downward reads its plan back without building a PDDL grammar, and its optimal variant writes
+its problem without working out the kind five times; pyperplan takes the true facts from the
+facts that were set, instead of from the value of every ground fluent.
+"""
 
 from __future__ import annotations
 
@@ -8,11 +14,14 @@ from unified_planning.engines.pddl_planner import PDDLPlanner
 from unified_planning.io import PDDLReader
 from up_fast_downward import FastDownwardOptimalPDDLPlanner, FastDownwardPDDLPlanner
 from up_fast_downward.utils import introduce_artificial_goal_action
+from up_pyperplan.engine import EngineImpl as PyperplanEngine
+from up_pyperplan.engine import OptEngineImpl as PyperplanOptimalEngine
 
 from cogplan.planning.problem import finished
 
 # Registered in the UP factory under the engines' own names (see planning_environment).
-ENGINES = {"fast-downward": "FastDownward", "fast-downward-opt": "FastDownwardOptimal"}
+ENGINES = {"fast-downward": "FastDownward", "fast-downward-opt": "FastDownwardOptimal",
+           "pyperplan": "Pyperplan", "pyperplan-opt": "PyperplanOptimal"}
 
 
 @functools.lru_cache(maxsize=4)
@@ -39,3 +48,28 @@ class FastDownwardOptimal(_OneReader, FastDownwardOptimalPDDLPlanner):
         # that makes is marked finished, or writing it as PDDL works out its kind five times.
         with_goal_action, _, _ = introduce_artificial_goal_action(problem)
         return PDDLPlanner._solve(self, finished(with_goal_action), heuristic, timeout, output_stream)
+
+
+class _TrueFactsSet:
+    def _convert_initial_values(self, problem):
+        # pyperplan's initial state is the list of true facts. When no fluent is true by default
+        # (PDDL's closed world) those are among the explicit values; UP's conversion walks the
+        # value of every ground fluent to find them, thousands in a satellite problem.
+        if any(not default.is_false() for default in problem.fluents_defaults.values()):
+            return super()._convert_initial_values(problem)
+        return super()._convert_initial_values(_ExplicitValues(problem))
+
+
+class _ExplicitValues:
+    """A problem seen through its explicit initial values alone (see _TrueFactsSet)."""
+
+    def __init__(self, problem):
+        self.initial_values = problem.explicit_initial_values
+
+
+class Pyperplan(_TrueFactsSet, PyperplanEngine):
+    """UP's pyperplan (weighted A* with h_add)."""
+
+
+class PyperplanOptimal(_TrueFactsSet, PyperplanOptimalEngine):
+    """UP's pyperplan with A* and LM-cut."""
