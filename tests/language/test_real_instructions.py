@@ -84,7 +84,9 @@ _KITCHEN = _room_task(
     "desk_lamp_1:DeskLamp! floor_lamp_1:FloorLamp!",
     "egg_1:Egg@counter_top_1 egg_2:Egg@dining_table_1 bowl_1:Bowl@dining_table_1 plate_1:Plate@counter_top_1 plate_2:Plate@counter_top_1 "
     "tissue_box_1:TissueBox@counter_top_1 tomato_1:Tomato@counter_top_1 pepper_shaker_1:PepperShaker@counter_top_1 "
-    "salt_shaker_1:SaltShaker@cabinet_1 salt_shaker_2:SaltShaker@counter_top_1",
+    "salt_shaker_1:SaltShaker@cabinet_1 salt_shaker_2:SaltShaker@counter_top_1 "
+    "soap_bottle_1:SoapBottle@counter_top_1 soap_bottle_2:SoapBottle@side_table_1 spray_bottle_1:SprayBottle@counter_top_1 "
+    "spray_bottle_2:SprayBottle@counter_top_1",
 )
 
 
@@ -151,6 +153,18 @@ def final_goals(text, scene):
         ("Put the tissue box on a plate on the dining table.",
          [["(or (in tissue_box_1 plate_1) (in tissue_box_1 plate_2))",
            "(or (on plate_1 dining_table_1) (on plate_2 dining_table_1))"]]),
+        # a vessel named with a smaller thing going to one place carries it there
+        ("Move the bowl and the tissue box to the side table.", [["(in tissue_box_1 bowl_1)", "(on bowl_1 side_table_1)"]]),
+        ("put the tissue box and a plate in the sink", [["(in tissue_box_1 plate_1)", "(in plate_1 sink_basin_1)"]]),
+        ("Put the bowl, containing the tissue box, on the side table.",
+         [["(in tissue_box_1 bowl_1)", "(on bowl_1 side_table_1)"]]),
+        # the plural of a name: of its first noun ("bottles of soap"), or one too few for its count
+        ("Put two bottles of soap on the counter.", [["(on soap_bottle_1 counter_top_1)", "(on soap_bottle_2 counter_top_1)"]]),
+        ("Put two pepper shakers on the side table.", [["(on salt_shaker_1 side_table_1)", "(on salt_shaker_2 side_table_1)"]]),
+        # coordinated phrases name different things
+        ("Put the plate and a dish in the sink.", [["(in plate_1 sink_basin_1)", "(in plate_2 sink_basin_1)"]]),
+        # where a thing carried somewhere came from, fitting nothing, is left out
+        ("Move the tissue box from the fridge to the side table.", [["(on tissue_box_1 side_table_1)"]]),
     ],
 )
 def test_kitchen_constructs(kitchen, text, expected):
@@ -179,3 +193,12 @@ def test_two_of_a_noun_are_two_of_one_kind(kitchen):
 
 def test_heating_ends_being_cold(kitchen):
     assert final_goals("Chill the tomato, then heat it.", kitchen) == ["(hot tomato_1)"]
+
+
+def test_a_vessel_settled_once_is_the_one_its_contents_go_with(kitchen):
+    asked = []
+    parsed = parse_command("Put the tissue box in the plate and place on the side table.", kitchen,
+                           choose=lambda question, names, descriptions: asked.append(question) or names[-1])
+    assert intents_to_goals(parsed.stages, kitchen).as_strings() == [
+        ["(in tissue_box_1 plate_2)"], ["(on plate_2 side_table_1)"]]
+    assert len(asked) == 1

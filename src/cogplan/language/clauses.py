@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from cogplan.errors import UnparseableCommand
 from cogplan.language.annotate import AnnotatedCommand, Word
 from cogplan.language.lexicon import (
+    CONTENT_WORDS,
     DETERMINERS,
     JOIN_WORDS,
     PHRASE_STARTS,
@@ -272,8 +273,8 @@ def _names_something(words: list[Word], command: AnnotatedCommand) -> bool:
 def _could_be_a_phrase(words: list[Word], command: AnnotatedCommand) -> bool:
     """Whether verb-less words after "and" can be more objects or a gapped clause, not a new action."""
     first = words[0]
-    if _starts_preposition(words, 0):
-        return True  # "..., left of the computer"
+    if _starts_preposition(words, 0) or first.lower in CONTENT_WORDS:
+        return True  # "..., left of the computer", "a cup, containing a spoon, ..."
     if first.pos == "VERB" and not _names_something([first], command):
         return False  # an action cogplan does not know: "... and eat the apple"
     if first.lower in _OBJECT_STARTS or first.pos in ("ADP", "DET", "PRON", "ADJ", "NUM") or first.lower in PHRASE_STARTS:

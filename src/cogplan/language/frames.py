@@ -17,7 +17,11 @@ the ``take`` role, "take X to the table" ``put``, "take X to me" ``give``, "take
 then ``go`` (a room takes no objects), "move to the kitchen" ``go``. An ``act`` verb's "in the
 microwave" (or "with the microwave") is kept as its target when it fits the intent's target
 types, else it narrows the object ("clean the table in the living room"). A recipient ("get me
-...") is shared by coordinated and repeated objects. Phrases are settled by settling.py; an
+...") is shared by coordinated and repeated objects. Coordinated phrases name different objects
+where they can ("the toilet paper and an empty roll"); a vessel whose scene says it ``carries_along``,
+named with a smaller thing going to the same place, carries it there ("move a plate and a knife to
+the sink"). Where a carried object was said to come from, fitting nothing, is left out ("move the
+book from the shelf to the bed" with the book on the desk). Phrases are settled by settling.py; an
 indefinite one ("a cup") gives one intent whose `any_of` lists every candidate.
 """
 
@@ -65,6 +69,8 @@ _CARRYING_PREPOSITIONS = {("to",), ("into",), ("onto",), ("towards",), ("toward"
 _RECIPIENT_PREPOSITIONS = {("for",)}
 # Kinds whose clause can carry an object to a destination.
 _CARRYING_KINDS = frozenset({"put", "carry", "give"})
+# Words that open where a carried object comes from: "move the book from the shelf to the bed".
+_SOURCE_WORDS = frozenset({"from", "off"})
 # What "with X in ..." ends on when it says what holds X, not where: "with keys on it", "with a plate in hand".
 _HELD_WORDS = frozenset({"it", "them", "hand", "hands"})
 
@@ -140,10 +146,15 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
             context.clause_mentions.append(Mention(args.obj.names, args.obj.plural, "object", args.obj.indefinite))
     context.elided_noun = None
     context.clause_mentions = []
-    arguments = _share_arguments(arguments, sense, clause, context)
+    arguments = _two_of_a_kind(_carried_together(_share_arguments(arguments, sense, clause, context), sense, context))
     intents: list[Intent] = []
+    named: list[tuple[Grounding, tuple[str, ...]]] = []  # each group's object phrase and what it settled on
     for args in arguments:
+        args = _other_than_named(args, named)
+        before = context.last_object
         intents.extend(_intents_for(sense, args, context, records))
+        if args.obj is not None and context.last_object is not None and context.last_object is not before:
+            named.append((args.obj, context.last_object.names))
     _mention_coordinated_objects(records, context)
     record = FrameRecord(
         verb=clause.verb_text,
@@ -153,6 +164,19 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
         inherited_verb=clause.inherited_verb,
     )
     return intents, record, records
+
+
+def _other_than_named(args: _Arguments, named: list[tuple[Grounding, tuple[str, ...]]]) -> _Arguments:
+    """ "the toilet paper and an empty roll": coordinated phrases name different objects, when they can."""
+    obj = args.obj
+    if obj is None or not obj.ok or obj.plural:
+        return args
+    taken = {n for phrase, names in named if phrase is not obj for n in names}
+    left = tuple(n for n in obj.names if n not in taken)
+    if not left or len(left) == len(obj.names):
+        return args
+    why = f"{obj.reason}; not {', '.join(sorted(taken & set(obj.names)))}, named before"
+    return replace(args, obj=replace(obj, names=left, reason=why))
 
 
 def _with_contents_joined(groups: Sequence[tuple[Word, ...]]) -> list[tuple[Word, ...]]:
@@ -182,16 +206,24 @@ def _nearby_noun(groups: Sequence[tuple[Word, ...]], index: int, context: Clause
     """The noun of the nearest coordinated group (later ones first), else of the last object named."""
     vocabulary = context.grounding.command.vocabulary
     for other in [*groups[index + 1 :], *reversed(groups[:index])]:
-        for word in other:
-            noun = vocabulary.noun_for(word.lower) or vocabulary.noun_for(word.lemma)
-            if noun in vocabulary.nouns:
-                return noun
+        nouns = [vocabulary.noun_for(w.lower) or vocabulary.noun_for(w.lemma) for w in _before_preposition(other)]
+        nouns = [n for n in nouns if n in vocabulary.nouns]
+        if nouns:
+            return nouns[-1]  # the head: "one full toilet paper roll" is a roll, not a toilet
     scene = context.grounding.scene
     for mention in reversed(context.mentions):
         if mention.role == "object":
             nouns = {scene.object(n).noun for n in mention.names}
             return nouns.pop() if len(nouns) == 1 else None
     return None
+
+
+def _before_preposition(words: Sequence[Word]) -> Sequence[Word]:
+    """The words of a group up to its first preposition: its object's phrase, where it has one."""
+    for k in range(1, len(words)):
+        if preposition_at(words, k, TARGET_PREPOSITIONS):
+            return words[:k]
+    return words
 
 
 def _names_recipient(sense: VerbSense) -> bool:
@@ -397,7 +429,22 @@ def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: C
         chained = _chained_destination(target_words, context)
         if chained is not None:
             return _Arguments(obj, chained[0], relation, recipient, onward=chained[1])
+    if obj is not None and obj.error is not None and target is not None and target.ok and sense.kind in _CARRYING_KINDS:
+        obj = _from_anywhere(object_words, sense, context) or obj
     return _Arguments(obj, target, relation, recipient)
+
+
+def _from_anywhere(words: list[Word], sense: VerbSense, context: ClauseContext) -> Grounding | None:
+    """ "move the book from the night stand to the bed" with the book elsewhere: where it goes is what is
+    asked, so where it was said to come from, fitting nothing, is left out."""
+    start = next((k for k in range(1, len(words)) if words[k].lower in _SOURCE_WORDS), None)
+    if start is None or not ground_noun_phrase(words[start + 1 :], _with_mentions(context)).ok:
+        return None  # only a place that is there: "from the stand to the chair" is no place
+    found = _ground(words[:start], sense, context)
+    if not found.ok:
+        return None
+    said = " ".join(w.text for w in words[start:])
+    return replace(found, reason=f"{found.reason}; '{said}' fits none: left out", relaxed=True)
 
 
 def _chained_destination(words: list[Word], context: ClauseContext) -> tuple[Grounding, Grounding] | None:
@@ -524,6 +571,52 @@ def _share_arguments(arguments: list[_Arguments], sense: VerbSense, clause: Clau
     return shared
 
 
+def _carried_together(arguments: list[_Arguments], sense: VerbSense, context: ClauseContext) -> list[_Arguments]:
+    """ "move a plate and a knife to the sink": where the vessel's type says things named with it travel
+    in it (the scene's ``carries_along``), the other thing goes in the vessel and the vessel to the place."""
+    if sense.kind not in ("put", "carry") or len(arguments) != 2:
+        return arguments
+    scene = context.grounding.scene
+    first, second = arguments
+    target = first.target
+    if target is None or second.target is not target or not target.ok or any(a.contents or a.onward for a in arguments):
+        return arguments
+    vessels = [a for a in arguments if _carries_along(a.obj, scene)]
+    if len(vessels) != 1:
+        return arguments
+    vessel = vessels[0]
+    other = (second if vessel is first else first).obj
+    if other is None or not other.ok or any(not is_graspable(n, scene) or takes_objects(n, scene) for n in other.names):
+        return arguments
+    if any(n in vessel.obj.names for n in target.names):
+        return arguments
+    return [replace(vessel, contents=other, contents_relation=None)]
+
+
+def _two_of_a_kind(arguments: list[_Arguments]) -> list[_Arguments]:
+    """ "a cardboard roll and a toilet paper roll" to one place, any of the same things each: any two of them."""
+    merged: list[_Arguments] = []
+    for args in arguments:
+        before = merged[-1] if merged else None
+        if (before is not None and before.target is args.target and args.target is not None
+                and _any_one(before.obj) and _any_one(args.obj) and set(before.obj.names) == set(args.obj.names)
+                and len(args.obj.names) > 1 and not (before.contents or args.contents)):
+            merged[-1] = replace(before, obj=replace(before.obj, plural=True, indefinite=False, count=2))
+            continue
+        merged.append(args)
+    return merged
+
+
+def _any_one(grounding: Grounding | None) -> bool:
+    return grounding is not None and grounding.ok and grounding.indefinite and not grounding.plural and grounding.count < 2
+
+
+def _carries_along(grounding: Grounding | None, scene: Scene) -> bool:
+    return grounding is not None and grounding.ok and all(
+        is_graspable(n, scene) and takes_objects(n, scene) and scene.object(n).properties.get("carries_along")
+        for n in grounding.names)
+
+
 def _holds_last_object(context: ClauseContext) -> bool:
     """Whether the last destination is a graspable vessel: what was put in it goes where it goes."""
     scene, target = context.grounding.scene, context.last_target
@@ -547,7 +640,9 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
     target = targets[0][0] if targets else None
     anywhere = targets[0] if len(targets) == 1 and len(targets[0]) > 1 else ()  # "in a cup"
     if args.target is not None and target is not None:
-        context.last_target = args.target
+        # the one settled on: "put the phone in the bowl and place on the desk" moves that bowl
+        settled = len(targets) == 1 and len(targets[0]) == 1
+        context.last_target = replace(args.target, names=targets[0]) if settled else args.target
     context.last_recipient = args.recipient
     go, take, put, give = (role_intent_name(scene, role) for role in ("go", "take", "put", "give"))
     if (args.recipient or target == scene.domain.role("operator")) and give not in scene.domain.intents:

@@ -200,6 +200,8 @@ def _ground_description(
     tiers = head.tiers
     if (plural or widen) and not head.plural and len(tiers) > 1:
         tiers = (tuple(n for tier in tiers for n in tier),)  # "every table", "a table": the exact name and the others
+    elif count > len(tiers[0]) and len(tiers) > 1:
+        tiers = (tuple(n for tier in tiers for n in tier),)  # "two salt shakers" where one is the salt shaker
     plural = plural or head.plural
     why = [head.why]
     filters: list[tuple[str, object]] = []

@@ -2,9 +2,11 @@
 
 The head is the longest scene name ending the phrase ("kitchen table") or else a noun, through
 the synonyms ("mug" -> cup); a noun before "of" that names something is the head ("a bowl of
-water", "the drawer of the desk"), a part before it is not ("the top of the counter"). Candidates come in tiers: objects the head names exactly, then
-objects whose noun it is, so "the table" is the table but "the table in the living room" can be
-the coffee table. "thing", "everything" are any object of the domain's ``graspable`` type; a
+water", "the drawer of the desk"), a part before it is not ("the top of the counter"), nor is a
+plural that makes a name plural ("bottles of soap": every soap bottle). Candidates come in tiers:
+objects the head names exactly, then objects whose noun it is (for a count the name cannot meet:
+"two salt shakers" with one salt shaker), so "the table" is the table but "the table in the
+living room" can be the coffee table. "thing", "everything" are any object of the domain's ``graspable`` type; a
 part ("the fridge door") names its whole; "the door" alone is one of the things the domain's
 ``openable`` predicate holds for, one named in the command first; a phrase with no noun ("the
 blue one") borrows the noun named nearby.
@@ -61,11 +63,26 @@ def _measure_head(main: list[Word], context: GroundingContext) -> Head | None:
         before = _find_whole_head(main[:k], context)
         if before is None or before.noun == "thing":
             continue
+        plural_name = _plural_of_name(main, k - 1, context)
+        if plural_name is not None:
+            return plural_name
         after = _find_whole_head(main[k + 1 :], context)
         if after is None or not set(after.tiers[0]) & {n for tier in before.tiers for n in tier}:
             said = " ".join(w.text for w in main[k:])
             return Head(before.tiers, before.noun, f"{before.why} ('{said}' left out)", before.start, before.plural)
     return None
+
+
+def _plural_of_name(main: list[Word], start: int, context: GroundingContext) -> Head | None:
+    """ "bottles of soap", "boxes of tissues": a name whose first noun is said in the plural, every one it names."""
+    first, words = main[start], main[start:]
+    if first.lower == first.lemma:
+        return None
+    said = " ".join([first.lemma, *(w.lower for w in words[1:])])
+    names = context.command.vocabulary.name_phrases.get(said)
+    if not names:
+        return None
+    return Head((names,), noun_of(names[0], context.scene), f"plural of the name '{said}'", start, True)
 
 
 def _unknown(word: Word, context: GroundingContext) -> bool:
@@ -145,12 +162,16 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> Head | None
         rest = tuple(n for n in noun_tier if n not in names)
         why = f"'{last.lower}' means '{said}', an exact name"
         return Head((names, rest) if rest else (names,), head_noun or noun_of(names[0], scene), why, len(main) - 1, False)
-    if best is None and plural and len(main) > 1:  # "salt shakers": the plural of a name, every one it names
-        for n in (3, 2):
+    if best is None and (plural or last.lower != last.lemma):  # "salt shakers", "salts": the plural of a name, every one it names
+        for n in (3, 2) if head_noun else (3, 2, 1):  # "the tables" are every table, not the one named "table"
             said = " ".join([*(w.lower for w in main[-n:-1]), last.lemma])
             if len(main) >= n and said in vocabulary.name_phrases:
                 names = vocabulary.name_phrases[said]
-                return Head((names,), head_noun or noun_of(names[0], scene), f"plural of the name '{said}'", len(main) - n, True)
+                # others of its noun come after, for a count the name cannot meet: "two salt shakers"
+                noun = head_noun or noun_of(names[0], scene)
+                rest = tuple(n for n in noun_tier or vocabulary.nouns.get(noun, ()) if n not in names)
+                return Head((names, rest) if rest else (names,), noun,
+                            f"plural of the name '{said}'", len(main) - n, True)
     if best is not None:  # a name is what it names, even in the plural: "the keys", "tomato slices"
         names = command.name_spans[best]
         phrase = " ".join(w.lower for w in main if best[0] <= w.i < best[1])
@@ -178,7 +199,8 @@ def _elided_head(main: list[Word], context: GroundingContext) -> Head | None:
     nouns = context.command.vocabulary.nouns
     last = main[-1].lower
     state = last in context.scene.domain.states  # "slice a potato and heat a slice": a slice of it
-    if noun not in nouns or not (last in ("one", "ones") or last in COLOURS or state):
+    modifier = last in COLOURS or state or main[-1].pos == "ADJ"  # "an empty and a full roll"
+    if noun not in nouns or not (last in ("one", "ones") or modifier):
         return None
-    start = len(main) if last in COLOURS or state else len(main) - 1
+    start = len(main) if modifier else len(main) - 1
     return Head((nouns[noun],), noun, f"'{last}' stands for '{noun}', named nearby", start, last == "ones")
