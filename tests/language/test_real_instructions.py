@@ -156,10 +156,12 @@ def final_goals(text, scene):
         # a vessel named with a smaller thing going to one place carries it there
         ("Move the bowl and the tissue box to the side table.", [["(in tissue_box_1 bowl_1)", "(on bowl_1 side_table_1)"]]),
         ("put the tissue box and a plate in the sink", [["(in tissue_box_1 plate_1)", "(in plate_1 sink_basin_1)"]]),
+        ("Move the tissue box in the bowl to the side table.", [["(in tissue_box_1 bowl_1)", "(on bowl_1 side_table_1)"]]),
         ("Put the bowl, containing the tissue box, on the side table.",
          [["(in tissue_box_1 bowl_1)", "(on bowl_1 side_table_1)"]]),
         # the plural of a name: of its first noun ("bottles of soap"), or one too few for its count
         ("Put two bottles of soap on the counter.", [["(on soap_bottle_1 counter_top_1)", "(on soap_bottle_2 counter_top_1)"]]),
+        ("Put two dispensers on the counter.", [["(on soap_bottle_1 counter_top_1)", "(on soap_bottle_2 counter_top_1)"]]),
         ("Put two pepper shakers on the side table.", [["(on salt_shaker_1 side_table_1)", "(on salt_shaker_2 side_table_1)"]]),
         # coordinated phrases name different things
         ("Put the plate and a dish in the sink.", [["(in plate_1 sink_basin_1)", "(in plate_2 sink_basin_1)"]]),

@@ -21,7 +21,8 @@ types, else it narrows the object ("clean the table in the living room"). A reci
 where they can ("the toilet paper and an empty roll"); a vessel whose scene says it ``carries_along``,
 named with a smaller thing going to the same place, carries it there ("move a plate and a knife to
 the sink"). Where a carried object was said to come from, fitting nothing, is left out ("move the
-book from the shelf to the bed" with the book on the desk). Phrases are settled by settling.py; an
+book from the shelf to the bed" with the book on the desk), and a thing said to be in such a vessel
+where it is not goes in it ("move a knife in a mug to the sink"). Phrases are settled by settling.py; an
 indefinite one ("a cup") gives one intent whose `any_of` lists every candidate.
 """
 
@@ -429,9 +430,33 @@ def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: C
         chained = _chained_destination(target_words, context)
         if chained is not None:
             return _Arguments(obj, chained[0], relation, recipient, onward=chained[1])
-    if obj is not None and obj.error is not None and target is not None and target.ok and sense.kind in _CARRYING_KINDS:
-        obj = _from_anywhere(object_words, sense, context) or obj
+    misplaced = obj is not None and (obj.error is not None or obj.relaxed)
+    if misplaced and target is not None and target.ok and sense.kind in _CARRYING_KINDS:
+        # only before "to": "put the box on a plate on the table" is the plate's own destination
+        carried = _carried_in(object_words, sense, context) if key in _CARRYING_PREPOSITIONS else None
+        if carried is not None:  # "move a knife in a mug to the sink" with no knife in a mug
+            return _Arguments(carried[0], target, relation, recipient, contents=carried[1], contents_relation=carried[2])
+        if obj.error is not None:
+            obj = _from_anywhere(object_words, sense, context) or obj
     return _Arguments(obj, target, relation, recipient)
+
+
+def _carried_in(words: list[Word], sense: VerbSense, context: ClauseContext) -> tuple[Grounding, Grounding, str] | None:
+    """A thing said to be in a vessel that carries things along ("a knife in a mug"), where it is not:
+    the vessel, the thing to go in it, and how."""
+    scene = context.grounding.scene
+    for k in range(1, len(words) - 1):
+        found = preposition_at(words, k, TARGET_PREPOSITIONS)
+        if found is None or TARGET_PREPOSITIONS[found[0]] not in ("in", "on"):
+            continue
+        vessel = _ground(words[k + found[1] :], sense, context)
+        if not _carries_along(vessel, scene):
+            return None
+        item = _ground(words[:k], sense, context)
+        if not item.ok or any(takes_objects(n, scene) for n in item.names):
+            return None
+        return vessel, item, TARGET_PREPOSITIONS[found[0]]
+    return None
 
 
 def _from_anywhere(words: list[Word], sense: VerbSense, context: ClauseContext) -> Grounding | None:
