@@ -36,12 +36,15 @@ DEFAULT_PLANNER = AUTO
 _UNSOLVABLE = (PlanGenerationResultStatus.UNSOLVABLE_PROVEN, PlanGenerationResultStatus.UNSOLVABLE_INCOMPLETELY)
 DEFAULT_TIMEOUT_S = 60.0
 # `auto` tries optimal engines first, within OPTIMAL_BUDGET_S of the time limit (at most half
-# of it): pyperplan's A* with LM-cut runs in this process and settles a pruned household problem
-# in milliseconds, so it gets a short first try; Fast Downward's A* with LM-cut starts a
-# separate program but searches far faster, and gets the rest of the budget. Then a satisficing
-# engine has what is left of the limit.
+# of it): pyperplan's breadth-first search runs in this process and settles a pruned household
+# problem in milliseconds (every step costs one, so the first plan it finds is a shortest; it
+# measured faster there than pyperplan's A* with LM-cut, whose heuristic costs more per state
+# than it saves), so it gets a short first try; Fast Downward's A* with LM-cut starts a
+# separate program but searches far faster, and gets the rest of the budget. Then a
+# satisficing engine has what is left of the limit.
 OPTIMAL_BUDGET_S = 5.0
-_OPTIMAL_PORTFOLIO = (("pyperplan-opt", 0.5), ("fast-downward-opt", None))  # seconds at most; None: the rest
+# (engine, its settings, seconds at most; None: the rest of the budget)
+_OPTIMAL_PORTFOLIO = (("pyperplan-opt", {"search": "bfs"}, 0.5), ("fast-downward-opt", {}, None))
 _SATISFICING_FALLBACK = ("fast-downward", "pyperplan")
 # Engines written in Python, which an alarm signal can stop mid-search (see _solve_with_limit).
 _ALARM_STOPPABLE = frozenset({"pyperplan", "pyperplan-opt"})
@@ -257,12 +260,12 @@ def _solve_auto(problem: Problem, timeout: float, started: float, optimal_budget
     installed = set(available_planners())
     measured = _with_length_metric(problem)  # without a metric, engines never report an optimal plan
     budget_ends = started + min(optimal_budget, timeout / 2)
-    for engine, cap in _OPTIMAL_PORTFOLIO:
+    for engine, settings, cap in _OPTIMAL_PORTFOLIO:
         left = budget_ends - time.monotonic()
         if engine not in installed or left <= 0.05:
             continue
         try:
-            result = _solve_with(measured, engine, left if cap is None else min(left, cap), time.monotonic())
+            result = _solve_with(measured, engine, left if cap is None else min(left, cap), time.monotonic(), settings)
             return dataclasses.replace(result, planning_time_s=time.monotonic() - started)
         except (PlanningTimeout, PlannerError):
             continue  # the next engine, or a satisficing one, may still find a plan
@@ -284,11 +287,12 @@ def _with_length_metric(problem: Problem) -> Problem:
     return finished(measured)
 
 
-def _solve_with(problem: Problem, planner: str, timeout: float, started: float) -> PlanResult:
-    """One engine's plan, validated."""
+def _solve_with(problem: Problem, planner: str, timeout: float, started: float, settings: dict | None = None
+                ) -> PlanResult:
+    """One engine's plan, validated; `settings` are the engine's own parameters."""
     engine_problem, back = _fit_to_engine(problem, planner)
     remaining = max(timeout - (time.monotonic() - started), 0.1)  # compiling counts against the limit
-    status, steps, log = _solve_with_limit(engine_problem, planner, remaining)
+    status, steps, log = _solve_with_limit(engine_problem, planner, remaining, settings or {})
     elapsed = time.monotonic() - started
     status_enum = PlanGenerationResultStatus[status] if status != "TIMEOUT" else PlanGenerationResultStatus.TIMEOUT
     if status_enum is PlanGenerationResultStatus.TIMEOUT:
@@ -358,7 +362,7 @@ class _OutOfTime(BaseException):
     engine's own `except Exception` cannot swallow it."""
 
 
-def _solve_with_limit(problem: Problem, planner: str, timeout: float) -> tuple[str, list, str]:
+def _solve_with_limit(problem: Problem, planner: str, timeout: float, settings: dict) -> tuple[str, list, str]:
     """The engine's answer as (status name, steps, log), or TIMEOUT once `timeout` seconds pass.
 
     In the main thread, pure-Python engines run here, stopped by an alarm signal, and engines
@@ -367,17 +371,17 @@ def _solve_with_limit(problem: Problem, planner: str, timeout: float) -> tuple[s
     process, killed at the limit.
     """
     if threading.current_thread() is not threading.main_thread():
-        return _solve_in_child(problem, planner, timeout)
+        return _solve_in_child(problem, planner, timeout, settings)
     if planner in _ALARM_STOPPABLE:
         try:
             with deadline(timeout), contextlib.redirect_stdout(io.StringIO()):  # stdout may be JSON
-                return _engine_answer(problem, planner, timeout)
+                return _engine_answer(problem, planner, timeout, settings)
         except PlanningTimeout:
             return "TIMEOUT", [], ""
     if planner in _OWN_PROCESS:
         with _scratch_directory():
-            return _engine_answer(problem, planner, timeout)
-    return _solve_in_child(problem, planner, timeout)
+            return _engine_answer(problem, planner, timeout, settings)
+    return _solve_in_child(problem, planner, timeout, settings)
 
 
 @contextlib.contextmanager
@@ -420,12 +424,13 @@ def deadline(seconds: float):
         sys.unraisablehook = outer_hook
 
 
-def _solve_in_child(problem: Problem, planner: str, timeout: float) -> tuple[str, list, str]:
+def _solve_in_child(problem: Problem, planner: str, timeout: float, settings: dict) -> tuple[str, list, str]:
     """Run the engine in a forked process group, so a time limit holds even for engines that ignore it."""
     context = multiprocessing.get_context("fork")
     receiver, sender = context.Pipe(duplex=False)
     scratch = tempfile.TemporaryDirectory(prefix="cogplan-plan-")
-    child = context.Process(target=_child_solve, args=(problem, planner, timeout, scratch.name, sender), daemon=True)
+    child = context.Process(target=_child_solve, args=(problem, planner, timeout, settings, scratch.name, sender),
+                            daemon=True)
     child.start()
     sender.close()
     try:
@@ -443,7 +448,7 @@ def _solve_in_child(problem: Problem, planner: str, timeout: float) -> tuple[str
         scratch.cleanup()
 
 
-def _child_solve(problem: Problem, planner: str, timeout: float, scratch: str, sender) -> None:
+def _child_solve(problem: Problem, planner: str, timeout: float, settings: dict, scratch: str, sender) -> None:
     os.setpgid(0, 0)
     devnull = os.open(os.devnull, os.O_WRONLY)
     os.dup2(devnull, 1)  # engines print progress; the parent's stdout may be JSON
@@ -451,16 +456,16 @@ def _child_solve(problem: Problem, planner: str, timeout: float, scratch: str, s
     # a folder of its own keeps two runs from overwriting each other's.
     os.chdir(scratch)
     try:
-        sender.send(_engine_answer(problem, planner, timeout))
+        sender.send(_engine_answer(problem, planner, timeout, settings))
     finally:
         sender.close()
 
 
-def _engine_answer(problem: Problem, planner: str, timeout: float) -> tuple[str, list, str]:
+def _engine_answer(problem: Problem, planner: str, timeout: float, settings: dict) -> tuple[str, list, str]:
     """Run the engine once: (status name, steps as (action, argument names), log); engine failures
     come back as INTERNAL_ERROR with the exception's text."""
     try:
-        with OneshotPlanner(name=planner) as engine:
+        with OneshotPlanner(name=planner, params=settings or None) as engine:
             engine.skip_checks = True  # _fit_to_engine brought the problem into the engine's kind
             try:
                 with warnings.catch_warnings():
