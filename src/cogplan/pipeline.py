@@ -23,6 +23,15 @@ class Understanding:
     reader: str = "spacy"  # which reader produced the goals: "spacy" (the rules) or "llm"
     reader_note: str | None = None  # why the model's goals were not taken, when it was asked
 
+    @property
+    def mentions(self) -> tuple:
+        """What this command named, for "it" in the next one (a session's)."""
+        if self.parsed is not None:
+            return tuple(self.parsed.mentions)
+        from cogplan.language.llm import mentions_in_goals
+
+        return mentions_in_goals(self.goals)
+
     def reader_fields(self) -> dict:
         """What the JSON output says of the reader."""
         return {"reader": self.reader, **({"reader_note": self.reader_note} if self.reader_note else {})}

@@ -100,8 +100,7 @@ class Session:
         try:
             understanding = understand(command, self.scene, found, choose=self.choose, mentions=self.mentions,
                                        nlu=self.nlu)
-            if understanding.parsed is not None:  # the model's goals name no phrases for "it"
-                self.mentions = (understanding.parsed.mentions or self.mentions)[-MENTIONS_KEPT:]
+            self.mentions = (understanding.mentions or self.mentions)[-MENTIONS_KEPT:]
             report = execute_understanding(understanding, self.scene, self.backend, self.planner, self.timeout,
                                            self.retries, self.max_replans, found, watch)
         except KeyboardInterrupt:

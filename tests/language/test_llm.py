@@ -248,3 +248,18 @@ def test_alfred_eval_auto_reports_the_reader_of_each_description(endpoint):
     summary = summarize(run, options)
     assert summary["readers"] == {"spacy": 1, "llm": 1} and summary["options"]["nlu"] == "auto"
     assert "goals read by: spacy 1, llm 1" in describe_summary(summary)
+
+
+def test_in_a_session_it_after_a_command_the_model_read_is_what_its_goals_named(endpoint, kitchen):
+    from cogplan.shell import Session
+
+    session = Session(kitchen, "symbolic", timeout=30, nlu="auto")
+    try:
+        session.run("find the ball")
+        first = session.run(REFUSED)  # the model's goals: (on red_cup table)
+        assert first.understanding.reader == "llm" and first.report.success
+        second = session.run("pick it up")  # the rules, with "it" from the model's goals, not the ball
+        assert second.understanding.reader == "spacy"
+        assert second.understanding.goals.as_strings() == [["(holding red_cup)"]]
+    finally:
+        session.close()

@@ -29,6 +29,7 @@ from typing import Mapping
 
 from cogplan.errors import ModelReaderFailed, ModelReplyRejected, UsageError
 from cogplan.language import READERS
+from cogplan.language.references import Mention
 from cogplan.goals import GoalStages, goal_slots
 from cogplan.world import Atom, Scene, WorldState, parse_atom
 
@@ -248,6 +249,20 @@ Reply with one JSON object and nothing else: {"goals": [["(atom a b)", ...], ...
 that must hold together after it. Use only the goal atoms listed, only the objects listed, each of
 a type the goal allows. Write (not (atom ...)) only where a negated form is listed. Do not write a plan
 or actions. If the command asks for nothing these goals can express, reply {"goals": []}."""
+
+
+def mentions_in_goals(goals: GoalStages) -> tuple[Mention, ...]:
+    """What goals the model read name, for "it" in a later command: each atom's first object (what
+    is acted on) and, for a relation, where it goes; the last one named comes last."""
+    mentions: list[Mention] = []
+    for stage in goals.stages:
+        for goal in stage:
+            if not isinstance(goal, Atom) or goal.negated or not goal.args:
+                continue  # the model's goals are plain atoms; a negated one names nothing to go on with
+            mentions.append(Mention((goal.args[0],), False, "object"))
+            if len(goal.args) > 1:
+                mentions.append(Mention((goal.args[-1],), False, "target"))
+    return tuple(mentions)
 
 
 def build_messages(command: str, scene: Scene, state: WorldState) -> list[dict]:
