@@ -30,6 +30,7 @@ def test_bench_plan_times_cogplan_and_the_bare_engine_on_the_same_files(cogplan,
         # The same engine with the same settings on the same problem: the same plan length.
         assert row["cogplan_length"] == row["direct_length"] > 0
         assert abs(row["ratio"] - row["cogplan_s"] / row["direct_s"]) < 0.01
+        assert 0 < row["validate_s"] < row["cogplan_s"]  # the validator's share of cogplan's time
     assert {row["domain"] for row in out["problems"]} >= {"household", "warehouse"}  # the domains' own problems
     assert out["median_ratio"] > 0 and out["compared"] == len([r for r in out["problems"] if r["ratio"] is not None])
     assert out["machine"]["cores"] >= 1

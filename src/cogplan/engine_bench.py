@@ -73,9 +73,11 @@ def read_problem(case: BenchProblem):
     return problem, time.perf_counter() - started
 
 
-def time_cogplan(case: BenchProblem, engine: str, limit: float, problem=None) -> tuple[float, int | None, str | None]:
+def time_cogplan(case: BenchProblem, engine: str, limit: float, problem=None
+                 ) -> tuple[float, int | None, str | None, float | None]:
     """Seconds from the problem in memory to a validated plan through cogplan (in this process), as when
-    cogplan plans a command; its length, or why not. Reading the PDDL is timed apart (read_problem)."""
+    cogplan plans a command; its length, or why not; and the seconds of that the plan validator took.
+    Reading the PDDL is timed apart (read_problem)."""
     from cogplan.planning import solve_problem
 
     problem = problem if problem is not None else read_problem(case)[0]
@@ -83,8 +85,8 @@ def time_cogplan(case: BenchProblem, engine: str, limit: float, problem=None) ->
     try:
         result = solve_problem(problem, engine, limit, started=time.monotonic())
     except CogplanError as error:
-        return time.perf_counter() - started, None, error.kind
-    return time.perf_counter() - started, len(result.actions), None
+        return time.perf_counter() - started, None, error.kind, None
+    return time.perf_counter() - started, len(result.actions), None, result.validation_time_s
 
 
 def time_direct(case: BenchProblem, engine: str, limit: float) -> tuple[float, int | None, str | None]:
@@ -149,14 +151,16 @@ def bench_engines(problems: Sequence[BenchProblem], engines: Iterable[str] = ENG
             progress(f"[{number}/{len(problems)}] {case.domain}/{case.problem} with {engine}")
             ours: list[float] = []
             bare: list[float] = []
+            checking: list[float] = []
             length = direct_length = note = None
             for repeat in range(repeats):
                 problem, read_s = read_problem(case)  # a fresh problem each time: nothing carried over
                 order = (time_cogplan, time_direct) if (repeat + number) % 2 == 0 else (time_direct, time_cogplan)
                 for run in order:
                     if run is time_cogplan:
-                        seconds, length, failure = time_cogplan(case, engine, limit, problem)
+                        seconds, length, failure, validate_s = time_cogplan(case, engine, limit, problem)
                         ours.append(seconds)
+                        checking.extend([validate_s] if validate_s is not None else [])
                         note = note or (failure and f"cogplan: {failure}")
                     else:
                         seconds, direct_length, failure = time_direct(case, engine, limit)
@@ -169,6 +173,7 @@ def bench_engines(problems: Sequence[BenchProblem], engines: Iterable[str] = ENG
             rows.append({
                 "domain": case.domain, "problem": case.problem, "engine": engine,
                 "cogplan_s": round(cogplan_s, 4), "direct_s": round(direct_s, 4), "read_s": round(read_s, 4),
+                "validate_s": round(statistics.median(checking), 4) if checking else None,
                 "ratio": round(cogplan_s / direct_s, 3) if solved and direct_s > 0 else None,
                 "cogplan_length": length, "direct_length": direct_length, "note": note,
             })
@@ -180,7 +185,8 @@ def bench_engines(problems: Sequence[BenchProblem], engines: Iterable[str] = ENG
     return {
         "what": "seconds to a plan: cogplan in-process from the problem in memory (checking, compiling, planning, "
                 "validating) against the bare engine on the PDDL files (its own reading included); ratio = "
-                "cogplan_s / direct_s; read_s is unified-planning's PDDLReader on the same files, not in cogplan_s",
+                "cogplan_s / direct_s; validate_s is the part of cogplan_s the plan validator took; read_s is "
+                "unified-planning's PDDLReader on the same files, not in cogplan_s",
         "repeats": repeats, "limit_s": limit, "problems": rows,
         "median_ratio": round(statistics.median(ratios), 3) if ratios else None,
         "median_ratio_per_engine": per_engine, "compared": len(ratios),
@@ -223,11 +229,12 @@ def bench_optimality(problems: Sequence[BenchProblem], expected: dict, limit: fl
 
 
 def describe_engines(result: dict) -> str:
-    lines = [f"{'problem':<22} {'engine':<14} {'cogplan s':>10} {'direct s':>9} {'ratio':>6}  note"]
+    lines = [f"{'problem':<22} {'engine':<14} {'cogplan s':>10} {'of it, validating':>17} {'direct s':>9} {'ratio':>6}  note"]
     for row in result["problems"]:
         ratio = "-" if row["ratio"] is None else f"{row['ratio']:.2f}"
+        checking = "-" if row.get("validate_s") is None else f"{row['validate_s']:.3f}"
         lines.append(f"{row['domain'] + '/' + row['problem']:<22} {row['engine']:<14} {row['cogplan_s']:>10.3f} "
-                     f"{row['direct_s']:>9.3f} {ratio:>6}  {row['note'] or ''}")
+                     f"{checking:>17} {row['direct_s']:>9.3f} {ratio:>6}  {row['note'] or ''}")
     lines.append(f"median ratio: {result['median_ratio']} over {result['compared']} problem runs; "
                  f"per engine: {result['median_ratio_per_engine']}")
     return "\n".join(lines)

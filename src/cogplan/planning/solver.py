@@ -73,7 +73,7 @@ class PlanResult:
     planning_time_s: float
     validation: str
     optimal: bool = False  # proven shortest by an optimal search
-
+    validation_time_s: float = 0.0  # the plan validator's, after planning_time_s
 
     def as_strings(self) -> list[str]:
         return [str(action) for action in self.actions]
@@ -306,9 +306,11 @@ def _solve_with(problem: Problem, planner: str, timeout: float, started: float, 
     ])
     if back is not None:
         plan = plan.replace_action_instances(back)
+    checked = time.monotonic()
     validation = _validate(problem, plan, planner)
     optimal = status_enum is PlanGenerationResultStatus.SOLVED_OPTIMALLY
-    return PlanResult(tuple(ground_action(step) for step in plan.actions), planner, status, elapsed, validation, optimal)
+    return PlanResult(tuple(ground_action(step) for step in plan.actions), planner, status,
+                      elapsed, validation, optimal, time.monotonic() - checked)
 
 
 def _fit_to_engine(problem: Problem, planner: str):
