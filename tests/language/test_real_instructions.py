@@ -204,3 +204,34 @@ def test_a_vessel_settled_once_is_the_one_its_contents_go_with(kitchen):
     assert intents_to_goals(parsed.stages, kitchen).as_strings() == [
         ["(in tissue_box_1 plate_2)"], ["(on plate_2 side_table_1)"]]
     assert len(asked) == 1
+
+
+_STATES_KITCHEN = _room_task(
+    "kitchen",
+    "counter_top_1:CounterTop side_table_1:SideTable cabinet_1:Cabinet+ sink_basin_1:SinkBasin microwave_1:Microwave+ "
+    "fridge_1:Fridge+ coffee_machine_1:CoffeeMachine garbage_can_1:GarbageCan faucet_1:Faucet!",
+    "mug_1:Mug@counter_top_1 tomato_1:Tomato@side_table_1 pan_1:Pan@fridge_1 egg_1:Egg@fridge_1",
+)
+
+
+@pytest.fixture(scope="module")
+def states_kitchen(tmp_path_factory):
+    return _written(tmp_path_factory, _STATES_KITCHEN, "states_kitchen")
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # a kitchen without a shelf calls its side table one
+        ("Put the mug on the black shelf.", [["(on mug_1 side_table_1)"]]),
+        ("Put the mug on a small shelving unit.", [["(on mug_1 side_table_1)"]]),
+        # under a coffee maker is on its tray; under the sink is in a cabinet
+        ("Put the mug under the coffee maker.", [["(on mug_1 coffee_machine_1)"]]),
+        ("place the mug under the spout of the coffee maker", [["(on mug_1 coffee_machine_1)"]]),
+        ("Put the tomato under the sink.", [["(in tomato_1 cabinet_1)"]]),
+        # where an ALFRED scene puts an item is a guess: "from the fridge" may be said of the mug on the counter
+        ("Heat the mug from the fridge.", [["(hot mug_1)"]]),
+    ],
+)
+def test_alfred_kitchen_constructs(states_kitchen, text, expected):
+    assert goals(text, states_kitchen) == expected

@@ -41,6 +41,10 @@ class TypeEntry:
     properties: Mapping[str, Any] = field(default_factory=dict)
     faucet_of: tuple[str, ...] = ()
     beside: tuple[str, ...] = ()  # the surface types something put next to it stands on, in order
+    under: tuple[str, ...] = ()  # the types something put under it goes in or on, in order (its own: itself)
+    # phrases naming objects of the type in a scene where no other object has the phrase's last word
+    # as its noun or name: a kitchen's side table is "the shelf" when the kitchen has no shelf
+    stand_in_names: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -53,6 +57,7 @@ class Catalog:
     floor_noun: str
     floor_names: tuple[str, ...]
     user_names: tuple[str, ...]
+    approximate_places: bool = False
 
     def entry(self, alfred_type: str, receptacle: bool) -> TypeEntry:
         """The catalog's entry, or one made from the type's words: a surface or an item."""
@@ -86,7 +91,7 @@ def _load_catalog(path: str, _stamp: float) -> Catalog:
             name: TypeEntry(
                 name, str(table["type"]), str(table["noun"]), tuple(table.get("names", ())),
                 tuple(table.get("synonyms", ())), dict(table.get("properties", {})), tuple(table.get("faucet_of", ())),
-                tuple(table.get("beside", ())),
+                tuple(table.get("beside", ())), tuple(table.get("under", ())), tuple(table.get("stand_in_names", ())),
             )
             for name, table in data.get("types", {}).items()
         }
@@ -98,6 +103,7 @@ def _load_catalog(path: str, _stamp: float) -> Catalog:
             floor_noun=str(scene.get("floor_noun", "floor")),
             floor_names=tuple(scene.get("floor_names", ())),
             user_names=tuple(scene.get("user_names", ("user", "me"))),
+            approximate_places=bool(scene.get("approximate_places", False)),
         )
     except (KeyError, TypeError, ValueError) as exc:
         raise UsageError(f"the ALFRED type catalog {path} is malformed: {exc!r}") from exc
@@ -130,6 +136,7 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
                         "names": [f"{room_words} {catalog.floor_noun}", *catalog.floor_names]}
     _connect_faucets(task["receptacles"], furniture, catalog)
     _place_besides(task["receptacles"], furniture, catalog)
+    _place_unders(task["receptacles"], furniture, catalog)
     for item in task["items"]:
         entry = catalog.entry(item["type"], receptacle=False)
         present.append(entry)
@@ -138,6 +145,7 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
             table["names"] = list(entry.names)
         table.update(entry.properties)
         items[item["name"]] = table
+    _add_stand_in_names({**furniture, **items}, catalog)
     facts = [f"(robot-at {room})", "(hand-empty)"]
     for item in task["items"]:
         support = furniture[item["at"]]
@@ -154,6 +162,7 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
         "domain": DOMAIN,
         "backend": "symbolic",
         "description": f"ALFRED {task.get('floorplan', '')} {room}: no physical layout, for the symbolic backend".replace("  ", " "),
+        "approximate_places": catalog.approximate_places,
         "synonyms": _synonyms(present, furniture, items, catalog),
         "rooms": {room: {"names": list(catalog.rooms.get(room, (room.replace("_", " "),)))}},
         "locations": {"user": {"names": list(catalog.user_names), "room": room}},
@@ -171,6 +180,31 @@ def _place_besides(receptacles: Iterable[Mapping], furniture: dict[str, dict], c
             if surfaces:
                 furniture[receptacle["name"]]["beside"] = surfaces[0]
                 break
+
+
+def _place_unders(receptacles: Iterable[Mapping], furniture: dict[str, dict], catalog: Catalog) -> None:
+    """What is put under a coffee maker stands on it, what is put under a sink goes in the room's first cabinet."""
+    for receptacle in receptacles:
+        for kind in catalog.entry(receptacle["type"], receptacle=True).under:
+            places = [receptacle["name"]] if kind == receptacle["type"] else [r["name"] for r in receptacles if r["type"] == kind]
+            if places:
+                furniture[receptacle["name"]]["under"] = places[0]
+                break
+
+
+def _add_stand_in_names(tables: Mapping[str, dict], catalog: Catalog) -> None:
+    """Give each object its type's stand-in names whose last word no other type of the scene uses."""
+    used: dict[str, set[str]] = {}  # word -> the ALFRED types whose noun or names end in it
+    for table in tables.values():
+        for phrase in (table["noun"], *table.get("names", ())):
+            used.setdefault(phrase.split()[-1], set()).add(table.get("alfred_type", ""))
+    for table in tables.values():
+        entry = catalog.types.get(table.get("alfred_type", ""))
+        if entry is None:
+            continue
+        free = [p for p in entry.stand_in_names if used.get(p.split()[-1], set()) <= {entry.alfred_type}]
+        if free:
+            table["names"] = list(dict.fromkeys([*table.get("names", ()), *free]))
 
 
 def _connect_faucets(receptacles: Iterable[Mapping], furniture: dict[str, dict], catalog: Catalog) -> None:

@@ -74,6 +74,8 @@ _CARRYING_KINDS = frozenset({"put", "carry", "give"})
 _SOURCE_WORDS = frozenset({"from", "off"})
 # What "with X in ..." ends on when it says what holds X, not where: "with keys on it", "with a plate in hand".
 _HELD_WORDS = frozenset({"it", "them", "hand", "hands"})
+# Destination relations read as a place of the scene's: the word for each, in messages.
+_PLACED_BY = {"beside": "next to", "under": "under"}
 
 
 @dataclass(frozen=True)
@@ -424,8 +426,8 @@ def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: C
     target = ground_noun_phrase(target_words, _with_mentions(context), destination_types(scene)) if target_words else None
     if target is not None and not target.names and target.error is None:
         target = None
-    if target is not None and target.ok and relation == "beside":
-        target, relation = _place_beside(target, context), None
+    if target is not None and target.ok and relation in _PLACED_BY:
+        target, relation = _place_by(target, relation, context), None
     if target is not None and (target.error is not None or target.relaxed) and sense.kind in _CARRYING_KINDS:
         chained = _chained_destination(target_words, context)
         if chained is not None:
@@ -488,19 +490,21 @@ def _chained_destination(words: list[Word], context: ClauseContext) -> tuple[Gro
     return None
 
 
-def _place_beside(landmark: Grounding, context: ClauseContext) -> Grounding:
-    """ "put the apple next to the bowl": on or in what holds the bowl; next to furniture, the place its
-    scene says things beside it stand on ("by the sink": the counter), if it says one."""
+def _place_by(landmark: Grounding, relation: str, context: ClauseContext) -> Grounding:
+    """ "put the apple next to the bowl": on or in what holds the bowl; next to (or under) furniture, the
+    place its scene says things beside (or under) it go ("by the sink": the counter; "under the coffee
+    maker": the coffee maker), if it says one."""
     scene, state = context.grounding.scene, context.grounding.state
     found = tuple(dict.fromkeys(h for name in landmark.names for h in holders(name, scene, state)))
     if not all(is_graspable(n, scene) for n in landmark.names):
-        found = tuple(dict.fromkeys(str(scene.object(n).properties.get("beside", "")) for n in landmark.names))
+        found = tuple(dict.fromkeys(str(scene.object(n).properties.get(relation, "")) for n in landmark.names))
         found = found if all(n in scene.objects for n in found) else ()
+    word = _PLACED_BY[relation]
     if not found:
         said = landmark.phrase
-        return Grounding(said, error=InvalidGoal(f"cogplan can put things where other things are, not next to {said}"))
-    why = f"next to {', '.join(landmark.names)}: where it is, {', '.join(found)}"
-    return Grounding(landmark.phrase, found, reason=why, noun=scene.object(found[0]).noun)
+        return Grounding(said, error=InvalidGoal(f"cogplan can put things where other things are, not {word} {said}"))
+    why = f"{word} {', '.join(landmark.names)}: " + ("where it is" if relation == "beside" else "where its scene puts things")
+    return Grounding(landmark.phrase, found, reason=f"{why}, {', '.join(found)}", noun=scene.object(found[0]).noun)
 
 
 def _ground(words: list[Word], sense: VerbSense, context: ClauseContext) -> Grounding:

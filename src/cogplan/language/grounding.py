@@ -218,7 +218,7 @@ def _ground_description(
             why.append(f"'{word.text}' asks for {scene.domain.states[word.lower]}")
         elif word.lower not in DETERMINERS:
             why.append(f"'{word.text}' ignored")
-    loosely = widen or not any(is_graspable(n, scene) for tier in tiers for n in tier)
+    loosely = widen or scene.approximate_places or not any(is_graspable(n, scene) for tier in tiers for n in tier)
     for relation, landmark_words in relations:
         landmark = ground_noun_phrase(landmark_words, context)
         if landmark.error is not None and loosely:

@@ -90,6 +90,8 @@ TARGET_PREPOSITIONS = {
     ("over", "to"): None, ("back", "to"): None, ("back", "on"): "on", ("back", "in"): "in",
     ("back", "into"): "in", ("over",): None, ("for",): None, ("within",): "in",
     ("next", "to"): "beside", ("beside",): "beside",  # where the object named is: "next to the bowl"
+    # where its scene says things put under it go: "under the coffee maker" (on its tray), "under the sink"
+    ("under",): "under", ("underneath",): "under", ("beneath",): "under", ("below",): "under",
     **{tuple(words.split()): "beside" for words in (  # where it is too: "behind the laptop", "left of the cup"
         "behind", "in front of", "left of", "right of", "to the left of", "to the right of", "on the left of",
         "on the right of", "on the left side of", "on the right side of", "to the side of", "by", "near",
@@ -136,7 +138,7 @@ WORKING_WORDS = frozenset({"on", "lit", "switched", "turned"})
 PHRASE_STARTS = frozenset({"there", "here", "to", "into", "onto", "on", "in", "both", "all", "every", "each", "them", "it", "me"})
 
 # Parts named for the whole: "the fridge door" is the fridge.
-PART_NOUNS = frozenset({"door", "doors", "handle", "lid", "top", "surface"})
+PART_NOUNS = frozenset({"door", "doors", "handle", "lid", "top", "surface", "spout"})
 # Parts only openable things have: "shut the door" alone means an openable container.
 OPENING_PARTS = frozenset({"door", "doors", "lid"})
 # A destination preposition left without its object means the place last mentioned: "put it inside".

@@ -52,6 +52,9 @@ class Scene:
     initial_state: WorldState
     layout: Mapping[str, Any] = field(compare=False, hash=False, repr=False)
     domain: DomainSpec = field(compare=False, hash=False, repr=False, default=None)  # type: ignore[assignment]
+    # Where the file puts items is a guess (ALFRED's distractors were spread by a rule), so "the cup
+    # from the fridge" may mean a cup the file puts elsewhere.
+    approximate_places: bool = False
 
     def object(self, name: str) -> SceneObject:
         return self.objects[name]
@@ -137,6 +140,7 @@ def _scene_from_tables(path: Path, data: Mapping[str, Any]) -> Scene:
         initial_state=WorldState(frozenset(facts)),
         layout=data,
         domain=domain,
+        approximate_places=bool(data.get("approximate_places", False)),
     )
 
 
