@@ -210,7 +210,7 @@ _STATES_KITCHEN = _room_task(
     "kitchen",
     "counter_top_1:CounterTop side_table_1:SideTable cabinet_1:Cabinet+ sink_basin_1:SinkBasin microwave_1:Microwave+ "
     "fridge_1:Fridge+ coffee_machine_1:CoffeeMachine garbage_can_1:GarbageCan faucet_1:Faucet!",
-    "mug_1:Mug@counter_top_1 tomato_1:Tomato@side_table_1 pan_1:Pan@fridge_1 egg_1:Egg@fridge_1",
+    "mug_1:Mug@counter_top_1 tomato_1:Tomato@side_table_1 pan_1:Pan@fridge_1 egg_1:Egg@fridge_1 bowl_1:Bowl@counter_top_1",
 )
 
 
@@ -231,6 +231,15 @@ def states_kitchen(tmp_path_factory):
         ("Put the tomato under the sink.", [["(in tomato_1 cabinet_1)"]]),
         # where an ALFRED scene puts an item is a guess: "from the fridge" may be said of the mug on the counter
         ("Heat the mug from the fridge.", [["(hot mug_1)"]]),
+        # what a vessel is said to hold may be a state: water has been under the tap; a particle after a state word
+        ("Put the mug filled with water on the side table.", [["(on mug_1 side_table_1)", "(clean mug_1)"]]),
+        ("Put a bowl of water in the sink.", [["(in bowl_1 sink_basin_1)", "(clean bowl_1)"]]),
+        ("place a cooled off mug in the sink", [["(in mug_1 sink_basin_1)", "(cold mug_1)"]]),
+        ("Take the mug and fill with water.", [["(holding mug_1)"], ["(clean mug_1)"]]),
+        # back where it was, with no place said
+        ("Take the pan, wash it, then put it back.", [["(holding pan_1)"], ["(clean pan_1)"], ["(in pan_1 fridge_1)"]]),
+        ("Heat the egg and replace it.", [["(hot egg_1)"], ["(in egg_1 fridge_1)"]]),
+        ("Wash the mug and return to the side table.", [["(clean mug_1)"], ["(on mug_1 side_table_1)"]]),
     ],
 )
 def test_alfred_kitchen_constructs(states_kitchen, text, expected):

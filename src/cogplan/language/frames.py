@@ -40,6 +40,7 @@ from cogplan.language.pronouns import operator_grounding
 from cogplan.language.references import Grounding, GroundingContext, Mention, preposition_at
 from cogplan.language.lexicon import (
     BARE_DESTINATION_WORDS,
+    CONTENT_STATE_WORDS,
     CONTENT_VERBS,
     CONTENT_WORDS,
     CORRELATIVES,
@@ -50,6 +51,7 @@ from cogplan.language.lexicon import (
     PARTICLES,
     PUTTING_CARRY_VERBS,
     RECIPIENT_WORDS,
+    RETURNING_VERBS,
     TARGET_PREPOSITIONS,
     WORKING_WORDS,
 )
@@ -235,6 +237,44 @@ def _names_recipient(sense: VerbSense) -> bool:
 
 
 def _read_group(words: list[Word], sense: VerbSense, context: ClauseContext) -> _Arguments:
+    """The group's arguments, with the states what it says its object holds asks for ("a bowl of water"),
+    and, for "put it back" with no place said, where the object was."""
+    words, said_states = _contents_states(words, context.grounding.scene)
+    args = _read_words(words, sense, context)
+    if said_states and args.obj is not None and args.obj.ok:
+        args = replace(args, obj=replace(args.obj, states=tuple(dict.fromkeys((*args.obj.states, *said_states)))))
+    if args.target is None and args.obj is not None and args.obj.ok and _puts_back(words, sense):
+        args = replace(args, target=_where_it_was(args.obj, context))
+    return args
+
+
+def _contents_states(words: list[Word], scene: Scene) -> tuple[list[Word], tuple[str, ...]]:
+    """ "a bowl of water", "a mug filled with water": the words without what it holds, when that is a state word."""
+    states = scene.domain.states
+    for k in range(1, len(words) - 1):
+        if words[k].lower in ("with", "of") and words[k + 1].lower in states:
+            start = k - 1 if words[k - 1].lower in CONTENT_STATE_WORDS and k > 1 else k
+            return [*words[:start], *words[k + 2 :]], (states[words[k + 1].lower],)
+    return words, ()
+
+
+def _puts_back(words: list[Word], sense: VerbSense) -> bool:
+    """ "put it back", "return the knife", "replace it": to where it was."""
+    said_back = any(w.lower == "back" for w in words) or sense.words[0] in RETURNING_VERBS
+    return sense.kind in ("put", "carry") and said_back
+
+
+def _where_it_was(obj: Grounding, context: ClauseContext) -> Grounding | None:
+    """Where the words said the object was ("from the fridge"), else where it is at the start."""
+    scene, state = context.grounding.scene, context.grounding.state
+    places = obj.landmarks or tuple(dict.fromkeys(h for name in obj.names for h in holders(name, scene, state)))
+    if not places:
+        return None
+    why = f"'back': where {', '.join(obj.names)} was, {', '.join(places)}"
+    return Grounding("back", places, reason=why, noun=scene.object(places[0]).noun, indefinite=len(places) > 1)
+
+
+def _read_words(words: list[Word], sense: VerbSense, context: ClauseContext) -> _Arguments:
     kind = sense.kind
     recipient = False
     if words and words[-2:] and [w.lower for w in words[-2:]] == ["for", "me"] and not _names_recipient(sense):
@@ -349,7 +389,7 @@ def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _A
         if obj is None or obj.error is None:
             return _Arguments(obj, target, relation, False)
     words, held = _held_in_hand(words, context)
-    words = _without_instrument(words)
+    words = [] if words and words[0].lower in INSTRUMENT_PREPOSITIONS else _without_instrument(words)  # "fill with water"
     return _Arguments(_ground(words, sense, context) if words else None, None, None, False, held)
 
 
@@ -589,8 +629,10 @@ def _share_arguments(arguments: list[_Arguments], sense: VerbSense, clause: Clau
             obj = context.last_object  # "put the apple on the table and then on the counter"
         elif obj is None and args.target is not None and sense.kind == "put" and _holds_last_object(context):
             obj = context.last_target  # "put the phone in the bowl and place on the desk": the bowl, phone and all
-        elif obj is None and args.target is not None and sense.kind in ("put", "act"):
-            obj = context.last_object  # "heat the cup and put in the cabinet": the object goes without saying
+        elif obj is None and args.target is not None and (sense.kind in ("put", "act") or _returns_to(sense, args.target, scene)):
+            obj = context.last_object  # "heat the cup and put in the cabinet", "wash the knife and return to the table"
+        elif obj is None and sense.kind == "act" and not args.contents:
+            obj = context.last_object  # "take a cup and fill with water"
         relation = args.relation if args.target is not None else next(
             (a.relation for a in shared if a.target is target and target is not None), None
         )
@@ -644,6 +686,12 @@ def _carries_along(grounding: Grounding | None, scene: Scene) -> bool:
     return grounding is not None and grounding.ok and all(
         is_graspable(n, scene) and takes_objects(n, scene) and scene.object(n).properties.get("carries_along")
         for n in grounding.names)
+
+
+def _returns_to(sense: VerbSense, target: Grounding, scene: Scene) -> bool:
+    """ "return to the table" after naming an object: the object goes back there (to a room, the robot does)."""
+    return (sense.words[0] in RETURNING_VERBS and target.ok and target.names[0] != scene.domain.role("operator")
+            and all(takes_objects(n, scene) for n in target.names))
 
 
 def _holds_last_object(context: ClauseContext) -> bool:

@@ -51,7 +51,7 @@ def ground_noun_phrase(
     words: Sequence[Word], context: GroundingContext, role_types: Sequence[str] | None = None
 ) -> Grounding:
     """Ground one noun phrase; never raises: the error is in the result, raised when frames.py settles it."""
-    words = _strip_particles(words)
+    words = _without_state_particles(_strip_particles(words), context.scene)
     text = phrase_text(words)
     if not words:
         return Grounding(text, error=UnknownObject("a phrase names nothing", []))
@@ -125,6 +125,12 @@ def _strip_particles(words: Sequence[Word]) -> list[Word]:
     while words and words[0].lower in PARTICLES and len(words) > 1 and words[0].lower not in ("off", "out", "over"):
         words.pop(0)
     return words
+
+
+def _without_state_particles(words: list[Word], scene) -> list[Word]:
+    """ "a cooled off plate", "rinsed off soap": a particle after a state word belongs to it, not to a relation."""
+    states = scene.domain.states
+    return [w for k, w in enumerate(words) if not (0 < k < len(words) - 1 and w.lower in PARTICLES and words[k - 1].lower in states)]
 
 
 def _split_relations(body: list[Word]) -> tuple[list[Word], list[tuple[str, list[Word]]], str | None]:
@@ -269,7 +275,9 @@ def _ground_description(
             chosen = fitting
     if plural:
         why.append("plural: every one that fits")
-    states = tuple(dict.fromkeys(scene.domain.states[w.lower] for w in main if w.lower in scene.domain.states))
+    # a one-word head is what is named, not a state of it: "turn off the water"
+    stating = [w for k, w in enumerate(main) if not (k == head.start == len(main) - 1)]
+    states = tuple(dict.fromkeys(scene.domain.states[w.lower] for w in stating if w.lower in scene.domain.states))
     return Grounding(
         text, chosen, plural=plural, reason="; ".join(why), noun=head.noun, fits_role=fits_role, landmarks=landmarks,
         states=states, relaxed=relaxed,

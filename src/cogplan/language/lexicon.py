@@ -14,6 +14,8 @@ DATIVE_KINDS = frozenset({"take", "carry", "give"})
 # English verbs of moving that, like "put", read "on"/"in" as where the object ends up:
 # "move the cup on the table"; after "take" it says which cup.
 PUTTING_CARRY_VERBS = frozenset({"move", "return"})
+# Verbs that, with no place said, put the object back where it was: "return the knife", "replace it".
+RETURNING_VERBS = frozenset({"return", "replace"})
 
 # Whole phrases that carry no meaning for the robot, removed before parsing.
 FILLER_PHRASES: tuple[tuple[str, ...], ...] = tuple(
@@ -128,6 +130,8 @@ INSTRUMENT_PREPOSITIONS = frozenset({"with", "using"})
 PURPOSE_WORDS = frozenset({("for",), ("to", "be"), ("so", "that"), ("in", "order", "to")})
 # Words after a vessel that name what is in it: "a mug with a fork in it", "a bowl containing an apple".
 CONTENT_WORDS = frozenset({"with", "holding", "containing", "carrying", "having"})
+# Words before "with"/"of" and what a vessel holds: "a mug filled with water", "a cup full of water".
+CONTENT_STATE_WORDS = frozenset({"filled", "full", "fill", "topped"})
 CONTENT_VERBS = frozenset({"has", "have", "holds", "contains", "carries"})  # "a pan that has a spatula in it"
 # Prepositions that name where an act verb acts, besides the target ones: "examine the book under the lamp".
 NEAR_PREPOSITIONS = frozenset({"under", "underneath", "beneath", "below", "by", "near", "beside"})
