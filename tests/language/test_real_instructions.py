@@ -210,7 +210,7 @@ _STATES_KITCHEN = _room_task(
     "kitchen",
     "counter_top_1:CounterTop side_table_1:SideTable cabinet_1:Cabinet+ sink_basin_1:SinkBasin microwave_1:Microwave+ "
     "fridge_1:Fridge+ coffee_machine_1:CoffeeMachine garbage_can_1:GarbageCan faucet_1:Faucet!",
-    "mug_1:Mug@counter_top_1 tomato_1:Tomato@side_table_1 pan_1:Pan@fridge_1 egg_1:Egg@fridge_1 bowl_1:Bowl@counter_top_1",
+    "mug_1:Mug@counter_top_1 tomato_1:Tomato@side_table_1 pan_1:Pan@fridge_1 egg_1:Egg@fridge_1 bowl_1:Bowl@counter_top_1 lettuce_1:Lettuce@counter_top_1",
 )
 
 
@@ -240,6 +240,16 @@ def states_kitchen(tmp_path_factory):
         ("Take the pan, wash it, then put it back.", [["(holding pan_1)"], ["(clean pan_1)"], ["(in pan_1 fridge_1)"]]),
         ("Heat the egg and replace it.", [["(hot egg_1)"], ["(in egg_1 fridge_1)"]]),
         ("Wash the mug and return to the side table.", [["(clean mug_1)"], ["(on mug_1 side_table_1)"]]),
+        ("Chill and return the tomato to the side table.", [["(cold tomato_1)"], ["(on tomato_1 side_table_1)"]]),
+        # "put away" with no place said goes in a cabinet
+        ("Heat the mug and put it away.", [["(hot mug_1)"], ["(in mug_1 cabinet_1)"]]),
+        # a purpose whose verb a later particle completes; "followed by"; a side with no landmark
+        ("Pick up the mug near the sink to turn off the faucet.", [["(holding mug_1)"], ["(not (switched-on faucet_1))"]]),
+        ("Heat the egg followed by throwing it away.", [["(hot egg_1)"], ["(in egg_1 garbage_can_1)"]]),
+        ("Put the tomato in the cabinet under the sink to the left.", [["(in tomato_1 cabinet_1)"]]),
+        # a state word after a noun the scene has no name for: a slice of it
+        ("Put the mug and a cabbage slice in the fridge.",
+         [["(in mug_1 fridge_1)", "(in lettuce_1 fridge_1)", "(sliced lettuce_1)"]]),
     ],
 )
 def test_alfred_kitchen_constructs(states_kitchen, text, expected):

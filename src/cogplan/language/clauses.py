@@ -87,6 +87,11 @@ def _verb_at(units: list[Word], k: int, command: AnnotatedCommand) -> tuple[Verb
     return None
 
 
+def _verb_follows(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
+    """Whether a verb starts at units[k], one a later particle completes too: "to turn it off"."""
+    return _verb_at(units, k, command) is not None or (k < len(units) and bool(command.split_senses.get(units[k].i)))
+
+
 def _marker_at(units: list[Word], k: int) -> tuple[str, int] | None:
     for length in (4, 3, 2):
         phrase = tuple(w.lower for w in units[k : k + length])
@@ -130,7 +135,7 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
         if current is None:
             current = _Segment(marker=pending or ("start" if not segments else "and"))
             pending = None
-        if current.empty and (word.lower == "to" or _is_manner_adverb(word)) and _verb_at(units, k + 1, command):
+        if current.empty and (word.lower == "to" or _is_manner_adverb(word)) and _verb_follows(units, k + 1, command):
             k += 1  # an infinitive stating the task, an adverb before the verb: "To cool the bread.", "Briefly chill it"
             continue
         if current.empty or _is_bare_go(current):
@@ -149,7 +154,7 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
                 continue
         elif current.sense is not None and current.args:
             # A new verb without a join word: "go to the kitchen to get the apple", "pick it up put it ...".
-            purpose = word.lower == "to" and _verb_at(units, k + 1, command)
+            purpose = word.lower == "to" and _verb_follows(units, k + 1, command)
             bare = _verb_at(units, k, command)
             if bare and bare[1] == 1 and not (word.pos == "VERB" and word.tag in ("VB", "VBP", "VBD")):
                 bare = None  # a one-word verb only where tagged one; "turn on" whatever the tag
@@ -259,7 +264,7 @@ def _shares_object(segment: _Segment, following: _Segment | None) -> bool:
     return (
         not segment.args and following is not None and following.sense is not None and following.marker in ("and", "then")
         and bool(following.args) and segment.sense is not None
-        and segment.sense.kind in OBJECT_KINDS and following.sense.kind in OBJECT_KINDS
+        and segment.sense.kind in OBJECT_KINDS and following.sense.kind in (*OBJECT_KINDS, "carry")  # "chill and return the egg"
     )
 
 

@@ -202,5 +202,7 @@ def _elided_head(main: list[Word], context: GroundingContext) -> Head | None:
     modifier = last in COLOURS or state or main[-1].pos == "ADJ"  # "an empty and a full roll"
     if noun not in nouns or not (last in ("one", "ones") or modifier):
         return None
+    if state and len(main) > 1 and not _unknown(main[-2], context):
+        return None  # "a cabbage slice": the slice is of the noun before it
     start = len(main) if modifier else len(main) - 1
     return Head((nouns[noun],), noun, f"'{last}' stands for '{noun}', named nearby", start, last == "ones")

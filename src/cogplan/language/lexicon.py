@@ -52,7 +52,7 @@ SEQUENCE_WORDS = {
 # Two-word sequence markers: "after that" is "then", "before that" puts the clause first.
 SEQUENCE_PHRASES = {
     ("after", "that"): "then", ("after", "this"): "then", ("after", "which"): "then",
-    ("and", "then"): "then", ("and", "next"): "then", ("and", "finally"): "then",
+    ("and", "then"): "then", ("and", "next"): "then", ("and", "finally"): "then", ("followed", "by"): "then",
     ("before", "that"): "first", ("before", "this"): "first",
     ("but", "first"): "first", ("first", "of", "all"): "first",
     ("as", "you"): "while", ("at", "the", "same", "time", "as"): "while",
@@ -105,7 +105,8 @@ SIDE_PREPOSITIONS = {tuple(words.split()): "near" for words in (
     "under", "underneath", "beneath", "below", "above", "behind", "in front of", "left of", "right of",
     "to the left of", "to the right of", "on the left of", "on the right of", "on the left side of",
     "on the right side of", "to the side of", "across from", "opposite", "opposite of", "against", "close to",
-    "alongside", "nearest", "closest to", "nearest to", "by the side of", "at the back of", "at the front of")}
+    "alongside", "nearest", "closest to", "nearest to", "by the side of", "at the back of", "at the front of",
+    "to the left", "to the right", "on the left", "on the right")}
 # Prepositions that narrow a noun phrase by where its object is: "the cup on the table".
 RELATION_PREPOSITIONS = {
     ("on", "top", "of"): "on", ("on",): "on", ("upon",): "on", ("in",): "in", ("inside", "of"): "in",
