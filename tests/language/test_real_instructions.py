@@ -241,6 +241,9 @@ def states_kitchen(tmp_path_factory):
         ("Heat the egg and replace it.", [["(hot egg_1)"], ["(in egg_1 fridge_1)"]]),
         ("Wash the mug and return to the side table.", [["(clean mug_1)"], ["(on mug_1 side_table_1)"]]),
         ("Chill and return the tomato to the side table.", [["(cold tomato_1)"], ["(on tomato_1 side_table_1)"]]),
+        # an act verb's place that its object is not at, and that is no instrument, is where it goes after
+        ("Heat the egg inside the bin.", [["(hot egg_1)", "(in egg_1 garbage_can_1)"]]),
+        ("Heat the mug on the counter.", [["(hot mug_1)"]]),
         # "put away" with no place said goes in a cabinet
         ("Heat the mug and put it away.", [["(hot mug_1)"], ["(in mug_1 cabinet_1)"]]),
         # a purpose whose verb a later particle completes; "followed by"; a side with no landmark

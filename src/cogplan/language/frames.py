@@ -128,6 +128,8 @@ class _Arguments:
     contents_relation: str | None = None
     # Where the destination, a vessel, goes in turn: "put the pen in the mug on the desk" (mug on desk).
     onward: Grounding | None = None
+    # Where an act verb's object ends up: "heat the egg inside the bin", said of an egg not in the bin.
+    afterwards: Grounding | None = None
 
 
 def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Intent], FrameRecord, list[PhraseRecord]]:
@@ -384,6 +386,8 @@ def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _A
             continue
         target = ground_noun_phrase(place, _with_mentions(context), target_types)
         if not target.ok or not all(scene.is_a(n, *target_types) and _can_act_with(sense, n, scene) for n in target.names):
+            if relation in ("on", "in") and (later := _act_then_put(words, k, place, sense, context)) is not None:
+                return later
             continue  # "clean the table in the living room", "heat the egg in the bin": it says which one
         obj = _ground(_without_instrument(words[:k]), sense, context) if k else None  # "and cool in the fridge"
         if obj is None or obj.error is None:
@@ -391,6 +395,22 @@ def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _A
     words, held = _held_in_hand(words, context)
     words = [] if words and words[0].lower in INSTRUMENT_PREPOSITIONS else _without_instrument(words)  # "fill with water"
     return _Arguments(_ground(words, sense, context) if words else None, None, None, False, held)
+
+
+def _act_then_put(words: list[Word], k: int, place: list[Word], sense: VerbSense, context: ClauseContext) -> _Arguments | None:
+    """ "heat the egg inside the bin", "cool the pan on the stove": where the words put an object it is not at
+    (a place it could go, and no instrument) is where it goes after the act."""
+    if k == 0:
+        return None
+    scene = context.grounding.scene
+    said = _ground(_without_instrument(words), sense, context)  # the object where the words say it is
+    if not said.relaxed:
+        return None  # "clean the table in the living room", "heat the egg on the table": which one
+    obj = _ground(_without_instrument(words[:k]), sense, context)
+    destination = ground_noun_phrase(place, _with_mentions(context), destination_types(scene))
+    if not obj.ok or not destination.ok or not all(takes_objects(n, scene) for n in destination.names):
+        return None
+    return _Arguments(obj, None, None, False, afterwards=destination)
 
 
 def _held_in_hand(words: list[Word], context: ClauseContext) -> tuple[list[Word], Grounding | None]:
@@ -735,7 +755,7 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
             take = role_intent_name(scene, "take")
             held = [_intent(take, group) for group in _resolve(args.contents, "object", context, records)]
         acts = [_intent(sense.intent, group, target, relation, states=states) for group in objects] or [Intent(sense.intent, None)]
-        return acts + held
+        return acts + held + _put_afterwards(args, objects, put, context, records)
     if not objects:
         if target is not None and kind in ("take", "carry"):  # "move to the kitchen", "get to the sofa"
             return [Intent(go, None, target, any_target=anywhere)]
@@ -769,6 +789,21 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
                     intents.append(Intent(put, vessels[0], place[0], _relation(put, place[0], None, scene),
                                           vessels if len(vessels) > 1 else (), place if len(place) > 1 else ()))
     return intents
+
+
+def _put_afterwards(
+    args: _Arguments, objects: tuple[tuple[str, ...], ...], put: str, context: ClauseContext, records: list[PhraseRecord]
+) -> list[Intent]:
+    """The act's objects put where the words said they are, when they are not there yet."""
+    if args.afterwards is None:
+        return []
+    scene = context.grounding.scene
+    places = _resolve(args.afterwards, "target", context, records)
+    if not places:
+        return []
+    place = places[0]
+    return [_intent(put, group, place[0], _relation(put, place[0], None, scene), place if len(place) > 1 else ())
+            for group in objects if place[0] not in group]
 
 
 def scene_intent(sense: VerbSense, context: ClauseContext):
