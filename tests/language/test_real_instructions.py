@@ -244,6 +244,8 @@ def states_kitchen(tmp_path_factory):
         # an act verb's place that its object is not at, and that is no instrument, is where it goes after
         ("Heat the egg inside the bin.", [["(hot egg_1)", "(in egg_1 garbage_can_1)"]]),
         ("Heat the mug on the counter.", [["(hot mug_1)"]]),
+        # a graspable thing a verb without instruments is done with is held meanwhile
+        ("Turn on the faucet with the mug.", [["(switched-on faucet_1)", "(holding mug_1)"]]),
         # "put away" with no place said goes in a cabinet
         ("Heat the mug and put it away.", [["(hot mug_1)"], ["(in mug_1 cabinet_1)"]]),
         # a purpose whose verb a later particle completes; "followed by"; a side with no landmark

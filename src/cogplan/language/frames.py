@@ -393,6 +393,8 @@ def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _A
         if obj is None or obj.error is None:
             return _Arguments(obj, target, relation, False)
     words, held = _held_in_hand(words, context)
+    if held is None and not target_types and not _acts_on_graspables(sense, scene):
+        words, held = _held_with(words, context)  # "turn on a lamp with a watch"; not "cut the tomato with the knife"
     words = [] if words and words[0].lower in INSTRUMENT_PREPOSITIONS else _without_instrument(words)  # "fill with water"
     return _Arguments(_ground(words, sense, context) if words else None, None, None, False, held)
 
@@ -428,6 +430,23 @@ def _held_in_hand(words: list[Word], context: ClauseContext) -> tuple[list[Word]
                 if held.ok and all(is_graspable(n, scene) for n in held.names):
                     return words[:k] + words[j + 1 :], held
                 break
+    return words, None
+
+
+def _acts_on_graspables(sense: VerbSense, scene: Scene) -> bool:
+    graspable = scene.domain.role("graspable")
+    return any(graspable and scene.domain.is_a(kind, graspable) for kind in scene.domain.intents[sense.intent].object_types)
+
+
+def _held_with(words: list[Word], context: ClauseContext) -> tuple[list[Word], Grounding | None]:
+    """ "turn on a lamp with a watch": for a verb of furniture that takes no instrument, a graspable thing it is done with is held."""
+    scene = context.grounding.scene
+    for k in range(1, len(words) - 1):
+        if words[k].lower == "with":
+            held = ground_noun_phrase(words[k + 1 :], _with_mentions(context), object_types(_take_sense(scene), scene))
+            if held.ok and all(is_graspable(n, scene) for n in held.names):
+                return words[:k], held
+            break
     return words, None
 
 
