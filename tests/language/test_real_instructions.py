@@ -208,7 +208,7 @@ def test_a_vessel_settled_once_is_the_one_its_contents_go_with(kitchen):
 
 _STATES_KITCHEN = _room_task(
     "kitchen",
-    "counter_top_1:CounterTop side_table_1:SideTable cabinet_1:Cabinet+ sink_basin_1:SinkBasin microwave_1:Microwave+ "
+    "counter_top_1:CounterTop side_table_1:SideTable cabinet_1:Cabinet+ drawer_1:Drawer+ sink_basin_1:SinkBasin microwave_1:Microwave+ "
     "fridge_1:Fridge+ coffee_machine_1:CoffeeMachine garbage_can_1:GarbageCan faucet_1:Faucet!",
     "mug_1:Mug@counter_top_1 tomato_1:Tomato@side_table_1 pan_1:Pan@fridge_1 egg_1:Egg@fridge_1 bowl_1:Bowl@counter_top_1 lettuce_1:Lettuce@counter_top_1",
 )
@@ -225,6 +225,7 @@ def states_kitchen(tmp_path_factory):
         # a kitchen without a shelf calls its side table one
         ("Put the mug on the black shelf.", [["(on mug_1 side_table_1)"]]),
         ("Put the mug on a small shelving unit.", [["(on mug_1 side_table_1)"]]),
+        ("Put the mug in the cupboard.", [["(in mug_1 cabinet_1)"]]),  # a drawer's stand-in, but the cabinet's word
         # under a coffee maker is on its tray; under the sink is in a cabinet
         ("Put the mug under the coffee maker.", [["(on mug_1 coffee_machine_1)"]]),
         ("place the mug under the spout of the coffee maker", [["(on mug_1 coffee_machine_1)"]]),

@@ -194,9 +194,10 @@ def _place_unders(receptacles: Iterable[Mapping], furniture: dict[str, dict], ca
 
 def _add_stand_in_names(tables: Mapping[str, dict], catalog: Catalog) -> None:
     """Give each object its type's stand-in names whose last word no other type of the scene uses."""
-    used: dict[str, set[str]] = {}  # word -> the ALFRED types whose noun or names end in it
+    used: dict[str, set[str]] = {}  # word -> the ALFRED types whose noun, names or synonyms end in it
     for table in tables.values():
-        for phrase in (table["noun"], *table.get("names", ())):
+        entry = catalog.types.get(table.get("alfred_type", ""))
+        for phrase in (table["noun"], *table.get("names", ()), *(entry.synonyms if entry else ())):
             used.setdefault(phrase.split()[-1], set()).add(table.get("alfred_type", ""))
     for table in tables.values():
         entry = catalog.types.get(table.get("alfred_type", ""))
