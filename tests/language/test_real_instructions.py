@@ -245,6 +245,12 @@ def states_kitchen(tmp_path_factory):
         # an act verb's place that its object is not at, and that is no instrument, is where it goes after
         ("Heat the egg inside the bin.", [["(hot egg_1)", "(in egg_1 garbage_can_1)"]]),
         ("Heat the mug on the counter.", [["(hot mug_1)"]]),
+        # after a join, an inflected state word before a noun describes the next object; a verb before "it"
+        ("Put mug and cooked tomato inside the fridge.", [["(in mug_1 fridge_1)", "(in tomato_1 fridge_1)", "(hot tomato_1)"]]),
+        ("Put a mug and rinsed slice of cabbage into the fridge.",
+         [["(in mug_1 fridge_1)", "(in lettuce_1 fridge_1)", "(clean lettuce_1)", "(sliced lettuce_1)"]]),
+        ("take the tomato to the fridge chill it then put it on the side table",
+         [["(in tomato_1 fridge_1)"], ["(cold tomato_1)"], ["(on tomato_1 side_table_1)"]]),
         # a graspable thing a verb without instruments is done with is held meanwhile
         ("Turn on the faucet with the mug.", [["(switched-on faucet_1)", "(holding mug_1)"]]),
         # "put away" with no place said goes in a cabinet

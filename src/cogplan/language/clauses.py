@@ -87,6 +87,15 @@ def _verb_at(units: list[Word], k: int, command: AnnotatedCommand) -> tuple[Verb
     return None
 
 
+def _is_state_modifier(units: list[Word], k: int, segments: list, command: AnnotatedCommand) -> bool:
+    """ "put the knife and cooked potato in the fridge": after a join, a state word inflected from a verb
+    and followed by a noun describes the next object; it is no new verb."""
+    word = units[k]
+    following = units[k + 1].lower if k + 1 < len(units) else ""
+    return (bool(segments) and word.lower in command.states and word.lower != word.lemma and bool(following)
+            and following not in DETERMINERS and following not in ("it", "them") and k > 0 and units[k - 1].lower in ("and", ","))
+
+
 def _verb_follows(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
     """Whether a verb starts at units[k], one a later particle completes too: "to turn it off"."""
     return _verb_at(units, k, command) is not None or (k < len(units) and bool(command.split_senses.get(units[k].i)))
@@ -141,7 +150,7 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
         if current.empty or _is_bare_go(current):
             # A verb, or the verb after a bare "go": "go get the ball" gets it where it is.
             # "left of the computer" opens a preposition, not the verb "leave"
-            found = _verb_at(units, k, command) if not _starts_preposition(units, k) else None
+            found = _verb_at(units, k, command) if not _starts_preposition(units, k) and not _is_state_modifier(units, k, segments, command) else None
             # A verb may be completed by a later particle: "turn the lamp on", "throw the can away".
             split = command.split_senses.get(units[k].i, ()) if found is None or found[1] == 1 else ()
             if found is not None:  # one with a sense alone only to a sense read alike: not "get the ball over"
@@ -156,8 +165,9 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
             # A new verb without a join word: "go to the kitchen to get the apple", "pick it up put it ...".
             purpose = word.lower == "to" and _verb_follows(units, k + 1, command)
             bare = _verb_at(units, k, command)
-            if bare and bare[1] == 1 and not (word.pos == "VERB" and word.tag in ("VB", "VBP", "VBD")):
-                bare = None  # a one-word verb only where tagged one; "turn on" whatever the tag
+            object_pronoun = k + 1 < len(units) and units[k + 1].lower in ("it", "them")  # "... to the fridge chill it"
+            if bare and bare[1] == 1 and not (word.pos == "VERB" and word.tag in ("VB", "VBP", "VBD")) and not object_pronoun:
+                bare = None  # a one-word verb only where tagged one or followed by its object pronoun; "turn on" whatever the tag
             after = k + (bare[1] if bare else 1)  # "pick up the laptop turn on the lamp": after "turn on"
             next_word = units[after].lower if after < len(units) else ""
             if purpose or (bare and next_word in _OBJECT_STARTS and units[k - 1].lower not in DETERMINERS):
@@ -280,8 +290,8 @@ def _could_be_a_phrase(words: list[Word], command: AnnotatedCommand) -> bool:
     first = words[0]
     if _starts_preposition(words, 0) or first.lower in CONTENT_WORDS:
         return True  # "..., left of the computer", "a cup, containing a spoon, ..."
-    if first.pos == "VERB" and not _names_something([first], command):
-        return False  # an action cogplan does not know: "... and eat the apple"
+    if first.pos == "VERB" and not _names_something([first], command) and first.lower not in command.states:
+        return False  # an action cogplan does not know: "... and eat the apple"; not "... and cooked potato"
     if first.lower in _OBJECT_STARTS or first.pos in ("ADP", "DET", "PRON", "ADJ", "NUM") or first.lower in PHRASE_STARTS:
         return True
     return _names_something(words, command)

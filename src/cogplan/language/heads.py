@@ -60,6 +60,8 @@ def _measure_head(main: list[Word], context: GroundingContext) -> Head | None:
     for k in range(1, len(main) - 1):
         if main[k].lower != "of" or any(s <= main[k].i < e for s, e in spans) or main[k - 1].lower in PART_NOUNS:
             continue
+        if main[k - 1].lower in context.scene.domain.states:
+            continue  # "a slice of cabbage": a state of what follows
         before = _find_whole_head(main[:k], context)
         if before is None or before.noun == "thing":
             continue
