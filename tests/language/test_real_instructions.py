@@ -246,9 +246,9 @@ def states_kitchen(tmp_path_factory):
         ("Heat the egg inside the bin.", [["(hot egg_1)", "(in egg_1 garbage_can_1)"]]),
         ("Heat the mug on the counter.", [["(hot mug_1)"]]),
         # after a join, an inflected state word before a noun describes the next object; a verb before "it"
-        ("Put mug and cooked tomato inside the fridge.", [["(in mug_1 fridge_1)", "(in tomato_1 fridge_1)", "(hot tomato_1)"]]),
-        ("Put a mug and rinsed slice of cabbage into the fridge.",
-         [["(in mug_1 fridge_1)", "(in lettuce_1 fridge_1)", "(clean lettuce_1)", "(sliced lettuce_1)"]]),
+        ("Put egg and cooked tomato inside the sink.", [["(in egg_1 sink_basin_1)", "(in tomato_1 sink_basin_1)", "(hot tomato_1)"]]),
+        ("Put an egg and rinsed slice of cabbage into the sink.",
+         [["(in egg_1 sink_basin_1)", "(in lettuce_1 sink_basin_1)", "(clean lettuce_1)", "(sliced lettuce_1)"]]),
         ("take the tomato to the fridge chill it then put it on the side table",
          [["(in tomato_1 fridge_1)"], ["(cold tomato_1)"], ["(on tomato_1 side_table_1)"]]),
         # a graspable thing a verb without instruments is done with is held meanwhile
@@ -260,8 +260,8 @@ def states_kitchen(tmp_path_factory):
         ("Heat the egg followed by throwing it away.", [["(hot egg_1)"], ["(in egg_1 garbage_can_1)"]]),
         ("Put the tomato in the cabinet under the sink to the left.", [["(in tomato_1 cabinet_1)"]]),
         # a state word after a noun the scene has no name for: a slice of it
-        ("Put the mug and a cabbage slice in the fridge.",
-         [["(in mug_1 fridge_1)", "(in lettuce_1 fridge_1)", "(sliced lettuce_1)"]]),
+        ("Put the egg and a cabbage slice in the sink.",
+         [["(in egg_1 sink_basin_1)", "(in lettuce_1 sink_basin_1)", "(sliced lettuce_1)"]]),
     ],
 )
 def test_alfred_kitchen_constructs(states_kitchen, text, expected):
