@@ -210,7 +210,8 @@ _STATES_KITCHEN = _room_task(
     "kitchen",
     "counter_top_1:CounterTop side_table_1:SideTable cabinet_1:Cabinet+ drawer_1:Drawer+ sink_basin_1:SinkBasin microwave_1:Microwave+ "
     "fridge_1:Fridge+ coffee_machine_1:CoffeeMachine garbage_can_1:GarbageCan faucet_1:Faucet!",
-    "mug_1:Mug@counter_top_1 tomato_1:Tomato@side_table_1 pan_1:Pan@fridge_1 egg_1:Egg@fridge_1 bowl_1:Bowl@counter_top_1 lettuce_1:Lettuce@counter_top_1",
+    "mug_1:Mug@counter_top_1 tomato_1:Tomato@side_table_1 pan_1:Pan@fridge_1 egg_1:Egg@fridge_1 bowl_1:Bowl@counter_top_1 "
+    "lettuce_1:Lettuce@counter_top_1 spoon_1:Spoon@cabinet_1",
 )
 
 
@@ -230,6 +231,7 @@ def states_kitchen(tmp_path_factory):
         ("Put the mug under the coffee maker.", [["(on mug_1 coffee_machine_1)"]]),
         ("place the mug under the spout of the coffee maker", [["(on mug_1 coffee_machine_1)"]]),
         ("Put the tomato under the sink.", [["(in tomato_1 cabinet_1)"]]),
+        ("Put the spoon in the cabinet beneath the mug.", [["(in spoon_1 cabinet_1)"]]),  # nothing goes under a mug
         # where an ALFRED scene puts an item is a guess: "from the fridge" may be said of the mug on the counter
         ("Heat the mug from the fridge.", [["(hot mug_1)"]]),
         # what a vessel is said to hold may be a state: water has been under the tap; a particle after a state word

@@ -572,9 +572,9 @@ def _chained_destination(words: list[Word], context: ClauseContext) -> tuple[Gro
 def _place_by(landmark: Grounding, relation: str, context: ClauseContext) -> Grounding:
     """ "put the apple next to the bowl": on or in what holds the bowl; next to (or under) furniture, the
     place its scene says things beside (or under) it go ("by the sink": the counter; "under the coffee
-    maker": the coffee maker), if it says one."""
+    maker": the coffee maker), if it says one. Nothing goes under a graspable thing."""
     scene, state = context.grounding.scene, context.grounding.state
-    found = tuple(dict.fromkeys(h for name in landmark.names for h in holders(name, scene, state)))
+    found = tuple(dict.fromkeys(h for name in landmark.names for h in holders(name, scene, state) if relation == "beside"))
     if not all(is_graspable(n, scene) for n in landmark.names):
         found = tuple(dict.fromkeys(str(scene.object(n).properties.get(relation, "")) for n in landmark.names))
         found = found if all(n in scene.objects for n in found) else ()
