@@ -232,6 +232,12 @@ def states_kitchen(tmp_path_factory):
         ("place the mug under the spout of the coffee maker", [["(on mug_1 coffee_machine_1)"]]),
         ("Put the tomato under the sink.", [["(in tomato_1 cabinet_1)"]]),
         ("Put the spoon in the cabinet beneath the mug.", [["(in spoon_1 cabinet_1)"]]),  # nothing goes under a mug
+        # between two things is where they are
+        ("Put the egg between the mug and the bowl.", [["(on egg_1 counter_top_1)"]]),
+        ("place the egg on the side table in between two tomatoes", [["(on egg_1 side_table_1)"]]),
+        # words for kinds of food
+        ("Cut a slice of a vegetable, put the slice on a counter.",
+         [["(sliced lettuce_1)"], ["(on lettuce_1 counter_top_1)", "(sliced lettuce_1)"]]),
         # where an ALFRED scene puts an item is a guess: "from the fridge" may be said of the mug on the counter
         ("Heat the mug from the fridge.", [["(hot mug_1)"]]),
         # what a vessel is said to hold may be a state: water has been under the tap; a particle after a state word

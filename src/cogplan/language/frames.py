@@ -143,6 +143,8 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
             group = group[1:]  # "both the table and the counter": "both" pairs the phrases
         if arguments and arguments[-1].target is not None and _says_beside(group):
             continue  # "on the desk, left of the computer": where on the desk, which no fact tests
+        if arguments and arguments[-1].target is not None and any(w.lower == "between" for w in groups[index - 1]):
+            continue  # "between the mug and the bowl": the second landmark of "between"
         context.elided_noun = _nearby_noun(groups, index, context)
         if clause.object_of is not None:  # "slice and heat the tomato": the words are heat's, the object slice's too
             args = _Arguments(_read_group(group, clause.object_of, context).obj, None, None, False)

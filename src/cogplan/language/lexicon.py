@@ -97,7 +97,8 @@ TARGET_PREPOSITIONS = {
     **{tuple(words.split()): "beside" for words in (  # where it is too: "behind the laptop", "left of the cup"
         "behind", "in front of", "left of", "right of", "to the left of", "to the right of", "on the left of",
         "on the right of", "on the left side of", "on the right side of", "to the side of", "by", "near",
-        "close to", "alongside", "beside of", "against", "in line with", "perpendicular to", "parallel to")},
+        "close to", "alongside", "beside of", "against", "in line with", "perpendicular to", "parallel to",
+        "between", "in between")},
 }
 # Spatial words no fact of the state tests ("the cabinet under the sink", "the counter left of the
 # stove"): a relation that holds what it stands beside, or shares its place; a place it fits not is left out.
