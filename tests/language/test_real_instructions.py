@@ -258,7 +258,13 @@ def states_kitchen(tmp_path_factory):
         ("Put an egg and rinsed slice of cabbage into the sink.",
          [["(in egg_1 sink_basin_1)", "(in lettuce_1 sink_basin_1)", "(clean lettuce_1)", "(sliced lettuce_1)"]]),
         ("take the tomato to the fridge chill it then put it on the side table",
-         [["(in tomato_1 fridge_1)"], ["(cold tomato_1)"], ["(on tomato_1 side_table_1)"]]),
+         [["(in tomato_1 fridge_1)", "(cold tomato_1)"], ["(cold tomato_1)"], ["(on tomato_1 side_table_1)"]]),
+        # what a place does to what passes through it on the way elsewhere
+        ("put the tomato in the fridge and then in the bin", [["(in tomato_1 fridge_1)", "(cold tomato_1)"],
+                                                              ["(in tomato_1 garbage_can_1)"]]),
+        ("Move the mug to the microwave then into the cabinet", [["(in mug_1 microwave_1)", "(hot mug_1)"],
+                                                                 ["(in mug_1 cabinet_1)"]]),
+        ("Put the tomato in the fridge.", [["(in tomato_1 fridge_1)"]]),
         # a graspable thing a verb without instruments is done with is held meanwhile
         ("Turn on the faucet with the mug.", [["(switched-on faucet_1)", "(holding mug_1)"]]),
         # "put away" with no place said goes in a cabinet

@@ -10,6 +10,7 @@ from cogplan.language.annotate import annotate_command
 from cogplan.language.clauses import split_clauses
 from cogplan.language.clauses import Clause
 from cogplan.language.frames import ClauseContext, FrameRecord, PhraseRecord, clause_to_intents, mentions_in_text
+from cogplan.language.passing import with_what_places_do
 from cogplan.language.references import GroundingContext, Mention
 from cogplan.language.senses import PLACE_KINDS
 from cogplan.world import Scene, WorldState
@@ -116,6 +117,7 @@ def parse_command(
             stages.extend((intent,) for intent in intents)  # "go to the kitchen and the living room": one after the other
         elif intents and (not stages or set(stages[-1]) != set(intents)):
             stages.append(tuple(intents))  # a stage repeating the one before adds nothing: "where is the ball? find it"
+    stages = with_what_places_do(stages, scene)
     tokens = tuple(
         TokenRecord(w.text, w.lemma, w.pos, w.dep, w.i in command.fillers) for w in command.words
     )
