@@ -42,10 +42,11 @@ def test_report_json_and_table(kitchen, tmp_path):
     assert "overall" in report.describe() and "50.0%" in report.describe()
 
 
-def test_parsing_is_fast_once_loaded(kitchen):
+def test_the_parsing_benchmark_times_each_command_after_loading(kitchen):
+    # How fast is for `cogplan bench` to say (BENCHMARKS.md); a test on a shared machine checks what it reports.
     timing = benchmark_parsing(kitchen, ["Pick up the red cup and place it on the table", "pick up the cup"], repeats=5)
-    assert timing["median_ms"] <= 20
     assert timing["commands"] == 2 and timing["repeats"] == 5
+    assert 0 < timing["median_ms"] <= timing["p90_ms"]
 
 
 def test_the_default_benchmark_is_made_from_the_domains_intents(kitchen):
