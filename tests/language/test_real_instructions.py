@@ -117,6 +117,10 @@ def final_goals(text, scene):
         # next to a piece of furniture: where its scene says things beside it stand
         ("Put the tissue box by the sink.", [["(on tissue_box_1 counter_top_1)"]]),
         ("Place the tissue box in front of the microwave.", [["(on tissue_box_1 counter_top_1)"]]),
+        ("Put the tissue box on the counter between the sinks.", [["(on tissue_box_1 counter_top_1)"]]),
+        ("Put the tissue box on either side of the sink.", [["(on tissue_box_1 counter_top_1)"]]),
+        # a name that opens with a verb is a place after "to", not a purpose
+        ("Move the tissue box to trash can.", [["(in tissue_box_1 garbage_can_1)"]]),
         # "left of" after a comma opens a phrase, not the verb "leave"
         ("Put the tissue box on the table, left of the egg.", [["(on tissue_box_1 dining_table_1)"]]),
         # what a phrase's object is for, a vessel's contents, a stray control character: none of them says which

@@ -163,7 +163,8 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
                 continue
         elif current.sense is not None and current.args:
             # A new verb without a join word: "go to the kitchen to get the apple", "pick it up put it ...".
-            purpose = word.lower == "to" and _verb_follows(units, k + 1, command)
+            # "to trash can" is a place, not a purpose: a longer name starts at the verb
+            purpose = word.lower == "to" and _verb_follows(units, k + 1, command) and not _opens_name(units, k + 1, command)
             bare = _verb_at(units, k, command)
             object_pronoun = k + 1 < len(units) and units[k + 1].lower in ("it", "them")  # "... to the fridge chill it"
             if bare and bare[1] == 1 and not (word.pos == "VERB" and word.tag in ("VB", "VBP", "VBD")) and not object_pronoun:
@@ -183,6 +184,11 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
     for segment in segments:
         _settle_split_verb(segment)
     return segments
+
+
+def _opens_name(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
+    """Whether a name of more than one word starts at units[k]: "trash can", not the verb "trash"."""
+    return k < len(units) and any(start == units[k].i and end - start > 1 for start, end in command.name_spans)
 
 
 def _settle_split_verb(segment: _Segment) -> None:

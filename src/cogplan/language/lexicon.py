@@ -98,7 +98,8 @@ TARGET_PREPOSITIONS = {
         "behind", "in front of", "left of", "right of", "to the left of", "to the right of", "on the left of",
         "on the right of", "on the left side of", "on the right side of", "to the side of", "by", "near",
         "close to", "alongside", "beside of", "against", "in line with", "perpendicular to", "parallel to",
-        "between", "in between")},
+        "between", "in between", "on either side of", "to either side of", "either side of", "on both sides of",
+        "on opposite sides of", "to opposite sides of")},
 }
 # Spatial words no fact of the state tests ("the cabinet under the sink", "the counter left of the
 # stove"): a relation that holds what it stands beside, or shares its place; a place it fits not is left out.
@@ -107,7 +108,7 @@ SIDE_PREPOSITIONS = {tuple(words.split()): "near" for words in (
     "to the left of", "to the right of", "on the left of", "on the right of", "on the left side of",
     "on the right side of", "to the side of", "across from", "opposite", "opposite of", "against", "close to",
     "alongside", "nearest", "closest to", "nearest to", "by the side of", "at the back of", "at the front of",
-    "to the left", "to the right", "on the left", "on the right")}
+    "to the left", "to the right", "on the left", "on the right", "between", "in between", "across")}
 # Prepositions that narrow a noun phrase by where its object is: "the cup on the table".
 RELATION_PREPOSITIONS = {
     ("on", "top", "of"): "on", ("on",): "on", ("upon",): "on", ("in",): "in", ("inside", "of"): "in",
