@@ -524,6 +524,12 @@ def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: C
     return _Arguments(obj, target, relation, recipient)
 
 
+def _carries_on(words: list[Word]) -> bool:
+    """Whether the words hold a carrying preposition of their own ("to the chair"), not one of "next to"."""
+    return any(preposition_at(words, k, _CARRYING_PREPOSITIONS) and words[k - 1].lower not in ("next", "close")
+               for k in range(1, len(words)))
+
+
 def _carried_in(words: list[Word], sense: VerbSense, context: ClauseContext) -> tuple[Grounding, Grounding, str] | None:
     """A thing said to be in a vessel that carries things along ("a knife in a mug"), where it is not:
     the vessel, the thing to go in it, and how."""
@@ -546,8 +552,8 @@ def _from_anywhere(words: list[Word], sense: VerbSense, context: ClauseContext) 
     """ "move the book from the night stand to the bed" with the book elsewhere: where it goes is what is
     asked, so where it was said to come from, fitting nothing, is left out."""
     start = next((k for k in range(1, len(words)) if words[k].lower in _SOURCE_WORDS), None)
-    if start is None or not ground_noun_phrase(words[start + 1 :], _with_mentions(context)).ok:
-        return None  # only a place that is there: "from the stand to the chair" is no place
+    if start is None or _carries_on(words[start + 1 :]):
+        return None  # "from the stand to the chair at the table": a destination of its own follows
     found = _ground(words[:start], sense, context)
     if not found.ok:
         return None
