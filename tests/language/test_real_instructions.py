@@ -161,6 +161,8 @@ def final_goals(text, scene):
         ("Move the bowl and the tissue box to the side table.", [["(in tissue_box_1 bowl_1)", "(on bowl_1 side_table_1)"]]),
         ("put the tissue box and a plate in the sink", [["(in tissue_box_1 plate_1)", "(in plate_1 sink_basin_1)"]]),
         ("Move the tissue box in the bowl to the side table.", [["(in tissue_box_1 bowl_1)", "(on bowl_1 side_table_1)"]]),
+        ("Put the bowl with the egg and the tissue box in the fridge.",
+         [["(in egg_1 bowl_1)", "(in bowl_1 fridge_1)", "(in tissue_box_1 bowl_1)"]]),
         ("Put the bowl, containing the tissue box, on the side table.",
          [["(in tissue_box_1 bowl_1)", "(on bowl_1 side_table_1)"]]),
         # the plural of a name: of its first noun ("bottles of soap"), or one too few for its count

@@ -22,7 +22,8 @@ where they can ("the toilet paper and an empty roll"); a vessel whose scene says
 named with a smaller thing going to the same place, carries it there ("move a plate and a knife to
 the sink"). Where a carried object was said to come from, fitting nothing, is left out ("move the
 book from the shelf to the bed" with the book on the desk), and a thing said to be in such a vessel
-where it is not goes in it ("move a knife in a mug to the sink"). Phrases are settled by settling.py; an
+where it is not goes in it ("move a knife in a mug to the sink"), as does what is named after what
+it holds ("the plate with a knife and a tomato in the fridge"). Phrases are settled by settling.py; an
 indefinite one ("a cup") gives one intent whose `any_of` lists every candidate.
 """
 
@@ -155,7 +156,8 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
             context.clause_mentions.append(Mention(args.obj.names, args.obj.plural, "object", args.obj.indefinite))
     context.elided_noun = None
     context.clause_mentions = []
-    arguments = _two_of_a_kind(_carried_together(_share_arguments(arguments, sense, clause, context), sense, context))
+    arguments = _share_arguments(arguments, sense, clause, context)
+    arguments = _two_of_a_kind(_more_contents(_carried_together(arguments, sense, context), sense, context))
     intents: list[Intent] = []
     named: list[tuple[Grounding, tuple[str, ...]]] = []  # each group's object phrase and what it settled on
     for args in arguments:
@@ -709,6 +711,23 @@ def _carried_together(arguments: list[_Arguments], sense: VerbSense, context: Cl
     if any(n in vessel.obj.names for n in target.names):
         return arguments
     return [replace(vessel, contents=other, contents_relation=None)]
+
+
+def _more_contents(arguments: list[_Arguments], sense: VerbSense, context: ClauseContext) -> list[_Arguments]:
+    """ "the plate with a knife and a tomato slice in the fridge": what follows a vessel said to hold
+    something, going where it goes, goes in it too (where the vessel ``carries_along``)."""
+    if sense.kind not in ("put", "carry"):
+        return arguments
+    scene = context.grounding.scene
+    found = list(arguments)
+    for k in range(1, len(found)):
+        vessel, args = found[k - 1], found[k]
+        if (vessel.contents is None or vessel.target is None or args.target is not vessel.target
+                or not _carries_along(vessel.obj, scene) or len(vessel.obj.names) > 1 or args.obj is None or not args.obj.ok
+                or any(takes_objects(n, scene) for n in args.obj.names)):
+            continue
+        found[k] = replace(args, target=vessel.obj, relation=vessel.contents_relation, contents=None, onward=None)
+    return found
 
 
 def _two_of_a_kind(arguments: list[_Arguments]) -> list[_Arguments]:
