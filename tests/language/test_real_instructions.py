@@ -250,6 +250,7 @@ def states_kitchen(tmp_path_factory):
         ("Put the mug filled with water on the side table.", [["(on mug_1 side_table_1)", "(clean mug_1)"]]),
         ("Put a bowl of water in the sink.", [["(in bowl_1 sink_basin_1)", "(clean bowl_1)"]]),
         ("place a cooled off mug in the sink", [["(in mug_1 sink_basin_1)", "(cold mug_1)"]]),
+        ("Put a cool mug in the microwave.", [["(in mug_1 microwave_1)", "(cold mug_1)"]]),
         ("Take the mug and fill with water.", [["(holding mug_1)"], ["(clean mug_1)"]]),
         # back where it was, with no place said
         ("Take the pan, wash it, then put it back.", [["(holding pan_1)"], ["(clean pan_1)"], ["(in pan_1 fridge_1)"]]),
