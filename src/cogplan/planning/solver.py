@@ -42,7 +42,9 @@ DEFAULT_TIMEOUT_S = 60.0
 # than it saves), so it gets a short first try; Fast Downward's A* with LM-cut starts a
 # separate program but searches far faster, and gets the rest of the budget. Then a
 # satisficing engine has what is left of the limit.
-OPTIMAL_BUDGET_S = 5.0
+# 8 s: Fast Downward's optimal search settles the mid-sized IPC problems (depot p03, p05) in about
+# 5 s on a 2-core machine; a command's own problems take milliseconds.
+OPTIMAL_BUDGET_S = 8.0
 # (engine, its settings, seconds at most; None: the rest of the budget)
 _OPTIMAL_PORTFOLIO = (("pyperplan-opt", {"search": "bfs"}, 0.5), ("fast-downward-opt", {}, None))
 _SATISFICING_FALLBACK = ("fast-downward", "pyperplan")
