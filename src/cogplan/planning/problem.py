@@ -36,7 +36,7 @@ def _register_engines(env: up.environment.Environment) -> None:
     """Put cogplan's subclasses of installed engines (cogplan.planning.engines) in their place."""
     try:
         from cogplan.planning.engines import ENGINES
-    except ImportError:  # up-fast-downward is not installed: UP's factory lists no such engine
+    except ImportError:  # an engine's package is missing: UP's own engines stay as they are
         return
     for name, class_name in ENGINES.items():
         env.factory.add_engine(name, "cogplan.planning.engines", class_name)
