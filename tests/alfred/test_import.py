@@ -26,7 +26,9 @@ def test_small_task_becomes_a_scene_with_types_properties_and_facts(tmp_path):
     assert "(open fridge_1)" not in facts and "(open microwave_1)" not in facts
     assert not any(f.startswith("(clean ") for f in facts), "items start dirty: a (clean X) goal needs a rinse"
     assert scene.layout["backend"] == "symbolic"
-    assert scene.object("counter_top_1").noun == "counter" and "island" in scene.object("counter_top_1").names
+    assert scene.object("counter_top_1").noun == "counter"
+    # words several types answer to: the kind people usually mean, the first of the catalog's list the room has
+    assert scene.usual["island"] == ("dining_table_1",) and scene.usual["knife"] == ("knife_1",)
     assert scene.synonyms["refrigerator"] == "fridge" and scene.synonyms["cup"] == "mug"
 
 

@@ -122,7 +122,7 @@ def final_goals(text, scene):
         # a name that opens with a verb is a place after "to", not a purpose
         ("Move the tissue box to trash can.", [["(in tissue_box_1 garbage_can_1)"]]),
         # "left of" after a comma opens a phrase, not the verb "leave"
-        ("Put the tissue box on the table, left of the egg.", [["(on tissue_box_1 dining_table_1)"]]),
+        ("Put the tissue box on the dining table, left of the egg.", [["(on tissue_box_1 dining_table_1)"]]),
         # what a phrase's object is for, a vessel's contents, a stray control character: none of them says which
         ("Heat the egg on the table for breakfast.", [["(hot egg_2)"]]),
         ("Chill the tomato to be sliced.", [["(cold tomato_1)"]]),
@@ -185,9 +185,25 @@ def test_the_egg_heated_is_the_egg_put_on_the_table(kitchen):
 
 
 def test_two_plates_on_a_table_are_on_the_same_table(kitchen):
-    (goal,) = final_goals("Put two plates on a table.", kitchen)
-    assert goal == ("(or (and (on plate_1 dining_table_1) (on plate_2 dining_table_1))"
-                    " (and (on plate_1 side_table_1) (on plate_2 side_table_1)))")
+    assert final_goals("Put two plates on a table.", kitchen) == ["(on plate_1 side_table_1)", "(on plate_2 side_table_1)"]
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # a bare "table" is the kind of table people usually mean, a or the
+        ("Put the tissue box on the table.", [["(on tissue_box_1 side_table_1)"]]),
+        ("Put the tissue box on a table.", [["(on tissue_box_1 side_table_1)"]]),
+        # what the phrase says of it can make it another table
+        ("Pick up the egg from the table.", [["(holding egg_2)"]]),
+        ("Put the tissue box on the white table.", [["(on tissue_box_1 dining_table_1)"]]),
+        ("Put the tissue box on the kitchen table.", [["(on tissue_box_1 dining_table_1)"]]),
+        # a word no other object answers to can still name the usual kind: "island" is the dining table here
+        ("Put the tissue box on the island.", [["(on tissue_box_1 dining_table_1)"]]),
+    ],
+)
+def test_a_bare_noun_means_its_usual_kind(kitchen, text, expected):
+    assert goals(text, kitchen) == expected
 
 
 def test_one_names_any_one(kitchen):

@@ -57,3 +57,13 @@ def test_scene_object_of_a_type_the_domain_lacks_is_a_clear_error(tmp_path):
     path.write_text('domain = "household"\n[furniture.bench]\ntype = "pew"\nroom = "hall"\n')
     with pytest.raises(UsageError, match="type 'pew'"):
         load_scene(path)
+
+
+def test_usual_senses_name_objects_of_the_scene(tmp_path):
+    path = tmp_path / "usual.toml"
+    head = 'domain = "household"\n[items.cup]\nnoun = "cup"\n[items.mug]\nnoun = "mug"\n'
+    path.write_text(head + '[usual]\ncup = ["mug"]\n')
+    assert load_scene(path).usual == {"cup": ("mug",)}
+    path.write_text(head + '[usual]\ncup = ["glass"]\n')
+    with pytest.raises(UsageError, match="usual.cup names unknown object"):
+        load_scene(path)

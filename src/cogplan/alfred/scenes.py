@@ -58,6 +58,7 @@ class Catalog:
     floor_names: tuple[str, ...]
     user_names: tuple[str, ...]
     approximate_places: bool = False
+    usual: Mapping[str, tuple[str, ...]] = field(default_factory=dict)  # word -> ALFRED types, most often meant first
 
     def entry(self, alfred_type: str, receptacle: bool) -> TypeEntry:
         """The catalog's entry, or one made from the type's words: a surface or an item."""
@@ -104,6 +105,7 @@ def _load_catalog(path: str, _stamp: float) -> Catalog:
             floor_names=tuple(scene.get("floor_names", ())),
             user_names=tuple(scene.get("user_names", ("user", "me"))),
             approximate_places=bool(scene.get("approximate_places", False)),
+            usual={word: tuple(kinds) for word, kinds in data.get("usual", {}).items()},
         )
     except (KeyError, TypeError, ValueError) as exc:
         raise UsageError(f"the ALFRED type catalog {path} is malformed: {exc!r}") from exc
@@ -127,7 +129,7 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
         entry = catalog.entry(receptacle["type"], receptacle=True)
         present.append(entry)
         table = {"type": entry.type, "noun": entry.noun, "alfred_type": entry.alfred_type, "room": room}
-        table["names"] = list(dict.fromkeys([*entry.names, f"{room_words} {entry.noun}"]))
+        table["names"] = list(dict.fromkeys([*entry.names, *_room_name(entry, room_words, task, catalog)]))
         table.update(entry.properties)
         if entry.type in _CONTAINERS:
             table["openable"] = bool(receptacle.get("openable", entry.properties.get("openable", False)))
@@ -164,12 +166,34 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
         "description": f"ALFRED {task.get('floorplan', '')} {room}: no physical layout, for the symbolic backend".replace("  ", " "),
         "approximate_places": catalog.approximate_places,
         "synonyms": _synonyms(present, furniture, items, catalog),
+        "usual": _usual_senses({**furniture, **items}, catalog),
         "rooms": {room: {"names": list(catalog.rooms.get(room, (room.replace("_", " "),)))}},
         "locations": {"user": {"names": list(catalog.user_names), "room": room}},
         "furniture": furniture,
         "items": items,
         "state": {"facts": facts},
     }
+
+
+def _room_name(entry: TypeEntry, room_words: str, task: Mapping[str, Any], catalog: Catalog) -> list[str]:
+    """ "kitchen shelf": room and noun, unless another type of the room has that phrase as its own name
+    (the kitchen table is the dining table, not the side table)."""
+    phrase = f"{room_words} {entry.noun}"
+    others = [catalog.entry(r["type"], receptacle=True) for r in task["receptacles"] if r["type"] != entry.alfred_type]
+    return [] if any(phrase in other.names for other in others) else [phrase]
+
+
+def _usual_senses(tables: Mapping[str, dict], catalog: Catalog) -> dict[str, list[str]]:
+    """word -> the objects of the first of the word's usual types the room has."""
+    by_type: dict[str, list[str]] = {}
+    for name, table in tables.items():
+        by_type.setdefault(table.get("alfred_type", ""), []).append(name)
+    usual: dict[str, list[str]] = {}
+    for word, kinds in catalog.usual.items():
+        first = next((by_type[kind] for kind in kinds if kind in by_type), None)
+        if first is not None:
+            usual[word] = first
+    return usual
 
 
 def _place_besides(receptacles: Iterable[Mapping], furniture: dict[str, dict], catalog: Catalog) -> None:

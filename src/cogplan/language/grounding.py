@@ -204,7 +204,8 @@ def _ground_description(
             error=UnknownObject(f"there is no '{described}' in scene {scene.name!r}; {lead}: {', '.join(close)}", close),
         )
     tiers = head.tiers
-    if (plural or widen) and not head.plural and len(tiers) > 1:
+    usual_will_do = head.usual and not plural and count <= len(tiers[0])  # "a table": one of the usual kind
+    if (plural or widen) and not head.plural and len(tiers) > 1 and not usual_will_do:
         tiers = (tuple(n for tier in tiers for n in tier),)  # "every table", "a table": the exact name and the others
     elif count > len(tiers[0]) and len(tiers) > 1:
         tiers = (tuple(n for tier in tiers for n in tier),)  # "two salt shakers" where one is the salt shaker

@@ -32,6 +32,7 @@ class Head:
     why: str
     start: int  # index in main where the head phrase begins
     plural: bool
+    usual: bool = False  # the first tier is what the word usually means, the rest what else it may
 
 
 def find_head(main: list[Word], context: GroundingContext) -> Head | None:
@@ -90,6 +91,7 @@ def _plural_of_name(main: list[Word], start: int, context: GroundingContext) -> 
 def _unknown(word: Word, context: GroundingContext) -> bool:
     vocabulary = context.command.vocabulary
     return not (vocabulary.noun_for(word.lower) or vocabulary.noun_for(word.lemma) or word.lower in ANY_ITEM_NOUNS
+                or word.lower in vocabulary.usual
                 or word.lower in COLOURS or any(start <= word.i < end for start, end in context.command.name_spans))
 
 
@@ -157,6 +159,8 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> Head | None
         head_noun = "thing"
         noun_why = f"'{last.lower}' fits any graspable object"
         plural = plural or last.lower in ("everything", "things", "objects", "items", "ones", "stuff")
+    if best is None and not plural and last.lower in vocabulary.usual:
+        return _usual_head(last, noun_tier, head_noun, len(main) - 1, context)
     if best is None and not plural and vocabulary.synonyms.get(last.lower) in vocabulary.name_phrases:
         # A synonym of a name reads as that name: "the desk" is "the table", so the kitchen table first.
         said = vocabulary.synonyms[last.lower]
@@ -188,6 +192,15 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> Head | None
     if last.lower in COLOURS:  # "the red" / "the red one" with "one" taken as filler
         return Head((graspable_names(scene),), "thing", "any graspable object", len(main), plural)
     return None
+
+
+def _usual_head(word: Word, noun_tier: tuple[str, ...], noun: str | None, start: int, context: GroundingContext) -> Head:
+    """ "the table" in a room with a coffee table and a side table: the kind the word usually means
+    first, then the others it names ("the table by the sofa" may still be the side table)."""
+    usual = context.command.vocabulary.usual[word.lower]
+    rest = tuple(n for n in noun_tier if n not in usual)
+    why = f"'{word.lower}' usually means {', '.join(usual)} here"
+    return Head((usual, rest) if rest else (usual,), noun or noun_of(usual[0], context.scene), why, start, False, usual=True)
 
 
 def graspable_names(scene: Scene) -> tuple[str, ...]:

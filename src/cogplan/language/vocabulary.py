@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import difflib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Mapping
 
 from cogplan.world import Scene
@@ -18,6 +18,7 @@ class SceneVocabulary:
     nouns: Mapping[str, tuple[str, ...]]  # "cup" -> ("red_cup", "blue_cup")
     synonyms: Mapping[str, str]  # "mug" -> "cup", "lounge" -> "living_room"
     colours: frozenset[str]
+    usual: Mapping[str, tuple[str, ...]] = field(default_factory=dict)  # "table" -> ("coffee_table_1",): what it usually means
 
     def noun_for(self, word: str) -> str | None:
         """The scene noun (or object name) a single word stands for, through the synonyms."""
@@ -70,6 +71,7 @@ def build_vocabulary(scene: Scene) -> SceneVocabulary:
         nouns={noun: tuple(names) for noun, names in nouns.items()},
         synonyms=synonyms,
         colours=colours,
+        usual=dict(scene.usual),
     )
 
 
@@ -82,4 +84,5 @@ def scene_key(scene: Scene) -> tuple:
          tuple(sorted(domain.roles.items()))),
         tuple((o.name, o.type, o.noun, o.colour, o.names, o.room) for o in scene.objects.values()),
         tuple(sorted(scene.synonyms.items())),
+        tuple(sorted(scene.usual.items())),
     )

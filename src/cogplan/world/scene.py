@@ -55,6 +55,9 @@ class Scene:
     # Where the file puts items is a guess (ALFRED's distractors were spread by a rule), so "the cup
     # from the fridge" may mean a cup the file puts elsewhere.
     approximate_places: bool = False
+    # A word naming things of several kinds, and the ones people usually mean by it: in a room with a
+    # coffee table and a side table, "the table" is most often the coffee table.
+    usual: Mapping[str, tuple[str, ...]] = field(default_factory=dict, compare=False, hash=False)
 
     def object(self, name: str) -> SceneObject:
         return self.objects[name]
@@ -141,7 +144,22 @@ def _scene_from_tables(path: Path, data: Mapping[str, Any]) -> Scene:
         layout=data,
         domain=domain,
         approximate_places=bool(data.get("approximate_places", False)),
+        usual=_usual_senses(data.get("usual", {}), objects),
     )
+
+
+def _usual_senses(table: Mapping[str, Any], objects: Mapping[str, SceneObject]) -> dict[str, tuple[str, ...]]:
+    """The scene's [usual] table: word -> the objects it usually means; every name must be an object."""
+    if not isinstance(table, Mapping):
+        raise ValueError("usual must be a table of word = [object names]")
+    usual: dict[str, tuple[str, ...]] = {}
+    for word, names in table.items():
+        names = (names,) if isinstance(names, str) else tuple(names)
+        unknown = [n for n in names if n not in objects]
+        if unknown:
+            raise ValueError(f"usual.{word} names unknown object(s) {', '.join(unknown)}")
+        usual[" ".join(word.lower().split())] = names
+    return usual
 
 
 def _implied_facts(objects: Mapping[str, SceneObject], domain: DomainSpec) -> set[Atom]:
