@@ -303,3 +303,23 @@ def states_kitchen(tmp_path_factory):
 )
 def test_alfred_kitchen_constructs(states_kitchen, text, expected):
     assert goals(text, states_kitchen) == expected
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # a purpose verb naming only where, after a verb of taking: it puts what was taken
+        ("Gather the mug & the spoon to place in the sink.", [["(in spoon_1 mug_1)", "(in mug_1 sink_basin_1)"]]),
+        ("Pick up the mug to put in the cabinet.", [["(in mug_1 cabinet_1)"]]),
+        # a purpose after coordinated objects; "use X to" names what the act is done with
+        ("Heat the mug and the egg to put the egg in the sink.", [["(hot mug_1)", "(hot egg_1)"], ["(in egg_1 sink_basin_1)"]]),
+        ("Use the sink to wash the mug.", [["(clean mug_1)"]]),
+        # "as well as" joins clauses
+        ("To heat the mug, as well as place it on the side table.", [["(hot mug_1)"], ["(on mug_1 side_table_1)"]]),
+        # "a slice of it": the pronoun's object, sliced; "into pieces" is how it is cut, not where
+        ("Cut the tomato, cool a slice of it.", [["(sliced tomato_1)"], ["(cold tomato_1)", "(sliced tomato_1)"]]),
+        ("Cut the tomato in the sink into two pieces.", [["(sliced tomato_1)"]]),
+    ],
+)
+def test_description_constructions(states_kitchen, text, expected):
+    assert goals(text, states_kitchen) == expected

@@ -8,7 +8,10 @@ objects, or a gapped verb: "... and the blue cup on the counter"), and repeats i
 happen in; a sequence word opening a preposition ("next to the bowl") is not a marker. A bare
 "go" before another verb ("go get the ball", "go and find it") is part of it, and another verb
 with no words of its own shares the object of the verb it is joined to ("slice and heat the
-tomato"). A two-word verb
+tomato"). "to" and a verb after more objects opens a purpose clause ("heat the cup and the egg to put
+the egg away"); one naming only where after a verb of taking puts what was taken ("gather a glass
+and a fork to place in the sink"); "use X to ..." leaves the instrument to the act. "as well as"
+joins clauses like "and". A two-word verb
 whose particle ends the segment ("turn the lamp on", "switch it off") is that verb, also where
 its first word is a verb of the same kind alone ("throw the can away"); a segment opening with
 a preposition ("left of the mug") starts with no verb.
@@ -23,6 +26,7 @@ from cogplan.language.annotate import AnnotatedCommand, Word
 from cogplan.language.lexicon import (
     CONTENT_WORDS,
     DETERMINERS,
+    INSTRUMENT_VERBS,
     JOIN_WORDS,
     PHRASE_STARTS,
     RELATION_PREPOSITIONS,
@@ -30,7 +34,9 @@ from cogplan.language.lexicon import (
     SEQUENCE_PHRASES,
     SEQUENCE_WORDS,
     SUBORDINATE_SUBJECT,
+    TARGET_PREPOSITIONS,
 )
+from cogplan.language.references import preposition_at
 from cogplan.language.senses import OBJECT_KINDS, VerbSense
 
 # How strongly a marker separates clauses; the strongest marker between two segments wins.
@@ -62,6 +68,7 @@ class _Segment:
     # Two-word verbs whose first word alone is no verb, settled by a particle ending the segment: "turn it on".
     split: tuple[tuple[str, VerbSense], ...] = ()
     alone: bool = False  # the first verb word is a verb without its particle too: "throw" (the can away)
+    purpose: bool = False  # opened by "to" after the words of another verb: "pick up the cup to put it away"
 
     @property
     def empty(self) -> bool:
@@ -70,10 +77,20 @@ class _Segment:
 
 def split_clauses(command: AnnotatedCommand) -> tuple[list[Clause], list[str]]:
     """The clauses in the order they must run, and notes on how the order was decided."""
-    units = [w for w in command.words if w.i not in command.fillers]
-    segments = _segments(units, command)
+    segments = _segments(_unit_words(command), command)
     clauses = _clauses(segments, command)
     return _execution_order(clauses)
+
+
+def _unit_words(command: AnnotatedCommand) -> list[Word]:
+    """The words without fillers, but for a filler opening a sequence phrase: "as well" of "as well as" joins."""
+    words = command.words
+    kept = set()
+    for k in range(len(words)):
+        for phrase in SEQUENCE_PHRASES:
+            if tuple(w.lower for w in words[k : k + len(phrase)]) == phrase:
+                kept.update(w.i for w in words[k : k + len(phrase)])
+    return [w for w in words if w.i not in command.fillers or w.i in kept]
 
 
 def _verb_at(units: list[Word], k: int, command: AnnotatedCommand) -> tuple[VerbSense, int] | None:
@@ -161,10 +178,16 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
                 current.alone = found is not None
                 k += length
                 continue
+        elif current.sense is None and _purpose_at(units, k, command) and (segments or _names_instrument(current)):
+            # "gather the glass & the fork to place them in the sink": more objects, then what they are for;
+            # "use the knife to slice the apple": the instrument, then the act
+            segments.append(current)
+            current = _Segment(marker="then", purpose=True)
+            k += 1
+            continue
         elif current.sense is not None and current.args:
             # A new verb without a join word: "go to the kitchen to get the apple", "pick it up put it ...".
-            # "to trash can" is a place, not a purpose: a longer name starts at the verb
-            purpose = word.lower == "to" and _verb_follows(units, k + 1, command) and not _opens_name(units, k + 1, command)
+            purpose = _purpose_at(units, k, command)
             bare = _verb_at(units, k, command)
             object_pronoun = k + 1 < len(units) and units[k + 1].lower in ("it", "them")  # "... to the fridge chill it"
             if bare and bare[1] == 1 and not (word.pos == "VERB" and word.tag in ("VB", "VBP", "VBD")) and not object_pronoun:
@@ -173,7 +196,7 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
             next_word = units[after].lower if after < len(units) else ""
             if purpose or (bare and next_word in _OBJECT_STARTS and units[k - 1].lower not in DETERMINERS):
                 segments.append(current)
-                current = _Segment(marker="then")
+                current = _Segment(marker="then", purpose=purpose)
                 if purpose:
                     k += 1
                 continue
@@ -184,6 +207,16 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
     for segment in segments:
         _settle_split_verb(segment)
     return segments
+
+
+def _purpose_at(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
+    """Whether "to" and a verb stand at units[k]; "to trash can" is a place, not a purpose: a longer name starts at the verb."""
+    return units[k].lower == "to" and _verb_follows(units, k + 1, command) and not _opens_name(units, k + 1, command)
+
+
+def _names_instrument(segment: _Segment) -> bool:
+    """ "use the knife ...": a verb-less segment naming what a later act is done with."""
+    return bool(segment.args) and segment.args[0].lower in INSTRUMENT_VERBS
 
 
 def _opens_name(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
@@ -255,10 +288,16 @@ def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause
             if _shares_object(segment, following):  # "slice and heat the tomato": slice it too
                 clauses.append(Clause(segment.sense, verb_text, (tuple(following.args),), segment.marker, False, following.sense))
                 continue
+            if clauses and _puts_what_was_taken(segment, clauses[-1]):
+                last = clauses[-1]  # "gather the glass and the fork to place in the sink": place them there
+                clauses[-1] = Clause(segment.sense, verb_text, (*last.groups, tuple(segment.args)), last.marker, last.inherited_verb)
+                continue
             clauses.append(Clause(segment.sense, verb_text, (tuple(segment.args),), segment.marker))
             continue
         if not segment.args:
             continue
+        if not clauses and _names_instrument(segment) and following is not None and following.sense is not None:
+            continue  # "use the knife to slice the apple": slicing takes what it needs
         if not clauses:
             if any(s.sense is not None for s in segments) and not _names_something(segment.args, command):
                 continue  # a leading interjection: "hmm, pick up the bowl"
@@ -282,6 +321,14 @@ def _shares_object(segment: _Segment, following: _Segment | None) -> bool:
         and bool(following.args) and segment.sense is not None
         and segment.sense.kind in OBJECT_KINDS and following.sense.kind in (*OBJECT_KINDS, "carry")  # "chill and return the egg"
     )
+
+
+def _puts_what_was_taken(segment: _Segment, taking: Clause) -> bool:
+    """A purpose put verb that names only where ("... to place in the sink") after a verb of taking: it puts
+    what was taken, every group of it."""
+    return (segment.purpose and segment.sense is not None and segment.sense.kind == "put" and bool(segment.args)
+            and taking.sense.kind in ("take", "carry") and taking.object_of is None
+            and preposition_at(list(segment.args), 0, TARGET_PREPOSITIONS) is not None)
 
 
 def _names_something(words: list[Word], command: AnnotatedCommand) -> bool:

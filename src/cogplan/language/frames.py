@@ -24,7 +24,8 @@ the sink"). Where a carried object was said to come from, fitting nothing, is le
 book from the shelf to the bed" with the book on the desk), and a thing said to be in such a vessel
 where it is not goes in it ("move a knife in a mug to the sink"), as does what is named after what
 it holds ("the plate with a knife and a tomato in the fridge"). Phrases are settled by settling.py; an
-indefinite one ("a cup") gives one intent whose `any_of` lists every candidate.
+indefinite one ("a cup") gives one intent whose `any_of` lists every candidate. "a slice of it" is the
+pronoun's object, sliced; "into pieces" after an act says what it makes of the object, not where it goes.
 """
 
 from __future__ import annotations
@@ -46,11 +47,13 @@ from cogplan.language.lexicon import (
     CONTENT_WORDS,
     CORRELATIVES,
     DATIVE_KINDS,
+    DETERMINERS,
     FETCHING_VERBS,
     INSTRUMENT_PREPOSITIONS,
     NEAR_PREPOSITIONS,
     PARTICLES,
     PUTTING_CARRY_VERBS,
+    QUANTIFIERS,
     RECIPIENT_WORDS,
     RETURNING_VERBS,
     TARGET_PREPOSITIONS,
@@ -245,7 +248,10 @@ def _names_recipient(sense: VerbSense) -> bool:
 def _read_group(words: list[Word], sense: VerbSense, context: ClauseContext) -> _Arguments:
     """The group's arguments, with the states what it says its object holds asks for ("a bowl of water"),
     and, for "put it back" with no place said, where the object was."""
+    words = _without_result(words, context.grounding.scene)
     words, said_states = _contents_states(words, context.grounding.scene)
+    words, part_states = _part_of_pronoun(words, context.grounding.scene)
+    said_states = (*said_states, *part_states)
     args = _read_words(words, sense, context)
     if said_states and args.obj is not None and args.obj.ok:
         args = replace(args, obj=replace(args.obj, states=tuple(dict.fromkeys((*args.obj.states, *said_states)))))
@@ -261,6 +267,30 @@ def _contents_states(words: list[Word], scene: Scene) -> tuple[list[Word], tuple
         if words[k].lower in ("with", "of") and words[k + 1].lower in states:
             start = k - 1 if words[k - 1].lower in CONTENT_STATE_WORDS and k > 1 else k
             return [*words[:start], *words[k + 2 :]], (states[words[k + 1].lower],)
+    return words, ()
+
+
+def _without_result(words: list[Word], scene: Scene) -> list[Word]:
+    """ "cut an apple in a pan into pieces": "into" a state word says what the act makes of it, not where it goes."""
+    states = scene.domain.states
+    for k in range(1, len(words) - 1):
+        if words[k].lower != "into":
+            continue
+        end = k + 1
+        while end < len(words) - 1 and (words[end].lower in QUANTIFIERS or words[end].lower in DETERMINERS):
+            end += 1  # "into two pieces"
+        if words[end].lower in states and words[end].lower not in ("water",):
+            return [*words[:k], *words[end + 1 :]]
+    return words
+
+
+def _part_of_pronoun(words: list[Word], scene: Scene) -> tuple[list[Word], tuple[str, ...]]:
+    """ "cook a slice of it", "a piece of them": the pronoun, with the state its part noun names (sliced)."""
+    states = scene.domain.states
+    for k in range(1, len(words) - 1):
+        if words[k].lower == "of" and words[k + 1].lower in ("it", "them") and words[k - 1].lower in states:
+            if all(w.lower in DETERMINERS or w.lower in QUANTIFIERS for w in words[: k - 1]):
+                return words[k + 1 :], (states[words[k - 1].lower],)
     return words, ()
 
 

@@ -56,6 +56,7 @@ SEQUENCE_PHRASES = {
     ("before", "that"): "first", ("before", "this"): "first",
     ("but", "first"): "first", ("first", "of", "all"): "first",
     ("as", "you"): "while", ("at", "the", "same", "time", "as"): "while",
+    ("as", "well", "as"): "and",  # "heat a cup, as well as place it on the counter"
     ("start", "by"): "first", ("begin", "by"): "first", ("finish", "by"): "then", ("end", "by"): "then",
 }
 JOIN_WORDS = frozenset({"and", ",", ";", ":", "plus", "but", "&"})
@@ -129,6 +130,8 @@ PARTICLES = frozenset({"up", "down", "away", "off", "out", "back", "over", "arou
 # Particles of two-word verbs that may come after the object: "turn the lamp on", "switch it off".
 SEPARABLE_PARTICLES = frozenset({"on", "off", "up", "down", "out", "over", "away", "back"})
 INSTRUMENT_PREPOSITIONS = frozenset({"with", "using"})
+# Verbs that only name what a later act is done with: "use the knife to slice the apple".
+INSTRUMENT_VERBS = frozenset({"use", "using"})
 # Phrases after a noun phrase that say what its object is for, not which it is: "a mug for coffee".
 PURPOSE_WORDS = frozenset({("for",), ("to", "be"), ("so", "that"), ("in", "order", "to")})
 # Words after a vessel that name what is in it: "a mug with a fork in it", "a bowl containing an apple".
