@@ -323,3 +323,27 @@ def test_alfred_kitchen_constructs(states_kitchen, text, expected):
 )
 def test_description_constructions(states_kitchen, text, expected):
     assert goals(text, states_kitchen) == expected
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # "them both" is them; a side of a piece of furniture is on it
+        ("Put the spoon in the mug and place them both in the sink.", [["(in spoon_1 mug_1)"], ["(in mug_1 sink_basin_1)"]]),
+        ("Put the mug on the right side of the side table.", [["(on mug_1 side_table_1)"]]),
+        # "from one table to another": a table other than the one the mug is on
+        ("Move the mug from one table to another.", [["(on mug_1 side_table_1)"]]),
+        # where it came from, its original spot: where it was
+        ("Put a chilled mug back into the sink where it came from.", [["(in mug_1 sink_basin_1)", "(cold mug_1)"]]),
+        ("Put the egg back in it's original spot.", [["(in egg_1 fridge_1)"]]),
+        # a comma between modifiers; "and slice of" after a join names a slice; verbs in a row share an object
+        ("Put a warm mug on the small, white side table.", [["(on mug_1 side_table_1)", "(hot mug_1)"]]),
+        ("Put the spoon and slice of tomato in the mug.", [["(in spoon_1 mug_1)", "(in tomato_1 mug_1)", "(sliced tomato_1)"]]),
+        ("Slice, chill and place the tomato on the side table.",
+         [["(sliced tomato_1)"], ["(cold tomato_1)"], ["(on tomato_1 side_table_1)"]]),
+        # "and" for "an"
+        ("Slice and tomato.", [["(sliced tomato_1)"]]),
+    ],
+)
+def test_description_constructions_of_places_and_joins(states_kitchen, text, expected):
+    assert goals(text, states_kitchen) == expected

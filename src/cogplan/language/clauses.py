@@ -11,7 +11,9 @@ with no words of its own shares the object of the verb it is joined to ("slice a
 tomato"). "to" and a verb after more objects opens a purpose clause ("heat the cup and the egg to put
 the egg away"); one naming only where after a verb of taking puts what was taken ("gather a glass
 and a fork to place in the sink"); "use X to ..." leaves the instrument to the act. "as well as"
-joins clauses like "and". A two-word verb
+joins clauses like "and"; "slice, chill and place the apple" slices and chills it too. "and" right after
+a verb before a noun is a slip for "an" ("slice and apple"); a comma between a determiner's adjectives
+joins them ("the small, black shelf"). A two-word verb
 whose particle ends the segment ("turn the lamp on", "switch it off") is that verb, also where
 its first word is a verb of the same kind alone ("throw the can away"); a segment opening with
 a preposition ("left of the mug") starts with no verb.
@@ -24,6 +26,7 @@ from dataclasses import dataclass, field
 from cogplan.errors import UnparseableCommand
 from cogplan.language.annotate import AnnotatedCommand, Word
 from cogplan.language.lexicon import (
+    COLOURS,
     CONTENT_WORDS,
     DETERMINERS,
     INSTRUMENT_VERBS,
@@ -106,11 +109,15 @@ def _verb_at(units: list[Word], k: int, command: AnnotatedCommand) -> tuple[Verb
 
 def _is_state_modifier(units: list[Word], k: int, segments: list, command: AnnotatedCommand) -> bool:
     """ "put the knife and cooked potato in the fridge": after a join, a state word inflected from a verb
-    and followed by a noun describes the next object; it is no new verb."""
+    and followed by a noun describes the next object; it is no new verb. Nor is one followed by "of" or
+    by another state word: "put the knife and slice of bread in the pan", "the knife and cool slice of tomato"."""
     word = units[k]
     following = units[k + 1].lower if k + 1 < len(units) else ""
-    return (bool(segments) and word.lower in command.states and word.lower != word.lemma and bool(following)
-            and following not in DETERMINERS and following not in ("it", "them") and k > 0 and units[k - 1].lower in ("and", ","))
+    if not (segments and word.lower in command.states and following and k > 0 and units[k - 1].lower in ("and", ",")):
+        return False
+    if following == "of" or following in command.states:
+        return True
+    return word.lower != word.lemma and following not in DETERMINERS and following not in ("it", "them")
 
 
 def _verb_follows(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
@@ -139,7 +146,10 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
     while k < len(units):
         word = units[k]
         marker = _marker_at(units, k)
-        if marker is not None and _joins_states(units, k, command):
+        if marker is not None and _is_slip_for_article(units, k, current, command):
+            k += 1  # "grab and knife": "an"
+            continue
+        if marker is not None and (_joins_states(units, k, command) or _joins_modifiers(units, k, command)):
             k += 1  # "a cooked, sliced piece of bread", "a cut and washed apple": one phrase
             continue
         if marker is not None and not _is_ordinal_adjective(units, k) and not _starts_preposition(units, k):
@@ -253,6 +263,25 @@ def _joins_states(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
             and units[k + 1].lower in states)
 
 
+def _is_slip_for_article(units: list[Word], k: int, current: _Segment | None, command: AnnotatedCommand) -> bool:
+    """ "slice and apple", "put and plate with a knife on the counter": "and" right after a verb, before a
+    noun that starts no verb, is a slip for "an"."""
+    return (current is not None and current.sense is not None and not current.args and units[k].lower == "and"
+            and k + 1 < len(units) and not _verb_follows(units, k + 1, command)
+            and _names_something([units[k + 1]], command))
+
+
+def _joins_modifiers(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
+    """ "the small, black shelf", "a chilled, head of lettuce": a comma after a determiner's adjective, before
+    more of the noun phrase, joins modifiers of one noun."""
+    if not 1 < k < len(units) - 1 or units[k].lower != ",":
+        return False
+    before, after = units[k - 1], units[k + 1]
+    modifier = before.pos == "ADJ" or before.lower in COLOURS or before.lower in command.states
+    in_phrase = units[k - 2].lower in DETERMINERS or units[k - 2].lower == ","
+    return modifier and in_phrase and after.pos in ("ADJ", "NOUN", "PROPN") and _verb_at(units, k + 1, command) is None
+
+
 def _is_manner_adverb(word: Word) -> bool:
     return word.pos == "ADV" and word.lower.endswith("ly") and word.lower not in SEQUENCE_WORDS
 
@@ -285,8 +314,9 @@ def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause
             continue  # "go and grab the ball": the going is part of grabbing it
         if segment.sense is not None:
             verb_text = " ".join(w.text for w in segment.verb_words)
-            if _shares_object(segment, following):  # "slice and heat the tomato": slice it too
-                clauses.append(Clause(segment.sense, verb_text, (tuple(following.args),), segment.marker, False, following.sense))
+            giver = _object_giver(segments, index)
+            if _shares_object(segment, giver):  # "slice and heat the tomato", "slice, chill and heat it": slice it too
+                clauses.append(Clause(segment.sense, verb_text, (tuple(giver.args),), segment.marker, False, giver.sense))
                 continue
             if clauses and _puts_what_was_taken(segment, clauses[-1]):
                 last = clauses[-1]  # "gather the glass and the fork to place in the sink": place them there
@@ -312,6 +342,16 @@ def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause
     if not clauses:
         raise unparseable(command, [w for w in command.words if w.i not in command.fillers])
     return clauses
+
+
+def _object_giver(segments: list[_Segment], index: int) -> _Segment | None:
+    """The first later verb with words of its own, past joined verbs with none: "slice, chill and place the apple"."""
+    for later in segments[index + 1 :]:
+        if later.sense is None or later.marker not in ("and", "then"):
+            return None
+        if later.args:
+            return later
+    return None
 
 
 def _shares_object(segment: _Segment, following: _Segment | None) -> bool:

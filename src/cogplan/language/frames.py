@@ -26,6 +26,8 @@ where it is not goes in it ("move a knife in a mug to the sink"), as does what i
 it holds ("the plate with a knife and a tomato in the fridge"). Phrases are settled by settling.py; an
 indefinite one ("a cup") gives one intent whose `any_of` lists every candidate. "a slice of it" is the
 pronoun's object, sliced; "into pieces" after an act says what it makes of the object, not where it goes.
+"from one table to another" is a table other than where the object is; "where it came from" and "in its
+original spot" say the place is where the object was.
 """
 
 from __future__ import annotations
@@ -51,6 +53,10 @@ from cogplan.language.lexicon import (
     FETCHING_VERBS,
     INSTRUMENT_PREPOSITIONS,
     NEAR_PREPOSITIONS,
+    ORIGIN_CLAUSES,
+    ORIGIN_NOUNS,
+    ORIGIN_OWNERS,
+    OTHER_WORDS,
     PARTICLES,
     PUTTING_CARRY_VERBS,
     QUANTIFIERS,
@@ -252,10 +258,11 @@ def _read_group(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
     words, said_states = _contents_states(words, context.grounding.scene)
     words, part_states = _part_of_pronoun(words, context.grounding.scene)
     said_states = (*said_states, *part_states)
+    words, origin = _without_origin(words)
     args = _read_words(words, sense, context)
     if said_states and args.obj is not None and args.obj.ok:
         args = replace(args, obj=replace(args.obj, states=tuple(dict.fromkeys((*args.obj.states, *said_states)))))
-    if args.target is None and args.obj is not None and args.obj.ok and _puts_back(words, sense):
+    if args.target is None and args.obj is not None and args.obj.ok and (origin or _puts_back(words, sense)):
         args = replace(args, target=_where_it_was(args.obj, context))
     return args
 
@@ -294,6 +301,25 @@ def _part_of_pronoun(words: list[Word], scene: Scene) -> tuple[list[Word], tuple
     return words, ()
 
 
+def _without_origin(words: list[Word]) -> tuple[list[Word], bool]:
+    """ "... in the sink where it came from", "... in its original spot": the words without where the object
+    was, and whether they said it (the place, if none is left, is where it was)."""
+    said = [w.lower for w in words]
+    for k in range(1, len(words)):
+        if tuple(said[k:]) in ORIGIN_CLAUSES:
+            return words[:k], True
+    for k in range(1, len(words) - 1):
+        if preposition_at(words, k, TARGET_PREPOSITIONS) is None or said[k + 1] not in ORIGIN_OWNERS:
+            continue
+        end = k + 2 + (said[k + 2 : k + 3] == ["'s"])  # "it 's spot"
+        end += said[end : end + 1] == ["original"]
+        if end < len(words) and said[end] in ORIGIN_NOUNS:
+            if end + 1 < len(words) and preposition_at(words, end + 1, TARGET_PREPOSITIONS):
+                return [*words[:k], *words[end + 1 :]], False  # "in its spot on the table": on the table
+            return [*words[:k], *words[end + 1 :]], True
+    return words, False
+
+
 def _puts_back(words: list[Word], sense: VerbSense) -> bool:
     """ "put it back", "return the knife", "replace it": to where it was."""
     said_back = any(w.lower == "back" for w in words) or sense.words[0] in RETURNING_VERBS
@@ -323,6 +349,8 @@ def _read_words(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
     words = _without_instrument(words)
     if kind in PLACE_KINDS:
         return _read_destination_only(words, sense, context)
+    if kind in _CARRYING_KINDS and (elsewhere := _one_to_another(words, sense, context)) is not None:
+        return replace(elsewhere, recipient=recipient)
     if kind == "find":
         if len(words) > 1 and words[0].lower in ("at", "for"):
             words = words[1:]  # "look at the book"
@@ -361,6 +389,37 @@ def _read_words(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
             best = (score, args)
     assert best is not None
     return _with_contents(best[1], held, held_relation, sense, context)
+
+
+def _one_to_another(words: list[Word], sense: VerbSense, context: ClauseContext) -> _Arguments | None:
+    """ "move the phones from one table to another": to one of those things other than where the object is
+    (the same one, when it is the only one: "from one end of the desk to the other")."""
+    start = next((k for k in range(1, len(words) - 3) if [w.lower for w in words[k : k + 2]] == ["from", "one"]), None)
+    to = next((j for j in range(start + 3, len(words) - 1) if words[j].lower == "to"), None) if start is not None else None
+    if to is None or not _says_another(words[to + 1 :]):
+        return None
+    scene, state = context.grounding.scene, context.grounding.state
+    obj = _ground(words[:start], sense, context)
+    place = ground_noun_phrase(words[start + 2 : to], _with_mentions(context), destination_types(scene))
+    if not obj.ok or not place.ok or not all(takes_objects(n, scene) for n in place.names):
+        return None
+    where = {h for name in obj.names for h in holders(name, scene, state)}
+    others = tuple(n for n in place.names if n not in where) or place.names
+    why = f"{place.reason}; another than where {', '.join(obj.names)} is"
+    phrase = " ".join(w.text for w in words[start:])
+    return _Arguments(obj, Grounding(phrase, others, reason=why, noun=place.noun, indefinite=len(others) > 1), None, False)
+
+
+def _says_another(words: Sequence[Word]) -> bool:
+    """ "another", "another one", "the other", "the next one": one more of what was named before."""
+    said = [w.lower for w in words]
+    if said[:1] == ["another"]:
+        rest = said[1:]
+    elif said[:1] in (["the"], ["a"]) and said[1:2] and said[1] in OTHER_WORDS:
+        rest = said[2:]
+    else:
+        return False
+    return rest in ([], ["one"])
 
 
 def _split_contents(words: list[Word]) -> tuple[list[Word], list[Word], str | None]:

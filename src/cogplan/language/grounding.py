@@ -30,6 +30,7 @@ from cogplan.language.lexicon import (
     INDEFINITE_DETERMINERS,
     INDEFINITE_PRONOUNS,
     PARTICLES,
+    PRONOUNS_PLURAL,
     PURPOSE_WORDS,
     QUANTIFIERS,
     RELATION_PREPOSITIONS,
@@ -74,6 +75,8 @@ def ground_noun_phrase(
         if plural:  # "put both in the sink", "pick up all"
             return ground_pronoun(text, "them", context, role_types)
         return Grounding(text, error=UnknownObject(f"'{text}' names no object", []))
+    if len(body) > 1 and body[0].lower in PRONOUNS_PLURAL and body[1].lower in QUANTIFIERS:
+        body = [body[0], *body[2:]]  # "place them both on the table": both of them
     located = len(body) == 1 or preposition_at(body, 1, _BOUNDARY_PREPOSITIONS) or (
         body[1].lower in PARTICLES and preposition_at(body, 2, _BOUNDARY_PREPOSITIONS)  # "it up from the counter"
     )

@@ -97,10 +97,14 @@ TARGET_PREPOSITIONS = {
     ("under",): "under", ("underneath",): "under", ("beneath",): "under", ("below",): "under",
     **{tuple(words.split()): "beside" for words in (  # where it is too: "behind the laptop", "left of the cup"
         "behind", "in front of", "left of", "right of", "to the left of", "to the right of", "on the left of",
-        "on the right of", "on the left side of", "on the right side of", "to the side of", "by", "near",
+        "on the right of", "to the side of", "by", "near",
         "close to", "alongside", "beside of", "against", "in line with", "perpendicular to", "parallel to",
         "between", "in between", "on either side of", "to either side of", "either side of", "on both sides of",
         "on opposite sides of", "to opposite sides of")},
+    # a side of one piece of furniture is on it: "on the right side of the couch"
+    **{tuple(words.split()): "on" for words in (
+        "on the left side of", "on the right side of", "on the left hand side of", "on the right hand side of",
+        "on the far side of", "on the near side of", "on the back of", "on the front of", "on the edge of")},
 }
 # Spatial words no fact of the state tests ("the cabinet under the sink", "the counter left of the
 # stove"): a relation that holds what it stands beside, or shares its place; a place it fits not is left out.
@@ -153,6 +157,16 @@ PART_NOUNS = frozenset({"door", "doors", "handle", "lid", "top", "surface", "spo
 OPENING_PARTS = frozenset({"door", "doors", "lid"})
 # A destination preposition left without its object means the place last mentioned: "put it inside".
 BARE_DESTINATION_WORDS = frozenset({"there", "here", "inside", "in", "into", "on", "onto"})
+
+# Words for one more of a kind named before: "from one table to the other", "to the next".
+OTHER_WORDS = frozenset({"other", "next", "different"})
+
+# What says a place is where the object was: "put it in the sink where it came from", "in its original spot".
+ORIGIN_CLAUSES = frozenset(tuple(phrase.split()) for phrase in (
+    "where it came from", "where they came from", "where it was", "where they were", "where it was before",
+    "where you found it", "where you found them", "where it belongs", "where they belong", "where you got it"))
+ORIGIN_OWNERS = frozenset({"its", "it", "their"})  # "it 's spot" is "it", "'s", "spot"
+ORIGIN_NOUNS = frozenset({"spot", "place", "location", "position", "home"})
 
 COLOURS = frozenset({"red", "blue", "green", "yellow", "orange", "purple", "pink", "black", "white",
                      "brown", "grey", "gray", "silver", "gold", "golden", "violet", "cyan", "magenta"})
