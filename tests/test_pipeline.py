@@ -62,3 +62,9 @@ def test_the_plan_shows_the_tidy_stage_it_will_run(kitchen):
     assert str(plan.actions[-1]) == "(close fridge)"
     kept_open = plan_command("open the fridge and put the apple on the table", kitchen, "pyperplan", 60)
     assert kept_open.tidy == () and parse_atom("(open fridge)") in kept_open.final_state
+
+
+def test_a_place_an_earlier_stage_put_things_in_is_shut_at_the_end(kitchen):
+    plan = plan_command("put the apple in the fridge, then put it on the table", kitchen, "pyperplan", 60)
+    assert parse_atom("(on apple table)") in plan.final_state
+    assert parse_atom("(open fridge)") not in plan.final_state and str(plan.actions[-1]) == "(close fridge)"

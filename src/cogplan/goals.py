@@ -332,12 +332,7 @@ def tidy_goals(
     named = set(goal_objects(goals) if named is None else named)
     final = now
     wanted: list[Atom] = []
-    literals = [a for goal in goals for option in (goal.options if isinstance(goal, AnyOf) else ((goal,),))
-                for a in option]
-    # A place things are only put in is shut again ("put the apple in the fridge"); one the goals open stays open.
-    places = {a.args[-1] for a in literals if a.predicate in scene.domain.position and not a.negated} - {
-        a.args[0] for a in literals if a.predicate in rules.undo and a.args
-    }
+    places = _only_put_into(goals, scene)
     for predicate in rules.undo:
         for atom in final.matching(predicate):
             if atom not in initial and not (set(atom.args) & (named - places)):
@@ -348,6 +343,24 @@ def tidy_goals(
             if start and not final.holds_all(start):
                 wanted.extend(start)
     return tuple(dict.fromkeys(wanted))
+
+
+def _only_put_into(goals: Iterable[Goal], scene: Scene) -> set[str]:
+    """The places the goals put things in or on without asking them open or on: shut again after
+    ("put the apple in the fridge"); one the goals open stays open."""
+    literals = [a for goal in goals for option in (goal.options if isinstance(goal, AnyOf) else ((goal,),))
+                for a in option]
+    return {a.args[-1] for a in literals if a.predicate in scene.domain.position and not a.negated} - {
+        a.args[0] for a in literals if a.predicate in scene.domain.tidy.undo and a.args
+    }
+
+
+def left_as_commanded(stages: Sequence[Sequence[Goal]], scene: Scene) -> set[str]:
+    """The objects a command's goals name, over all its stages, that tidying leaves as they are: not a
+    place the command only put things in, even in an earlier stage ("put the mug in the fridge, then on
+    the coffee maker" shuts the fridge)."""
+    goals = [goal for stage in stages for goal in stage]
+    return goal_objects(goals) - _only_put_into(goals, scene)
 
 
 def settle_choices(goals: Sequence[Goal], state: WorldState, scene: Scene | None = None) -> tuple[Goal, ...]:

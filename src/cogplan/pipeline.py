@@ -7,7 +7,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Callable, Sequence
 
 from cogplan.errors import CogplanError, ModelReaderFailed, UsageError
-from cogplan.goals import GoalStages, intents_to_goals, settle_choices, tidy_goals
+from cogplan.goals import GoalStages, intents_to_goals, left_as_commanded, settle_choices, tidy_goals
 from cogplan.world import Atom, Scene, WorldState, goal_objects
 
 Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
@@ -128,7 +128,7 @@ def plan_command(
 
     found = scene.initial_state if state is None else state
     understanding = understand(command, scene, found, choose=choose, mentions=mentions, nlu=nlu)
-    named = goal_objects(a for stage in understanding.goals.stages for a in stage)
+    named = left_as_commanded(understanding.goals.stages, scene)
     state = found
     plans = []
     tidied: list[Atom] = []
@@ -212,7 +212,7 @@ def execute_understanding(
     def plan(state: WorldState, goals: Sequence[Atom]):
         return plan_for_goals(scene, state, settle_choices(goals, state, scene), planner=planner, timeout=timeout)
 
-    named = goal_objects(a for stage in understanding.goals.stages for a in stage)
+    named = left_as_commanded(understanding.goals.stages, scene)
 
     def tidy(state: WorldState, goals: Sequence[Atom]):
         return tidy_goals(scene, found, state, goals, named)
