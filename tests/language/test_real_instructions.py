@@ -311,6 +311,8 @@ def test_alfred_kitchen_constructs(states_kitchen, text, expected):
         # a purpose verb naming only where, after a verb of taking: it puts what was taken
         ("Gather the mug & the spoon to place in the sink.", [["(in spoon_1 mug_1)", "(in mug_1 sink_basin_1)"]]),
         ("Pick up the mug to put in the cabinet.", [["(in mug_1 cabinet_1)"]]),
+        ("Pick up the spoon and the egg to place them on the counter.", [["(on spoon_1 counter_top_1)", "(on egg_1 counter_top_1)"]]),
+        ("Gather the egg and the tomato to be placed in the sink.", [["(in egg_1 sink_basin_1)", "(in tomato_1 sink_basin_1)"]]),
         # a purpose after coordinated objects; "use X to" names what the act is done with
         ("Heat the mug and the egg to put the egg in the sink.", [["(hot mug_1)", "(hot egg_1)"], ["(in egg_1 sink_basin_1)"]]),
         ("Use the sink to wash the mug.", [["(clean mug_1)"]]),
@@ -341,9 +343,33 @@ def test_description_constructions(states_kitchen, text, expected):
         ("Put the spoon and slice of tomato in the mug.", [["(in spoon_1 mug_1)", "(in tomato_1 mug_1)", "(sliced tomato_1)"]]),
         ("Slice, chill and place the tomato on the side table.",
          [["(sliced tomato_1)"], ["(cold tomato_1)"], ["(on tomato_1 side_table_1)"]]),
+        # "in it" after a vessel said to hold something is in that vessel
+        ("Put a pan with a spoon and tomato in it on the counter.",
+         [["(in spoon_1 pan_1)", "(on pan_1 counter_top_1)", "(in tomato_1 pan_1)"]]),
+        ("Place a pan with a spoon and slice of lettuce in it, in the fridge.",
+         [["(in spoon_1 pan_1)", "(in pan_1 fridge_1)", "(in lettuce_1 pan_1)", "(sliced lettuce_1)"]]),
         # "and" for "an"
         ("Slice and tomato.", [["(sliced tomato_1)"]]),
     ],
 )
 def test_description_constructions_of_places_and_joins(states_kitchen, text, expected):
+    assert goals(text, states_kitchen) == expected
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # a corner beside a landmark says which cabinet; "use it" between acts names what they use
+        ("place the egg in the cabinet to the bottom left of the sink", [["(in egg_1 cabinet_1)"]]),
+        ("Pick up the spoon, use it, throw into trash.", [["(holding spoon_1)"], ["(in spoon_1 garbage_can_1)"]]),
+        # a taking verb that names only where from takes what was named last
+        ("put the tomato in the fridge, remove from fridge, place on counter",
+         [["(in tomato_1 fridge_1)", "(cold tomato_1)"], ["(holding tomato_1)"], ["(on tomato_1 counter_top_1)"]]),
+        # "after it is cut and washed": states the object reaches first
+        ("Put the lettuce from the counter into the fridge after it is cut and washed.",
+         [["(sliced lettuce_1)"], ["(clean lettuce_1)"], ["(in lettuce_1 fridge_1)"]]),
+        ("Put the egg in the cabinet once it is rinsed off.", [["(clean egg_1)"], ["(in egg_1 cabinet_1)"]]),
+    ],
+)
+def test_description_constructions_of_order_and_sources(states_kitchen, text, expected):
     assert goals(text, states_kitchen) == expected

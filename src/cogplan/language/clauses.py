@@ -8,12 +8,13 @@ objects, or a gapped verb: "... and the blue cup on the counter"), and repeats i
 happen in; a sequence word opening a preposition ("next to the bowl") is not a marker. A bare
 "go" before another verb ("go get the ball", "go and find it") is part of it, and another verb
 with no words of its own shares the object of the verb it is joined to ("slice and heat the
-tomato"). "to" and a verb after more objects opens a purpose clause ("heat the cup and the egg to put
+tomato"). "to" (or "to be") and a verb after more objects opens a purpose clause ("heat the cup and the egg to put
 the egg away"); one naming only where after a verb of taking puts what was taken ("gather a glass
 and a fork to place in the sink"); "use X to ..." leaves the instrument to the act. "as well as"
 joins clauses like "and"; "slice, chill and place the apple" slices and chills it too. "and" right after
 a verb before a noun is a slip for "an" ("slice and apple"); a comma between a determiner's adjectives
-joins them ("the small, black shelf"). A two-word verb
+joins them ("the small, black shelf"). A passive clause after "after" acts on its pronoun first
+("put it in the fridge after it is cut and washed"); "use it" between acts is left to them. A two-word verb
 whose particle ends the segment ("turn the lamp on", "switch it off") is that verb, also where
 its first word is a verb of the same kind alone ("throw the can away"); a segment opening with
 a preposition ("left of the mug") starts with no verb.
@@ -31,6 +32,8 @@ from cogplan.language.lexicon import (
     DETERMINERS,
     INSTRUMENT_VERBS,
     JOIN_WORDS,
+    PARTICLES,
+    PASSIVE_AUXILIARIES,
     PHRASE_STARTS,
     RELATION_PREPOSITIONS,
     SENTENCE_ENDS,
@@ -72,6 +75,8 @@ class _Segment:
     split: tuple[tuple[str, VerbSense], ...] = ()
     alone: bool = False  # the first verb word is a verb without its particle too: "throw" (the can away)
     purpose: bool = False  # opened by "to" after the words of another verb: "pick up the cup to put it away"
+    # The pronoun and marker of a passive subordinate clause it falls in: "after it is cut and washed".
+    subject: tuple[Word, str] | None = None
 
     @property
     def empty(self) -> bool:
@@ -115,6 +120,8 @@ def _is_state_modifier(units: list[Word], k: int, segments: list, command: Annot
     following = units[k + 1].lower if k + 1 < len(units) else ""
     if not (segments and word.lower in command.states and following and k > 0 and units[k - 1].lower in ("and", ",")):
         return False
+    if _marker_at(units, k + 1) is not None:
+        return False  # "after it is cut and washed.": no noun follows
     if following == "of" or following in command.states:
         return True
     return word.lower != word.lemma and following not in DETERMINERS and following not in ("it", "them")
@@ -142,6 +149,7 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
     segments: list[_Segment] = []
     current: _Segment | None = None
     pending: str | None = None
+    subject: tuple[Word, str] | None = None
     k = 0
     while k < len(units):
         word = units[k]
@@ -165,11 +173,14 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
                 pending = name
             k += length
             if name in ("after", "before", "while"):
-                while k < len(units) and units[k].lower in SUBORDINATE_SUBJECT:
-                    k += 1
+                k = _past_subordinate_subject(units, k)
+                subject = (units[k], name) if _is_passive_subject(units, k) else None
+                k = _past_subordinate_subject(units, k + 2) if subject else k
+            elif name != "and":
+                subject = None
             continue
         if current is None:
-            current = _Segment(marker=pending or ("start" if not segments else "and"))
+            current = _Segment(marker=pending or ("start" if not segments else "and"), subject=subject)
             pending = None
         if current.empty and (word.lower == "to" or _is_manner_adverb(word)) and _verb_follows(units, k + 1, command):
             k += 1  # an infinitive stating the task, an adverb before the verb: "To cool the bread.", "Briefly chill it"
@@ -193,7 +204,7 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
             # "use the knife to slice the apple": the instrument, then the act
             segments.append(current)
             current = _Segment(marker="then", purpose=True)
-            k += 1
+            k += _purpose_at(units, k, command)
             continue
         elif current.sense is not None and current.args:
             # A new verb without a join word: "go to the kitchen to get the apple", "pick it up put it ...".
@@ -207,8 +218,7 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
             if purpose or (bare and next_word in _OBJECT_STARTS and units[k - 1].lower not in DETERMINERS):
                 segments.append(current)
                 current = _Segment(marker="then", purpose=purpose)
-                if purpose:
-                    k += 1
+                k += purpose
                 continue
         current.args.append(word)
         k += 1
@@ -216,12 +226,40 @@ def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
         segments.append(current)
     for segment in segments:
         _settle_split_verb(segment)
+        _give_passive_subject(segment)
     return segments
 
 
-def _purpose_at(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
-    """Whether "to" and a verb stand at units[k]; "to trash can" is a place, not a purpose: a longer name starts at the verb."""
-    return units[k].lower == "to" and _verb_follows(units, k + 1, command) and not _opens_name(units, k + 1, command)
+def _past_subordinate_subject(units: list[Word], k: int) -> int:
+    while k < len(units) and units[k].lower in SUBORDINATE_SUBJECT:
+        k += 1
+    return k
+
+
+def _is_passive_subject(units: list[Word], k: int) -> bool:
+    """ "after it is cut", "once they have been rinsed": a pronoun and an auxiliary open a passive clause."""
+    return k + 1 < len(units) and units[k].lower in ("it", "they") and units[k + 1].lower in PASSIVE_AUXILIARIES
+
+
+def _give_passive_subject(segment: _Segment) -> None:
+    """ "put the lettuce in the fridge after it is cut and washed": each participle acts on the pronoun, first."""
+    if segment.subject is None or segment.sense is None or segment.verb_words[0].tag not in ("VBN", "VBD"):
+        return
+    if not segment.args or segment.args[0].lower in PARTICLES or preposition_at(segment.args, 0, TARGET_PREPOSITIONS):
+        pronoun, marker = segment.subject
+        segment.args, segment.marker = [pronoun, *segment.args], marker
+
+
+def _purpose_at(units: list[Word], k: int, command: AnnotatedCommand) -> int:
+    """How many words ("to", "to be") open a purpose verb at units[k]: "to place it", "to be placed" (a verb
+    of putting: "chill the tomato to be sliced" says what it is for); none where "to" opens a place ("to trash
+    can": a longer name starts at the verb)."""
+    if units[k].lower != "to":
+        return 0
+    if k + 2 < len(units) and units[k + 1].lower == "be" and units[k + 2].tag == "VBN":
+        found = _verb_at(units, k + 2, command)
+        return 2 if found is not None and found[0].kind in ("put", "carry") else 0
+    return 1 if _verb_follows(units, k + 1, command) and not _opens_name(units, k + 1, command) else 0
 
 
 def _names_instrument(segment: _Segment) -> bool:
@@ -259,8 +297,8 @@ def _settle_split_verb(segment: _Segment) -> None:
 def _joins_states(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
     """A comma or "and" between two of the domain's state words joins modifiers of one noun."""
     states = command.states
-    return (0 < k < len(units) - 1 and units[k].lower in (",", "and") and units[k - 1].lower in states
-            and units[k + 1].lower in states)
+    return (0 < k < len(units) - 2 and units[k].lower in (",", "and") and units[k - 1].lower in states
+            and units[k + 1].lower in states and _marker_at(units, k + 2) is None)  # not "after it is cut and washed."
 
 
 def _is_slip_for_article(units: list[Word], k: int, current: _Segment | None, command: AnnotatedCommand) -> bool:
@@ -319,15 +357,16 @@ def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause
                 clauses.append(Clause(segment.sense, verb_text, (tuple(giver.args),), segment.marker, False, giver.sense))
                 continue
             if clauses and _puts_what_was_taken(segment, clauses[-1]):
-                last = clauses[-1]  # "gather the glass and the fork to place in the sink": place them there
-                clauses[-1] = Clause(segment.sense, verb_text, (*last.groups, tuple(segment.args)), last.marker, last.inherited_verb)
+                last = clauses[-1]  # "gather the glass and the fork to place (them) in the sink": place them there
+                where = tuple(_without_pronoun(segment.args))
+                clauses[-1] = Clause(segment.sense, verb_text, (*last.groups, where), last.marker, last.inherited_verb)
                 continue
             clauses.append(Clause(segment.sense, verb_text, (tuple(segment.args),), segment.marker))
             continue
         if not segment.args:
             continue
-        if not clauses and _names_instrument(segment) and following is not None and following.sense is not None:
-            continue  # "use the knife to slice the apple": slicing takes what it needs
+        if _names_instrument(segment) and any(s.sense is not None for s in segments):
+            continue  # "use the knife to slice the apple", "pick up the soap, use it, ...": the acts take what they need
         if not clauses:
             if any(s.sense is not None for s in segments) and not _names_something(segment.args, command):
                 continue  # a leading interjection: "hmm, pick up the bowl"
@@ -366,9 +405,15 @@ def _shares_object(segment: _Segment, following: _Segment | None) -> bool:
 def _puts_what_was_taken(segment: _Segment, taking: Clause) -> bool:
     """A purpose put verb that names only where ("... to place in the sink") after a verb of taking: it puts
     what was taken, every group of it."""
-    return (segment.purpose and segment.sense is not None and segment.sense.kind == "put" and bool(segment.args)
+    where = _without_pronoun(segment.args)
+    return (segment.purpose and segment.sense is not None and segment.sense.kind == "put" and bool(where)
             and taking.sense.kind in ("take", "carry") and taking.object_of is None
-            and preposition_at(list(segment.args), 0, TARGET_PREPOSITIONS) is not None)
+            and preposition_at(where, 0, TARGET_PREPOSITIONS) is not None)
+
+
+def _without_pronoun(words: list[Word]) -> list[Word]:
+    """ "them in the sink": the words after an opening "it"/"them", which point back at what was taken."""
+    return words[1:] if len(words) > 1 and words[0].lower in ("it", "them") else words
 
 
 def _names_something(words: list[Word], command: AnnotatedCommand) -> bool:

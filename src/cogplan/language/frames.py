@@ -27,7 +27,8 @@ it holds ("the plate with a knife and a tomato in the fridge"). Phrases are sett
 indefinite one ("a cup") gives one intent whose `any_of` lists every candidate. "a slice of it" is the
 pronoun's object, sliced; "into pieces" after an act says what it makes of the object, not where it goes.
 "from one table to another" is a table other than where the object is; "where it came from" and "in its
-original spot" say the place is where the object was.
+original spot" say the place is where the object was. "remove from the fridge", with no object, takes the
+last one named; "in it" after a vessel said to hold something is in it ("a pan with a knife and a tomato in it").
 """
 
 from __future__ import annotations
@@ -200,14 +201,25 @@ def _other_than_named(args: _Arguments, named: list[tuple[Grounding, tuple[str, 
 
 
 def _with_contents_joined(groups: Sequence[tuple[Word, ...]]) -> list[tuple[Word, ...]]:
-    """ "put a pan, with a spoon in it, on the table": a group saying what the one before holds is part of it."""
+    """ "put a pan, with a spoon in it, on the table": a group saying what the one before holds is part of it;
+    "in it" after a vessel said to hold something points back at it."""
     joined: list[tuple[Word, ...]] = []
     for group in groups:
         if joined and len(group) > 1 and group[0].lower in CONTENT_WORDS:
             joined[-1] = (*joined[-1], *group)
+        elif joined and any(w.lower in CONTENT_WORDS for w in joined[-1][1:]):
+            joined.append(_without_in_it(group))  # "a pan with a knife and a tomato in it": the tomato in the pan too
         else:
             joined.append(tuple(group))
     return joined
+
+
+def _without_in_it(group: Sequence[Word]) -> tuple[Word, ...]:
+    """The group without "in it" / "on it", which points back at the vessel said to hold it."""
+    for k in range(1, len(group) - 1):
+        if group[k + 1].lower == "it" and TARGET_PREPOSITIONS.get((group[k].lower,)) in ("in", "on"):
+            return (*group[:k], *group[k + 2 :])
+    return tuple(group)
 
 
 def _says_beside(words: Sequence[Word]) -> bool:
@@ -345,6 +357,8 @@ def _read_words(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
         recipient, words = True, words[1:]
     if kind == "act":
         return _read_act(words, sense, context)
+    if kind in ("take", "carry") and _names_only_a_source(words, context):
+        words = [_pronoun_at(words[0]), *words]  # "put it in the fridge, remove from fridge": remove it
     words, held, held_relation = _split_contents(words) if kind in _CARRYING_KINDS | {"take"} else (words, [], None)
     words = _without_instrument(words)
     if kind in PLACE_KINDS:
@@ -389,6 +403,20 @@ def _read_words(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
             best = (score, args)
     assert best is not None
     return _with_contents(best[1], held, held_relation, sense, context)
+
+
+def _names_only_a_source(words: list[Word], context: ClauseContext) -> bool:
+    """ "from the fridge": where the object comes from, and nothing graspable; not "from the fridge the egg"."""
+    if len(words) < 2 or words[0].lower not in _SOURCE_WORDS:
+        return False
+    place = ground_noun_phrase(words[1:], _with_mentions(context))
+    scene = context.grounding.scene
+    return place.ok and not any(is_graspable(n, scene) for n in place.names)
+
+
+def _pronoun_at(word: Word) -> Word:
+    """An "it" standing where the words left out the object they speak of."""
+    return replace(word, text="it", lower="it", lemma="it", pos="PRON", tag="PRP")
 
 
 def _one_to_another(words: list[Word], sense: VerbSense, context: ClauseContext) -> _Arguments | None:

@@ -62,6 +62,8 @@ SEQUENCE_PHRASES = {
 JOIN_WORDS = frozenset({"and", ",", ";", ":", "plus", "but", "&"})
 SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
 # Words between "after"/"when" and the clause verb: "after you have picked up the cup".
+# Auxiliaries after a pronoun opening a passive clause: "after it is cut", "once it has been rinsed".
+PASSIVE_AUXILIARIES = frozenset({"is", "are", "was", "were", "has", "have", "'s", "gets", "get"})
 SUBORDINATE_SUBJECT = frozenset({"you", "you've", "'ve", "have", "are", "'re", "'ve", "'re", "finish", "done", "finished", "been"})
 
 DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "your", "our",
@@ -113,7 +115,9 @@ SIDE_PREPOSITIONS = {tuple(words.split()): "near" for words in (
     "to the left of", "to the right of", "on the left of", "on the right of", "on the left side of",
     "on the right side of", "to the side of", "across from", "opposite", "opposite of", "against", "close to",
     "alongside", "nearest", "closest to", "nearest to", "by the side of", "at the back of", "at the front of",
-    "to the left", "to the right", "on the left", "on the right", "between", "in between", "across")}
+    "to the left", "to the right", "on the left", "on the right", "between", "in between", "across",
+    *(f"to the {height} {side}{of}" for height in ("top", "bottom", "upper", "lower") for side in ("left", "right")
+      for of in (" of", "")))}
 # Prepositions that narrow a noun phrase by where its object is: "the cup on the table".
 RELATION_PREPOSITIONS = {
     ("on", "top", "of"): "on", ("on",): "on", ("upon",): "on", ("in",): "in", ("inside", "of"): "in",
