@@ -362,6 +362,9 @@ def test_description_constructions_of_places_and_joins(states_kitchen, text, exp
         # a corner beside a landmark says which cabinet; "use it" between acts names what they use
         ("place the egg in the cabinet to the bottom left of the sink", [["(in egg_1 cabinet_1)"]]),
         ("Pick up the spoon, use it, throw into trash.", [["(holding spoon_1)"], ["(in spoon_1 garbage_can_1)"]]),
+        # a purpose no verb of the domain's names is left out; "to" before a plural noun is "two"
+        ("warming up the tomato to eat", [["(hot tomato_1)"]]),
+        ("Place to eggs inside of the fridge", [["(in egg_1 fridge_1)"]]),
         # a taking verb that names only where from takes what was named last
         ("put the tomato in the fridge, remove from fridge, place on counter",
          [["(in tomato_1 fridge_1)", "(cold tomato_1)"], ["(holding tomato_1)"], ["(on tomato_1 counter_top_1)"]]),

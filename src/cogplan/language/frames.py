@@ -28,7 +28,7 @@ indefinite one ("a cup") gives one intent whose `any_of` lists every candidate. 
 pronoun's object, sliced; "into pieces" after an act says what it makes of the object, not where it goes.
 "from one table to another" is a table other than where the object is; "where it came from" and "in its
 original spot" say the place is where the object was. "remove from the fridge", with no object, takes the
-last one named; "in it" after a vessel said to hold something is in it ("a pan with a knife and a tomato in it").
+last one named; "place to cups in a drawer" is two cups; "in it" after a vessel said to hold something is in it ("a pan with a knife and a tomato in it").
 """
 
 from __future__ import annotations
@@ -360,7 +360,7 @@ def _read_words(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
     if kind in ("take", "carry") and _names_only_a_source(words, context):
         words = [_pronoun_at(words[0]), *words]  # "put it in the fridge, remove from fridge": remove it
     words, held, held_relation = _split_contents(words) if kind in _CARRYING_KINDS | {"take"} else (words, [], None)
-    words = _without_instrument(words)
+    words = _without_instrument(_to_for_two(words) if kind in _CARRYING_KINDS else words)
     if kind in PLACE_KINDS:
         return _read_destination_only(words, sense, context)
     if kind in _CARRYING_KINDS and (elsewhere := _one_to_another(words, sense, context)) is not None:
@@ -403,6 +403,16 @@ def _read_words(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
             best = (score, args)
     assert best is not None
     return _with_contents(best[1], held, held_relation, sense, context)
+
+
+def _to_for_two(words: list[Word]) -> list[Word]:
+    """ "place to cups in a drawer", "move to white rags to a shelf": "to" before a plural noun with a place
+    still to come is a slip for "two"."""
+    if len(words) < 4 or words[0].lower != "to" or not any(w.is_plural_noun for w in words[1:3]):
+        return words
+    if words[1].lower in DETERMINERS or not any(preposition_at(words, k, TARGET_PREPOSITIONS) for k in range(2, len(words))):
+        return words
+    return [replace(words[0], text="two", lower="two", lemma="two", pos="NUM", tag="CD"), *words[1:]]
 
 
 def _names_only_a_source(words: list[Word], context: ClauseContext) -> bool:

@@ -10,7 +10,7 @@ indefinite determiner ("a cup", "any book", "one of the cups", "something red") 
 `indefinite`: any of its candidates will do; a definite one that several fit means the one
 mentioned before ("the red cup ... the cup"). A counted phrase ("two bottles on the sink") may
 be where its words say or not; what a phrase says its object is for ("for coffee", "to be
-sliced") is left out. Role types are tested through the domain's type
+sliced", "to eat") is left out. Role types are tested through the domain's type
 hierarchy (a vessel is an item). A scene that gives nothing a colour ignores colour words.
 """
 
@@ -159,6 +159,8 @@ def _split_relations(body: list[Word]) -> tuple[list[Word], list[tuple[str, list
             continue
         if found is None and any(tuple(w.lower for w in rest[k : k + len(p)]) == p for p in PURPOSE_WORDS):
             break  # "a mug for coffee", "the bread to be chilled": what it is for says nothing of which one
+        if found is None and rest[k].lower == "to" and k + 1 < len(rest) and rest[k + 1].tag == "VB":
+            break  # "warm up the bread to eat": a purpose no verb of the domain's names
         if found is None:
             if preposition_at(rest, k, TARGET_PREPOSITIONS) and rest[k].lower not in RELATIVE_WORDS:
                 return main, relations, f"cannot read '{phrase_text(rest[k:])}' as where the object is"
