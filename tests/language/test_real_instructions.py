@@ -335,6 +335,9 @@ def test_description_constructions(states_kitchen, text, expected):
         ("Put the mug on the right side of the side table.", [["(on mug_1 side_table_1)"]]),
         # "from one table to another": a table other than the one the mug is on
         ("Move the mug from one table to another.", [["(on mug_1 side_table_1)"]]),
+        # which side each goes on is no fact of the state
+        ("Place the egg and the tomato inside the sink, one on the left and one on the right.",
+         [["(in egg_1 sink_basin_1)", "(in tomato_1 sink_basin_1)"]]),
         # where it came from, its original spot: where it was
         ("Put a chilled mug back into the sink where it came from.", [["(in mug_1 sink_basin_1)", "(cold mug_1)"]]),
         ("Put the egg back in it's original spot.", [["(in egg_1 fridge_1)"]]),

@@ -63,6 +63,7 @@ from cogplan.language.lexicon import (
     QUANTIFIERS,
     RECIPIENT_WORDS,
     RETURNING_VERBS,
+    SIDE_WORDS,
     TARGET_PREPOSITIONS,
     WORKING_WORDS,
 )
@@ -152,8 +153,8 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
         group = list(groups[index])
         if index == 0 and len(groups) > 1 and len(group) > 1 and group[0].lower in CORRELATIVES:
             group = group[1:]  # "both the table and the counter": "both" pairs the phrases
-        if arguments and arguments[-1].target is not None and _says_beside(group):
-            continue  # "on the desk, left of the computer": where on the desk, which no fact tests
+        if arguments and arguments[-1].target is not None and (_says_beside(group) or _says_which_side(group)):
+            continue  # "on the desk, left of the computer", "... one on the left": where on the desk, which no fact tests
         if arguments and arguments[-1].target is not None and any(w.lower == "between" for w in groups[index - 1]):
             continue  # "between the mug and the bowl": the second landmark of "between"
         context.elided_noun = _nearby_noun(groups, index, context)
@@ -225,6 +226,16 @@ def _without_in_it(group: Sequence[Word]) -> tuple[Word, ...]:
 def _says_beside(words: Sequence[Word]) -> bool:
     found = preposition_at(words, 0, TARGET_PREPOSITIONS)
     return found is not None and TARGET_PREPOSITIONS[found[0]] == "beside"
+
+
+def _says_which_side(words: Sequence[Word]) -> bool:
+    """ "place two pillows on the chair, one on the left and one on the right": which of them goes on which side."""
+    said = [w.lower for w in words]
+    if said[:1] != ["one"] and said[:2] != ["the", "other"]:
+        return False
+    start = 1 if said[0] == "one" else 2
+    found = preposition_at(words, start, TARGET_PREPOSITIONS)
+    return found is not None and all(w in DETERMINERS or w in SIDE_WORDS for w in said[start + found[1] :])
 
 
 def _mention_coordinated_objects(records: list[PhraseRecord], context: ClauseContext) -> None:

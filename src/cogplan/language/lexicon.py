@@ -162,6 +162,8 @@ OPENING_PARTS = frozenset({"door", "doors", "lid"})
 # A destination preposition left without its object means the place last mentioned: "put it inside".
 BARE_DESTINATION_WORDS = frozenset({"there", "here", "inside", "in", "into", "on", "onto"})
 
+# Words for a part of a place no fact tests: "one on the left and one on the right".
+SIDE_WORDS = frozenset({"left", "right", "side", "other", "each", "end", "top", "bottom", "middle", "front", "back"})
 # Words for one more of a kind named before: "from one table to the other", "to the next".
 OTHER_WORDS = frozenset({"other", "next", "different"})
 
