@@ -368,6 +368,8 @@ def test_description_constructions_of_places_and_joins(states_kitchen, text, exp
         # a purpose no verb of the domain's names is left out; "to" before a plural noun is "two"
         ("warming up the tomato to eat", [["(hot tomato_1)"]]),
         ("Place to eggs inside of the fridge", [["(in egg_1 fridge_1)"]]),
+        # a particle after its verb's object, then where that object is
+        ("Turn the faucet on behind the sink while holding the mug.", [["(switched-on faucet_1)", "(holding mug_1)"]]),
         # a taking verb that names only where from takes what was named last
         ("put the tomato in the fridge, remove from fridge, place on counter",
          [["(in tomato_1 fridge_1)", "(cold tomato_1)"], ["(holding tomato_1)"], ["(on tomato_1 counter_top_1)"]]),

@@ -48,7 +48,8 @@ from cogplan.language.senses import OBJECT_KINDS, VerbSense
 # How strongly a marker separates clauses; the strongest marker between two segments wins.
 _MARKER_STRENGTH = {"and": 0, "while": 1, "then": 1, "first": 2, "after": 2, "before": 2}
 # Words that may follow a particle set after its verb's object: "turn the lamp on in the corner".
-_AFTER_PARTICLE = frozenset({"that", "which", "in", "with", "while", "using", "by", "near", "for", "and", "then"})
+_AFTER_PARTICLE = frozenset({"that", "which", "in", "with", "while", "using", "by", "near", "for", "and", "then",
+                             "behind", "beside", "next", "under", "above", "at"})
 _OBJECT_STARTS = DETERMINERS | {"it", "them", "both", "all", "every", "each", "me"}
 
 
