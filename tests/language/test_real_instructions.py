@@ -60,8 +60,9 @@ def test_crowd_constructs(room, text, expected):
     assert goals(text, room) == expected
 
 
-def test_two_of_three_watches_is_any_pair(room):
-    (stage,) = goals("put two watches on the sofa", room)
+@pytest.mark.parametrize("text", ["put two watches on the sofa", "put both watches on the sofa"])
+def test_two_of_three_watches_is_any_pair(room, text):
+    (stage,) = goals(text, room)
     (goal,) = stage
     assert goal.startswith("(or (and") and goal.count("(and") == 3
 

@@ -77,8 +77,8 @@ CHOICE_PHRASES = frozenset({("one", "of"), ("any", "of"), ("either", "of")})
 # Words before a singular noun that ask for any one: "place one tissue box on the plate".
 SINGLE_WORDS = frozenset({"one", "1", "single"})
 QUANTIFIERS = frozenset({"both", "all", "every", "each", "two", "three", "four", "several", "2", "3", "4"})
-# Quantifiers that say how many: "put two apples in the sink" is any two of them.
-COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
+# Quantifiers that say how many: "put two apples in the sink" is any two of them, "both remotes" two of three.
+COUNTS = {"two": 2, "both": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
 # Words that pair coordinated phrases and count nothing: "both the table and the counter".
 CORRELATIVES = frozenset({"both"})
 PRONOUNS_SINGULAR = frozenset({"it", "this", "that"})
