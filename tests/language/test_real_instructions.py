@@ -382,3 +382,22 @@ def test_description_constructions_of_places_and_joins(states_kitchen, text, exp
 )
 def test_description_constructions_of_order_and_sources(states_kitchen, text, expected):
     assert goals(text, states_kitchen) == expected
+
+
+_BEDROOM = _room_task("bedroom", "desk_1:Desk drawer_1:Drawer+ bed_1:Bed", "pencil_1:Pencil@bed_1")
+
+
+@pytest.fixture(scope="module")
+def bedroom(tmp_path_factory):
+    return _written(tmp_path_factory, _BEDROOM, "bedroom")
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("Put the pencil in the desk.", [["(in pencil_1 drawer_1)"]]),  # in what it has room in: its drawer
+        ("Put the pencil on the desk.", [["(on pencil_1 desk_1)"]]),
+    ],
+)
+def test_in_a_desk_is_in_its_drawer(bedroom, text, expected):
+    assert goals(text, bedroom) == expected

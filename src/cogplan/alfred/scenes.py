@@ -45,6 +45,7 @@ class TypeEntry:
     # phrases naming objects of the type in a scene where no other object has the phrase's last word
     # as its noun or name: a kitchen's side table is "the shelf" when the kitchen has no shelf
     stand_in_names: tuple[str, ...] = ()
+    inside: tuple[str, ...] = ()  # surfaces: the types something put in it goes in ("in the desk": its drawer)
 
 
 @dataclass(frozen=True)
@@ -93,6 +94,7 @@ def _load_catalog(path: str, _stamp: float) -> Catalog:
                 name, str(table["type"]), str(table["noun"]), tuple(table.get("names", ())),
                 tuple(table.get("synonyms", ())), dict(table.get("properties", {})), tuple(table.get("faucet_of", ())),
                 tuple(table.get("beside", ())), tuple(table.get("under", ())), tuple(table.get("stand_in_names", ())),
+                tuple(table.get("inside", ())),
             )
             for name, table in data.get("types", {}).items()
         }
@@ -137,8 +139,9 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
     furniture[floor] = {"type": "surface", "noun": catalog.floor_noun, "room": room,
                         "names": [f"{room_words} {catalog.floor_noun}", *catalog.floor_names]}
     _connect_faucets(task["receptacles"], furniture, catalog)
-    _place_besides(task["receptacles"], furniture, catalog)
+    _place_by_kind(task["receptacles"], furniture, catalog, "beside")
     _place_unders(task["receptacles"], furniture, catalog)
+    _place_by_kind(task["receptacles"], furniture, catalog, "inside")
     for item in task["items"]:
         entry = catalog.entry(item["type"], receptacle=False)
         present.append(entry)
@@ -196,13 +199,15 @@ def _usual_senses(tables: Mapping[str, dict], catalog: Catalog) -> dict[str, lis
     return usual
 
 
-def _place_besides(receptacles: Iterable[Mapping], furniture: dict[str, dict], catalog: Catalog) -> None:
-    """What is put next to a sink or a microwave stands on the room's first surface of the types its entry names."""
+def _place_by_kind(receptacles: Iterable[Mapping], furniture: dict[str, dict], catalog: Catalog, key: str) -> None:
+    """``furniture[R][key]``: the room's first receptacle of the first of the types R's catalog entry
+    lists under `key` that the room has. What is put next to a sink stands on the counter ("beside");
+    what is put in a desk or a dresser goes in a drawer ("inside")."""
     for receptacle in receptacles:
-        for surface_type in catalog.entry(receptacle["type"], receptacle=True).beside:
-            surfaces = [r["name"] for r in receptacles if r["type"] == surface_type]
-            if surfaces:
-                furniture[receptacle["name"]]["beside"] = surfaces[0]
+        for kind in getattr(catalog.entry(receptacle["type"], receptacle=True), key):
+            places = [r["name"] for r in receptacles if r["type"] == kind]
+            if places:
+                furniture[receptacle["name"]][key] = places[0]
                 break
 
 

@@ -649,6 +649,8 @@ def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: C
         target = None
     if target is not None and target.ok and relation in _PLACED_BY:
         target, relation = _place_by(target, relation, context), None
+    if target is not None and target.ok and relation == "in":
+        target = _place_inside(target, context)
     if target is not None and (target.error is not None or target.relaxed) and sense.kind in _CARRYING_KINDS:
         chained = _chained_destination(target_words, context)
         if chained is not None:
@@ -732,6 +734,17 @@ def _place_by(landmark: Grounding, relation: str, context: ClauseContext) -> Gro
         return Grounding(said, error=InvalidGoal(f"cogplan can put things where other things are, not {word} {said}"))
     why = f"{word} {', '.join(landmark.names)}: " + ("where it is" if relation == "beside" else "where its scene puts things")
     return Grounding(landmark.phrase, found, reason=f"{why}, {', '.join(found)}", noun=scene.object(found[0]).noun)
+
+
+def _place_inside(target: Grounding, context: ClauseContext) -> Grounding:
+    """ "put the pen in the desk": in the place its scene says things put in it go (a drawer of it),
+    when it says one; anything else is itself."""
+    scene = context.grounding.scene
+    found = tuple(dict.fromkeys(str(scene.object(n).properties.get("inside", "")) for n in target.names))
+    if not all(n in scene.objects for n in found):
+        return target
+    why = f"in {', '.join(target.names)}: where its scene puts things, {', '.join(found)}"
+    return Grounding(target.phrase, found, reason=why, noun=scene.object(found[0]).noun)
 
 
 def _ground(words: list[Word], sense: VerbSense, context: ClauseContext) -> Grounding:
