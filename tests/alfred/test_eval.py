@@ -81,23 +81,36 @@ def test_eval_asks_nobody_and_counts_how_often_nearest_chose():
     assert run.results[0]["chosen"][0]["chosen"] == "apple_2" and summarize(run)["nearest_choices"] == 1
 
 
-def test_a_worker_that_dies_loses_only_its_own_task(monkeypatch):
-    import os
-
+def _fail_second_task(monkeypatch, failure) -> dict:
+    """Each result by its trial's last characters, when the second of four tasks ends in `failure`."""
     import cogplan.alfred.evaluate as evaluation
 
     real_run_task = evaluation.run_task
 
-    def dies_on_the_second_task(job, options):
+    def fails_on_the_second_task(job, options):
         if job["index"] == 1:
-            os._exit(7)  # as if killed: no exception, no result
+            failure()
         return real_run_task(job, options)
 
-    monkeypatch.setattr(evaluation, "run_task", dies_on_the_second_task)  # the workers are forked from here
+    monkeypatch.setattr(evaluation, "run_task", fails_on_the_second_task)  # the workers are forked from here
     tasks = [small_task(id=f"train/pick_and_place_simple-Apple-None-CounterTop-1/trial_T{n}") for n in range(4)]
     run = evaluate(tasks, EvalOptions(timeout=20), workers=2)
     by_id = {result["id"][-3:]: result for result in run.results}
     assert sorted(by_id) == ["_T0", "_T1", "_T2", "_T3"]
-    lost = by_id["_T1"]
-    assert lost["error"]["kind"] == "internal" and "exit status 7" in lost["error"]["message"]
     assert all(by_id[name]["success"] for name in ("_T0", "_T2", "_T3"))
+    return by_id
+
+
+def test_a_worker_that_dies_loses_only_its_own_task(monkeypatch):
+    import os
+
+    lost = _fail_second_task(monkeypatch, lambda: os._exit(7))["_T1"]  # as if killed: no exception, no result
+    assert lost["error"]["kind"] == "internal" and "exit status 7" in lost["error"]["message"]
+
+
+def test_what_escapes_a_task_is_named_in_its_error(monkeypatch):
+    def escape():
+        raise SystemExit("a stray exit")
+
+    lost = _fail_second_task(monkeypatch, escape)["_T1"]
+    assert lost["error"]["kind"] == "internal" and "SystemExit: a stray exit" in lost["error"]["message"]

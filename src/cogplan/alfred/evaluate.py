@@ -118,7 +118,12 @@ def _worker(jobs, results, options: EvalOptions, parent: int) -> None:
     for job in iter(jobs.get, None):
         if os.getppid() != parent:  # the parent was killed: nobody reads the results
             return
-        results.put((os.getpid(), run_task(job, options)))
+        try:
+            batch = run_task(job, options)
+        except BaseException as exc:  # noqa: BLE001 - a bug that got past a description: say what it was, go on
+            lost = InternalError(f"internal error: {type(exc).__name__}: {exc}")
+            batch = [_failed(job, text, lost) for text in job["descriptions"]]
+        results.put((os.getpid(), batch))
 
 
 # --- in the parent ---------------------------------------------------------------------------
