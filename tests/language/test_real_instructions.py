@@ -369,6 +369,11 @@ def test_description_constructions_of_places_and_joins(states_kitchen, text, exp
         # a purpose no verb of the domain's names is left out; "to" before a plural noun is "two"
         ("warming up the tomato to eat", [["(hot tomato_1)"]]),
         ("Place to eggs inside of the fridge", [["(in egg_1 fridge_1)"]]),
+        # an opening "with" phrase is what its verb is done with
+        ("With a mug in hand, turn on the faucet.", [["(switched-on faucet_1)", "(holding mug_1)"]]),
+        ("With a mug in hand turn the faucet on.", [["(switched-on faucet_1)", "(holding mug_1)"]]),
+        # an act's pronoun is the last thing mentioned it can be done to
+        ("put the tomato in the pan and slice it", [["(in tomato_1 pan_1)"], ["(sliced tomato_1)"]]),
         # a particle after its verb's object, then where that object is
         ("Turn the faucet on behind the sink while holding the mug.", [["(switched-on faucet_1)", "(holding mug_1)"]]),
         # a taking verb that names only where from takes what was named last

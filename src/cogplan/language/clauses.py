@@ -14,7 +14,8 @@ and a fork to place in the sink"); "use X to ..." leaves the instrument to the a
 joins clauses like "and"; "slice, chill and place the apple" slices and chills it too. "and" right after
 a verb before a noun is a slip for "an" ("slice and apple"); a comma between a determiner's adjectives
 joins them ("the small, black shelf"). A passive clause after "after" acts on its pronoun first
-("put it in the fridge after it is cut and washed"); "use it" between acts is left to them. A two-word verb
+("put it in the fridge after it is cut and washed"); "use it" between acts is left to them. An opening
+"with" phrase is read after its verb's words ("with a clock in hand, turn on the lamp"). A two-word verb
 whose particle ends the segment ("turn the lamp on", "switch it off") is that verb, also where
 its first word is a verb of the same kind alone ("throw the can away"); a segment opening with
 a preposition ("left of the mug") starts with no verb.
@@ -30,6 +31,7 @@ from cogplan.language.lexicon import (
     COLOURS,
     CONTENT_WORDS,
     DETERMINERS,
+    INSTRUMENT_PREPOSITIONS,
     INSTRUMENT_VERBS,
     JOIN_WORDS,
     PARTICLES,
@@ -86,7 +88,7 @@ class _Segment:
 
 def split_clauses(command: AnnotatedCommand) -> tuple[list[Clause], list[str]]:
     """The clauses in the order they must run, and notes on how the order was decided."""
-    segments = _segments(_unit_words(command), command)
+    segments = _segments(_leading_with_moved(_unit_words(command), command), command)
     clauses = _clauses(segments, command)
     return _execution_order(clauses)
 
@@ -100,6 +102,21 @@ def _unit_words(command: AnnotatedCommand) -> list[Word]:
             if tuple(w.lower for w in words[k : k + len(phrase)]) == phrase:
                 kept.update(w.i for w in words[k : k + len(phrase)])
     return [w for w in words if w.i not in command.fillers or w.i in kept]
+
+
+def _leading_with_moved(units: list[Word], command: AnnotatedCommand) -> list[Word]:
+    """ "With a clock in hand, turn the lamp on": the opening "with" phrase said after its verb's words, where
+    the act reads what it is done with ("turn the lamp on with a clock in hand")."""
+    if not units or units[0].lower not in INSTRUMENT_PREPOSITIONS:
+        return units
+    verb = next((k for k in range(2, len(units)) if _verb_follows(units, k, command)
+                 and (units[k].pos == "VERB" or units[k - 1].lower == ",")), None)  # not "hand" of "in hand"
+    if verb is None:
+        return units
+    phrase = units[1 if units[0].lower == "using" else 0 : verb]
+    phrase = phrase[:-1] if phrase and phrase[-1].lower == "," else phrase
+    end = next((k for k in range(verb + 1, len(units)) if units[k].lower in SENTENCE_ENDS or units[k].lower in JOIN_WORDS), len(units))
+    return [*units[verb:end], *phrase, *units[end:]]
 
 
 def _verb_at(units: list[Word], k: int, command: AnnotatedCommand) -> tuple[VerbSense, int] | None:

@@ -28,7 +28,8 @@ indefinite one ("a cup") gives one intent whose `any_of` lists every candidate. 
 pronoun's object, sliced; "into pieces" after an act says what it makes of the object, not where it goes.
 "from one table to another" is a table other than where the object is; "where it came from" and "in its
 original spot" say the place is where the object was. "remove from the fridge", with no object, takes the
-last one named; "place to cups in a drawer" is two cups; "in it" after a vessel said to hold something is in it ("a pan with a knife and a tomato in it").
+last one named; "place to cups in a drawer" is two cups; an act's "it" is the last thing it can be done to
+("put a tomato in a pan and cut it"); "in it" after a vessel said to hold something is in it ("a pan with a knife and a tomato in it").
 """
 
 from __future__ import annotations
@@ -287,7 +288,27 @@ def _read_group(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
         args = replace(args, obj=replace(args.obj, states=tuple(dict.fromkeys((*args.obj.states, *said_states)))))
     if args.target is None and args.obj is not None and args.obj.ok and (origin or _puts_back(words, sense)):
         args = replace(args, target=_where_it_was(args.obj, context))
+    if sense.kind == "act" and args.obj is not None and args.obj.ok and args.obj.reason.startswith("pronoun"):
+        args = replace(args, obj=_pronoun_that_can(args.obj, sense, context))
     return args
+
+
+def _pronoun_that_can(obj: Grounding, sense: VerbSense, context: ClauseContext) -> Grounding:
+    """ "put a tomato in a pan and cut it": "it" is the last thing mentioned that the act can be done to."""
+    scene = context.grounding.scene
+    if all(_meets_needs(sense, n, scene) for n in obj.names):
+        return obj
+    for mention in reversed(context.mentions):
+        if mention.role == "object" and mention.names and all(_meets_needs(sense, n, scene) for n in mention.names):
+            why = f"{obj.reason}; the last that can be {scene_intent(sense, context).refusal}: {', '.join(mention.names)}"
+            return replace(obj, names=mention.names, reason=why, plural=mention.plural and not mention.indefinite,
+                           indefinite=mention.indefinite, noun=scene.object(mention.names[0]).noun)
+    return obj
+
+
+def _meets_needs(sense: VerbSense, name: str, scene: Scene) -> bool:
+    """Whether the intent's static needs of its object hold of `name`: only what is sliceable is sliced."""
+    return _needs_hold(sense, "?object", name, scene)
 
 
 def _contents_states(words: list[Word], scene: Scene) -> tuple[list[Word], tuple[str, ...]]:
@@ -599,7 +620,11 @@ def _take_sense(scene: Scene) -> VerbSense:
 
 def _can_act_with(sense: VerbSense, target: str, scene: Scene) -> bool:
     """Whether the intent's static needs of its target hold: only what heats can heat."""
-    needs = [r.replace("?target", target) for r in scene.domain.intents[sense.intent].requires if "?target" in r]
+    return _needs_hold(sense, "?target", target, scene)
+
+
+def _needs_hold(sense: VerbSense, role: str, name: str, scene: Scene) -> bool:
+    needs = [r.replace(role, name) for r in scene.domain.intents[sense.intent].requires if role in r]
     return all(parse_atom(r) in scene.initial_state for r in needs if "?" not in r)
 
 
