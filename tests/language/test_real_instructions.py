@@ -406,3 +406,27 @@ def bedroom(tmp_path_factory):
 )
 def test_in_a_desk_is_in_its_drawer(bedroom, text, expected):
     assert goals(text, bedroom) == expected
+
+
+_COFFEE_KITCHEN = _room_task(
+    "kitchen", "counter_top_1:CounterTop coffee_machine_1:CoffeeMachine sink_basin_1:SinkBasin fridge_1:Fridge+",
+    "cup_1:Cup@counter_top_1 mug_1:Mug@sink_basin_1")
+
+
+@pytest.fixture(scope="module")
+def coffee_kitchen(tmp_path_factory):
+    return _written(tmp_path_factory, _COFFEE_KITCHEN, "coffee_kitchen")
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # a coffee machine takes mugs: a "cup" put there is a mug, anywhere else the cup
+        ("Put the cup in the coffee machine.", [["(on mug_1 coffee_machine_1)"]]),
+        ("Put the cup in the sink.", [["(in cup_1 sink_basin_1)"]]),
+        # the cup named before stays the cup
+        ("Chill the cup, then put it on the coffee maker.", [["(cold cup_1)"], ["(on cup_1 coffee_machine_1)"]]),
+    ],
+)
+def test_a_place_that_takes_only_mugs_reads_a_cup_as_a_mug(coffee_kitchen, text, expected):
+    assert goals(text, coffee_kitchen) == expected

@@ -46,6 +46,7 @@ class TypeEntry:
     # as its noun or name: a kitchen's side table is "the shelf" when the kitchen has no shelf
     stand_in_names: tuple[str, ...] = ()
     inside: tuple[str, ...] = ()  # surfaces: the types something put in it goes in ("in the desk": its drawer)
+    takes: tuple[str, ...] = ()  # the only item types put there (a coffee machine: mugs)
 
 
 @dataclass(frozen=True)
@@ -94,7 +95,7 @@ def _load_catalog(path: str, _stamp: float) -> Catalog:
                 name, str(table["type"]), str(table["noun"]), tuple(table.get("names", ())),
                 tuple(table.get("synonyms", ())), dict(table.get("properties", {})), tuple(table.get("faucet_of", ())),
                 tuple(table.get("beside", ())), tuple(table.get("under", ())), tuple(table.get("stand_in_names", ())),
-                tuple(table.get("inside", ())),
+                tuple(table.get("inside", ())), tuple(table.get("takes", ())),
             )
             for name, table in data.get("types", {}).items()
         }
@@ -151,6 +152,7 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
         table.update(entry.properties)
         items[item["name"]] = table
     _add_stand_in_names({**furniture, **items}, catalog)
+    _mark_what_each_takes(task, furniture, catalog)
     facts = [f"(robot-at {room})", "(hand-empty)"]
     for item in task["items"]:
         support = furniture[item["at"]]
@@ -219,6 +221,19 @@ def _place_unders(receptacles: Iterable[Mapping], furniture: dict[str, dict], ca
             if places:
                 furniture[receptacle["name"]]["under"] = places[0]
                 break
+
+
+def _mark_what_each_takes(task: Mapping[str, Any], furniture: dict[str, dict], catalog: Catalog) -> None:
+    """A place that takes only some item types lists the room's items of them (``takes``) and the words
+    that name those types (``takes_words``): "put the cup in the coffee machine" means a mug."""
+    for receptacle in task["receptacles"]:
+        kinds = catalog.entry(receptacle["type"], receptacle=True).takes
+        taken = [item["name"] for item in task["items"] if item["type"] in kinds]
+        if taken:
+            entries = [catalog.entry(kind, receptacle=False) for kind in kinds]
+            furniture[receptacle["name"]]["takes"] = taken
+            furniture[receptacle["name"]]["takes_words"] = list(dict.fromkeys(
+                word for entry in entries for word in (entry.noun, *entry.synonyms)))
 
 
 def _add_stand_in_names(tables: Mapping[str, dict], catalog: Catalog) -> None:

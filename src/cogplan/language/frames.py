@@ -676,6 +676,8 @@ def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: C
         target, relation = _place_by(target, relation, context), None
     if target is not None and target.ok and relation == "in":
         target = _place_inside(target, context)
+    if obj is not None and obj.ok and target is not None and target.ok:
+        obj = _what_it_takes(obj, target, context)
     if target is not None and (target.error is not None or target.relaxed) and sense.kind in _CARRYING_KINDS:
         chained = _chained_destination(target_words, context)
         if chained is not None:
@@ -770,6 +772,23 @@ def _place_inside(target: Grounding, context: ClauseContext) -> Grounding:
         return target
     why = f"in {', '.join(target.names)}: where its scene puts things, {', '.join(found)}"
     return Grounding(target.phrase, found, reason=why, noun=scene.object(found[0]).noun)
+
+
+def _what_it_takes(obj: Grounding, target: Grounding, context: ClauseContext) -> Grounding:
+    """ "put the cup in the coffee machine": a place its scene says takes only some things (mugs)
+    reads a word that names them ("cup") as them, when what the word named first is none of them."""
+    scene = context.grounding.scene
+    mentioned = {n for mention in (*context.mentions, *context.clause_mentions) for n in mention.names}
+    if obj.reason.startswith("pronoun") or set(obj.names) & mentioned:
+        return obj  # "chill the cup, put it in the coffee machine": the cup it was
+    tables = [scene.object(n).properties for n in target.names]
+    if not all("takes" in t for t in tables) or not all(obj.noun in t.get("takes_words", ()) for t in tables):
+        return obj
+    taken = tuple(dict.fromkeys(n for t in tables for n in t["takes"] if n in scene.objects))
+    if not taken or set(obj.names) & set(taken):
+        return obj
+    why = f"{obj.reason}; {', '.join(target.names)} takes only {', '.join(taken)}"
+    return replace(obj, names=taken, reason=why)
 
 
 def _ground(words: list[Word], sense: VerbSense, context: ClauseContext) -> Grounding:
