@@ -140,9 +140,8 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
     furniture[floor] = {"type": "surface", "noun": catalog.floor_noun, "room": room,
                         "names": [f"{room_words} {catalog.floor_noun}", *catalog.floor_names]}
     _connect_faucets(task["receptacles"], furniture, catalog)
-    _place_by_kind(task["receptacles"], furniture, catalog, "beside")
-    _place_unders(task["receptacles"], furniture, catalog)
-    _place_by_kind(task["receptacles"], furniture, catalog, "inside")
+    for key in ("beside", "under", "inside"):
+        _place_by_kind(task["receptacles"], furniture, catalog, key)
     for item in task["items"]:
         entry = catalog.entry(item["type"], receptacle=False)
         present.append(entry)
@@ -203,23 +202,14 @@ def _usual_senses(tables: Mapping[str, dict], catalog: Catalog) -> dict[str, lis
 
 def _place_by_kind(receptacles: Iterable[Mapping], furniture: dict[str, dict], catalog: Catalog, key: str) -> None:
     """``furniture[R][key]``: the room's first receptacle of the first of the types R's catalog entry
-    lists under `key` that the room has. What is put next to a sink stands on the counter ("beside");
-    what is put in a desk or a dresser goes in a drawer ("inside")."""
+    lists under `key` that the room has, R's own type meaning R itself. What is put next to a sink
+    stands on the counter ("beside"); what is put under a coffee maker stands on it, under a sink goes
+    in a cabinet ("under"); what is put in a desk or a dresser goes in a drawer ("inside")."""
     for receptacle in receptacles:
         for kind in getattr(catalog.entry(receptacle["type"], receptacle=True), key):
-            places = [r["name"] for r in receptacles if r["type"] == kind]
-            if places:
-                furniture[receptacle["name"]][key] = places[0]
-                break
-
-
-def _place_unders(receptacles: Iterable[Mapping], furniture: dict[str, dict], catalog: Catalog) -> None:
-    """What is put under a coffee maker stands on it, what is put under a sink goes in the room's first cabinet."""
-    for receptacle in receptacles:
-        for kind in catalog.entry(receptacle["type"], receptacle=True).under:
             places = [receptacle["name"]] if kind == receptacle["type"] else [r["name"] for r in receptacles if r["type"] == kind]
             if places:
-                furniture[receptacle["name"]]["under"] = places[0]
+                furniture[receptacle["name"]][key] = places[0]
                 break
 
 

@@ -753,8 +753,7 @@ def _place_by(landmark: Grounding, relation: str, context: ClauseContext) -> Gro
     scene, state = context.grounding.scene, context.grounding.state
     found = tuple(dict.fromkeys(h for name in landmark.names for h in holders(name, scene, state) if relation == "beside"))
     if not all(is_graspable(n, scene) for n in landmark.names):
-        found = tuple(dict.fromkeys(str(scene.object(n).properties.get(relation, "")) for n in landmark.names))
-        found = found if all(n in scene.objects for n in found) else ()
+        found = _places_said(landmark.names, relation, scene)
     word = _PLACED_BY[relation]
     if not found:
         said = landmark.phrase
@@ -767,11 +766,18 @@ def _place_inside(target: Grounding, context: ClauseContext) -> Grounding:
     """ "put the pen in the desk": in the place its scene says things put in it go (a drawer of it),
     when it says one; anything else is itself."""
     scene = context.grounding.scene
-    found = tuple(dict.fromkeys(str(scene.object(n).properties.get("inside", "")) for n in target.names))
-    if not all(n in scene.objects for n in found):
+    found = _places_said(target.names, "inside", scene)
+    if not found:
         return target
     why = f"in {', '.join(target.names)}: where its scene puts things, {', '.join(found)}"
     return Grounding(target.phrase, found, reason=why, noun=scene.object(found[0]).noun)
+
+
+def _places_said(names: Sequence[str], key: str, scene: Scene) -> tuple[str, ...]:
+    """Where the scene says things put `key` ("beside", "under", "inside") each of `names` go; none
+    unless it says so for every one."""
+    found = tuple(dict.fromkeys(str(scene.object(n).properties.get(key, "")) for n in names))
+    return found if all(n in scene.objects for n in found) else ()
 
 
 def _what_it_takes(obj: Grounding, target: Grounding, context: ClauseContext) -> Grounding:

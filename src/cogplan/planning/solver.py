@@ -408,10 +408,10 @@ def deadline(seconds: float):
     finaliser or a weakref callback is swallowed there (quietly), and the next one lands in
     the search.
     """
-    armed = [True]  # off as soon as the block is left: a late alarm must not escape past here
+    armed = True  # off as soon as the block is left: a late alarm must not escape past here
 
     def out_of_time(signum, frame) -> None:
-        if armed[0]:
+        if armed:
             raise _OutOfTime
 
     def unraisable(report) -> None:
@@ -424,10 +424,10 @@ def deadline(seconds: float):
     try:
         yield
     except _OutOfTime:
-        armed[0] = False
+        armed = False
         raise PlanningTimeout(f"no plan within {seconds:g} s") from None
     finally:
-        armed[0] = False
+        armed = False
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
         sys.unraisablehook = outer_hook
