@@ -352,6 +352,9 @@ def test_description_constructions(states_kitchen, text, expected):
          [["(in spoon_1 pan_1)", "(on pan_1 counter_top_1)", "(in tomato_1 pan_1)"]]),
         ("Place a pan with a spoon and slice of lettuce in it, in the fridge.",
          [["(in spoon_1 pan_1)", "(in pan_1 fridge_1)", "(in lettuce_1 pan_1)", "(sliced lettuce_1)"]]),
+        # "with sliced lettuce": the state is the lettuce's, the pan still holds it
+        ("Put a pan with sliced lettuce inside in the fridge.",
+         [["(in lettuce_1 pan_1)", "(sliced lettuce_1)", "(in pan_1 fridge_1)"]]),
         # "and" for "an"
         ("Slice and tomato.", [["(sliced tomato_1)"]]),
     ],
@@ -408,6 +411,35 @@ def test_in_a_desk_is_in_its_drawer(bedroom, text, expected):
     assert goals(text, bedroom) == expected
 
 
+_TABLE_BEDROOM = _room_task("bedroom", "dining_table_1:DiningTable side_table_1:SideTable bed_1:Bed",
+                            "pencil_1:Pencil@bed_1")
+
+
+def test_a_kind_of_room_orders_a_word_its_own_way(tmp_path_factory, kitchen):
+    # a bedroom's bare "table" is its dining table; elsewhere a side table comes before a dining table
+    bedroom = _written(tmp_path_factory, _TABLE_BEDROOM, "table_bedroom")
+    assert goals("Put the pencil on the table.", bedroom) == [["(on pencil_1 dining_table_1)"]]
+    assert goals("Put the pencil on the side table.", bedroom) == [["(on pencil_1 side_table_1)"]]
+    assert goals("Put the tissue box on the table.", kitchen) == [["(on tissue_box_1 side_table_1)"]]
+
+
+_BATHROOM = _room_task("bathroom", "cart_1:Cart shelf_1:Shelf counter_top_1:CounterTop",
+                       "candle_1:Candle@counter_top_1")
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # a bathroom's metal cart is the shelf people mean; the shelf is still there by its own name
+        ("Put the candle on the shelf.", [["(on candle_1 cart_1)"]]),
+        ("Put the candle on the wall shelf.", [["(on candle_1 shelf_1)"]]),
+        ("Put the candle on the rack.", [["(on candle_1 cart_1)"]]),
+    ],
+)
+def test_a_bathroom_shelf_is_its_cart(tmp_path_factory, text, expected):
+    assert goals(text, _written(tmp_path_factory, _BATHROOM, "bathroom")) == expected
+
+
 _COFFEE_KITCHEN = _room_task(
     "kitchen", "counter_top_1:CounterTop coffee_machine_1:CoffeeMachine sink_basin_1:SinkBasin fridge_1:Fridge+",
     "cup_1:Cup@counter_top_1 mug_1:Mug@sink_basin_1")
@@ -424,8 +456,9 @@ def coffee_kitchen(tmp_path_factory):
         # a coffee machine takes mugs: a "cup" put there is a mug, anywhere else the cup
         ("Put the cup in the coffee machine.", [["(on mug_1 coffee_machine_1)"]]),
         ("Put the cup in the sink.", [["(in cup_1 sink_basin_1)"]]),
-        # the cup named before stays the cup
-        ("Chill the cup, then put it on the coffee maker.", [["(cold cup_1)"], ["(on cup_1 coffee_machine_1)"]]),
+        # where a later clause puts it says what the cup was from the start
+        ("Chill the cup, then put it on the coffee maker.", [["(cold mug_1)"], ["(on mug_1 coffee_machine_1)"]]),
+        ("Chill the cup, then put it in the sink.", [["(cold cup_1)"], ["(in cup_1 sink_basin_1)"]]),
     ],
 )
 def test_a_place_that_takes_only_mugs_reads_a_cup_as_a_mug(coffee_kitchen, text, expected):

@@ -35,7 +35,7 @@ last one named; "place to cups in a drawer" is two cups; an act's "it" is the la
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Sequence
+from typing import Mapping, Sequence
 
 from cogplan.errors import InvalidGoal, UnknownObject
 from cogplan.goals import Intent
@@ -128,6 +128,9 @@ class ClauseContext:
     elided_noun: str | None = None  # for the group being read: the noun it may leave out
     # Objects the clause's earlier groups name, for "other" in a later one: "... and the other cup".
     clause_mentions: list[Mention] = field(default_factory=list)
+    # Noun -> what it means in this command, from where a later clause puts it: "chill a cup, put it in
+    # the coffee machine" (which takes only mugs): the cup is a mug.
+    meant: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -316,6 +319,8 @@ def _contents_states(words: list[Word], scene: Scene) -> tuple[list[Word], tuple
     states = scene.domain.states
     for k in range(1, len(words) - 1):
         if words[k].lower in ("with", "of") and words[k + 1].lower in states:
+            if k + 2 < len(words) and words[k + 2].pos in ("NOUN", "PROPN"):
+                continue  # "a pan with sliced potato": the state is the potato's
             start = k - 1 if words[k - 1].lower in CONTENT_STATE_WORDS and k > 1 else k
             return [*words[:start], *words[k + 2 :]], (states[words[k + 1].lower],)
     return words, ()
@@ -799,7 +804,11 @@ def _what_it_takes(obj: Grounding, target: Grounding, context: ClauseContext) ->
 
 def _ground(words: list[Word], sense: VerbSense, context: ClauseContext) -> Grounding:
     role_types = object_types(sense, context.grounding.scene)
-    return ground_noun_phrase(words, _with_mentions(context, context.elided_noun), role_types)
+    found = ground_noun_phrase(words, _with_mentions(context, context.elided_noun), role_types)
+    meant = context.meant.get(found.noun or "") if found.ok and not found.reason.startswith("pronoun") else None
+    if meant and not set(found.names) & set(meant):
+        return replace(found, names=meant, reason=f"{found.reason}; where it goes takes only {', '.join(meant)}")
+    return found
 
 
 def _with_mentions(context: ClauseContext, elided_noun: str | None = None) -> GroundingContext:

@@ -93,10 +93,23 @@ def parse_command(
     Raises UnparseableCommand, UnknownObject, AmbiguousReference (unless `choose` picks one) or
     InvalidGoal; `choose(question, names, descriptions)` is asked when a phrase fits several objects.
     """
+    parsed = _parse(text, scene, state, choose, mentions, {})
+    meant = _meant_by_where_it_goes(parsed.stages, scene)
+    return _parse(text, scene, state, choose, mentions, meant) if meant else parsed
+
+
+def _parse(
+    text: str,
+    scene: Scene,
+    state: WorldState | None,
+    choose: Callable[[str, Sequence[str], Sequence[str]], str] | None,
+    mentions: Sequence[Mention],
+    meant: dict[str, tuple[str, ...]],
+) -> ParsedCommand:
     state = scene.initial_state if state is None else state
     command = annotate_command(text, scene)
     clauses, notes = split_clauses(command)
-    context = ClauseContext(GroundingContext(command, scene, state), choose, mentions=list(mentions))
+    context = ClauseContext(GroundingContext(command, scene, state), choose, mentions=list(mentions), meant=meant)
     if len(clauses) > 1 and notes:  # clauses were reordered: a pronoun may point back in the text
         context.text_mentions = mentions_in_text(sorted(clauses, key=_first_word), context)
     stages: list[tuple[Intent, ...]] = []
@@ -123,3 +136,20 @@ def parse_command(
     )
     explanation = Explanation(tokens, tuple(frames), tuple(phrases), tuple(notes))
     return ParsedCommand(text, tuple(stages), explanation, tuple(context.mentions))
+
+
+def _meant_by_where_it_goes(stages: Sequence[tuple[Intent, ...]], scene: Scene) -> dict[str, tuple[str, ...]]:
+    """ "chill a cup and put it in the coffee machine": a place its scene says takes only some things
+    (mugs) says which things a word that names them ("cup") meant from the start, when what it was read
+    as is none of them. Noun -> the things it means."""
+    meant: dict[str, tuple[str, ...]] = {}
+    for intent in (intent for stage in stages for intent in stage):
+        things = intent.any_of or ((intent.obj,) if intent.obj else ())
+        if intent.target is None or not things or intent.target not in scene.objects:
+            continue
+        place = scene.object(intent.target).properties
+        taken = tuple(n for n in place.get("takes", ()) if n in scene.objects)
+        nouns = {scene.object(n).noun for n in things if n in scene.objects}
+        if taken and not set(things) & set(taken) and len(nouns) == 1 and (noun := nouns.pop()) in place.get("takes_words", ()):
+            meant[noun] = taken
+    return meant
