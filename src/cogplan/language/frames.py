@@ -177,6 +177,7 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
     named: list[tuple[Grounding, tuple[str, ...]]] = []  # each group's object phrase and what it settled on
     for args in arguments:
         args = _other_than_named(args, named)
+        args = _into_the_vessel_settled(args, named)
         before = context.last_object
         intents.extend(_intents_for(sense, args, context, records))
         if args.obj is not None and context.last_object is not None and context.last_object is not before:
@@ -190,6 +191,14 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
         inherited_verb=clause.inherited_verb,
     )
     return intents, record, records
+
+
+def _into_the_vessel_settled(args: _Arguments, named: list[tuple[Grounding, tuple[str, ...]]]) -> _Arguments:
+    """ "a pan with a knife and a lettuce slice in the fridge": the slice goes in the pan the clause settled on."""
+    for phrase, names in named:
+        if args.target is phrase and len(names) == 1:
+            return replace(args, target=replace(phrase, names=names, indefinite=False))
+    return args
 
 
 def _other_than_named(args: _Arguments, named: list[tuple[Grounding, tuple[str, ...]]]) -> _Arguments:
@@ -933,7 +942,7 @@ def _more_contents(arguments: list[_Arguments], sense: VerbSense, context: Claus
     for k in range(1, len(found)):
         vessel, args = found[k - 1], found[k]
         if (vessel.contents is None or vessel.target is None or args.target is not vessel.target
-                or not _carries_along(vessel.obj, scene) or len(vessel.obj.names) > 1 or args.obj is None or not args.obj.ok
+                or not _carries_along(vessel.obj, scene) or args.obj is None or not args.obj.ok
                 or any(takes_objects(n, scene) for n in args.obj.names)):
             continue
         found[k] = replace(args, target=vessel.obj, relation=vessel.contents_relation, contents=None, onward=None)
@@ -1028,6 +1037,8 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
         if args.contents is not None:
             group, held = _contents_intents(args, group, put, context, records)
             intents.extend(held)
+            if len(objects) == 1 and context.last_object is not None:  # the vessel settled on is the one named
+                context.last_object = replace(context.last_object, names=group, indefinite=False)
         if target is None:
             verb = give if args.recipient else _default_intent(sense, scene)
             intents.append(_intent(verb, group, None, args.relation if verb == put else None, states=states))
