@@ -352,6 +352,14 @@ def test_description_constructions(states_kitchen, text, expected):
          [["(in spoon_1 pan_1)", "(on pan_1 counter_top_1)", "(in tomato_1 pan_1)"]]),
         ("Place a pan with a spoon and slice of lettuce in it, in the fridge.",
          [["(in spoon_1 pan_1)", "(in pan_1 fridge_1)", "(in lettuce_1 pan_1)", "(sliced lettuce_1)"]]),
+        # a vessel with several things in it carries them all where it goes
+        ("Put a pan with a spoon and a lettuce slice in the fridge.",
+         [["(in spoon_1 pan_1)", "(in pan_1 fridge_1)", "(in lettuce_1 pan_1)", "(sliced lettuce_1)"]]),
+        # a thing put somewhere with a vessel goes in it, and the vessel there
+        ("Put the spoon with the pan in the sink.", [["(in spoon_1 pan_1)", "(in pan_1 sink_basin_1)"]]),
+        # "it inside the pan" is no phrase saying which: the pan is where it goes, and the pan goes on
+        ("slice the lettuce, put it inside the pan into the fridge",
+         [["(sliced lettuce_1)"], ["(in lettuce_1 pan_1)", "(in pan_1 fridge_1)"]]),
         # "with sliced lettuce": the state is the lettuce's, the pan still holds it
         ("Put a pan with sliced lettuce inside in the fridge.",
          [["(in lettuce_1 pan_1)", "(sliced lettuce_1)", "(in pan_1 fridge_1)"]]),

@@ -236,6 +236,11 @@ def _without_in_it(group: Sequence[Word]) -> tuple[Word, ...]:
     return tuple(group)
 
 
+def _says_inside(words: Sequence[Word], k: int) -> bool:
+    found = preposition_at(words, k, TARGET_PREPOSITIONS)
+    return found is not None and TARGET_PREPOSITIONS[found[0]] == "in"
+
+
 def _says_beside(words: Sequence[Word]) -> bool:
     found = preposition_at(words, 0, TARGET_PREPOSITIONS)
     return found is not None and TARGET_PREPOSITIONS[found[0]] == "beside"
@@ -438,6 +443,8 @@ def _read_words(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
             continue
         if k == 0 and kind != "put":
             continue
+        if k > 1 and words[0].lower in ("it", "them") and _says_inside(words, 1):
+            continue  # "put it inside the pot onto the sink": a pronoun takes no place after it to say which
         splits.append(k)
     if not splits:
         splits = [None]
@@ -536,11 +543,23 @@ def _with_contents(
         return args
     scene = context.grounding.scene
     if not all(takes_objects(n, scene) and is_graspable(n, scene) for n in args.obj.names):
-        return args  # "put the knife with the fork in the drawer": together, not inside
+        return _with_its_vessel(args, held, sense, context)  # "put the knife with the fork in the drawer": together
     contents = ground_noun_phrase(held, _with_mentions(context), object_types(sense, scene))
     if not contents.ok or not all(is_graspable(n, scene) for n in contents.names):
         return args
     return replace(args, contents=contents, contents_relation=relation)
+
+
+def _with_its_vessel(args: _Arguments, held: list[Word], sense: VerbSense, context: ClauseContext) -> _Arguments:
+    """ "put a knife with a plate in the sink": a thing put somewhere with a vessel that carries things
+    along goes in the vessel, and the vessel there (as "a plate and a knife" do)."""
+    scene = context.grounding.scene
+    if sense.kind not in ("put", "carry") or args.target is None or not args.target.ok:
+        return args
+    vessel = ground_noun_phrase(held, _with_mentions(context), object_types(sense, scene))
+    if not _carries_along(vessel, scene) or any(n in vessel.names for n in args.target.names):
+        return args
+    return replace(args, obj=vessel, contents=args.obj, contents_relation=None)
 
 
 def _read_act(words: list[Word], sense: VerbSense, context: ClauseContext) -> _Arguments:
