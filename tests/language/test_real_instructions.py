@@ -201,6 +201,9 @@ def test_two_plates_on_a_table_are_on_the_same_table(kitchen):
         ("Put the tissue box on the kitchen table.", [["(on tissue_box_1 dining_table_1)"]]),
         # a word no other object answers to can still name the usual kind: "island" is the dining table here
         ("Put the tissue box on the island.", [["(on tissue_box_1 dining_table_1)"]]),
+        # two of a bare noun are two of its usual kind, when it has two; a name still names its own
+        ("Put two bottles in the sink.", [["(in soap_bottle_1 sink_basin_1)", "(in soap_bottle_2 sink_basin_1)"]]),
+        ("Put two spray bottles in the sink.", [["(in spray_bottle_1 sink_basin_1)", "(in spray_bottle_2 sink_basin_1)"]]),
     ],
 )
 def test_a_bare_noun_means_its_usual_kind(kitchen, text, expected):

@@ -209,7 +209,8 @@ def _ground_description(
             error=UnknownObject(f"there is no '{described}' in scene {scene.name!r}; {lead}: {', '.join(close)}", close),
         )
     tiers = head.tiers
-    usual_will_do = head.usual and not plural and count <= len(tiers[0])  # "a table": one of the usual kind
+    # "a table", "two towels": of the usual kind, when it has as many; "the towels" are every one
+    usual_will_do = head.usual and (not plural or count > 1) and count <= len(tiers[0])
     if (plural or widen) and not head.plural and len(tiers) > 1 and not usual_will_do:
         tiers = (tuple(n for tier in tiers for n in tier),)  # "every table", "a table": the exact name and the others
     elif count > len(tiers[0]) and len(tiers) > 1:

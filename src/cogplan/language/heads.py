@@ -160,7 +160,7 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> Head | None
         noun_why = f"'{last.lower}' fits any graspable object"
         plural = plural or last.lower in ("everything", "things", "objects", "items", "ones", "stuff")
     if best is None and not plural and last.lower in vocabulary.usual:
-        return _usual_head(last, noun_tier, head_noun, len(main) - 1, context)
+        return _usual_head(last.lower, noun_tier, head_noun, len(main) - 1, context)
     if best is None and not plural and vocabulary.synonyms.get(last.lower) in vocabulary.name_phrases:
         # A synonym of a name reads as that name: "the desk" is "the table", so the kitchen table first.
         said = vocabulary.synonyms[last.lower]
@@ -178,6 +178,8 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> Head | None
                 rest = tuple(n for n in noun_tier or vocabulary.nouns.get(noun, ()) if n not in names)
                 return Head((names, rest) if rest else (names,), noun,
                             f"plural of the name '{said}'", len(main) - n, True)
+    if best is None and plural and last.lemma in vocabulary.usual:  # "two towels": of the usual kind, if there are two
+        return _usual_head(last.lemma, noun_tier, head_noun, len(main) - 1, context)
     if best is not None:  # a name is what it names, even in the plural: "the keys", "tomato slices"
         names = command.name_spans[best]
         phrase = " ".join(w.lower for w in main if best[0] <= w.i < best[1])
@@ -194,12 +196,12 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> Head | None
     return None
 
 
-def _usual_head(word: Word, noun_tier: tuple[str, ...], noun: str | None, start: int, context: GroundingContext) -> Head:
+def _usual_head(word: str, noun_tier: tuple[str, ...], noun: str | None, start: int, context: GroundingContext) -> Head:
     """ "the table" in a room with a coffee table and a side table: the kind the word usually means
     first, then the others it names ("the table by the sofa" may still be the side table)."""
-    usual = context.command.vocabulary.usual[word.lower]
+    usual = context.command.vocabulary.usual[word]
     rest = tuple(n for n in noun_tier if n not in usual)
-    why = f"'{word.lower}' usually means {', '.join(usual)} here"
+    why = f"'{word}' usually means {', '.join(usual)} here"
     return Head((usual, rest) if rest else (usual,), noun or noun_of(usual[0], context.scene), why, start, False, usual=True)
 
 
