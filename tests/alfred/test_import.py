@@ -32,6 +32,16 @@ def test_small_task_becomes_a_scene_with_types_properties_and_facts(tmp_path):
     assert scene.synonyms["refrigerator"] == "fridge" and scene.synonyms["cup"] == "mug"
 
 
+def test_a_kind_of_room_and_a_floor_plan_may_order_a_word_their_own_way():
+    side_table = {"name": "side_table_1", "type": "SideTable", "openable": False}
+    kitchen = small_task(receptacles=[*small_task()["receptacles"], side_table])
+    assert scene_tables(kitchen)["usual"]["table"] == ["side_table_1"]
+    assert scene_tables({**kitchen, "room": "bedroom"})["usual"]["table"] == ["dining_table_1"]
+    assert "counter" not in scene_tables(kitchen)["usual"]
+    # FloorPlan3 labels the counter its tasks use a side table
+    assert scene_tables({**kitchen, "floorplan": "FloorPlan3"})["usual"]["counter"] == ["side_table_1"]
+
+
 def test_a_synonym_never_hides_a_noun_of_the_scene():
     task = small_task(items=[{"name": "mug_1", "type": "Mug", "at": "counter_top_1"},
                              {"name": "cup_1", "type": "Cup", "at": "counter_top_1"}])

@@ -62,6 +62,7 @@ class Catalog:
     approximate_places: bool = False
     usual: Mapping[str, tuple[str, ...]] = field(default_factory=dict)  # word -> ALFRED types, most often meant first
     room_usual: Mapping[str, Mapping[str, tuple[str, ...]]] = field(default_factory=dict)  # room -> its own usual
+    floorplan_usual: Mapping[str, Mapping[str, tuple[str, ...]]] = field(default_factory=dict)  # one room's own
 
     def entry(self, alfred_type: str, receptacle: bool) -> TypeEntry:
         """The catalog's entry, or one made from the type's words: a surface or an item."""
@@ -112,6 +113,8 @@ def _load_catalog(path: str, _stamp: float) -> Catalog:
             usual={word: tuple(kinds) for word, kinds in data.get("usual", {}).items()},
             room_usual={name: {word: tuple(kinds) for word, kinds in table.get("usual", {}).items()}
                         for name, table in data.get("rooms", {}).items()},
+            floorplan_usual={name: {word: tuple(kinds) for word, kinds in table.get("usual", {}).items()}
+                             for name, table in data.get("floorplans", {}).items()},
         )
     except (KeyError, TypeError, ValueError) as exc:
         raise UsageError(f"the ALFRED type catalog {path} is malformed: {exc!r}") from exc
@@ -173,7 +176,7 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
         "description": f"ALFRED {task.get('floorplan', '')} {room}: no physical layout, for the symbolic backend".replace("  ", " "),
         "approximate_places": catalog.approximate_places,
         "synonyms": _synonyms(present, furniture, items, catalog),
-        "usual": _usual_senses({**furniture, **items}, catalog, room),
+        "usual": _usual_senses({**furniture, **items}, catalog, room, task.get("floorplan", "")),
         "rooms": {room: {"names": list(catalog.rooms.get(room, (room.replace("_", " "),)))}},
         "locations": {"user": {"names": list(catalog.user_names), "room": room}},
         "furniture": furniture,
@@ -190,14 +193,15 @@ def _room_name(entry: TypeEntry, room_words: str, task: Mapping[str, Any], catal
     return [] if any(phrase in other.names for other in others) else [phrase]
 
 
-def _usual_senses(tables: Mapping[str, dict], catalog: Catalog, room: str) -> dict[str, list[str]]:
-    """word -> the objects of the first of the word's usual types the room has; a kind of room may
-    order a word's types its own way (a bedroom's "table" is its dining table)."""
+def _usual_senses(tables: Mapping[str, dict], catalog: Catalog, room: str, floorplan: str) -> dict[str, list[str]]:
+    """word -> the objects of the first of the word's usual types the room has; a kind of room, or
+    one ALFRED floor plan, may order a word's types its own way (a bedroom's "table" is its dining table)."""
     by_type: dict[str, list[str]] = {}
     for name, table in tables.items():
         by_type.setdefault(table.get("alfred_type", ""), []).append(name)
     usual: dict[str, list[str]] = {}
-    for word, kinds in {**catalog.usual, **catalog.room_usual.get(room, {})}.items():
+    own = {**catalog.room_usual.get(room, {}), **catalog.floorplan_usual.get(floorplan, {})}
+    for word, kinds in {**catalog.usual, **own}.items():
         first = next((by_type[kind] for kind in kinds if kind in by_type), None)
         if first is not None:
             usual[word] = first
