@@ -107,7 +107,7 @@ def final_goals(text, scene):
         # a verb whose destination goes without saying, and its particle after the object
         ("Throw away the tissue box.", [["(in tissue_box_1 garbage_can_1)"]]),
         ("throw the tissue box out", [["(in tissue_box_1 garbage_can_1)"]]),
-        ("discard the tissue box in the sink", [["(in tissue_box_1 sink_basin_1)"]]),
+        ("discard the tomato in the sink", [["(in tomato_1 sink_basin_1)"]]),
         ("Throw away the tissue box on the counter.", [["(in tissue_box_1 garbage_can_1)"]]),
         # a state word standing for what was named nearby; a verb sharing the object of the next
         ("Slice the tomato and heat up a slice.", [["(sliced tomato_1)"], ["(hot tomato_1)", "(sliced tomato_1)"]]),
@@ -139,7 +139,7 @@ def final_goals(text, scene):
         ("Put a plate of eggs in the sink.", [["(or (in plate_1 sink_basin_1) (in plate_2 sink_basin_1))"]]),
         ("Put the tissue box in the cabinet of the kitchen counter.", [["(in tissue_box_1 cabinet_1)"]]),
         ("Put the tissue box on the top of the counter.", [["(on tissue_box_1 counter_top_1)"]]),
-        ("\x08Put the tissue box in the sink.", [["(in tissue_box_1 sink_basin_1)"]]),
+        ("\x08Put the tomato in the sink.", [["(in tomato_1 sink_basin_1)"]]),
         ("Move two saltshakers to the side table.", [["(on salt_shaker_1 side_table_1)", "(on salt_shaker_2 side_table_1)"]]),
         # "inside" is the last thing things go inside; holding several is a way to where they go
         ("Move the bowl to the side table and put the tissue box inside.",
@@ -151,7 +151,7 @@ def final_goals(text, scene):
         ("Put the bowl, with the tissue box in it, on the side table.",
          [["(in tissue_box_1 bowl_1)", "(on bowl_1 side_table_1)"]]),
         ("Put the tissue box in the bowl, on the side table.", [["(in tissue_box_1 bowl_1)", "(on bowl_1 side_table_1)"]]),
-        ("robot should put the tissue box in the sink", [["(in tissue_box_1 sink_basin_1)"]]),
+        ("robot should put the tomato in the sink", [["(in tomato_1 sink_basin_1)"]]),
         # a vessel destination that is not where the words say goes there too
         ("Place the tissue box on the plate on the dining table.",
          [["(in tissue_box_1 plate_1)", "(on plate_1 dining_table_1)"]]),
@@ -202,8 +202,8 @@ def test_two_plates_on_a_table_are_on_the_same_table(kitchen):
         # a word no other object answers to can still name the usual kind: "island" is the dining table here
         ("Put the tissue box on the island.", [["(on tissue_box_1 dining_table_1)"]]),
         # two of a bare noun are two of its usual kind, when it has two; a name still names its own
-        ("Put two bottles in the sink.", [["(in soap_bottle_1 sink_basin_1)", "(in soap_bottle_2 sink_basin_1)"]]),
-        ("Put two spray bottles in the sink.", [["(in spray_bottle_1 sink_basin_1)", "(in spray_bottle_2 sink_basin_1)"]]),
+        ("Put two bottles on the side table.", [["(on soap_bottle_1 side_table_1)", "(on soap_bottle_2 side_table_1)"]]),
+        ("Put two spray bottles on the side table.", [["(on spray_bottle_1 side_table_1)", "(on spray_bottle_2 side_table_1)"]]),
     ],
 )
 def test_a_bare_noun_means_its_usual_kind(kitchen, text, expected):
@@ -257,7 +257,11 @@ def states_kitchen(tmp_path_factory):
         ("Put the mug under the coffee maker.", [["(on mug_1 coffee_machine_1)"]]),
         ("place the mug under the spout of the coffee maker", [["(on mug_1 coffee_machine_1)"]]),
         ("Put the tomato under the sink.", [["(in tomato_1 cabinet_1)"]]),
-        ("Put the spoon in the cabinet beneath the mug.", [["(in spoon_1 cabinet_1)"]]),  # nothing goes under a mug
+        ("Put the bowl in the cabinet beneath the mug.", [["(in bowl_1 cabinet_1)"]]),  # nothing goes under a mug
+        # ALFRED's cabinets take no cutlery, its drawers no dishes: what a place does not take goes where it can
+        ("Put the spoon in the cabinet.", [["(in spoon_1 drawer_1)"]]),
+        ("Put away the spoon.", [["(in spoon_1 drawer_1)"]]),
+        ("Put the bowl in the drawer.", [["(in bowl_1 cabinet_1)"]]),
         # between two things is where they are
         ("Put the egg between the mug and the bowl.", [["(on egg_1 counter_top_1)"]]),
         ("place the egg on the side table in between two tomatoes", [["(on egg_1 side_table_1)"]]),

@@ -47,6 +47,7 @@ class TypeEntry:
     stand_in_names: tuple[str, ...] = ()
     inside: tuple[str, ...] = ()  # surfaces: the types something put in it goes in ("in the desk": its drawer)
     takes: tuple[str, ...] = ()  # the only item types put there (a coffee machine: mugs)
+    otherwise: tuple[str, ...] = ()  # where what it does not take goes, in order ("in the cabinet", a fork: a drawer)
 
 
 @dataclass(frozen=True)
@@ -97,7 +98,7 @@ def _load_catalog(path: str, _stamp: float) -> Catalog:
                 name, str(table["type"]), str(table["noun"]), tuple(table.get("names", ())),
                 tuple(table.get("synonyms", ())), dict(table.get("properties", {})), tuple(table.get("faucet_of", ())),
                 tuple(table.get("beside", ())), tuple(table.get("under", ())), tuple(table.get("stand_in_names", ())),
-                tuple(table.get("inside", ())), tuple(table.get("takes", ())),
+                tuple(table.get("inside", ())), tuple(table.get("takes", ())), tuple(table.get("otherwise", ())),
             )
             for name, table in data.get("types", {}).items()
         }
@@ -157,7 +158,8 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
         table.update(entry.properties)
         items[item["name"]] = table
     _add_stand_in_names({**furniture, **items}, catalog)
-    _mark_what_each_takes(task, furniture, catalog)
+    _mark_what_each_takes(task, {**furniture, **items}, catalog)
+    _mark_where_the_rest_goes(task["receptacles"], furniture, catalog)
     facts = [f"(robot-at {room})", "(hand-empty)"]
     for item in task["items"]:
         support = furniture[item["at"]]
@@ -221,17 +223,28 @@ def _place_by_kind(receptacles: Iterable[Mapping], furniture: dict[str, dict], c
                 break
 
 
-def _mark_what_each_takes(task: Mapping[str, Any], furniture: dict[str, dict], catalog: Catalog) -> None:
-    """A place that takes only some item types lists the room's items of them (``takes``) and the words
-    that name those types (``takes_words``): "put the cup in the coffee machine" means a mug."""
-    for receptacle in task["receptacles"]:
-        kinds = catalog.entry(receptacle["type"], receptacle=True).takes
-        taken = [item["name"] for item in task["items"] if item["type"] in kinds]
+def _mark_what_each_takes(task: Mapping[str, Any], tables: dict[str, dict], catalog: Catalog) -> None:
+    """A place or vessel that takes only some item types lists the room's items of them (``takes``) and
+    the words that name those types (``takes_words``): "put the cup in the coffee machine" means a mug."""
+    for thing, receptacle in [*((r, True) for r in task["receptacles"]), *((i, False) for i in task["items"])]:
+        kinds = catalog.entry(thing["type"], receptacle=receptacle).takes
+        taken = [item["name"] for item in task["items"] if item["type"] in kinds and item is not thing]
         if taken:
             entries = [catalog.entry(kind, receptacle=False) for kind in kinds]
-            furniture[receptacle["name"]]["takes"] = taken
-            furniture[receptacle["name"]]["takes_words"] = list(dict.fromkeys(
+            tables[thing["name"]]["takes"] = taken
+            tables[thing["name"]]["takes_words"] = list(dict.fromkeys(
                 word for entry in entries for word in (entry.noun, *entry.synonyms)))
+
+
+def _mark_where_the_rest_goes(receptacles: Iterable[Mapping], furniture: dict[str, dict], catalog: Catalog) -> None:
+    """``furniture[R]["otherwise"]``: the room's receptacles of each type R's catalog entry lists under
+    ``otherwise``, a list per type in order, for what R does not take ("put the fork in the cabinet":
+    ALFRED's cabinets hold no cutlery, its drawers do)."""
+    for receptacle in receptacles:
+        kinds = catalog.entry(receptacle["type"], receptacle=True).otherwise
+        places = [[r["name"] for r in receptacles if r["type"] == kind] for kind in kinds]
+        if any(places):
+            furniture[receptacle["name"]]["otherwise"] = [group for group in places if group]
 
 
 def _add_stand_in_names(tables: Mapping[str, dict], catalog: Catalog) -> None:

@@ -692,7 +692,10 @@ def _read_destination_only(words: list[Word], sense: VerbSense, context: ClauseC
 def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: ClauseContext, recipient: bool) -> _Arguments:
     if split is None:
         unsaid = _unsaid_destination(sense, context) if sense.kind == "put" else None
-        return _Arguments(_ground(words, sense, context) if words else None, unsaid, None, recipient)
+        obj = _ground(words, sense, context) if words else None
+        if obj is not None and obj.ok and unsaid is not None and unsaid.ok:
+            unsaid = _place_that_takes(obj, unsaid, context)  # "put away the fork": in a drawer
+        return _Arguments(obj, unsaid, None, recipient)
     found = preposition_at(words, split, TARGET_PREPOSITIONS) if split < len(words) - 1 else None
     if found is None:  # a bare destination: "there", "here", "inside"
         key, object_words, target_words = (), words[:split], words[split:]
@@ -711,6 +714,7 @@ def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: C
         target = _place_inside(target, context)
     if obj is not None and obj.ok and target is not None and target.ok:
         obj = _what_it_takes(obj, target, context)
+        target = _place_that_takes(obj, target, context)
     if target is not None and (target.error is not None or target.relaxed) and sense.kind in _CARRYING_KINDS:
         chained = _chained_destination(target_words, context)
         if chained is not None:
@@ -828,6 +832,23 @@ def _what_it_takes(obj: Grounding, target: Grounding, context: ClauseContext) ->
         return obj
     why = f"{obj.reason}; {', '.join(target.names)} takes only {', '.join(taken)}"
     return replace(obj, names=taken, reason=why)
+
+
+def _place_that_takes(obj: Grounding, target: Grounding, context: ClauseContext) -> Grounding:
+    """ "put the fork in the cabinet" where cabinets take no cutlery: where its scene says what it does
+    not take goes instead (``otherwise``: a drawer), the first kind of place there that takes it."""
+    scene = context.grounding.scene
+    tables = [scene.object(n).properties for n in target.names]
+    if not tables or not all("otherwise" in t for t in tables):
+        return target
+    if any(set(obj.names) <= set(t.get("takes", ())) for t in tables):
+        return target
+    for group in tables[0]["otherwise"]:
+        places = tuple(p for p in group if p in scene.objects and set(obj.names) <= set(scene.object(p).properties.get("takes", ())))
+        if places:
+            why = f"{target.reason}; {', '.join(target.names)} take no {obj.noun}: {', '.join(places)}"
+            return Grounding(target.phrase, places, reason=why, noun=scene.object(places[0]).noun, indefinite=len(places) > 1)
+    return target
 
 
 def _ground(words: list[Word], sense: VerbSense, context: ClauseContext) -> Grounding:
