@@ -362,6 +362,11 @@ def test_description_constructions(states_kitchen, text, expected):
         # a vessel with several things in it carries them all where it goes
         ("Put a pan with a spoon and a lettuce slice in the fridge.",
          [["(in spoon_1 pan_1)", "(in pan_1 fridge_1)", "(in lettuce_1 pan_1)", "(sliced lettuce_1)"]]),
+        # several things put in one place with a vessel among them go in it, "them" too
+        ("Take the pan and the spoon, put them in the sink.", [["(in pan_1 sink_basin_1)", "(in spoon_1 pan_1)"]]),
+        ("Put the spoon, the lettuce and the pan in the sink.",
+         [["(in pan_1 sink_basin_1)", "(in spoon_1 pan_1)", "(in lettuce_1 pan_1)"]]),
+        ("Put away the spoon and the pan in the cupboard.", [["(in spoon_1 pan_1)", "(in pan_1 cabinet_1)"]]),
         # a thing put somewhere with a vessel goes in it, and the vessel there
         ("Put the spoon with the pan in the sink.", [["(in spoon_1 pan_1)", "(in pan_1 sink_basin_1)"]]),
         # "it inside the pan" is no phrase saying which: the pan is where it goes, and the pan goes on

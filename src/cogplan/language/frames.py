@@ -146,6 +146,8 @@ class _Arguments:
     onward: Grounding | None = None
     # Where an act verb's object ends up: "heat the egg inside the bin", said of an egg not in the bin.
     afterwards: Grounding | None = None
+    # The target is the verb's declared destination, none being said: "put away the sponge".
+    unsaid_target: bool = False
 
 
 def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Intent], FrameRecord, list[PhraseRecord]]:
@@ -175,6 +177,7 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
     arguments = _two_of_a_kind(_more_contents(_carried_together(arguments, sense, context), sense, context))
     intents: list[Intent] = []
     named: list[tuple[Grounding, tuple[str, ...]]] = []  # each group's object phrase and what it settled on
+    mentioned_before = len(context.mentions)
     for args in arguments:
         args = _other_than_named(args, named)
         args = _into_the_vessel_settled(args, named)
@@ -182,7 +185,7 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
         intents.extend(_intents_for(sense, args, context, records))
         if args.obj is not None and context.last_object is not None and context.last_object is not before:
             named.append((args.obj, context.last_object.names))
-    _mention_coordinated_objects(records, context)
+    _mention_coordinated_objects(context.mentions[mentioned_before:], context)
     record = FrameRecord(
         verb=clause.verb_text,
         sense=f"{' '.join(sense.words)} -> {sense.intent}",
@@ -256,11 +259,17 @@ def _says_which_side(words: Sequence[Word]) -> bool:
     return found is not None and all(w in DETERMINERS or w in SIDE_WORDS for w in said[start + found[1] :])
 
 
-def _mention_coordinated_objects(records: list[PhraseRecord], context: ClauseContext) -> None:
-    """ "the red book and the blue book" are one group for a later "them"."""
-    objects = tuple(dict.fromkeys(n for r in records if r.role == "object" for n in r.names))
-    if sum(r.role == "object" for r in records) > 1 and len(objects) > 1:
-        context.mentions.append(Mention(objects, True, "object"))
+def _mention_coordinated_objects(mentions: Sequence[Mention], context: ClauseContext) -> None:
+    """ "the red book and the blue book" are one group for a later "them"; of "a pen and a plate",
+    the first pen stands for any one."""
+    objects = [m for m in mentions if m.role == "object"]
+    names: list[str] = []
+    for mention in objects:  # an any-one mention stands for one the others do not name
+        free = [n for n in mention.names if n not in names]
+        names.extend(free[:1] if mention.indefinite else free)
+    names = list(dict.fromkeys(names))
+    if len(objects) > 1 and len(names) > 1:
+        context.mentions.append(Mention(tuple(names), True, "object"))
 
 
 def _nearby_noun(groups: Sequence[tuple[Word, ...]], index: int, context: ClauseContext) -> str | None:
@@ -695,7 +704,7 @@ def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: C
         obj = _ground(words, sense, context) if words else None
         if obj is not None and obj.ok and unsaid is not None and unsaid.ok:
             unsaid = _place_that_takes(obj, unsaid, context)  # "put away the fork": in a drawer
-        return _Arguments(obj, unsaid, None, recipient)
+        return _Arguments(obj, unsaid, None, recipient, unsaid_target=unsaid is not None)
     found = preposition_at(words, split, TARGET_PREPOSITIONS) if split < len(words) - 1 else None
     if found is None:  # a bare destination: "there", "here", "inside"
         key, object_words, target_words = (), words[:split], words[split:]
@@ -924,6 +933,9 @@ def _share_arguments(arguments: list[_Arguments], sense: VerbSense, clause: Clau
     carries = sense.kind in _CARRYING_KINDS
     for k, args in enumerate(shared):
         target, obj = args.target, args.obj
+        said = [a.target for a in shared if a.target is not None and not a.unsaid_target]
+        if args.unsaid_target and said:
+            target = said[0]  # "put away the sponge and the pan in the cupboard": the cupboard, for both
         if target is None and (carries or sense.kind == "act"):
             later = [a.target for a in shared[k + 1 :] if a.target is not None]
             earlier = [a.target for a in shared[:k] if a.target is not None]
@@ -952,24 +964,32 @@ def _share_arguments(arguments: list[_Arguments], sense: VerbSense, clause: Clau
 
 def _carried_together(arguments: list[_Arguments], sense: VerbSense, context: ClauseContext) -> list[_Arguments]:
     """ "move a plate and a knife to the sink": where the vessel's type says things named with it travel
-    in it (the scene's ``carries_along``), the other thing goes in the vessel and the vessel to the place."""
-    if sense.kind not in ("put", "carry") or len(arguments) != 2:
+    in it (the scene's ``carries_along``), the other things go in the vessel and the vessel to the place."""
+    if sense.kind not in ("put", "carry") or len(arguments) < 2:
         return arguments
     scene = context.grounding.scene
-    first, second = arguments
-    target = first.target
-    if target is None or second.target is not target or not target.ok or any(a.contents or a.onward for a in arguments):
+    target = arguments[0].target
+    if (target is None or not target.ok or any(a.contents or a.onward for a in arguments)
+            or any(a.target is None or a.target.names != target.names for a in arguments)):
         return arguments
     vessels = [a for a in arguments if _carries_along(a.obj, scene)]
     if len(vessels) != 1:
         return arguments
     vessel = vessels[0]
-    other = (second if vessel is first else first).obj
-    if other is None or not other.ok or any(not is_graspable(n, scene) or takes_objects(n, scene) for n in other.names):
+    others = [a.obj for a in arguments if a is not vessel]
+    if any(o is None or not o.ok or any(not is_graspable(n, scene) or takes_objects(n, scene) for n in o.names) for o in others):
         return arguments
     if any(n in vessel.obj.names for n in target.names):
         return arguments
-    return [replace(vessel, contents=other, contents_relation=None)]
+    if len(others) == 1:
+        return [replace(vessel, contents=others[0], contents_relation=None)]
+    # "a knife, a tomato slice and a pan into the fridge": one vessel (one holding some of them already,
+    # else the first), the rest into it
+    state = context.grounding.state
+    held = [n for n in vessel.obj.names
+            if any(state.matching(p, c, n) for p in scene.domain.position for o in others for c in o.names)]
+    one = replace(vessel.obj, names=(held or list(vessel.obj.names))[:1], indefinite=False)
+    return [replace(vessel, obj=one), *(replace(a, target=one, relation=None) for a in arguments if a is not vessel)]
 
 
 def _more_contents(arguments: list[_Arguments], sense: VerbSense, context: ClauseContext) -> list[_Arguments]:
@@ -1073,6 +1093,11 @@ def _intents_for(sense: VerbSense, args: _Arguments, context: ClauseContext, rec
         if takes_objects(target, scene) and target not in names:
             put_relation = _relation(put, target, args.relation, scene)
             return [Intent(put, names[0], target, put_relation, names, anywhere, states, count)]
+    carried = _them_in_their_vessel(args, objects, target, context) if kind in ("put", "carry") else None
+    if carried is not None:  # "grab the pan and the spatula, put them in the sink": the spatula in the pan
+        vessel, rest = carried
+        intents.append(_intent(put, (vessel,), target, _relation(put, target, args.relation, scene), anywhere))
+        return intents + [_intent(put, group, vessel, _relation(put, vessel, None, scene)) for group in rest]
     for group in objects:
         if args.contents is not None:
             group, held = _contents_intents(args, group, put, context, records)
@@ -1115,6 +1140,25 @@ def _put_afterwards(
 
 def scene_intent(sense: VerbSense, context: ClauseContext):
     return context.grounding.scene.domain.intents[sense.intent]
+
+
+def _them_in_their_vessel(
+    args: _Arguments, objects: tuple[tuple[str, ...], ...], target: str | None, context: ClauseContext
+) -> tuple[str, list[tuple[str, ...]]] | None:
+    """A pronoun for several things, one of them a vessel that carries things along, put in one place:
+    the vessel, and the rest that go in it (as "move a plate and a knife to the sink" does)."""
+    scene = context.grounding.scene
+    if (args.obj is None or not args.obj.reason.startswith("pronoun") or len(objects) < 2 or target is None
+            or args.contents is not None or not takes_objects(target, scene)):
+        return None
+    vessels = [g for g in objects if len(g) == 1 and scene.object(g[0]).properties.get("carries_along")
+               and is_graspable(g[0], scene) and takes_objects(g[0], scene)]
+    if len(vessels) != 1 or target in vessels[0]:
+        return None
+    rest = [g for g in objects if g is not vessels[0]]
+    if any(not is_graspable(n, scene) or takes_objects(n, scene) for g in rest for n in g):
+        return None
+    return vessels[0][0], rest
 
 
 def _unsaid_destination(sense: VerbSense, context: ClauseContext) -> Grounding | None:
