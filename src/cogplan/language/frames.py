@@ -159,7 +159,7 @@ def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Inte
         group = list(groups[index])
         if index == 0 and len(groups) > 1 and len(group) > 1 and group[0].lower in CORRELATIVES:
             group = group[1:]  # "both the table and the counter": "both" pairs the phrases
-        if arguments and arguments[-1].target is not None and (_says_beside(group) or _says_which_side(group)):
+        if arguments and arguments[-1].target is not None and (_says_relation(group, 0, "beside") or _says_which_side(group)):
             continue  # "on the desk, left of the computer", "... one on the left": where on the desk, which no fact tests
         if arguments and arguments[-1].target is not None and any(w.lower == "between" for w in groups[index - 1]):
             continue  # "between the mug and the bowl": the second landmark of "between"
@@ -239,14 +239,10 @@ def _without_in_it(group: Sequence[Word]) -> tuple[Word, ...]:
     return tuple(group)
 
 
-def _says_inside(words: Sequence[Word], k: int) -> bool:
+def _says_relation(words: Sequence[Word], k: int, relation: str) -> bool:
+    """Whether a preposition of `relation` ("in", "beside") starts at words[k]."""
     found = preposition_at(words, k, TARGET_PREPOSITIONS)
-    return found is not None and TARGET_PREPOSITIONS[found[0]] == "in"
-
-
-def _says_beside(words: Sequence[Word]) -> bool:
-    found = preposition_at(words, 0, TARGET_PREPOSITIONS)
-    return found is not None and TARGET_PREPOSITIONS[found[0]] == "beside"
+    return found is not None and TARGET_PREPOSITIONS[found[0]] == relation
 
 
 def _says_which_side(words: Sequence[Word]) -> bool:
@@ -267,7 +263,6 @@ def _mention_coordinated_objects(mentions: Sequence[Mention], context: ClauseCon
     for mention in objects:  # an any-one mention stands for one the others do not name
         free = [n for n in mention.names if n not in names]
         names.extend(free[:1] if mention.indefinite else free)
-    names = list(dict.fromkeys(names))
     if len(objects) > 1 and len(names) > 1:
         context.mentions.append(Mention(tuple(names), True, "object"))
 
@@ -452,7 +447,7 @@ def _read_words(words: list[Word], sense: VerbSense, context: ClauseContext) -> 
             continue
         if k == 0 and kind != "put":
             continue
-        if k > 1 and words[0].lower in ("it", "them") and _says_inside(words, 1):
+        if k > 1 and words[0].lower in ("it", "them") and _says_relation(words, 1, "in"):
             continue  # "put it inside the pot onto the sink": a pronoun takes no place after it to say which
         splits.append(k)
     if not splits:
@@ -985,10 +980,8 @@ def _carried_together(arguments: list[_Arguments], sense: VerbSense, context: Cl
         return [replace(vessel, contents=others[0], contents_relation=None)]
     # "a knife, a tomato slice and a pan into the fridge": one vessel (one holding some of them already,
     # else the first), the rest into it
-    state = context.grounding.state
-    held = [n for n in vessel.obj.names
-            if any(state.matching(p, c, n) for p in scene.domain.position for o in others for c in o.names)]
-    one = replace(vessel.obj, names=(held or list(vessel.obj.names))[:1], indefinite=False)
+    chosen = _one_vessel(vessel.obj.names, [n for o in others for n in o.names], context)
+    one = replace(vessel.obj, names=(chosen,), indefinite=False)
     return [replace(vessel, obj=one), *(replace(a, target=one, relation=None) for a in arguments if a is not vessel)]
 
 
@@ -1028,9 +1021,12 @@ def _any_one(grounding: Grounding | None) -> bool:
 
 
 def _carries_along(grounding: Grounding | None, scene: Scene) -> bool:
-    return grounding is not None and grounding.ok and all(
-        is_graspable(n, scene) and takes_objects(n, scene) and scene.object(n).properties.get("carries_along")
-        for n in grounding.names)
+    return grounding is not None and grounding.ok and all(_carries_things_along(n, scene) for n in grounding.names)
+
+
+def _carries_things_along(name: str, scene: Scene) -> bool:
+    """A graspable vessel whose scene says things named with it travel in it."""
+    return is_graspable(name, scene) and takes_objects(name, scene) and bool(scene.object(name).properties.get("carries_along"))
 
 
 def _returns_to(sense: VerbSense, target: Grounding, scene: Scene) -> bool:
@@ -1151,8 +1147,7 @@ def _them_in_their_vessel(
     if (args.obj is None or not args.obj.reason.startswith("pronoun") or len(objects) < 2 or target is None
             or args.contents is not None or not takes_objects(target, scene)):
         return None
-    vessels = [g for g in objects if len(g) == 1 and scene.object(g[0]).properties.get("carries_along")
-               and is_graspable(g[0], scene) and takes_objects(g[0], scene)]
+    vessels = [g for g in objects if len(g) == 1 and _carries_things_along(g[0], scene)]
     if len(vessels) != 1 or target in vessels[0]:
         return None
     rest = [g for g in objects if g is not vessels[0]]
@@ -1177,17 +1172,22 @@ def _unsaid_destination(sense: VerbSense, context: ClauseContext) -> Grounding |
     return Grounding(phrase, names, reason=why, noun=noun or scene.object(names[0]).noun, indefinite=len(names) > 1)
 
 
+def _one_vessel(vessels: Sequence[str], contents: Sequence[str], context: ClauseContext) -> str:
+    """Of vessels any one of which will do, one that holds some of `contents` already, else the first."""
+    scene, state = context.grounding.scene, context.grounding.state
+    holding = [v for v in vessels if any(state.matching(p, c, v) for p in scene.domain.position for c in contents)]
+    return (holding or list(vessels))[0]
+
+
 def _contents_intents(
     args: _Arguments, group: tuple[str, ...], put: str, context: ClauseContext, records: list[PhraseRecord]
 ) -> tuple[tuple[str, ...], list[Intent]]:
     """ "a mug with a fork in it": one mug (one that holds a fork already, else the first) and the fork in it."""
-    scene, state = context.grounding.scene, context.grounding.state
+    scene = context.grounding.scene
     assert args.contents is not None
     contents = _resolve(args.contents, "object", context, records)
     if len(group) > 1:
-        inside = [n for n in group if any(state.matching(p, c, n) for p in scene.domain.position for g in contents for c in g)]
-        group = (inside or list(group))[:1]
-        group = tuple(group)
+        group = (_one_vessel(group, [c for g in contents for c in g], context),)
     vessel = group[0]
     intents = [
         _intent(put, held, vessel, _relation(put, vessel, args.contents_relation, scene), states=args.contents.states)
