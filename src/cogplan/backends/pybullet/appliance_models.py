@@ -1,4 +1,5 @@
-"""Appliance shapes in their own frame (x out of the front): the microwave, the faucet and the lamp.
+"""Appliance shapes in their own frame (x out of the front): the microwave, the faucet, the lamps and
+the push-button panels (a light switch, a stove's knobs, any other switchable appliance).
 
 Each builder gives the furniture `Shape` the world loads, and `fixtures_for` gives the working
 parts the appliance simulation adds beside it, in the same frame: the push button on the front
@@ -9,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from cogplan.backends.pybullet.furniture import DARK, STEEL, WALL, WHITE, Box, Shape, model
+from cogplan.backends.pybullet.furniture import DARK, STEEL, WALL, WHITE, WOOD, Box, Shape, model
 from cogplan.backends.pybullet.urdf import BoxPart, FurnitureModel, MovingLink
 
 CHROME = (0.82, 0.84, 0.88, 1.0)
@@ -31,6 +32,9 @@ FAUCET_SWITCH_HEIGHT = 1.03  # a hand's breadth above a counter-height basin's r
 # The lamp: a base, a pole, an open shade round the bulb, a switch on a bracket on the pole.
 LAMP_SWITCH_HEIGHT = 0.95
 BRACKET = 0.05
+DESK_LAMP_STAND = 0.7  # a desk lamp stands on its own stand, its switch as high as a floor lamp's
+# Panel appliances (a radio, a stove's knobs, a light switch): the button this far under the top.
+PANEL_SWITCH_BELOW = 0.1
 
 
 @dataclass(frozen=True)
@@ -110,18 +114,21 @@ def faucet(name: str, depth: float, width: float, height: float) -> Shape:
     return Shape(FurnitureModel(name, parts), top=height)
 
 
-def _lamp_parts(depth: float, width: float, height: float):
-    foot = min(depth, width)
+def _lamp_parts(depth: float, width: float, height: float, stand: float = 0.0):
+    """A floor lamp, or with `stand` a desk lamp on a stand that high, its switch at the same height."""
+    foot = min(depth, width) if stand == 0.0 else min(depth, width, 0.3)
     pole = 0.03
     shade_h = 0.22
     shade_z = height - shade_h / 2
     panel = 0.006
     parts = [
-        _box((0, 0, 0.02), (foot * 0.85, foot * 0.85, 0.04), DARK),
-        _box((0, 0, (height - 0.12) / 2), (pole, pole, height - 0.12), BRASS),
+        _box((0, 0, stand + 0.02), (foot * 0.85, foot * 0.85, 0.04), DARK),
+        _box((0, 0, stand + (height - 0.12 - stand) / 2), (pole, pole, height - 0.12 - stand), BRASS),
         # The bracket holding the switch, in front of the pole.
         _box((pole / 2 + BRACKET / 2, 0, LAMP_SWITCH_HEIGHT), (BRACKET, 0.06, 0.07), BRASS),
     ]
+    if stand > 0.0:
+        parts.append(_box((0, 0, stand / 2), (depth, width, stand), WOOD))
     # An open shade: four panels round the bulb, so that it is seen from above and from the side.
     for sign in (-1, 1):
         parts.append(_box((sign * (foot / 2 - panel / 2), 0, shade_z), (panel, foot, shade_h), SHADE))
@@ -137,12 +144,60 @@ def lamp(name: str, depth: float, width: float, height: float) -> Shape:
     return Shape(FurnitureModel(name, parts), top=height)
 
 
+@model("desk_lamp")
+def desk_lamp(name: str, depth: float, width: float, height: float) -> Shape:
+    parts, _ = _lamp_parts(depth, width, height, DESK_LAMP_STAND)
+    return Shape(FurnitureModel(name, parts), top=height)
+
+
+def _panel_parts(depth: float, width: float, height: float, body=WHITE, bottom: float = 0.0):
+    """A box from `bottom` up with the push button on its front, `PANEL_SWITCH_BELOW` under its top,
+    and a display above the button that lights while the appliance is on."""
+    switch_z = height - PANEL_SWITCH_BELOW
+    display_z = height - 0.035
+    parts = (
+        _box((0, 0, (bottom + height) / 2), (depth, width, height - bottom), body),
+        _box((depth / 2 - 0.001, 0, display_z), (0.004, 0.1, 0.07), GLASS),
+    )
+    return parts, Fixtures((depth / 2, 0.0, switch_z), display=(depth / 2 + 0.002, 0.0, display_z))
+
+
+def _light_switch_parts(depth: float, width: float, height: float):
+    """A plate on the wall, `height` its top, the button on it."""
+    return _panel_parts(depth, width, height, WHITE, bottom=height - 0.25)
+
+
+def _stove_knob_parts(depth: float, width: float, height: float):
+    """A stove's narrow control panel."""
+    return _panel_parts(depth, width, height, DARK)
+
+
+def _panel_model(parts_of):
+    def build(name: str, depth: float, width: float, height: float) -> Shape:
+        parts, _ = parts_of(depth, width, height)
+        return Shape(FurnitureModel(name, parts), top=height)
+
+    build.__doc__ = "An appliance whose working part is a push button on its front."
+    return build
+
+
+model("appliance")(_panel_model(_panel_parts))
+model("light_switch")(_panel_model(_light_switch_parts))
+model("stove_knob")(_panel_model(_stove_knob_parts))
+
+# Model name -> its working parts, for the models that have a switch.
+_FIXTURES = {
+    "microwave": lambda d, w, h: _microwave_parts(d, w, h)[-1],
+    "faucet": lambda d, w, h: _faucet_parts(d, w, h)[-1],
+    "lamp": lambda d, w, h: _lamp_parts(d, w, h)[-1],
+    "desk_lamp": lambda d, w, h: _lamp_parts(d, w, h, DESK_LAMP_STAND)[-1],
+    "appliance": lambda d, w, h: _panel_parts(d, w, h)[-1],
+    "light_switch": lambda d, w, h: _light_switch_parts(d, w, h)[-1],
+    "stove_knob": lambda d, w, h: _stove_knob_parts(d, w, h)[-1],
+}
+
+
 def fixtures_for(model_name: str, depth: float, width: float, height: float) -> Fixtures | None:
     """The working parts of a furniture model, or None for models that are not appliances."""
-    if model_name == "microwave":
-        return _microwave_parts(depth, width, height)[-1]
-    if model_name == "faucet":
-        return _faucet_parts(depth, width, height)[-1]
-    if model_name == "lamp":
-        return _lamp_parts(depth, width, height)[-1]
-    return None
+    parts_of = _FIXTURES.get(model_name)
+    return parts_of(depth, width, height) if parts_of is not None else None

@@ -21,8 +21,10 @@ from dataclasses import dataclass, field
 
 import pybullet as p
 
+from cogplan.backends.pybullet import furniture_models  # noqa: F401  (registers the models of other rooms)
 from cogplan.backends.pybullet import perception
 from cogplan.backends.pybullet.appliance_models import Fixtures, fixtures_for
+from cogplan.backends.pybullet.furniture import model_of
 from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.registry import perception_test, setup_hook
 from cogplan.backends.pybullet.world import FurnitureBody, ItemBody, World, interior_box_world, local_to_world
@@ -143,7 +145,7 @@ class Appliances:
         initial = scene.initial_state
         for name, furn in world.furniture.items():
             props = scene.objects[name].properties
-            fixtures = fixtures_for(props.get("model", ""), furn.depth, furn.width, furn.height)
+            fixtures = fixtures_for(model_of(scene.objects[name], furn.height), furn.depth, furn.width, furn.height)
             if not props.get("switchable") or fixtures is None:
                 continue
             app = ApplianceBody(name, furn, fixtures, _button_body(client, furn, fixtures.switch, params))

@@ -167,6 +167,14 @@ def default_model(kind: str, openable: bool, height: float, noun: str) -> str:
         if not openable:
             return "sink"
         return "fridge" if height > 1.2 else "drawer"
+    if kind == "appliance":
+        return {"lamp": "lamp", "faucet": "faucet", "tap": "faucet"}.get(noun, "appliance")
     if noun == "table":
         return "table"
     return "sofa" if noun == "sofa" else "block"
+
+
+def model_of(obj, height: float) -> str:
+    """The model a scene object is built as: its own `model`, else the default for its kind."""
+    props = obj.properties
+    return props.get("model") or default_model(obj.type, bool(props.get("openable")), height, obj.noun)
