@@ -96,10 +96,11 @@ def resolve_scene_path(scene: str | os.PathLike) -> Path:
 def load_scene(scene: str | os.PathLike = "kitchen") -> Scene:
     """Read a scene file; a malformed file is a UsageError naming what is wrong."""
     path = resolve_scene_path(scene)
-    return read_tables(path, "scene file", lambda data: _scene_from_tables(path, data))
+    return read_tables(path, "scene file", lambda data: scene_from_tables(path, data))
 
 
-def _scene_from_tables(path: Path, data: Mapping[str, Any]) -> Scene:
+def scene_from_tables(path: Path, data: Mapping[str, Any]) -> Scene:
+    """A scene from a scene file's tables, read from `path` (which names its domain folder)."""
     domain_name = data.get("domain", path.parent.parent.name if path.parent.name == "scenes" else "")
     if not domain_name:
         raise ValueError('it names no domain: add a line such as domain = "household" (a folder of domains/)')

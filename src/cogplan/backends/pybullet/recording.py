@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 from typing import Callable
 
@@ -10,6 +11,20 @@ import pybullet as p
 from PIL import Image
 
 from cogplan.backends.pybullet.params import RecordParams
+
+
+def framed(params: RecordParams, rooms) -> RecordParams:
+    """The overview camera aimed at the whole of `rooms` (name -> extent) from the south, looking down;
+    the default camera's framing of the kitchen is the same rule's. A camera set by hand is kept."""
+    default = RecordParams()
+    if (params.eye, params.target) != (default.eye, default.target) or not rooms:
+        return params
+    xmin, ymin = min(r[0] for r in rooms.values()), min(r[1] for r in rooms.values())
+    xmax, ymax = max(r[2] for r in rooms.values()), max(r[3] for r in rooms.values())
+    cx, cy = (xmin + xmax) / 2, (ymin + ymax) / 2
+    span = max(xmax - xmin, 1.6 * (ymax - ymin))
+    eye = (round(cx, 3), round(cy - 0.42 * span, 3), round(0.74 * span, 3))
+    return replace(params, eye=eye, target=(round(cx, 3), round(cy + 0.01 * span, 3), 0.0))
 
 
 def overview_image(client: int, params: RecordParams) -> np.ndarray:
@@ -28,7 +43,7 @@ def close_up_image(client: int, params: RecordParams, robot_xy: tuple[float, flo
 def _render(client: int, eye, target, fov: float, size: tuple[int, int]) -> np.ndarray:
     width, height = size
     view = p.computeViewMatrix(eye, target, [0, 0, 1], physicsClientId=client)
-    proj = p.computeProjectionMatrixFOV(fov, width / height, 0.1, 30.0, physicsClientId=client)
+    proj = p.computeProjectionMatrixFOV(fov, width / height, 0.1, 200.0, physicsClientId=client)
     _, _, rgb, _, _ = p.getCameraImage(width, height, view, proj, renderer=p.ER_TINY_RENDERER, physicsClientId=client)
     return np.reshape(np.asarray(rgb, dtype=np.uint8), (height, width, 4))[:, :, :3]
 

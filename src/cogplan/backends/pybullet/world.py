@@ -22,6 +22,7 @@ from cogplan.backends.pybullet.params import XYZ, Quaternion
 from cogplan.backends.pybullet.quiet import stdout_to_stderr
 from cogplan.backends.pybullet.urdf import write_urdf
 from cogplan.world import Scene
+from cogplan.world.layout import laid_out, wall_boxes
 
 COLOURS = {
     "red": (0.85, 0.12, 0.10, 1.0),
@@ -162,6 +163,9 @@ def _static_box(client: int, center, size, rgba, collide: bool = True) -> int:
 
 def _build_walls(client: int, layout: Mapping[str, Any], rooms) -> list[int]:
     walls_cfg = layout.get("walls", {})
+    colour = (0.85, 0.83, 0.78, 1.0)
+    if "doorways" in walls_cfg:  # every room edge a wall, with the doorways the scene (or its layout) gives
+        return [_static_box(client, centre, size, colour) for centre, size in wall_boxes(rooms, walls_cfg)]
     t = walls_cfg.get("thickness", 0.1)
     h = walls_cfg.get("height", 1.0)
     door_lo, door_hi = walls_cfg.get("doorway", (1.4, 2.6))
@@ -169,7 +173,6 @@ def _build_walls(client: int, layout: Mapping[str, Any], rooms) -> list[int]:
     ymin = min(r[1] for r in rooms.values())
     xmax = max(r[2] for r in rooms.values())
     ymax = max(r[3] for r in rooms.values())
-    colour = (0.85, 0.83, 0.78, 1.0)
     walls = [
         _static_box(client, ((xmin + xmax) / 2, ymin, h / 2), (xmax - xmin + t, t, h), colour),
         _static_box(client, ((xmin + xmax) / 2, ymax, h / 2), (xmax - xmin + t, t, h), colour),
@@ -228,7 +231,7 @@ def _start_position(client: int, world: World, support: str, relation: str, at, 
         vessel = world.items[support]
         (x, y, z), _ = p.getBasePositionAndOrientation(vessel.body, physicsClientId=client)
         bottom = vessel.hollow.bottom if vessel.hollow else vessel.height / 2
-        return (x, y, z + bottom + half_height + 0.002)
+        return (x + at[0], y + at[1], z + bottom + half_height + 0.002)
     furn = world.furniture[support]
     if relation == "on":
         return (furn.center[0] + at[0], furn.center[1] + at[1], furn.shape.top + half_height + 0.002)
@@ -337,8 +340,10 @@ def _build_person(client: int, at: tuple[float, float]) -> int:
 
 
 def build_world(client: int, scene: Scene, seed: int) -> World:
-    """Create every body of `scene` in `client`; `seed` jitters item start poses by a few millimetres."""
+    """Create every body of `scene` in `client`, laid out first if it lacks poses; `seed` jitters item
+    start poses by a few millimetres."""
     rng = np.random.default_rng(seed)
+    scene = laid_out(scene)
     layout = scene.layout
     rooms = {obj.name: tuple(obj.properties["extent"]) for obj in scene.of_type("room")}
     waypoints = {obj.name: tuple(obj.properties["waypoint"]) for obj in scene.objects.values()

@@ -1,0 +1,751 @@
+"""Automatic layout: where rooms, walls, furniture and items stand when a scene file does not say.
+
+`lay_out(tables, catalog, seed)` is a pure function from a scene file's tables to the same tables
+with every pose spelled out, in the keys a hand-written scene uses (``extent``, ``waypoint``,
+``position``, ``size``, ``approach``, ``model``, ``at``, ``shape``, ``mass``) and ``[walls]
+doorways``. What a scene gives is kept exactly; the rest comes from the domain's physical
+catalogs (``[layout]`` in ``domain.toml``: models with their default size, approach and the
+floor their doors need; bodies per ALFRED type, per noun and per domain type).
+
+- Rooms without an extent stand in a grid (``grid = [column, row]`` in a room's table places
+  it; otherwise row by row), each sized from what it holds; neighbours share a doorway.
+- Furniture stands against the walls, facing into the room, in a strip as deep as the room's
+  deepest piece with its door swing or drawer travel; the corners and the floor before each
+  doorway stay free, and so does the middle of the room (its waypoint and the operator's spot).
+  Each piece takes at least a base's width of wall, so its approach point is clear of its
+  neighbours; every approach point is checked reachable on an occupancy grid from the waypoint.
+- A faucet stands at the back of the basin it runs into.
+- Items stand in rows along a surface's front (the surface is made wide enough for them), in a
+  row across a container's interior, or a few centimetres apart in a vessel.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import random
+import tomllib
+from collections import deque
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+import numpy as np
+
+from cogplan.errors import UsageError
+
+Rect = tuple[float, float, float, float]  # xmin, ymin, xmax, ymax
+POSED_FURNITURE = ("position",)
+
+
+@dataclass(frozen=True)
+class LayoutParams:
+    """How much floor the layout leaves: metres."""
+
+    wall_thickness: float = 0.1
+    wall_height: float = 1.0
+    wall_inset: float = 0.07  # a piece's back from the wall's centre line
+    door_width: float = 1.2
+    door_margin: float = 0.4  # wall kept free on each side of a doorway
+    gap: float = 0.1  # between pieces along a wall
+    robot_radius: float = 0.3  # the base's footprint, as navigation inflates obstacles
+    slot: float = 0.85  # the least wall a piece takes, so the base fits in front of it
+    hall: tuple[float, float] = (2.0, 1.4)  # free floor round the room's waypoint
+    operator_offset: float = 0.8  # the operator's spot from the waypoint, along x
+    item_gap: float = 0.05  # between items on a surface
+    item_rows: tuple[float, ...] = (0.14, 0.3)  # item centres' distance behind a surface's front edge
+    grow: float = 0.5  # a room grows by this while its furniture does not fit
+    max_side: float = 60.0
+    grid_resolution: float = 0.1
+
+
+# --- the physical catalogs --------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Model:
+    """A furniture model's defaults, in its own frame: x out of its front."""
+
+    name: str
+    size: tuple[float, float, float]  # depth, width, height
+    approach: tuple[float, float]  # the base: metres in front of the front edge, and sideways
+    clearance: float  # floor in front kept free for its door or drawer
+
+
+@dataclass(frozen=True)
+class Catalog:
+    """The domain's physical catalogs: furniture models and the bodies of items."""
+
+    models: Mapping[str, Model]
+    furniture: Mapping[str, Mapping[str, Mapping[str, Any]]]  # "alfred" | "nouns" -> name -> {model, size}
+    furniture_defaults: Mapping[str, str]
+    items: Mapping[str, Mapping[str, Mapping[str, Any]]]  # "alfred" | "nouns" -> name -> {shape, size, ...}
+    item_defaults: Mapping[str, Mapping[str, Any]]  # domain type -> body
+
+
+def load_catalog(domain_dir: str | Path) -> Catalog:
+    """The catalogs the domain's ``[layout]`` table names; a missing or malformed one is a UsageError."""
+    domain_dir = Path(domain_dir)
+    declaration = domain_dir / "domain.toml"
+    stamps = tuple(p.stat().st_mtime if p.exists() else 0.0 for p in
+                   (declaration, domain_dir / "furniture.toml", domain_dir / "items.toml"))
+    return _load_catalog(str(domain_dir.resolve()), stamps)
+
+
+@functools.lru_cache(maxsize=8)
+def _load_catalog(domain_dir: str, _stamps: tuple) -> Catalog:
+    folder = Path(domain_dir)
+    names = _read(folder / "domain.toml").get("layout", {})
+    if not names:
+        raise UsageError(f"domain {folder.name!r} declares no physical catalogs ([layout] in its domain.toml), "
+                         "so scenes without poses cannot be laid out")
+    furniture = _read(folder / names.get("furniture", "furniture.toml"))
+    items = _read(folder / names.get("items", "items.toml"))
+    try:
+        models = {
+            name: Model(name, tuple(map(float, t["size"])), tuple(map(float, t.get("approach", (0.5, 0.0)))),
+                        float(t.get("clearance", 0.0)))
+            for name, t in furniture.get("models", {}).items()
+        }
+    except (KeyError, TypeError, ValueError) as exc:
+        raise UsageError(f"the furniture catalog of domain {folder.name!r} is malformed: {exc}") from exc
+    return Catalog(
+        models=models,
+        furniture={k: furniture.get(k, {}) for k in ("alfred", "nouns")},
+        furniture_defaults=furniture.get("defaults", {}),
+        items={k: items.get(k, {}) for k in ("alfred", "nouns")},
+        item_defaults=items.get("defaults", {}),
+    )
+
+
+def _read(path: Path) -> dict:
+    try:
+        return tomllib.loads(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise UsageError(f"cannot read the physical catalog {path}: {exc.strerror}") from exc
+    except tomllib.TOMLDecodeError as exc:
+        raise UsageError(f"the physical catalog {path} is malformed: {exc}") from exc
+
+
+# --- what a scene needs -----------------------------------------------------------------------
+
+
+def needs_layout(tables: Mapping[str, Any]) -> bool:
+    """Whether any room, piece of furniture or item of the tables lacks its pose."""
+    rooms = tables.get("rooms", {}).values()
+    furniture = tables.get("furniture", {}).values()
+    return (any("extent" not in r for r in rooms)
+            or any("position" not in f and f.get("model") != "floor" and "faucet_of" not in f for f in furniture)
+            or any("position" not in f and "faucet_of" in f for f in furniture)
+            or any("shape" not in i or "size" not in i for i in tables.get("items", {}).values()))
+
+
+@dataclass
+class Piece:
+    """A piece of furniture to stand against a wall, in its own frame."""
+
+    name: str
+    room: str
+    model: str
+    depth: float
+    width: float
+    height: float
+    approach: tuple[float, float]
+    clearance: float
+
+    @property
+    def reach(self) -> float:
+        """Floor it needs in front of its front edge."""
+        return max(self.clearance, self.approach[0] + 0.35)
+
+
+@dataclass(frozen=True)
+class Placed:
+    """A piece as it stands: centre, yaw (its front's heading) and its frame's sizes."""
+
+    piece: Piece
+    centre: tuple[float, float]
+    yaw: float
+
+    def to_world(self, x: float, y: float) -> tuple[float, float]:
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        return (self.centre[0] + c * x - s * y, self.centre[1] + s * x + c * y)
+
+    def offset(self, x: float, y: float) -> tuple[float, float]:
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        return (c * x - s * y, s * x + c * y)
+
+    @property
+    def world_size(self) -> list[float]:
+        p = self.piece
+        facing_x = abs(math.cos(self.yaw)) > 0.5
+        return [p.depth, p.width, p.height] if facing_x else [p.width, p.depth, p.height]
+
+    @property
+    def approach_point(self) -> tuple[float, float]:
+        p = self.piece
+        return self.to_world(p.depth / 2 + p.approach[0], p.approach[1])
+
+    @property
+    def footprint(self) -> Rect:
+        sx, sy, _ = self.world_size
+        return (self.centre[0] - sx / 2, self.centre[1] - sy / 2, self.centre[0] + sx / 2, self.centre[1] + sy / 2)
+
+
+def furniture_piece(name: str, table: Mapping[str, Any], catalog: Catalog) -> Piece:
+    """The model and frame sizes of an unposed piece: its own keys, its ALFRED type's, its noun's, its type's."""
+    entry = dict(catalog.furniture["nouns"].get(table.get("noun", ""), {}))
+    entry.update(catalog.furniture["alfred"].get(table.get("alfred_type", ""), {}))
+    model_name = table.get("model") or entry.get("model") or _default_model(table, catalog)
+    model = catalog.models.get(model_name)
+    if model is None:
+        known = ", ".join(sorted(catalog.models))
+        raise UsageError(f"furniture.{name}: no furniture model {model_name!r} (known: {known})")
+    size = tuple(map(float, table.get("size") or entry.get("size") or model.size))
+    if len(size) != 3:
+        raise UsageError(f"furniture.{name}: size must be [depth, width, height], got {list(size)}")
+    approach = tuple(map(float, entry.get("approach", model.approach)))
+    clearance = float(entry.get("clearance", model.clearance))
+    return Piece(name, str(table.get("room", "")), model_name, *size, approach, clearance)
+
+
+def _default_model(table: Mapping[str, Any], catalog: Catalog) -> str:
+    defaults = catalog.furniture_defaults
+    kind = table.get("type", "surface")
+    if kind == "container":
+        for key, role in (("cools", "cooling_container"), ("heats", "heating_container"),
+                          ("openable", "openable_container")):
+            if table.get(key) and role in defaults:
+                return defaults[role]
+    if kind == "appliance" and table.get("switchable") and "switchable_appliance" in defaults:
+        return defaults["switchable_appliance"]
+    if kind in defaults:
+        return defaults[kind]
+    raise UsageError(f"the furniture catalog names no default model for a {kind!r}")
+
+
+def item_body(name: str, table: Mapping[str, Any], catalog: Catalog) -> dict[str, Any]:
+    """shape, size, mass and colour of an item: its own keys over its ALFRED type's, its noun's, its type's."""
+    body = dict(catalog.item_defaults.get(table.get("type", "item"), catalog.item_defaults.get("item", {})))
+    body.update(catalog.items["nouns"].get(table.get("noun", ""), {}))
+    body.update(catalog.items["alfred"].get(table.get("alfred_type", ""), {}))
+    body.update({k: table[k] for k in ("shape", "size", "mass", "colour") if k in table})
+    if "shape" not in body or "size" not in body:
+        raise UsageError(f"items.{name}: the item catalog gives it no shape and size")
+    return body
+
+
+def item_radius(body: Mapping[str, Any]) -> float:
+    """Half the widest horizontal extent of an item's body."""
+    size = body["size"]
+    if body["shape"] in ("cylinder", "bowl", "sphere"):
+        return float(size[0])
+    return math.hypot(size[0], size[1]) / 2
+
+
+# --- rooms and walls --------------------------------------------------------------------------
+
+
+def _room_cells(rooms: Mapping[str, Mapping[str, Any]]) -> dict[str, tuple[int, int]]:
+    """Each room's (column, row): as declared, else row by row in a near-square grid."""
+    cells: dict[str, tuple[int, int]] = {}
+    taken = set()
+    for name, table in rooms.items():
+        if "grid" in table:
+            cell = tuple(int(v) for v in table["grid"])
+            if len(cell) != 2 or cell in taken:
+                raise UsageError(f"rooms.{name}: grid must be a free [column, row], got {table['grid']}")
+            cells[name] = cell  # type: ignore[assignment]
+            taken.add(cell)
+    columns = max(1, math.ceil(math.sqrt(len(rooms))))
+    index = 0
+    for name in rooms:
+        if name in cells:
+            continue
+        while (index % columns, index // columns) in taken:
+            index += 1
+        cells[name] = (index % columns, index // columns)
+        taken.add(cells[name])
+    return cells
+
+
+def doorways_between(extents: Mapping[str, Rect], cells: Mapping[str, tuple[int, int]], width: float) -> list[list[float]]:
+    """A doorway in the middle of the wall each pair of neighbouring rooms share, as [x0, y0, x1, y1]."""
+    by_cell = {cell: name for name, cell in cells.items()}
+    doors = []
+    for (col, row), name in sorted(by_cell.items()):
+        a = extents[name]
+        right, above = by_cell.get((col + 1, row)), by_cell.get((col, row + 1))
+        if right is not None:
+            b = extents[right]
+            lo, hi = max(a[1], b[1]), min(a[3], b[3])
+            mid = (lo + hi) / 2
+            doors.append([a[2], mid - width / 2, a[2], mid + width / 2])
+        if above is not None:
+            b = extents[above]
+            lo, hi = max(a[0], b[0]), min(a[2], b[2])
+            mid = (lo + hi) / 2
+            doors.append([mid - width / 2, a[3], mid + width / 2, a[3]])
+    return doors
+
+
+def wall_boxes(rooms: Mapping[str, Rect], walls: Mapping[str, Any]) -> list[tuple[tuple[float, float, float], tuple[float, float, float]]]:
+    """The wall boxes (centre, size) round and between rooms, with the gaps ``walls.doorways`` gives.
+
+    Every room edge is a wall; edges on one line are merged, so a wall two rooms share is built once.
+    """
+    t = float(walls.get("thickness", 0.1))
+    h = float(walls.get("height", 1.0))
+    doors = [tuple(map(float, d)) for d in walls.get("doorways", ())]
+    lines: dict[tuple[str, float], list[tuple[float, float]]] = {}
+    for x0, y0, x1, y1 in rooms.values():
+        for axis, at, lo, hi in (("y", y0, x0, x1), ("y", y1, x0, x1), ("x", x0, y0, y1), ("x", x1, y0, y1)):
+            lines.setdefault((axis, round(at, 6)), []).append((lo, hi))
+    boxes = []
+    for (axis, at), spans in sorted(lines.items()):
+        gaps = [(d[0], d[2]) if axis == "y" else (d[1], d[3]) for d in doors
+                if (axis == "y" and abs(d[1] - at) < 1e-6 and abs(d[3] - at) < 1e-6)
+                or (axis == "x" and abs(d[0] - at) < 1e-6 and abs(d[2] - at) < 1e-6)]
+        for lo, hi in _subtract(_merge(spans), gaps):
+            if hi - lo < 1e-6:
+                continue
+            # Walls along y overlap the corners by half a thickness, so that corners are closed.
+            if axis == "y":
+                boxes.append((((lo + hi) / 2, at, h / 2), (hi - lo + t, t, h)))
+            else:
+                boxes.append(((at, (lo + hi) / 2, h / 2), (t, hi - lo, h)))
+    return boxes
+
+
+def _merge(spans: Iterable[tuple[float, float]]) -> list[tuple[float, float]]:
+    merged: list[list[float]] = []
+    for lo, hi in sorted(spans):
+        if merged and lo <= merged[-1][1] + 1e-9:
+            merged[-1][1] = max(merged[-1][1], hi)
+        else:
+            merged.append([lo, hi])
+    return [(lo, hi) for lo, hi in merged]
+
+
+def _subtract(spans: list[tuple[float, float]], holes: Iterable[tuple[float, float]]) -> list[tuple[float, float]]:
+    out = spans
+    for hole_lo, hole_hi in holes:
+        nxt = []
+        for lo, hi in out:
+            if hole_hi <= lo or hole_lo >= hi:
+                nxt.append((lo, hi))
+                continue
+            if hole_lo > lo:
+                nxt.append((lo, hole_lo))
+            if hole_hi < hi:
+                nxt.append((hole_hi, hi))
+        out = nxt
+    return out
+
+
+# --- furniture against the walls --------------------------------------------------------------
+
+# Each wall of a room: the yaw its pieces face, and how a distance along the wall and out of it
+# becomes a point.
+_WALLS = ("south", "east", "north", "west")
+
+
+def _wall_frame(wall: str, extent: Rect) -> tuple[float, float, float, float]:
+    """(yaw its pieces face, wall length, start of the wall's axis, the wall's line)."""
+    x0, y0, x1, y1 = extent
+    return {
+        "south": (math.pi / 2, x1 - x0, x0, y0),
+        "north": (-math.pi / 2, x1 - x0, x0, y1),
+        "west": (0.0, y1 - y0, y0, x0),
+        "east": (math.pi, y1 - y0, y0, x1),
+    }[wall]
+
+
+def _wall_point(wall: str, extent: Rect, along: float, out: float) -> tuple[float, float]:
+    yaw, _, start, line = _wall_frame(wall, extent)
+    if wall in ("south", "north"):
+        return (start + along, line + (out if wall == "south" else -out))
+    return (line + (out if wall == "west" else -out), start + along)
+
+
+def _door_spans(wall: str, extent: Rect, doors: Iterable[list[float]]) -> list[tuple[float, float]]:
+    """The stretches of `wall` (along its axis, from its start) that doorways take."""
+    _, _, start, line = _wall_frame(wall, extent)
+    spans = []
+    for x0, y0, x1, y1 in doors:
+        if wall in ("south", "north") and abs(y0 - line) < 1e-6 and abs(y1 - line) < 1e-6:
+            spans.append((x0 - start, x1 - start))
+        elif wall in ("west", "east") and abs(x0 - line) < 1e-6 and abs(x1 - line) < 1e-6:
+            spans.append((y0 - start, y1 - start))
+    return spans
+
+
+def strip_depth(pieces: Iterable[Piece], params: LayoutParams) -> float:
+    """How far into the room the wall strip reaches: the deepest piece with the floor it needs."""
+    return max((params.wall_inset + p.depth + p.reach for p in pieces), default=1.0)
+
+
+def minimal_size(pieces: list[Piece], doorways: int, params: LayoutParams) -> tuple[float, float]:
+    """A room's width and depth before packing: the middle kept free, the strips' corners, its doorways."""
+    strip = strip_depth(pieces, params)
+    side_w = 2 * strip + params.hall[0]
+    side_h = 2 * strip + params.hall[1]
+    need = sum(max(p.width, params.slot) + params.gap for p in pieces)
+    doors = doorways * (params.door_width + 2 * params.door_margin)
+    while 2 * (side_w - 2 * strip) + 2 * (side_h - 2 * strip) - doors < need * 1.05:
+        if side_w <= side_h * 1.3:
+            side_w += params.grow
+        else:
+            side_h += params.grow
+    return side_w, side_h
+
+
+def pack_room(extent: Rect, pieces: list[Piece], doors: list[list[float]], params: LayoutParams,
+              rng: random.Random, fixed: Iterable[Rect] = ()) -> list[Placed] | None:
+    """Stand every piece against a wall of `extent`, or None if they do not fit.
+
+    First fit, widest first, on the wall with the most free length; a piece takes at least
+    `params.slot` of wall, centred in it. `fixed` are footprints of pieces the scene placed.
+    """
+    strip = strip_depth(pieces, params)
+    x0, y0, x1, y1 = extent
+    if x1 - x0 < 2 * strip + params.hall[0] - 1e-6 or y1 - y0 < 2 * strip + params.hall[1] - 1e-6:
+        return None
+    free: dict[str, list[tuple[float, float]]] = {}
+    for wall in _WALLS:
+        _, length, start, _ = _wall_frame(wall, extent)
+        holes = [(lo - params.door_margin, hi + params.door_margin) for lo, hi in _door_spans(wall, extent, doors)]
+        holes += _fixed_spans(wall, extent, fixed, strip, start)
+        free[wall] = _subtract([(strip, length - strip)], holes)
+    order = sorted(pieces, key=lambda p: (-max(p.width, params.slot), rng.random()))
+    placed = []
+    for piece in order:
+        slot = max(piece.width, params.slot) + params.gap
+        best = None
+        for wall in sorted(_WALLS, key=lambda w: (-sum(hi - lo for lo, hi in free[w]), _WALLS.index(w))):
+            for index, (lo, hi) in enumerate(free[wall]):
+                if hi - lo >= slot - 1e-9:
+                    best = (wall, index, lo, hi)
+                    break
+            if best:
+                break
+        if best is None:
+            return None
+        wall, index, lo, hi = best
+        free[wall][index] = (lo + slot, hi)
+        yaw = _wall_frame(wall, extent)[0]
+        centre = _wall_point(wall, extent, lo + slot / 2, params.wall_inset + piece.depth / 2)
+        placed.append(Placed(piece, centre, yaw))
+    return placed
+
+
+def _fixed_spans(wall: str, extent: Rect, fixed: Iterable[Rect], strip: float, start: float) -> list[tuple[float, float]]:
+    """The stretches of a wall's strip that pieces the scene placed stand in."""
+    x0, y0, x1, y1 = extent
+    band = {"south": (x0, y0, x1, y0 + strip), "north": (x0, y1 - strip, x1, y1),
+            "west": (x0, y0, x0 + strip, y1), "east": (x1 - strip, y0, x1, y1)}[wall]
+    spans = []
+    for fx0, fy0, fx1, fy1 in fixed:
+        if fx1 <= band[0] or fx0 >= band[2] or fy1 <= band[1] or fy0 >= band[3]:
+            continue
+        lo, hi = (fx0, fx1) if wall in ("south", "north") else (fy0, fy1)
+        spans.append((lo - start - 0.5, hi - start + 0.5))
+    return spans
+
+
+def reachable(extent_bounds: Rect, walls: list, footprints: list[Rect], start: tuple[float, float],
+              targets: Mapping[str, tuple[float, float]], params: LayoutParams) -> list[str]:
+    """The targets the base cannot reach from `start` on the occupancy grid (obstacles grown by its radius)."""
+    res = params.grid_resolution
+    xmin, ymin, xmax, ymax = extent_bounds
+    nx, ny = int(math.ceil((xmax - xmin) / res)), int(math.ceil((ymax - ymin) / res))
+    xs = xmin + (np.arange(nx) + 0.5) * res
+    ys = ymin + (np.arange(ny) + 0.5) * res
+    blocked = np.zeros((nx, ny), bool)
+    boxes = list(footprints) + [(c[0] - s[0] / 2, c[1] - s[1] / 2, c[0] + s[0] / 2, c[1] + s[1] / 2) for c, s in walls]
+    r = params.robot_radius - res / 2  # a cell is blocked when its centre is nearer than this
+    for bx0, by0, bx1, by1 in boxes:
+        dx = np.maximum(np.maximum(bx0 - xs, xs - bx1), 0.0)[:, None]
+        dy = np.maximum(np.maximum(by0 - ys, ys - by1), 0.0)[None, :]
+        blocked |= dx * dx + dy * dy < r * r
+
+    def cell(point):
+        return (min(nx - 1, max(0, int((point[0] - xmin) / res))), min(ny - 1, max(0, int((point[1] - ymin) / res))))
+
+    seen = np.zeros_like(blocked)
+    first = cell(start)
+    queue = deque([first])
+    seen[first] = True
+    while queue:
+        ix, iy = queue.popleft()
+        for jx, jy in ((ix + 1, iy), (ix - 1, iy), (ix, iy + 1), (ix, iy - 1)):
+            if 0 <= jx < nx and 0 <= jy < ny and not seen[jx, jy] and not blocked[jx, jy]:
+                seen[jx, jy] = True
+                queue.append((jx, jy))
+    return [name for name, point in targets.items() if not seen[cell(point)]]
+
+
+# --- items ------------------------------------------------------------------------------------
+
+
+def surface_width_for(bodies: list[Mapping[str, Any]], params: LayoutParams) -> float:
+    """The width a surface needs for `bodies` in rows along its front."""
+    if not bodies:
+        return 0.0
+    pitch = 2 * max(item_radius(b) for b in bodies) + params.item_gap
+    columns = math.ceil(len(bodies) / len(params.item_rows))
+    return columns * pitch + 0.25
+
+
+def container_width_for(bodies: list[Mapping[str, Any]], params: LayoutParams) -> float:
+    """The width a container needs for `bodies` in two rows across its interior."""
+    if not bodies:
+        return 0.0
+    pitch = 2 * max(item_radius(b) for b in bodies) + 0.02
+    return math.ceil(len(bodies) / 2) * pitch + 0.3
+
+
+def _row_offsets(count: int, pitch: float, rows: tuple[float, ...]) -> list[tuple[float, float]]:
+    """(behind the front, sideways) for `count` items in `rows`, each row centred, filled front first."""
+    columns = max(1, math.ceil(count / len(rows)))
+    out = []
+    for index in range(count):
+        row, column = index // columns, index % columns
+        in_row = min(columns, count - row * columns)
+        out.append((rows[row], (column - (in_row - 1) / 2) * pitch))
+    return out
+
+
+# --- the whole scene --------------------------------------------------------------------------
+
+
+def lay_out(tables: Mapping[str, Any], catalog: Catalog, seed: int = 0,
+            params: LayoutParams = LayoutParams()) -> dict[str, Any]:
+    """The scene's tables with every pose spelled out (see the module docstring); `tables` is not changed."""
+    rng = random.Random(seed)
+    out = {k: (dict(v) if isinstance(v, dict) else v) for k, v in tables.items()}
+    for section in ("rooms", "locations", "furniture", "items"):
+        out[section] = {name: dict(table) for name, table in tables.get(section, {}).items()}
+    rooms, furniture, items = out["rooms"], out["furniture"], out["items"]
+    if not rooms:
+        raise UsageError("the scene has no rooms to lay out")
+    facts = [str(f) for f in tables.get("state", {}).get("facts", ())]
+    supports = _supports(facts)
+
+    bodies = {name: item_body(name, table, catalog) for name, table in items.items()}
+    for name, body in bodies.items():
+        items[name].update({k: v for k, v in body.items() if k not in items[name]})
+
+    pieces: dict[str, list[Piece]] = {room: [] for room in rooms}
+    for name, table in furniture.items():
+        if "position" in table or table.get("model") == "floor" or "faucet_of" in table:
+            continue
+        room = table.get("room")
+        if room not in rooms:
+            raise UsageError(f"furniture.{name} is in no room of the scene (room = {room!r})")
+        piece = furniture_piece(name, table, catalog)
+        held = [bodies[i] for i, (rel, s) in supports.items() if s == name and i in bodies]
+        if table.get("type") == "surface":
+            piece.width = max(piece.width, surface_width_for(held, params))
+        elif table.get("type") == "container":
+            piece.width = max(piece.width, container_width_for(held, params))
+        pieces[room].append(piece)
+
+    given = {name: tuple(map(float, t["extent"])) for name, t in rooms.items() if "extent" in t}
+    if given and len(given) < len(rooms):
+        missing = ", ".join(n for n in rooms if n not in given)
+        raise UsageError(f"some rooms have an extent and others ({missing}) have none: give every room one, or none")
+    walls = dict(tables.get("walls", {}))
+    if given:
+        extents, placed = given, _pack_given(given, pieces, furniture, walls, params, rng)
+    else:
+        extents, doors, placed = _grid_rooms(rooms, pieces, params, rng)
+        walls = {"thickness": params.wall_thickness, "height": params.wall_height, "doorways": doors}
+        out["walls"] = walls
+        for name, extent in extents.items():
+            rooms[name]["extent"] = [round(v, 3) for v in extent]
+    for name, extent in extents.items():
+        rooms[name].setdefault("waypoint", [round((extent[0] + extent[2]) / 2, 3), round((extent[1] + extent[3]) / 2, 3)])
+
+    by_name = {p.piece.name: p for p in placed}
+    for name, p in by_name.items():
+        furniture[name].update(model=p.piece.model, position=_round(p.centre), size=_round(p.world_size),
+                               approach=_round(p.approach_point))
+    for name, table in furniture.items():
+        if "faucet_of" in table and "position" not in table:
+            _stand_faucet(name, table, furniture, by_name, catalog)
+    for name, table in out["locations"].items():
+        if "waypoint" not in table and table.get("room") in rooms:
+            wx, wy = rooms[table["room"]]["waypoint"]
+            table["waypoint"] = [round(wx + params.operator_offset, 3), wy]
+
+    _check_reachable(out, placed, params)
+    _place_items(out, bodies, supports, params)
+    return out
+
+
+def _supports(facts: Iterable[str]) -> dict[str, tuple[str, str]]:
+    """item -> (on | in, support) from the facts."""
+    supports = {}
+    for fact in facts:
+        words = fact.strip("() ").split()
+        if len(words) == 3 and words[0] in ("on", "in"):
+            supports[words[1]] = (words[0], words[2])
+    return supports
+
+
+def _round(values) -> list[float]:
+    return [round(float(v), 3) for v in values]
+
+
+def _grid_rooms(rooms, pieces, params, rng):
+    """Rooms in a grid: each column as wide as its widest room, each row as deep as its deepest."""
+    cells = _room_cells(rooms)
+    occupied = set(cells.values())
+    sizes = {name: minimal_size(pieces[name], sum((c + dc, r + dr) in occupied for dc, dr in
+                                                  ((1, 0), (-1, 0), (0, 1), (0, -1))), params)
+             for name, (c, r) in cells.items()}
+    for _ in range(40):
+        columns = max(c for c, _ in cells.values()) + 1
+        rows = max(r for _, r in cells.values()) + 1
+        widths = [max((sizes[n][0] for n, (c, _) in cells.items() if c == col), default=3.0) for col in range(columns)]
+        depths = [max((sizes[n][1] for n, (_, r) in cells.items() if r == row), default=3.0) for row in range(rows)]
+        xs = np.concatenate([[0.0], np.cumsum(widths)])
+        ys = np.concatenate([[0.0], np.cumsum(depths)])
+        extents = {n: (float(xs[c]), float(ys[r]), float(xs[c + 1]), float(ys[r + 1])) for n, (c, r) in cells.items()}
+        doors = [[round(v, 3) for v in d] for d in doorways_between(extents, cells, params.door_width)]
+        placed, failed = [], None
+        for name in rooms:
+            got = pack_room(extents[name], pieces[name], doors, params, rng)
+            if got is None:
+                failed = name
+                break
+            placed += got
+        if failed is None:
+            return extents, doors, placed
+        w, h = sizes[failed]
+        sizes[failed] = (w + params.grow, h) if w <= h * 1.3 else (w, h + params.grow)
+        if max(sizes[failed]) > params.max_side:
+            break
+    raise UsageError(f"the furniture of room {failed!r} does not fit in a room of up to {params.max_side:.0f} m")
+
+
+def _pack_given(extents, pieces, furniture, walls, params, rng):
+    """Unposed pieces in rooms the scene gave extents: beside the pieces it placed."""
+    doors = [list(map(float, d)) for d in walls.get("doorways", ())]
+    placed = []
+    for name, room_pieces in pieces.items():
+        if not room_pieces:
+            continue
+        fixed = [_posed_footprint(t) for t in furniture.values() if t.get("room") == name and "position" in t]
+        got = pack_room(extents[name], room_pieces, doors, params, rng, fixed)
+        if got is None:
+            raise UsageError(f"the unplaced furniture of room {name!r} does not fit along its walls; "
+                             "give the room a larger extent or the furniture positions")
+        placed += got
+    return placed
+
+
+def _posed_footprint(table: Mapping[str, Any]) -> Rect:
+    (cx, cy), size = table["position"], table.get("size", (0.5, 0.5, 0.5))
+    return (cx - size[0] / 2, cy - size[1] / 2, cx + size[0] / 2, cy + size[1] / 2)
+
+
+def _stand_faucet(name: str, table: dict, furniture: Mapping[str, dict], by_name: Mapping[str, Placed],
+                  catalog: Catalog) -> None:
+    """A faucet at the back of its basin, a little to one side, facing the way the basin does."""
+    basin = by_name.get(table["faucet_of"])
+    if basin is None:
+        raise UsageError(f"furniture.{name} runs into {table['faucet_of']!r}, which stands nowhere the layout placed")
+    piece = furniture_piece(name, table, catalog)
+    back = -basin.piece.depth / 2 + 0.05
+    side = -0.1875 * basin.piece.width
+    facing_x = abs(math.cos(basin.yaw)) > 0.5
+    size = [piece.depth, piece.width, piece.height] if facing_x else [piece.width, piece.depth, piece.height]
+    front = basin.piece.depth / 2 + basin.piece.approach[0]
+    table.update(model=piece.model, position=_round(basin.to_world(back, side)), size=_round(size),
+                 approach=_round(basin.to_world(front, side)))
+
+
+def _check_reachable(out: Mapping[str, Any], placed: list[Placed], params: LayoutParams) -> None:
+    rooms = {n: tuple(t["extent"]) for n, t in out["rooms"].items()}
+    bounds = (min(r[0] for r in rooms.values()) - 0.2, min(r[1] for r in rooms.values()) - 0.2,
+              max(r[2] for r in rooms.values()) + 0.2, max(r[3] for r in rooms.values()) + 0.2)
+    walls = wall_boxes(rooms, out.get("walls", {})) if "doorways" in out.get("walls", {}) else []
+    targets = {p.piece.name: p.approach_point for p in placed}
+    targets.update({n: tuple(t["waypoint"]) for n, t in out["rooms"].items()})
+    if not placed or not walls:
+        return
+    start = tuple(next(iter(out["rooms"].values()))["waypoint"])
+    lost = reachable(bounds, [(c[:2], s[:2]) for c, s in walls], [p.footprint for p in placed], start, targets, params)
+    if lost:
+        raise UsageError(f"the layout leaves {', '.join(sorted(lost))} out of the base's reach; "
+                         "give those pieces positions by hand")
+
+
+def _place_items(out: Mapping[str, Any], bodies: Mapping[str, Mapping[str, Any]],
+                 supports: Mapping[str, tuple[str, str]], params: LayoutParams) -> None:
+    """`at` for every item without one: rows on surfaces, a row in containers, apart in vessels."""
+    furniture, items = out["furniture"], out["items"]
+    held: dict[str, list[str]] = {}
+    for name, (_, support) in supports.items():
+        if name in items and "at" not in items[name]:
+            held.setdefault(support, []).append(name)
+    for support, names in held.items():
+        radius = max(item_radius(bodies[n]) for n in names)
+        if support in items:  # a vessel: a few centimetres apart round its middle
+            spread = max(0.0, item_radius(bodies[support]) - radius - 0.02) if support in bodies else 0.0
+            for index, name in enumerate(names):
+                angle = 2 * math.pi * index / len(names)
+                r = spread if len(names) > 1 else 0.0
+                items[name]["at"] = [round(r * math.cos(angle), 3), round(r * math.sin(angle), 3)]
+            continue
+        table = furniture.get(support, {})
+        if table.get("model") == "floor":
+            for index, name in enumerate(names):
+                items[name]["at"] = [round(-params.hall[0] / 2 + 0.2 + index * (2 * radius + 0.1), 3),
+                                     round(-params.hall[1] / 2 + 0.1, 3)]
+            continue
+        if "position" not in table:
+            continue
+        yaw, depth = _frame_of(table)
+        c, s = math.cos(yaw), math.sin(yaw)
+        if table.get("type") == "surface":
+            rows = tuple(r for r in params.item_rows if r < depth - radius - 0.03) or (depth / 2,)
+            offsets = [(depth / 2 - behind, side) for behind, side in
+                       _row_offsets(len(names), 2 * radius + params.item_gap, rows)]
+        else:
+            pitch = 2 * radius + 0.02
+            offsets = [(front, side) for front, side in _row_offsets(len(names), pitch, (0.0, -pitch))]
+            if len(names) == 1:
+                offsets = [(0.0, 0.0)]
+        for name, (x, y) in zip(names, offsets):
+            items[name]["at"] = [round(c * x - s * y, 3), round(s * x + c * y, 3)]
+
+
+def _frame_of(table: Mapping[str, Any]) -> tuple[float, float]:
+    """(yaw, depth) of a posed piece, as the physics reads them: facing its approach point."""
+    cx, cy = table["position"]
+    ax, ay = table.get("approach", (cx + 1.0, cy))
+    sx, sy, _ = table["size"]
+    if abs(ax - cx) >= abs(ay - cy):
+        return (0.0 if ax >= cx else math.pi), sx
+    return (math.pi / 2 if ay >= cy else -math.pi / 2), sy
+
+
+def laid_out(scene, seed: int | None = None, params: LayoutParams = LayoutParams()):
+    """`scene` with every pose spelled out: itself when it gives them all, else laid out from its tables.
+
+    The seed is the scene's ``layout_seed`` unless one is given; a malformed table is a UsageError.
+    """
+    from cogplan.world.scene import scene_from_tables
+
+    if not needs_layout(scene.layout):
+        return scene
+    seed = int(scene.layout.get("layout_seed", 0)) if seed is None else seed
+    catalog = load_catalog(scene.domain_path.parent)
+    try:
+        tables = lay_out(scene.layout, catalog, seed, params)
+        return scene_from_tables(scene.path, tables)
+    except (KeyError, TypeError, ValueError, IndexError) as exc:
+        raise UsageError(f"scene {scene.name!r} cannot be laid out: {exc}") from exc
