@@ -115,9 +115,11 @@ def faucet(name: str, depth: float, width: float, height: float) -> Shape:
 
 
 def _lamp_parts(depth: float, width: float, height: float, stand: float = 0.0):
-    """A floor lamp, or with `stand` a desk lamp on a stand that high, its switch at the same height."""
+    """A floor lamp, or with `stand` a desk lamp on a stand that high, its switch at the same height
+    on a bracket out to the stand's front, so that the forearm stays clear of the lower shade."""
     foot = min(depth, width) if stand == 0.0 else min(depth, width, 0.3)
     pole = 0.03
+    bracket = BRACKET if stand == 0.0 else depth / 2 - pole / 2
     shade_h = 0.22
     shade_z = height - shade_h / 2
     panel = 0.006
@@ -125,7 +127,7 @@ def _lamp_parts(depth: float, width: float, height: float, stand: float = 0.0):
         _box((0, 0, stand + 0.02), (foot * 0.85, foot * 0.85, 0.04), DARK),
         _box((0, 0, stand + (height - 0.12 - stand) / 2), (pole, pole, height - 0.12 - stand), BRASS),
         # The bracket holding the switch, in front of the pole.
-        _box((pole / 2 + BRACKET / 2, 0, LAMP_SWITCH_HEIGHT), (BRACKET, 0.06, 0.07), BRASS),
+        _box((pole / 2 + bracket / 2, 0, LAMP_SWITCH_HEIGHT), (bracket, 0.06, 0.07), BRASS),
     ]
     if stand > 0.0:
         parts.append(_box((0, 0, stand / 2), (depth, width, stand), WOOD))
@@ -133,7 +135,7 @@ def _lamp_parts(depth: float, width: float, height: float, stand: float = 0.0):
     for sign in (-1, 1):
         parts.append(_box((sign * (foot / 2 - panel / 2), 0, shade_z), (panel, foot, shade_h), SHADE))
         parts.append(_box((0, sign * (foot / 2 - panel / 2), shade_z), (foot - 2 * panel, panel, shade_h), SHADE))
-    switch = (pole / 2 + BRACKET, 0.0, LAMP_SWITCH_HEIGHT)
+    switch = (pole / 2 + bracket, 0.0, LAMP_SWITCH_HEIGHT)
     bulb = (0.0, 0.0, height - 0.14)
     return tuple(parts), Fixtures(switch, bulb=bulb)
 
