@@ -52,3 +52,24 @@ def in_sight(backend, item) -> bool:
     camera = backend.robot.camera_position()
     hits = p.rayTestBatch([camera] * len(points), [list(pt) for pt in points], physicsClientId=c)
     return any(hit[0] == body_of(backend, item) for hit in hits)
+
+
+def lying_in(backend, item, container):
+    """Touching the container, centre within its carcass, bottom on its interior's floor: read from
+    the bodies, the interior box used only for the height of its floor."""
+    from cogplan.backends.pybullet.world import interior_box_world, local_to_world
+
+    c = backend.client
+    furn = backend.world.furniture[container]
+    lo, hi = p.getAABB(body_of(backend, item), physicsClientId=c)
+    slo, shi = p.getAABB(furn.body, physicsClientId=c)
+    pos, orn, box = interior_box_world(c, furn)
+    floor = local_to_world(pos, orn, box.lo)[2]
+    centre = (np.array(lo) + np.array(hi)) / 2
+    touching = p.getContactPoints(body_of(backend, item), furn.body, physicsClientId=c)
+    return (
+        bool(touching)
+        and abs(lo[2] - floor) < 0.01
+        and slo[0] <= centre[0] <= shi[0]
+        and slo[1] <= centre[1] <= shi[1]
+    )

@@ -1,0 +1,75 @@
+"""The containers of other rooms, judged on the physics: doors swing, items lie inside, water runs.
+
+The scene (tests/data/scenes/containers.toml) stands each new model where a kitchen container
+stands in kitchen.toml, and a bathtub with its faucet in the next room.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from checks import finger_contacts, joint, lying_in, position
+
+from cogplan.backends.pybullet import PyBulletBackend
+from cogplan.backends.pybullet.appliances import appliances_of
+from cogplan.world import Atom, load_scene
+
+pytestmark = pytest.mark.pybullet
+
+SCENE = Path(__file__).parents[2] / "data" / "scenes" / "containers.toml"
+
+
+@pytest.fixture(scope="module")
+def scene():
+    return load_scene(SCENE)
+
+
+@pytest.fixture
+def backend(scene):
+    sim = PyBulletBackend(scene, seed=0)
+    yield sim
+    sim.close()
+
+
+@pytest.mark.parametrize("container, item", [("cabinet", "tomato"), ("safe", "apple")])
+def test_a_hinged_door_opens_takes_an_item_and_shuts_on_it(backend, succeed, container, item):
+    assert joint(backend, container) < 0.03
+    succeed(backend, "open", container)
+    assert joint(backend, container) > 1.3  # radians
+    succeed(backend, "pick", item, "counter")
+    succeed(backend, "put-in", item, container)
+    assert lying_in(backend, item, container)
+    assert finger_contacts(backend, item) == [0, 0]
+    succeed(backend, "close", container)
+    assert joint(backend, container) < 0.03
+    assert lying_in(backend, item, container)
+    perceived = backend.perceive_state()
+    assert Atom("in", (item, container)) in perceived and Atom("open", (container,)) not in perceived
+
+
+def test_the_bin_and_the_toaster_take_an_item_in_and_give_it_back(backend, succeed):
+    succeed(backend, "pick", "spoon", "counter")
+    for container in ("bin", "toaster"):
+        succeed(backend, "put-in", "spoon", container)
+        assert lying_in(backend, "spoon", container), container
+        assert Atom("in", ("spoon", container)) in backend.perceive_state()
+        low = position(backend, "spoon")[2]
+        succeed(backend, "take-out", "spoon", container)
+        assert position(backend, "spoon")[2] > low + 0.05
+        assert all(n > 0 for n in finger_contacts(backend, "spoon"))
+
+
+def test_the_cup_is_rinsed_in_the_bathtub_and_taken_out(backend, succeed):
+    state = appliances_of(backend.ctx)
+    assert lying_in(backend, "cup", "tub") and state.items["cup"].dirt > 0.0
+    succeed(backend, "rinse", "cup", "tub", "tap")
+    sx, sy, reach = state.stream_footprint("tap")
+    x, y, _ = position(backend, "cup")
+    assert np.hypot(x - sx, y - sy) <= reach and lying_in(backend, "cup", "tub")
+    assert state.items["cup"].dirt == 0.0 and not state.is_on("tap")
+    succeed(backend, "take-out", "cup", "tub")
+    assert all(n > 0 for n in finger_contacts(backend, "cup"))
+    perceived = backend.perceive_state()
+    assert Atom("clean", ("cup",)) in perceived and Atom("holding", ("cup",)) in perceived
