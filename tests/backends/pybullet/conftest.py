@@ -2,25 +2,40 @@
 
 from __future__ import annotations
 
+import functools
 import sys
 from pathlib import Path
 
 import pytest
 
 from cogplan.backends.base import SkillStatus
-from cogplan.world import GroundAction
+from cogplan.world import GroundAction, load_scene
 
 pytest.importorskip("pybullet")
 
 from cogplan.backends.pybullet import PyBulletBackend  # noqa: E402
 
 MAX_TICKS = 3000
+SCENES = Path(__file__).parents[2] / "data" / "scenes"
 sys.path.insert(0, str(Path(__file__).parent))  # the tests here share checks.py
 
 
 @pytest.fixture
 def backend(kitchen):
     sim = PyBulletBackend(kitchen, seed=0)
+    yield sim
+    sim.close()
+
+
+@functools.lru_cache(maxsize=None)
+def scene_named(name: str):
+    return load_scene(SCENES / f"{name}.toml")
+
+
+@pytest.fixture
+def scene_backend(request):
+    """A backend on the scene of tests/data/scenes that the test module names in `SCENE`."""
+    sim = PyBulletBackend(scene_named(request.module.SCENE), seed=0)
     yield sim
     sim.close()
 

@@ -6,31 +6,21 @@ stands in kitchen.toml, and a bathtub with its faucet in the next room.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 from checks import finger_contacts, joint, lying_in, position
 
-from cogplan.backends.pybullet import PyBulletBackend
 from cogplan.backends.pybullet.appliances import appliances_of
-from cogplan.world import Atom, load_scene
+from cogplan.world import Atom
 
 pytestmark = pytest.mark.pybullet
 
-SCENE = Path(__file__).parents[2] / "data" / "scenes" / "containers.toml"
-
-
-@pytest.fixture(scope="module")
-def scene():
-    return load_scene(SCENE)
+SCENE = "containers"  # tests/data/scenes/containers.toml
 
 
 @pytest.fixture
-def backend(scene):
-    sim = PyBulletBackend(scene, seed=0)
-    yield sim
-    sim.close()
+def backend(scene_backend):
+    return scene_backend
 
 
 @pytest.mark.parametrize("container, item", [("cabinet", "tomato"), ("safe", "apple")])

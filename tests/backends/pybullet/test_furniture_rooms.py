@@ -6,31 +6,21 @@ The scene is tests/data/scenes/rooms.toml.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pybullet as p
 import pytest
 from checks import finger_contacts, resting_on
 
-from cogplan.backends.pybullet import PyBulletBackend
 from cogplan.backends.pybullet.appliances import BULB_OFF, BULB_ON, DISPLAY_OFF, DISPLAY_ON, appliances_of
-from cogplan.world import Atom, load_scene
+from cogplan.world import Atom
 
 pytestmark = pytest.mark.pybullet
 
-SCENE = Path(__file__).parents[2] / "data" / "scenes" / "rooms.toml"
-
-
-@pytest.fixture(scope="module")
-def scene():
-    return load_scene(SCENE)
+SCENE = "rooms"  # tests/data/scenes/rooms.toml
 
 
 @pytest.fixture
-def backend(scene):
-    sim = PyBulletBackend(scene, seed=0)
-    yield sim
-    sim.close()
+def backend(scene_backend):
+    return scene_backend
 
 
 def colour(backend, body):
