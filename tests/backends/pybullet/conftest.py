@@ -34,8 +34,8 @@ def scene_named(name: str):
 
 @pytest.fixture
 def scene_backend(request):
-    """A backend on the scene of tests/data/scenes that the test module names in `SCENE`."""
-    sim = PyBulletBackend(scene_named(request.module.SCENE), seed=0)
+    """A backend on a scene of tests/data/scenes: the test's parameter, else the module's `SCENE`."""
+    sim = PyBulletBackend(scene_named(getattr(request, "param", None) or request.module.SCENE), seed=0)
     yield sim
     sim.close()
 

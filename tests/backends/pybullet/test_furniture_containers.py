@@ -13,7 +13,7 @@ from checks import finger_contacts, joint, lying_in, position
 from cogplan.backends.pybullet.appliances import appliances_of
 from cogplan.world import Atom
 
-pytestmark = pytest.mark.pybullet
+pytestmark = [pytest.mark.pybullet, pytest.mark.slow]
 
 SCENE = "containers"  # tests/data/scenes/containers.toml
 
