@@ -164,8 +164,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--snapshot", type=_FILE_OUT, metavar="FILE.png", help="render the scene with the physics backend to a PNG")
     p.add_argument("--generate", type=_number(int, 7, "a whole number of at least 7"), metavar="N",
                    help="write a made-up household scene of N objects (the kitchen's, then more rooms) instead")
-    p.add_argument("--seed", type=int, default=0, help="with --generate: random seed (default: 0)")
-    p.add_argument("-o", "--output", type=_FILE_OUT, metavar="FILE", help="with --generate: write the scene to FILE, not standard output")
+    p.add_argument("--layout", action="store_true",
+                   help="write the scene laid out, every room, piece of furniture and item with its pose, to adjust by hand")
+    p.add_argument("--seed", type=int, default=0,
+                   help="with --generate: random seed; with --layout: the layout's seed (default: 0, or the scene's layout_seed)")
+    p.add_argument("-o", "--output", type=_FILE_OUT, metavar="FILE",
+                   help="with --generate or --layout: write the scene to FILE, not standard output")
 
     p = sub.add_parser("parse", help="explain how a command is understood: tokens, verb frames, grounding, goals")
     p.add_argument("command", help="the command, in quotes")
@@ -204,9 +208,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=_ANY_OUT, required=True, metavar="DIR", help="folder for the scene files")
     p.add_argument("--limit", type=_AT_LEAST_ONE, metavar="N", help="only the first N tasks")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
-    p = tasks.add_parser("eval", help="understand, plan and run every description in its task's room (symbolic)")
+    p = tasks.add_parser("eval", help="understand, plan and run every description in its task's room")
     p.add_argument("tasks", metavar="TASKS.jsonl[.gz]")
     p.add_argument("--limit", type=_AT_LEAST_ONE, metavar="N", help="only the first N tasks")
+    p.add_argument("--backend", choices=("symbolic", "pybullet"), default="symbolic",
+                   help="symbolic (default), or pybullet: each room laid out and the task carried out in physics")
+    p.add_argument("--seed", type=int, default=0, help="pybullet: the simulation's seed, and --sample's (default: 0)")
+    p.add_argument("--sample", type=_AT_LEAST_ONE, metavar="N",
+                   help="only about N descriptions, drawn with --seed evenly over the task types among those "
+                        "the symbolic backend achieves")
     p.add_argument("--workers", type=_AT_LEAST_ONE, metavar="K", help="worker processes (default: min(2, cores))")
     p.add_argument("--output", type=_FILE_OUT, metavar="RESULTS.jsonl", help="write one result line per description, as they come")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
@@ -488,12 +498,12 @@ def handle_shell(args, out) -> int:
 
 
 def _check_layout(scene, backend: str) -> None:
-    """A scene without furniture positions (an imported ALFRED room) cannot be built by the physics."""
-    if backend == "pybullet" and not any("position" in t for t in scene.layout.get("furniture", {}).values()):
-        from cogplan.errors import BackendUnavailable
+    """A scene the physics must lay out first (an imported ALFRED room) is laid out before the run
+    starts, so that a scene that cannot be is a usage error, not a failed run."""
+    if backend == "pybullet":
+        from cogplan.world.layout import laid_out
 
-        raise BackendUnavailable(f"scene {scene.name!r} has no physical layout (no furniture positions), so the pybullet "
-                                 "backend cannot build it; run it with --backend symbolic")
+        laid_out(scene)
 
 
 def _record(record_run, payload: dict, error: CogplanError | None) -> str | None:
@@ -634,6 +644,8 @@ def handle_scene(args, out) -> int:
     if args.generate is not None:
         return _generate_scene(args, out)
     scene = _load_scene(args)
+    if args.layout:
+        return _write_layout(scene, args, out)
     if args.snapshot:
         from cogplan.backends.pybullet import render_scene_snapshot
 
@@ -662,6 +674,24 @@ def handle_scene(args, out) -> int:
     return 0
 
 
+def _write_layout(scene, args, out) -> int:
+    """The scene with every pose spelled out, to standard output or -o FILE."""
+    from cogplan.world.generate import scene_toml
+    from cogplan.world.layout import laid_out
+
+    text = scene_toml(laid_out(scene, seed=args.seed if args.seed else None).layout, "cogplan scene --layout")
+    if not args.output:
+        print(text, end="", file=out)
+        return 0
+    try:
+        Path(args.output).write_text(text)
+    except OSError as exc:
+        raise UsageError(f"cannot write {args.output}: {exc.strerror}") from exc
+    print(json.dumps({"scene": scene.name, "output": args.output, "success": True, "error": None}) if args.json
+          else f"wrote {args.output}", file=out)
+    return 0
+
+
 def _generate_scene(args, out) -> int:
     from cogplan.world import load_scene
     from cogplan.world.generate import generate_scene_tables, scene_toml
@@ -679,7 +709,8 @@ def _generate_scene(args, out) -> int:
         print(json.dumps({"scene": args.output, "objects": len(scene.objects), "seed": args.seed,
                           "backend": scene.layout.get("backend"), "success": True, "error": None}), file=out)
     else:
-        print(f"wrote {args.output}: {len(scene.objects)} objects, seed {args.seed}, symbolic backend", file=out)
+        print(f"wrote {args.output}: {len(scene.objects)} objects, seed {args.seed}; runs on --backend symbolic "
+              "(its default) or pybullet (laid out automatically)", file=out)
     return 0
 
 
@@ -831,11 +862,23 @@ def handle_alfred(args, out) -> int:
         if args.json:
             print(json.dumps({"out": args.out, "scenes": [str(p) for p in written], "success": True, "error": None}), file=out)
         else:
-            print(f"wrote {len(written)} scene(s) to {args.out} (symbolic backend: they have no physical layout)", file=out)
+            print(f"wrote {len(written)} scene(s) to {args.out} (laid out automatically for --backend pybullet)", file=out)
         return 0
     from cogplan.alfred.evaluate import EvalOptions, describe_summary, evaluate, summarize
 
-    options = EvalOptions(planner=args.planner, timeout=args.timeout, choose=args.choose, nlu=_nlu(args))
+    options = EvalOptions(planner=args.planner, timeout=args.timeout, choose=args.choose, nlu=_nlu(args),
+                          backend=args.backend, seed=args.seed)
+    if args.backend == "pybullet":
+        from cogplan.alfred.scenes import load_catalog
+        from cogplan.world.layout import load_catalog as load_physical_catalog
+        from cogplan.world.scene import domains_root
+
+        load_catalog(), load_physical_catalog(domains_root() / "household")  # a missing catalog: said at once
+    if args.sample:
+        from cogplan.alfred.sample import sample_tasks
+
+        _progress(args, f"drawing {args.sample} descriptions the symbolic backend achieves (seed {args.seed})")
+        tasks = sample_tasks(tasks, args.sample, args.seed, options)
     bar = _progress_bar() if not args.json and sys.stderr.isatty() else None
     run = evaluate(tasks, options, workers=args.workers, output=args.output, on_result=bar)
     if bar is not None:

@@ -62,12 +62,15 @@ def test_the_first_training_tasks_load_with_their_names(tmp_path):
             assert f"({relation} {item['name']} {item['at']})" in scene.initial_state.sorted_strings()
 
 
-def test_cli_import_and_a_scene_refused_by_the_physics(cogplan, tmp_path, small_file):
+def test_cli_import_and_the_scene_runs_in_physics(cogplan, tmp_path, small_file):
     status, out, _ = cogplan("alfred", "import", small_file, "--out", str(tmp_path / "scenes"), "--json")
     assert status == 0 and len(out["scenes"]) == 1
     scene = out["scenes"][0]
-    status, out, err = cogplan("run", "put the mug on the table", "--scene", scene, "--backend", "pybullet", "--json")
-    assert status == 11 and out["error"]["kind"] == "backend_unavailable" and "--backend symbolic" in err
+    # Laid out automatically: the robot drives to the counter and the apple rises in its hand.
+    status, out, _ = cogplan("run", "pick up the apple on the counter", "--scene", scene, "--backend", "pybullet",
+                             "--json")
+    assert status == 0 and out["backend"] == "pybullet" and out["sim_time_s"] > 0
+    assert "(holding apple_2)" in out["final_state"]
     # The scene's own backend; the apple on the counter is nearer than the one in the closed fridge.
     status, out, _ = cogplan("run", "pick up the apple", "--scene", scene, "--choose", "nearest", "--json")
     assert status == 0 and out["backend"] == "symbolic" and out["plan"][-1] == "(pick apple_2 counter_top_1)"

@@ -1,11 +1,13 @@
-"""Batch evaluation: every description of every task understood, planned and run on the symbolic backend.
+"""Batch evaluation: every description of every task understood, planned and run on a backend.
 
 Each task's scene is written from the task without its ``goal`` and ``id`` (scenes.py), in a
 worker process; each distinct description of the task is run there with cogplan's pipeline,
 an ambiguous reference answered by the chooser `choose` names (``nearest``: the cheapest
 plan; ``ask``: none, so it is an ``ambiguous_reference`` error). The parent scores each
 result with the task's goal (goals.py) when it has one, appends it to the results file as
-it comes, and sums the results up per task type.
+it comes, and sums the results up per task type. On the ``pybullet`` backend each room is laid
+out (world/layout.py) and the task carried out in physics, `seed` seeding each run's simulation;
+the final state scored is the one the physics shows.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import multiprocessing
 import os
 import queue
 import signal
+import statistics
 import tempfile
 import time
 from collections import Counter
@@ -38,6 +41,8 @@ class EvalOptions:
     retries: int = 3
     max_replans: int = 3
     nlu: str = "spacy"  # the reader (cogplan.pipeline.understand): spacy, llm or auto
+    backend: str = "symbolic"  # or pybullet: the task carried out in physics
+    seed: int = 0  # the physics' seed (item start jitter, faults)
 
 
 def default_workers() -> int:
@@ -73,8 +78,9 @@ def run_description(job: Mapping[str, Any], text: str, scene, options: EvalOptio
     started = time.monotonic()
     chooser = nearest_chooser(text, scene, options.planner, options.timeout) if options.choose == "nearest" else None
     try:
-        outcome = run_command(text, scene, "symbolic", options.planner, options.timeout, options.retries,
-                              options.max_replans, choose=chooser, nlu=options.nlu)
+        backend_options = {"seed": options.seed} if options.backend == "pybullet" else None
+        outcome = run_command(text, scene, options.backend, options.planner, options.timeout, options.retries,
+                              options.max_replans, backend_options=backend_options, choose=chooser, nlu=options.nlu)
     except CogplanError as error:
         return _failed(job, text, error, chooser, started)
     except Exception as exc:  # a bug in cogplan: count it and go on with the next description
@@ -92,6 +98,8 @@ def run_description(job: Mapping[str, Any], text: str, scene, options: EvalOptio
         "chosen": [choice.to_json() for choice in chooser.choices] if chooser else [],
         "replans": report.replans,
         "wall_time_s": round(time.monotonic() - started, 3),
+        "backend": options.backend,
+        **{k: outcome.extras[k] for k in ("sim_time_s", "physics_wall_time_s") if k in outcome.extras},
         **outcome.understanding.reader_fields(),
     }
 
@@ -334,9 +342,24 @@ def summarize(run: EvalRun, options: EvalOptions = EvalOptions()) -> dict:
         "readers": dict(readers.most_common()),
         "reader_notes": sum(bool(r.get("reader_note")) for r in run.results),
         "wall_time_s": round(run.wall_time_s, 1),
+        "wall_time_per_description_s": round(statistics.median(r.get("wall_time_s", 0.0) for r in run.results), 2)
+        if run.results else None,
+        **_physics_figures(run.results),
         "workers": run.workers,
         "options": asdict(options),
         "note": (f"{unscored} description(s) of tasks without a goal could not be scored" if unscored else None),
+    }
+
+
+def _physics_figures(results: Sequence[Mapping[str, Any]]) -> dict:
+    """Simulated time and the median ratio of simulated to physics wall time, for physics runs."""
+    timed = [r for r in results if r.get("physics_wall_time_s")]
+    if not timed:
+        return {}
+    return {
+        "sim_time_s": round(sum(r["sim_time_s"] for r in timed), 1),
+        "physics_wall_time_s": round(sum(r["physics_wall_time_s"] for r in timed), 1),
+        "median_physics_ratio": round(statistics.median(r["sim_time_s"] / r["physics_wall_time_s"] for r in timed), 1),
     }
 
 
@@ -359,4 +382,7 @@ def describe_summary(summary: Mapping[str, Any]) -> str:
     if summary["misses"]:
         lines.append("misses by kind: " + ", ".join(f"{k} {n}" for k, n in summary["misses"].items()))
     lines.append(f"time: {summary['wall_time_s']:.1f} s with {summary['workers']} worker(s)")
+    if summary.get("median_physics_ratio"):
+        lines.append(f"physics: {summary['sim_time_s']:.0f} s simulated in {summary['physics_wall_time_s']:.0f} s of "
+                     f"stepping, median {summary['median_physics_ratio']}x real time")
     return "\n".join(lines)

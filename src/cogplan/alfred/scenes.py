@@ -5,7 +5,8 @@ A task's receptacle of ALFRED type T becomes a ``[furniture.NAME]`` table and it
 (``domains/household/alfred.toml``) gives T; furniture is also named by room and noun
 ("kitchen shelf"). The room, its floor (``ROOM_floor``) and the operator's spot ``user`` are
 added. The facts: the robot in the room with its hand empty, each item ``(on ITEM R)`` on a
-surface or ``(in ITEM R)`` in a container, containers without a door open. The scenes have no physical layout, so they declare ``backend = "symbolic"``.
+surface or ``(in ITEM R)`` in a container, containers without a door open. The scenes give no poses: the physics lays them out
+(world/layout.py). They declare ``backend = "symbolic"``, the faster, as `cogplan run`'s default for them.
 The task's ``goal`` is never read here.
 """
 
@@ -175,7 +176,7 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
         "name": name or task_slug(task["id"]),
         "domain": DOMAIN,
         "backend": "symbolic",
-        "description": f"ALFRED {task.get('floorplan', '')} {room}: no physical layout, for the symbolic backend".replace("  ", " "),
+        "description": f"ALFRED {task.get('floorplan', '')} {room}, laid out automatically for the physics".replace("  ", " "),
         "approximate_places": catalog.approximate_places,
         "synonyms": _synonyms(present, furniture, items, catalog),
         "usual": _usual_senses({**furniture, **items}, catalog, room, task.get("floorplan", "")),

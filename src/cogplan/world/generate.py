@@ -8,7 +8,8 @@ items cut short. The rest is drawn with `random.Random(seed)`: rooms, each with 
 surfaces, containers (some with a door, a freezer that cools, a basin with a tap), switchable
 appliances, and items with a noun and a colour on or in them, a few inside vessels. No
 generated object shares a kitchen object's noun and colour, so no kitchen phrase becomes
-ambiguous. Generated scenes have no physical layout: they declare ``backend = "symbolic"``.
+ambiguous. Generated scenes give no poses: the physics lays them out (world/layout.py); they
+declare ``backend = "symbolic"``, the faster, as the backend `cogplan run` uses unless told.
 """
 
 from __future__ import annotations
@@ -23,7 +24,11 @@ from typing import Any, Mapping
 from cogplan.world.scene import resolve_scene_path
 
 BASE_SCENE = "kitchen"
-_PHYSICAL_KEYS = frozenset({"position", "size", "approach", "model", "dirt", "at", "shape", "mass", "extent", "waypoint"})
+# Poses are left out, for the layout to give (world/layout.py); an item's body (shape, size, mass) and a piece's
+# model are the kitchen's own. A piece's size is in the kitchen's axes, so it goes with its pose.
+_POSE_KEYS = {"items": frozenset({"at"}),
+              "furniture": frozenset({"position", "size", "approach"}),
+              "rooms": frozenset({"extent", "waypoint"}), "locations": frozenset({"waypoint"})}
 # Kitchen objects that stay even in the smallest scene, so its example commands still plan.
 _CORE = ("kitchen", "living_room", "user", "table", "counter", "kitchen_floor", "red_cup")
 
@@ -53,13 +58,13 @@ def generate_scene_tables(objects: int, seed: int = 0) -> dict:
         "domain": base.get("domain", "household"),
         "backend": "symbolic",
         "description": f"The kitchen and living room, and rooms made up to {objects} objects (seed {seed}); "
-                       "no physical layout, for the symbolic backend",
+                       "laid out automatically for the physics",
         "synonyms": dict(base.get("synonyms", {})),
         "rooms": {}, "locations": {}, "furniture": {}, "items": {},
     }
     for section in ("rooms", "locations", "furniture", "items"):
         for name, table in base.get(section, {}).items():
-            tables[section][name] = {k: v for k, v in table.items() if k not in _PHYSICAL_KEYS}
+            tables[section][name] = {k: v for k, v in table.items() if k not in _POSE_KEYS[section]}
     facts = list(base.get("state", {}).get("facts", ()))
     fixed = sum(len(tables[s]) for s in ("rooms", "locations", "furniture"))
     if objects < len(_CORE):
@@ -174,14 +179,15 @@ def _fresh(name: str, taken: Mapping[str, Any]) -> str:
 _BARE_KEY = re.compile(r"^[A-Za-z0-9_-]+$")
 
 
-def scene_toml(tables: Mapping[str, Any]) -> str:
-    """The tables as a scene file: top-level keys, [synonyms], then one [section.name] table per object."""
-    lines = [f"# {tables.get('description', 'A generated scene')}", "# Written by `cogplan scene --generate`.", ""]
+def scene_toml(tables: Mapping[str, Any], written_by: str = "cogplan scene --generate") -> str:
+    """The tables as a scene file: top-level keys, plain tables ([synonyms], [walls]), then one
+    [section.name] table per object."""
+    lines = [f"# {tables.get('description', 'A generated scene')}", f"# Written by `{written_by}`.", ""]
     lines += [f"{key} = {toml_value(value)}" for key, value in tables.items() if not isinstance(value, dict)]
     for section, table in tables.items():
         if not isinstance(table, dict):
             continue
-        if section in ("synonyms", "state"):
+        if section in ("synonyms", "state") or not all(isinstance(v, dict) for v in table.values()):
             lines += ["", f"[{section}]", *(f"{toml_key(k)} = {toml_value(v)}" for k, v in table.items())]
             continue
         for name, fields in table.items():

@@ -54,6 +54,7 @@ class LayoutParams:
     operator_offset: float = 0.8  # the operator's spot from the waypoint, along x
     item_gap: float = 0.05  # between items on a surface
     item_rows: tuple[float, ...] = (0.14, 0.3)  # item centres' distance behind a surface's front edge
+    spare: float = 0.4  # width a surface keeps free beside the items it starts with, for one put there
     grow: float = 0.5  # a room grows by this while its furniture does not fit
     max_side: float = 60.0
     grid_resolution: float = 0.1
@@ -70,6 +71,7 @@ class Model:
     size: tuple[float, float, float]  # depth, width, height
     approach: tuple[float, float]  # the base: metres in front of the front edge, and sideways
     clearance: float  # floor in front kept free for its door or drawer
+    hinge_side: float = 0.0  # wall kept free beside its -y edge, where the base walks a hinged door round
 
 
 @dataclass(frozen=True)
@@ -104,7 +106,7 @@ def _load_catalog(domain_dir: str, _stamps: tuple) -> Catalog:
     try:
         models = {
             name: Model(name, tuple(map(float, t["size"])), tuple(map(float, t.get("approach", (0.5, 0.0)))),
-                        float(t.get("clearance", 0.0)))
+                        float(t.get("clearance", 0.0)), float(t.get("hinge_side", 0.0)))
             for name, t in furniture.get("models", {}).items()
         }
     except (KeyError, TypeError, ValueError) as exc:
@@ -152,6 +154,7 @@ class Piece:
     height: float
     approach: tuple[float, float]
     clearance: float
+    hinge_side: float = 0.0
 
     @property
     def reach(self) -> float:
@@ -206,7 +209,7 @@ def furniture_piece(name: str, table: Mapping[str, Any], catalog: Catalog) -> Pi
         raise UsageError(f"furniture.{name}: size must be [depth, width, height], got {list(size)}")
     approach = tuple(map(float, entry.get("approach", model.approach)))
     clearance = float(entry.get("clearance", model.clearance))
-    return Piece(name, str(table.get("room", "")), model_name, *size, approach, clearance)
+    return Piece(name, str(table.get("room", "")), model_name, *size, approach, clearance, model.hinge_side)
 
 
 def _default_model(table: Mapping[str, Any], catalog: Catalog) -> str:
@@ -390,7 +393,7 @@ def minimal_size(pieces: list[Piece], doorways: int, params: LayoutParams) -> tu
     strip = strip_depth(pieces, params)
     side_w = 2 * strip + params.hall[0]
     side_h = 2 * strip + params.hall[1]
-    need = sum(max(p.width, params.slot) + params.gap for p in pieces)
+    need = sum(max(p.width, params.slot) + params.gap + p.hinge_side for p in pieces)
     doors = doorways * (params.door_width + 2 * params.door_margin)
     while 2 * (side_w - 2 * strip) + 2 * (side_h - 2 * strip) - doors < need * 1.05:
         if side_w <= side_h * 1.3:
@@ -420,7 +423,8 @@ def pack_room(extent: Rect, pieces: list[Piece], doors: list[list[float]], param
     order = sorted(pieces, key=lambda p: (-max(p.width, params.slot), rng.random()))
     placed = []
     for piece in order:
-        slot = max(piece.width, params.slot) + params.gap
+        own = max(piece.width, params.slot) + params.gap
+        slot = own + piece.hinge_side
         best = None
         for wall in sorted(_WALLS, key=lambda w: (-sum(hi - lo for lo, hi in free[w]), _WALLS.index(w))):
             for index, (lo, hi) in enumerate(free[wall]):
@@ -434,7 +438,9 @@ def pack_room(extent: Rect, pieces: list[Piece], doors: list[list[float]], param
         wall, index, lo, hi = best
         free[wall][index] = (lo + slot, hi)
         yaw = _wall_frame(wall, extent)[0]
-        centre = _wall_point(wall, extent, lo + slot / 2, params.wall_inset + piece.depth / 2)
+        # The piece's -y side lies towards the wall's end on the south and east walls, its start on the others.
+        along = lo + own / 2 + (0.0 if wall in ("south", "east") else piece.hinge_side)
+        centre = _wall_point(wall, extent, along, params.wall_inset + piece.depth / 2)
         placed.append(Placed(piece, centre, yaw))
     return placed
 
@@ -488,13 +494,18 @@ def reachable(extent_bounds: Rect, walls: list, footprints: list[Rect], start: t
 # --- items ------------------------------------------------------------------------------------
 
 
-def surface_width_for(bodies: list[Mapping[str, Any]], params: LayoutParams) -> float:
-    """The width a surface needs for `bodies` in rows along its front."""
+def surface_rows(depth: float, radius: float, params: LayoutParams) -> tuple[float, ...]:
+    """How far behind a surface's front edge its rows of items stand: those its depth has room for."""
+    return tuple(r for r in params.item_rows if r < depth - radius - 0.03) or (depth / 2,)
+
+
+def surface_width_for(bodies: list[Mapping[str, Any]], depth: float, params: LayoutParams) -> float:
+    """The width a surface of `depth` needs for `bodies` in rows along its front."""
     if not bodies:
         return 0.0
-    pitch = 2 * max(item_radius(b) for b in bodies) + params.item_gap
-    columns = math.ceil(len(bodies) / len(params.item_rows))
-    return columns * pitch + 0.25
+    radius = max(item_radius(b) for b in bodies)
+    columns = math.ceil(len(bodies) / len(surface_rows(depth, radius, params)))
+    return columns * (2 * radius + params.item_gap) + 0.25 + params.spare
 
 
 def container_width_for(bodies: list[Mapping[str, Any]], params: LayoutParams) -> float:
@@ -546,7 +557,7 @@ def lay_out(tables: Mapping[str, Any], catalog: Catalog, seed: int = 0,
         piece = furniture_piece(name, table, catalog)
         held = [bodies[i] for i, (rel, s) in supports.items() if s == name and i in bodies]
         if table.get("type") == "surface":
-            piece.width = max(piece.width, surface_width_for(held, params))
+            piece.width = max(piece.width, surface_width_for(held, piece.depth, params))
         elif table.get("type") == "container":
             piece.width = max(piece.width, container_width_for(held, params))
         pieces[room].append(piece)
@@ -711,7 +722,7 @@ def _place_items(out: Mapping[str, Any], bodies: Mapping[str, Mapping[str, Any]]
         yaw, depth = _frame_of(table)
         c, s = math.cos(yaw), math.sin(yaw)
         if table.get("type") == "surface":
-            rows = tuple(r for r in params.item_rows if r < depth - radius - 0.03) or (depth / 2,)
+            rows = surface_rows(depth, radius, params)
             offsets = [(depth / 2 - behind, side) for behind, side in
                        _row_offsets(len(names), 2 * radius + params.item_gap, rows)]
         else:
