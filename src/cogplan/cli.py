@@ -674,19 +674,26 @@ def handle_scene(args, out) -> int:
     return 0
 
 
+def _write_scene_text(text: str, output: str | None, out) -> bool:
+    """Write a scene file to `output`, or print it when there is none; whether a file was written."""
+    if not output:
+        print(text, end="", file=out)
+        return False
+    try:
+        Path(output).write_text(text)
+    except OSError as exc:
+        raise UsageError(f"cannot write {output}: {exc.strerror}") from exc
+    return True
+
+
 def _write_layout(scene, args, out) -> int:
     """The scene with every pose spelled out, to standard output or -o FILE."""
     from cogplan.world.generate import scene_toml
     from cogplan.world.layout import laid_out
 
     text = scene_toml(laid_out(scene, seed=args.seed if args.seed else None).layout, "cogplan scene --layout")
-    if not args.output:
-        print(text, end="", file=out)
+    if not _write_scene_text(text, args.output, out):
         return 0
-    try:
-        Path(args.output).write_text(text)
-    except OSError as exc:
-        raise UsageError(f"cannot write {args.output}: {exc.strerror}") from exc
     print(json.dumps({"scene": scene.name, "output": args.output, "success": True, "error": None}) if args.json
           else f"wrote {args.output}", file=out)
     return 0
@@ -697,13 +704,8 @@ def _generate_scene(args, out) -> int:
     from cogplan.world.generate import generate_scene_tables, scene_toml
 
     text = scene_toml(generate_scene_tables(args.generate, args.seed))
-    if not args.output:
-        print(text, end="", file=out)
+    if not _write_scene_text(text, args.output, out):
         return 0
-    try:
-        Path(args.output).write_text(text)
-    except OSError as exc:
-        raise UsageError(f"cannot write {args.output}: {exc.strerror}") from exc
     scene = load_scene(args.output)  # what was written reads back as a scene
     if args.json:
         print(json.dumps({"scene": args.output, "objects": len(scene.objects), "seed": args.seed,
