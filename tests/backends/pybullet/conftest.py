@@ -9,11 +9,8 @@ from pathlib import Path
 import pytest
 
 from cogplan.backends.base import SkillStatus
+from cogplan.backends.pybullet import PyBulletBackend  # PyBullet is a hard dependency: a broken install fails here
 from cogplan.world import GroundAction, load_scene
-
-pytest.importorskip("pybullet")
-
-from cogplan.backends.pybullet import PyBulletBackend  # noqa: E402
 
 MAX_TICKS = 3000
 SCENES = Path(__file__).parents[2] / "data" / "scenes"
