@@ -1,4 +1,5 @@
-"""The containers of other rooms, judged on the physics: doors swing, items lie inside, water runs.
+"""The containers of other rooms, judged on the physics: doors swing, items lie inside, water runs;
+and a potato is sliced on the counter they are filled from.
 
 The scene (tests/data/scenes/containers.toml) stands each new model where a kitchen container
 stands in kitchen.toml, and a bathtub with its faucet in the next room.
@@ -7,6 +8,7 @@ stands in kitchen.toml, and a bathtub with its faucet in the next room.
 from __future__ import annotations
 
 import numpy as np
+import pybullet as p
 import pytest
 from checks import finger_contacts, joint, lying_in, position
 
@@ -63,3 +65,15 @@ def test_the_cup_is_rinsed_in_the_bathtub_and_taken_out(backend, succeed):
     assert all(n > 0 for n in finger_contacts(backend, "cup"))
     perceived = backend.perceive_state()
     assert Atom("clean", ("cup",)) in perceived and Atom("holding", ("cup",)) in perceived
+
+
+def test_the_potato_is_sliced_on_the_counter(backend, succeed):
+    c, counter = backend.client, backend.world.furniture["counter"]
+    succeed(backend, "pick", "knife", "counter")
+    succeed(backend, "slice", "potato", "counter", "knife")
+    pieces = appliances_of(backend.ctx).items["potato"].pieces
+    assert len(pieces) >= 2
+    for piece in pieces:
+        assert abs(p.getAABB(piece, physicsClientId=c)[0][2] - counter.shape.top) < 0.01  # on its stone top
+        assert p.getContactPoints(piece, counter.body, physicsClientId=c)
+    assert Atom("sliced", ("potato",)) in backend.perceive_state()
