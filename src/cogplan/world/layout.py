@@ -137,7 +137,7 @@ def needs_layout(tables: Mapping[str, Any]) -> bool:
     rooms = tables.get("rooms", {}).values()
     furniture = tables.get("furniture", {}).values()
     return (any("extent" not in r for r in rooms)
-            or any("position" not in f and f.get("model") != "floor" and "faucet_of" not in f for f in furniture)
+            or any("position" not in f and f.get("model") != FLOOR and "faucet_of" not in f for f in furniture)
             or any("position" not in f and "faucet_of" in f for f in furniture)
             or any("shape" not in i or "size" not in i for i in tables.get("items", {}).values()))
 
@@ -195,21 +195,34 @@ class Placed:
         return (self.centre[0] - sx / 2, self.centre[1] - sy / 2, self.centre[0] + sx / 2, self.centre[1] + sy / 2)
 
 
-def furniture_piece(name: str, table: Mapping[str, Any], catalog: Catalog) -> Piece:
-    """The model and frame sizes of an unposed piece: its own keys, its ALFRED type's, its noun's, its type's."""
+FLOOR = "floor"  # the model of a room's floor: no body of its own, items lie on the room's floor
+
+
+def _catalog_entry(table: Mapping[str, Any], catalog: Catalog) -> dict[str, Any]:
     entry = dict(catalog.furniture["nouns"].get(table.get("noun", ""), {}))
     entry.update(catalog.furniture["alfred"].get(table.get("alfred_type", ""), {}))
-    model_name = table.get("model") or entry.get("model") or _default_model(table, catalog)
-    model = catalog.models.get(model_name)
+    return entry
+
+
+def model_name(table: Mapping[str, Any], catalog: Catalog) -> str:
+    """A piece's model: its own, its ALFRED type's, its noun's, else its domain type's default."""
+    return table.get("model") or _catalog_entry(table, catalog).get("model") or _default_model(table, catalog)
+
+
+def furniture_piece(name: str, table: Mapping[str, Any], catalog: Catalog) -> Piece:
+    """The model and frame sizes of an unposed piece: its own keys, its ALFRED type's, its noun's, its type's."""
+    entry = _catalog_entry(table, catalog)
+    model_name_ = model_name(table, catalog)
+    model = catalog.models.get(model_name_)
     if model is None:
         known = ", ".join(sorted(catalog.models))
-        raise UsageError(f"furniture.{name}: no furniture model {model_name!r} (known: {known})")
+        raise UsageError(f"furniture.{name}: no furniture model {model_name_!r} (known: {known})")
     size = tuple(map(float, table.get("size") or entry.get("size") or model.size))
     if len(size) != 3:
         raise UsageError(f"furniture.{name}: size must be [depth, width, height], got {list(size)}")
     approach = tuple(map(float, entry.get("approach", model.approach)))
     clearance = float(entry.get("clearance", model.clearance))
-    return Piece(name, str(table.get("room", "")), model_name, *size, approach, clearance, model.hinge_side)
+    return Piece(name, str(table.get("room", "")), model_name_, *size, approach, clearance, model.hinge_side)
 
 
 def _default_model(table: Mapping[str, Any], catalog: Catalog) -> str:
@@ -549,7 +562,9 @@ def lay_out(tables: Mapping[str, Any], catalog: Catalog, seed: int = 0,
 
     pieces: dict[str, list[Piece]] = {room: [] for room in rooms}
     for name, table in furniture.items():
-        if "position" in table or table.get("model") == "floor" or "faucet_of" in table:
+        if "position" not in table and "faucet_of" not in table and model_name(table, catalog) == FLOOR:
+            table["model"] = FLOOR
+        if "position" in table or table.get("model") == FLOOR or "faucet_of" in table:
             continue
         room = table.get("room")
         if room not in rooms:
@@ -712,7 +727,7 @@ def _place_items(out: Mapping[str, Any], bodies: Mapping[str, Mapping[str, Any]]
                 items[name]["at"] = [round(r * math.cos(angle), 3), round(r * math.sin(angle), 3)]
             continue
         table = furniture.get(support, {})
-        if table.get("model") == "floor":
+        if table.get("model") == FLOOR:
             for index, name in enumerate(names):
                 items[name]["at"] = [round(-params.hall[0] / 2 + 0.2 + index * (2 * radius + 0.1), 3),
                                      round(-params.hall[1] / 2 + 0.1, 3)]
