@@ -25,11 +25,20 @@ def backend(scene_backend):
     return scene_backend
 
 
+def door_reach(backend, name):
+    """How far the door's bounding box reaches past its hinge's edge towards the opening's middle."""
+    furn = backend.world.furniture[name]
+    lo, hi = p.getAABB(furn.body, 0, physicsClientId=backend.client)
+    sideways = [furn.to_local_xy(x, y)[1] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])]
+    return max(sideways) + furn.width / 2
+
+
 @pytest.mark.parametrize("container, item", [("cabinet", "tomato"), ("safe", "apple")])
 def test_a_hinged_door_opens_takes_an_item_and_shuts_on_it(backend, succeed, container, item):
     assert joint(backend, container) < 0.03
     succeed(backend, "open", container)
     assert joint(backend, container) > 1.3  # radians
+    assert door_reach(backend, container) < 0.03  # the open door keeps to its hinge's side of the opening
     succeed(backend, "pick", item, "counter")
     succeed(backend, "put-in", item, container)
     assert lying_in(backend, item, container)

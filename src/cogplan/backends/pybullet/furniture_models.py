@@ -38,6 +38,7 @@ LINEN = (0.93, 0.92, 0.88, 1.0)
 LEATHER = (0.45, 0.28, 0.18, 1.0)
 PICTURE = (0.30, 0.45, 0.60, 1.0)
 SLAB = 0.04  # thickness of a top
+PAST_SQUARE = 1.85  # a door's limit, the microwave's: the open skill swings it to 0.25 short of this
 
 
 def _box(center, size, rgba) -> BoxPart:
@@ -64,8 +65,14 @@ def _surface(name: str, height: float, parts) -> Shape:
 
 @model("cabinet")
 def cabinet(name: str, depth: float, width: float, height: float) -> Shape:
-    """A cupboard, wardrobe, chest or crate: the fridge's door and shelf in wood (height ≥ 1.2 m)."""
-    return recoloured(fridge(name, depth, width, height), {WHITE: LIGHT_WOOD})
+    """A cupboard, wardrobe, chest or crate: the fridge's door and shelf in wood (height ≥ 1.2 m).
+
+    Its door opens past square, as the microwave's does, so that the open door keeps to its hinge's
+    side and the base finds free floor in front of the middle of the shelf wherever it stands.
+    """
+    shape = recoloured(fridge(name, depth, width, height), {WHITE: LIGHT_WOOD})
+    door = replace(shape.model.moving, limits=(0.0, PAST_SQUARE))
+    return replace(shape, model=replace(shape.model, moving=door))
 
 
 @model("safe")
