@@ -61,6 +61,21 @@ def configure(client: int, sim: SimParams) -> None:
     )
 
 
+def let_rest(client: int, world: World, sim: SimParams) -> None:
+    """Let items and furniture sleep once still (`SimParams.sleep_threshold`).
+
+    A sleeping body costs no solver time: in the kitchen at rest a step costs a third as much. It
+    wakes when something awake touches it or a constraint ties it to one; what moves one by hand
+    wakes it (`SimContext.wake`). The floor stays awake: PyBullet finds no closest points between
+    a plane and a body when both sleep, and perception asks for them.
+    """
+    if sim.sleep_threshold is None:
+        return
+    for body in [item.body for item in world.items.values()] + [furn.body for furn in world.furniture.values()]:
+        p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING,
+                         sleepThreshold=sim.sleep_threshold, physicsClientId=client)
+
+
 class PyBulletBackend:
     """Runs ground actions as physical skills and reports the state the physics shows.
 
@@ -94,6 +109,7 @@ class PyBulletBackend:
         try:
             with stdout_to_stderr():
                 world = build_world(self.client, scene, seed)
+                let_rest(self.client, world, sim)
                 bot = Robot(self.client, robot, start_pose(scene, world))
                 self.ctx = SimContext(
                     self.client, scene, scene.domain, world, bot, sim, skill,
@@ -174,6 +190,7 @@ class PyBulletBackend:
         body = self.ctx.world.items[name].body
         p.resetBasePositionAndOrientation(body, list(xyz), (0, 0, 0, 1), physicsClientId=self.client)
         p.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), physicsClientId=self.client)
+        self.ctx.wake(body)
         self.ctx.advance(self.ctx.sim.steps_per_tick)
 
     def object_pose(self, name: str) -> tuple[XYZ, Quaternion]:

@@ -85,6 +85,14 @@ class SimContext:
         if self.realtime:
             time.sleep(max(0.0, steps * dt - (time.perf_counter() - started)))
 
+    def wake(self, body: int) -> None:
+        """Wake a sleeping body (see `SimParams.sleep_threshold`).
+
+        PyBullet moves a sleeping body it is told to move (`resetBasePositionAndOrientation`) but leaves
+        it asleep, hanging where it was put: whatever puts a body somewhere by hand wakes it.
+        """
+        p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_WAKE_UP, physicsClientId=self.client)
+
     def grid(self) -> Grid:
         """The floor's occupancy as the static bodies stand now (doors and drawers included)."""
         c = self.client

@@ -235,3 +235,4 @@ def _over(support, x: float, y: float) -> bool:
 def _put(ctx: SimContext, item: ItemBody, xyz, orn=(0, 0, 0, 1)) -> None:
     p.resetBasePositionAndOrientation(item.body, list(xyz), orn, physicsClientId=ctx.client)
     p.resetBaseVelocity(item.body, (0, 0, 0), (0, 0, 0), physicsClientId=ctx.client)
+    ctx.wake(item.body)

@@ -25,6 +25,9 @@ class SimParams:
     steps_per_tick: int = 24  # physics steps one `Skill.step()` advances
     solver_iterations: int = 15
     settle_steps: int = 120  # steps the world runs after being built, so items come to rest
+    # Items and furniture moving slower than this (v² + ω², SI units) for 2 s fall asleep: a body at rest
+    # then costs no solver time until something awake touches it. None keeps every body awake.
+    sleep_threshold: float | None = 1e-4
 
 
 @dataclass(frozen=True)
