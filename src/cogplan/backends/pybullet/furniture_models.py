@@ -1,9 +1,9 @@
 """The furniture of any room, built from the few mechanisms the skills were proven on.
 
 Whatever holds things reuses a kitchen model's geometry with another look: hinged-door
-containers are the fridge's carcass, shelf and door (a cabinet) or the microwave's (a safe);
-open containers are the sink's basin, its floor `BASIN_BOWL` below the rim (a bin, a hamper, a
-bathtub, a toaster, a box). Surfaces are a top at the scene's height with a look of their own
+containers are the fridge's carcass, shelf and door (a cabinet, a refrigerator) or the
+microwave's (a safe); open containers are the sink's basin, its floor 0.2 m below the rim (a
+bin, a hamper, a bathtub, a toaster, a box). Surfaces are a top at the scene's height with a look of their own
 below it; what rises above the top (a sofa's back, a bed's headboard, a toilet's tank, a coffee
 machine) stands behind the band near the front where `free_spot_on` puts things.
 """
@@ -63,16 +63,23 @@ def _surface(name: str, height: float, parts) -> Shape:
 # --- containers -------------------------------------------------------------------------------
 
 
-@model("cabinet")
-def cabinet(name: str, depth: float, width: float, height: float) -> Shape:
-    """A cupboard, wardrobe, chest or crate: the fridge's door and shelf in wood (height ≥ 1.2 m).
-
-    Its door opens past square, as the microwave's does, so that the open door keeps to its hinge's
-    side and the base finds free floor in front of the middle of the shelf wherever it stands.
-    """
-    shape = recoloured(fridge(name, depth, width, height), {WHITE: LIGHT_WOOD})
+def _past_square(shape: Shape) -> Shape:
+    """The door opens past square, as the microwave's does, so that the open door keeps to its hinge's
+    side and the base finds free floor in front of the middle of the shelf wherever the piece stands."""
     door = replace(shape.model.moving, limits=(0.0, PAST_SQUARE))
     return replace(shape, model=replace(shape.model, moving=door))
+
+
+@model("cabinet")
+def cabinet(name: str, depth: float, width: float, height: float) -> Shape:
+    """A cupboard, wardrobe, chest or crate: the fridge's door and shelf in wood (height ≥ 1.2 m)."""
+    return _past_square(recoloured(fridge(name, depth, width, height), {WHITE: LIGHT_WOOD}))
+
+
+@model("refrigerator")
+def refrigerator(name: str, depth: float, width: float, height: float) -> Shape:
+    """The kitchen's fridge with its door opening past square, for rooms laid out automatically."""
+    return _past_square(fridge(name, depth, width, height))
 
 
 @model("safe")
