@@ -33,21 +33,24 @@ def door_reach(backend, name):
     return max(sideways) + furn.width / 2
 
 
-@pytest.mark.parametrize("container, item", [("cabinet", "tomato"), ("safe", "apple")])
-def test_a_hinged_door_opens_takes_an_item_and_shuts_on_it(backend, succeed, container, item):
+@pytest.mark.parametrize("container, items", [("cabinet", ["tomato", "spoon"]), ("safe", ["apple", "potato"])])
+def test_a_hinged_door_opens_takes_items_and_shuts_on_them(backend, succeed, container, items):
+    """Two items go in, the second beside the first."""
     assert joint(backend, container) < 0.03
     succeed(backend, "open", container)
     assert joint(backend, container) > 1.3  # radians
     assert door_reach(backend, container) < 0.03  # the open door keeps to its hinge's side of the opening
-    succeed(backend, "pick", item, "counter")
-    succeed(backend, "put-in", item, container)
-    assert lying_in(backend, item, container)
-    assert finger_contacts(backend, item) == [0, 0]
+    for item in items:
+        succeed(backend, "pick", item, "counter")
+        succeed(backend, "put-in", item, container)
+        assert lying_in(backend, item, container)
+        assert finger_contacts(backend, item) == [0, 0]
     succeed(backend, "close", container)
     assert joint(backend, container) < 0.03
-    assert lying_in(backend, item, container)
+    assert all(lying_in(backend, item, container) for item in items)
     perceived = backend.perceive_state()
-    assert Atom("in", (item, container)) in perceived and Atom("open", (container,)) not in perceived
+    assert all(Atom("in", (item, container)) in perceived for item in items)
+    assert Atom("open", (container,)) not in perceived
 
 
 def test_the_bin_and_the_toaster_take_an_item_in_and_give_it_back(backend, succeed):

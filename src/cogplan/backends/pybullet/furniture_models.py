@@ -21,6 +21,7 @@ from cogplan.backends.pybullet.furniture import (
     WALL,
     WHITE,
     WOOD,
+    Box,
     Shape,
     basin,
     fridge,
@@ -39,6 +40,7 @@ LEATHER = (0.45, 0.28, 0.18, 1.0)
 PICTURE = (0.30, 0.45, 0.60, 1.0)
 SLAB = 0.04  # thickness of a top
 PAST_SQUARE = 1.85  # a door's limit, the microwave's: the open skill swings it to 0.25 short of this
+HINGE_BAND = 0.25  # the part of a shelf by the hinge where nothing is put
 
 
 def _box(center, size, rgba) -> BoxPart:
@@ -63,29 +65,33 @@ def _surface(name: str, height: float, parts) -> Shape:
 # --- containers -------------------------------------------------------------------------------
 
 
-def _past_square(shape: Shape) -> Shape:
-    """The door opens past square, as the microwave's does, so that the open door keeps to its hinge's
-    side and the base finds free floor in front of the middle of the shelf wherever the piece stands."""
+def _door_clear(shape: Shape, width: float) -> Shape:
+    """The door opens past square, as the microwave's does, so that it keeps to its hinge's side; and
+    what counts as inside starts `HINGE_BAND` from the hinge's edge, so that wherever an item is put
+    in, the base has free floor in front of it beside the open door (navigation keeps 0.3 m off it)."""
+    lo, hi = shape.interior
+    inside = Box((lo[0], max(lo[1], -width / 2 + HINGE_BAND), lo[2]), hi)
     door = replace(shape.model.moving, limits=(0.0, PAST_SQUARE))
-    return replace(shape, model=replace(shape.model, moving=door))
+    return replace(shape, model=replace(shape.model, moving=door), interior=inside)
 
 
 @model("cabinet")
 def cabinet(name: str, depth: float, width: float, height: float) -> Shape:
     """A cupboard, wardrobe, chest or crate: the fridge's door and shelf in wood (height ≥ 1.2 m)."""
-    return _past_square(recoloured(fridge(name, depth, width, height), {WHITE: LIGHT_WOOD}))
+    return _door_clear(recoloured(fridge(name, depth, width, height), {WHITE: LIGHT_WOOD}), width)
 
 
 @model("refrigerator")
 def refrigerator(name: str, depth: float, width: float, height: float) -> Shape:
-    """The kitchen's fridge with its door opening past square, for rooms laid out automatically."""
-    return _past_square(fridge(name, depth, width, height))
+    """The kitchen's fridge with the cabinet's door, for rooms laid out automatically."""
+    return _door_clear(fridge(name, depth, width, height), width)
 
 
 @model("safe")
 def safe(name: str, depth: float, width: float, height: float) -> Shape:
     """A steel safe on a stand: the microwave's cavity and door, without its switch."""
-    return recoloured(microwave(name, depth, width, height), {WHITE: GUNMETAL, GLASS: DARK, STEEL: DARK})
+    shape = microwave(name, depth, width, height)
+    return _door_clear(recoloured(shape, {WHITE: GUNMETAL, GLASS: DARK, STEEL: DARK}), width)
 
 
 def _open_container(palette: dict):
