@@ -83,8 +83,12 @@ def test_an_alfred_kitchen_is_laid_out_with_every_pose(alfred_kitchen, catalog):
     tables = lay_out(alfred_kitchen.layout, catalog, seed=0)
     assert not needs_layout(tables)
     _check_layout(tables)
-    models = {t["alfred_type"]: t["model"] for t in tables["furniture"].values() if "alfred_type" in t}
-    assert models["Fridge"] == "fridge" and models["Microwave"] == "microwave" and models["SinkBasin"] == "sink"
+    # Every piece is a model the physics builds, at least as wide as the model's default.
+    for name, table in tables["furniture"].items():
+        if table.get("model") in (None, "floor"):
+            continue
+        model = catalog.models[table["model"]]
+        assert max(table["size"][:2]) >= model.size[1] - 1e-6 or table.get("faucet_of"), name
     # The faucet stands inside its basin's footprint, at its back.
     faucet = next(t for t in tables["furniture"].values() if t.get("alfred_type") == "Faucet")
     basin = _footprint(tables["furniture"][faucet["faucet_of"]])

@@ -522,11 +522,11 @@ def surface_width_for(bodies: list[Mapping[str, Any]], depth: float, params: Lay
 
 
 def container_width_for(bodies: list[Mapping[str, Any]], params: LayoutParams) -> float:
-    """The width a container needs for `bodies` in two rows across its interior."""
+    """The width a container needs for `bodies` in one row across its interior, with room for one more."""
     if not bodies:
         return 0.0
     pitch = 2 * max(item_radius(b) for b in bodies) + 0.02
-    return math.ceil(len(bodies) / 2) * pitch + 0.3
+    return (len(bodies) + 1) * pitch + 0.3
 
 
 def _row_offsets(count: int, pitch: float, rows: tuple[float, ...]) -> list[tuple[float, float]]:
@@ -606,7 +606,7 @@ def lay_out(tables: Mapping[str, Any], catalog: Catalog, seed: int = 0,
             table["waypoint"] = [round(wx + params.operator_offset, 3), wy]
 
     _check_reachable(out, placed, params)
-    _place_items(out, bodies, supports, params)
+    _place_items(out, tables, bodies, supports, params)
     return out
 
 
@@ -709,7 +709,7 @@ def _check_reachable(out: Mapping[str, Any], placed: list[Placed], params: Layou
                          "give those pieces positions by hand")
 
 
-def _place_items(out: Mapping[str, Any], bodies: Mapping[str, Mapping[str, Any]],
+def _place_items(out: Mapping[str, Any], tables: Mapping[str, Any], bodies: Mapping[str, Mapping[str, Any]],
                  supports: Mapping[str, tuple[str, str]], params: LayoutParams) -> None:
     """`at` for every item without one: rows on surfaces, a row in containers, apart in vessels."""
     furniture, items = out["furniture"], out["items"]
@@ -720,6 +720,12 @@ def _place_items(out: Mapping[str, Any], bodies: Mapping[str, Mapping[str, Any]]
     for support, names in held.items():
         radius = max(item_radius(bodies[n]) for n in names)
         if support in items:  # a vessel: a few centimetres apart round its middle
+            room = item_radius(bodies[support]) - 0.03  # inside its wall, with a little play
+            for name in names:  # what is too wide for it (a jar in a plate) is made small enough
+                own = item_radius(items[name])
+                if own > room > 0 and "size" not in tables["items"].get(name, {}):
+                    items[name]["size"] = [round(v * room / own, 4) for v in items[name]["size"]]
+            radius = max(item_radius(items[n]) for n in names)
             spread = max(0.0, item_radius(bodies[support]) - radius - 0.02) if support in bodies else 0.0
             for index, name in enumerate(names):
                 angle = 2 * math.pi * index / len(names)
@@ -740,11 +746,9 @@ def _place_items(out: Mapping[str, Any], bodies: Mapping[str, Mapping[str, Any]]
             rows = surface_rows(depth, radius, params)
             offsets = [(depth / 2 - behind, side) for behind, side in
                        _row_offsets(len(names), 2 * radius + params.item_gap, rows)]
-        else:
+        else:  # one row across the interior's middle, from one side, the other side left for one more
             pitch = 2 * radius + 0.02
-            offsets = [(front, side) for front, side in _row_offsets(len(names), pitch, (0.0, -pitch))]
-            if len(names) == 1:
-                offsets = [(0.0, 0.0)]
+            offsets = [(0.0, (index - len(names) / 2) * pitch) for index in range(len(names))]
         for name, (x, y) in zip(names, offsets):
             items[name]["at"] = [round(c * x - s * y, 3), round(s * x + c * y, 3)]
 

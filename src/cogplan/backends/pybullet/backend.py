@@ -15,13 +15,14 @@ from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.params import XYZ, Pose2D, Quaternion, RecordParams, RobotParams, SimParams, SkillParams
 from cogplan.backends.pybullet.program import GeneratorSkill, Program, failed
 from cogplan.backends.pybullet.quiet import stdout_to_stderr
-from cogplan.backends.pybullet.recording import Recorder
+from cogplan.backends.pybullet.recording import Recorder, framed
 from cogplan.backends.pybullet.registry import SETUP_HOOKS, SKILLS, load_extensions
 from cogplan.backends.pybullet.robot import Robot
 from cogplan.backends.pybullet.skills.recover import RECOVER
 from cogplan.backends.pybullet.world import World, build_world
 from cogplan.errors import BackendUnavailable
 from cogplan.world import GroundAction, Scene, WorldState
+from cogplan.world.layout import laid_out
 
 
 def connect(gui: bool) -> int:
@@ -99,7 +100,7 @@ class PyBulletBackend:
         faults: Mapping[str, float] | None = None,
     ):
         load_extensions()
-        self.scene = scene
+        self.scene = scene = laid_out(scene)  # poses for every body, as skills and perception read them
         self.seed = seed
         self.recording_path: Path | None = None
         self.client = connect(gui)
@@ -129,7 +130,8 @@ class PyBulletBackend:
         except Exception:
             p.disconnect(physicsClientId=self.client)
             raise
-        self._recorder = Recorder(self.client, record, record_params, follow=self._robot_xy) if record else None
+        self._recorder = (Recorder(self.client, record, framed(record_params, self.ctx.world.rooms), follow=self._robot_xy)
+                          if record else None)
         if self._recorder is not None:
             self.ctx.on_step.append(lambda ctx: self._recorder.maybe_capture(ctx.sim_time_s))
         self.ctx.advance(sim.settle_steps)
@@ -232,7 +234,7 @@ def render_scene_snapshot(scene: Scene, path: Path, seed: int = 0, params: Recor
 
     backend = PyBulletBackend(scene, seed=seed)
     try:
-        image = overview_image(backend.client, params)
+        image = overview_image(backend.client, framed(params, backend.world.rooms))
     finally:
         backend.close()
     path = Path(path)

@@ -88,7 +88,8 @@ def lies_in(world: World, item: ItemBody, container: FurnitureBody, margin: floa
 
 
 def lies_in_vessel(world: World, item: ItemBody, vessel: ItemBody) -> bool:
-    """The item's centre is inside the vessel's hollow: within its wall, above its bottom, below the rim."""
+    """The item's centre is inside the vessel's hollow (within its wall, above its bottom, below the rim),
+    and nothing of it lies below the vessel's bottom."""
     hollow = vessel.hollow
     if hollow is None or item.name == vessel.name:
         return False
@@ -97,7 +98,11 @@ def lies_in_vessel(world: World, item: ItemBody, vessel: ItemBody) -> bool:
     pos, orn = p.getBasePositionAndOrientation(vessel.body, physicsClientId=c)
     inv_pos, inv_orn = p.invertTransform(pos, orn)
     x, y, z = p.multiplyTransforms(inv_pos, inv_orn, centre, (0, 0, 0, 1))[0]
-    return math.hypot(x, y) < hollow.radius and hollow.bottom <= z <= hollow.rim + 0.01
+    if not (math.hypot(x, y) < hollow.radius and hollow.bottom <= z <= hollow.rim + 0.01):
+        return False
+    # Nor is what reaches below the vessel's bottom in it: a plate a jar stands in is not in the jar.
+    lowest = p.getAABB(item.body, physicsClientId=c)[0][2]
+    return lowest >= pos[2] + hollow.bottom - 0.01
 
 
 def vessel_holding(world: World, item: ItemBody) -> ItemBody | None:

@@ -209,6 +209,20 @@ def _build_furniture(client: int, name: str, obj, folder: Path) -> FurnitureBody
     return FurnitureBody(name, obj.type, body, shape, (cx, cy), yaw, depth, width, height)
 
 
+# How far short of its limit a door or drawer the initial facts say is open stands: where `open` leaves it.
+OPEN_SHORT_OF_LIMIT = {"revolute": 0.25, "prismatic": 0.02}
+
+
+def _open_as_told(client: int, world: World, scene: Scene) -> None:
+    """Doors and drawers the initial facts say are open stand open, as the open skill leaves them."""
+    for atom in scene.initial_state:
+        furn = world.furniture.get(atom.args[0]) if atom.predicate == "open" and atom.args else None
+        moving = furn.shape.model.moving if furn is not None else None
+        if moving is not None:
+            angle = moving.limits[1] - OPEN_SHORT_OF_LIMIT.get(moving.joint_type, 0.0)
+            p.resetJointState(furn.body, 0, angle, physicsClientId=client)
+
+
 def interior_box_world(client: int, furn: FurnitureBody) -> tuple[tuple, tuple, Box]:
     """The interior's frame (position, orientation) in the world, and the box in that frame."""
     if furn.shape.interior_link == -1:
@@ -373,6 +387,7 @@ def build_world(client: int, scene: Scene, seed: int) -> World:
         furniture[name] = _build_furniture(client, name, obj, folder)
         approaches[name] = tuple(obj.properties.get("approach", obj.properties["position"]))
     world = World(client, floor, walls, furniture, {}, {}, rooms, waypoints, approaches, floors, _folder=folder)
+    _open_as_told(client, world, scene)
 
     supports = {}
     for atom in scene.initial_state:
