@@ -16,6 +16,9 @@ ARM_JOINTS = tuple(range(7))
 FINGERS = (9, 10)
 HAND_LINK = 11  # panda_grasptarget: between the fingertips
 TOP_DOWN_ROLL = math.pi
+# A collision group of the Panda's own: its links never touch each other (no self-collision), and
+# leaving their pairs out of the broadphase saves checking them every step.
+ARM_GROUP = 1 << 10
 
 
 def wrap_angle(angle: float) -> float:
@@ -49,6 +52,8 @@ class Robot:
                 flags=p.URDF_USE_INERTIA_FROM_FILE,
                 physicsClientId=client,
             )
+        for link in range(-1, p.getNumJoints(self.body, physicsClientId=client)):
+            p.setCollisionFilterGroupMask(self.body, link, ARM_GROUP, -1 ^ ARM_GROUP, physicsClientId=client)
         self.constraint = p.createConstraint(
             self.body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], position, orientation, physicsClientId=client
         )
