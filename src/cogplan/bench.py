@@ -68,27 +68,49 @@ def bench_planning(scene: Scene, repeats: int) -> dict:
     }
 
 
-def bench_pybullet(scene: Scene, repeats: int) -> dict:
-    """The first example command end to end on the PyBullet backend: wall time, simulated time, their ratio."""
-    from cogplan.pipeline import run_command
+PYBULLET_COMMANDS = (
+    "Pick up the red cup and place it on the table",
+    "Clean the kitchen counter",
+    "grab the apple",
+    "put the spoon in the sink",
+    "bring me the red book",
+)
 
-    walls, physics_walls, sims = [], [], []
+
+def bench_pybullet(scene: Scene, repeats: int, commands=PYBULLET_COMMANDS) -> dict:
+    """Each command end to end on the PyBullet backend with seeds 0..repeats-1, interleaved seed by seed.
+
+    Reported per command and over all runs: simulated time over the wall time spent stepping the
+    physics (physics ratio), over the whole run's wall time (end to end), and how many runs succeeded.
+    A failed run's ratios count too: its physics ran all the same.
+    """
+    from cogplan.pipeline import run_command, understand
+
+    understand(commands[0], scene)  # warm-up: the language model loaded
+    runs: dict[str, list[dict]] = {command: [] for command in commands}
     for seed in range(repeats):
-        outcome = run_command(SEED_COMMANDS[0], scene, "pybullet", "pyperplan", 60, 3, 3, backend_options={"seed": seed})
-        if not outcome.report.success:
-            return {"error": f"run with seed {seed} failed: {outcome.report.error}"}
-        walls.append(outcome.wall_time_s)
-        physics_walls.append(outcome.extras.get("physics_wall_time_s", 0.0))
-        sims.append(outcome.extras.get("sim_time_s", 0.0))
-    wall, physics_wall, sim = (statistics.median(v) for v in (walls, physics_walls, sims))
+        for command in commands:
+            outcome = run_command(command, scene, "pybullet", "pyperplan", 60, 3, 3, backend_options={"seed": seed})
+            sim = outcome.extras.get("sim_time_s", 0.0)
+            physics = outcome.extras.get("physics_wall_time_s", 0.0)
+            runs[command].append({"success": outcome.report.success, "sim": sim, "wall": outcome.wall_time_s,
+                                  "physics": sim / physics if physics else 0.0, "end_to_end": sim / outcome.wall_time_s})
+
+    def summary(done: list[dict]) -> dict:
+        return {
+            "runs": len(done),
+            "succeeded": sum(run["success"] for run in done),
+            "median_sim_s": round(statistics.median(run["sim"] for run in done), 1),
+            "median_wall_s": round(statistics.median(run["wall"] for run in done), 2),
+            "sim_to_real_ratio_physics": round(statistics.median(run["physics"] for run in done), 1),
+            "sim_to_real_ratio_end_to_end": round(statistics.median(run["end_to_end"] for run in done), 1),
+        }
+
     return {
-        "what": f"cogplan run {SEED_COMMANDS[0]!r} --backend pybullet (DIRECT), seeds 0..{repeats - 1}",
-        "median_wall_s": round(wall, 2),
-        "max_wall_s": round(max(walls), 2),
-        "median_sim_s": round(sim, 2),
-        "median_physics_wall_s": round(physics_wall, 2),
-        "sim_to_real_ratio_physics": round(sim / physics_wall, 1) if physics_wall else None,
-        "sim_to_real_ratio_end_to_end": round(sim / wall, 1) if wall else None,
+        "what": f"cogplan run COMMAND --backend pybullet (DIRECT), {len(commands)} commands, seeds 0..{repeats - 1}; "
+                "ratios are simulated time over wall time, medians of the runs",
+        **summary([run for done in runs.values() for run in done]),
+        "commands": {command: summary(done) for command, done in runs.items()},
     }
 
 
@@ -234,7 +256,12 @@ def describe_results(results: dict) -> str:
         if name in results:
             lines.append(f"{name}:")
             for key, value in results[name].items():
-                lines.append(f"  {key}: {value}")
+                if key != "commands":
+                    lines.append(f"  {key}: {value}")
+            for command, row in results[name].get("commands", {}).items():
+                lines.append(f"  {command!r}: {row['succeeded']}/{row['runs']} succeeded, physics "
+                             f"{row['sim_to_real_ratio_physics']}x, end to end {row['sim_to_real_ratio_end_to_end']}x, "
+                             f"{row['median_sim_s']} s simulated")
     if "points" in results:
         lines.append(f"scale: {results['what']}")
         lines.append(f"  {'objects':>8} {'pruned s':>9} {'unpruned s':>11} {'kept':>5}")
