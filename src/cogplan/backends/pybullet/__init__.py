@@ -12,6 +12,7 @@ and importing the package itself loads nothing until a name below is asked for (
     perception.py   the named perception tests and `perceive`
     context.py      SimContext: what skills, motion and perception share (a leaf)
     world.py, furniture.py, urdf.py, robot.py, navigation.py, placement.py: bodies, paths, spots
+    furniture_models.py, appliance_models.py: the furniture of every room, on the kitchen's mechanisms
 """
 
 from __future__ import annotations
