@@ -10,15 +10,8 @@ from cogplan.alfred.scenes import scene_tables, scene_text
 from cogplan.errors import UsageError
 from cogplan.world import load_scene
 from cogplan.world.generate import generate_scene_tables, scene_toml
-from cogplan.world.layout import (
-    LayoutParams,
-    lay_out,
-    laid_out,
-    load_catalog,
-    needs_layout,
-    reachable,
-    wall_boxes,
-)
+from cogplan.world.layout import LayoutParams, lay_out, laid_out, load_catalog, needs_layout
+from cogplan.world.walls import reachable, wall_boxes
 from cogplan.world.scene import domains_root
 
 from alfred.helpers import train_tasks
@@ -135,10 +128,10 @@ def test_a_generated_home_is_a_grid_of_rooms_every_piece_reachable(tmp_path, cat
     bounds = (min(r[0] for r in rooms.values()) - 1, min(r[1] for r in rooms.values()) - 1,
               max(r[2] for r in rooms.values()) + 1, max(r[3] for r in rooms.values()) + 1)
     start = tables["rooms"]["kitchen"]["waypoint"]
-    assert reachable(bounds, walls, list(prints.values()), start, targets, PARAMS) == []
+    assert reachable(bounds, walls, list(prints.values()), start, targets, PARAMS.robot_radius) == []
     # Without its doorways the same home's rooms are cut off from each other.
     closed = [(c[:2], s[:2]) for c, s in wall_boxes(rooms, {**tables["walls"], "doorways": []})]
-    assert reachable(bounds, closed, list(prints.values()), start, targets, PARAMS)
+    assert reachable(bounds, closed, list(prints.values()), start, targets, PARAMS.robot_radius)
 
 
 def test_a_shared_wall_is_built_once_with_its_doorway():

@@ -4,8 +4,8 @@
 with every pose spelled out, in the keys a hand-written scene uses (``extent``, ``waypoint``,
 ``position``, ``size``, ``approach``, ``model``, ``at``, ``shape``, ``mass``) and ``[walls]
 doorways``. What a scene gives is kept exactly; the rest comes from the domain's physical
-catalogs (``[layout]`` in ``domain.toml``: models with their default size, approach and the
-floor their doors need; bodies per ALFRED type, per noun and per domain type).
+catalogs (bodies.py: models with their default size, approach and the floor their doors need;
+bodies per ALFRED type, per noun and per domain type). Rooms, doorways and walls are walls.py's.
 
 - Rooms without an extent stand in a grid (``grid = [column, row]`` in a room's table places
   it; otherwise row by row), each sized from what it holds; neighbours share a doorway.
@@ -21,21 +21,18 @@ floor their doors need; bodies per ALFRED type, per noun and per domain type).
 
 from __future__ import annotations
 
-import functools
 import math
 import random
-import tomllib
-from collections import deque
-from dataclasses import dataclass, field
-from pathlib import Path
+from dataclasses import dataclass
 from typing import Any, Iterable, Mapping
 
 import numpy as np
 
 from cogplan.errors import UsageError
+from cogplan.world.bodies import FLOOR, Catalog, Piece, furniture_piece, item_body, item_radius, load_catalog, model_name
+from cogplan.world.walls import Rect, doorways_between, reachable, room_cells, subtract, wall_boxes
 
-Rect = tuple[float, float, float, float]  # xmin, ymin, xmax, ymax
-POSED_FURNITURE = ("position",)
+__all__ = ["LayoutParams", "lay_out", "laid_out", "load_catalog", "needs_layout", "pack_room", "wall_boxes"]
 
 
 @dataclass(frozen=True)
@@ -60,75 +57,6 @@ class LayoutParams:
     grid_resolution: float = 0.1
 
 
-# --- the physical catalogs --------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class Model:
-    """A furniture model's defaults, in its own frame: x out of its front."""
-
-    name: str
-    size: tuple[float, float, float]  # depth, width, height
-    approach: tuple[float, float]  # the base: metres in front of the front edge, and sideways
-    clearance: float  # floor in front kept free for its door or drawer
-    hinge_side: float = 0.0  # wall kept free beside its -y edge, where the base walks a hinged door round
-
-
-@dataclass(frozen=True)
-class Catalog:
-    """The domain's physical catalogs: furniture models and the bodies of items."""
-
-    models: Mapping[str, Model]
-    furniture: Mapping[str, Mapping[str, Mapping[str, Any]]]  # "alfred" | "nouns" -> name -> {model, size}
-    furniture_defaults: Mapping[str, str]
-    items: Mapping[str, Mapping[str, Mapping[str, Any]]]  # "alfred" | "nouns" -> name -> {shape, size, ...}
-    item_defaults: Mapping[str, Mapping[str, Any]]  # domain type -> body
-
-
-def load_catalog(domain_dir: str | Path) -> Catalog:
-    """The catalogs the domain's ``[layout]`` table names; a missing or malformed one is a UsageError."""
-    domain_dir = Path(domain_dir)
-    declaration = domain_dir / "domain.toml"
-    stamps = tuple(p.stat().st_mtime if p.exists() else 0.0 for p in
-                   (declaration, domain_dir / "furniture.toml", domain_dir / "items.toml"))
-    return _load_catalog(str(domain_dir.resolve()), stamps)
-
-
-@functools.lru_cache(maxsize=8)
-def _load_catalog(domain_dir: str, _stamps: tuple) -> Catalog:
-    folder = Path(domain_dir)
-    names = _read(folder / "domain.toml").get("layout", {})
-    if not names:
-        raise UsageError(f"domain {folder.name!r} declares no physical catalogs ([layout] in its domain.toml), "
-                         "so scenes without poses cannot be laid out")
-    furniture = _read(folder / names.get("furniture", "furniture.toml"))
-    items = _read(folder / names.get("items", "items.toml"))
-    try:
-        models = {
-            name: Model(name, tuple(map(float, t["size"])), tuple(map(float, t.get("approach", (0.5, 0.0)))),
-                        float(t.get("clearance", 0.0)), float(t.get("hinge_side", 0.0)))
-            for name, t in furniture.get("models", {}).items()
-        }
-    except (KeyError, TypeError, ValueError) as exc:
-        raise UsageError(f"the furniture catalog of domain {folder.name!r} is malformed: {exc}") from exc
-    return Catalog(
-        models=models,
-        furniture={k: furniture.get(k, {}) for k in ("alfred", "nouns")},
-        furniture_defaults=furniture.get("defaults", {}),
-        items={k: items.get(k, {}) for k in ("alfred", "nouns")},
-        item_defaults=items.get("defaults", {}),
-    )
-
-
-def _read(path: Path) -> dict:
-    try:
-        return tomllib.loads(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise UsageError(f"cannot read the physical catalog {path}: {exc.strerror}") from exc
-    except tomllib.TOMLDecodeError as exc:
-        raise UsageError(f"the physical catalog {path} is malformed: {exc}") from exc
-
-
 # --- what a scene needs -----------------------------------------------------------------------
 
 
@@ -140,26 +68,6 @@ def needs_layout(tables: Mapping[str, Any]) -> bool:
             or any("position" not in f and f.get("model") != FLOOR and "faucet_of" not in f for f in furniture)
             or any("position" not in f and "faucet_of" in f for f in furniture)
             or any("shape" not in i or "size" not in i for i in tables.get("items", {}).values()))
-
-
-@dataclass
-class Piece:
-    """A piece of furniture to stand against a wall, in its own frame."""
-
-    name: str
-    room: str
-    model: str
-    depth: float
-    width: float
-    height: float
-    approach: tuple[float, float]
-    clearance: float
-    hinge_side: float = 0.0
-
-    @property
-    def reach(self) -> float:
-        """Floor it needs in front of its front edge."""
-        return max(self.clearance, self.approach[0] + 0.35)
 
 
 @dataclass(frozen=True)
@@ -193,170 +101,6 @@ class Placed:
     def footprint(self) -> Rect:
         sx, sy, _ = self.world_size
         return (self.centre[0] - sx / 2, self.centre[1] - sy / 2, self.centre[0] + sx / 2, self.centre[1] + sy / 2)
-
-
-FLOOR = "floor"  # the model of a room's floor: no body of its own, items lie on the room's floor
-
-
-def _catalog_entry(table: Mapping[str, Any], catalog: Catalog) -> dict[str, Any]:
-    entry = dict(catalog.furniture["nouns"].get(table.get("noun", ""), {}))
-    entry.update(catalog.furniture["alfred"].get(table.get("alfred_type", ""), {}))
-    return entry
-
-
-def model_name(table: Mapping[str, Any], catalog: Catalog) -> str:
-    """A piece's model: its own, its ALFRED type's, its noun's, else its domain type's default."""
-    return table.get("model") or _catalog_entry(table, catalog).get("model") or _default_model(table, catalog)
-
-
-def furniture_piece(name: str, table: Mapping[str, Any], catalog: Catalog) -> Piece:
-    """The model and frame sizes of an unposed piece: its own keys, its ALFRED type's, its noun's, its type's."""
-    entry = _catalog_entry(table, catalog)
-    model_name_ = model_name(table, catalog)
-    model = catalog.models.get(model_name_)
-    if model is None:
-        known = ", ".join(sorted(catalog.models))
-        raise UsageError(f"furniture.{name}: no furniture model {model_name_!r} (known: {known})")
-    size = tuple(map(float, table.get("size") or entry.get("size") or model.size))
-    if len(size) != 3:
-        raise UsageError(f"furniture.{name}: size must be [depth, width, height], got {list(size)}")
-    approach = tuple(map(float, entry.get("approach", model.approach)))
-    clearance = float(entry.get("clearance", model.clearance))
-    return Piece(name, str(table.get("room", "")), model_name_, *size, approach, clearance, model.hinge_side)
-
-
-def _default_model(table: Mapping[str, Any], catalog: Catalog) -> str:
-    defaults = catalog.furniture_defaults
-    kind = table.get("type", "surface")
-    if kind == "container":
-        for key, role in (("cools", "cooling_container"), ("heats", "heating_container"),
-                          ("openable", "openable_container")):
-            if table.get(key) and role in defaults:
-                return defaults[role]
-    if kind == "appliance" and table.get("switchable") and "switchable_appliance" in defaults:
-        return defaults["switchable_appliance"]
-    if kind in defaults:
-        return defaults[kind]
-    raise UsageError(f"the furniture catalog names no default model for a {kind!r}")
-
-
-def item_body(name: str, table: Mapping[str, Any], catalog: Catalog) -> dict[str, Any]:
-    """shape, size, mass and colour of an item: its own keys over its ALFRED type's, its noun's, its type's."""
-    body = dict(catalog.item_defaults.get(table.get("type", "item"), catalog.item_defaults.get("item", {})))
-    body.update(catalog.items["nouns"].get(table.get("noun", ""), {}))
-    body.update(catalog.items["alfred"].get(table.get("alfred_type", ""), {}))
-    body.update({k: table[k] for k in ("shape", "size", "mass", "colour") if k in table})
-    if "shape" not in body or "size" not in body:
-        raise UsageError(f"items.{name}: the item catalog gives it no shape and size")
-    return body
-
-
-def item_radius(body: Mapping[str, Any]) -> float:
-    """Half the widest horizontal extent of an item's body."""
-    size = body["size"]
-    if body["shape"] in ("cylinder", "bowl", "sphere"):
-        return float(size[0])
-    return math.hypot(size[0], size[1]) / 2
-
-
-# --- rooms and walls --------------------------------------------------------------------------
-
-
-def _room_cells(rooms: Mapping[str, Mapping[str, Any]]) -> dict[str, tuple[int, int]]:
-    """Each room's (column, row): as declared, else row by row in a near-square grid."""
-    cells: dict[str, tuple[int, int]] = {}
-    taken = set()
-    for name, table in rooms.items():
-        if "grid" in table:
-            cell = tuple(int(v) for v in table["grid"])
-            if len(cell) != 2 or cell in taken:
-                raise UsageError(f"rooms.{name}: grid must be a free [column, row], got {table['grid']}")
-            cells[name] = cell  # type: ignore[assignment]
-            taken.add(cell)
-    columns = max(1, math.ceil(math.sqrt(len(rooms))))
-    index = 0
-    for name in rooms:
-        if name in cells:
-            continue
-        while (index % columns, index // columns) in taken:
-            index += 1
-        cells[name] = (index % columns, index // columns)
-        taken.add(cells[name])
-    return cells
-
-
-def doorways_between(extents: Mapping[str, Rect], cells: Mapping[str, tuple[int, int]], width: float) -> list[list[float]]:
-    """A doorway in the middle of the wall each pair of neighbouring rooms share, as [x0, y0, x1, y1]."""
-    by_cell = {cell: name for name, cell in cells.items()}
-    doors = []
-    for (col, row), name in sorted(by_cell.items()):
-        a = extents[name]
-        right, above = by_cell.get((col + 1, row)), by_cell.get((col, row + 1))
-        if right is not None:
-            b = extents[right]
-            lo, hi = max(a[1], b[1]), min(a[3], b[3])
-            mid = (lo + hi) / 2
-            doors.append([a[2], mid - width / 2, a[2], mid + width / 2])
-        if above is not None:
-            b = extents[above]
-            lo, hi = max(a[0], b[0]), min(a[2], b[2])
-            mid = (lo + hi) / 2
-            doors.append([mid - width / 2, a[3], mid + width / 2, a[3]])
-    return doors
-
-
-def wall_boxes(rooms: Mapping[str, Rect], walls: Mapping[str, Any]) -> list[tuple[tuple[float, float, float], tuple[float, float, float]]]:
-    """The wall boxes (centre, size) round and between rooms, with the gaps ``walls.doorways`` gives.
-
-    Every room edge is a wall; edges on one line are merged, so a wall two rooms share is built once.
-    """
-    t = float(walls.get("thickness", 0.1))
-    h = float(walls.get("height", 1.0))
-    doors = [tuple(map(float, d)) for d in walls.get("doorways", ())]
-    lines: dict[tuple[str, float], list[tuple[float, float]]] = {}
-    for x0, y0, x1, y1 in rooms.values():
-        for axis, at, lo, hi in (("y", y0, x0, x1), ("y", y1, x0, x1), ("x", x0, y0, y1), ("x", x1, y0, y1)):
-            lines.setdefault((axis, round(at, 6)), []).append((lo, hi))
-    boxes = []
-    for (axis, at), spans in sorted(lines.items()):
-        gaps = [(d[0], d[2]) if axis == "y" else (d[1], d[3]) for d in doors
-                if (axis == "y" and abs(d[1] - at) < 1e-6 and abs(d[3] - at) < 1e-6)
-                or (axis == "x" and abs(d[0] - at) < 1e-6 and abs(d[2] - at) < 1e-6)]
-        for lo, hi in _subtract(_merge(spans), gaps):
-            if hi - lo < 1e-6:
-                continue
-            # Walls along y overlap the corners by half a thickness, so that corners are closed.
-            if axis == "y":
-                boxes.append((((lo + hi) / 2, at, h / 2), (hi - lo + t, t, h)))
-            else:
-                boxes.append(((at, (lo + hi) / 2, h / 2), (t, hi - lo, h)))
-    return boxes
-
-
-def _merge(spans: Iterable[tuple[float, float]]) -> list[tuple[float, float]]:
-    merged: list[list[float]] = []
-    for lo, hi in sorted(spans):
-        if merged and lo <= merged[-1][1] + 1e-9:
-            merged[-1][1] = max(merged[-1][1], hi)
-        else:
-            merged.append([lo, hi])
-    return [(lo, hi) for lo, hi in merged]
-
-
-def _subtract(spans: list[tuple[float, float]], holes: Iterable[tuple[float, float]]) -> list[tuple[float, float]]:
-    out = spans
-    for hole_lo, hole_hi in holes:
-        nxt = []
-        for lo, hi in out:
-            if hole_hi <= lo or hole_lo >= hi:
-                nxt.append((lo, hi))
-                continue
-            if hole_lo > lo:
-                nxt.append((lo, hole_lo))
-            if hole_hi < hi:
-                nxt.append((hole_hi, hi))
-        out = nxt
-    return out
 
 
 # --- furniture against the walls --------------------------------------------------------------
@@ -432,7 +176,7 @@ def pack_room(extent: Rect, pieces: list[Piece], doors: list[list[float]], param
         _, length, start, _ = _wall_frame(wall, extent)
         holes = [(lo - params.door_margin, hi + params.door_margin) for lo, hi in _door_spans(wall, extent, doors)]
         holes += _fixed_spans(wall, extent, fixed, strip, start)
-        free[wall] = _subtract([(strip, length - strip)], holes)
+        free[wall] = subtract([(strip, length - strip)], holes)
     order = sorted(pieces, key=lambda p: (-max(p.width, params.slot), rng.random()))
     placed = []
     for piece in order:
@@ -470,38 +214,6 @@ def _fixed_spans(wall: str, extent: Rect, fixed: Iterable[Rect], strip: float, s
         lo, hi = (fx0, fx1) if wall in ("south", "north") else (fy0, fy1)
         spans.append((lo - start - 0.5, hi - start + 0.5))
     return spans
-
-
-def reachable(extent_bounds: Rect, walls: list, footprints: list[Rect], start: tuple[float, float],
-              targets: Mapping[str, tuple[float, float]], params: LayoutParams) -> list[str]:
-    """The targets the base cannot reach from `start` on the occupancy grid (obstacles grown by its radius)."""
-    res = params.grid_resolution
-    xmin, ymin, xmax, ymax = extent_bounds
-    nx, ny = int(math.ceil((xmax - xmin) / res)), int(math.ceil((ymax - ymin) / res))
-    xs = xmin + (np.arange(nx) + 0.5) * res
-    ys = ymin + (np.arange(ny) + 0.5) * res
-    blocked = np.zeros((nx, ny), bool)
-    boxes = list(footprints) + [(c[0] - s[0] / 2, c[1] - s[1] / 2, c[0] + s[0] / 2, c[1] + s[1] / 2) for c, s in walls]
-    r = params.robot_radius - res / 2  # a cell is blocked when its centre is nearer than this
-    for bx0, by0, bx1, by1 in boxes:
-        dx = np.maximum(np.maximum(bx0 - xs, xs - bx1), 0.0)[:, None]
-        dy = np.maximum(np.maximum(by0 - ys, ys - by1), 0.0)[None, :]
-        blocked |= dx * dx + dy * dy < r * r
-
-    def cell(point):
-        return (min(nx - 1, max(0, int((point[0] - xmin) / res))), min(ny - 1, max(0, int((point[1] - ymin) / res))))
-
-    seen = np.zeros_like(blocked)
-    first = cell(start)
-    queue = deque([first])
-    seen[first] = True
-    while queue:
-        ix, iy = queue.popleft()
-        for jx, jy in ((ix + 1, iy), (ix - 1, iy), (ix, iy + 1), (ix, iy - 1)):
-            if 0 <= jx < nx and 0 <= jy < ny and not seen[jx, jy] and not blocked[jx, jy]:
-                seen[jx, jy] = True
-                queue.append((jx, jy))
-    return [name for name, point in targets.items() if not seen[cell(point)]]
 
 
 # --- items ------------------------------------------------------------------------------------
@@ -626,7 +338,7 @@ def _round(values) -> list[float]:
 
 def _grid_rooms(rooms, pieces, params, rng):
     """Rooms in a grid: each column as wide as its widest room, each row as deep as its deepest."""
-    cells = _room_cells(rooms)
+    cells = room_cells(rooms)
     occupied = set(cells.values())
     sizes = {name: minimal_size(pieces[name], sum((c + dc, r + dr) in occupied for dc, dr in
                                                   ((1, 0), (-1, 0), (0, 1), (0, -1))), params)
@@ -703,7 +415,8 @@ def _check_reachable(out: Mapping[str, Any], placed: list[Placed], params: Layou
     if not placed or not walls:
         return
     start = tuple(next(iter(out["rooms"].values()))["waypoint"])
-    lost = reachable(bounds, [(c[:2], s[:2]) for c, s in walls], [p.footprint for p in placed], start, targets, params)
+    lost = reachable(bounds, [(c[:2], s[:2]) for c, s in walls], [p.footprint for p in placed], start, targets,
+                     params.robot_radius, params.grid_resolution)
     if lost:
         raise UsageError(f"the layout leaves {', '.join(sorted(lost))} out of the base's reach; "
                          "give those pieces positions by hand")

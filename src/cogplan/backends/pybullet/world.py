@@ -22,7 +22,8 @@ from cogplan.backends.pybullet.params import XYZ, Quaternion
 from cogplan.backends.pybullet.quiet import stdout_to_stderr
 from cogplan.backends.pybullet.urdf import write_urdf
 from cogplan.world import Scene
-from cogplan.world.layout import laid_out, wall_boxes
+from cogplan.world.layout import laid_out
+from cogplan.world.walls import wall_boxes
 
 COLOURS = {
     "red": (0.85, 0.12, 0.10, 1.0),
