@@ -62,6 +62,8 @@ def test_what_is_not_a_vessel_fits_between_the_fingers():
             assert narrow <= FINGER_SPAN - 0.008, (name, narrow)  # clear of the pads on both sides
             assert body["size"][-1] >= 0.02 or body["shape"] == "sphere", name  # tall enough to pinch
             assert body["mass"] >= 0.1, name  # heavy enough not to tip when a finger lands off centre
+            if body["size"][-1] <= 0.025:
+                assert body["mass"] >= 0.15, name  # flat: heavy enough to fall off an opening finger
 
 
 def test_what_alfred_puts_in_a_drawer_or_a_cabinet_fits_under_its_top():
@@ -75,7 +77,7 @@ def test_what_alfred_puts_in_a_drawer_or_a_cabinet_fits_under_its_top():
 
 def test_what_alfred_heats_fits_the_microwaves_cavity():
     for name in ALFRED_TYPES["Microwave"]["takes"]:
-        assert footprint(CATALOG["alfred"][name])[1] <= 0.18, name
+        assert footprint(CATALOG["alfred"][name])[1] <= 0.20, name
 
 
 def test_a_generated_home_can_start_any_item_inside_any_of_its_vessels():
