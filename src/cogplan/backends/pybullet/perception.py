@@ -101,8 +101,7 @@ def lies_in_vessel(world: World, item: ItemBody, vessel: ItemBody) -> bool:
     if not (math.hypot(x, y) < hollow.radius and hollow.bottom <= z <= hollow.rim + 0.01):
         return False
     # Nor is what reaches below the vessel's bottom in it: a plate a jar stands in is not in the jar.
-    lowest = p.getAABB(item.body, physicsClientId=c)[0][2]
-    return lowest >= pos[2] + hollow.bottom - 0.01
+    return z - item.height / 2 >= hollow.bottom - 0.015
 
 
 def vessel_holding(world: World, item: ItemBody) -> ItemBody | None:
