@@ -162,3 +162,29 @@ def test_bad_scenes_are_usage_errors(alfred_kitchen, catalog):
     home["rooms"]["kitchen"]["extent"] = [0, 0, 5, 4]
     with pytest.raises(UsageError, match="give every room one, or none"):
         lay_out(home, catalog)
+
+
+def _three_rooms(**grids):
+    rooms = {name: {"names": [name], **({"grid": grids[name]} if name in grids else {})} for name in ("a", "b", "c")}
+    furniture = {f"{room}_floor": {"type": "surface", "noun": "floor", "room": room} for room in rooms}
+    furniture["thing"] = {"type": "surface", "noun": "gizmo", "alfred_type": "Gizmo", "room": "a"}
+    return {"name": "three", "domain": "household", "rooms": rooms, "locations": {}, "furniture": furniture,
+            "items": {"widget": {"type": "item", "noun": "widget"}},
+            "state": {"facts": ["(robot-at a)", "(hand-empty)", "(on widget thing)"]}}
+
+
+def test_rooms_stand_where_their_grid_cells_say_with_doorways_between_neighbours_only(catalog):
+    tables = lay_out(_three_rooms(a=[0, 0], b=[0, 1], c=[1, 1]), catalog)
+    a, b, c = (tables["rooms"][n]["extent"] for n in "abc")
+    assert a[3] == b[1] and b[2] == c[0] and a[2] <= c[0]  # b above a, c right of b: an L
+    doors = tables["walls"]["doorways"]
+    assert len(doors) == 2  # a-b and b-c; a and c share no wall
+    assert any(d[1] == d[3] == a[3] for d in doors) and any(d[0] == d[2] == b[2] for d in doors)
+
+
+def test_types_the_catalogs_do_not_know_get_their_domain_type_default(catalog):
+    tables = lay_out(_three_rooms(), catalog)
+    thing, widget = tables["furniture"]["thing"], tables["items"]["widget"]
+    assert thing["model"] == catalog.furniture_defaults["surface"]
+    assert widget["shape"] == catalog.item_defaults["item"]["shape"]
+    assert [f["model"] for n, f in tables["furniture"].items() if n.endswith("_floor")] == ["floor"] * 3
