@@ -113,9 +113,21 @@ def test_an_item_in_the_closed_fridge_gets_cold(backend):
     state = state_of(backend)
     put(backend, "tomato", "fridge", at=(0.0, 0.1))
     seconds(backend, 5.0)
+    assert state.params.cold_at < state.temperature("tomato") < state.params.room_c - 2.0  # cooling, not yet cold
+    seconds(backend, 25.0)
     assert state.temperature("tomato") < state.params.cold_at
     assert state.temperature("bowl") == pytest.approx(state.params.room_c, abs=0.5)
     assert Atom("cold", ("tomato",)) in backend.perceive_state()
+
+
+def test_a_heated_item_put_in_the_fridge_stays_hot_for_a_while(backend):
+    state = state_of(backend)
+    put(backend, "tomato", "fridge", at=(0.0, 0.1))
+    state.items["tomato"].temperature = state.params.heat_to  # just out of the microwave
+    seconds(backend, 30.0)
+    assert Atom("hot", ("tomato",)) in backend.perceive_state()  # the fridge cools it no faster than its power
+    seconds(backend, 90.0)
+    assert Atom("hot", ("tomato",)) not in backend.perceive_state()
 
 
 def test_heat_runs_the_microwave_until_the_tomato_is_hot(backend, succeed):

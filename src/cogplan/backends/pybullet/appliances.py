@@ -6,7 +6,8 @@ out past `release_at` before it counts again. Each item has a temperature and an
 advanced by `update(dt)` after the physics steps:
 
 - temperature relaxes towards its surroundings (Newton's law of cooling): the oven's heat inside
-  the closed, running microwave, the fridge's air inside the closed fridge, the room otherwise;
+  the closed, running microwave, the fridge's air inside the closed fridge (no faster than the
+  fridge's bounded cooling power), the room otherwise;
 - dirt washes off at `rinse_rate` per second while the item lies in a sink with its centre in
   the running faucet's stream footprint.
 
@@ -45,12 +46,14 @@ class ApplianceParams:
     room_c: float = 20.0
     oven_c: float = 100.0  # what the running microwave heats an item towards
     fridge_c: float = 3.0
-    heat_rate: float = 0.3  # 1/s: 20 -> 65 C in about 2.8 s in the running microwave
-    cool_rate: float = 0.6  # 1/s: 20 -> 6 C in about 2.9 s in the closed fridge
+    heat_rate: float = 0.3  # 1/s: towards the oven's heat in the running microwave
+    cool_rate: float = 0.6  # 1/s: towards the fridge's air in the closed fridge...
+    fridge_power: float = 0.5  # ...but at most this many C/s, its bounded cooling power: 20 -> 6 C in about 28 s,
+    # and a heated item put away in the fridge stays hot for 1.5 minutes after its door is shut
     drift_rate: float = 0.003  # 1/s: a hot item stays hot for a few minutes in the room
     hot_at: float = 40.0  # (hot X) above this
     cold_at: float = 10.0  # (cold X) below this
-    heat_to: float = 65.0  # what the heat skill waits for
+    heat_to: float = 85.0  # what the heat skill waits for: 20 -> 85 C in about 5.6 s
     cool_to: float = 6.0  # what the cool skill waits for
     rinse_rate: float = 0.8  # dirt per second under the stream (an item starts with 1)
     stream_radius: float = 0.012  # of the water column, seen
@@ -247,9 +250,13 @@ class Appliances:
                 target, rate = params.oven_c, params.heat_rate
             elif any(perception.lies_in(self.world, item, fridge) for fridge in fridges):
                 target, rate = params.fridge_c, params.cool_rate
+                change = (target - condition.temperature) * (1.0 - math.exp(-rate * dt))
+                condition.temperature += max(change, -params.fridge_power * dt)
+                target = None
             else:
                 target, rate = params.room_c, params.drift_rate
-            condition.temperature += (target - condition.temperature) * (1.0 - math.exp(-rate * dt))
+            if target is not None:
+                condition.temperature += (target - condition.temperature) * (1.0 - math.exp(-rate * dt))
             if condition.dirt > 0.0 and any(self._under(item, app, spot) for app, spot in streams):
                 condition.dirt = max(0.0, condition.dirt - params.rinse_rate * dt)
                 if condition.dirt == 0.0:

@@ -21,7 +21,7 @@ from cogplan.backends.pybullet.registry import skill
 from cogplan.backends.pybullet.skills.switch import switch_to
 from cogplan.backends.pybullet.world import FurnitureBody
 
-WAIT_LIMIT_S = 30.0  # simulated seconds an item may take to get hot or cold
+WAIT_LIMIT_S = 60.0  # simulated seconds an item may take to get hot or cold (about 28 s to chill)
 
 
 def _inside_closed(ctx: SimContext, state: Appliances, name: str, container: FurnitureBody) -> None:
