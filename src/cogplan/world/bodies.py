@@ -10,7 +10,7 @@ from __future__ import annotations
 import functools
 import math
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -36,6 +36,7 @@ class Catalog:
     furniture_defaults: Mapping[str, str]
     items: Mapping[str, Mapping[str, Mapping[str, Any]]]  # "alfred" | "nouns" -> name -> {shape, size, ...}
     item_defaults: Mapping[str, Mapping[str, Any]]  # domain type -> body
+    colours: Mapping[str, tuple[float, ...]] = field(default_factory=dict)  # colour name -> RGBA
 
 
 def load_catalog(domain_dir: str | Path) -> Catalog:
@@ -70,6 +71,7 @@ def _load_catalog(domain_dir: str, _stamps: tuple) -> Catalog:
         furniture_defaults=furniture.get("defaults", {}),
         items={k: items.get(k, {}) for k in ("alfred", "nouns")},
         item_defaults=items.get("defaults", {}),
+        colours={name: tuple(map(float, rgba)) for name, rgba in items.get("colours", {}).items()},
     )
 
 

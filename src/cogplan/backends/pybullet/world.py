@@ -22,6 +22,8 @@ from cogplan.backends.pybullet.params import XYZ, Quaternion
 from cogplan.backends.pybullet.quiet import stdout_to_stderr
 from cogplan.backends.pybullet.urdf import write_urdf
 from cogplan.world import Scene
+from cogplan.errors import UsageError
+from cogplan.world.bodies import load_catalog
 from cogplan.world.layout import laid_out
 from cogplan.world.walls import wall_boxes
 
@@ -289,10 +291,11 @@ def _bowl_shapes(client: int, radius: float, height: float, rgba) -> tuple[int, 
     return collision, visual, Hollow(radius - t, -height / 2 + b, height / 2, t, n)
 
 
-def _build_item(client: int, name: str, props: Mapping[str, Any], position, yaw: float) -> ItemBody:
+def _build_item(client: int, name: str, props: Mapping[str, Any], position, yaw: float,
+                colours: Mapping[str, Any] = COLOURS) -> ItemBody:
     kind = props["shape"]
     size = props["size"]
-    rgba = COLOURS.get(props.get("colour", ""), (0.6, 0.6, 0.6, 1.0))
+    rgba = colours.get(props.get("colour", ""), (0.6, 0.6, 0.6, 1.0))
     hollow = None
     if kind == "bowl":
         collision, visual, hollow = _bowl_shapes(client, size[0], size[1], rgba)
@@ -340,6 +343,14 @@ def _build_marks(client: int, furn: FurnitureBody) -> list[int]:
     return [p.createMultiBody(0, -1, visual, list(pos), physicsClientId=client) for pos in mark_positions(furn)]
 
 
+def _catalog_colours(scene: Scene) -> Mapping[str, Any]:
+    """The colours the domain's item catalog names, for a domain that has one."""
+    try:
+        return load_catalog(scene.domain_path.parent).colours
+    except UsageError:
+        return {}
+
+
 def _build_person(client: int, at: tuple[float, float]) -> int:
     """A stand-in for the operator, to be seen only: the robot keeps its distance by itself."""
     visual = p.createVisualShapeArray(
@@ -360,6 +371,7 @@ def build_world(client: int, scene: Scene, seed: int) -> World:
     rng = np.random.default_rng(seed)
     scene = laid_out(scene)
     layout = scene.layout
+    colours = {**_catalog_colours(scene), **COLOURS}
     rooms = {obj.name: tuple(obj.properties["extent"]) for obj in scene.of_type("room")}
     waypoints = {obj.name: tuple(obj.properties["waypoint"]) for obj in scene.objects.values()
                  if "waypoint" in obj.properties}
@@ -404,7 +416,7 @@ def build_world(client: int, scene: Scene, seed: int) -> World:
         at = np.asarray(props.get("at", (0.0, 0.0)), float) + rng.uniform(-0.003, 0.003, 2)
         half = _item_extents(props)[2] / 2
         position = _start_position(client, world, support, relation, at, half)
-        world.items[name] = _build_item(client, name, props, position, float(rng.uniform(-0.02, 0.02)))
+        world.items[name] = _build_item(client, name, props, position, float(rng.uniform(-0.02, 0.02)), colours)
 
     if "user" in waypoints:
         world.person = _build_person(client, waypoints["user"])
