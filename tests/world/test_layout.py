@@ -10,6 +10,7 @@ from cogplan.alfred.scenes import scene_tables, scene_text
 from cogplan.errors import UsageError
 from cogplan.world import load_scene
 from cogplan.world.generate import generate_scene_tables, scene_toml
+from cogplan.world.bodies import item_radius
 from cogplan.world.layout import LayoutParams, lay_out, laid_out, load_catalog, needs_layout
 from cogplan.world.walls import reachable, wall_boxes
 from cogplan.world.scene import domains_root
@@ -88,14 +89,13 @@ def test_an_alfred_kitchen_is_laid_out_with_every_pose(alfred_kitchen, catalog):
     assert basin[0] <= faucet["position"][0] <= basin[2] and basin[1] <= faucet["position"][1] <= basin[3]
 
 
-def test_items_start_on_their_surface_apart_from_each_other(alfred_kitchen, catalog):
-    tables = lay_out(alfred_kitchen.layout, catalog, seed=0)
+def _items_on_surfaces_apart(tables):
+    """Every item on a surface stands within its top, and no two bodies there overlap."""
     on = {}
     for fact in tables["state"]["facts"]:
         words = fact.strip("()").split()
         if words[0] == "on" and tables["furniture"].get(words[2], {}).get("model") not in (None, "floor"):
             on.setdefault(words[2], []).append(words[1])
-    assert on, "the task puts nothing on a surface"
     for surface, names in on.items():
         table = tables["furniture"][surface]
         rect = _footprint(table)
@@ -105,9 +105,19 @@ def test_items_start_on_their_surface_apart_from_each_other(alfred_kitchen, cata
             x, y = table["position"][0] + item["at"][0], table["position"][1] + item["at"][1]
             assert rect[0] < x < rect[2] and rect[1] < y < rect[3], (name, surface)
             centres.append((x, y, name))
-        for i, (x, y, a) in enumerate(centres):
+        for i, (x, y, a) in enumerate(centres):  # in one row or across rows
             for x2, y2, b in centres[i + 1:]:
-                assert math.hypot(x - x2, y - y2) > 0.05, (a, b)
+                apart = item_radius(tables["items"][a]) + item_radius(tables["items"][b])
+                assert math.hypot(x - x2, y - y2) >= apart - 1e-6, (surface, a, b)
+    return on
+
+
+def test_items_start_on_their_surface_apart_from_each_other(catalog):
+    alfred = load_alfred_catalog()
+    surfaces = 0
+    for task in train_tasks(60):  # kitchens, living rooms, bedrooms and bathrooms
+        surfaces += len(_items_on_surfaces_apart(lay_out(scene_tables(task, alfred, name="t"), catalog)))
+    assert surfaces > 60
 
 
 def test_the_layout_is_the_same_for_a_seed(alfred_kitchen, catalog):

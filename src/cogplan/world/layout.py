@@ -65,8 +65,7 @@ def needs_layout(tables: Mapping[str, Any]) -> bool:
     rooms = tables.get("rooms", {}).values()
     furniture = tables.get("furniture", {}).values()
     return (any("extent" not in r for r in rooms)
-            or any("position" not in f and f.get("model") != FLOOR and "faucet_of" not in f for f in furniture)
-            or any("position" not in f and "faucet_of" in f for f in furniture)
+            or any("position" not in f and f.get("model") != FLOOR for f in furniture)
             or any("shape" not in i or "size" not in i for i in tables.get("items", {}).values()))
 
 
@@ -81,10 +80,6 @@ class Placed:
     def to_world(self, x: float, y: float) -> tuple[float, float]:
         c, s = math.cos(self.yaw), math.sin(self.yaw)
         return (self.centre[0] + c * x - s * y, self.centre[1] + s * x + c * y)
-
-    def offset(self, x: float, y: float) -> tuple[float, float]:
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        return (c * x - s * y, s * x + c * y)
 
     @property
     def world_size(self) -> list[float]:
@@ -220,8 +215,13 @@ def _fixed_spans(wall: str, extent: Rect, fixed: Iterable[Rect], strip: float, s
 
 
 def surface_rows(depth: float, radius: float, params: LayoutParams) -> tuple[float, ...]:
-    """How far behind a surface's front edge its rows of items stand: those its depth has room for."""
-    return tuple(r for r in params.item_rows if r < depth - radius - 0.03) or (depth / 2,)
+    """How far behind a surface's front edge its rows of items of `radius` stand: a front row, and a
+    back row, staggered by half a pitch, where the surface is deep enough and the hand reaches it."""
+    front = max(params.item_rows[0], radius + 0.03)
+    back = front + 0.87 * (2 * radius + params.item_gap)  # staggered: neighbours across rows one pitch apart
+    if front >= depth - radius - 0.03:
+        return (depth / 2,)
+    return (front, back) if back <= params.item_rows[-1] + 0.08 and back < depth - radius - 0.03 else (front,)
 
 
 def surface_width_for(bodies: list[Mapping[str, Any]], depth: float, params: LayoutParams) -> float:
@@ -229,8 +229,9 @@ def surface_width_for(bodies: list[Mapping[str, Any]], depth: float, params: Lay
     if not bodies:
         return 0.0
     radius = max(item_radius(b) for b in bodies)
+    pitch = 2 * radius + params.item_gap
     columns = math.ceil(len(bodies) / len(surface_rows(depth, radius, params)))
-    return columns * (2 * radius + params.item_gap) + 0.25 + params.spare
+    return (columns + 0.5) * pitch + 0.25 + params.spare
 
 
 def container_width_for(bodies: list[Mapping[str, Any]], params: LayoutParams) -> float:
@@ -242,13 +243,14 @@ def container_width_for(bodies: list[Mapping[str, Any]], params: LayoutParams) -
 
 
 def _row_offsets(count: int, pitch: float, rows: tuple[float, ...]) -> list[tuple[float, float]]:
-    """(behind the front, sideways) for `count` items in `rows`, each row centred, filled front first."""
+    """(behind the front, sideways) for `count` items in `rows`, filled front first, each row centred
+    and every other row half a pitch aside."""
     columns = max(1, math.ceil(count / len(rows)))
     out = []
     for index in range(count):
         row, column = index // columns, index % columns
         in_row = min(columns, count - row * columns)
-        out.append((rows[row], (column - (in_row - 1) / 2) * pitch))
+        out.append((rows[row], (column - (in_row - 1) / 2 + (row % 2) / 2) * pitch))
     return out
 
 
