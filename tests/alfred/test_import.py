@@ -7,6 +7,7 @@ from alfred.helpers import small_task, train_tasks, write_tasks
 from cogplan.alfred import read_tasks, scene_tables, task_slug, write_scenes
 from cogplan.errors import UsageError
 from cogplan.world import load_scene
+from cogplan.world.layout import needs_layout
 
 
 def test_small_task_becomes_a_scene_with_types_properties_and_facts(tmp_path):
@@ -99,3 +100,16 @@ def test_a_missing_task_file_is_a_usage_error(cogplan, tmp_path):
 def test_write_tasks_helper_round_trips(tmp_path):
     path = write_tasks(tmp_path / "t.jsonl", [small_task(), small_task(id="train/b")])
     assert [t["id"] for t in read_tasks(path, limit=1)] == [small_task()["id"]]
+
+
+def test_cli_scene_layout_writes_every_pose_and_refuses_an_unwritable_file(cogplan, tmp_path, small_file):
+    status, out, _ = cogplan("alfred", "import", small_file, "--out", str(tmp_path / "scenes"), "--json")
+    scene = out["scenes"][0]
+    laid = tmp_path / "laid.toml"
+    status, out, _ = cogplan("scene", "--scene", scene, "--layout", "-o", str(laid), "--json")
+    assert status == 0 and out["output"] == str(laid)
+    written = load_scene(laid)
+    assert not needs_layout(written.layout) and written.initial_state == load_scene(scene).initial_state
+    assert all("position" in t for n, t in written.layout["furniture"].items() if t.get("model") != "floor")
+    status, out, _ = cogplan("scene", "--scene", scene, "--layout", "-o", str(tmp_path / "no" / "x.toml"), "--json")
+    assert status == 2 and out["error"]["kind"] == "usage" and "cannot write" in out["error"]["message"]
