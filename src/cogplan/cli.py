@@ -866,16 +866,11 @@ def handle_alfred(args, out) -> int:
         else:
             print(f"wrote {len(written)} scene(s) to {args.out} (laid out automatically for --backend pybullet)", file=out)
         return 0
-    from cogplan.alfred.evaluate import EvalOptions, describe_summary, evaluate, summarize
+    from cogplan.alfred.evaluate import EvalOptions, check_options, describe_summary, evaluate, summarize
 
     options = EvalOptions(planner=args.planner, timeout=args.timeout, choose=args.choose, nlu=_nlu(args),
                           backend=args.backend, seed=args.seed)
-    if args.backend == "pybullet":
-        from cogplan.alfred.scenes import load_catalog
-        from cogplan.world.layout import load_catalog as load_physical_catalog
-        from cogplan.world.scene import domains_root
-
-        load_catalog(), load_physical_catalog(domains_root() / "household")  # a missing catalog: said at once
+    check_options(options)  # before drawing a sample, which runs the symbolic backend
     if args.sample:
         from cogplan.alfred.sample import sample_tasks
 

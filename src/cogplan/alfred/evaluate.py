@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterable, Iterator, Mapping, Sequence
 
 from cogplan.alfred.goals import TASK_TYPES, achieved, achieved_strict
-from cogplan.alfred.scenes import load_catalog, scene_tables, scene_text
+from cogplan.alfred.scenes import catalog_path, load_catalog, scene_tables, scene_text
 from cogplan.errors import CogplanError, InternalError, UsageError
 
 CHOOSE_MODES = ("ask", "nearest")
@@ -239,6 +239,21 @@ class EvalRun:
     tasks: int
 
 
+def check_options(options: EvalOptions) -> None:
+    """A UsageError for options no run can take, before any work: an unknown chooser or reader, and on
+    the physics a missing or malformed physical catalog (which every room's layout needs)."""
+    from cogplan.language.llm import READERS
+
+    if options.choose not in CHOOSE_MODES:
+        raise UsageError(f"--choose takes {' or '.join(CHOOSE_MODES)}, not {options.choose!r}")
+    if options.nlu not in READERS:
+        raise UsageError(f"--nlu takes {', '.join(READERS)}, not {options.nlu!r}")
+    if options.backend == "pybullet":
+        from cogplan.world.layout import load_catalog as load_physical_catalog
+
+        load_catalog(), load_physical_catalog(catalog_path().parent)
+
+
 def evaluate(
     tasks: Sequence[Mapping[str, Any]],
     options: EvalOptions = EvalOptions(),
@@ -250,12 +265,7 @@ def evaluate(
 
     `on_result(result, done, total)` is called after each description's result (for a progress bar).
     """
-    from cogplan.language.llm import READERS
-
-    if options.choose not in CHOOSE_MODES:
-        raise UsageError(f"--choose takes {' or '.join(CHOOSE_MODES)}, not {options.choose!r}")
-    if options.nlu not in READERS:
-        raise UsageError(f"--nlu takes {', '.join(READERS)}, not {options.nlu!r}")
+    check_options(options)
     workers = workers or default_workers()
     started = time.monotonic()
     jobs = make_jobs(tasks)

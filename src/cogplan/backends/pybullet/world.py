@@ -24,7 +24,6 @@ from cogplan.backends.pybullet.urdf import write_urdf
 from cogplan.world import Scene
 from cogplan.errors import UsageError
 from cogplan.world.bodies import load_catalog
-from cogplan.world.layout import laid_out
 from cogplan.world.walls import wall_boxes
 
 COLOURS = {
@@ -366,10 +365,9 @@ def _build_person(client: int, at: tuple[float, float]) -> int:
 
 
 def build_world(client: int, scene: Scene, seed: int) -> World:
-    """Create every body of `scene` in `client`, laid out first if it lacks poses; `seed` jitters item
-    start poses by a few millimetres."""
+    """Create every body of `scene` (laid out: every pose given, see `world.layout.laid_out`) in
+    `client`; `seed` jitters item start poses by a few millimetres."""
     rng = np.random.default_rng(seed)
-    scene = laid_out(scene)
     layout = scene.layout
     colours = {**_catalog_colours(scene), **COLOURS}
     rooms = {obj.name: tuple(obj.properties["extent"]) for obj in scene.of_type("room")}
