@@ -149,7 +149,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("command", help="the command, in quotes")
     common(p)
     planning(p)
-    p.add_argument("--format", default="unicode", choices=("ascii", "unicode", "dot", "svg", "png"), help="(default: unicode)")
+    p.add_argument("--format", default="unicode", choices=("ascii", "unicode", "dot", "svg", "png", "btcpp"),
+                   help="btcpp: BehaviorTree.CPP v4 XML, for Groot2 and robot stacks (default: unicode)")
     p.add_argument("-o", "--output", type=_FILE_OUT, metavar="FILE", help="write to FILE instead of standard output")
     reading(p)
 
