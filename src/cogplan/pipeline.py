@@ -57,11 +57,14 @@ class CommandPlan:
         return all(plan.optimal for plan in self.stage_plans)
 
     def tree(self, retries: int | None = None):
+        from cogplan.planning import action_parameters
         from cogplan.trees import compile_plan_to_tree
         from cogplan.trees.compiler import DEFAULT_RETRIES, no_recovery
 
         recoverable = self.scene.domain.recovers if self.scene is not None else no_recovery
-        return compile_plan_to_tree(self.actions, retries=retries or DEFAULT_RETRIES, recoverable=recoverable)
+        parameters = action_parameters(self.scene) if self.scene is not None else None
+        return compile_plan_to_tree(self.actions, retries=retries or DEFAULT_RETRIES, recoverable=recoverable,
+                                    parameters=parameters)
 
 
 @dataclass

@@ -9,6 +9,7 @@ from cogplan.planning.problem import build_problem, load_pddl_problem, write_pdd
 from cogplan.planning.solver import (
     DEFAULT_PLANNER,
     PlanResult,
+    action_parameters,
     available_planners,
     plan_for_goals,
     solve_problem,
@@ -17,6 +18,7 @@ from cogplan.planning.solver import (
 __all__ = [
     "DEFAULT_PLANNER",
     "PlanResult",
+    "action_parameters",
     "available_planners",
     "build_problem",
     "load_pddl_problem",

@@ -192,6 +192,11 @@ def _shape(scene: Scene):
     return cached_shape(str(path.resolve()), path.stat().st_mtime)
 
 
+def action_parameters(scene: Scene) -> dict[str, tuple[str, ...]]:
+    """Each action of the scene's domain and its PDDL parameter names, without the ``?``: ``pick`` → ``(o, s)``."""
+    return {action.name: action.parameters for action in _shape(scene).actions}
+
+
 def _cheapest(scene: Scene, state: WorldState, choices, planner: str, timeout: float, prune: bool) -> PlanResult:
     started = time.monotonic()
     best: PlanResult | None = None

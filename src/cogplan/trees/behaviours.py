@@ -86,7 +86,15 @@ class _SkillBehaviour(py_trees.behaviour.Behaviour):
 
 
 class RunAction(_SkillBehaviour):
-    """Carries out one plan step; succeeds only when the observed state shows its effects."""
+    """Carries out one plan step; succeeds only when the observed state shows its effects.
+
+    `parameters` are the PDDL action's parameter names, when known, for exports that label the
+    step's arguments (BehaviorTree.CPP's ports); they do not change how it runs.
+    """
+
+    def __init__(self, name: str, action: GroundAction, parameters: Sequence[str] = ()) -> None:
+        super().__init__(name, action)
+        self.parameters = tuple(parameters)
 
     def start_skill(self) -> Skill:
         return self.backend.start(self.action)

@@ -18,7 +18,7 @@ and the root runs the steps in order, with memory. T, an attempt's limit in the 
 
 from __future__ import annotations
 
-from typing import Callable, Sequence
+from typing import Callable, Mapping, Sequence
 
 import py_trees
 from py_trees.composites import Selector, Sequence as SequenceNode
@@ -50,28 +50,33 @@ def compile_plan_to_tree(
     retries: int = DEFAULT_RETRIES,
     name: str = "plan",
     recoverable: Recoverable = no_recovery,
+    parameters: Mapping[str, Sequence[str]] | None = None,
 ) -> py_trees.behaviour.Behaviour:
     """The tree for a plan; an empty plan is a tree that succeeds at once.
 
-    `recoverable(action_name)` says which steps get a recovery branch, e.g. ``scene.domain.recovers``.
+    `recoverable(action_name)` says which steps get a recovery branch, e.g. ``scene.domain.recovers``;
+    `parameters` names each action's PDDL parameters (`cogplan.planning.action_parameters`), for exports.
     """
+    parameters = parameters or {}
     if retries < 1:
         raise ValueError("retries must be at least 1")
     root = SequenceNode(name=name, memory=True)
     if not actions:
         root.add_child(py_trees.behaviours.Success(name="goal already holds"))
     for index, action in enumerate(actions, start=1):
-        root.add_child(compile_step(action, index, retries, recoverable(action.name)))
+        root.add_child(compile_step(action, index, retries, recoverable(action.name), parameters.get(action.name, ())))
     return root
 
 
 def compile_step(
-    action: GroundAction, index: int, retries: int = DEFAULT_RETRIES, recover: bool = False
+    action: GroundAction, index: int, retries: int = DEFAULT_RETRIES, recover: bool = False,
+    parameters: Sequence[str] = (),
 ) -> py_trees.behaviour.Behaviour:
     """The subtree of one plan step (see the module docstring)."""
     label = f"{index}. {action}"
     limit = time_limit_for(action)
-    timed = TimeLimit(name=f"within {limit:g} s", child=RunAction(name=str(action), action=action), seconds=limit)
+    run_action = RunAction(name=str(action), action=action, parameters=parameters)
+    timed = TimeLimit(name=f"within {limit:g} s", child=run_action, seconds=limit)
     attempt = Retry(name=f"retry ×{retries}", child=timed, num_failures=retries)
     if recover:
         recovery = SequenceNode(
