@@ -14,7 +14,7 @@ def test_tree_dumps_are_up_to_date():
     assert not stale, f"trees/ is stale for {stale}: run `make trees` and review the diff"
 
 
-def test_every_seed_command_has_both_dumps():
+def test_every_seed_command_has_every_dump():
     for command in SEED_COMMANDS + HOUSEHOLD_COMMANDS:
-        assert (PROJECT_ROOT / "trees" / f"{dump_name(command)}.txt").is_file()
-        assert (PROJECT_ROOT / "trees" / f"{dump_name(command)}.dot").is_file()
+        for suffix in (".txt", ".dot", ".xml"):
+            assert (PROJECT_ROOT / "trees" / f"{dump_name(command)}{suffix}").is_file()

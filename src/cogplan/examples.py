@@ -29,19 +29,29 @@ def dump_name(command: str) -> str:
     return re.sub(r"[^a-z0-9]+", "-", command.lower()).strip("-")
 
 
-def render_example_trees(scene_name: str = "kitchen", planner: str = "pyperplan") -> dict[str, str]:
-    """File name → content of every dump: a unicode text and a DOT file per example command."""
+DUMP_SCENE, DUMP_PLANNER = "kitchen", "pyperplan"
+
+
+def example_trees(scene_name: str = DUMP_SCENE, planner: str = DUMP_PLANNER) -> dict:
+    """Command → its freshly planned and compiled tree, for every example command."""
     from cogplan.pipeline import plan_command
-    from cogplan.trees import render_tree
     from cogplan.world import load_scene
 
     scene = load_scene(scene_name)
+    return {command: plan_command(command, scene, planner, timeout=60).tree()
+            for command in SEED_COMMANDS + HOUSEHOLD_COMMANDS}
+
+
+def render_example_trees(scene_name: str = DUMP_SCENE, planner: str = DUMP_PLANNER) -> dict[str, str]:
+    """File name → content of every dump: a unicode text, a DOT file and BehaviorTree.CPP XML per example command."""
+    from cogplan.trees import render_tree
+
     files = {}
-    for command in SEED_COMMANDS + HOUSEHOLD_COMMANDS:
-        tree = plan_command(command, scene, planner, timeout=60).tree()
+    for command, tree in example_trees(scene_name, planner).items():
         header = f"# cogplan tree \"{command}\" (scene {scene_name}, planner {planner})\n"
         files[f"{dump_name(command)}.txt"] = header + str(render_tree(tree, "unicode")).rstrip("\n") + "\n"
         files[f"{dump_name(command)}.dot"] = str(render_tree(tree, "dot")).rstrip("\n") + "\n"
+        files[f"{dump_name(command)}.xml"] = str(render_tree(tree, "btcpp")).rstrip("\n") + "\n"
     return files
 
 

@@ -1,4 +1,4 @@
-"""Renders trees as text (py_trees' ascii and unicode displays) or pictures (DOT, SVG, PNG via Graphviz).
+"""Renders trees as text (py_trees' ascii and unicode displays, BehaviorTree.CPP XML) or pictures (DOT, SVG, PNG).
 
 In pictures a composite with memory has a double border: py_trees marks it with a circled M
 that Graphviz's default font lacks, and it tells apart nodes of the same name by appending
@@ -12,12 +12,15 @@ import shutil
 import py_trees
 
 from cogplan.errors import BackendUnavailable, UsageError
+from cogplan.trees.btcpp import to_btcpp_xml
 
-FORMATS = ("ascii", "unicode", "dot", "svg", "png")
+FORMATS = ("ascii", "unicode", "dot", "svg", "png", "btcpp")
 
 
 def render_tree(root: py_trees.behaviour.Behaviour, fmt: str = "unicode", show_status: bool = False) -> str | bytes:
-    """Text for ascii, unicode and dot; bytes for svg and png (which need Graphviz's `dot`)."""
+    """Text for ascii, unicode, dot and btcpp (BehaviorTree.CPP v4 XML); bytes for svg and png (which need Graphviz)."""
+    if fmt == "btcpp":
+        return to_btcpp_xml(root)
     if fmt == "ascii":
         return py_trees.display.ascii_tree(root, show_status=show_status)
     if fmt == "unicode":
