@@ -100,10 +100,17 @@ def build_parser() -> argparse.ArgumentParser:
                        help="an ambiguous reference: ask at a terminal, or take the candidate with the cheapest plan "
                        f"(default: {default})")
 
+    def remote(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--server", metavar="URL", default=None,
+                       help="send the work to a running `cogplan serve` at URL, e.g. http://127.0.0.1:8765 "
+                       "(default: $COGPLAN_SERVER; none: work here)")
+        p.add_argument("--token", default=None, help="the server's token, if it has one (default: $COGPLAN_TOKEN)")
+
     p = sub.add_parser("plan", help="show the parsed goal, the plan and the tree for a command")
     p.add_argument("command", help="the command, in quotes")
     common(p)
     planning(p)
+    remote(p)
     p.add_argument("--pddl", type=_ANY_OUT, metavar="DIR", help="also write domain.pddl and problem.pddl of the first stage to DIR")
     choosing(p)
     reading(p)
@@ -130,6 +137,11 @@ def build_parser() -> argparse.ArgumentParser:
                    "grasp-slip, grasp-miss, object-moved, knocked-to-floor, door-closed, nav-blocked, perception-miss")
     p.add_argument("--trace", type=_FILE_OUT, metavar="FILE.jsonl", help="write the run's events there as they happen "
                    "(default: beside the run record)")
+    p.add_argument("--view", action="store_true",
+                   help="watch the run in the browser: serve the live page on loopback for this run and print its address")
+    p.add_argument("--port", type=_NOT_NEGATIVE, default=None,
+                   help="with --view: the page's port (default: 8765, else any free one)")
+    remote(p)
     choosing(p)
     reading(p)
 
@@ -143,7 +155,26 @@ def build_parser() -> argparse.ArgumentParser:
     planning(p)
     executing(p, "command")
     reading(p)
+    remote(p)
     p.set_defaults(record=None, inject=[])
+
+    p = sub.add_parser("serve", help="a server holding the language model, planner and backends: sessions over HTTP "
+                       "and a live page of each run at /")
+    p.add_argument("--host", default="127.0.0.1",
+                   help="address to listen on (default: 127.0.0.1, this machine only; any other needs --token)")
+    p.add_argument("--port", type=_NOT_NEGATIVE, default=8765, help="port (default: 8765; 0: any free one)")
+    p.add_argument("--scene", default="kitchen", help="the sessions' scene unless they name one (default: kitchen)")
+    p.add_argument("--backend", default=None, choices=("pybullet", "symbolic"),
+                   help="the sessions' backend unless they name one (default: the scene's or the domain's)")
+    planning(p)
+    reading(p)
+    p.add_argument("--token", default=None,
+                   help="clients must send 'Authorization: Bearer TOKEN' (default: $COGPLAN_TOKEN; needed off loopback)")
+    p.add_argument("--max-sessions", type=_AT_LEAST_ONE, default=16, help="sessions open at once (default: 16)")
+    p.add_argument("--max-body", type=_AT_LEAST_ONE, default=64 * 1024, metavar="BYTES",
+                   help="largest request body accepted (default: 65536; larger: 413)")
+    p.add_argument("--access-log", action="store_true", help="log every request")
+    p.add_argument("--json", action="store_true", help="print the address as one JSON object once listening")
 
     p = sub.add_parser("tree", help="render the behaviour tree of a command")
     p.add_argument("command", help="the command, in quotes")
@@ -353,23 +384,12 @@ def _load_scene(args):
     return load_scene(args.scene)
 
 
-def _plan_payload(command: str, goals, plan_steps: list[str], state, replans: int, success: bool) -> dict:
-    return {
-        "command": command,
-        "goals": goals.as_strings() if goals is not None else [],
-        "plan": plan_steps,
-        "success": success,
-        "final_state": state.sorted_strings() if state is not None else [],
-        "replans": replans,
-        "error": None,
-    }
-
-
 def handle_plan(args, out) -> int:
-    from cogplan.pipeline import plan_command
+    from cogplan.pipeline import describe_plan, plan_command, plan_payload
     from cogplan.planning import build_problem, write_pddl
-    from cogplan.trees import render_tree
 
+    if _server_url(args):
+        return _remote(args, out, "plan")
     scene = _load_scene(args)
     base = {"command": args.command, "goals": [], "plan": [], "success": False, "final_state": [], "replans": 0}
     try:
@@ -379,37 +399,12 @@ def handle_plan(args, out) -> int:
     except CogplanError as error:
         return _report_error(error, out, args.json, base)
     _tell_reader(result.understanding)
-    steps = [str(action) for action in result.actions]
-    written = None
+    payload = plan_payload(result)
     if args.pddl:
         first_goals = result.understanding.goals.cumulative()[0] if result.understanding.goals.stages else ()
         written = write_pddl(build_problem(scene, scene.initial_state, first_goals), Path(args.pddl))
-    if args.json:
-        payload = _plan_payload(args.command, result.understanding.goals, steps, result.final_state, 0, True)
-        payload["tree"] = render_tree(result.tree(), "unicode")
-        if written:
-            payload["pddl"] = [str(p) for p in written]
-        payload["tidy"] = [str(atom) for atom in result.tidy]
-        payload["engines"] = [plan.planner for plan in result.stage_plans]
-        payload["optimal"] = result.optimal
-        payload.update(result.understanding.reader_fields())
-        print(json.dumps(payload), file=out)
-        return 0
-    print(f"Command: {args.command}", file=out)
-    print("Goals:", file=out)
-    for number, stage in enumerate(result.understanding.goals.as_strings(), start=1):
-        print(f"  stage {number}: {' '.join(stage)}", file=out)
-    if result.tidy:
-        print(f"  then, to leave things as found: {' '.join(map(str, result.tidy))}", file=out)
-    engines = ", ".join(dict.fromkeys(plan.planner for plan in result.stage_plans)) or args.planner
-    quality = "proven optimal" if result.optimal else "not proven optimal"
-    print(f"Plan ({len(steps)} steps, {engines}, {quality}, validated):", file=out)
-    for number, step in enumerate(steps, start=1):
-        print(f"  {number}. {step}", file=out)
-    print("Tree:", file=out)
-    print(render_tree(result.tree(), "unicode"), file=out)
-    if written:
-        print(f"PDDL written: {written[0]} {written[1]}", file=out)
+        payload["pddl"] = [str(p) for p in written]
+    print(json.dumps(payload) if args.json else describe_plan(payload, args.planner), file=out)
     return 0
 
 
@@ -417,6 +412,10 @@ def handle_run(args, out) -> int:
     from cogplan.pipeline import describe_run, run_command, run_payload
     from cogplan.records import record_run
 
+    if _server_url(args):
+        return _remote(args, out, "run")
+    if args.view:
+        return _run_with_view(args, out)
     payload: dict = {"command": args.command, "goals": [], "plan": [], "success": False, "final_state": [], "replans": 0}
     try:
         scene = _load_scene(args)
@@ -479,6 +478,13 @@ def handle_shell(args, out) -> int:
     from cogplan.records import record_run
     from cogplan.shell import Session, interact
 
+    if _server_url(args):
+        from cogplan.client import Client
+        from cogplan.shell import interact_remote
+
+        _refuse_remote_options(args)
+        client = Client(_server_url(args), args.token)
+        return interact_remote(client, _session_settings(args), out, args.json)
     scene = _load_scene(args)
     args.backend = args.backend or scene.layout.get("backend") or scene.domain.default_backend
     _check_layout(scene, args.backend)
@@ -498,6 +504,147 @@ def handle_shell(args, out) -> int:
         session.close()
 
 
+def handle_serve(args, out) -> int:
+    from cogplan.server.run import ServeConfig, Server
+    from cogplan.server.sessions import SessionSpec
+
+    token = args.token or os.environ.get("COGPLAN_TOKEN") or None
+    defaults = SessionSpec(scene=args.scene, backend=args.backend, planner=args.planner, timeout=args.timeout,
+                           nlu=_nlu(args))
+    config = ServeConfig(host=args.host, port=args.port, token=token, defaults=defaults,
+                         max_body_bytes=args.max_body, max_sessions=args.max_sessions, access_log=args.access_log)
+    server = Server(config, record=_record_served)
+    _progress(args, "loading the scene, the language model and the planner...")
+    server.warm_up()
+    print(f"cogplan serve: the live page at {server.url}/ and the API at {server.url}/docs; Ctrl-C stops",
+          file=sys.stderr, flush=True)
+    if args.json:
+        print(json.dumps({"url": server.url, "docs": server.url + "/docs", "token": bool(token)}), file=out, flush=True)
+    server.run()
+    print("cogplan serve: stopped", file=sys.stderr)
+    return 0
+
+
+def _record_served(payload: dict) -> str | None:
+    from cogplan.records import record_run
+
+    path = record_run({"argv": ["serve", payload.get("command", "")], **payload})
+    return str(path) if path else None
+
+
+def _run_with_view(args, out) -> int:
+    """`run --view`: the run in a session of a server on loopback, its live page's address printed first."""
+    from cogplan.errors import Interrupted
+    from cogplan.server.run import DEFAULT_PORT, ServeConfig, Server
+    from cogplan.server.sessions import SessionSpec
+
+    if args.gui or args.record or args.trace:
+        raise UsageError("--view shows the run in the browser: leave out --gui, --record and --trace")
+    scene = _load_scene(args)
+    backend = args.backend or scene.layout.get("backend") or scene.domain.default_backend
+    spec = SessionSpec(scene=args.scene, backend=backend, planner=args.planner, timeout=args.timeout,
+                       retries=args.retries, max_replans=args.max_replans, seed=args.seed, nlu=_nlu(args),
+                       choose="nearest" if args.choose == "nearest" else "question", fail=tuple(args.fail),
+                       inject=tuple(args.inject))
+    try:
+        server = Server(ServeConfig(port=DEFAULT_PORT if args.port is None else args.port, defaults=spec),
+                        record=_record_served)
+    except UsageError:
+        if args.port is not None:
+            raise
+        server = Server(ServeConfig(port=0, defaults=spec), record=_record_served)
+    thread = server.start_in_background()
+    try:
+        session = server.sessions.open(spec)
+        print(f"cogplan: watch the run at {server.url}/?session={session.id}", file=sys.stderr, flush=True)
+        deadline = time.monotonic() + VIEW_WAIT_S
+        while session.feed.viewers == 0 and time.monotonic() < deadline:
+            time.sleep(0.1)
+        payload = session.run(args.command)
+        if args.json:
+            print(json.dumps(payload), file=out, flush=True)
+        else:
+            print(session.showing.account, file=out, flush=True)
+        if sys.stdin.isatty() and session.feed.viewers:
+            print(f"cogplan: the page stays at {server.url}/?session={session.id}; Enter or Ctrl-C ends",
+                  file=sys.stderr, flush=True)
+            with contextlib.suppress(EOFError, KeyboardInterrupt):
+                input()
+    finally:
+        server.stop()
+        thread.join(timeout=30)
+    error = payload.get("error")
+    if error:
+        print(f"cogplan: {error['message']}", file=sys.stderr)
+        return 130 if error["kind"] == Interrupted.kind else _exit_status(error["kind"])
+    return 0
+
+
+VIEW_WAIT_S = 10.0  # run --view: how long the run waits for the page to open before it starts anyway
+
+
+def _server_url(args) -> str | None:
+    from cogplan.client import server_address
+
+    return server_address(getattr(args, "server", None))
+
+
+def _refuse_remote_options(args) -> None:
+    for name, flag in (("gui", "--gui"), ("record", "--record"), ("trace", "--trace"), ("pddl", "--pddl"),
+                       ("view", "--view")):
+        if getattr(args, name, None):
+            raise UsageError(f"{flag} works here, not on a server: leave out --server (and COGPLAN_SERVER)")
+
+
+def _session_settings(args) -> dict:
+    """What a request to the server asks for, from the command line; what is not given is the server's default."""
+    scene = args.scene
+    if scene.endswith(".toml") and Path(scene).is_file():
+        scene = str(Path(scene).resolve())  # the server reads it (it runs on this machine, or shares its files)
+    settings = {"scene": scene, "planner": args.planner, "timeout": args.timeout, "nlu": args.nlu,
+                "choose": "nearest" if getattr(args, "choose", "ask") == "nearest" else None}
+    if hasattr(args, "backend"):
+        settings.update(backend=args.backend, retries=args.retries, max_replans=args.max_replans, seed=args.seed,
+                        fail=args.fail or None, inject=getattr(args, "inject", None) or None)
+    return {key: value for key, value in settings.items() if value is not None}
+
+
+def _remote(args, out, verb: str) -> int:
+    """plan or run on the server at --server: the same output and exit status as doing it here."""
+    from cogplan.client import Client
+
+    _refuse_remote_options(args)
+    client = Client(_server_url(args), args.token)
+    body = {"command": args.command, **_session_settings(args)}
+    if verb == "plan":
+        payload = client.post("/api/plan", body)
+        account = None
+    else:
+        answer = client.post("/api/run", {**body, "account": True})
+        payload, account = answer["result"], answer["account"]
+    error = payload.get("error")
+    if args.json:
+        print(json.dumps(payload), file=out)
+    elif verb == "plan" and error is None:
+        from cogplan.pipeline import describe_plan
+
+        print(describe_plan(payload, args.planner), file=out)
+    elif account and (error is None or payload.get("plan") or payload.get("plans")):
+        print(account, file=out)
+    if error:
+        print(f"cogplan: {error['message']}", file=sys.stderr)
+        if error.get("candidates") and error["kind"] in ("ambiguous_reference", "unknown_object"):
+            print("  candidates: " + ", ".join(error["candidates"]), file=sys.stderr)
+        return _exit_status(error["kind"])
+    return 0
+
+
+def _exit_status(kind: str) -> int:
+    from cogplan.errors import EXIT_STATUS
+
+    return EXIT_STATUS.get(kind, 1)
+
+
 def _check_layout(scene, backend: str) -> None:
     """A scene the physics must lay out first (an imported ALFRED room) is laid out before the run
     starts, so that a scene that cannot be is a usage error, not a failed run."""
@@ -513,43 +660,18 @@ def _record(record_run, payload: dict, error: CogplanError | None) -> str | None
 
 
 def _backend_options(args) -> dict:
-    if args.backend == "symbolic":
-        if args.gui or args.record:
-            raise UsageError("--gui and --record need the pybullet backend")
-        if getattr(args, "inject", None):
-            raise UsageError("--inject stages faults in the physics: it needs the pybullet backend (use --fail here)")
-        failures: dict[str, int] = {}
-        for spec in args.fail:
-            name, _, count = spec.partition("=")
-            if not name or (count and not count.isdigit()):
-                raise UsageError(f"--fail takes ACTION or ACTION=N, not {spec!r}")
-            failures[name] = failures.get(name, 0) + int(count or 1)
-        return {"failures": failures}
-    if args.fail:
-        raise UsageError("--fail injects failures into the symbolic backend only (add --backend symbolic)")
-    options = {"gui": args.gui, "seed": args.seed, "record": args.record}
-    if getattr(args, "inject", None):
-        from cogplan.backends.pybullet.faults import parse_injections
+    from cogplan.backends.options import backend_options
 
-        try:
-            options["faults"] = parse_injections(args.inject)
-        except ValueError as exc:
-            raise UsageError(str(exc)) from None
-    return options
+    return backend_options(args.backend, fail=args.fail, inject=getattr(args, "inject", None) or (), seed=args.seed,
+                           gui=args.gui, record=args.record)
 
 
 def _open_trace(args):
     """The run's trace: --trace FILE, else beside the run records (a folder that cannot be written: a usage error)."""
-    from cogplan.records import runs_directory
+    from cogplan.records import trace_path
     from cogplan.trace import TraceWriter
 
-    if args.trace:
-        path = Path(args.trace)
-    else:
-        import re
-
-        slug = re.sub(r"[^a-z0-9]+", "-", args.command.lower()).strip("-")[:40] or "run"
-        path = runs_directory() / f"{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}-{slug}.trace.jsonl"
+    path = Path(args.trace) if args.trace else trace_path(args.command)
     try:
         return TraceWriter(path)
     except OSError as exc:
@@ -907,6 +1029,7 @@ _HANDLERS = {
     "run": handle_run,
     "trace": handle_trace,
     "shell": handle_shell,
+    "serve": handle_serve,
     "tree": handle_tree,
     "solve": handle_solve,
     "scene": handle_scene,

@@ -226,6 +226,43 @@ def execute_understanding(
     )
 
 
+def plan_payload(result: CommandPlan) -> dict:
+    """The JSON object `cogplan plan --json` prints for a planned command."""
+    from cogplan.trees import render_tree
+
+    understanding = result.understanding
+    return {
+        "command": understanding.command,
+        "goals": understanding.goals.as_strings(),
+        "plan": [str(action) for action in result.actions],
+        "success": True,
+        "final_state": result.final_state.sorted_strings() if result.final_state is not None else [],
+        "replans": 0,
+        "error": None,
+        "tree": render_tree(result.tree(), "unicode"),
+        "tidy": [str(atom) for atom in result.tidy],
+        "engines": [plan.planner for plan in result.stage_plans],
+        "optimal": result.optimal,
+        **understanding.reader_fields(),
+    }
+
+
+def describe_plan(payload: dict, planner: str = "auto") -> str:
+    """`cogplan plan`'s text: the goals by stage, the validated plan and its tree, from `plan_payload`."""
+    lines = [f"Command: {payload['command']}", "Goals:"]
+    lines += [f"  stage {number}: {' '.join(stage)}" for number, stage in enumerate(payload["goals"], start=1)]
+    if payload["tidy"]:
+        lines.append(f"  then, to leave things as found: {' '.join(payload['tidy'])}")
+    engines = ", ".join(dict.fromkeys(payload["engines"])) or planner
+    quality = "proven optimal" if payload["optimal"] else "not proven optimal"
+    lines.append(f"Plan ({len(payload['plan'])} steps, {engines}, {quality}, validated):")
+    lines += [f"  {number}. {step}" for number, step in enumerate(payload["plan"], start=1)]
+    lines += ["Tree:", payload["tree"].rstrip("\n")]
+    if payload.get("pddl"):
+        lines.append(f"PDDL written: {' '.join(payload['pddl'])}")
+    return "\n".join(lines)
+
+
 def run_payload(outcome: RunOutcome) -> dict:
     """The JSON object `cogplan run --json` prints for a finished run (without its record's path)."""
     report = outcome.report

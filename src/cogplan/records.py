@@ -23,6 +23,12 @@ def runs_directory() -> Path:
     return state_directory() / "runs"
 
 
+def trace_path(command: str) -> Path:
+    """Where a run's trace goes by default: beside the run records, named by time, process and command."""
+    slug = re.sub(r"[^a-z0-9]+", "-", command.lower()).strip("-")[:40] or "run"
+    return runs_directory() / f"{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}-{slug}.trace.jsonl"
+
+
 def record_run(payload: dict) -> Path | None:
     """Write one run's JSON record; returns its path, or None when the folder cannot be written."""
     directory = runs_directory()

@@ -158,7 +158,7 @@ def interact(
         if line.startswith(":"):
             _meta(session, line, out, json_mode)
             continue
-        payload, outcome = _command_payload(session, line, on_event)
+        payload, outcome = command_payload(session, line, on_event)
         payload["session"] = session_id
         if record is not None:
             payload["record"] = record(payload)
@@ -176,7 +176,7 @@ def interact(
     return 0
 
 
-def _command_payload(session: Session, line: str, on_event: Callable | None) -> tuple[dict, RunOutcome | None]:
+def command_payload(session: Session, line: str, on_event: Callable | None) -> tuple[dict, RunOutcome | None]:
     """One command line's result as `cogplan run --json` gives it, and its outcome unless it was not understood."""
     from cogplan.pipeline import run_payload
 
@@ -285,3 +285,72 @@ def _save_history(path) -> None:
         readline.write_history_file(path)
     except OSError:
         pass
+
+
+# --- a session on a server (`cogplan shell --server URL`) ----------------------------------------
+
+
+def interact_remote(client, settings: dict, out: TextIO, json_mode: bool = False,
+                    lines: Iterable[str] | None = None) -> int:
+    """`interact` with the session kept by a `cogplan serve`: the same commands, meta-commands and output;
+    the session is closed at the end. `client` is a cogplan.client.Client."""
+    session = client.post("/api/sessions", settings)
+    path = f"/api/sessions/{session['id']}"
+    terminal = lines is None and sys.stdin.isatty()
+    source = _prompted_lines() if terminal else (lines if lines is not None else sys.stdin)
+    if terminal and not json_mode:
+        print(f"cogplan shell: scene {session['scene']}, {session['backend']} backend, on {client.url} "
+              f"(watch it at {client.url}/?session={session['id']}); :help for help", file=out)
+    try:
+        for raw in source:
+            line = raw.strip()
+            if not line or line.startswith("#"):
+                continue
+            if line in _QUIT:
+                break
+            if line.startswith(":"):
+                _remote_meta(client, path, line, out, json_mode)
+                continue
+            answer = client.post(f"{path}/commands", {"command": line})
+            if json_mode:
+                print(json.dumps(answer), file=out, flush=True)
+            else:
+                last = client.get(f"{path}/last")
+                print(last["account"] or "", file=out, flush=True)
+                if answer.get("error"):
+                    print(f"cogplan: {answer['error']['message']}", file=sys.stderr)
+    finally:
+        client.delete(path)
+    return 0
+
+
+def _remote_meta(client, path: str, line: str, out: TextIO, json_mode: bool) -> None:
+    word = line.split()[0]
+    if word == ":state":
+        result = client.get(f"{path}/state")
+        text = "\n".join(result["state"]) + "\n(static facts left out)"
+    elif word == ":plan":
+        last = client.get(f"{path}/last")
+        result = {"command": last["command"], "plans": (last["plan"] or {}).get("plans", []),
+                  "executed": (last["result"] or {}).get("plan", [])}
+        text = (f"Command: {result['command']}\n" + "\n".join(f"  plan: {' '.join(p)}" for p in result["plans"])
+                + f"\n  carried out: {', '.join(result['executed']) or 'nothing'}") if last["command"] else \
+            "no command has run yet"
+    elif word == ":tree":
+        result = {"tree": client.get(f"{path}/tree")["text"]}
+        text = result["tree"] or "no tree yet: no command has been planned"
+    elif word == ":reset":
+        client.post(f"{path}/reset", {})
+        result, text = {"reset": True}, "back to the start of the scene"
+    elif word == ":help":
+        result = {"commands": META_COMMANDS}
+        text = "Say what the robot should do, or:\n" + "\n".join(f"  {k:8} {v}" for k, v in META_COMMANDS.items())
+    else:
+        known = ", ".join([*META_COMMANDS, *_QUIT[1:]])
+        result = {"success": False, "error": {"kind": "usage", "message": f"unknown meta-command {word}; known: {known}"}}
+        text = None
+        print(f"cogplan: {result['error']['message']}", file=sys.stderr)
+    if json_mode:
+        print(json.dumps({"meta": word, **result}), file=out, flush=True)
+    elif text is not None:
+        print(text, file=out, flush=True)

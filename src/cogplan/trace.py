@@ -21,8 +21,11 @@ TRACED = {"plan", "action_start", "action_end", "retry", "recovery", "timeout", 
 class TraceWriter:
     """Appends events to a JSON Lines file; each write reaches the disk before the next event."""
 
-    def __init__(self, path: str | Path) -> None:
+    def __init__(self, path: str | Path, durable: bool = True) -> None:
+        """With `durable`, each line is fsync'ed, so it survives the machine losing power; without, it is
+        flushed to the system only, which a killed process cannot lose (a server's many runs)."""
         self.path = Path(path)
+        self.durable = durable
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._file = self.path.open("w", encoding="utf-8")
         self._started = time.monotonic()
@@ -37,6 +40,8 @@ class TraceWriter:
         line = {"kind": kind, "wall": round(time.monotonic() - self._started, 3), **fields}
         self._file.write(json.dumps(line, default=str) + "\n")
         self._file.flush()
+        if not self.durable:
+            return
         try:
             os.fsync(self._file.fileno())
         except OSError:  # a pipe or a special file: flushed is as far as it goes

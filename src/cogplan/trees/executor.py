@@ -33,6 +33,7 @@ class ExecutionEvent:
     """Something the operator may want to see, or a trace keep: a new plan, a finished step, a replan.
 
     Kinds: "plan", "feedback" (what the running action is doing), "step", "replan", "stage_done",
+    "tick" (after every tick, `data["root"]` the tree, for a live view),
     and for the trace "action_start", "action_end", "retry", "recovery" (a recovery branch or a
     skill's own), "timeout", "fault" (the world changed under the run: an injected fault) and
     "state" (what perception saw change). `data` holds the figures (the backend's simulated
@@ -263,6 +264,7 @@ def _tick_until_done(tree, root, actions, max_ticks, report, index, emit, monito
         tree.tick()
         report.ticks += 1
         monitor.after_tick()
+        emit(ExecutionEvent("tick", index, "", data={"root": root}))  # for live viewers; traces keep no ticks
         tip = root.tip()
         if isinstance(tip, (RunAction, Recover)) and tip.status is Status.RUNNING and tip.feedback_message != last_feedback:
             last_feedback = tip.feedback_message

@@ -6,7 +6,7 @@ import math
 import os
 import sys
 from pathlib import Path
-from typing import Mapping
+from typing import Callable, Mapping
 
 import pybullet as p
 
@@ -15,7 +15,7 @@ from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.params import XYZ, Pose2D, Quaternion, RecordParams, RobotParams, SimParams, SkillParams
 from cogplan.backends.pybullet.program import GeneratorSkill, Program, failed
 from cogplan.backends.pybullet.quiet import stdout_to_stderr
-from cogplan.backends.pybullet.recording import Recorder, framed
+from cogplan.backends.pybullet.recording import LiveCamera, Recorder, camera_frame, framed, jpeg_bytes
 from cogplan.backends.pybullet.registry import SETUP_HOOKS, SKILLS, load_extensions
 from cogplan.backends.pybullet.robot import Robot
 from cogplan.backends.pybullet.skills.recover import RECOVER
@@ -130,7 +130,8 @@ class PyBulletBackend:
         except Exception:
             p.disconnect(physicsClientId=self.client)
             raise
-        self._recorder = (Recorder(self.client, record, framed(record_params, self.ctx.world.rooms), follow=self._robot_xy)
+        self._camera_params = framed(record_params, self.ctx.world.rooms)
+        self._recorder = (Recorder(self.client, record, self._camera_params, follow=self._robot_xy)
                           if record else None)
         if self._recorder is not None:
             self.ctx.on_step.append(lambda ctx: self._recorder.maybe_capture(ctx.sim_time_s))
@@ -141,6 +142,16 @@ class PyBulletBackend:
     robot = property(lambda self: self.ctx.robot)
     sim = property(lambda self: self.ctx.sim)
     skill = property(lambda self: self.ctx.skill)
+
+    def camera_jpeg(self) -> bytes:
+        """What the cameras see now (the overview beside a close-up of the robot), as JPEG."""
+        return jpeg_bytes(camera_frame(self.client, self._camera_params, self._robot_xy))
+
+    def watch_camera(self, show: Callable[[bytes, float], None], every_s: float = 0.4) -> None:
+        """Call `show(jpeg, sim_time)` with a camera frame about every `every_s` wall seconds while the
+        simulation steps: a live view's pictures, from the thread that steps it."""
+        camera = LiveCamera(self.client, self._camera_params, self._robot_xy, show, every_s)
+        self.ctx.on_step.append(lambda ctx: camera.maybe_show(ctx.sim_time_s))
 
     def _robot_xy(self) -> tuple[float, float]:
         pose = self.ctx.robot.base_pose()

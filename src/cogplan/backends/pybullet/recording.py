@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import io
+import time
 from dataclasses import replace
 from pathlib import Path
 from typing import Callable
@@ -48,6 +50,38 @@ def _render(client: int, eye, target, fov: float, size: tuple[int, int]) -> np.n
     return np.reshape(np.asarray(rgb, dtype=np.uint8), (height, width, 4))[:, :, :3]
 
 
+def camera_frame(client: int, params: RecordParams, follow: Callable[[], tuple[float, float]] | None = None) -> np.ndarray:
+    """The overview, with the close-up of the robot beside it when `follow` gives where it is."""
+    frame = overview_image(client, params)
+    if follow is not None:
+        frame = np.concatenate([frame, close_up_image(client, params, follow())], axis=1)
+    return frame
+
+
+def jpeg_bytes(frame: np.ndarray, quality: int = 75) -> bytes:
+    buffer = io.BytesIO()
+    Image.fromarray(frame).save(buffer, format="JPEG", quality=quality)
+    return buffer.getvalue()
+
+
+class LiveCamera:
+    """Hands a JPEG frame to `show(jpeg, sim_time)` every `every_s` seconds of the wall clock while
+    the simulation steps, for a live view (a recording's frames go by simulated time instead)."""
+
+    def __init__(self, client: int, params: RecordParams, follow, show: Callable[[bytes, float], None],
+                 every_s: float = 0.4):
+        self.client, self.params, self.follow, self.show, self.every_s = client, params, follow, show, every_s
+        self._next_at = 0.0
+
+    def maybe_show(self, sim_time: float) -> None:
+        started = time.monotonic()
+        if started >= self._next_at:
+            jpeg = jpeg_bytes(camera_frame(self.client, self.params, self.follow))
+            # A frame takes ~0.1 s to render: never spend more than about half the wall time on pictures.
+            self._next_at = max(started + self.every_s, 2 * time.monotonic() - started)
+            self.show(jpeg, sim_time)
+
+
 class Recorder:
     """Takes a frame every `params.every_s` simulated seconds; `save()` writes them out.
 
@@ -71,10 +105,7 @@ class Recorder:
 
     def maybe_capture(self, sim_time: float) -> None:
         if sim_time + 1e-9 >= self._next_at:
-            frame = overview_image(self.client, self.params)
-            if self.follow is not None:
-                frame = np.concatenate([frame, close_up_image(self.client, self.params, self.follow())], axis=1)
-            self.frames.append(frame)
+            self.frames.append(camera_frame(self.client, self.params, self.follow))
             self._next_at = sim_time + self.params.every_s
 
     def save(self) -> Path | None:

@@ -1,0 +1,361 @@
+"""The HTTP and WebSocket API of `cogplan serve` (FastAPI): sessions, commands, their live feeds, the page."""
+
+from __future__ import annotations
+
+import asyncio
+import hmac
+import json
+import logging
+from dataclasses import dataclass
+from importlib import resources
+from typing import Literal
+
+from fastapi import FastAPI, Request, WebSocket
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse, Response
+from pydantic import BaseModel, ConfigDict, Field
+from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.websockets import WebSocketDisconnect
+
+from cogplan.errors import CogplanError
+from cogplan.server.sessions import Busy, NoSuchSession, ServerSession, Sessions
+
+log = logging.getLogger("cogplan.serve")
+
+MAX_BODY_BYTES = 64 * 1024  # a command, a session's settings: far less than this
+# An error of a request (not of a run: those are in the run's result) and its HTTP status.
+_STATUS = {"busy": 409, "not_found": 404, "usage": 400, "unauthorized": 401, "too_large": 413,
+           "backend_unavailable": 503, "invalid_request": 422, "internal": 500}
+
+
+@dataclass(frozen=True)
+class ApiLimits:
+    token: str | None = None  # when set, every /api/ request but /api/health needs it (Bearer, or ?token= for pages)
+    max_body_bytes: int = MAX_BODY_BYTES
+
+
+class _Settings(BaseModel):
+    """A session's settings; what is left out is the server's default."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    scene: str | None = Field(None, min_length=1, max_length=1000, description="a scene name or a .toml path on the server")
+    backend: Literal["symbolic", "pybullet"] | None = None
+    planner: str | None = Field(None, min_length=1, max_length=100)
+    timeout: float | None = Field(None, gt=0, le=3600, description="planning time limit per call, seconds")
+    retries: int | None = Field(None, ge=1, le=20)
+    max_replans: int | None = Field(None, ge=0, le=50)
+    seed: int | None = None
+    nlu: Literal["spacy", "llm", "auto"] | None = None
+    choose: Literal["question", "nearest"] | None = Field(
+        None, description="an ambiguous reference: a question back (default), or the candidate with the cheapest plan")
+    fail: list[str] | None = Field(None, max_length=50, description="symbolic: ACTION[=N] to fail N times")
+    inject: list[str] | None = Field(None, max_length=50, description="pybullet: FAULT[=P] to stage")
+
+
+class _Command(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    command: str = Field(min_length=1, max_length=2000, description="what the robot should do, in English")
+    wait: bool = Field(False, description="while the session runs another command: wait for it instead of 409")
+
+
+class _OneShot(_Settings):
+    command: str = Field(min_length=1, max_length=2000)
+    account: bool = Field(False, description="also give the plain-text account of the run")
+
+
+def error_response(status: int, kind: str, message: str, **extra) -> JSONResponse:
+    return JSONResponse({"error": {"kind": kind, "message": message, **extra}}, status_code=status)
+
+
+def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
+    """The server's ASGI app over `sessions`: the FastAPI app (`.app`) inside the guard of `limits`."""
+    from cogplan import __version__
+
+    app = FastAPI(title="cogplan", version=__version__,
+                  description="Tell a robot what to do in plain English, and watch it done: sessions with a world "
+                              "and backend each, commands, their results and a live feed of every tick.")
+    app.state.sessions = sessions
+
+    @app.exception_handler(CogplanError)
+    async def cogplan_error(request: Request, error: CogplanError):
+        return JSONResponse({"error": error.to_json()}, status_code=_STATUS.get(error.kind, 400))
+
+    @app.exception_handler(RequestValidationError)
+    async def invalid_request(request: Request, error: RequestValidationError):
+        problems = [f"{'.'.join(str(part) for part in problem['loc'])}: {problem['msg']}" for problem in error.errors()]
+        fields = [".".join(str(part) for part in problem["loc"][1:]) or "body" for problem in error.errors()]
+        return error_response(422, "invalid_request", "; ".join(problems), fields=fields)
+
+    @app.exception_handler(StarletteHTTPException)
+    async def http_error(request: Request, error: StarletteHTTPException):
+        kind = {404: "not_found", 405: "method_not_allowed"}.get(error.status_code, "http")
+        return error_response(error.status_code, kind, str(error.detail))
+
+    # --- the page ---------------------------------------------------------------------------------
+
+    @app.get("/", include_in_schema=False)
+    def page() -> Response:
+        return _static_file("index.html")
+
+    @app.get("/static/{name}", include_in_schema=False)
+    def static(name: str) -> Response:
+        return _static_file(name)
+
+    @app.get("/js/{path:path}", include_in_schema=False)
+    def viewer(path: str) -> Response:
+        from cogplan.server.assets import viewer_asset
+
+        found = viewer_asset("js/" + path)
+        if found is None:
+            return error_response(404, "not_found", f"no viewer file js/{path}")
+        content, media_type = found
+        return Response(content, media_type=media_type, headers={"Cache-Control": "max-age=86400"})
+
+    # --- the API ----------------------------------------------------------------------------------
+
+    @app.get("/api/health", tags=["server"])
+    def health() -> dict:
+        return {"status": "ok", "version": __version__}
+
+    @app.get("/api/sessions", tags=["sessions"])
+    def list_sessions() -> list[dict]:
+        return [session.describe() for session in sessions.all()]
+
+    @app.post("/api/sessions", status_code=201, tags=["sessions"])
+    def open_session(settings: _Settings) -> dict:
+        """A new session: its own world (the scene at its start) and backend."""
+        return sessions.open(sessions.spec(**settings.model_dump())).describe()
+
+    @app.get("/api/sessions/{session_id}", tags=["sessions"])
+    def session_info(session_id: str) -> dict:
+        return sessions.get(session_id).describe()
+
+    @app.delete("/api/sessions/{session_id}", status_code=204, tags=["sessions"])
+    def close_session(session_id: str) -> Response:
+        """Close the session: its running command is stopped and its backend closed."""
+        sessions.close(session_id)
+        return Response(status_code=204)
+
+    @app.post("/api/sessions/{session_id}/commands", tags=["commands"])
+    def run_command(session_id: str, request: _Command) -> dict:
+        """Run a command to its end in the session; the result is what `cogplan run --json` prints.
+        409 while the session runs another (unless `wait`)."""
+        return sessions.get(session_id).run(request.command, wait=request.wait)
+
+    @app.post("/api/sessions/{session_id}/plan", tags=["commands"])
+    def plan_in_session(session_id: str, request: _Command) -> dict:
+        """Understand and plan a command from the session's observed state, without running it."""
+        return sessions.get(session_id).plan(request.command)
+
+    @app.post("/api/sessions/{session_id}/cancel", tags=["commands"])
+    def cancel(session_id: str) -> dict:
+        """Stop the running command at its next tick; the robot halts where it is."""
+        return {"cancelled": sessions.get(session_id).cancel()}
+
+    @app.post("/api/sessions/{session_id}/reset", tags=["sessions"])
+    def reset(session_id: str) -> dict:
+        """Back to the scene's start: a new backend, nothing mentioned."""
+        session = sessions.get(session_id)
+        session.reset()
+        return session.describe()
+
+    @app.get("/api/sessions/{session_id}/state", tags=["sessions"])
+    def state(session_id: str) -> dict:
+        """The facts that can change, as the backend observes them now."""
+        return {"state": sessions.get(session_id).state()}
+
+    @app.get("/api/sessions/{session_id}/last", tags=["sessions"])
+    def last_run(session_id: str) -> dict:
+        """The last command: its result, plans and account."""
+        showing = sessions.get(session_id).showing
+        return {"command": showing.command, "result": showing.result, "plan": showing.plan, "account": showing.account}
+
+    @app.get("/api/sessions/{session_id}/tree", tags=["sessions"])
+    def tree(session_id: str) -> dict:
+        """The last command's tree as py_trees_js draws it, with each node's status."""
+        session = sessions.get(session_id)
+        return {"tree": session.showing.tree, "text": session.session.last_tree}
+
+    @app.get("/api/sessions/{session_id}/camera.jpg", tags=["sessions"])
+    def camera(session_id: str) -> Response:
+        """The robot's cameras, the latest frame (pybullet sessions)."""
+        jpeg = sessions.get(session_id).camera_jpeg()
+        if jpeg is None:
+            return error_response(404, "not_found", "the symbolic backend has no camera")
+        return Response(jpeg, media_type="image/jpeg", headers={"Cache-Control": "no-store"})
+
+    @app.websocket("/api/sessions/{session_id}/stream")
+    async def stream(websocket: WebSocket, session_id: str) -> None:
+        """The session's live feed: hello, then run_start, event, tree, plan, frame and run_end messages."""
+        try:
+            session = sessions.get(session_id)
+        except NoSuchSession:
+            await websocket.close(code=4404, reason="no such session")
+            return
+        await websocket.accept()
+        await _feed(websocket, session)
+
+    @app.post("/api/run", tags=["one-shot"])
+    def run_once(request: _OneShot) -> dict:
+        """Run one command in a new world and close it, as `cogplan run --json` does."""
+        settings = request.model_dump(exclude={"command", "account"})
+        session = sessions.open(sessions.spec(**settings))
+        try:
+            result = session.run(request.command)
+            return {"result": result, "account": session.showing.account} if request.account else result
+        finally:
+            sessions.close(session.id)
+
+    @app.post("/api/plan", tags=["one-shot"])
+    def plan_once(request: _OneShot) -> dict:
+        """Understand and plan one command from the scene's start, as `cogplan plan --json` does."""
+        from cogplan.pipeline import plan_command, plan_payload
+
+        spec = sessions.spec(**request.model_dump(exclude={"command", "account", "fail", "inject", "backend", "seed"}))
+        scene = sessions.scene(spec.scene)
+        choose = None
+        if spec.choose == "nearest":
+            from cogplan.choosing import nearest_chooser
+
+            choose = nearest_chooser(request.command, scene, spec.planner, spec.timeout)
+        try:
+            return plan_payload(plan_command(request.command, scene, spec.planner, spec.timeout, choose=choose,
+                                             nlu=spec.nlu))
+        except CogplanError as error:
+            if error.kind in ("usage", "backend_unavailable"):
+                raise
+            return {"command": request.command, "goals": [], "plan": [], "success": False, "final_state": [],
+                    "replans": 0, "error": error.to_json()}
+
+    return _Guard(app, limits)
+
+
+async def _feed(websocket: WebSocket, session: ServerSession) -> None:
+    queue = session.feed.join()
+    listening = asyncio.ensure_future(_until_closed(websocket))
+    try:
+        hello = await asyncio.to_thread(session.hello)
+        await websocket.send_text(json.dumps(hello, default=str))
+        while True:
+            waiting = asyncio.ensure_future(queue.get())
+            done, _ = await asyncio.wait({waiting, listening}, return_when=asyncio.FIRST_COMPLETED)
+            if listening in done:
+                waiting.cancel()
+                return
+            text = waiting.result()
+            if text is None:  # the server is stopping
+                await websocket.close(code=1001, reason="the server is stopping")
+                return
+            await websocket.send_text(text)
+    except (WebSocketDisconnect, RuntimeError, OSError):
+        return  # the viewer went away; the run goes on
+    finally:
+        listening.cancel()
+        session.feed.leave(queue)
+
+
+async def _until_closed(websocket: WebSocket) -> None:
+    try:
+        while True:
+            message = await websocket.receive()
+            if message["type"] == "websocket.disconnect":
+                return
+    except (WebSocketDisconnect, RuntimeError):
+        return
+
+
+def _static_file(name: str) -> Response:
+    media = {"html": "text/html; charset=utf-8", "js": "text/javascript; charset=utf-8", "css": "text/css",
+             "png": "image/png", "svg": "image/svg+xml"}
+    folder = resources.files("cogplan.server") / "static"
+    path = folder / name
+    if "/" in name or name.startswith(".") or not path.is_file():
+        return error_response(404, "not_found", f"no page file {name}")
+    return Response(path.read_bytes(), media_type=media.get(name.rsplit(".", 1)[-1], "application/octet-stream"),
+                    headers={"Cache-Control": "no-cache"})
+
+
+class _Guard:
+    """The outermost layer: the token, the body size limit, and a last catch so that no traceback
+    ever reaches a client (or the server's output) whatever goes wrong inside."""
+
+    def __init__(self, app, limits: ApiLimits) -> None:
+        self.app, self.limits = app, limits
+
+    async def __call__(self, scope, receive, send) -> None:
+        if scope["type"] not in ("http", "websocket"):
+            return await self.app(scope, receive, send)
+        path = scope.get("path", "")
+        if self.limits.token and path.startswith("/api/") and path != "/api/health" and not self._authorised(scope):
+            if scope["type"] == "websocket":
+                await send({"type": "websocket.close", "code": 4401, "reason": "a token is needed"})
+                return
+            return await _send_json(send, 401, "unauthorized",
+                                    "this server needs its token: Authorization: Bearer TOKEN (or ?token=TOKEN)")
+        if scope["type"] == "http":
+            replayed = await self._whole_body(scope, receive, send)
+            if replayed is None:
+                return
+            receive = replayed
+        started = False
+
+        async def watched_send(message) -> None:
+            nonlocal started
+            if message["type"] == "http.response.start":
+                started = True
+            await send(message)
+
+        try:
+            await self.app(scope, receive, watched_send)
+        except Exception as exc:  # a bug: one line in the server's log, a JSON error to the client
+            log.error("internal error on %s %s: %s: %s", scope.get("method", "WS"), path, type(exc).__name__, exc)
+            if scope["type"] == "http" and not started:
+                await _send_json(send, 500, "internal", f"internal error: {type(exc).__name__}: {exc}")
+
+    def _authorised(self, scope) -> bool:
+        expected = self.limits.token.encode()
+        for name, value in scope.get("headers", []):
+            if name == b"authorization" and hmac.compare_digest(value, b"Bearer " + expected):
+                return True
+        from urllib.parse import parse_qs
+
+        given = parse_qs(scope.get("query_string", b"").decode("latin-1")).get("token", [])
+        return any(hmac.compare_digest(token.encode(), expected) for token in given)
+
+    async def _whole_body(self, scope, receive, send):
+        """The request's body read up to the limit, handed on as one message; None when refused."""
+        limit = self.limits.max_body_bytes
+        declared = dict(scope.get("headers", [])).get(b"content-length")
+        too_large = f"the request body is over the server's limit of {limit} bytes"
+        if declared is not None and declared.isdigit() and int(declared) > limit:
+            await _send_json(send, 413, "too_large", too_large)
+            return None
+        body, more = b"", True
+        while more:
+            message = await receive()
+            if message["type"] == "http.disconnect":
+                return None
+            body += message.get("body", b"")
+            more = message.get("more_body", False)
+            if len(body) > limit:
+                await _send_json(send, 413, "too_large", too_large)
+                return None
+        handed = False
+
+        async def replay():
+            nonlocal handed
+            if not handed:
+                handed = True
+                return {"type": "http.request", "body": body, "more_body": False}
+            return await receive()
+
+        return replay
+
+
+async def _send_json(send, status: int, kind: str, message: str) -> None:
+    body = json.dumps({"error": {"kind": kind, "message": message}}).encode()
+    await send({"type": "http.response.start", "status": status,
+                "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())]})
+    await send({"type": "http.response.body", "body": body})

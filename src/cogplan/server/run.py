@@ -1,0 +1,133 @@
+"""Starting and stopping `cogplan serve`: the listening socket, uvicorn, and a clean stop on SIGTERM or Ctrl-C."""
+
+from __future__ import annotations
+
+import ipaddress
+import logging
+import socket
+import sys
+import threading
+from dataclasses import dataclass, field
+from typing import Callable
+
+import uvicorn
+
+from cogplan.errors import UsageError
+from cogplan.server.sessions import SessionSpec, Sessions
+
+DEFAULT_PORT = 8765
+GRACE_S = 20  # after SIGTERM: how long running commands get to stop and connections to close
+
+
+@dataclass(frozen=True)
+class ServeConfig:
+    host: str = "127.0.0.1"
+    port: int = DEFAULT_PORT
+    token: str | None = None
+    defaults: SessionSpec = field(default_factory=SessionSpec)
+    max_body_bytes: int = 64 * 1024
+    max_sessions: int = 16
+    access_log: bool = False
+
+
+def is_loopback(host: str) -> bool:
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host.strip("[]")).is_loopback
+    except ValueError:
+        return False
+
+
+def check_config(config: ServeConfig) -> None:
+    """Refuse, before anything starts, a server others could reach without a token."""
+    if not is_loopback(config.host) and not config.token:
+        raise UsageError(f"listening on {config.host} lets other machines drive the robot: give --token TOKEN "
+                         "(or COGPLAN_TOKEN), which every client must send as 'Authorization: Bearer TOKEN'")
+    if config.token is not None and len(config.token) < 8:
+        raise UsageError("--token must be at least 8 characters")
+
+
+def bind(host: str, port: int) -> socket.socket:
+    """The listening socket, bound now so that a port in use is said at once (port 0: any free one)."""
+    family = socket.AF_INET6 if ":" in host else socket.AF_INET
+    sock = socket.socket(family, socket.SOCK_STREAM)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    try:
+        sock.bind((host.strip("[]"), port))
+    except OSError as exc:
+        sock.close()
+        reason = "is in use (is a cogplan serve already running? choose another with --port)" \
+            if exc.errno == 98 else f"cannot be listened on: {exc.strerror or exc}"
+        raise UsageError(f"{host}:{port} {reason}") from None
+    sock.listen(128)
+    sock.set_inheritable(True)
+    return sock
+
+
+def address_of(sock: socket.socket) -> str:
+    host, port = sock.getsockname()[:2]
+    return f"http://{'[' + host + ']' if ':' in host else host}:{port}"
+
+
+class Server:
+    """The sessions, the app and uvicorn; `run()` serves until SIGTERM, Ctrl-C or `stop()`."""
+
+    def __init__(self, config: ServeConfig, record: Callable[[dict], str | None] | None = None) -> None:
+        from cogplan.server.app import ApiLimits, create_app
+
+        check_config(config)
+        self.config = config
+        self.sessions = Sessions(config.defaults, record, limit=config.max_sessions)
+        self.sock = bind(config.host, config.port)
+        self.url = address_of(self.sock)
+        app = create_app(self.sessions, ApiLimits(config.token, config.max_body_bytes))
+        uv_config = uvicorn.Config(app, log_level="warning", access_log=config.access_log, lifespan="off",
+                                   timeout_graceful_shutdown=GRACE_S, ws="websockets-sansio")
+        self._uvicorn = _Uvicorn(uv_config, on_exit=self._stopping)
+        logging.getLogger("cogplan.serve").setLevel(logging.INFO)
+
+    def warm_up(self) -> None:
+        """Read the default scene and load the language model and the planner before the first command."""
+        from cogplan.language import language_model
+        from cogplan.planning.solver import _shape
+
+        language_model()
+        _shape(self.sessions.scene(self.config.defaults.scene))
+
+    def run(self) -> None:
+        try:
+            self._uvicorn.run(sockets=[self.sock])
+        finally:
+            self.sessions.close_all()  # each running command stopped, its trace and record closed
+            self.sock.close()
+
+    def start_in_background(self) -> threading.Thread:
+        """Serve from another thread (for `cogplan run --view`); signals stay the main thread's."""
+        thread = threading.Thread(target=self.run, name="cogplan-serve", daemon=True)
+        thread.start()
+        return thread
+
+    def stop(self) -> None:
+        self._stopping()
+        self._uvicorn.should_exit = True
+
+    def _stopping(self) -> None:
+        stopped = self.sessions.cancel_all()
+        for session in self.sessions.all():
+            session.feed.publish_end()
+        if stopped:
+            print(f"cogplan serve: stopping {stopped} running command(s)", file=sys.stderr, flush=True)
+
+
+class _Uvicorn(uvicorn.Server):
+    """uvicorn's server, telling cogplan first when a signal asks it to stop, so that running commands
+    end rather than keep their requests (and so the stop) waiting."""
+
+    def __init__(self, config: uvicorn.Config, on_exit: Callable[[], None]) -> None:
+        super().__init__(config)
+        self._on_exit = on_exit
+
+    def handle_exit(self, sig, frame) -> None:
+        self._on_exit()
+        super().handle_exit(sig, frame)
