@@ -131,3 +131,4 @@ class _Uvicorn(uvicorn.Server):
     def handle_exit(self, sig, frame) -> None:
         self._on_exit()
         super().handle_exit(sig, frame)
+        self._captured_signals.clear()  # stopped as asked: exit 0, rather than die by the signal afterwards

@@ -299,7 +299,7 @@ class ServerSession:
     def _watch_camera(self) -> None:
         watch = getattr(self.session.backend, "watch_camera", None)
         if watch is not None:
-            watch(self._show_frame)
+            watch(self._show_frame, wanted=lambda: self.feed.viewers > 0)
 
     def _show_frame(self, jpeg: bytes, sim_time: float) -> None:
         self.showing.frame = base64.b64encode(jpeg).decode("ascii")

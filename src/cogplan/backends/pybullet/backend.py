@@ -147,10 +147,12 @@ class PyBulletBackend:
         """What the cameras see now (the overview beside a close-up of the robot), as JPEG."""
         return jpeg_bytes(camera_frame(self.client, self._camera_params, self._robot_xy))
 
-    def watch_camera(self, show: Callable[[bytes, float], None], every_s: float = 0.4) -> None:
+    def watch_camera(self, show: Callable[[bytes, float], None], every_s: float = 0.3,
+                     wanted: Callable[[], bool] = lambda: True) -> None:
         """Call `show(jpeg, sim_time)` with a camera frame about every `every_s` wall seconds while the
-        simulation steps: a live view's pictures, from the thread that steps it."""
-        camera = LiveCamera(self.client, self._camera_params, self._robot_xy, show, every_s)
+        simulation steps and `wanted()` (someone watches): a live view's pictures, from the thread that
+        steps it. A frame costs ~0.1 s of rendering."""
+        camera = LiveCamera(self.client, self._camera_params, self._robot_xy, show, every_s, wanted)
         self.ctx.on_step.append(lambda ctx: camera.maybe_show(ctx.sim_time_s))
 
     def _robot_xy(self) -> tuple[float, float]:

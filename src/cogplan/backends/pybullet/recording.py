@@ -66,16 +66,18 @@ def jpeg_bytes(frame: np.ndarray, quality: int = 75) -> bytes:
 
 class LiveCamera:
     """Hands a JPEG frame to `show(jpeg, sim_time)` every `every_s` seconds of the wall clock while
-    the simulation steps, for a live view (a recording's frames go by simulated time instead)."""
+    the simulation steps and someone is `wanted` to watch, for a live view (a recording's frames go by
+    simulated time instead)."""
 
     def __init__(self, client: int, params: RecordParams, follow, show: Callable[[bytes, float], None],
-                 every_s: float = 0.4):
+                 every_s: float = 0.3, wanted: Callable[[], bool] = lambda: True):
         self.client, self.params, self.follow, self.show, self.every_s = client, params, follow, show, every_s
+        self.wanted = wanted
         self._next_at = 0.0
 
     def maybe_show(self, sim_time: float) -> None:
         started = time.monotonic()
-        if started >= self._next_at:
+        if started >= self._next_at and self.wanted():
             jpeg = jpeg_bytes(camera_frame(self.client, self.params, self.follow))
             # A frame takes ~0.1 s to render: never spend more than about half the wall time on pictures.
             self._next_at = max(started + self.every_s, 2 * time.monotonic() - started)

@@ -1,0 +1,104 @@
+"""A real `cogplan serve` for tests: started in a subprocess on a free port, talked to over HTTP, stopped by SIGTERM."""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import signal
+import socket
+import subprocess
+import time
+import urllib.error
+import urllib.request
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterator
+
+import pytest
+
+from paths import COGPLAN
+
+SERVER_START_S = 60.0
+SERVER_STOP_S = 20.0
+
+
+def free_port() -> int:
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+def request(method: str, url: str, body: dict | None = None, timeout: float = 10.0,
+            token: str | None = None) -> tuple[int, dict | None]:
+    """One HTTP request with a JSON body; the status and the parsed JSON answer."""
+    data = json.dumps(body).encode() if body is not None else None
+    headers = {"Content-Type": "application/json"} if body is not None else {}
+    if token:
+        headers["Authorization"] = f"Bearer {token}"
+    try:
+        with urllib.request.urlopen(urllib.request.Request(url, data, headers, method=method), timeout=timeout) as answer:
+            status, text = answer.status, answer.read()
+    except urllib.error.HTTPError as error:
+        status, text = error.code, error.read()
+    return status, json.loads(text) if text else None
+
+
+@dataclass
+class Served:
+    """A running `cogplan serve`, its process and its output so far."""
+
+    url: str
+    process: subprocess.Popen
+    log: Path
+
+    def request(self, method: str, path: str, body: dict | None = None, token: str | None = None,
+                timeout: float = 10.0) -> tuple[int, dict | None]:
+        return request(method, self.url + path, body, timeout, token)
+
+    def output(self) -> str:
+        return self.log.read_text()
+
+
+def wait_until(condition, what: str, limit_s: float = 60.0) -> None:
+    deadline = time.monotonic() + limit_s
+    while not condition():
+        if time.monotonic() > deadline:
+            pytest.fail(f"waited {limit_s:g} s for {what}")
+        time.sleep(0.1)
+
+
+@contextlib.contextmanager
+def launched(folder: Path, *options: str) -> Iterator[Served]:
+    """`cogplan serve OPTIONS` on a free port, its runs recorded in FOLDER/runs. At the end it must stop on
+    SIGTERM (unless the test stopped it) with status 0, and its output must hold no traceback."""
+    port = free_port()
+    log_path = folder / "serve.log"
+    env = {**os.environ, "COGPLAN_RUNS_DIR": str(folder / "runs")}
+    with log_path.open("w") as log:
+        process = subprocess.Popen([str(COGPLAN), "serve", "--port", str(port), *options], stdin=subprocess.DEVNULL,
+                                   stdout=log, stderr=subprocess.STDOUT, env=env)
+    served = Served(f"http://127.0.0.1:{port}", process, log_path)
+    deadline = time.monotonic() + SERVER_START_S
+    while True:
+        if process.poll() is not None:
+            pytest.fail(f"cogplan serve exited with status {process.returncode} before answering:\n{served.output()}")
+        try:
+            if served.request("GET", "/api/health", timeout=2)[0] == 200:
+                break
+        except OSError:
+            pass
+        if time.monotonic() > deadline:
+            process.kill()
+            pytest.fail(f"cogplan serve did not answer /api/health within {SERVER_START_S:g} s:\n{served.output()}")
+        time.sleep(0.2)
+    yield served
+    if process.poll() is None:
+        process.send_signal(signal.SIGTERM)
+        try:
+            process.wait(timeout=SERVER_STOP_S)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            pytest.fail(f"cogplan serve did not stop within {SERVER_STOP_S:g} s of SIGTERM:\n{served.output()}")
+    assert process.returncode == 0, f"cogplan serve exited with status {process.returncode}:\n{served.output()}"
+    assert "Traceback" not in served.output(), served.output()
