@@ -22,7 +22,7 @@ from typing import Any, Iterable, Mapping
 from cogplan.alfred.tasks import task_slug
 from cogplan.errors import UsageError
 from cogplan.world.generate import toml_key, toml_value
-from cogplan.world.scene import domains_root
+from cogplan.world.scene import domain_folder
 
 DOMAIN = "household"
 CATALOG_FILE = "alfred.toml"
@@ -75,7 +75,7 @@ class Catalog:
 
 
 def catalog_path() -> Path:
-    return domains_root() / DOMAIN / CATALOG_FILE
+    return domain_folder(DOMAIN) / CATALOG_FILE
 
 
 def load_catalog(path: str | Path | None = None) -> Catalog:

@@ -1,7 +1,9 @@
-"""Scene files: the objects of a world, the words for them, their initial facts and physical layout."""
+"""Scene files: the objects of a world, the words for them, their initial facts and physical layout;
+and the folders their domains are found in (cogplan's own, and those of $COGPLAN_DOMAINS first)."""
 
 from __future__ import annotations
 
+import importlib.resources
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -17,14 +19,53 @@ _SECTION_TYPES = {"rooms": "room", "locations": "location", "items": "item"}
 
 
 def domains_root() -> Path:
-    """Where domain folders live: $COGPLAN_DOMAINS, ./domains, or the checkout's domains/."""
-    env = os.environ.get("COGPLAN_DOMAINS")
-    if env:
-        return Path(env)
-    here = Path.cwd() / "domains"
-    if here.is_dir():
-        return here
-    return Path(__file__).resolve().parents[3] / "domains"
+    """The domains installed with cogplan: the package's own domains/ folder."""
+    # A regular package installed as files (a wheel or an editable install), so this is a real folder.
+    return Path(os.fspath(importlib.resources.files("cogplan") / "domains"))
+
+
+def domain_roots() -> list[Path]:
+    """The folders of domains, searched in order: each folder of $COGPLAN_DOMAINS, then domains_root()."""
+    roots = []
+    for text in os.environ.get("COGPLAN_DOMAINS", "").split(os.pathsep):
+        if not text:
+            continue
+        folder = Path(text).expanduser()
+        if not folder.is_dir():
+            raise UsageError(
+                f"COGPLAN_DOMAINS names {text!r}, which is not a folder: set it to folders of domains "
+                f"(each domain a subfolder with its domain.pddl), joined by {os.pathsep!r}, or unset it")
+        roots.append(folder)
+    roots.append(domains_root())
+    return roots
+
+
+def domain_folders() -> dict[str, Path]:
+    """Every domain by name; a domain in an earlier root hides one of the same name in a later root."""
+    found: dict[str, Path] = {}
+    for root in domain_roots():
+        for pddl in sorted(root.glob("*/domain.pddl")):
+            found.setdefault(pddl.parent.name, pddl.parent)
+    return found
+
+
+def domain_folder(name: str) -> Path:
+    """The folder of the domain `name`, from the first root that has it."""
+    folder = _find_domain_folder(name)
+    if folder is None:
+        raise UsageError(_no_domain(name))
+    return folder
+
+
+def _find_domain_folder(name: str) -> Path | None:
+    for root in domain_roots():
+        if (root / name / "domain.pddl").is_file():
+            return root / name
+    return None
+
+
+def _no_domain(name: str) -> str:
+    return f"no domain named {name!r}; known domains: {', '.join(domain_folders()) or 'none'}"
 
 
 @dataclass(frozen=True)
@@ -85,10 +126,11 @@ def resolve_scene_path(scene: str | os.PathLike) -> Path:
         if not candidate.is_file():
             raise UsageError(f"scene file {str(candidate)!r} does not exist")
         return candidate
-    root = domains_root()
-    matches = sorted(root.glob(f"*/scenes/{scene}.toml"))
+    folders = domain_folders().values()
+    matches = [folder / "scenes" / f"{scene}.toml" for folder in folders]
+    matches = [path for path in matches if path.is_file()]
     if not matches:
-        known = sorted(p.stem for p in root.glob("*/scenes/*.toml"))
+        known = sorted({p.stem for folder in folders for p in folder.glob("scenes/*.toml")})
         raise UsageError(f"no scene named {str(scene)!r}; known scenes: {', '.join(known) or 'none'}", known)
     return matches[0]
 
@@ -106,9 +148,10 @@ def scene_from_tables(path: Path, data: Mapping[str, Any]) -> Scene:
         raise ValueError('it names no domain: add a line such as domain = "household" (a folder of domains/)')
     domain_path = (path.parent.parent / "domain.pddl") if path.parent.name == "scenes" else None
     if domain_path is None or not domain_path.is_file():
-        domain_path = domains_root() / domain_name / "domain.pddl"
-    if not domain_path.is_file():
-        raise ValueError(f"its domain {domain_name!r} has no {domain_path}")
+        folder = _find_domain_folder(domain_name)
+        if folder is None:
+            raise ValueError(_no_domain(domain_name))
+        domain_path = folder / "domain.pddl"
     domain = load_domain(domain_path)
     objects: dict[str, SceneObject] = {}
     for section, default_type in (*_SECTION_TYPES.items(), ("furniture", None), ("objects", None)):
