@@ -213,10 +213,12 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
 
     p = sub.add_parser("bench", help="benchmark a stage and print medians")
-    p.add_argument("what", choices=("language", "planning", "pybullet", "scale", "shell", "faults", "plan", "optimal", "all"),
+    p.add_argument("what", choices=("language", "planning", "pybullet", "scale", "shell", "faults", "plan", "optimal",
+                                     "serve", "all"),
                    help="scale: planning time against scene size, with and without pruning; shell: understanding, "
                    "planning and compiling in one session; plan: cogplan against the bare engines on the benchmark "
-                   "PDDL files; optimal: --planner auto's plan lengths against expected.csv (none of these is part of all)")
+                   "PDDL files; optimal: --planner auto's plan lengths against expected.csv; serve: a server under "
+                   "load and one-shot commands sent to it (none of these is part of all)")
     p.add_argument("--repeats", type=_AT_LEAST_ONE, default=None,
                    help="repetitions per case (default: 5; 1 for plan, whose median is over problems)")
     p.add_argument("--benchmarks", metavar="DIR",
@@ -231,6 +233,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--inject", action="append", default=[], metavar="FAULT=P", help="faults: as for run; repeatable")
     p.add_argument("--no-recovery", action="store_true", help="faults: one attempt per step, no recovery, no replans")
     p.add_argument("--seed", type=int, default=0, help="faults: the first episode's seed (default: 0)")
+    p.add_argument("--clients", type=_AT_LEAST_ONE, default=4, help="serve: clients at once, each its own session (default: 4)")
+    p.add_argument("--commands", type=_AT_LEAST_ONE, default=25, help="serve: commands each client sends (default: 25)")
+    p.add_argument("--server", metavar="URL", default=None,
+                   help="serve: load the server at URL (default: one started for the benchmark on loopback)")
     common(p)
 
     alfred = sub.add_parser("alfred", help="ALFRED household tasks: import them as scenes, evaluate on them")
@@ -890,6 +896,10 @@ def handle_bench(args, out) -> int:
         raise UsageError("--plot draws the scale benchmark: cogplan bench scale --plot FILE.png")
     if args.what == "faults":
         return _bench_faults(args, out)
+    if args.what == "serve":
+        return _bench_serve(args, out)
+    if args.server:
+        raise UsageError("--server is for cogplan bench serve")
     if args.inject or args.no_recovery:
         raise UsageError("--inject and --no-recovery are for cogplan bench faults")
     if args.what in ("plan", "optimal"):
@@ -945,6 +955,17 @@ def _bench_engines(args, out) -> int:
     result = {"machine": machine_description(), "benchmarks": None if folder is None else str(folder), **result}
     print(json.dumps(result) if args.json else describe(result), file=out)
     return 0
+
+
+def _bench_serve(args, out) -> int:
+    from cogplan.bench import machine_description
+    from cogplan.serve_bench import bench_serve, describe_serve_bench
+
+    summary = bench_serve(_server_url(args), args.clients, args.commands,
+                          token=os.environ.get("COGPLAN_TOKEN"), progress=lambda m: _progress(args, m))
+    summary = {"machine": machine_description(), **summary}
+    print(json.dumps(summary) if args.json else describe_serve_bench(summary), file=out)
+    return 0 if summary["load"]["lost"] == 0 and summary["load"]["correct"] == summary["load"]["sent"] else 1
 
 
 def _bench_faults(args, out) -> int:

@@ -141,3 +141,53 @@ def test_the_deadline_lands_even_when_the_alarm_first_strikes_inside_a_callback(
                 refs = refs[-100:]
     assert time.monotonic() - started < 10
     assert "OutOfTime" not in capsys.readouterr().err  # swallowed ones are not reported as errors
+
+
+def test_the_deadline_holds_in_a_thread_other_than_the_main_one():
+    import threading
+    import time
+
+    from cogplan.planning.solver import deadline
+
+    outcome = {}
+
+    def search_forever() -> None:
+        started = time.monotonic()
+        try:
+            with deadline(0.2):
+                while time.monotonic() - started < 30:
+                    sum(range(1000))
+        except PlanningTimeout:
+            outcome["stopped_after"] = time.monotonic() - started
+        with deadline(5):  # a block that ends in time raises nothing, then or later
+            sum(range(1000))
+        time.sleep(0.3)
+        outcome["after"] = "fine"
+
+    worker = threading.Thread(target=search_forever)
+    worker.start()
+    worker.join(timeout=30)
+    assert 0.15 < outcome["stopped_after"] < 5 and outcome["after"] == "fine"
+
+
+def test_sessions_in_threads_plan_at_once_without_disturbing_each_other(kitchen):
+    import threading
+
+    wanted = [goals("(on red_cup table)"), goals("(holding ball)"), goals("(on apple table)"), goals("(open fridge)")]
+    expected = [plan_for_goals(kitchen, kitchen.initial_state, g).actions for g in wanted]
+    found: dict[int, list] = {}
+    errors: list[BaseException] = []
+
+    def plan_each(index: int) -> None:
+        try:
+            found[index] = [plan_for_goals(kitchen, kitchen.initial_state, wanted[index]).actions for _ in range(5)]
+        except BaseException as exc:  # what a thread raises fails the test below, with its reason
+            errors.append(exc)
+
+    threads = [threading.Thread(target=plan_each, args=(index,)) for index in range(len(wanted))]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(timeout=120)
+    assert errors == []
+    assert all(found[index] == [expected[index]] * 5 for index in range(len(wanted)))

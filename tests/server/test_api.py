@@ -189,3 +189,12 @@ def test_a_busy_session_is_409_and_cancel_halts_the_robot(api, server):
     assert api("POST", f"{path}/cancel")[1] == {"cancelled": False}  # nothing runs now
     status, again = api("POST", f"{path}/commands", {"command": COMMAND})  # the session is usable again
     assert status == 200 and again["success"] is True
+
+
+def test_clients_in_sessions_of_their_own_are_all_answered_correctly(server):
+    from cogplan.serve_bench import load_test
+
+    summary = load_test(server, clients=4, commands=10)
+    assert summary["answered"] == 40 and summary["lost"] == 0
+    assert summary["correct"] == 40, summary["wrong"]
+    assert summary["latency_ms"]["p50"] <= summary["latency_ms"]["p95"] <= summary["latency_ms"]["max"]

@@ -100,7 +100,11 @@ def _installed_planners() -> tuple[str, ...]:
     return tuple(names)
 
 
-_remembered: dict | None = None  # the plans found while plans_remembered() is in force
+# The plans found while plans_remembered() is in force, each thread its own (a server's sessions plan at once).
+_memo = threading.local()
+# unified-planning's environment (its expression manager and caches) is not safe for threads: one planning
+# call at a time, which costs a server nothing, as planning holds the interpreter anyway.
+_PLANNING = threading.RLock()
 
 
 @contextlib.contextmanager
@@ -110,12 +114,12 @@ def plans_remembered():
     One command plans a problem more than once: choosing which cup costs a plan per candidate,
     and executing the command plans the chosen one's stages again from the same states.
     """
-    global _remembered
-    outer, _remembered = _remembered, ({} if _remembered is None else _remembered)
+    outer = getattr(_memo, "plans", None)
+    _memo.plans = {} if outer is None else outer
     try:
         yield
     finally:
-        _remembered = outer
+        _memo.plans = outer
 
 
 def plan_for_goals(
@@ -127,15 +131,18 @@ def plan_for_goals(
     prune: bool = True,
 ) -> PlanResult:
     """A validated plan reaching `goals` from `state` (see _plan_for_goals); remembered within plans_remembered()."""
-    if _remembered is None:
-        return _plan_for_goals(scene, state, goals, planner, timeout, prune)
+    remembered = getattr(_memo, "plans", None)
+    if remembered is None:
+        with _PLANNING:
+            return _plan_for_goals(scene, state, goals, planner, timeout, prune)
     key = (id(scene), state.facts, tuple(goals), planner, prune)
-    if key not in _remembered:
+    if key not in remembered:
         try:
-            _remembered[key] = _plan_for_goals(scene, state, goals, planner, timeout, prune)
+            with _PLANNING:
+                remembered[key] = _plan_for_goals(scene, state, goals, planner, timeout, prune)
         except (Unsolvable, PlanningTimeout) as failure:
-            _remembered[key] = failure
-    found = _remembered[key]
+            remembered[key] = failure
+    found = remembered[key]
     if isinstance(found, Exception):
         raise found
     return found
@@ -257,10 +264,11 @@ def solve_problem(
     """
     if timeout <= 0:
         raise UsageError("the time limit must be positive")
-    started = time.monotonic() if started is None else started
-    if planner == AUTO:
-        return _solve_auto(problem, timeout, started, optimal_budget)
-    return _solve_with(problem, planner, timeout, started)
+    with _PLANNING:
+        started = time.monotonic() if started is None else started
+        if planner == AUTO:
+            return _solve_auto(problem, timeout, started, optimal_budget)
+        return _solve_with(problem, planner, timeout, started)
 
 
 def _solve_auto(problem: Problem, timeout: float, started: float, optimal_budget: float) -> PlanResult:
@@ -374,13 +382,11 @@ class _OutOfTime(BaseException):
 def _solve_with_limit(problem: Problem, planner: str, timeout: float, settings: dict) -> tuple[str, list, str]:
     """The engine's answer as (status name, steps, log), or TIMEOUT once `timeout` seconds pass.
 
-    In the main thread, pure-Python engines run here, stopped by an alarm signal, and engines
-    that are programs of their own run here in a private working directory; a forked child
-    would cost more than planning a pruned household problem. Anything else runs in a child
-    process, killed at the limit.
+    Pure-Python engines run here, stopped at the limit by `deadline`, and engines that are
+    programs of their own run here in a private working directory; a forked child would cost
+    more than planning a pruned household problem. Anything else runs in a child process,
+    killed at the limit.
     """
-    if threading.current_thread() is not threading.main_thread():
-        return _solve_in_child(problem, planner, timeout, settings)
     if planner in _ALARM_STOPPABLE:
         try:
             with deadline(timeout), contextlib.redirect_stdout(io.StringIO()):  # stdout may be JSON
@@ -407,7 +413,58 @@ def _scratch_directory():
 
 @contextlib.contextmanager
 def deadline(seconds: float):
-    """Raise PlanningTimeout in the block once `seconds` pass (an alarm signal: main thread only).
+    """Raise PlanningTimeout in the block once `seconds` pass: by an alarm signal in the main thread,
+    by an exception a timer thread raises in any other (Python code only, as pure-Python engines are)."""
+    if threading.current_thread() is threading.main_thread():
+        with _alarm_deadline(seconds):
+            yield
+    else:
+        with _thread_deadline(seconds):
+            yield
+
+
+@contextlib.contextmanager
+def _thread_deadline(seconds: float):
+    """PlanningTimeout in this (not the main) thread after `seconds`: the timer thread raises _OutOfTime in
+    it, and again every 50 ms, since one raised in a finaliser is swallowed there."""
+    import ctypes
+
+    target = ctypes.c_ulong(threading.get_ident())
+    guard = threading.Lock()
+    armed = True
+    stop = threading.Event()
+
+    def fire() -> None:
+        if not stop.wait(max(seconds, 0.001)):
+            while True:
+                with guard:
+                    if not armed:
+                        return
+                    ctypes.pythonapi.PyThreadState_SetAsyncExc(target, ctypes.py_object(_OutOfTime))
+                if stop.wait(0.05):
+                    return
+
+    timer = threading.Thread(target=fire, name="cogplan-deadline", daemon=True)
+    timer.start()
+    try:
+        yield
+    except _OutOfTime:
+        raise PlanningTimeout(f"no plan within {seconds:g} s") from None
+    finally:
+        while True:
+            try:
+                with guard:
+                    armed = False
+                    ctypes.pythonapi.PyThreadState_SetAsyncExc(target, None)  # one raised but not yet delivered
+                break
+            except _OutOfTime:  # delivered just as the block ended: it ended in time
+                continue
+        stop.set()
+
+
+@contextlib.contextmanager
+def _alarm_deadline(seconds: float):
+    """PlanningTimeout in the block once `seconds` pass, by an alarm signal (the main thread only).
 
     The alarm repeats every 50 ms after the limit: an exception raised while Python runs a
     finaliser or a weakref callback is swallowed there (quietly), and the next one lands in
