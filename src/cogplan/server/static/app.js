@@ -191,6 +191,7 @@ var timeline_paper = null;
     $("trace").replaceChildren();
     $("trace").classList.remove("timed");
     view.traceLines = 0;
+    forgetPlans();
     const command = session.command || (hello.result && hello.result.command);
     if (command) addTraceLine({ kind: "run_start", message: command, data: {} });
     (hello.trace || []).forEach(addTraceLine);
@@ -199,9 +200,9 @@ var timeline_paper = null;
     if (hello.plan) {
       renderPlan(hello.plan);
     } else if (hello.result && hello.result.plans) {
-      renderPlan({ plans: hello.result.plans, stage: hello.result.plans.length - 1, step: null });
+      renderPlan({ plans: hello.result.plans, step: null });
     } else {
-      renderPlan({ plans: [], stage: 0, step: null });
+      renderPlan({ plans: [], step: null });
     }
     if (hello.frame) renderFrame(hello.frame, null);
 
@@ -221,7 +222,7 @@ var timeline_paper = null;
     setBusy(true, command);
     setAccount(null, null);
     view.result = null;
-    planStages = { plans: [], stage: 0, step: null, done: [], finished: new Set() };
+    forgetPlans();
     renderPlanList();
     addTraceLine({ kind: "run_start", message: command, data: {} });
   }
@@ -399,26 +400,74 @@ var timeline_paper = null;
 
   // ---------------------------------------------------------------- the plan
 
-  // done[stage]: how many of that stage's steps are done; finished: stages whose stage_done came.
-  let planStages = { plans: [], stage: 0, step: null, done: [], finished: new Set() };
+  // `plans` holds every plan made so far, in order: a stage's first and, after a replan, its
+  // next; `step` indexes the newest. Each entry's stage is the message's for the newest, and
+  // for older ones the stage of the trace's plan event of the same rank (planEventStages).
+  // done: how many of an entry's steps are done; finished: stages whose stage_done came.
+  // planSuccesses: the actions the trace saw succeed under each plan (so a late viewer sees
+  // what a replaced plan got done).
+  const emptyPlan = () => ({ entries: [], step: null, finished: new Set() });
+  let plan = emptyPlan();
+  let planEventStages = [];
+  let planSuccesses = [];
+
+  function forgetPlans() {
+    plan = emptyPlan();
+    planEventStages = [];
+    planSuccesses = [];
+  }
+
+  function notePlanEvent(event) {
+    const data = event.data || {};
+    if (event.kind === "plan" && typeof event.stage === "number") {
+      planEventStages.push(event.stage);
+      planSuccesses.push([]);
+    } else if (event.kind === "action_end" && data.status === "success" && !data.recover && planSuccesses.length) {
+      planSuccesses[planSuccesses.length - 1].push(data.action);
+      renderPlanList();
+    } else if (event.kind === "stage_done" && typeof event.stage === "number") {
+      plan.finished.add(event.stage);
+      renderPlanList();
+    }
+  }
+
+  // How many of `steps`, from the first, the trace saw succeed in order.
+  function stepsSucceeded(steps, successes) {
+    let count = 0;
+    successes.forEach((action) => {
+      if (count < steps.length && steps[count] === action) count += 1;
+    });
+    return count;
+  }
 
   function renderPlan(message) {
-    const plans = Array.isArray(message) ? [message] : (message.plans || []);
-    const stage = message.stage || 0;
+    const plans = message.plans || [];
+    const last = plans.length - 1;
     const step = message.step === undefined ? null : message.step;
-    const done = plans.map((steps, index) => {
-      const same = JSON.stringify(planStages.plans[index]) === JSON.stringify(steps);
-      return same ? (planStages.done[index] || 0) : 0;
+    const entries = plans.map((steps, index) => {
+      const known = plan.entries[index];
+      const same = known !== undefined && JSON.stringify(known.steps) === JSON.stringify(steps);
+      let stage = same ? known.stage : null;
+      if (index === last && typeof message.stage === "number") stage = message.stage;
+      else if (stage === null && planEventStages[index] !== undefined) stage = planEventStages[index];
+      return { steps: steps, stage: stage, done: same ? known.done : 0 };
     });
-    for (let index = 0; index < stage; index++) done[index] = (plans[index] || []).length;
-    if (step !== null && stage < done.length) done[stage] = Math.max(done[stage], step);
-    planStages = { plans: plans, stage: stage, step: step, done: done, finished: planStages.finished };
+    if (last >= 0 && step !== null) entries[last].done = Math.max(entries[last].done, step);
+    plan = { entries: entries, step: step, finished: plan.finished };
     renderPlanList();
   }
 
+  // A plan a later one replaced: a replan of the same stage.
+  function superseded(index) {
+    const stage = plan.entries[index].stage;
+    return stage !== null && plan.entries.slice(index + 1).some((entry) => entry.stage === stage);
+  }
+
   function markAllDone() {
-    planStages.done = planStages.plans.map((steps) => steps.length);
-    planStages.step = null;
+    plan.entries.forEach((entry, index) => {
+      if (!superseded(index)) entry.done = entry.steps.length;
+    });
+    plan.step = null;
     renderPlanList();
   }
 
@@ -428,31 +477,40 @@ var timeline_paper = null;
     let number = 0;
     let current = null;
     let doneCount = 0;
-    planStages.plans.forEach((steps, stage) => {
-      if (planStages.plans.length > 1) {
+    const entries = plan.entries;
+    entries.forEach((entry, index) => {
+      entry.done = Math.max(entry.done, stepsSucceeded(entry.steps, planSuccesses[index] || []));
+      const newest = index === entries.length - 1;
+      const replaced = superseded(index);
+      const replan = index > 0 && entry.stage !== null && entries[index - 1].stage === entry.stage;
+      if (entries.length > 1) {
         const heading = document.createElement("li");
         heading.className = "stage";
-        heading.textContent = "stage " + (stage + 1);
+        heading.textContent = (entry.stage !== null ? "stage " + (entry.stage + 1) : "plan " + (index + 1)) +
+          (replan ? " · replanned from what was seen" : "");
         list.append(heading);
       }
-      const finished = planStages.finished.has(stage);
-      steps.forEach((step, index) => {
+      // An older plan that no replan replaced belongs to a stage that is over.
+      const finished = !replaced && (plan.finished.has(entry.stage) || !newest);
+      entry.steps.forEach((step, position) => {
         const item = document.createElement("li");
         number += 1;
         item.value = number;
         item.textContent = step;
         item.className = "step";
-        if (finished || index < (planStages.done[stage] || 0)) {
+        if (finished || position < entry.done) {
           item.classList.add("done");
           doneCount += 1;
-        } else if (stage === planStages.stage && index === planStages.step) {
+        } else if (replaced) {
+          item.classList.add("dropped");
+        } else if (newest && position === plan.step) {
           item.classList.add("current");
           current = step;
         }
         list.append(item);
       });
     });
-    if (planStages.plans.length && !number) {
+    if (entries.length && !number) {
       const item = document.createElement("li");
       item.className = "stage";
       item.textContent = "nothing to do: the goal already holds";
@@ -471,10 +529,7 @@ var timeline_paper = null;
   function addTraceLine(event) {
     if (!event || event.kind === "feedback") return;  // feedback shows on the line under the tree
     const data = event.data || {};
-    if (event.kind === "stage_done" && typeof event.stage === "number") {
-      planStages.finished.add(event.stage);
-      renderPlanList();
-    }
+    notePlanEvent(event);
     const list = $("trace");
     const item = document.createElement("li");
     item.className = event.kind + (data.status ? " " + data.status : "");
