@@ -531,11 +531,15 @@ def handle_serve(args, out) -> int:
     return 0
 
 
-def _record_served(payload: dict) -> str | None:
+def _record_served(payload: dict, verb: str = "serve") -> str | None:
     from cogplan.records import record_run
 
-    path = record_run({"argv": ["serve", payload.get("command", "")], **payload})
+    path = record_run({"argv": [verb, payload.get("command", "")], **payload})
     return str(path) if path else None
+
+
+def _record_viewed(payload: dict) -> str | None:
+    return _record_served(payload, "run")
 
 
 def _run_with_view(args, out) -> int:
@@ -554,11 +558,11 @@ def _run_with_view(args, out) -> int:
                        inject=tuple(args.inject))
     try:
         server = Server(ServeConfig(port=DEFAULT_PORT if args.port is None else args.port, defaults=spec),
-                        record=_record_served)
+                        record=_record_viewed)
     except UsageError:
         if args.port is not None:
             raise
-        server = Server(ServeConfig(port=0, defaults=spec), record=_record_served)
+        server = Server(ServeConfig(port=0, defaults=spec), record=_record_viewed)
     thread = server.start_in_background()
     try:
         session = server.sessions.open(spec)

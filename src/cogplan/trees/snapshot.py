@@ -24,13 +24,20 @@ def _kind(node: py_trees.behaviour.Behaviour) -> str:
     return "Behaviour"
 
 
+def _preorder(node: py_trees.behaviour.Behaviour):
+    yield node
+    for child in node.children:
+        yield from _preorder(child)
+
+
 def tree_snapshot(root: py_trees.behaviour.Behaviour, timestamp: float | None = None) -> dict:
     """The tree as py_trees_js wants it: behaviours by id, each with status, name, colour,
     children and its feedback message; `visited_path` holds the nodes ticked (not INVALID)."""
-    ids = {node.id: str(number) for number, node in enumerate(root.iterate(), start=1)}
+    nodes = list(_preorder(root))  # the root first, each parent before its children
+    ids = {node.id: str(number) for number, node in enumerate(nodes, start=1)}
     behaviours: dict[str, dict] = {}
     visited = []
-    for node in root.iterate():
+    for node in nodes:
         node_id = ids[node.id]
         kind = _kind(node)
         entry = {

@@ -1,0 +1,50 @@
+"""The live view's camera: JPEG frames while the simulation steps and someone watches, showing the robot move."""
+
+from __future__ import annotations
+
+import io
+import time
+
+import numpy as np
+import pytest
+from PIL import Image
+
+pytestmark = pytest.mark.pybullet
+
+
+def _picture(jpeg: bytes) -> np.ndarray:
+    image = Image.open(io.BytesIO(jpeg))
+    assert image.format == "JPEG"
+    return np.asarray(image.convert("RGB"), dtype=np.int16)
+
+
+def test_a_frame_comes_each_time_the_wall_clock_passes_its_interval(backend):
+    frames: list[tuple[bytes, float]] = []
+    backend.watch_camera(lambda jpeg, t: frames.append((jpeg, t)), every_s=0.05)
+    for _ in range(3):
+        time.sleep(0.3)  # more than the interval and twice a frame's rendering: a frame is due at the next step
+        backend.advance(1)
+    assert len(frames) == 3
+    times = [t for _, t in frames]
+    assert times == sorted(times) and times[-1] > times[0]  # taken as simulated time went on
+    picture = _picture(frames[0][0])
+    assert picture.shape[1] == 2 * picture.shape[0] * 4 // 3  # the overview beside the close-up, each 4:3
+
+
+def test_the_camera_shows_the_robot_move(backend, succeed):
+    before = _picture(backend.camera_jpeg())
+    succeed(backend, "navigate", "kitchen", "counter")
+    after = _picture(backend.camera_jpeg())
+    assert before.shape == after.shape
+    assert np.abs(before - after).mean() > 1.0  # the robot is elsewhere in the picture
+
+
+def test_no_frame_is_rendered_while_nobody_watches(backend):
+    frames = []
+    watching = {"now": False}
+    backend.watch_camera(lambda jpeg, t: frames.append(t), every_s=0.0, wanted=lambda: watching["now"])
+    backend.advance(120)
+    assert frames == []
+    watching["now"] = True
+    backend.advance(5)
+    assert len(frames) >= 1
