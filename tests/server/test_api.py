@@ -198,3 +198,16 @@ def test_clients_in_sessions_of_their_own_are_all_answered_correctly(server):
     assert summary["answered"] == 40 and summary["lost"] == 0
     assert summary["correct"] == 40, summary["wrong"]
     assert summary["latency_ms"]["p50"] <= summary["latency_ms"]["p95"] <= summary["latency_ms"]["max"]
+
+
+def test_the_openapi_page_is_served_with_its_assets_from_here(server):
+    with urllib.request.urlopen(server + "/docs", timeout=10) as page:
+        html = page.read().decode()
+    scripts = [part.split('"')[0] for part in html.split('src="')[1:]]
+    assert scripts and all(script.startswith("/") for script in scripts)  # no CDN
+    for script in scripts:
+        with urllib.request.urlopen(server + script, timeout=10) as asset:
+            assert asset.status == 200 and len(asset.read()) > 10000
+    with urllib.request.urlopen(server + "/openapi.json", timeout=10) as spec:
+        paths = json.load(spec)["paths"]
+    assert {"/api/sessions", "/api/sessions/{session_id}/commands", "/api/run", "/api/plan"} <= set(paths)

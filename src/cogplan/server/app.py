@@ -13,6 +13,7 @@ from typing import Literal
 from fastapi import FastAPI, Request, WebSocket
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse, Response
+from fastapi_offline import FastAPIOffline
 from pydantic import BaseModel, ConfigDict, Field
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.websockets import WebSocketDisconnect
@@ -73,9 +74,11 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
     """The server's ASGI app over `sessions`: the FastAPI app (`.app`) inside the guard of `limits`."""
     from cogplan import __version__
 
-    app = FastAPI(title="cogplan", version=__version__,
-                  description="Tell a robot what to do in plain English, and watch it done: sessions with a world "
-                              "and backend each, commands, their results and a live feed of every tick.")
+    # FastAPI whose OpenAPI pages (/docs, /redoc) load Swagger UI and ReDoc from the package, not a CDN:
+    # they work on a robot's network with no way out.
+    app = FastAPIOffline(title="cogplan", version=__version__,
+                         description="Tell a robot what to do in plain English, and watch it done: sessions with a "
+                                     "world and backend each, commands, their results and a live feed of every tick.")
     app.state.sessions = sessions
 
     @app.exception_handler(CogplanError)
