@@ -97,6 +97,17 @@ def test_a_page_without_a_session_starts_one(live_server, browser):
     assert session_id in browser.find_element(By.ID, "session-info").text
 
 
+def test_a_page_for_a_session_that_is_gone_offers_a_new_one(live_server, browser):
+    browser.get(f"{live_server.url}/?session=gone")
+    wait_for(browser, "return window.cogplanView && cogplanView.connection === 'lost'", 10,
+             "a page for an unknown session did not say so")
+    line = browser.find_element(By.ID, "connection")
+    assert "no session 'gone'" in line.text
+    line.find_element(By.LINK_TEXT, "start a new session").click()
+    wait_until_connected(browser)
+    assert "session=gone" not in browser.current_url and "session=" in browser.current_url
+
+
 def test_a_page_given_the_token_sends_it_with_every_request(token_server, browser):
     served, token = token_server
     browser.get(f"{served.url}/?token={token}")

@@ -14,7 +14,7 @@ var timeline_paper = null;
   const RECONNECT_FIRST_S = 0.5;
   const RECONNECT_MAX_S = 5;
   const TRACE_LIMIT = 1000;           // the oldest lines go first
-  const TREES_PER_FRAME = 12;         // snapshots drawn per animation frame at most; the newest always
+  const TREES_PER_FRAME = 40;         // snapshots drawn per animation frame at most; the newest always
   const QUEUED_TREES_LIMIT = 500;
   const REFUSED_NOTE_MS = 4000;       // how long "the session is busy" stays before the run's own status
   const STREAM_GRACE_MS = 1500;       // how long a command's answer waits for the stream to show its end
@@ -107,7 +107,7 @@ var timeline_paper = null;
         const response = await api("GET", "api/sessions/" + encodeURIComponent(sessionId));
         if (response.status === 404 || response.status === 401 || response.status === 403) {
           const body = await readJson(response);
-          setConnection("lost", errorText(body, response));
+          setConnection("lost", errorText(body, response), response.status === 404);
           return;
         }
       } catch (error) { /* the server is away: try again below */ }
@@ -133,10 +133,18 @@ var timeline_paper = null;
 
   // ---------------------------------------------------------------- session, connection, busy
 
-  function setConnection(state, text) {
+  // `offerNew`: the session is gone (closed, or the server restarted): a link opens a new one.
+  function setConnection(state, text, offerNew) {
     view.connection = state;
     document.body.dataset.connection = state;
-    $("connection").textContent = text || state;
+    const line = $("connection");
+    line.textContent = text || state;
+    if (offerNew) {
+      const link = document.createElement("a");
+      link.href = "./" + (token ? "?token=" + encodeURIComponent(token) : "");
+      link.textContent = "start a new session";
+      line.append(" · ", link);
+    }
   }
 
   function setSession(session) {
@@ -235,6 +243,7 @@ var timeline_paper = null;
 
   // `fromHello`: the trace was just rebuilt and needs its last line again.
   function endRun(result, account, fromHello) {
+    drawPendingTrees();  // the run's last trees before its end
     const key = resultKey(result);
     const again = key !== null && key === shownResult;
     shownResult = key;
@@ -303,6 +312,7 @@ var timeline_paper = null;
 
   function drawPendingTrees() {
     drawScheduled = false;
+    if (!pendingTrees.length) return;
     const queued = pendingTrees;
     pendingTrees = [];
     let previous = lastStatuses;
@@ -666,10 +676,14 @@ var timeline_paper = null;
     if (sessionId) {
       const response = await api("GET", "api/sessions/" + encodeURIComponent(sessionId));
       const body = await readJson(response);
+      if (response.status === 404) {
+        setConnection("lost", errorText(body, response), true);
+        return false;
+      }
       if (!response.ok) throw new Error(errorText(body, response));
       setSession(body);
       setBusy(Boolean(body.running), body.command);
-      return;
+      return true;
     }
     const response = await api("POST", "api/sessions", {});
     const body = await readJson(response);
@@ -679,6 +693,7 @@ var timeline_paper = null;
     history.replaceState(null, "", "?" + params.toString() + location.hash);
     setSession(Object.assign({ running: false, command: null }, body));
     setBusy(false);
+    return true;
   }
 
   async function start() {
@@ -693,7 +708,7 @@ var timeline_paper = null;
     renderPlanList();
     for (let delay = RECONNECT_FIRST_S; ; delay = Math.min(delay * 2, RECONNECT_MAX_S)) {
       try {
-        await openSession();
+        if (!(await openSession())) return;
         break;
       } catch (error) {
         if (error instanceof TypeError) {  // no answer from the server: try again
