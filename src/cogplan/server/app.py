@@ -26,7 +26,7 @@ log = logging.getLogger("cogplan.serve")
 MAX_BODY_BYTES = 64 * 1024  # a command, a session's settings: far less than this
 # An error of a request (not of a run: those are in the run's result) and its HTTP status.
 _STATUS = {"busy": 409, "not_found": 404, "usage": 400, "unauthorized": 401, "too_large": 413,
-           "backend_unavailable": 503, "invalid_request": 422, "internal": 500}
+           "backend_unavailable": 503, "viewer_unavailable": 503, "invalid_request": 422, "internal": 500}
 
 
 @dataclass(frozen=True)
