@@ -63,6 +63,9 @@ def test_ctrl_c_stops_the_run_closes_the_trace_and_exits_130(tmp_path):
     assert events[-1]["kind"] == "interrupted"
     ended = [e for e in events if e["kind"] == "action_end"]
     assert ended and ended[-1]["status"] == "cancelled"  # the running skill was stopped by the tree
+    record = json.loads(next((tmp_path / "runs").glob("*.json")).read_text())  # the run is recorded as far as it went
+    assert record["error"]["kind"] == "interrupted" and record["plans"]
+    assert record["steps"][-1] == {"action": ended[-1]["action"], "status": "cancelled", "stage": 0, "plan": 0}
 
 
 def test_a_torn_last_line_is_skipped_when_reading(tmp_path):

@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import errno
 import json
 import math
 import os
 import sys
+import tempfile
 import time
 from pathlib import Path
 from typing import Any, Callable, Iterator, Sequence
@@ -37,29 +39,58 @@ def _number(kind: type, minimum: float, what: str) -> Callable[[str], Any]:
     return read
 
 
-def _output(kind: str) -> Callable[[str], str]:
-    """An argparse type for a file or folder cogplan will write: refused now if it cannot be, not after the work."""
+def _output(kind: str, makes_folders: bool = False) -> Callable[[str], str]:
+    """An argparse type for a file or folder cogplan will write: refused now if it cannot be, not after the work.
+
+    The check writes for real (see _try_writing); `makes_folders` when the writer also makes missing folders above it.
+    """
     def check(text: str) -> str:
-        path = Path(text)
         if not text.strip():
             raise argparse.ArgumentTypeError("an empty path cannot be written")
-        if path.exists():
-            if kind == "file" and path.is_dir():
-                raise argparse.ArgumentTypeError(f"{text} is a folder, not a file")
-            if not os.access(path, os.W_OK):
-                raise argparse.ArgumentTypeError(f"{text} cannot be written (no permission)")
-            return text
-        parent = path.absolute().parent
-        while not parent.exists():
-            parent = parent.parent
-        if not parent.is_dir() or not os.access(parent, os.W_OK | os.X_OK):
-            raise argparse.ArgumentTypeError(f"{text} cannot be written: {parent} is not a writable folder")
+        try:
+            _try_writing(Path(text), kind, makes_folders)
+        except OSError as exc:
+            where = f" ({exc.filename})" if exc.filename and str(exc.filename) != text else ""
+            raise argparse.ArgumentTypeError(f"{text} cannot be written: {exc.strerror or exc}{where}") from None
         return text
     return check
 
 
+def _try_writing(path: Path, kind: str, makes_folders: bool) -> None:
+    """Make `path` as the writer will (with the folders above it that it makes), then remove what was made;
+    OSError if it cannot be. What was there is kept: an existing file is opened to append, not changed, and an
+    existing folder gets a temporary file. A "file or folder" is a file when its name has a suffix (run.gif)."""
+    made: list[Path] = []
+    try:
+        missing = [folder for folder in reversed(path.absolute().parents) if not folder.exists()]
+        if missing and not makes_folders:
+            raise FileNotFoundError(errno.ENOENT, "its folder does not exist", str(missing[0]))
+        for folder in missing:
+            folder.mkdir()
+            made.append(folder)
+        if path.is_dir():
+            if kind == "file":
+                raise IsADirectoryError(errno.EISDIR, "it is a folder, not a file")
+            tempfile.TemporaryFile(dir=path).close()
+        elif path.exists():
+            if kind == "folder":
+                raise NotADirectoryError(errno.ENOTDIR, "it is a file, not a folder")
+            open(path, "ab").close()
+        elif kind == "file" or (kind == "file or folder" and path.suffix):
+            open(path, "xb").close()
+            made.append(path)
+        else:
+            path.mkdir()
+            made.append(path)
+    finally:
+        for done in reversed(made):
+            done.rmdir() if done.is_dir() else done.unlink()
+
+
 _FILE_OUT = _output("file")
-_ANY_OUT = _output("file or folder")
+_FILE_OUT_MAKING_FOLDERS = _output("file", makes_folders=True)
+_FOLDER_OUT = _output("folder", makes_folders=True)
+_ANY_OUT = _output("file or folder", makes_folders=True)
 
 
 _SECONDS = _number(float, 0.001, "a positive number of seconds")
@@ -111,7 +142,7 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
     planning(p)
     remote(p)
-    p.add_argument("--pddl", type=_ANY_OUT, metavar="DIR", help="also write domain.pddl and problem.pddl of the first stage to DIR")
+    p.add_argument("--pddl", type=_FOLDER_OUT, metavar="DIR", help="also write domain.pddl and problem.pddl of the first stage to DIR")
     choosing(p)
     reading(p)
 
@@ -135,7 +166,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--inject", action="append", default=[], metavar="FAULT=P",
                    help="pybullet: stage FAULT with probability P (default 1) in this seeded run; repeatable; faults: "
                    "grasp-slip, grasp-miss, object-moved, knocked-to-floor, door-closed, nav-blocked, perception-miss")
-    p.add_argument("--trace", type=_FILE_OUT, metavar="FILE.jsonl", help="write the run's events there as they happen "
+    p.add_argument("--trace", type=_FILE_OUT_MAKING_FOLDERS, metavar="FILE.jsonl", help="write the run's events there as they happen "
                    "(default: beside the run record)")
     p.add_argument("--view", action="store_true",
                    help="watch the run in the browser: serve the live page on loopback for this run and print its address")
@@ -193,7 +224,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("scene", help="show the scene's objects and facts")
     common(p)
-    p.add_argument("--snapshot", type=_FILE_OUT, metavar="FILE.png", help="render the scene with the physics backend to a PNG")
+    p.add_argument("--snapshot", type=_FILE_OUT_MAKING_FOLDERS, metavar="FILE.png", help="render the scene with the physics backend to a PNG")
     p.add_argument("--generate", type=_number(int, 7, "a whole number of at least 7"), metavar="N",
                    help="write a made-up household scene of N objects (the kitchen's, then more rooms) instead")
     p.add_argument("--layout", action="store_true",
@@ -243,7 +274,7 @@ def build_parser() -> argparse.ArgumentParser:
     tasks = alfred.add_subparsers(dest="alfred_verb", metavar="ACTION", parser_class=_Parser, required=True)
     p = tasks.add_parser("import", help="write one symbolic scene per task: DIR/<id with / as __>.toml")
     p.add_argument("tasks", metavar="TASKS.jsonl[.gz]")
-    p.add_argument("--out", type=_ANY_OUT, required=True, metavar="DIR", help="folder for the scene files")
+    p.add_argument("--out", type=_FOLDER_OUT, required=True, metavar="DIR", help="folder for the scene files")
     p.add_argument("--limit", type=_AT_LEAST_ONE, metavar="N", help="only the first N tasks")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     p = tasks.add_parser("eval", help="understand, plan and run every description in its task's room")
@@ -408,14 +439,17 @@ def handle_plan(args, out) -> int:
     payload = plan_payload(result)
     if args.pddl:
         first_goals = result.understanding.goals.cumulative()[0] if result.understanding.goals.stages else ()
-        written = write_pddl(build_problem(scene, scene.initial_state, first_goals), Path(args.pddl))
+        try:
+            written = write_pddl(build_problem(scene, scene.initial_state, first_goals), Path(args.pddl))
+        except OSError as exc:  # checked before planning (_FOLDER_OUT); this is the folder changing since
+            raise UsageError(f"cannot write the PDDL to {args.pddl}: {exc.strerror or exc}") from None
         payload["pddl"] = [str(p) for p in written]
     print(json.dumps(payload) if args.json else describe_plan(payload, args.planner), file=out)
     return 0
 
 
 def handle_run(args, out) -> int:
-    from cogplan.pipeline import describe_run, run_command, run_payload
+    from cogplan.pipeline import RunInterrupted, describe_run, run_command, run_payload
     from cogplan.records import record_run
 
     if _server_url(args):
@@ -440,19 +474,23 @@ def handle_run(args, out) -> int:
                 printer(event)
 
         _progress(args, f"running on the {args.backend} backend...")
+        interrupted = False
         try:
             outcome = run_command(
                 args.command, scene, args.backend, args.planner, args.timeout, args.retries, args.max_replans,
                 backend_options=options, on_event=on_event, choose=_chooser(args, scene), nlu=_nlu(args),
             )
-        except KeyboardInterrupt:  # the tree has stopped its running skill; the recording is saved
+        except RunInterrupted as stop:  # the tree has stopped its running skill; the recording is saved
+            trace.write("interrupted", message="interrupted by the operator (Ctrl-C)")
+            outcome, interrupted = stop.outcome, True  # told and recorded below as a failed run is; exits 130
+        except KeyboardInterrupt:  # before anything ran
             trace.write("interrupted", message="interrupted by the operator (Ctrl-C)")
             raise
         except CogplanError as error:
             trace.write("run_end", success=False, message=error.message)
             raise
         finally:
-            if not trace.closed and "outcome" in locals():
+            if not trace.closed and "outcome" in locals() and not interrupted:
                 report = outcome.report
                 trace.write("run_end", success=report.success, replans=report.replans, retries=report.retries,
                             message=report.error.message if report.error else "")
@@ -466,16 +504,14 @@ def handle_run(args, out) -> int:
     _tell_reader(outcome.understanding)
     payload.update(run_payload(outcome))
     payload["record"] = _record(record_run, payload, report.error)
-    if report.error is not None:
-        if not args.json:
-            print(describe_run(outcome), file=out)
-        return _report_error(report.error, out, args.json, payload)
-    if args.json:
-        print(json.dumps(payload), file=out)
-    else:
+    if not args.json:
         print(describe_run(outcome), file=out)
         if "recording" in outcome.extras:
             print(f"Recording written to {outcome.extras['recording']}", file=out)
+    if report.error is not None:
+        return _report_error(report.error, out, args.json, payload)
+    if args.json:
+        print(json.dumps(payload), file=out)
     return 0
 
 
@@ -832,13 +868,28 @@ def _write_layout(scene, args, out) -> int:
     return 0
 
 
+# The largest home `scene --generate` makes. On the 2-core machine of BENCHMARKS.md, `cogplan plan "put the red
+# cup on the table"` takes 6 s in a generated home of 1,000 objects and 2 minutes in one of 10,000, and the
+# physics lays out homes of up to about 300: a larger home could be written but no command planned in it.
+MAX_GENERATED_OBJECTS = 10_000
+GENERATE_PROGRESS_FROM = 2_000  # homes this large take a second or more: say what is being done
+
+
 def _generate_scene(args, out) -> int:
     from cogplan.world import load_scene
     from cogplan.world.generate import generate_scene_tables, scene_toml
 
+    if args.generate > MAX_GENERATED_OBJECTS:
+        raise UsageError(
+            f"--generate makes at most {MAX_GENERATED_OBJECTS:,} objects, not {args.generate:,}: planning a command "
+            f"takes about 2 minutes among 10,000 (6 s among 1,000) and the physics lays out homes of about 300")
+    say = (lambda message: _progress(args, message)) if args.generate >= GENERATE_PROGRESS_FROM else (lambda m: None)
+    say(f"making a home of {args.generate:,} objects (seed {args.seed})...")
     text = scene_toml(generate_scene_tables(args.generate, args.seed))
+    say(f"writing {args.output}..." if args.output else "printing it...")
     if not _write_scene_text(text, args.output, out):
         return 0
+    say(f"reading {args.output} back...")
     scene = load_scene(args.output)  # what was written reads back as a scene
     if args.json:
         print(json.dumps({"scene": args.output, "objects": len(scene.objects), "seed": args.seed,

@@ -78,6 +78,15 @@ class RunOutcome:
     extras: dict = field(default_factory=dict)
 
 
+class RunInterrupted(KeyboardInterrupt):
+    """Ctrl-C stopped `run_command`'s run: still a KeyboardInterrupt, carrying the outcome up to the stop
+    (its report's error an Interrupted, its steps ending with the one stopped)."""
+
+    def __init__(self, outcome: RunOutcome) -> None:
+        super().__init__(outcome.report.error.message if outcome.report.error is not None else "interrupted")
+        self.outcome = outcome
+
+
 def understand(
     command: str, scene: Scene, state: WorldState | None = None, choose: Chooser | None = None, mentions: Sequence = (),
     nlu: str = "spacy",
@@ -170,26 +179,37 @@ def run_command(
     prepare_backend: Callable | None = None,
     nlu: str = "spacy",
 ) -> RunOutcome:
-    """Understand, then plan and execute stage after stage on a new backend, replanning on failure."""
+    """Understand, then plan and execute stage after stage on a new backend, replanning on failure.
+
+    Ctrl-C during execution raises RunInterrupted with the outcome so far, once the backend is closed.
+    """
     from cogplan.backends import create_backend
     from cogplan.planning.solver import plans_remembered
+    from cogplan.trees import ExecutionInterrupted
 
     started = time.monotonic()
+    stop = None
     with plans_remembered():  # choosing a candidate plans what executing it plans again
         understanding = understand(command, scene, choose=choose, nlu=nlu)
         backend = create_backend(backend_name, scene, **(backend_options or {}))
         try:
             if prepare_backend is not None:
                 prepare_backend(backend)
-            report = execute_understanding(
-                understanding, scene, backend, planner, timeout, retries, max_replans, scene.initial_state, on_event)
+            try:
+                report = execute_understanding(
+                    understanding, scene, backend, planner, timeout, retries, max_replans, scene.initial_state, on_event)
+            except ExecutionInterrupted as interrupted:
+                report, stop = interrupted.report, interrupted
             extras = _backend_figures(backend)
         finally:
             backend.close()
     recording = getattr(backend, "recording_path", None)
     if recording:
         extras["recording"] = str(recording)
-    return RunOutcome(understanding, report, backend_name, time.monotonic() - started, extras)
+    outcome = RunOutcome(understanding, report, backend_name, time.monotonic() - started, extras)
+    if stop is not None:
+        raise RunInterrupted(outcome) from stop
+    return outcome
 
 
 def execute_understanding(
@@ -275,7 +295,7 @@ def run_payload(outcome: RunOutcome) -> dict:
         "final_state": report.final_state.sorted_strings() if report.final_state is not None else [],
         "replans": report.replans,
         "error": None,
-        "plans": report.plans, "backend": outcome.backend, "ticks": report.ticks,
+        "plans": report.plans, "steps": getattr(report, "steps", []), "backend": outcome.backend, "ticks": report.ticks,
         "tidied": report.tidied, "notes": report.notes,
         "retries": getattr(report, "retries", 0), "incidents": getattr(report, "incidents", []),
         **(outcome.understanding.reader_fields() if outcome.understanding is not None else {}),
@@ -306,6 +326,30 @@ def _runs_of(texts: Sequence[str]) -> list[tuple[str, int]]:
     return runs
 
 
+_STEP_WORDS = {"succeeded": "done", "failed": "failed", "cancelled": "stopped while running",
+               "skipped": "not needed: its effects held"}
+
+
+def _steps_up_to_the_end(report) -> list[str]:
+    """A run that did not succeed: each step begun and what became of it, then what was planned and not begun."""
+    steps = getattr(report, "steps", [])
+    if not steps and not report.plans:
+        return []
+    staged = len({step["stage"] for step in steps}) > 1
+    lines = ["Steps, in order:"]
+    lines += [f"  {number}. {step['action']}: {_STEP_WORDS.get(step['status'], step['status'])}"
+              + (f" (stage {step['stage'] + 1})" if staged else "")
+              for number, step in enumerate(steps, start=1)]
+    if not steps:
+        lines.append("  none begun")
+    if report.plans:
+        begun = sum(1 for step in steps if step.get("plan") == len(report.plans) - 1)
+        left = report.plans[-1][begun:]
+        if left:
+            lines.append("Planned and not begun: " + ", ".join(left) + ".")
+    return lines
+
+
 def describe_run(outcome: RunOutcome) -> str:
     """A short account for the operator of what was done."""
     report = outcome.report
@@ -318,6 +362,8 @@ def describe_run(outcome: RunOutcome) -> str:
         lines.append("Carried out: " + ", ".join(report.executed) + ".")
     else:
         lines.append("Nothing needed doing: the goal already held." if report.success else "No step succeeded.")
+    if not report.success:
+        lines.extend(_steps_up_to_the_end(report))
     if report.replans:
         lines.append(f"Replanned {report.replans} time(s) from the observed state.")
     incidents = getattr(report, "incidents", [])

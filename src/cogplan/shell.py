@@ -81,15 +81,15 @@ class Session:
         """Understand `command` against the observed state, then plan and execute it on the session's backend.
 
         Errors of understanding are raised; errors of planning and execution are in the report.
-        Ctrl-C stops the command (its tree is stopped) and gives a report with an Interrupted error.
+        Ctrl-C stops the command (its tree is stopped) and gives the report up to the stop, with an
+        Interrupted error; before the command is understood, it raises Interrupted.
         """
         from cogplan.pipeline import _backend_figures
-        from cogplan.trees import ExecutionReport
+        from cogplan.trees import ExecutionInterrupted
 
         started = time.monotonic()
         found = self.state
         before = _backend_figures(self.backend)
-        understanding = None
 
         def watch(event) -> None:
             if event.tree_text:
@@ -103,11 +103,11 @@ class Session:
             self.mentions = (understanding.mentions or self.mentions)[-MENTIONS_KEPT:]
             report = execute_understanding(understanding, self.scene, self.backend, self.planner, self.timeout,
                                            self.retries, self.max_replans, found, watch)
-        except KeyboardInterrupt:
-            report = ExecutionReport(final_state=self.state,
-                                     error=Interrupted(f"stopped {command!r}: the world is as the robot left it"))
-            if understanding is None:
-                raise report.error from None
+        except ExecutionInterrupted as stop:  # the report up to the stop: the steps done and the one stopped
+            report = stop.report
+            report.error = Interrupted(f"stopped {command!r}: {report.error.message}")
+        except KeyboardInterrupt:  # while the command was being understood: nothing ran
+            raise Interrupted(f"stopped {command!r} before it ran: nothing was done") from None
         after = _backend_figures(self.backend)
         extras = {key: round(after[key] - before.get(key, 0.0), 3) for key in after}
         self.last = RunOutcome(understanding, report, self.backend_name, time.monotonic() - started, extras)

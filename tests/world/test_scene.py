@@ -67,3 +67,31 @@ def test_usual_senses_name_objects_of_the_scene(tmp_path):
     path.write_text(head + '[usual]\ncup = ["glass"]\n')
     with pytest.raises(UsageError, match="usual.cup names unknown object"):
         load_scene(path)
+
+
+_PLACES = ('domain = "household"\n[rooms.kitchen]\n[furniture.table]\ntype = "surface"\nroom = "kitchen"\n'
+           '[furniture.box]\ntype = "container"\nroom = "kitchen"\n[items.cup]\nnoun = "cup"\n'
+           '[items.bowl]\ntype = "vessel"\nnoun = "bowl"\n')
+
+
+@pytest.mark.parametrize("facts, named", [
+    (["(on cup cup)"], "(on cup cup) puts cup on itself"),
+    (["(in box box)"], "(in box box) puts box in itself"),
+    (["(on cup table)", "(in cup box)"], "(in cup box) and (on cup table) put cup in 2 places at once"),
+    (["(in cup bowl)", "(in bowl cup)"], "put bowl in what is in it"),
+    (["(holding cup)", "(on cup table)"], "(holding cup) and (on cup table) cannot hold together"),
+    (["(robot-at kitchen)", "(robot-at table)"], "fill one slot, 'robot'"),
+])
+def test_facts_that_cannot_hold_together_are_refused_when_the_scene_is_read(tmp_path, facts, named):
+    path = tmp_path / "impossible.toml"
+    path.write_text(_PLACES + f"[state]\nfacts = {facts!r}\n".replace("'", '"'))
+    with pytest.raises(UsageError) as caught:
+        load_scene(path)
+    assert named in caught.value.message and str(path) in caught.value.message
+    assert caught.value.kind == "usage"
+
+
+def test_one_place_for_each_thing_is_a_scene(tmp_path):
+    path = tmp_path / "possible.toml"
+    path.write_text(_PLACES + '[state]\nfacts = ["(on bowl table)", "(in cup bowl)", "(robot-at kitchen)"]\n')
+    assert load_scene(path).initial_state.holds(Atom("in", ("cup", "bowl")))

@@ -93,6 +93,8 @@ def run_description(job: Mapping[str, Any], text: str, scene, options: EvalOptio
         "success": bool(report.success),
         "goals": outcome.understanding.goals.as_strings(),
         "plan": list(report.executed),
+        "plans": list(report.plans),
+        "steps": list(report.steps),  # every step begun and what became of it, up to the end or the stop
         "final_state": report.final_state.sorted_strings() if ran else [],
         "error": _error_json(report.error),
         "chosen": [choice.to_json() for choice in chooser.choices] if chooser else [],
@@ -106,8 +108,8 @@ def run_description(job: Mapping[str, Any], text: str, scene, options: EvalOptio
 
 def _failed(job, text: str, error: CogplanError, chooser=None, started: float | None = None) -> dict:
     return {
-        "index": job["index"], "description": text, "success": False, "goals": [], "plan": [], "final_state": [],
-        "error": _error_json(error), "chosen": [choice.to_json() for choice in chooser.choices] if chooser else [],
+        "index": job["index"], "description": text, "success": False, "goals": [], "plan": [], "plans": [], "steps": [],
+        "final_state": [], "error": _error_json(error), "chosen": [choice.to_json() for choice in chooser.choices] if chooser else [],
         "replans": 0, "wall_time_s": round(time.monotonic() - started, 3) if started else 0.0,
         "reader": "spacy", **({"reader_note": error.reader_note} if error.reader_note else {}),
     }

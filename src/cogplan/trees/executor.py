@@ -9,7 +9,7 @@ import py_trees
 from py_trees.common import Status
 
 from cogplan.backends.base import Backend
-from cogplan.errors import CogplanError, ExecutionFailed, PlanningTimeout, Unsolvable
+from cogplan.errors import CogplanError, ExecutionFailed, Interrupted, PlanningTimeout, Unsolvable
 from cogplan.trees.behaviours import STATE_KEY, Recover, RunAction, TimeLimit
 from cogplan.trees.compiler import DEFAULT_RETRIES, Recoverable, no_recovery, compile_plan_to_tree
 from cogplan.trees.render import render_tree
@@ -62,6 +62,24 @@ class ExecutionReport:
     notes: list[str] = field(default_factory=list)
     retries: int = 0  # attempts of a step after its first
     incidents: list[str] = field(default_factory=list)  # what went wrong, and what was done, in plain words
+    # Every step begun, in order: {"action", "status" (one of STEP_STATUSES), "stage", "plan" (its index in plans)}.
+    steps: list[dict] = field(default_factory=list)
+
+
+# What became of a step: done; failed past its retries (and recovery); stopped while it ran
+# (Ctrl-C, a cancel); not needed, its effects held already.
+STEP_STATUSES = ("succeeded", "failed", "cancelled", "skipped")
+
+
+class ExecutionInterrupted(KeyboardInterrupt):
+    """Ctrl-C (or a cancel) stopped the run: still a KeyboardInterrupt, carrying the report up to the stop.
+
+    The report's error is an Interrupted naming the step that was stopped; its `steps` end with it.
+    """
+
+    def __init__(self, report: ExecutionReport) -> None:
+        super().__init__(report.error.message if report.error is not None else "interrupted")
+        self.report = report
 
 
 def execute_stages(
@@ -99,8 +117,13 @@ def execute_stages(
         report.success = True
     except CogplanError as error:
         report.error = error
-    finally:
+    except KeyboardInterrupt as stop:  # the tree has been stopped (see _run_stage); the caller decides what next
+        stopped = [step["action"] for step in report.steps if step["status"] == "cancelled"]
+        during = f" during {stopped[-1]}" if stopped else ""
+        report.error = Interrupted(f"interrupted{during}: the world is as the robot left it")
         report.final_state = backend.perceive_state()
+        raise ExecutionInterrupted(report) from stop
+    report.final_state = backend.perceive_state()
     return report
 
 
@@ -154,13 +177,48 @@ def _run_stage(
         blackboard.set(STATE_KEY, state)
         emit(ExecutionEvent("plan", index, "plan: " + " ".join(steps), render_tree(root), data={"steps": steps}))
         monitor = _Monitor(root, backend, report, index, emit, state)
+        log = _StepLog(root, plan.actions, report, index, len(report.plans) - 1)
         try:
-            _tick_until_done(tree, root, plan.actions, max_ticks, report, index, emit, monitor)
+            _tick_until_done(tree, root, max_ticks, report, index, emit, monitor, log)
         except KeyboardInterrupt:  # Ctrl-C: the running skill is cancelled and the robot halts where it is
+            log.stopped()
             root.stop(Status.INVALID)
             monitor.after_tick()
             raise
         tree.shutdown()
+
+
+class _StepLog:
+    """Puts each step of a plan's tree in the report once, as it ends (or is stopped)."""
+
+    def __init__(self, root, actions, report: ExecutionReport, stage: int, plan: int):
+        self.steps = list(zip(root.children, actions))  # the compiler makes one child per action, in order
+        self.report, self.stage, self.plan = report, stage, plan
+        self.logged: set = set()
+
+    def ended(self) -> list:
+        """The steps that ended since the last call, logged."""
+        ended = []
+        for step, action in self.steps:
+            if step.status not in (Status.SUCCESS, Status.FAILURE) or step.id in self.logged:
+                continue
+            skipped = step.children[0].status is Status.SUCCESS  # its effects held already
+            if step.status is Status.SUCCESS and not skipped:
+                self.report.executed.append(str(action))
+            self._log(step, action, "skipped" if skipped else "succeeded" if step.status is Status.SUCCESS else "failed")
+            ended.append(step)
+        return ended
+
+    def stopped(self) -> None:
+        """Before the tree is stopped: what had ended, and the step that was running, cancelled."""
+        self.ended()
+        for step, action in self.steps:
+            if step.status is Status.RUNNING and step.id not in self.logged:
+                self._log(step, action, "cancelled")
+
+    def _log(self, step, action, status: str) -> None:
+        self.logged.add(step.id)
+        self.report.steps.append({"action": str(action), "status": status, "stage": self.stage, "plan": self.plan})
 
 
 def _timestamped(emit: Callable[[ExecutionEvent], None], backend: Backend) -> Callable[[ExecutionEvent], None]:
@@ -256,9 +314,7 @@ class _Monitor:
                                      data={"added": added, "removed": removed}))
 
 
-def _tick_until_done(tree, root, actions, max_ticks, report, index, emit, monitor: _Monitor) -> Status:
-    finished: set = set()
-    steps = list(zip(root.children, actions))  # the compiler makes one child per action, in order
+def _tick_until_done(tree, root, max_ticks, report, index, emit, monitor: _Monitor, log: _StepLog) -> Status:
     last_feedback = ""
     while True:
         tree.tick()
@@ -269,16 +325,11 @@ def _tick_until_done(tree, root, actions, max_ticks, report, index, emit, monito
         if isinstance(tip, (RunAction, Recover)) and tip.status is Status.RUNNING and tip.feedback_message != last_feedback:
             last_feedback = tip.feedback_message
             emit(ExecutionEvent("feedback", index, f"{tip.name}: {last_feedback}"))
-        for step, action in steps:
-            if step.status not in (Status.SUCCESS, Status.FAILURE) or step.id in finished:
-                continue
-            finished.add(step.id)
-            skipped = step.children[0].status is Status.SUCCESS  # its effects held already
-            if step.status is Status.SUCCESS and not skipped:
-                report.executed.append(str(action))
+        for step in log.ended():
             emit(ExecutionEvent("step", index, f"{step.name}: {step.status.value}", render_tree(root, show_status=True)))
         if root.status is not Status.RUNNING:
             return root.status
         if report.ticks >= max_ticks:
+            log.stopped()
             root.stop(Status.INVALID)
             raise ExecutionFailed(f"the run used up its {max_ticks} ticks")

@@ -178,6 +178,7 @@ def scene_from_tables(path: Path, data: Mapping[str, Any]) -> Scene:
         unknown = [arg for arg in atom.args if arg not in objects]
         if unknown:
             raise ValueError(f"fact {atom} names unknown object(s) {', '.join(unknown)}")
+    _refuse_impossible_facts(facts, domain)
     return Scene(
         name=data.get("name", path.stem),
         path=path,
@@ -190,6 +191,45 @@ def scene_from_tables(path: Path, data: Mapping[str, Any]) -> Scene:
         approximate_places=bool(data.get("approximate_places", False)),
         usual=_usual_senses(data.get("usual", {}), objects),
     )
+
+
+def _refuse_impossible_facts(facts: set[Atom], domain: DomainSpec) -> None:
+    """A ValueError naming the facts that cannot hold together: a thing on or in itself (or in what is in it),
+    and two facts filling one of the domain's [slots] (a thing in two places at once, two things in one hand).
+    A location fact (the domain's [predicates] position) with no slot declared takes the slot of its first argument."""
+    problems = []
+    holders: dict[tuple[str, ...], list[Atom]] = {}
+    for atom in sorted(facts, key=str):
+        for slot in _slots_of(atom, domain):
+            holders.setdefault(slot, []).append(atom)
+    for slot, atoms in holders.items():
+        if len(atoms) < 2:
+            continue
+        named = " and ".join(map(str, atoms))
+        if all(atom.predicate in domain.position for atom in atoms):
+            problems.append(f"{named} put {atoms[0].args[0]} in {len(atoms)} places at once")
+        else:
+            problems.append(f"{named} cannot hold together: they fill one slot, {' '.join(slot)!r} of the domain's [slots]")
+    where = {atom.args[0]: atom for atom in facts if atom.predicate in domain.position and len(atom.args) == 2}
+    for thing in sorted(where):
+        chain, place = [where[thing]], where[thing].args[1]
+        while place != thing and place in where and len(chain) <= len(where):
+            chain.append(where[place])
+            place = where[place].args[1]
+        if place == thing:
+            how = "itself" if len(chain) == 1 else "what is " + ("in" if chain[-1].predicate == "in" else "on") + " it"
+            problems.append(f"{' '.join(map(str, chain))} put{'s' if len(chain) == 1 else ''} {thing} "
+                            f"{chain[0].predicate} {how}")
+    if problems:
+        raise ValueError("its facts cannot all hold: " + "; ".join(dict.fromkeys(problems)))
+
+
+def _slots_of(atom: Atom, domain: DomainSpec) -> list[tuple[str, ...]]:
+    declared = domain.slots.get(atom.predicate)
+    if declared is None:
+        return [("position of", atom.args[0])] if atom.predicate in domain.position and atom.args else []
+    return [tuple(atom.args[int(word[1:]) - 1] if word.startswith("?") and word[1:].isdigit() else word
+                  for word in slot.split()) for slot in declared]
 
 
 def _usual_senses(table: Mapping[str, Any], objects: Mapping[str, SceneObject]) -> dict[str, tuple[str, ...]]:
