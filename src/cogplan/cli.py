@@ -910,10 +910,20 @@ def handle_parse(args, out) -> int:
     if args.json:
         payload = parsed.to_json() if parsed is not None else {"text": args.command, "stages": [], "explanation": None}
         payload["goals"] = understanding.goals.as_strings()
+        if understanding.answer is not None:
+            payload["answer"] = understanding.answer.to_json()
         payload.update(understanding.reader_fields())
         print(json.dumps(payload), file=out)
         return 0
-    print(parsed.describe() if parsed is not None else f"command: {args.command}\nread by the language model", file=out)
+    if understanding.answer is not None:
+        print(f"question: {args.command}\nanswer: {understanding.answer.text}\n"
+              f"from: {' '.join(understanding.answer.facts) or 'nothing known'}", file=out)
+        return 0
+    if parsed is None and understanding.reader == "spacy":
+        print(f"command: {args.command}\nread as a put-down shorthand: what is held goes where the robot is", file=out)
+    else:
+        print(parsed.describe() if parsed is not None else f"command: {args.command}\nread by the language model",
+              file=out)
     print("Goal stages:", file=out)
     for number, stage in enumerate(understanding.goals.as_strings(), start=1):
         print(f"  {number}. {' '.join(stage)}", file=out)

@@ -22,10 +22,18 @@ class Understanding:
     goals: GoalStages
     reader: str = "spacy"  # which reader produced the goals: "spacy" (the rules) or "llm"
     reader_note: str | None = None  # why the model's goals were not taken, when it was asked
+    answer: Any = None  # cogplan.language.questions.Answer: a question, answered; nothing is to be done
+    named: tuple = ()  # what a reading without a parse named, for "it" next (shorthand's: the place, then the thing)
 
     @property
     def mentions(self) -> tuple:
         """What this command named, for "it" in the next one (a session's)."""
+        if self.answer is not None:
+            from cogplan.language.references import Mention
+
+            return (Mention(self.answer.about, len(self.answer.about) > 1, "object"),) if self.answer.about else ()
+        if self.named:
+            return self.named
         if self.parsed is not None:
             return tuple(self.parsed.mentions)
         from cogplan.language.llm import mentions_in_goals
@@ -124,6 +132,16 @@ def understand(
 def _read_by_rules(command: str, scene: Scene, state: WorldState, choose: Chooser | None,
                    mentions: Sequence) -> Understanding:
     from cogplan.language import parse_command
+    from cogplan.language.questions import read_question
+    from cogplan.language.shorthand import read_shorthand
+
+    answer = read_question(command, scene, state, mentions)
+    if answer is not None:
+        return Understanding(command, None, GoalStages((), scene), answer=answer)
+    put_down = read_shorthand(command, scene, state, mentions)
+    if put_down is not None:
+        goals, named = put_down
+        return Understanding(command, None, goals, named=named)
 
     parsed = parse_command(command, scene, state, choose=choose, mentions=mentions)
     return Understanding(command, parsed, intents_to_goals(parsed.stages, scene))
@@ -195,6 +213,10 @@ def run_command(
         try:
             if prepare_backend is not None:
                 prepare_backend(backend)
+            if understanding.answer is not None:  # answered from what the robot observes, not the file
+                from cogplan.language.questions import read_question
+
+                understanding = replace(understanding, answer=read_question(command, scene, backend.perceive_state()))
             try:
                 report = execute_understanding(
                     understanding, scene, backend, planner, timeout, retries, max_replans, scene.initial_state, on_event)
@@ -230,7 +252,10 @@ def execute_understanding(
     `recover`, no step gets a recovery branch.
     """
     from cogplan.planning import plan_for_goals
-    from cogplan.trees import execute_stages
+    from cogplan.trees import ExecutionReport, execute_stages
+
+    if understanding.answer is not None:  # a question: answered, nothing done
+        return ExecutionReport(success=True, final_state=backend.perceive_state())
 
     def plan(state: WorldState, goals: Sequence[Atom]):
         return plan_for_goals(scene, state, settle_choices(goals, state, scene), planner=planner, timeout=timeout)
@@ -264,11 +289,14 @@ def plan_payload(result: CommandPlan) -> dict:
         "engines": [plan.planner for plan in result.stage_plans],
         "optimal": result.optimal,
         **understanding.reader_fields(),
+        **({"answer": understanding.answer.to_json()} if understanding.answer is not None else {}),
     }
 
 
 def describe_plan(payload: dict, planner: str = "auto") -> str:
     """`cogplan plan`'s text: the goals by stage, the validated plan and its tree, from `plan_payload`."""
+    if payload.get("answer"):
+        return f"Question: {payload['command']}\nAnswer: {payload['answer']['text']}"
     lines = [f"Command: {payload['command']}", "Goals:"]
     lines += [f"  stage {number}: {' '.join(stage)}" for number, stage in enumerate(payload["goals"], start=1)]
     if payload["tidy"]:
@@ -300,6 +328,8 @@ def run_payload(outcome: RunOutcome) -> dict:
         "retries": getattr(report, "retries", 0), "incidents": getattr(report, "incidents", []),
         **(outcome.understanding.reader_fields() if outcome.understanding is not None else {}),
     }
+    if outcome.understanding is not None and outcome.understanding.answer is not None:
+        payload["answer"] = outcome.understanding.answer.to_json()
     payload.update(outcome.extras)
     payload["wall_time_s"] = round(outcome.wall_time_s, 3)
     return payload
@@ -353,6 +383,8 @@ def _steps_up_to_the_end(report) -> list[str]:
 def describe_run(outcome: RunOutcome) -> str:
     """A short account for the operator of what was done."""
     report = outcome.report
+    if outcome.understanding is not None and outcome.understanding.answer is not None:
+        return outcome.understanding.answer.text
     lines = []
     if report.success:
         lines.append(f"Done: {outcome.understanding.command!r} on the {outcome.backend} backend.")

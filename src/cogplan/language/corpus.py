@@ -1,8 +1,9 @@
 """Measuring the language layer on a corpus of commands with the goals (or error) each should give.
 
-A corpus is JSON Lines: ``{"command": ..., "constructs": [...], "goals": [[atom, ...], ...]}``
-or ``{..., "error": "ambiguous_reference"}``. Goal stages compare in order; atoms within a stage
-compare as a set, since their order carries no meaning.
+A corpus is JSON Lines: ``{"command": ..., "constructs": [...], "goals": [[atom, ...], ...]}``,
+``{..., "error": "ambiguous_reference"}`` or, for a question, ``{..., "answer": [fact, ...]}`` (the
+facts its answer rests on). Goal stages compare in order; atoms within a stage, and an answer's
+facts, compare as a set, since their order carries no meaning.
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ class CorpusCase:
     constructs: tuple[str, ...]
     goals: tuple[tuple[str, ...], ...] | None
     error: str | None
+    answer: tuple[str, ...] | None = None
 
 
 @dataclass(frozen=True)
@@ -88,6 +90,8 @@ def _share(results: tuple[CaseResult, ...]) -> float:
 
 
 def _expected_text(case: CorpusCase) -> str:
+    if case.answer is not None:
+        return "an answer resting on " + json.dumps(list(case.answer))
     return f"error {case.error}" if case.error else json.dumps([list(stage) for stage in case.goals or ()])
 
 
@@ -106,6 +110,7 @@ def read_corpus(path: Path) -> list[CorpusCase]:
                     constructs=tuple(entry.get("constructs", ())),
                     goals=tuple(tuple(stage) for stage in goals) if goals is not None else None,
                     error=entry.get("error"),
+                    answer=tuple(entry["answer"]) if entry.get("answer") is not None else None,
                 )
             )
         except (json.JSONDecodeError, KeyError, TypeError) as exc:
@@ -115,8 +120,14 @@ def read_corpus(path: Path) -> list[CorpusCase]:
 
 def evaluate_case(case: CorpusCase, scene: Scene) -> CaseResult:
     from cogplan.language.parse import parse_command
+    from cogplan.language.questions import read_question
 
     try:
+        answer = read_question(case.command, scene, scene.initial_state)
+        if answer is not None or case.answer is not None:
+            facts = sorted(answer.facts) if answer is not None else None
+            return CaseResult(case, facts == sorted(case.answer or ()) and answer is not None,
+                              f"answer {answer.text!r} from {json.dumps(facts)}" if answer else "no answer")
         parsed = parse_command(case.command, scene)
         stages = intents_to_goals(parsed.stages, scene).as_strings()
     except CogplanError as error:

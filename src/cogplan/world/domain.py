@@ -87,6 +87,8 @@ class DomainSpec:
     perception: Mapping[str, str]
     # Words before a noun that ask for a state of its object: "a chilled apple" -> "(cold ?object)".
     states: Mapping[str, str] = field(default_factory=dict)
+    # Words a question asks of a thing's condition, beyond [states]: "is the fridge open?" -> "(open ?object)".
+    conditions: Mapping[str, str] = field(default_factory=dict)
 
     def is_a(self, kind: str, ancestor: str) -> bool:
         """Whether type `kind` is `ancestor` or one of its subtypes."""
@@ -191,6 +193,7 @@ def _from_tables(spec: Path, pddl: Path, data: Mapping[str, Any]) -> DomainSpec:
         actions=actions,
         perception={k: str(v) for k, v in data.get("perception", {}).items()},
         states={k.lower(): str(v) for k, v in data.get("states", {}).items()},
+        conditions={k.lower(): str(v) for k, v in data.get("conditions", {}).items()},
     )
 
 
