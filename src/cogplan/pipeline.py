@@ -24,6 +24,7 @@ class Understanding:
     reader_note: str | None = None  # why the model's goals were not taken, when it was asked
     answer: Any = None  # cogplan.language.questions.Answer: a question, answered; nothing is to be done
     named: tuple = ()  # what a reading without a parse named, for "it" next (shorthand's: the place, then the thing)
+    constraints: Any = None  # cogplan.language.constraints.Constraints: what no plan may do on the way
 
     @property
     def mentions(self) -> tuple:
@@ -131,19 +132,31 @@ def understand(
 
 def _read_by_rules(command: str, scene: Scene, state: WorldState, choose: Chooser | None,
                    mentions: Sequence) -> Understanding:
+    from cogplan.language.constraints import check_goals, split_constraints
+
+    text, constraints = split_constraints(command, scene, state, mentions)
+    understanding = _read_the_rest(command, text, scene, state, choose, mentions)
+    if not constraints:
+        return understanding
+    check_goals(constraints, [goal for stage in understanding.goals.stages for goal in stage])
+    return replace(understanding, constraints=constraints)
+
+
+def _read_the_rest(command: str, text: str, scene: Scene, state: WorldState, choose: Chooser | None,
+                   mentions: Sequence) -> Understanding:
     from cogplan.language import parse_command
     from cogplan.language.questions import read_question
     from cogplan.language.shorthand import read_shorthand
 
-    answer = read_question(command, scene, state, mentions)
+    answer = read_question(text, scene, state, mentions)
     if answer is not None:
         return Understanding(command, None, GoalStages((), scene), answer=answer)
-    put_down = read_shorthand(command, scene, state, mentions)
+    put_down = read_shorthand(text, scene, state, mentions)
     if put_down is not None:
         goals, named = put_down
         return Understanding(command, None, goals, named=named)
 
-    parsed = parse_command(command, scene, state, choose=choose, mentions=mentions)
+    parsed = parse_command(text, scene, state, choose=choose, mentions=mentions)
     return Understanding(command, parsed, intents_to_goals(parsed.stages, scene))
 
 
@@ -171,7 +184,8 @@ def plan_command(
         if index == len(stages) and not tidy:
             break
         try:
-            plan = plan_for_goals(scene, state, goals + tidy, planner=planner, timeout=timeout)
+            planning = understanding.constraints.planning_state(state) if understanding.constraints else state
+            plan = plan_for_goals(scene, planning, goals + tidy, planner=planner, timeout=timeout)
         except (Unsolvable, PlanningTimeout):
             if index == len(stages):
                 break
@@ -257,8 +271,11 @@ def execute_understanding(
     if understanding.answer is not None:  # a question: answered, nothing done
         return ExecutionReport(success=True, final_state=backend.perceive_state())
 
+    kept = understanding.constraints
+
     def plan(state: WorldState, goals: Sequence[Atom]):
-        return plan_for_goals(scene, state, settle_choices(goals, state, scene), planner=planner, timeout=timeout)
+        planning = kept.planning_state(state) if kept else state
+        return plan_for_goals(scene, planning, settle_choices(goals, state, scene), planner=planner, timeout=timeout)
 
     named = left_as_commanded(understanding.goals.stages, scene)
 
@@ -290,6 +307,7 @@ def plan_payload(result: CommandPlan) -> dict:
         "optimal": result.optimal,
         **understanding.reader_fields(),
         **({"answer": understanding.answer.to_json()} if understanding.answer is not None else {}),
+        **({"constraints": understanding.constraints.to_json()} if understanding.constraints else {}),
     }
 
 
@@ -330,6 +348,8 @@ def run_payload(outcome: RunOutcome) -> dict:
     }
     if outcome.understanding is not None and outcome.understanding.answer is not None:
         payload["answer"] = outcome.understanding.answer.to_json()
+    if outcome.understanding is not None and outcome.understanding.constraints:
+        payload["constraints"] = outcome.understanding.constraints.to_json()
     payload.update(outcome.extras)
     payload["wall_time_s"] = round(outcome.wall_time_s, 3)
     return payload
@@ -406,6 +426,8 @@ def describe_run(outcome: RunOutcome) -> str:
     if report.tidied:
         lines.append("Left as found: " + " ".join(report.tidied) + ".")
     lines.extend(f"Note: {note}" for note in report.notes)
+    if outcome.understanding is not None and outcome.understanding.constraints:
+        lines.append("Kept to: " + "; ".join(outcome.understanding.constraints.said) + ".")
     goals = outcome.understanding.goals.final
     if goals:
         held = [str(atom) for atom in goals if report.final_state.holds(atom)]

@@ -356,3 +356,12 @@ def _apply_filters(
 
 def relation_word(relation: str) -> str:
     return {"at": "at/from", "near": "near"}.get(relation, relation)
+
+
+def ground_phrase(phrase: str, scene, state, mentions: Sequence = ()) -> Grounding:
+    """A noun phrase given on its own ("the red cup", "it"), grounded as in a command: for readers of
+    questions, shorthand and constraints, which find the phrase themselves."""
+    from cogplan.language.annotate import annotate_command
+
+    command = annotate_command(phrase, scene)
+    return ground_noun_phrase(list(command.words), GroundingContext(command, scene, state, tuple(mentions)))

@@ -93,13 +93,10 @@ def _condition(word: str, scene: Scene) -> str | None:
 
 def _names(words: Sequence[str], question: str, scene: Scene, state: WorldState, mentions: Sequence) -> tuple[str, ...]:
     """The objects a phrase of the question names (all of them if it fits several)."""
-    from cogplan.language.annotate import annotate_command
-    from cogplan.language.grounding import ground_noun_phrase
-    from cogplan.language.references import GroundingContext
+    from cogplan.language.grounding import ground_phrase
 
     phrase = " ".join(words)
-    command = annotate_command(phrase, scene)
-    grounding = ground_noun_phrase(list(command.words), GroundingContext(command, scene, state, tuple(mentions)))
+    grounding = ground_phrase(phrase, scene, state, mentions)
     if grounding.error is not None and not grounding.names:
         raise grounding.error
     if not grounding.names:

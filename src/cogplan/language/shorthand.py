@@ -47,12 +47,9 @@ def read_shorthand(text: str, scene: Scene, state: WorldState,
 
 
 def _named_held(phrase: str, scene: Scene, state: WorldState, mentions: Sequence, holding: Sequence[str]):
-    from cogplan.language.annotate import annotate_command
-    from cogplan.language.grounding import ground_noun_phrase
-    from cogplan.language.references import GroundingContext
+    from cogplan.language.grounding import ground_phrase
 
-    command = annotate_command(phrase, scene)
-    grounding = ground_noun_phrase(list(command.words), GroundingContext(command, scene, state, tuple(mentions)))
+    grounding = ground_phrase(phrase, scene, state, mentions)
     if not grounding.names:
         raise grounding.error or UnknownObject(f"there is no '{phrase}' here", [])  # as the rules would say
     chosen = tuple(name for name in grounding.names if name in holding)
