@@ -66,21 +66,12 @@ def test_without_opening_the_fridge_what_needs_it_open_cannot_be_planned(kitchen
 
 @pytest.mark.pybullet
 @pytest.mark.slow
-def test_on_pybullet_the_cup_left_where_it_is_stays_put(kitchen):
-    import sys
-    from pathlib import Path
-
+def test_on_pybullet_the_cup_left_where_it_is_stays_put(physics_session):
     import numpy as np
 
-    sys.path.insert(0, str(Path(__file__).parents[1] / "backends" / "pybullet"))
-    from checks import lying_in, position
-
-    session = Session(kitchen, "pybullet")
-    try:
-        before = np.array(position(session.backend, "red_cup"))
-        outcome = session.run("put a cup in the sink but leave the red cup where it is")
-        assert outcome.report.success and outcome.report.executed[-1] == "(put-in blue_cup sink)"
-        assert np.linalg.norm(np.array(position(session.backend, "red_cup")) - before) < 0.01  # untouched
-        assert lying_in(session.backend, "blue_cup", "sink")  # the other cup really lies in the sink
-    finally:
-        session.close()
+    session, checks = physics_session
+    before = np.array(checks.position(session.backend, "red_cup"))
+    outcome = session.run("put a cup in the sink but leave the red cup where it is")
+    assert outcome.report.success and outcome.report.executed[-1] == "(put-in blue_cup sink)"
+    assert np.linalg.norm(np.array(checks.position(session.backend, "red_cup")) - before) < 0.01  # untouched
+    assert checks.lying_in(session.backend, "blue_cup", "sink")  # the other cup really lies in the sink

@@ -99,23 +99,14 @@ def test_in_a_session_a_question_does_nothing_and_it_carries_over(kitchen):
 
 @pytest.mark.pybullet
 @pytest.mark.slow
-def test_on_pybullet_questions_read_the_physics_and_put_it_down_sets_it_down(kitchen):
-    import sys
-    from pathlib import Path
-
-    sys.path.insert(0, str(Path(__file__).parents[1] / "backends" / "pybullet"))
-    from checks import position, resting_on
-
-    session = Session(kitchen, "pybullet")
-    try:
-        answer = session.run("what is on the table?").understanding.answer
-        assert answer.facts == ("(on blue_cup table)",)  # perceived from the bodies
-        assert session.run("pick up the blue cup").report.success
-        lifted = position(session.backend, "blue_cup")[2]
-        assert session.run("what are you holding?").understanding.answer.text == "I am holding the blue cup."
-        put = session.run("put it down")
-        assert put.report.success and put.report.executed == ["(place blue_cup table)"]
-        assert resting_on(session.backend, "blue_cup", "table")  # the cup really rests on the table again
-        assert position(session.backend, "blue_cup")[2] < lifted
-    finally:
-        session.close()
+def test_on_pybullet_questions_read_the_physics_and_put_it_down_sets_it_down(physics_session):
+    session, checks = physics_session
+    answer = session.run("what is on the table?").understanding.answer
+    assert answer.facts == ("(on blue_cup table)",)  # perceived from the bodies
+    assert session.run("pick up the blue cup").report.success
+    lifted = checks.position(session.backend, "blue_cup")[2]
+    assert session.run("what are you holding?").understanding.answer.text == "I am holding the blue cup."
+    put = session.run("put it down")
+    assert put.report.success and put.report.executed == ["(place blue_cup table)"]
+    assert checks.resting_on(session.backend, "blue_cup", "table")  # the cup really rests on the table again
+    assert checks.position(session.backend, "blue_cup")[2] < lifted
