@@ -19,7 +19,7 @@ import pytest
 
 from paths import COGPLAN
 
-SERVER_START_S = 60.0
+SERVER_START_S = 180.0  # a loaded 2-core machine takes tens of seconds to load spaCy and the planner
 SERVER_STOP_S = 20.0
 
 
