@@ -13,6 +13,7 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 
 COMMAND = "Pick up the red cup and place it on the table"
+LONG_COMMAND = "heat the tomato in the microwave and put it on the table"
 
 
 def wait_for(browser, script: str, timeout: float, what: str):
@@ -171,7 +172,7 @@ def test_a_pybullet_run_shows_the_camera_and_refuses_a_second_command(live_serve
 @pytest.mark.slow
 def test_a_page_reloaded_mid_run_picks_the_run_up(live_server, browser):
     open_session(live_server, browser, "pybullet")
-    send(browser, COMMAND)
+    send(browser, LONG_COMMAND)  # a minute of simulated heating: still running when the page is back
     wait_for(browser, "return cogplanView.busy && cogplanView.trees > 0 && cogplanView.frames > 0", 25,
              "the run did not start drawing")
     browser.refresh()
@@ -180,7 +181,7 @@ def test_a_page_reloaded_mid_run_picks_the_run_up(live_server, browser):
     assert view["helloRunning"] is True, "the run ended before the page came back; nothing was picked up"
     wait_for(browser, "return cogplanView.trees > 0 && cogplanView.traceLines > 1", 5,
              "the reloaded page did not draw the tree and trace the hello brought")
-    view = wait_for_run_end(browser, 55)
+    view = wait_for_run_end(browser, 120)
     assert browser.find_element(By.ID, "connection").text == "connected"
     assert "Done" in browser.find_element(By.ID, "account").text
     assert view["frames"] >= 1 and view["result"]["success"] is True
