@@ -286,7 +286,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--sample", type=_AT_LEAST_ONE, metavar="N",
                    help="only about N descriptions, drawn with --seed evenly over the task types among those "
                         "the symbolic backend achieves")
-    p.add_argument("--workers", type=_AT_LEAST_ONE, metavar="K", help="worker processes (default: min(2, cores))")
+    p.add_argument("--workers", type=_AT_LEAST_ONE, metavar="K",
+                   help="worker processes (default: min(2, cores)); with --cluster local: Ray's CPUs (default: cores)")
+    p.add_argument("--cluster", metavar="ADDRESS", default=None,
+                   help="run each task as a Ray task: local (a Ray started here), auto, or ray://HOST:10001 "
+                        "(default: $COGPLAN_CLUSTER, else worker processes); needs pip install 'cogplan[cluster]'")
     p.add_argument("--output", type=_FILE_OUT, metavar="RESULTS.jsonl", help="write one result line per description, as they come")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     planning(p, timeout=20.0)
@@ -1076,17 +1080,21 @@ def handle_alfred(args, out) -> int:
             print(f"wrote {len(written)} scene(s) to {args.out} (laid out automatically for --backend pybullet)", file=out)
         return 0
     from cogplan.alfred.evaluate import EvalOptions, check_options, describe_summary, evaluate, summarize
+    from cogplan.cluster import cluster_address, import_ray
 
     options = EvalOptions(planner=args.planner, timeout=args.timeout, choose=args.choose, nlu=_nlu(args),
                           backend=args.backend, seed=args.seed)
     check_options(options)  # before drawing a sample, which runs the symbolic backend
+    cluster = cluster_address(args.cluster)
+    if cluster is not None:
+        import_ray()  # a missing Ray is told before any work
     if args.sample:
         from cogplan.alfred.sample import sample_tasks
 
         _progress(args, f"drawing {args.sample} descriptions the symbolic backend achieves (seed {args.seed})")
         tasks = sample_tasks(tasks, args.sample, args.seed, options)
     bar = _progress_bar() if not args.json and sys.stderr.isatty() else None
-    run = evaluate(tasks, options, workers=args.workers, output=args.output, on_result=bar)
+    run = evaluate(tasks, options, workers=args.workers, output=args.output, on_result=bar, cluster=cluster)
     if bar is not None:
         print(file=sys.stderr)
     summary = {**summarize(run, options), "output": args.output, "success": True, "error": None}

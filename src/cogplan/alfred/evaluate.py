@@ -12,9 +12,14 @@ the final state scored is the one the physics shows.
 
 from __future__ import annotations
 
+import contextlib
+import functools
+import hashlib
+import importlib.metadata
 import json
 import multiprocessing
 import os
+import platform
 import queue
 import signal
 import statistics
@@ -27,6 +32,7 @@ from typing import Any, Callable, Iterable, Iterator, Mapping, Sequence
 
 from cogplan.alfred.goals import TASK_TYPES, achieved, achieved_strict
 from cogplan.alfred.scenes import catalog_path, load_catalog, scene_tables, scene_text
+from cogplan.cluster import LOCAL
 from cogplan.errors import CogplanError, InternalError, UsageError
 
 CHOOSE_MODES = ("ask", "nearest")
@@ -128,12 +134,35 @@ def _worker(jobs, results, options: EvalOptions, parent: int) -> None:
     for job in iter(jobs.get, None):
         if os.getppid() != parent:  # the parent was killed: nobody reads the results
             return
-        try:
-            batch = run_task(job, options)
-        except BaseException as exc:  # noqa: BLE001 - a bug that got past a description: say what it was, go on
-            lost = InternalError(f"internal error: {type(exc).__name__}: {exc}")
-            batch = [_failed(job, text, lost) for text in job["descriptions"]]
-        results.put((os.getpid(), batch))
+        results.put((os.getpid(), run_task_or_report(job, options)))
+
+
+def run_task_or_report(job: Mapping[str, Any], options: EvalOptions) -> list[dict]:
+    """run_task's results; a bug that got past a description is each description's internal error."""
+    try:
+        return run_task(job, options)
+    except KeyboardInterrupt:
+        raise
+    except BaseException as exc:  # noqa: BLE001 - SystemExit too: a library's sys.exit must not end the worker
+        lost = InternalError(f"internal error: {type(exc).__name__}: {exc}")
+        return [_failed(job, text, lost) for text in job["descriptions"]]
+
+
+def run_cluster_task(payload: Mapping[str, Any]) -> list[dict]:
+    """One task on a Ray worker: the payload holds the job, the options and the parent's domain fingerprint."""
+    if payload["domain"] != domain_fingerprint():
+        raise UsageError(f"the Ray worker on {platform.node()} reads other household domain files than this "
+                         "machine: install the same cogplan on every node, and set COGPLAN_DOMAINS alike or nowhere")
+    return run_task_or_report(payload["job"], payload["options"])
+
+
+@functools.lru_cache(maxsize=1)
+def domain_fingerprint() -> str:
+    """A digest of cogplan's version and the household domain's files (its PDDL, words and catalogs) as found here."""
+    digest = hashlib.sha256(importlib.metadata.version("cogplan").encode())
+    for path in sorted(catalog_path().parent.glob("*.*")):
+        digest.update(path.name.encode() + b"\0" + path.read_bytes())
+    return digest.hexdigest()
 
 
 # --- in the parent ---------------------------------------------------------------------------
@@ -148,8 +177,18 @@ def make_jobs(tasks: Sequence[Mapping[str, Any]]) -> list[dict]:
     return jobs
 
 
-def _task_results(jobs: list[dict], options: EvalOptions, workers: int) -> Iterator[list[dict]]:
-    """Each task's results as soon as a worker finishes it; workers are ended when this ends."""
+def _task_results(jobs: list[dict], options: EvalOptions, workers: int | None,
+                  cluster: str | None = None) -> Iterator[list[dict]]:
+    """Each task's results as soon as a worker finishes it; workers are ended when this ends. On a
+    Ray `cluster` each task is a Ray task (`workers`: the CPUs of a ``local`` one, the cores by default)."""
+    if cluster is not None:
+        from cogplan.cluster import run_on_cluster
+
+        payloads = [{"job": job, "options": options, "domain": domain_fingerprint()} for job in jobs]
+        for _, batch in run_on_cluster(run_cluster_task, payloads, cluster, num_cpus=workers, lost=_lost_on_cluster):
+            yield batch
+        return
+    workers = workers or default_workers()
     if workers <= 1 or len(jobs) <= 1:
         for job in jobs:
             yield run_task(job, options)
@@ -159,6 +198,12 @@ def _task_results(jobs: list[dict], options: EvalOptions, workers: int) -> Itera
         yield from crew.results(workers)
     finally:
         crew.dismiss()
+
+
+def _lost_on_cluster(payload: Mapping[str, Any], reason: str) -> list[dict]:
+    job = payload["job"]
+    lost = InternalError(f"this task gave no result on the Ray cluster: {reason}")
+    return [_failed(job, text, lost) for text in job["descriptions"]]
 
 
 @dataclass
@@ -237,8 +282,9 @@ class _Crew:
 class EvalRun:
     results: list[dict]
     wall_time_s: float
-    workers: int
+    workers: int | None  # None: as many as the Ray cluster has CPUs
     tasks: int
+    cluster: str | None = None  # the Ray cluster's address when the tasks ran on one
 
 
 def check_options(options: EvalOptions) -> None:
@@ -262,32 +308,40 @@ def evaluate(
     workers: int | None = None,
     output: str | Path | None = None,
     on_result: Callable[[dict, int, int], None] | None = None,
+    cluster: str | None = None,
 ) -> EvalRun:
     """Run every distinct description of `tasks`; each result is scored and appended to `output` as it comes.
 
     `on_result(result, done, total)` is called after each description's result (for a progress bar).
+    With `cluster` (cogplan.cluster's address: ``local``, ``auto``, ``ray://HOST:PORT``) each task is
+    a Ray task; the results are the same as in local worker processes.
     """
     check_options(options)
-    workers = workers or default_workers()
+    if cluster is None:
+        workers = workers or default_workers()
+    elif cluster == LOCAL:
+        workers = workers or os.cpu_count()
     started = time.monotonic()
     jobs = make_jobs(tasks)
     total = sum(len(job["descriptions"]) for job in jobs)
     results: list[dict] = []
     sink = _open_output(output)
     try:
-        for batch in _task_results(jobs, options, workers):
-            for raw in batch:
-                result = score_result(tasks[raw.pop("index")], raw)
-                results.append(result)
-                if sink is not None:
-                    sink.write(json.dumps(result) + "\n")
-                    sink.flush()
-                if on_result is not None:
-                    on_result(result, len(results), total)
+        # closing: on Ctrl-C the workers or Ray tasks are ended now, not when the traceback is let go
+        with contextlib.closing(_task_results(jobs, options, workers, cluster)) as batches:
+            for batch in batches:
+                for raw in batch:
+                    result = score_result(tasks[raw.pop("index")], raw)
+                    results.append(result)
+                    if sink is not None:
+                        sink.write(json.dumps(result) + "\n")
+                        sink.flush()
+                    if on_result is not None:
+                        on_result(result, len(results), total)
     finally:
         if sink is not None:
             sink.close()
-    return EvalRun(results, time.monotonic() - started, workers, len(tasks))
+    return EvalRun(results, time.monotonic() - started, workers, len(tasks), cluster)
 
 
 def _open_output(output: str | Path | None):
@@ -358,6 +412,7 @@ def summarize(run: EvalRun, options: EvalOptions = EvalOptions()) -> dict:
         if run.results else None,
         **_physics_figures(run.results),
         "workers": run.workers,
+        "cluster": run.cluster,
         "options": asdict(options),
         "note": (f"{unscored} description(s) of tasks without a goal could not be scored" if unscored else None),
     }
@@ -393,7 +448,11 @@ def describe_summary(summary: Mapping[str, Any]) -> str:
     lines.append("errors by kind: " + (", ".join(f"{k} {n}" for k, n in summary["errors"].items()) or "none"))
     if summary["misses"]:
         lines.append("misses by kind: " + ", ".join(f"{k} {n}" for k, n in summary["misses"].items()))
-    lines.append(f"time: {summary['wall_time_s']:.1f} s with {summary['workers']} worker(s)")
+    if summary.get("cluster"):
+        cpus = f", {summary['workers']} CPU(s)" if summary["workers"] else ""
+        lines.append(f"time: {summary['wall_time_s']:.1f} s on the Ray cluster {summary['cluster']}{cpus}")
+    else:
+        lines.append(f"time: {summary['wall_time_s']:.1f} s with {summary['workers']} worker(s)")
     if summary.get("median_physics_ratio"):
         lines.append(f"physics: {summary['sim_time_s']:.0f} s simulated in {summary['physics_wall_time_s']:.0f} s of "
                      f"stepping, median {summary['median_physics_ratio']}x real time")

@@ -3,7 +3,8 @@
 Each class here is UP's own engine with one step made cheaper and the same answer: Fast
 Downward reads its plan back without building a PDDL grammar, and its optimal variant writes
 its problem without working out the kind five times; pyperplan takes the true facts from the
-facts that were set, instead of from the value of every ground fluent.
+facts that were set, instead of from the value of every ground fluent, and tries its operators
+in name order, so that its plan does not hang on the hash seed.
 """
 
 from __future__ import annotations
@@ -67,9 +68,29 @@ class _ExplicitValues:
         self.initial_values = problem.explicit_initial_values
 
 
-class Pyperplan(_TrueFactsSet, PyperplanEngine):
+class _OperatorsByName:
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        # pyperplan grounds its operators in the order of sets of object names, which follows
+        # the process's hash seed; a search tries them in that order, so of two plans of one
+        # length the one found would differ from process to process. In name order, not.
+        self._search = _operators_by_name(self._search)
+        if self._heuristic is not None:
+            self._heuristic = _operators_by_name(self._heuristic)
+
+
+def _operators_by_name(step):
+    @functools.wraps(step)
+    def on_sorted_task(task, *args):
+        task.operators.sort(key=lambda operator: operator.name)
+        return step(task, *args)
+
+    return on_sorted_task
+
+
+class Pyperplan(_OperatorsByName, _TrueFactsSet, PyperplanEngine):
     """UP's pyperplan (weighted A* with h_add)."""
 
 
-class PyperplanOptimal(_TrueFactsSet, PyperplanOptimalEngine):
+class PyperplanOptimal(_OperatorsByName, _TrueFactsSet, PyperplanOptimalEngine):
     """UP's pyperplan with A* and LM-cut."""

@@ -148,7 +148,7 @@ def build_problem(
         if not problem.has_type(obj.type):
             raise UsageError(f"scene object {obj.name} has type {obj.type!r}, which domain {scene.domain_path} lacks")
         problem.add_object(Object(obj.name, problem.user_type(obj.type)))
-    for atom in state.facts:
+    for atom in state:  # in sorted order: an engine's plan may hang on the order of its facts
         if kept is not None and not all(arg in kept or problem.has_object(arg) for arg in atom.args):
             continue
         try:
