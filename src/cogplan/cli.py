@@ -264,6 +264,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--inject", action="append", default=[], metavar="FAULT=P", help="faults: as for run; repeatable")
     p.add_argument("--no-recovery", action="store_true", help="faults: one attempt per step, no recovery, no replans")
     p.add_argument("--seed", type=int, default=0, help="faults: the first episode's seed (default: 0)")
+    p.add_argument("--workers", type=_AT_LEAST_ONE, metavar="K",
+                   help="faults: worker processes to run the episodes in (default: min(2, cores))")
     p.add_argument("--clients", type=_AT_LEAST_ONE, default=4, help="serve: clients at once, each its own session (default: 4)")
     p.add_argument("--commands", type=_AT_LEAST_ONE, default=25, help="serve: commands each client sends (default: 25)")
     p.add_argument("--server", metavar="URL", default=None,
@@ -965,6 +967,8 @@ def handle_bench(args, out) -> int:
         raise UsageError("--plot draws the scale benchmark: cogplan bench scale --plot FILE.png")
     if args.what == "faults":
         return _bench_faults(args, out)
+    if args.workers:
+        raise UsageError("--workers is for cogplan bench faults")
     if args.what == "serve":
         return _bench_serve(args, out)
     if args.server:
@@ -1038,6 +1042,7 @@ def _bench_serve(args, out) -> int:
 
 
 def _bench_faults(args, out) -> int:
+    from cogplan.alfred.evaluate import default_workers
     from cogplan.backends.pybullet.faults import parse_injections
     from cogplan.fault_bench import bench_faults, describe_fault_bench
 
@@ -1049,13 +1054,16 @@ def _bench_faults(args, out) -> int:
     _check_layout(scene, "pybullet")
     bar = _progress_bar() if not args.json and sys.stderr.isatty() else None
     summary = bench_faults(scene, chances, args.episodes, seed=args.seed, recovery=not args.no_recovery,
-                           on_episode=bar)
+                           workers=args.workers or default_workers(), on_episode=bar)
     if bar is not None:
         print(file=sys.stderr)
     if args.json:
         print(json.dumps({**summary, "success": True, "error": None}), file=out)
     else:
         print(describe_fault_bench(summary), file=out)
+    if summary["interrupted"]:
+        print("cogplan: interrupted; the summary holds the episodes that came back", file=sys.stderr)
+        return 130
     return 0
 
 

@@ -5,7 +5,7 @@
                                                                   the item falls to the floor
     grasp-miss        a pick's fingers start to close             the item sits 12 cm aside (a misjudged pose):
                                                                   the fingers close on nothing
-    object-moved      a pick starts, before the approach          the item is put on another surface
+    object-moved      a pick starts, before the approach          the item (and what lies in it) is put on another surface
     knocked-to-floor  a pick starts, before the approach          the item is put on its room's floor nearby
     door-closed       the action after an `open` starts           the door or drawer is pushed shut again
     nav-blocked       a drive along a planned path is under way   a box appears on the path ahead of the base
@@ -156,7 +156,7 @@ class FaultInjector:
                     x, y, top = free_spot_on(ctx.client, ctx.world, ctx.world.furniture[other], item)
                 except SkillFailed:
                     continue
-                _put(ctx, item, (x, y, top + item.height / 2 + 0.003))
+                _move_with_contents(ctx, item, (x, y, top + item.height / 2 + 0.003))
                 self._fire(ctx, "object-moved", f"someone moved the {_words(name)} from the {_words(support.name)} "
                            f"to the {_words(other)} before the robot reached it", item=name, to=other)
                 return
@@ -230,6 +230,17 @@ def _over(support, x: float, y: float) -> bool:
         return support.contains(x, y)
     lx, ly = support.to_local_xy(x, y)
     return abs(lx) < support.depth / 2 - 0.06 and abs(ly) < support.width / 2 - 0.06
+
+
+def _move_with_contents(ctx: SimContext, item: ItemBody, xyz) -> None:
+    """Put `item` at `xyz`, and what lies in it (a bowl's apple) where it lay in it, as a hand carrying it would."""
+    contents = [other for other in ctx.world.items.values()
+                if other is not item and perception.lies_in_vessel(ctx.world, other, item)]
+    (x0, y0, z0), _ = p.getBasePositionAndOrientation(item.body, physicsClientId=ctx.client)
+    _put(ctx, item, xyz)
+    for other in contents:
+        (x, y, z), orn = p.getBasePositionAndOrientation(other.body, physicsClientId=ctx.client)
+        _put(ctx, other, (x - x0 + xyz[0], y - y0 + xyz[1], z - z0 + xyz[2] + 0.002), orn)
 
 
 def _put(ctx: SimContext, item: ItemBody, xyz, orn=(0, 0, 0, 1)) -> None:
