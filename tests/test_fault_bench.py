@@ -40,10 +40,13 @@ def _per_episode(summary: dict) -> list[dict]:
 
 @pytest.mark.pybullet
 @pytest.mark.slow
-def test_two_workers_give_the_episodes_one_gives_and_the_tables_add_up(kitchen):
+def test_workers_and_a_ray_cluster_give_the_episodes_one_gives_and_the_tables_add_up(kitchen):
     one = bench_faults(kitchen, CHANCES, 4, seed=3, workers=1, commands=QUICK)
     two = bench_faults(kitchen, CHANCES, 4, seed=3, workers=2, commands=QUICK)
     assert _per_episode(two) == _per_episode(one)
+    # as Ray tasks on a local Ray, the scene carried in each episode: the same episodes again
+    ray = bench_faults(kitchen, CHANCES, 4, seed=3, workers=2, commands=QUICK, cluster="local")
+    assert _per_episode(ray) == _per_episode(one) and ray["cluster"] == "local"
     assert [r["episode"] for r in two["episodes_detail"]] == [0, 1, 2, 3]
     assert [r["command"] for r in two["episodes_detail"]] == [QUICK[0], QUICK[1], QUICK[2], QUICK[0]]
     assert two["faults_staged"], "these seeds stage at least one fault"
@@ -67,6 +70,7 @@ def test_two_workers_give_the_episodes_one_gives_and_the_tables_add_up(kitchen):
     ["bench", "faults", "--workers", "-1"],
     ["bench", "faults", "--workers", "two"],
     ["bench", "planning", "--workers", "2"],
+    ["bench", "planning", "--cluster", "local"],
 ])
 def test_bad_worker_counts_are_usage_errors(argv, capsys):
     assert main(argv) == EXIT_STATUS["usage"]

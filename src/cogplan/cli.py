@@ -265,7 +265,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-recovery", action="store_true", help="faults: one attempt per step, no recovery, no replans")
     p.add_argument("--seed", type=int, default=0, help="faults: the first episode's seed (default: 0)")
     p.add_argument("--workers", type=_AT_LEAST_ONE, metavar="K",
-                   help="faults: worker processes to run the episodes in (default: min(2, cores))")
+                   help="faults: worker processes to run the episodes in (default: min(2, cores)); "
+                        "with --cluster local: Ray's CPUs")
+    p.add_argument("--cluster", metavar="ADDRESS", default=None,
+                   help="faults: each episode a Ray task: local, auto or ray://HOST:10001 (default: $COGPLAN_CLUSTER, "
+                        "else worker processes); needs pip install 'cogplan[cluster]'")
     p.add_argument("--clients", type=_AT_LEAST_ONE, default=4, help="serve: clients at once, each its own session (default: 4)")
     p.add_argument("--commands", type=_AT_LEAST_ONE, default=25, help="serve: commands each client sends (default: 25)")
     p.add_argument("--server", metavar="URL", default=None,
@@ -967,8 +971,8 @@ def handle_bench(args, out) -> int:
         raise UsageError("--plot draws the scale benchmark: cogplan bench scale --plot FILE.png")
     if args.what == "faults":
         return _bench_faults(args, out)
-    if args.workers:
-        raise UsageError("--workers is for cogplan bench faults")
+    if args.workers or args.cluster:
+        raise UsageError("--workers and --cluster are for cogplan bench faults")
     if args.what == "serve":
         return _bench_serve(args, out)
     if args.server:
@@ -1043,6 +1047,11 @@ def _bench_serve(args, out) -> int:
 
 def _bench_faults(args, out) -> int:
     from cogplan.alfred.evaluate import default_workers
+    from cogplan.cluster import cluster_address, import_ray
+
+    cluster = cluster_address(args.cluster)
+    if cluster is not None:
+        import_ray()  # a missing Ray is told before any work
     from cogplan.backends.pybullet.faults import parse_injections
     from cogplan.fault_bench import bench_faults, describe_fault_bench
 
@@ -1054,7 +1063,7 @@ def _bench_faults(args, out) -> int:
     _check_layout(scene, "pybullet")
     bar = _progress_bar() if not args.json and sys.stderr.isatty() else None
     summary = bench_faults(scene, chances, args.episodes, seed=args.seed, recovery=not args.no_recovery,
-                           workers=args.workers or default_workers(), on_episode=bar)
+                           workers=args.workers or default_workers(), on_episode=bar, cluster=cluster)
     if bar is not None:
         print(file=sys.stderr)
     if args.json:

@@ -158,8 +158,10 @@ def bench_faults(
     workers: int = 1,
     commands: Sequence[str] = BENCH_COMMANDS,
     on_episode: Callable[[dict, int, int], None] | None = None,
+    cluster: str | None = None,
 ) -> dict:
-    """Run the episodes over `workers` processes; the summary `cogplan bench faults --json` prints.
+    """Run the episodes over `workers` processes, or as Ray tasks on `cluster` (cogplan.cluster's address;
+    `workers` is then a local Ray's CPUs); the summary `cogplan bench faults --json` prints.
 
     Ctrl-C stops the run: the summary then holds the episodes that came back, with `interrupted`.
     """
@@ -168,11 +170,21 @@ def bench_faults(
     started = time.monotonic()
     used = list(dict.fromkeys(commands[k % len(commands)] for k in range(min(episodes, len(commands)))))
     reach = {command: command_reach(command, scene, planner, timeout) for command in used}
-    specs = episode_specs(str(scene.path), chances, episodes, seed, recovery, planner, timeout, commands)
+    if cluster is None:
+        specs = episode_specs(str(scene.path), chances, episodes, seed, recovery, planner, timeout, commands)
+        runs = run_specs(run_episode, specs, workers, lost_episode)
+    else:  # the scene travels with each episode: the cluster's nodes share no files with this one
+        import tomllib
+
+        from cogplan.cluster import run_on_cluster
+
+        carried = {"name": scene.name, "tables": tomllib.loads(scene.path.read_text(encoding="utf-8"))}
+        specs = episode_specs(carried, chances, episodes, seed, recovery, planner, timeout, commands)
+        runs = run_on_cluster(run_episode, specs, cluster, num_cpus=workers, lost=lost_episode)
     results: list[dict] = []
     interrupted = False
     try:
-        for _, result in run_specs(run_episode, specs, workers, lost_episode):
+        for _, result in runs:
             results.append(result)
             if on_episode is not None:
                 on_episode(result, len(results), episodes)
@@ -180,7 +192,7 @@ def bench_faults(
         interrupted = True
     summary = summarize(results, reach)
     return {"commands": used, "episodes": len(results), "asked": episodes, "seed": seed, "inject": dict(chances),
-            "recovery": recovery, "planner": planner, "workers": workers, "interrupted": interrupted,
+            "recovery": recovery, "planner": planner, "workers": workers, "cluster": cluster, "interrupted": interrupted,
             "wall_time_s": round(time.monotonic() - started, 1), **summary}
 
 
