@@ -112,4 +112,4 @@ def test_cli_scene_layout_writes_every_pose_and_refuses_an_unwritable_file(cogpl
     assert not needs_layout(written.layout) and written.initial_state == load_scene(scene).initial_state
     assert all("position" in t for n, t in written.layout["furniture"].items() if t.get("model") != "floor")
     status, out, _ = cogplan("scene", "--scene", scene, "--layout", "-o", str(tmp_path / "no" / "x.toml"), "--json")
-    assert status == 2 and out["error"]["kind"] == "usage" and "cannot write" in out["error"]["message"]
+    assert status == 2 and out["error"]["kind"] == "usage" and "cannot be written: its folder does not exist" in out["error"]["message"]

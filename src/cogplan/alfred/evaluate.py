@@ -20,8 +20,6 @@ import json
 import multiprocessing
 import os
 import platform
-import queue
-import signal
 import statistics
 import tempfile
 import time
@@ -129,14 +127,6 @@ def _error_json(error: CogplanError | None) -> dict | None:
                                                                         if payload["candidates"] else {})}
 
 
-def _worker(jobs, results, options: EvalOptions, parent: int) -> None:
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when to stop
-    for job in iter(jobs.get, None):
-        if os.getppid() != parent:  # the parent was killed: nobody reads the results
-            return
-        results.put((os.getpid(), run_task_or_report(job, options)))
-
-
 def run_task_or_report(job: Mapping[str, Any], options: EvalOptions) -> list[dict]:
     """run_task's results; a bug that got past a description is each description's internal error."""
     try:
@@ -185,7 +175,7 @@ def _task_results(jobs: list[dict], options: EvalOptions, workers: int | None,
         from cogplan.cluster import run_on_cluster
 
         payloads = [{"job": job, "options": options, "domain": domain_fingerprint()} for job in jobs]
-        for _, batch in run_on_cluster(run_cluster_task, payloads, cluster, num_cpus=workers, lost=_lost_on_cluster):
+        for _, batch in run_on_cluster(run_cluster_task, payloads, cluster, num_cpus=workers, lost=_lost):
             yield batch
         return
     workers = workers or default_workers()
@@ -193,89 +183,18 @@ def _task_results(jobs: list[dict], options: EvalOptions, workers: int | None,
         for job in jobs:
             yield run_task(job, options)
         return
-    crew = _Crew(options, list(jobs))
-    try:
-        yield from crew.results(workers)
-    finally:
-        crew.dismiss()
+    from cogplan.pool import run_specs
+
+    payloads = [{"job": job, "options": options, "domain": domain_fingerprint()} for job in jobs]
+    for _, batch in run_specs(run_cluster_task, payloads, workers, _lost):
+        yield batch
 
 
-def _lost_on_cluster(payload: Mapping[str, Any], reason: str) -> list[dict]:
+def _lost(payload: Mapping[str, Any], reason: str) -> list[dict]:
+    """Each description's internal error, for a task whose worker (a process, or a Ray worker) kept dying."""
     job = payload["job"]
-    lost = InternalError(f"this task gave no result on the Ray cluster: {reason}")
+    lost = InternalError(f"this task gave no result: {reason}")
     return [_failed(job, text, lost) for text in job["descriptions"]]
-
-
-@dataclass
-class _Worker:
-    process: Any
-    todo: Any  # this worker's own queue: it is given one task at a time
-    job: dict | None = None
-
-
-class _Crew:
-    """Worker processes, each given the next task when it hands in one; a worker that dies
-    (killed, out of memory) has its task reported as an internal error and is replaced,
-    so a long evaluation runs to its end."""
-
-    def __init__(self, options: EvalOptions, jobs: list[dict]):
-        self.context = multiprocessing.get_context("fork")
-        self.done = self.context.Queue()
-        self.options = options
-        self.waiting = list(reversed(jobs))  # the next task is popped from the end
-        self.outstanding = len(jobs)
-        self.workers: dict[int, _Worker] = {}
-
-    def results(self, size: int) -> Iterator[list[dict]]:
-        for _ in range(min(size, len(self.waiting))):
-            self._give_next(self._hire())
-        while self.outstanding:
-            try:
-                pid, batch = self.done.get(timeout=1.0)
-            except queue.Empty:
-                yield from self._replace_the_dead()
-                continue
-            worker = self.workers.get(pid)
-            if worker is None:
-                continue  # a dead worker's last words, after its task was reported lost
-            self.outstanding -= 1
-            self._give_next(worker)
-            yield batch
-
-    def _hire(self) -> _Worker:
-        todo = self.context.Queue()
-        # Not a daemon: the planner may run in a child process of its own.
-        process = self.context.Process(target=_worker, args=(todo, self.done, self.options, os.getpid()))
-        process.start()
-        self.workers[process.pid] = worker = _Worker(process, todo)
-        return worker
-
-    def _give_next(self, worker: _Worker) -> None:
-        worker.job = self.waiting.pop() if self.waiting else None
-        worker.todo.put(worker.job)  # None: no more tasks, the worker ends
-
-    def _replace_the_dead(self) -> Iterator[list[dict]]:
-        for pid, worker in list(self.workers.items()):
-            if worker.process.is_alive():
-                continue
-            del self.workers[pid]
-            if worker.job is None:
-                continue
-            self.outstanding -= 1
-            lost = InternalError(f"the evaluation worker stopped (exit status {worker.process.exitcode}) "
-                                 "while running this task")
-            yield [_failed(worker.job, text, lost) for text in worker.job["descriptions"]]
-            if self.waiting:
-                self._give_next(self._hire())
-        if not self.workers and self.outstanding:
-            raise InternalError("every evaluation worker stopped before the tasks were done")
-
-    def dismiss(self) -> None:
-        for worker in self.workers.values():
-            if worker.process.is_alive():
-                worker.process.terminate()
-        for worker in self.workers.values():
-            worker.process.join(timeout=5)
 
 
 @dataclass
