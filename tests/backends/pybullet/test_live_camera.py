@@ -22,8 +22,12 @@ def test_a_frame_comes_each_time_the_wall_clock_passes_its_interval(backend):
     frames: list[tuple[bytes, float]] = []
     backend.watch_camera(lambda jpeg, t: frames.append((jpeg, t)), every_s=0.05)
     for _ in range(3):
-        time.sleep(0.3)  # more than the interval and twice a frame's rendering: a frame is due at the next step
-        backend.advance(1)
+        started = time.monotonic()
+        backend.advance(1)  # renders a frame when one is due
+        took = time.monotonic() - started
+        # Past the interval and twice what that frame took to render, however loaded the machine:
+        # the next step is due a frame.
+        time.sleep(0.05 + 2 * took)
     assert len(frames) == 3
     times = [t for _, t in frames]
     assert times == sorted(times) and times[-1] > times[0]  # taken as simulated time went on
