@@ -432,13 +432,13 @@ def _load_scene(args):
 
 
 def handle_plan(args, out) -> int:
-    from cogplan.pipeline import describe_plan, plan_command, plan_payload
+    if _server_url(args):  # before importing the pipeline: a served command does not pay for it
+        return _remote(args, out, "plan")
+    from cogplan.pipeline import describe_plan, plan_command, plan_payload, unfinished_payload
     from cogplan.planning import build_problem, write_pddl
 
-    if _server_url(args):
-        return _remote(args, out, "plan")
     scene = _load_scene(args)
-    base = {"command": args.command, "goals": [], "plan": [], "success": False, "final_state": [], "replans": 0}
+    base = unfinished_payload(args.command)
     try:
         _progress(args, f"planning with {args.planner} (limit {args.timeout:g} s)...")
         result = plan_command(args.command, scene, args.planner, args.timeout, choose=_chooser(args, scene),
@@ -459,14 +459,14 @@ def handle_plan(args, out) -> int:
 
 
 def handle_run(args, out) -> int:
-    from cogplan.pipeline import RunInterrupted, describe_run, run_command, run_payload
-    from cogplan.records import record_run
-
-    if _server_url(args):
+    if _server_url(args):  # before importing the pipeline: a served command does not pay for it
         return _remote(args, out, "run")
     if args.view:
         return _run_with_view(args, out)
-    payload: dict = {"command": args.command, "goals": [], "plan": [], "success": False, "final_state": [], "replans": 0}
+    from cogplan.pipeline import RunInterrupted, describe_run, run_command, run_payload, unfinished_payload
+    from cogplan.records import record_run
+
+    payload: dict = unfinished_payload(args.command)
     try:
         scene = _load_scene(args)
         args.backend = args.backend or scene.layout.get("backend") or scene.domain.default_backend

@@ -288,6 +288,12 @@ def execute_understanding(
     )
 
 
+def unfinished_payload(command: str, error: CogplanError | None = None, **fields: Any) -> dict:
+    """What `cogplan plan|run --json` prints for a command that came to nothing: no goals, no plan."""
+    return {"command": command, "goals": [], "plan": [], "success": False, "final_state": [], "replans": 0,
+            **({"error": error.to_json()} if error is not None else {}), **fields}
+
+
 def plan_payload(result: CommandPlan) -> dict:
     """The JSON object `cogplan plan --json` prints for a planned command."""
     from cogplan.trees import render_tree

@@ -145,16 +145,10 @@ def interact(
     `lines` defaults to a terminal prompt when standard input is one, else to its lines.
     """
     session_id = uuid.uuid4().hex[:12]
-    terminal = lines is None and sys.stdin.isatty()
-    source = _prompted_lines() if terminal else (lines if lines is not None else sys.stdin)
+    terminal, source = _command_lines(lines)
     if terminal and not json_mode:
         print(f"cogplan shell: scene {session.scene.name}, {session.backend_name} backend; :help for help", file=out)
-    for raw in source:
-        line = raw.strip()
-        if not line or line.startswith("#"):
-            continue
-        if line in _QUIT:
-            break
+    for line in source:
         if line.startswith(":"):
             _meta(session, line, out, json_mode)
             continue
@@ -178,15 +172,14 @@ def interact(
 
 def command_payload(session: Session, line: str, on_event: Callable | None) -> tuple[dict, RunOutcome | None]:
     """One command line's result as `cogplan run --json` gives it, and its outcome unless it was not understood."""
-    from cogplan.pipeline import run_payload
+    from cogplan.pipeline import run_payload, unfinished_payload
 
     try:
         outcome = session.run(line, on_event)
     except CogplanError as error:
         notes = {"reader": "spacy", "reader_note": error.reader_note} if error.reader_note else {}
-        return {"command": line, "goals": [], "plan": [], "success": False,
-                "final_state": session.state.sorted_strings(), "replans": 0, "error": error.to_json(),
-                "backend": session.backend_name, **notes}, None
+        return unfinished_payload(line, error, final_state=session.state.sorted_strings(),
+                                  backend=session.backend_name, **notes), None
     payload = run_payload(outcome)
     payload["error"] = outcome.report.error.to_json() if outcome.report.error is not None else None
     return payload, outcome
@@ -196,8 +189,7 @@ def _meta(session: Session, line: str, out: TextIO, json_mode: bool) -> None:
     word = line.split()[0]
     last = session.last
     if word == ":help":
-        result = {"commands": META_COMMANDS}
-        text = "Say what the robot should do, or:\n" + "\n".join(f"  {k:8} {v}" for k, v in META_COMMANDS.items())
+        result, text = {"commands": META_COMMANDS}, _help_text()
     elif word == ":state":
         static = set(session.scene.domain.static)
         facts = [str(a) for a in sorted(session.state, key=str) if a.predicate not in static]
@@ -220,16 +212,41 @@ def _meta(session: Session, line: str, out: TextIO, json_mode: bool) -> None:
         session.reset()
         result, text = {"reset": True}, f"back to the start of scene {session.scene.name}"
     else:
-        known = ", ".join([*META_COMMANDS, *_QUIT[1:]])
-        result = {"success": False, "error": {"kind": "usage", "message": f"unknown meta-command {word}; known: {known}",
-                                              "candidates": list(META_COMMANDS)}}
-        text = None
+        result, text = _unknown_meta(word), None
         if not json_mode:
             print(f"cogplan: {result['error']['message']}", file=sys.stderr)
     if json_mode:
         print(json.dumps({"meta": word, **result}), file=out, flush=True)
     elif text is not None:
         print(text, file=out, flush=True)
+
+
+def _command_lines(lines: Iterable[str] | None) -> tuple[bool, Iterator[str]]:
+    """Whether the lines come from a terminal prompt, and the lines to act on: `lines`, else the prompt
+    or standard input; stripped, without blank lines and comments, ending at :quit."""
+    terminal = lines is None and sys.stdin.isatty()
+    source = _prompted_lines() if terminal else (lines if lines is not None else sys.stdin)
+
+    def wanted() -> Iterator[str]:
+        for raw in source:
+            line = raw.strip()
+            if not line or line.startswith("#"):
+                continue
+            if line in _QUIT:
+                return
+            yield line
+
+    return terminal, wanted()
+
+
+def _help_text() -> str:
+    return "Say what the robot should do, or:\n" + "\n".join(f"  {k:8} {v}" for k, v in META_COMMANDS.items())
+
+
+def _unknown_meta(word: str) -> dict:
+    known = ", ".join([*META_COMMANDS, *_QUIT[1:]])
+    return {"success": False, "error": {"kind": "usage", "message": f"unknown meta-command {word}; known: {known}",
+                                        "candidates": list(META_COMMANDS)}}
 
 
 def _prompted_lines(prompt: str = "cogplan> ") -> Iterator[str]:
@@ -296,18 +313,12 @@ def interact_remote(client, settings: dict, out: TextIO, json_mode: bool = False
     the session is closed at the end. `client` is a cogplan.client.Client."""
     session = client.post("/api/sessions", settings)
     path = f"/api/sessions/{session['id']}"
-    terminal = lines is None and sys.stdin.isatty()
-    source = _prompted_lines() if terminal else (lines if lines is not None else sys.stdin)
+    terminal, source = _command_lines(lines)
     if terminal and not json_mode:
         print(f"cogplan shell: scene {session['scene']}, {session['backend']} backend, on {client.url} "
               f"(watch it at {client.url}/?session={session['id']}); :help for help", file=out)
     try:
-        for raw in source:
-            line = raw.strip()
-            if not line or line.startswith("#"):
-                continue
-            if line in _QUIT:
-                break
+        for line in source:
             if line.startswith(":"):
                 _remote_meta(client, path, line, out, json_mode)
                 continue
@@ -343,12 +354,9 @@ def _remote_meta(client, path: str, line: str, out: TextIO, json_mode: bool) -> 
         client.post(f"{path}/reset", {})
         result, text = {"reset": True}, "back to the start of the scene"
     elif word == ":help":
-        result = {"commands": META_COMMANDS}
-        text = "Say what the robot should do, or:\n" + "\n".join(f"  {k:8} {v}" for k, v in META_COMMANDS.items())
+        result, text = {"commands": META_COMMANDS}, _help_text()
     else:
-        known = ", ".join([*META_COMMANDS, *_QUIT[1:]])
-        result = {"success": False, "error": {"kind": "usage", "message": f"unknown meta-command {word}; known: {known}"}}
-        text = None
+        result, text = _unknown_meta(word), None
         print(f"cogplan: {result['error']['message']}", file=sys.stderr)
     if json_mode:
         print(json.dumps({"meta": word, **result}), file=out, flush=True)

@@ -128,8 +128,7 @@ def _holding(question: str, scene: Scene, state: WorldState) -> Answer:
     if not things:
         empty = [str(a) for a in state.facts if not a.args and a.predicate.startswith("hand")]
         return Answer(question, "Nothing: my hand is empty.", tuple(empty))
-    facts = tuple(str(a) for a in state.facts if a.args and a.args[0] in things and len(a.args) == 1
-                  and a.predicate not in scene.domain.static and a.predicate == _take_predicate(scene))
+    facts = tuple(str(Atom(_take_predicate(scene), (thing,))) for thing in things)
     return Answer(question, f"I am holding {_listed(things, scene)}.", facts, tuple(things))
 
 

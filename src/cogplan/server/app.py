@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from importlib import resources
 from typing import Literal
 
-from fastapi import FastAPI, Request, WebSocket
+from fastapi import Request, WebSocket
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse, Response
 from fastapi_offline import FastAPIOffline
@@ -19,7 +19,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.websockets import WebSocketDisconnect
 
 from cogplan.errors import CogplanError
-from cogplan.server.sessions import Busy, NoSuchSession, ServerSession, Sessions
+from cogplan.server.sessions import NoSuchSession, ServerSession, Sessions
 
 log = logging.getLogger("cogplan.serve")
 
@@ -214,7 +214,7 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
     @app.post("/api/plan", tags=["one-shot"])
     def plan_once(request: _OneShot) -> dict:
         """Understand and plan one command from the scene's start, as `cogplan plan --json` does."""
-        from cogplan.pipeline import plan_command, plan_payload
+        from cogplan.pipeline import plan_command, plan_payload, unfinished_payload
 
         spec = sessions.spec(**request.model_dump(exclude={"command", "account", "fail", "inject", "backend", "seed"}))
         scene = sessions.scene(spec.scene)
@@ -229,8 +229,7 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
         except CogplanError as error:
             if error.kind in ("usage", "backend_unavailable"):
                 raise
-            return {"command": request.command, "goals": [], "plan": [], "success": False, "final_state": [],
-                    "replans": 0, "error": error.to_json()}
+            return unfinished_payload(request.command, error)
 
     return _Guard(app, limits)
 

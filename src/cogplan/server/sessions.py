@@ -9,7 +9,7 @@ import json
 import threading
 import time
 import uuid
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Callable
 
 from cogplan.errors import CogplanError, InternalError, UsageError
@@ -185,7 +185,7 @@ class ServerSession:
             self._running.release()
 
     def _run(self, command: str) -> dict:
-        from cogplan.pipeline import describe_run
+        from cogplan.pipeline import describe_run, unfinished_payload
         from cogplan.shell import command_payload
 
         self._cancel.clear()
@@ -198,8 +198,7 @@ class ServerSession:
             payload, outcome = command_payload(self.session, command, lambda event: self._on_event(event, trace))
         except Exception as exc:  # a bug in cogplan: this run fails, the session and the server go on
             error = InternalError(f"internal error: {type(exc).__name__}: {exc}")
-            payload, outcome = {"command": command, "goals": [], "plan": [], "success": False, "final_state": [],
-                                "replans": 0, "error": error.to_json(), "backend": self.backend_name}, None
+            payload, outcome = unfinished_payload(command, error, backend=self.backend_name), None
         payload["session"] = self.id
         if trace is not None:
             trace.write("run_end", success=payload["success"], replans=payload.get("replans", 0),
@@ -354,7 +353,7 @@ class Sessions:
         for key in ("fail", "inject"):
             if key in fields:
                 fields[key] = tuple(fields[key])
-        return SessionSpec(**{**self.defaults.__dict__, **fields})
+        return replace(self.defaults, **fields)
 
     def scene(self, name: str):
         from cogplan.world import load_scene
