@@ -54,6 +54,8 @@ class AnnotatedCommand:
     vocabulary: SceneVocabulary
     capabilities: str  # what the domain's verbs can do, for an error that finds none
     states: frozenset[str] = frozenset()  # the domain's state words: "chilled", "sliced"
+    # The domain's verbs that only name what a later act is done with ([verbs] instrument): "use".
+    instrument_verbs: frozenset[str] = frozenset()
 
 
 def normalise(text: str) -> str:
@@ -101,6 +103,7 @@ def annotate_command(text: str, scene: Scene) -> AnnotatedCommand:
         vocabulary=matchers.vocabulary,
         capabilities=matchers.capabilities,
         states=frozenset(scene.domain.states),
+        instrument_verbs=scene.domain.verbs("instrument"),
     )
 
 

@@ -1,58 +1,33 @@
-"""Splitting a command into clauses, each a verb sense with its argument words, in execution order.
+"""The clause pass: a command's segments (segments.py) into clauses, each a verb sense with its argument words, in execution order.
 
-A clause starts where a known verb phrase stands at the start of a segment (after a join or
-sequence word), whatever tag the model gave it: the small model reads "Clean the counter" as an
-adjective. A segment without a verb continues the previous clause after "and" or a comma (more
-objects, or a gapped verb: "... and the blue cup on the counter"), and repeats its verb after
-"then". "after X"/"before X"/"but first X"/"X first" move clauses into the order they must
-happen in; a sequence word opening a preposition ("next to the bowl") is not a marker. A bare
-"go" before another verb ("go get the ball", "go and find it") is part of it, and another verb
-with no words of its own shares the object of the verb it is joined to ("slice and heat the
-tomato"). "to" (or "to be") and a verb after more objects opens a purpose clause ("heat the cup and the egg to put
-the egg away"); one naming only where after a verb of taking puts what was taken ("gather a glass
-and a fork to place in the sink"); "use X to ..." leaves the instrument to the act. "as well as"
-joins clauses like "and"; "slice, chill and place the apple" slices and chills it too. "and" right after
-a verb before a noun is a slip for "an" ("slice and apple"); a comma between a determiner's adjectives
-joins them ("the small, black shelf"). A passive clause after "after" acts on its pronoun first
-("put it in the fridge after it is cut and washed"); "use it" between acts is left to them. An opening
-"with" phrase is read after its verb's words ("with a clock in hand, turn on the lamp"). A two-word verb
-whose particle ends the segment ("turn the lamp on", "switch it off") is that verb, also where
-its first word is a verb of the same kind alone ("throw the can away"); a segment opening with
-a preposition ("left of the mug") starts with no verb.
+A segment without a verb continues the previous clause after "and" or a comma (more objects, or a
+gapped verb: "... and the blue cup on the counter"), and repeats its verb after "then".
+"after X"/"before X"/"but first X"/"X first" move clauses into the order they must happen in. A
+bare "go" before another verb ("go get the ball", "go and find it") is part of it, and another verb
+with no words of its own shares the object of the verb it is joined to ("slice and heat the tomato";
+"slice, chill and place the apple" slices and chills it too). A purpose clause naming only where after
+a verb of taking puts what was taken ("gather a glass and a fork to place in the sink"); "use X to ..."
+leaves the instrument to the act, and "use it" between acts is left to them.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from cogplan.errors import UnparseableCommand
 from cogplan.language.annotate import AnnotatedCommand, Word
-from cogplan.language.lexicon import (
-    COLOURS,
-    CONTENT_WORDS,
-    DETERMINERS,
-    INSTRUMENT_PREPOSITIONS,
-    INSTRUMENT_VERBS,
-    JOIN_WORDS,
-    PARTICLES,
-    PASSIVE_AUXILIARIES,
-    PHRASE_STARTS,
-    RELATION_PREPOSITIONS,
-    SENTENCE_ENDS,
-    SEQUENCE_PHRASES,
-    SEQUENCE_WORDS,
-    SUBORDINATE_SUBJECT,
-    TARGET_PREPOSITIONS,
-)
+from cogplan.language.lexicon import CONTENT_WORDS, PHRASE_STARTS, TARGET_PREPOSITIONS
 from cogplan.language.references import preposition_at
 from cogplan.language.senses import OBJECT_KINDS, VerbSense
-
-# How strongly a marker separates clauses; the strongest marker between two segments wins.
-_MARKER_STRENGTH = {"and": 0, "while": 1, "then": 1, "first": 2, "after": 2, "before": 2}
-# Words that may follow a particle set after its verb's object: "turn the lamp on in the corner".
-_AFTER_PARTICLE = frozenset({"that", "which", "in", "with", "while", "using", "by", "near", "for", "and", "then",
-                             "behind", "beside", "next", "under", "above", "at"})
-_OBJECT_STARTS = DETERMINERS | {"it", "them", "both", "all", "every", "each", "me"}
+from cogplan.language.segments import (
+    OBJECT_STARTS,
+    Segment,
+    is_bare_go,
+    names_instrument,
+    names_something,
+    segments_of,
+    starts_preposition,
+)
 
 
 @dataclass(frozen=True)
@@ -68,305 +43,17 @@ class Clause:
     object_of: VerbSense | None = None
 
 
-@dataclass
-class _Segment:
-    marker: str
-    sense: VerbSense | None = None
-    verb_words: list[Word] = field(default_factory=list)
-    args: list[Word] = field(default_factory=list)
-    # Two-word verbs whose first word alone is no verb, settled by a particle ending the segment: "turn it on".
-    split: tuple[tuple[str, VerbSense], ...] = ()
-    alone: bool = False  # the first verb word is a verb without its particle too: "throw" (the can away)
-    purpose: bool = False  # opened by "to" after the words of another verb: "pick up the cup to put it away"
-    # The pronoun and marker of a passive subordinate clause it falls in: "after it is cut and washed".
-    subject: tuple[Word, str] | None = None
-
-    @property
-    def empty(self) -> bool:
-        return self.sense is None and not self.args
-
-
 def split_clauses(command: AnnotatedCommand) -> tuple[list[Clause], list[str]]:
     """The clauses in the order they must run, and notes on how the order was decided."""
-    segments = _segments(_leading_with_moved(_unit_words(command), command), command)
-    clauses = _clauses(segments, command)
+    clauses = _clauses(segments_of(command), command)
     return _execution_order(clauses)
 
 
-def _unit_words(command: AnnotatedCommand) -> list[Word]:
-    """The words without fillers, but for a filler opening a sequence phrase: "as well" of "as well as" joins."""
-    words = command.words
-    kept = set()
-    for k in range(len(words)):
-        for phrase in SEQUENCE_PHRASES:
-            if tuple(w.lower for w in words[k : k + len(phrase)]) == phrase:
-                kept.update(w.i for w in words[k : k + len(phrase)])
-    return [w for w in words if w.i not in command.fillers or w.i in kept]
-
-
-def _leading_with_moved(units: list[Word], command: AnnotatedCommand) -> list[Word]:
-    """ "With a clock in hand, turn the lamp on": the opening "with" phrase said after its verb's words, where
-    the act reads what it is done with ("turn the lamp on with a clock in hand")."""
-    if not units or units[0].lower not in INSTRUMENT_PREPOSITIONS:
-        return units
-    verb = next((k for k in range(2, len(units)) if _verb_follows(units, k, command)
-                 and (units[k].pos == "VERB" or units[k - 1].lower == ",")), None)  # not "hand" of "in hand"
-    if verb is None:
-        return units
-    phrase = units[1 if units[0].lower == "using" else 0 : verb]
-    phrase = phrase[:-1] if phrase and phrase[-1].lower == "," else phrase
-    end = next((k for k in range(verb + 1, len(units)) if units[k].lower in SENTENCE_ENDS or units[k].lower in JOIN_WORDS), len(units))
-    return [*units[verb:end], *phrase, *units[end:]]
-
-
-def _verb_at(units: list[Word], k: int, command: AnnotatedCommand) -> tuple[VerbSense, int] | None:
-    """The longest verb sense whose words are exactly units[k:k+n]."""
-    if k >= len(units):
-        return None
-    for end, sense in command.verb_senses.get(units[k].i, ()):
-        length = end - units[k].i
-        if k + length <= len(units) and all(units[k + j].i == units[k].i + j for j in range(length)):
-            return sense, length
-    return None
-
-
-def _is_state_modifier(units: list[Word], k: int, segments: list, command: AnnotatedCommand) -> bool:
-    """ "put the knife and cooked potato in the fridge": after a join, a state word inflected from a verb
-    and followed by a noun describes the next object; it is no new verb. Nor is one followed by "of" or
-    by another state word: "put the knife and slice of bread in the pan", "the knife and cool slice of tomato"."""
-    word = units[k]
-    following = units[k + 1].lower if k + 1 < len(units) else ""
-    if not (segments and word.lower in command.states and following and k > 0 and units[k - 1].lower in ("and", ",")):
-        return False
-    if _marker_at(units, k + 1) is not None:
-        return False  # "after it is cut and washed.": no noun follows
-    if following == "of" or following in command.states:
-        return True
-    return word.lower != word.lemma and following not in DETERMINERS and following not in ("it", "them")
-
-
-def _verb_follows(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
-    """Whether a verb starts at units[k], one a later particle completes too: "to turn it off"."""
-    return _verb_at(units, k, command) is not None or (k < len(units) and bool(command.split_senses.get(units[k].i)))
-
-
-def _marker_at(units: list[Word], k: int) -> tuple[str, int] | None:
-    for length in (4, 3, 2):
-        phrase = tuple(w.lower for w in units[k : k + length])
-        if len(phrase) == length and phrase in SEQUENCE_PHRASES:
-            return SEQUENCE_PHRASES[phrase], length
-    word = units[k].lower
-    if word in SEQUENCE_WORDS:
-        return SEQUENCE_WORDS[word], 1
-    if word in JOIN_WORDS or word in SENTENCE_ENDS:
-        return "and", 1
-    return None
-
-
-def _segments(units: list[Word], command: AnnotatedCommand) -> list[_Segment]:
-    segments: list[_Segment] = []
-    current: _Segment | None = None
-    pending: str | None = None
-    subject: tuple[Word, str] | None = None
-    k = 0
-    while k < len(units):
-        word = units[k]
-        marker = _marker_at(units, k)
-        if marker is not None and _is_slip_for_article(units, k, current, command):
-            k += 1  # "grab and knife": "an"
-            continue
-        if marker is not None and (_joins_states(units, k, command) or _joins_modifiers(units, k, command)):
-            k += 1  # "a cooked, sliced piece of bread", "a cut and washed apple": one phrase
-            continue
-        if marker is not None and not _is_ordinal_adjective(units, k) and not _starts_preposition(units, k):
-            name, length = marker
-            if name == "first" and current is not None and current.sense is not None and current.args and _ends_clause(units, k + length):
-                current.marker = "first"  # "pick up the cup first": the clause it ends goes first
-                k += length
-                continue
-            if current is not None and not current.empty:
-                segments.append(current)
-                current = None
-            if pending is None or _MARKER_STRENGTH[name] >= _MARKER_STRENGTH[pending]:
-                pending = name
-            k += length
-            if name in ("after", "before", "while"):
-                k = _past_subordinate_subject(units, k)
-                subject = (units[k], name) if _is_passive_subject(units, k) else None
-                k = _past_subordinate_subject(units, k + 2) if subject else k
-            elif name != "and":
-                subject = None
-            continue
-        if current is None:
-            current = _Segment(marker=pending or ("start" if not segments else "and"), subject=subject)
-            pending = None
-        if current.empty and (word.lower == "to" or _is_manner_adverb(word)) and _verb_follows(units, k + 1, command):
-            k += 1  # an infinitive stating the task, an adverb before the verb: "To cool the bread.", "Briefly chill it"
-            continue
-        if current.empty or _is_bare_go(current):
-            # A verb, or the verb after a bare "go": "go get the ball" gets it where it is.
-            # "left of the computer" opens a preposition, not the verb "leave"
-            found = _verb_at(units, k, command) if not _starts_preposition(units, k) and not _is_state_modifier(units, k, segments, command) else None
-            # A verb may be completed by a later particle: "turn the lamp on", "throw the can away".
-            split = command.split_senses.get(units[k].i, ()) if found is None or found[1] == 1 else ()
-            if found is not None:  # one with a sense alone only to a sense read alike: not "get the ball over"
-                split = tuple((particle, other) for particle, other in split if other.kind == found[0].kind)
-            if found or split:
-                sense, length = found or (split[0][1], 1)
-                current.sense, current.verb_words, current.split = sense, units[k : k + length], split
-                current.alone = found is not None
-                k += length
-                continue
-        elif current.sense is None and _purpose_at(units, k, command) and (segments or _names_instrument(current)):
-            # "gather the glass & the fork to place them in the sink": more objects, then what they are for;
-            # "use the knife to slice the apple": the instrument, then the act
-            segments.append(current)
-            current = _Segment(marker="then", purpose=True)
-            k += _purpose_at(units, k, command)
-            continue
-        elif current.sense is not None and current.args:
-            # A new verb without a join word: "go to the kitchen to get the apple", "pick it up put it ...".
-            purpose = _purpose_at(units, k, command)
-            bare = _verb_at(units, k, command)
-            object_pronoun = k + 1 < len(units) and units[k + 1].lower in ("it", "them")  # "... to the fridge chill it"
-            if bare and bare[1] == 1 and not (word.pos == "VERB" and word.tag in ("VB", "VBP", "VBD")) and not object_pronoun:
-                bare = None  # a one-word verb only where tagged one or followed by its object pronoun; "turn on" whatever the tag
-            after = k + (bare[1] if bare else 1)  # "pick up the laptop turn on the lamp": after "turn on"
-            next_word = units[after].lower if after < len(units) else ""
-            if purpose or (bare and next_word in _OBJECT_STARTS and units[k - 1].lower not in DETERMINERS):
-                segments.append(current)
-                current = _Segment(marker="then", purpose=purpose)
-                k += purpose
-                continue
-        current.args.append(word)
-        k += 1
-    if current is not None and not current.empty:
-        segments.append(current)
-    for segment in segments:
-        _settle_split_verb(segment)
-        _give_passive_subject(segment)
-    return segments
-
-
-def _past_subordinate_subject(units: list[Word], k: int) -> int:
-    while k < len(units) and units[k].lower in SUBORDINATE_SUBJECT:
-        k += 1
-    return k
-
-
-def _is_passive_subject(units: list[Word], k: int) -> bool:
-    """ "after it is cut", "once they have been rinsed": a pronoun and an auxiliary open a passive clause."""
-    return k + 1 < len(units) and units[k].lower in ("it", "they") and units[k + 1].lower in PASSIVE_AUXILIARIES
-
-
-def _give_passive_subject(segment: _Segment) -> None:
-    """ "put the lettuce in the fridge after it is cut and washed": each participle acts on the pronoun, first."""
-    if segment.subject is None or segment.sense is None or segment.verb_words[0].tag not in ("VBN", "VBD"):
-        return
-    if not segment.args or segment.args[0].lower in PARTICLES or preposition_at(segment.args, 0, TARGET_PREPOSITIONS):
-        pronoun, marker = segment.subject
-        segment.args, segment.marker = [pronoun, *segment.args], marker
-
-
-def _purpose_at(units: list[Word], k: int, command: AnnotatedCommand) -> int:
-    """How many words ("to", "to be") open a purpose verb at units[k]: "to place it", "to be placed" (a verb
-    of putting: "chill the tomato to be sliced" says what it is for); none where "to" opens a place ("to trash
-    can": a longer name starts at the verb)."""
-    if units[k].lower != "to":
-        return 0
-    if k + 2 < len(units) and units[k + 1].lower == "be" and units[k + 2].tag == "VBN":
-        found = _verb_at(units, k + 2, command)
-        return 2 if found is not None and found[0].kind in ("put", "carry") else 0
-    return 1 if _verb_follows(units, k + 1, command) and not _opens_name(units, k + 1, command) else 0
-
-
-def _names_instrument(segment: _Segment) -> bool:
-    """ "use the knife ...": a verb-less segment naming what a later act is done with."""
-    return bool(segment.args) and segment.args[0].lower in INSTRUMENT_VERBS
-
-
-def _opens_name(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
-    """Whether a name of more than one word starts at units[k]: "trash can", not the verb "trash"."""
-    return k < len(units) and any(start == units[k].i and end - start > 1 for start, end in command.name_spans)
-
-
-def _settle_split_verb(segment: _Segment) -> None:
-    """ "turn the lamp on": a particle ending the segment completes its first verb word."""
-    if not segment.split:
-        return
-    args = segment.args
-    end = len(args) - 2 if [w.lower for w in args[-2:]] == ["for", "me"] else len(args)  # "turn it on for me"
-    last = args[end - 1] if end > 1 else None
-    for particle, sense in segment.split:
-        if last is not None and last.lower == particle:
-            segment.sense, segment.verb_words, segment.args = sense, [*segment.verb_words, last], args[: end - 1] + args[end:]
-            return
-    for j in range(1, end - 1):  # "turn the lamp on in the corner", "turn the light on that is on the desk"
-        for particle, sense in segment.split:
-            if args[j].lower == particle and args[j + 1].lower in _AFTER_PARTICLE:
-                segment.sense, segment.verb_words, segment.args = sense, [*segment.verb_words, args[j]], args[:j] + args[j + 1 :]
-                return
-    if segment.alone:
-        return  # "throw the can in the bin": the verb alone
-    # no particle: "turn" alone is no verb cogplan knows
-    segment.sense, segment.args, segment.verb_words = None, [*segment.verb_words, *segment.args], []
-
-
-def _joins_states(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
-    """A comma or "and" between two of the domain's state words joins modifiers of one noun."""
-    states = command.states
-    return (0 < k < len(units) - 2 and units[k].lower in (",", "and") and units[k - 1].lower in states
-            and units[k + 1].lower in states and _marker_at(units, k + 2) is None)  # not "after it is cut and washed."
-
-
-def _is_slip_for_article(units: list[Word], k: int, current: _Segment | None, command: AnnotatedCommand) -> bool:
-    """ "slice and apple", "put and plate with a knife on the counter": "and" right after a verb, before a
-    noun that starts no verb, is a slip for "an"."""
-    return (current is not None and current.sense is not None and not current.args and units[k].lower == "and"
-            and k + 1 < len(units) and not _verb_follows(units, k + 1, command)
-            and _names_something([units[k + 1]], command))
-
-
-def _joins_modifiers(units: list[Word], k: int, command: AnnotatedCommand) -> bool:
-    """ "the small, black shelf", "a chilled, head of lettuce": a comma after a determiner's adjective, before
-    more of the noun phrase, joins modifiers of one noun."""
-    if not 1 < k < len(units) - 1 or units[k].lower != ",":
-        return False
-    before, after = units[k - 1], units[k + 1]
-    modifier = before.pos == "ADJ" or before.lower in COLOURS or before.lower in command.states
-    in_phrase = units[k - 2].lower in DETERMINERS or units[k - 2].lower == ","
-    return modifier and in_phrase and after.pos in ("ADJ", "NOUN", "PROPN") and _verb_at(units, k + 1, command) is None
-
-
-def _is_manner_adverb(word: Word) -> bool:
-    return word.pos == "ADV" and word.lower.endswith("ly") and word.lower not in SEQUENCE_WORDS
-
-
-def _is_ordinal_adjective(units: list[Word], k: int) -> bool:
-    """ "the first cup", "the next one": a sequence word after a determiner names, not orders."""
-    return k > 0 and units[k].lower in SEQUENCE_WORDS and units[k - 1].lower in DETERMINERS
-
-
-def _starts_preposition(units: list[Word], k: int) -> bool:
-    """ "next to the bowl": a sequence word opening a longer preposition says where, not when."""
-    return any(
-        len(key) > 1 and tuple(w.lower for w in units[k : k + len(key)]) == key for key in RELATION_PREPOSITIONS
-    )
-
-
-def _ends_clause(units: list[Word], k: int) -> bool:
-    return k >= len(units) or _marker_at(units, k) is not None
-
-
-def _is_bare_go(segment: _Segment) -> bool:
-    return segment.sense is not None and segment.sense.kind == "go" and not segment.args
-
-
-def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause]:
+def _clauses(segments: list[Segment], command: AnnotatedCommand) -> list[Clause]:
     clauses: list[Clause] = []
     for index, segment in enumerate(segments):
         following = segments[index + 1] if index + 1 < len(segments) else None
-        if _is_bare_go(segment) and following is not None and following.sense is not None and following.marker == "and":
+        if is_bare_go(segment) and following is not None and following.sense is not None and following.marker == "and":
             continue  # "go and grab the ball": the going is part of grabbing it
         if segment.sense is not None:
             verb_text = " ".join(w.text for w in segment.verb_words)
@@ -383,10 +70,10 @@ def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause
             continue
         if not segment.args:
             continue
-        if _names_instrument(segment) and any(s.sense is not None for s in segments):
+        if names_instrument(segment, command) and any(s.sense is not None for s in segments):
             continue  # "use the knife to slice the apple", "pick up the soap, use it, ...": the acts take what they need
         if not clauses:
-            if any(s.sense is not None for s in segments) and not _names_something(segment.args, command):
+            if any(s.sense is not None for s in segments) and not names_something(segment.args, command):
                 continue  # a leading interjection: "hmm, pick up the bowl"
             raise unparseable(command, segment.args)
         if segment.marker == "and" and not _could_be_a_phrase(segment.args, command):
@@ -401,7 +88,7 @@ def _clauses(segments: list[_Segment], command: AnnotatedCommand) -> list[Clause
     return clauses
 
 
-def _object_giver(segments: list[_Segment], index: int) -> _Segment | None:
+def _object_giver(segments: list[Segment], index: int) -> Segment | None:
     """The first later verb with words of its own, past joined verbs with none: "slice, chill and place the apple"."""
     for later in segments[index + 1 :]:
         if later.sense is None or later.marker not in ("and", "then"):
@@ -411,7 +98,7 @@ def _object_giver(segments: list[_Segment], index: int) -> _Segment | None:
     return None
 
 
-def _shares_object(segment: _Segment, following: _Segment | None) -> bool:
+def _shares_object(segment: Segment, following: Segment | None) -> bool:
     """A verb with no words of its own joined to one with an object: "wash and rinse the cup", "chill then place the egg"."""
     return (
         not segment.args and following is not None and following.sense is not None and following.marker in ("and", "then")
@@ -420,7 +107,7 @@ def _shares_object(segment: _Segment, following: _Segment | None) -> bool:
     )
 
 
-def _puts_what_was_taken(segment: _Segment, taking: Clause) -> bool:
+def _puts_what_was_taken(segment: Segment, taking: Clause) -> bool:
     """A purpose put verb that names only where ("... to place in the sink") after a verb of taking: it puts
     what was taken, every group of it."""
     where = _without_pronoun(segment.args)
@@ -434,23 +121,16 @@ def _without_pronoun(words: list[Word]) -> list[Word]:
     return words[1:] if len(words) > 1 and words[0].lower in ("it", "them") else words
 
 
-def _names_something(words: list[Word], command: AnnotatedCommand) -> bool:
-    vocabulary = command.vocabulary
-    return any(vocabulary.noun_for(w.lower) or vocabulary.noun_for(w.lemma) for w in words) or any(
-        start in {w.i for w in words} for start, _ in command.name_spans
-    )
-
-
 def _could_be_a_phrase(words: list[Word], command: AnnotatedCommand) -> bool:
     """Whether verb-less words after "and" can be more objects or a gapped clause, not a new action."""
     first = words[0]
-    if _starts_preposition(words, 0) or first.lower in CONTENT_WORDS:
+    if starts_preposition(words, 0) or first.lower in CONTENT_WORDS:
         return True  # "..., left of the computer", "a cup, containing a spoon, ..."
-    if first.pos == "VERB" and not _names_something([first], command) and first.lower not in command.states:
+    if first.pos == "VERB" and not names_something([first], command) and first.lower not in command.states:
         return False  # an action cogplan does not know: "... and eat the apple"; not "... and cooked potato"
-    if first.lower in _OBJECT_STARTS or first.pos in ("ADP", "DET", "PRON", "ADJ", "NUM") or first.lower in PHRASE_STARTS:
+    if first.lower in OBJECT_STARTS or first.pos in ("ADP", "DET", "PRON", "ADJ", "NUM") or first.lower in PHRASE_STARTS:
         return True
-    return _names_something(words, command)
+    return names_something(words, command)
 
 
 def unparseable(command: AnnotatedCommand, words: list[Word]) -> UnparseableCommand:

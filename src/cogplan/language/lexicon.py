@@ -6,16 +6,8 @@ are about English, not about any domain.
 
 from __future__ import annotations
 
-# English verbs that mean going for something and bringing it back: after them a trailing
-# "for me" names who receives it ("fetch the bowl for me"); after the domain's give verbs too.
-FETCHING_VERBS = frozenset({"fetch"})
 # Kinds of verb (see senses.py) that a dative turns into giving: "get me the apple".
 DATIVE_KINDS = frozenset({"take", "carry", "give"})
-# English verbs of moving that, like "put", read "on"/"in" as where the object ends up:
-# "move the cup on the table"; after "take" it says which cup.
-PUTTING_CARRY_VERBS = frozenset({"move", "return"})
-# Verbs that, with no place said, put the object back where it was: "return the knife", "replace it".
-RETURNING_VERBS = frozenset({"return", "replace"})
 
 # Whole phrases that carry no meaning for the robot, removed before parsing.
 FILLER_PHRASES: tuple[tuple[str, ...], ...] = tuple(
@@ -138,8 +130,6 @@ PARTICLES = frozenset({"up", "down", "away", "off", "out", "back", "over", "arou
 # Particles of two-word verbs that may come after the object: "turn the lamp on", "switch it off".
 SEPARABLE_PARTICLES = frozenset({"on", "off", "up", "down", "out", "over", "away", "back"})
 INSTRUMENT_PREPOSITIONS = frozenset({"with", "using"})
-# Verbs that only name what a later act is done with: "use the knife to slice the apple".
-INSTRUMENT_VERBS = frozenset({"use", "using"})
 # Phrases after a noun phrase that say what its object is for, not which it is: "a mug for coffee".
 PURPOSE_WORDS = frozenset({("for",), ("to", "be"), ("so", "that"), ("in", "order", "to")})
 # Words after a vessel that name what is in it: "a mug with a fork in it", "a bowl containing an apple".

@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Callable, Sequence
 
 from cogplan.goals import Intent
 from cogplan.language.annotate import annotate_command
 from cogplan.language.clauses import split_clauses
 from cogplan.language.clauses import Clause
-from cogplan.language.frames import ClauseContext, FrameRecord, PhraseRecord, clause_to_intents, mentions_in_text
+from cogplan.language.discourse import Discourse, FrameRecord, PhraseRecord
+from cogplan.language.passes import mentions_in_text, read_clause
 from cogplan.language.passing import with_what_places_do
+from cogplan.language.scene_keys import scene_value
 from cogplan.language.references import GroundingContext, Mention
 from cogplan.language.senses import PLACE_KINDS
 from cogplan.world import Scene, WorldState
@@ -109,18 +111,18 @@ def _parse(
     state = scene.initial_state if state is None else state
     command = annotate_command(text, scene)
     clauses, notes = split_clauses(command)
-    context = ClauseContext(GroundingContext(command, scene, state), choose, mentions=list(mentions), meant=meant)
+    context = Discourse(GroundingContext(command, scene, state), choose, mentions=tuple(mentions), meant=meant)
     if len(clauses) > 1 and notes:  # clauses were reordered: a pronoun may point back in the text
-        context.text_mentions = mentions_in_text(sorted(clauses, key=_first_word), context)
+        context = replace(context, text_mentions=mentions_in_text(sorted(clauses, key=_first_word), context))
     stages: list[tuple[Intent, ...]] = []
     frames: list[FrameRecord] = []
     phrases: list[PhraseRecord] = []
     together = False  # "turn on the lamp while holding the book": both hold at once, in one stage
     for clause in clauses:
-        intents, frame, records = clause_to_intents(clause, context)
-        frames.append(frame)
-        phrases.extend(records)
-        intents = list(dict.fromkeys(intents))
+        reading, context = read_clause(clause, context)
+        frames.append(reading.frame)
+        phrases.extend(reading.phrases)
+        intents = list(dict.fromkeys(reading.intents))
         if intents and (together or clause.marker == "while") and stages and clause is not clauses[0]:
             stages[-1] = tuple(dict.fromkeys((*stages[-1], *intents)))
             together = False
@@ -147,9 +149,9 @@ def _meant_by_where_it_goes(stages: Sequence[tuple[Intent, ...]], scene: Scene) 
         things = intent.any_of or ((intent.obj,) if intent.obj else ())
         if intent.target is None or not things or intent.target not in scene.objects:
             continue
-        place = scene.object(intent.target).properties
-        taken = tuple(n for n in place.get("takes", ()) if n in scene.objects)
+        taken = tuple(n for n in scene_value(scene, intent.target, "takes", ()) if n in scene.objects)
         nouns = {scene.object(n).noun for n in things if n in scene.objects}
-        if taken and not set(things) & set(taken) and len(nouns) == 1 and (noun := nouns.pop()) in place.get("takes_words", ()):
+        if (taken and not set(things) & set(taken) and len(nouns) == 1
+                and (noun := nouns.pop()) in scene_value(scene, intent.target, "takes_words", ())):
             meant[noun] = taken
     return meant

@@ -89,6 +89,14 @@ class DomainSpec:
     states: Mapping[str, str] = field(default_factory=dict)
     # Words a question asks of a thing's condition, beyond [states]: "is the fridge open?" -> "(open ?object)".
     conditions: Mapping[str, str] = field(default_factory=dict)
+    # Verbs of the intents above whose words are read in a way of their own ([verbs]): "fetching" -> {"fetch"}.
+    verb_roles: Mapping[str, frozenset[str]] = field(default_factory=dict)
+    # The keys of a scene object's table the language layer reads, with what each means ([scene_keys]).
+    scene_keys: Mapping[str, str] = field(default_factory=dict)
+
+    def verbs(self, role: str) -> frozenset[str]:
+        """The verbs declared under `role` in [verbs]; none when the domain declares none."""
+        return self.verb_roles.get(role, frozenset())
 
     def is_a(self, kind: str, ancestor: str) -> bool:
         """Whether type `kind` is `ancestor` or one of its subtypes."""
@@ -194,7 +202,24 @@ def _from_tables(spec: Path, pddl: Path, data: Mapping[str, Any]) -> DomainSpec:
         perception={k: str(v) for k, v in data.get("perception", {}).items()},
         states={k.lower(): str(v) for k, v in data.get("states", {}).items()},
         conditions={k.lower(): str(v) for k, v in data.get("conditions", {}).items()},
+        verb_roles=_verb_roles(data.get("verbs", {}), intents),
+        scene_keys={k: str(v) for k, v in data.get("scene_keys", {}).items()},
     )
+
+
+# [verbs] roles whose verbs must be the first word of an intent's words; the others name verbs of no intent.
+_INTENT_VERB_ROLES = frozenset({"fetching", "putting", "returning"})
+
+
+def _verb_roles(table: Mapping[str, Any], intents: Mapping[str, IntentSpec]) -> dict[str, frozenset[str]]:
+    """The [verbs] table, each verb of an intent-bound role checked against the intents' words."""
+    first_words = {words[0] for intent in intents.values() for words in intent.words}
+    roles = {role: frozenset(str(v) for v in verbs) for role, verbs in table.items()}
+    for role, verbs in roles.items():
+        unknown = sorted(v for v in verbs if role in _INTENT_VERB_ROLES and v not in first_words)
+        if unknown:
+            raise ValueError(f"[verbs] {role} names {', '.join(unknown)}, which no intent's words begin with")
+    return roles
 
 
 def _intent(name: str, table: Mapping[str, Any]) -> IntentSpec:
