@@ -19,3 +19,25 @@ def physics_session(kitchen):
     session = Session(kitchen, "pybullet")
     yield session, checks
     session.close()
+
+
+@pytest.fixture
+def read_clauses(kitchen):
+    """Read a command's clauses through the clause passes on the kitchen: (readings, the discourse left)."""
+    from cogplan.language.annotate import annotate_command
+    from cogplan.language.clauses import split_clauses
+    from cogplan.language.discourse import Discourse
+    from cogplan.language.passes import read_clause
+    from cogplan.language.references import GroundingContext
+
+    def read(text, scene=kitchen):
+        command = annotate_command(text, scene)
+        clauses, _ = split_clauses(command)
+        context = Discourse(GroundingContext(command, scene, scene.initial_state), None)
+        readings = []
+        for clause in clauses:
+            reading, context = read_clause(clause, context)
+            readings.append(reading)
+        return readings, context
+
+    return read

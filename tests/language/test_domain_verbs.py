@@ -138,6 +138,16 @@ def garden(tmp_path_factory):
     return load_scene(folder / "scenes" / "plot.toml")
 
 
+def test_verbs_read_in_a_way_of_their_own_come_from_the_domain_not_the_lexicon(kitchen, garden):
+    import cogplan.language.lexicon as lexicon
+
+    assert not [name for name in vars(lexicon) if name.endswith("_VERBS") and name != "CONTENT_VERBS"]
+    assert kitchen.domain.verbs("returning") == {"return", "replace"} and "move" in kitchen.domain.verbs("putting")
+    assert garden.domain.verbs("putting") == {"move"} and garden.domain.verbs("returning") == frozenset()
+    # a putting verb reads "on the north bed" as where the fern goes
+    assert goals("move the fern on the north bed", garden) == [["(planted fern north_bed)"]]
+
+
 def test_verb_senses_are_the_domains_words_with_their_intent_and_kind(kitchen):
     senses = {" ".join(s.words): (s.intent, s.kind) for s in verb_senses(kitchen.domain)}
     assert senses["turn on"] == ("switch-on", "act")

@@ -62,6 +62,7 @@ def test_a_missing_declaration_is_named(tmp_path):
     ('[intents.x]\nkind = "act"\nobject = ["crate"]\n', "type 'crate'"),
     ('[intents.x]\nkind = "act"\nwords = ["lift"]\n[intents.y]\nkind = "act"\nwords = ["lift"]\n', "'lift' name both"),
     ('[intents.x\n', "cannot read"),
+    ('[intents.x]\nkind = "act"\nwords = ["lift"]\n[verbs]\nreturning = ["replace"]\n', "no intent's words begin with"),
 ])
 def test_a_malformed_declaration_says_what_is_wrong(tmp_path, toml, fragment):
     with pytest.raises(UsageError, match=fragment):

@@ -49,6 +49,8 @@ class Arguments:
     afterwards: Grounding | None = None
     # The target is the verb's declared destination, none being said: "put away the sponge".
     unsaid_target: bool = False
+    # The place rules that decided the destination, for the explanation: "beside", "inside", "otherwise", "back".
+    placed: tuple[str, ...] = ()
 
 
 def says_relation(words: Sequence[Word], k: int, relation: str) -> bool:

@@ -57,7 +57,7 @@ from cogplan.language.places import (
     where_it_was,
 )
 from cogplan.language.pronouns import operator_grounding
-from cogplan.language.references import preposition_at
+from cogplan.language.references import Grounding, preposition_at
 from cogplan.language.senses import PLACE_KINDS, VerbSense, destination_types, takes_objects
 from cogplan.language.vessels import carried_in, chained_destination, split_contents, with_contents
 from cogplan.world import Scene
@@ -76,7 +76,7 @@ def read_group(words: list[Word], sense: VerbSense, context: Discourse) -> Argum
     if said_states and args.obj is not None and args.obj.ok:
         args = replace(args, obj=replace(args.obj, states=tuple(dict.fromkeys((*args.obj.states, *said_states)))))
     if args.target is None and args.obj is not None and args.obj.ok and (origin or _puts_back(words, sense, context.grounding.scene)):
-        args = replace(args, target=where_it_was(args.obj, context))
+        args = replace(args, target=where_it_was(args.obj, context), placed=(*args.placed, "back"))
     if sense.kind == "act" and args.obj is not None and args.obj.ok and args.obj.reason.startswith("pronoun"):
         args = replace(args, obj=pronoun_that_can(args.obj, sense, context))
     return args
@@ -159,7 +159,7 @@ def _read_words(words: list[Word], sense: VerbSense, context: Discourse) -> Argu
     if kind in PLACE_KINDS:
         return _read_destination_only(words, sense, context)
     if kind in CARRYING_KINDS and (elsewhere := one_to_another(words, sense, context)) is not None:
-        return replace(elsewhere, recipient=recipient)
+        return replace(elsewhere, recipient=recipient, placed=("another",))
     if kind == "find":
         if len(words) > 1 and words[0].lower in ("at", "for"):
             words = words[1:]  # "look at the book"
@@ -242,9 +242,11 @@ def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: D
     if split is None:
         unsaid = unsaid_destination(sense, context) if sense.kind == "put" else None
         obj = ground(words, sense, context) if words else None
+        placed = ("destination",) if unsaid is not None else ()
         if obj is not None and obj.ok and unsaid is not None and unsaid.ok:
-            unsaid = place_that_takes(obj, unsaid, context)  # "put away the fork": in a drawer
-        return Arguments(obj, unsaid, None, recipient, unsaid_target=unsaid is not None)
+            taking = place_that_takes(obj, unsaid, context)  # "put away the fork": in a drawer
+            placed, unsaid = (*placed, *(("otherwise",) if taking is not unsaid else ())), taking
+        return Arguments(obj, unsaid, None, recipient, unsaid_target=unsaid is not None, placed=placed)
     found = preposition_at(words, split, TARGET_PREPOSITIONS) if split < len(words) - 1 else None
     if found is None:  # a bare destination: "there", "here", "inside"
         key, object_words, target_words = (), words[:split], words[split:]
@@ -257,26 +259,33 @@ def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: D
     target = ground_noun_phrase(target_words, with_mentions(context), destination_types(scene)) if target_words else None
     if target is not None and not target.names and target.error is None:
         target = None
+    placed: tuple[str, ...] = ()
     if target is not None and target.ok and relation in PLACED_BY:
-        target, relation = place_by(target, relation, context), None
+        placed, target, relation = (relation,), place_by(target, relation, context), None
     if target is not None and target.ok and relation == "in":
-        target = place_inside(target, context)
+        target, placed = _placed(target, place_inside(target, context), placed, "inside")
     if obj is not None and obj.ok and target is not None and target.ok:
-        obj = what_it_takes(obj, target, context)
-        target = place_that_takes(obj, target, context)
+        obj, placed = _placed(obj, what_it_takes(obj, target, context), placed, "takes")
+        target, placed = _placed(target, place_that_takes(obj, target, context), placed, "otherwise")
     if target is not None and (target.error is not None or target.relaxed) and sense.kind in CARRYING_KINDS:
         chained = chained_destination(target_words, context)
         if chained is not None:
-            return Arguments(obj, chained[0], relation, recipient, onward=chained[1])
+            return Arguments(obj, chained[0], relation, recipient, onward=chained[1], placed=(*placed, "onward"))
     misplaced = obj is not None and (obj.error is not None or obj.relaxed)
     if misplaced and target is not None and target.ok and sense.kind in CARRYING_KINDS:
         # only before "to": "put the box on a plate on the table" is the plate's own destination
         carried = carried_in(object_words, sense, context) if key in CARRYING_PREPOSITIONS else None
         if carried is not None:  # "move a knife in a mug to the sink" with no knife in a mug
-            return Arguments(carried[0], target, relation, recipient, contents=carried[1], contents_relation=carried[2])
+            return Arguments(carried[0], target, relation, recipient, contents=carried[1], contents_relation=carried[2],
+                             placed=placed)
         if obj.error is not None:
-            obj = from_anywhere(object_words, sense, context) or obj
-    return Arguments(obj, target, relation, recipient)
+            obj, placed = _placed(obj, from_anywhere(object_words, sense, context) or obj, placed, "source left out")
+    return Arguments(obj, target, relation, recipient, placed=placed)
+
+
+def _placed(before: Grounding, after: Grounding, placed: tuple[str, ...], rule: str) -> tuple[Grounding, tuple[str, ...]]:
+    """`after`, and the place rules so far with `rule` added when it changed what `before` named."""
+    return after, (*placed, rule) if after is not before else placed
 
 
 def _score(args: Arguments, position: int, context: Discourse, sense: VerbSense) -> tuple:

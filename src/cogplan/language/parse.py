@@ -10,11 +10,12 @@ from cogplan.language.annotate import annotate_command
 from cogplan.language.clauses import split_clauses
 from cogplan.language.clauses import Clause
 from cogplan.language.discourse import Discourse, FrameRecord, PhraseRecord
-from cogplan.language.passes import mentions_in_text, read_clause
+from cogplan.language.passes import ClauseReading, mentions_in_text, read_clause
 from cogplan.language.passing import with_what_places_do
 from cogplan.language.scene_keys import scene_value
 from cogplan.language.references import GroundingContext, Mention
 from cogplan.language.senses import PLACE_KINDS
+from cogplan.language.trace import PassOutput, describe_passes, pass_outputs
 from cogplan.world import Scene, WorldState
 
 
@@ -37,6 +38,8 @@ class Explanation:
     frames: tuple[FrameRecord, ...]
     phrases: tuple[PhraseRecord, ...]
     notes: tuple[str, ...] = ()
+    # What each pass gave, in the order they ran (trace.PASS_ORDER): where a reading went wrong.
+    passes: tuple[PassOutput, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -59,6 +62,7 @@ class ParsedCommand:
                 "noun_phrases": [asdict(p) for p in self.explanation.phrases],
                 "notes": list(self.explanation.notes),
             },
+            "passes": [found.to_json() for found in self.explanation.passes],
         }
 
     def describe(self) -> str:
@@ -74,6 +78,8 @@ class ParsedCommand:
         for phrase in self.explanation.phrases:
             lines.append(f"  {phrase.role} '{phrase.text}' -> {', '.join(phrase.names)}: {phrase.why}")
         lines.extend(f"note: {note}" for note in self.explanation.notes)
+        if self.explanation.passes:
+            lines.append(describe_passes(self.explanation.passes))
         return "\n".join(lines)
 
 
@@ -117,9 +123,11 @@ def _parse(
     stages: list[tuple[Intent, ...]] = []
     frames: list[FrameRecord] = []
     phrases: list[PhraseRecord] = []
+    readings: list[ClauseReading] = []
     together = False  # "turn on the lamp while holding the book": both hold at once, in one stage
     for clause in clauses:
         reading, context = read_clause(clause, context)
+        readings.append(reading)
         frames.append(reading.frame)
         phrases.extend(reading.phrases)
         intents = list(dict.fromkeys(reading.intents))
@@ -136,7 +144,8 @@ def _parse(
     tokens = tuple(
         TokenRecord(w.text, w.lemma, w.pos, w.dep, w.i in command.fillers) for w in command.words
     )
-    explanation = Explanation(tokens, tuple(frames), tuple(phrases), tuple(notes))
+    passes = pass_outputs(command, clauses, notes, readings, stages)
+    explanation = Explanation(tokens, tuple(frames), tuple(phrases), tuple(notes), passes)
     return ParsedCommand(text, tuple(stages), explanation, tuple(context.mentions))
 
 

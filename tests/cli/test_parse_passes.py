@@ -1,0 +1,23 @@
+"""`cogplan parse` shows each language pass's output in order, as text and as JSON."""
+
+from cogplan.language.trace import PASS_ORDER
+
+
+def test_parse_json_lists_each_pass_and_its_output(cogplan):
+    status, out, _ = cogplan("parse", "put the red cup next to the bowl", "--json")
+    assert status == 0
+    assert [p["pass"] for p in out["passes"]] == list(PASS_ORDER)
+    places = next(p["output"] for p in out["passes"] if p["pass"] == "places")
+    assert places[0]["groups"][0]["rules"] == ["beside"] and places[0]["groups"][0]["destination"] == "counter"
+    assert out["passes"][-1]["output"] == [["place red_cup on counter"]]
+
+
+def test_parse_text_shows_the_passes_where_a_reading_can_be_followed(cogplan):
+    status, out, _ = cogplan("parse", "put the red cup and the blue cup in the sink")
+    assert status == 0
+    lines = out.splitlines()
+    frames = lines.index("pass 3 frames:")
+    assert lines[frames + 1] == "  clause 1 'put': object the red cup | object the blue cup, destination the sink, relation in"
+    share = lines.index("pass 7 share:")
+    assert lines[share + 1] == ("  clause 1 'put': object red_cup, destination sink, relation in | "
+                                "object blue_cup, destination sink, relation in")
