@@ -61,9 +61,11 @@ class _SkillBehaviour(py_trees.behaviour.Behaviour):
         raise NotImplementedError
 
     starts = 0  # how many times the tree has started this behaviour (a retry starts it again)
+    cannot: str | None = None  # why the last attempt failed in a way another would repeat (the skill's `cannot`)
 
     def initialise(self) -> None:
         self.starts += 1
+        self.cannot = None
         self.skill = self.start_skill()
         self.feedback_message = "started"
 
@@ -73,6 +75,8 @@ class _SkillBehaviour(py_trees.behaviour.Behaviour):
         self.feedback_message = self.skill.feedback
         if status is SkillStatus.RUNNING:
             return Status.RUNNING
+        if status is SkillStatus.FAILED:
+            self.cannot = getattr(self.skill, "cannot", None)
         self.blackboard.set(STATE_KEY, self.backend.perceive_state())
         return self.judge(status)
 
@@ -115,6 +119,26 @@ class Recover(_SkillBehaviour):
 
     def start_skill(self) -> Skill:
         return self.backend.recover(self.action)
+
+
+class RetryWhileHopeful(py_trees.decorators.Retry):
+    """py_trees' Retry, except that an action whose skill said trying again cannot help (the item
+    is out of reach from every side) fails at once rather than repeating the same failure."""
+
+    def update(self) -> Status:
+        if self.decorated.status is Status.FAILURE and _cannot(self.decorated):
+            self.failures = self.num_failures
+            self.feedback_message = f"given up: {_cannot(self.decorated)}"
+            return Status.FAILURE
+        return super().update()
+
+
+def _cannot(behaviour: py_trees.behaviour.Behaviour) -> str | None:
+    """What the action under `behaviour` said cannot be done, if it did."""
+    for node in behaviour.iterate():
+        if isinstance(node, _SkillBehaviour) and node.cannot:
+            return node.cannot
+    return None
 
 
 class TimeLimit(py_trees.decorators.Decorator):

@@ -7,7 +7,7 @@ Each step ``(pick red_cup counter)`` becomes::
     └─ →  do                                   Sequence(memory)
        ├─ preconditions hold?                  AtomsHold(preconditions)
        └─ ?  act or recover                    Selector(memory)
-          ├─ retry ×N → within T s → RunAction Retry(num_failures=N), TimeLimit(T)
+          ├─ retry ×N → within T s → RunAction RetryWhileHopeful(num_failures=N), TimeLimit(T)
           └─ →  recover                        (actions the domain marks `recover`)
              ├─ Recover                        back to a safe pose
              └─ effects hold?                  succeeded after all?
@@ -22,9 +22,8 @@ from typing import Callable, Mapping, Sequence
 
 import py_trees
 from py_trees.composites import Selector, Sequence as SequenceNode
-from py_trees.decorators import Retry
 
-from cogplan.trees.behaviours import AtomsHold, Recover, RunAction, TimeLimit
+from cogplan.trees.behaviours import AtomsHold, Recover, RetryWhileHopeful, RunAction, TimeLimit
 from cogplan.world import GroundAction
 
 DEFAULT_RETRIES = 3
@@ -77,7 +76,7 @@ def compile_step(
     limit = time_limit_for(action)
     run_action = RunAction(name=str(action), action=action, parameters=parameters)
     timed = TimeLimit(name=f"within {limit:g} s", child=run_action, seconds=limit)
-    attempt = Retry(name=f"retry ×{retries}", child=timed, num_failures=retries)
+    attempt = RetryWhileHopeful(name=f"retry ×{retries}", child=timed, num_failures=retries)
     if recover:
         recovery = SequenceNode(
             name="recover",

@@ -149,6 +149,7 @@ def _run_stage(
     name: str | None = None,
 ) -> None:
     attempts = 0
+    hopeless: dict[str, tuple[str, WorldState]] = {}  # action -> why it cannot be done, and the state it failed in
     while True:
         state = backend.perceive_state()
         if state.holds_all(goals):
@@ -166,6 +167,7 @@ def _run_stage(
                                 data={"replan": report.replans, "unmet": [str(a) for a in state.unmet(goals)]}))
         attempts += 1
         plan = planner(state, goals)
+        _give_up_on_repeats(plan.actions, hopeless, state, goals)
         steps = [str(action) for action in plan.actions]
         report.plans.append(steps)
         if attempts > 1:
@@ -186,6 +188,20 @@ def _run_stage(
             monitor.after_tick()
             raise
         tree.shutdown()
+        failed_state = backend.perceive_state()
+        for node in root.iterate():
+            if isinstance(node, RunAction) and node.cannot:
+                hopeless[str(node.action)] = (node.cannot, failed_state)
+
+
+def _give_up_on_repeats(actions: Sequence[GroundAction], hopeless: dict[str, tuple[str, WorldState]],
+                        state: WorldState, goals: Sequence[Atom]) -> None:
+    """A replan that would run again an action that said it cannot be done, in the state it said
+    so, would fail the same way: the run ends, saying plainly what cannot be done and why."""
+    for action in actions:
+        why, failed_in = hopeless.get(str(action), (None, None))
+        if why is not None and failed_in.facts == state.facts:
+            raise ExecutionFailed(f"{action} cannot be done: {why}", [str(atom) for atom in state.unmet(goals)])
 
 
 class _StepLog:

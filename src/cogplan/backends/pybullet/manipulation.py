@@ -7,14 +7,14 @@ Each helper is a generator over ticks like the motion primitives it is made of, 
 from __future__ import annotations
 
 import math
-from typing import Generator, Union
+from typing import Generator, Sequence, Union
 
 import numpy as np
 import pybullet as p
 
 from cogplan.backends.pybullet import grasp, perception
 from cogplan.backends.pybullet.context import SimContext
-from cogplan.backends.pybullet.errors import SkillFailed
+from cogplan.backends.pybullet.errors import SkillFailed, Unreachable
 from cogplan.backends.pybullet.motion import (
     floor_stance,
     go_to,
@@ -27,7 +27,7 @@ from cogplan.backends.pybullet.motion import (
     tuck,
     wait,
 )
-from cogplan.backends.pybullet.params import XY, XYZ
+from cogplan.backends.pybullet.params import XY, XYZ, Pose2D
 from cogplan.backends.pybullet.robot import top_down, wrap_angle
 from cogplan.backends.pybullet.world import Floor, FurnitureBody, ItemBody
 
@@ -98,22 +98,25 @@ def hold_offset(ctx: SimContext, item: ItemBody) -> float:
 
 
 def approach(
-    ctx: SimContext, support: Support, target_xy: XY, low: float, high: float, reach: float | None = None
-) -> Ticks:
+    ctx: SimContext, support: Support, target_xy: XY, low: float, high: float, reach: float | None = None,
+    tried: Sequence[Pose2D] = (),
+) -> Generator[str, None, Pose2D]:
     """Drive to a stance for work at `target_xy` between heights `low` and `high`, and set the
-    torso lift for it: closer in when the hand must go high, anywhere free on a floor."""
+    torso lift for it: closer in when the hand must go high, anywhere free on a floor (unlike the
+    stances `tried` there). Returns the stance."""
     params = ctx.robot.params
     mount = mount_for(ctx, low)
     if reach is None and high - mount > 0.45:
         reach = params.reach - 0.1  # the arm reaches higher nearer its base
     if isinstance(support, Floor):
-        stance = floor_stance(ctx, target_xy, reach)
+        stance = floor_stance(ctx, target_xy, reach, tried)
     else:
         stance = stance_for(ctx, support, target_xy, reach)
     yield from go_to(ctx, stance.x, stance.y, stance.yaw, f"approaching the {support.name.replace('_', ' ')}")
     if abs(mount - ctx.robot.mount) > 1e-3:
         yield from lift(ctx, mount, "lowering the torso" if mount < ctx.robot.mount else "raising the torso")
     ctx.note_place(support.name)
+    return stance
 
 
 def _grasp_yaw(ctx: SimContext, item: ItemBody, natural: float) -> float:
@@ -217,13 +220,31 @@ def lift_and_check(ctx: SimContext, item: ItemBody, label: str) -> Ticks:
 
 
 def pick_up(ctx: SimContext, item: ItemBody, support: Support, label: str) -> Ticks:
-    """Approach the item where it is, grasp it and lift it."""
+    """Approach the item where it is, grasp it and lift it.
+
+    An item on the floor that could not be picked from one stance is approached from another
+    the next time (a retry or a replan), while it lies where it did; when every stance was
+    tried, the skill says plainly that the item cannot be reached.
+    """
     require_empty_hand(ctx)
     centre = centre_of(ctx, item.body)
     lo, hi = p.getAABB(item.body, physicsClientId=ctx.client)
-    yield from approach(ctx, support, centre[:2], lo[2], hi[2] + ctx.skill.pregrasp_height)
-    yield from grasp_item(ctx, item, label)
-    yield from lift_and_check(ctx, item, label)
+    tried = ctx.tried_stances.setdefault((item.name, round(centre[0] / 0.05), round(centre[1] / 0.05)), [])
+    try:
+        stance = yield from approach(ctx, support, centre[:2], lo[2], hi[2] + ctx.skill.pregrasp_height, tried=tried)
+    except Unreachable as unreachable:
+        where = f"({centre[0]:.2f}, {centre[1]:.2f}) on the {support.name.replace('_', ' ')}"
+        raise Unreachable(f"the {label} at {where} cannot be reached: {unreachable}") from None
+    if tried and isinstance(support, Floor):
+        ctx.note_incident("recovery", f"the {label} was approached from another side, {len(tried)} approach(es) "
+                                      f"having failed")
+    try:
+        yield from grasp_item(ctx, item, label)
+        yield from lift_and_check(ctx, item, label)
+    except SkillFailed:
+        if isinstance(support, Floor):
+            tried.append(stance)
+        raise
     ctx.note_place(support.name)
 
 

@@ -13,7 +13,7 @@ import numpy as np
 import pybullet as p
 
 from cogplan.backends.pybullet.context import SimContext
-from cogplan.backends.pybullet.errors import SkillFailed
+from cogplan.backends.pybullet.errors import SkillFailed, Unreachable
 from cogplan.backends.pybullet.navigation import line_free, nearest_free, plan_path
 from cogplan.backends.pybullet.params import XY, XYZ, Pose2D, Quaternion
 from cogplan.backends.pybullet.world import FurnitureBody
@@ -195,23 +195,60 @@ def stance_for(ctx: SimContext, furn: FurnitureBody, target_xy: XY, reach: float
     return Pose2D(spot[0], spot[1], math.atan2(target_xy[1] - spot[1], target_xy[0] - spot[0]))
 
 
-def floor_stance(ctx: SimContext, target_xy: XY, reach: float | None = None) -> Pose2D:
-    """Where the base stands to work at `target_xy` on open floor: on free floor, facing it.
+FLOOR_DIRECTIONS = 12  # stance directions tried round an item on the floor, 30 degrees apart
+FLOOR_APPROACHES = 4  # different stances tried for one item on the floor before it is out of reach
 
-    Directions are tried from the one the robot comes from, turning away from it both ways.
+
+def floor_stances(ctx: SimContext, target_xy: XY, reach: float | None = None) -> list[Pose2D]:
+    """Every stance on free floor for work at `target_xy`, facing it, best first.
+
+    First at the arm's preferred reach, from the side the robot comes from turning away from it
+    both ways; then nearer and farther ones within the arm's reach, for an item the preferred
+    ring cannot be stood on round (against a wall, between furniture).
     """
     params = ctx.robot.params
-    d = (params.reach if reach is None else reach) + params.mount_forward
+    preferred = params.reach if reach is None else reach
+    others = (preferred - 0.1, preferred + 0.1, preferred + 0.2, params.max_reach)
+    reaches = [preferred] + [r for r in others if 0.3 <= r <= params.max_reach and abs(r - preferred) > 0.01]
     grid = ctx.grid()
     here = ctx.robot.commanded
     start = math.atan2(here.y - target_xy[1], here.x - target_xy[0])
-    for k in range(12):
-        turn = (k + 1) // 2 * (math.pi / 6) * (1 if k % 2 else -1)
-        a = start + turn
-        x, y = target_xy[0] + math.cos(a) * d, target_xy[1] + math.sin(a) * d
-        if grid.free(x, y):
-            return Pose2D(x, y, wrap_angle(a + math.pi))
-    raise SkillFailed(f"no free floor to stand on near ({target_xy[0]:.2f}, {target_xy[1]:.2f})")
+    stances = []
+    for r in dict.fromkeys(reaches):
+        d = r + params.mount_forward
+        for k in range(FLOOR_DIRECTIONS):
+            turn = (k + 1) // 2 * (2 * math.pi / FLOOR_DIRECTIONS) * (1 if k % 2 else -1)
+            a = start + turn
+            x, y = target_xy[0] + math.cos(a) * d, target_xy[1] + math.sin(a) * d
+            if grid.free(x, y):
+                stances.append(Pose2D(x, y, wrap_angle(a + math.pi)))
+    return stances
+
+
+def floor_stance(ctx: SimContext, target_xy: XY, reach: float | None = None, tried: Sequence[Pose2D] = ()) -> Pose2D:
+    """Where the base stands to work at `target_xy` on open floor, unlike the stances `tried`.
+
+    After a failed approach the next comes from another side (at least 45 degrees round) where
+    one is free, else from another distance; after `FLOOR_APPROACHES`, or when no stance is
+    free, the place is plainly out of reach (`Unreachable`).
+    """
+    x, y = target_xy
+    stances = floor_stances(ctx, target_xy, reach)
+    if not stances:
+        raise Unreachable("there is no free floor to stand on within the arm's reach of it")
+    fresh = [s for s in stances if all(math.hypot(s.x - t.x, s.y - t.y) > 0.08 for t in tried)]
+    if not fresh or len(tried) >= FLOOR_APPROACHES:
+        if len(tried) == 1:
+            raise Unreachable("the one stance on free floor within the arm's reach of it was tried, and the arm "
+                              "could not get to it from there")
+        raise Unreachable(f"it was tried from {len(tried)} stances on the floor round it, and the arm could not get "
+                          f"to it from any")
+
+    def bearing(stance: Pose2D) -> float:
+        return math.atan2(stance.y - y, stance.x - x)
+
+    other_side = [s for s in fresh if all(abs(wrap_angle(bearing(s) - bearing(t))) >= math.pi / 4 for t in tried)]
+    return (other_side or fresh)[0]
 
 
 def move_joints(ctx: SimContext, target: Sequence[float], feedback: str, speed: float = 1.5) -> Ticks:

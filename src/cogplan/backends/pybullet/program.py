@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Callable, Generator
 
 from cogplan.backends.base import SkillStatus
-from cogplan.backends.pybullet.errors import SkillFailed
+from cogplan.backends.pybullet.errors import SkillFailed, Unreachable
 
 Program = Generator[str, None, bool]  # a skill's whole work: says what it does, returns success
 
@@ -14,7 +14,8 @@ class GeneratorSkill:
     """Runs a program to its next yield on each `step()`; `feedback` is what it last said it does.
 
     `on_cancel` stops the robot where it is, so that a pre-empted drive does not carry on
-    moving during whatever runs next.
+    moving during whatever runs next. `cannot` says why, when the skill failed in a way that
+    trying again as things stand would repeat (`Unreachable`).
     """
 
     def __init__(self, label: str, program: Program, on_cancel: Callable[[], None] | None = None):
@@ -23,6 +24,7 @@ class GeneratorSkill:
         self._program = program
         self._on_cancel = on_cancel
         self._status = SkillStatus.RUNNING
+        self.cannot: str | None = None
 
     @property
     def status(self) -> SkillStatus:
@@ -42,6 +44,8 @@ class GeneratorSkill:
         except SkillFailed as exc:
             self._status = SkillStatus.FAILED
             self.feedback = f"failed: {exc}"
+            if isinstance(exc, Unreachable):
+                self.cannot = str(exc)
         return self._status
 
     def cancel(self) -> None:
