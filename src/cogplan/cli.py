@@ -914,7 +914,17 @@ def handle_parse(args, out) -> int:
     from cogplan.pipeline import understand
 
     scene = _load_scene(args)
-    understanding = understand(args.command, scene, choose=_interactive_chooser(args), nlu=_nlu(args))
+    try:
+        understanding = understand(args.command, scene, choose=_interactive_chooser(args), nlu=_nlu(args))
+    except CogplanError as error:  # show the passes up to the one that refused, so one sees where the reading went wrong
+        if not error.passes:
+            raise
+        if args.json:
+            return _report_error(error, out, True, {"text": args.command, "passes": [p.to_json() for p in error.passes]})
+        from cogplan.language.trace import describe_passes
+
+        print(f"command: {args.command}\n{describe_passes(error.passes)}", file=out)
+        raise
     _tell_reader(understanding)
     parsed = understanding.parsed
     if args.json:

@@ -21,3 +21,16 @@ def test_parse_text_shows_the_passes_where_a_reading_can_be_followed(cogplan):
     share = lines.index("pass 7 share:")
     assert lines[share + 1] == ("  clause 1 'put': object red_cup, destination sink, relation in | "
                                 "object blue_cup, destination sink, relation in")
+
+
+def test_a_refused_command_shows_the_passes_up_to_the_one_that_refused(cogplan):
+    status, out, err = cogplan("parse", "pick up the ball, then put the dragon in the sink", "--json")
+    assert status != 0 and out["error"]["kind"] == "unknown_object"
+    names = [p["pass"] for p in out["passes"]]
+    assert names == list(PASS_ORDER)
+    assert out["passes"][-1]["output"]["clause"] == 2 and "dragon" in out["passes"][-1]["output"]["error"]
+    frames = next(p["output"] for p in out["passes"] if p["pass"] == "frames")
+    assert [c["groups"][0]["object"] for c in frames] == ["the ball", "the dragon"]  # the failing clause as read
+    status, text, err = cogplan("parse", "pick up the ball and dance")
+    assert status != 0 and "pass 2 clauses:" in text and "failed: cogplan found no robot action in 'dance'" in text
+    assert "pass 3" not in text and "dance" in err

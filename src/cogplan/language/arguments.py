@@ -51,6 +51,8 @@ class Arguments:
     unsaid_target: bool = False
     # The place rules that decided the destination, for the explanation: "beside", "inside", "otherwise", "back".
     placed: tuple[str, ...] = ()
+    # The destination as its words grounded, before a place rule moved it: "next to the bowl" is the bowl.
+    said_target: Grounding | None = None
 
 
 def says_relation(words: Sequence[Word], k: int, relation: str) -> bool:

@@ -260,6 +260,7 @@ def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: D
     if target is not None and not target.names and target.error is None:
         target = None
     placed: tuple[str, ...] = ()
+    said = target
     if target is not None and target.ok and relation in PLACED_BY:
         placed, target, relation = (relation,), place_by(target, relation, context), None
     if target is not None and target.ok and relation == "in":
@@ -270,17 +271,18 @@ def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: D
     if target is not None and (target.error is not None or target.relaxed) and sense.kind in CARRYING_KINDS:
         chained = chained_destination(target_words, context)
         if chained is not None:
-            return Arguments(obj, chained[0], relation, recipient, onward=chained[1], placed=(*placed, "onward"))
+            return Arguments(obj, chained[0], relation, recipient, onward=chained[1], placed=(*placed, "onward"),
+                             said_target=said)
     misplaced = obj is not None and (obj.error is not None or obj.relaxed)
     if misplaced and target is not None and target.ok and sense.kind in CARRYING_KINDS:
         # only before "to": "put the box on a plate on the table" is the plate's own destination
         carried = carried_in(object_words, sense, context) if key in CARRYING_PREPOSITIONS else None
         if carried is not None:  # "move a knife in a mug to the sink" with no knife in a mug
             return Arguments(carried[0], target, relation, recipient, contents=carried[1], contents_relation=carried[2],
-                             placed=placed)
+                             placed=placed, said_target=said)
         if obj.error is not None:
             obj, placed = _placed(obj, from_anywhere(object_words, sense, context) or obj, placed, "source left out")
-    return Arguments(obj, target, relation, recipient, placed=placed)
+    return Arguments(obj, target, relation, recipient, placed=placed, said_target=said)
 
 
 def _placed(before: Grounding, after: Grounding, placed: tuple[str, ...], rule: str) -> tuple[Grounding, tuple[str, ...]]:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, replace
 from typing import Callable, Sequence
 
+from cogplan.errors import CogplanError
 from cogplan.goals import Intent
 from cogplan.language.annotate import annotate_command
 from cogplan.language.clauses import split_clauses
@@ -15,7 +16,7 @@ from cogplan.language.passing import with_what_places_do
 from cogplan.language.scene_keys import scene_value
 from cogplan.language.references import GroundingContext, Mention
 from cogplan.language.senses import PLACE_KINDS
-from cogplan.language.trace import PassOutput, describe_passes, pass_outputs
+from cogplan.language.trace import PassOutput, describe_passes, pass_outputs, passes_before_error
 from cogplan.world import Scene, WorldState
 
 
@@ -116,7 +117,11 @@ def _parse(
 ) -> ParsedCommand:
     state = scene.initial_state if state is None else state
     command = annotate_command(text, scene)
-    clauses, notes = split_clauses(command)
+    try:
+        clauses, notes = split_clauses(command)
+    except CogplanError as error:
+        error.passes = passes_before_error(pass_outputs(command, (), (), (), ()), "clauses", error)
+        raise
     context = Discourse(GroundingContext(command, scene, state), choose, mentions=tuple(mentions), meant=meant)
     if len(clauses) > 1 and notes:  # clauses were reordered: a pronoun may point back in the text
         context = replace(context, text_mentions=mentions_in_text(sorted(clauses, key=_first_word), context))
@@ -126,7 +131,13 @@ def _parse(
     readings: list[ClauseReading] = []
     together = False  # "turn on the lamp while holding the book": both hold at once, in one stage
     for clause in clauses:
-        reading, context = read_clause(clause, context)
+        try:
+            reading, context = read_clause(clause, context)
+        except CogplanError as error:
+            partial = [error.partial_reading] if error.partial_reading is not None else []
+            done = pass_outputs(command, clauses, notes, [*readings, *partial], stages)
+            error.passes = passes_before_error(done, error.failed_pass or "frames", error, len(readings) + 1)
+            raise
         readings.append(reading)
         frames.append(reading.frame)
         phrases.extend(reading.phrases)

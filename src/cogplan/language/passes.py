@@ -9,8 +9,11 @@ frozen value (discourse.py): each pass is given one and returns the one it leave
 
 from __future__ import annotations
 
+from contextlib import contextmanager
 from dataclasses import dataclass, replace
-from typing import Sequence
+from typing import Iterator, Sequence
+
+from cogplan.errors import CogplanError
 
 from cogplan.goals import Intent
 from cogplan.language.arguments import Arguments, says_relation
@@ -45,10 +48,22 @@ class ClauseReading:
 
 
 def read_clause(clause: Clause, context: Discourse) -> tuple[ClauseReading, Discourse]:
-    """Run the clause passes in order (frames, sharing, intents) and return the discourse they leave."""
-    read = read_frames(clause, context)
-    shared = share_coordinated(clause, read, context)
-    intents, records, context = emit_intents(clause, shared, context)
+    """Run the clause passes in order (frames, sharing, intents) and return the discourse they leave.
+
+    An error a pass raises is marked with the pass's name (`failed_pass`), for the explanation."""
+    with _failing_as("frames", clause):
+        read = read_frames(clause, context)
+    with _failing_as("share", clause, read):
+        shared = share_coordinated(clause, read, context)
+    with _failing_as("intents", clause, read, shared):
+        intents, records, context = emit_intents(clause, shared, context)
+    return _reading(clause, read, shared, intents, records), context
+
+
+def _reading(
+    clause: Clause, read: Sequence[Arguments], shared: Sequence[Arguments], intents: Sequence[Intent] = (),
+    records: Sequence[PhraseRecord] = (),
+) -> ClauseReading:
     frame = FrameRecord(
         verb=clause.verb_text,
         sense=f"{' '.join(clause.sense.words)} -> {clause.sense.intent}",
@@ -56,7 +71,20 @@ def read_clause(clause: Clause, context: Discourse) -> tuple[ClauseReading, Disc
         intents=tuple(str(i) for i in intents),
         inherited_verb=clause.inherited_verb,
     )
-    return ClauseReading(clause, read, shared, tuple(intents), frame, tuple(records)), context
+    return ClauseReading(clause, tuple(read), tuple(shared), tuple(intents), frame, tuple(records))
+
+
+@contextmanager
+def _failing_as(
+    name: str, clause: Clause, read: Sequence[Arguments] = (), shared: Sequence[Arguments] = ()
+) -> Iterator[None]:
+    """Mark an error raised inside with the pass `name` and what the clause's earlier passes gave."""
+    try:
+        yield
+    except CogplanError as error:
+        if error.failed_pass is None:
+            error.failed_pass, error.partial_reading = name, _reading(clause, read, shared)
+        raise
 
 
 def read_frames(clause: Clause, context: Discourse) -> tuple[Arguments, ...]:

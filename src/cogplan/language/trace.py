@@ -55,6 +55,15 @@ def pass_outputs(
     return tuple(PassOutput(name, outputs[name]) for name in PASS_ORDER)
 
 
+def passes_before_error(
+    outputs: Sequence[PassOutput], failed: str, error: Exception, clause: int | None = None
+) -> tuple[PassOutput, ...]:
+    """The passes up to `failed` (their output for the clauses read before the error), then the error it raised."""
+    before = tuple(found for found in outputs[: PASS_ORDER.index(failed)])
+    said = {"error": str(error), **({"clause": clause} if clause is not None else {})}
+    return (*before, PassOutput(failed, said))
+
+
 def describe_passes(outputs: Sequence[PassOutput]) -> str:
     """The passes' outputs as text: one heading per pass, one line per item."""
     lines: list[str] = []
@@ -65,10 +74,13 @@ def describe_passes(outputs: Sequence[PassOutput]) -> str:
 
 
 def _lines(output: Any) -> list[str]:
+    if isinstance(output, dict) and "error" in output:
+        where = f"clause {output['clause']}: " if "clause" in output else ""
+        return [f"{where}failed: {output['error']}"]
     if isinstance(output, dict) and "clauses" in output:
         return [_clause_line(c) for c in output["clauses"]] + [f"note: {n}" for n in output["notes"]]
     if isinstance(output, dict):  # the normalised words: words and skipped fillers by spaces, the rest by commas
-        return [f"{key}: {' '.join(value) if key in ('words', 'skipped') else ', '.join(value)}" for key, value in output.items()]
+        return [f"{key}: {(' ' if key in ('words', 'skipped') else ', ').join(value) or '-'}" for key, value in output.items()]
     lines = []
     for index, item in enumerate(output, 1):
         if isinstance(item, dict):  # a clause's groups
@@ -124,7 +136,8 @@ def _frame(args: Arguments) -> dict:
 
 
 def _grounded(args: Arguments) -> dict:
-    return {"object": _names(args.obj), "destination": _names(args.target)}
+    """What the words named, before any place rule moved the destination."""
+    return {"object": _names(args.obj), "destination": _names(args.said_target or args.target)}
 
 
 def _vessels(args: Arguments) -> dict:
