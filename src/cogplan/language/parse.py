@@ -1,4 +1,10 @@
-"""`parse_command`: a plain-English command to ordered stages of grounded intents, with the reasons."""
+"""`parse_command`: a plain-English command to ordered stages of grounded intents, with the reasons.
+
+It runs the language passes in their fixed order (docs/language.md): normalise words (annotate.py),
+split and order clauses (clauses.py), then for each clause the clause passes (passes.py: frames,
+grounding, vessels, places, sharing, intents), threading the discourse from clause to clause, and
+records each pass's output (trace.py).
+"""
 
 from __future__ import annotations
 
