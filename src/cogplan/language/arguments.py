@@ -36,6 +36,8 @@ _HELD_WORDS = frozenset({"it", "them", "hand", "hands"})
 
 @dataclass(frozen=True)
 class Arguments:
+    """One group's arguments: its object, destination, relation and recipient, and what vessels and places added."""
+
     obj: Grounding | None
     target: Grounding | None
     relation: str | None
@@ -78,4 +80,5 @@ def without_instrument(words: list[Word]) -> list[Word]:
 
 
 def scene_intent(sense: VerbSense, context: Discourse):
+    """The domain's declaration of the intent `sense` names."""
     return context.grounding.scene.domain.intents[sense.intent]

@@ -134,6 +134,7 @@ def _could_be_a_phrase(words: list[Word], command: AnnotatedCommand) -> bool:
 
 
 def unparseable(command: AnnotatedCommand, words: list[Word]) -> UnparseableCommand:
+    """The error for words that hold no action cogplan knows, naming the verb it does not know where there is one."""
     action = command.unknown_actions[0] if command.unknown_actions else None
     if action is None:
         verbs = [w.lemma for w in words if w.pos == "VERB"]

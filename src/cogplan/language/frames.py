@@ -144,6 +144,7 @@ def _puts_back(words: list[Word], sense: VerbSense, scene: Scene) -> bool:
 
 
 def _read_words(words: list[Word], sense: VerbSense, context: Discourse) -> Arguments:
+    """The arguments of a group's words by the verb's kind; for a destination, the best-scoring split."""
     kind = sense.kind
     recipient = False
     if words and words[-2:] and [w.lower for w in words[-2:]] == ["for", "me"] and not _names_recipient(sense, context.grounding.scene):
@@ -239,6 +240,7 @@ def _read_destination_only(words: list[Word], sense: VerbSense, context: Discour
 
 
 def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: Discourse, recipient: bool) -> Arguments:
+    """The arguments when the words split at `split` (a preposition; None: no destination said)."""
     if split is None:
         unsaid = unsaid_destination(sense, context) if sense.kind == "put" else None
         obj = ground(words, sense, context) if words else None

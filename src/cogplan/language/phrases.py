@@ -19,6 +19,7 @@ from cogplan.world import Scene, parse_atom
 
 
 def ground(words: list[Word], sense: VerbSense, context: Discourse) -> Grounding:
+    """Ground `words` as an object of `sense`'s intent, with the discourse's mentions and the noun a group may leave out."""
     role_types = object_types(sense, context.grounding.scene)
     found = ground_noun_phrase(words, with_mentions(context, context.elided_noun), role_types)
     meant = context.meant.get(found.noun or "") if found.ok and not found.reason.startswith("pronoun") else None
@@ -28,6 +29,7 @@ def ground(words: list[Word], sense: VerbSense, context: Discourse) -> Grounding
 
 
 def with_mentions(context: Discourse, elided_noun: str | None = None) -> GroundingContext:
+    """The grounding context with the discourse's mentions (and the clause's so far) for pronouns."""
     base = context.grounding
     mentions = (*context.mentions, *context.clause_mentions)
     return GroundingContext(base.command, base.scene, base.state, mentions, context.text_mentions, elided_noun)

@@ -44,6 +44,8 @@ OBJECT_STARTS = DETERMINERS | {"it", "them", "both", "all", "every", "each", "me
 
 @dataclass
 class Segment:
+    """A run of words with the verb that opens it, if any; built word by word while splitting, then read into clauses."""
+
     marker: str
     sense: VerbSense | None = None
     verb_words: list[Word] = field(default_factory=list)
@@ -131,6 +133,7 @@ def _marker_at(units: list[Word], k: int) -> tuple[str, int] | None:
 
 
 def segments(units: list[Word], command: AnnotatedCommand) -> list[Segment]:
+    """The segments of `units` in text order, split at join and sequence words and at new verbs."""
     segments: list[Segment] = []
     current: Segment | None = None
     pending: str | None = None
@@ -326,10 +329,12 @@ def _ends_clause(units: list[Word], k: int) -> bool:
 
 
 def is_bare_go(segment: Segment) -> bool:
+    """Whether the segment is a "go" with no words of its own: "go get the ball"."""
     return segment.sense is not None and segment.sense.kind == "go" and not segment.args
 
 
 def names_something(words: list[Word], command: AnnotatedCommand) -> bool:
+    """Whether the words name a noun of the scene or a name of one of its objects."""
     vocabulary = command.vocabulary
     return any(vocabulary.noun_for(w.lower) or vocabulary.noun_for(w.lemma) for w in words) or any(
         start in {w.i for w in words} for start, _ in command.name_spans
