@@ -25,16 +25,18 @@ class Understanding:
     answer: Any = None  # cogplan.language.questions.Answer: a question, answered; nothing is to be done
     named: tuple = ()  # what a reading without a parse named, for "it" next (shorthand's: the place, then the thing)
     constraints: Any = None  # cogplan.language.constraints.Constraints: what no plan may do on the way
+    habits: tuple = ()  # cogplan.language.habits.Habit: the household's habits in force after this command
+    noted: tuple = ()  # the habits this command stated
 
     @property
     def mentions(self) -> tuple:
         """What this command named, for "it" in the next one (a session's)."""
+        if self.named:
+            return self.named
         if self.answer is not None:
             from cogplan.language.references import Mention
 
             return (Mention(self.answer.about, len(self.answer.about) > 1, "object"),) if self.answer.about else ()
-        if self.named:
-            return self.named
         if self.parsed is not None:
             return tuple(self.parsed.mentions)
         from cogplan.language.llm import mentions_in_goals
@@ -98,9 +100,10 @@ class RunInterrupted(KeyboardInterrupt):
 
 def understand(
     command: str, scene: Scene, state: WorldState | None = None, choose: Chooser | None = None, mentions: Sequence = (),
-    nlu: str = "spacy",
+    nlu: str = "spacy", habits: Sequence = (),
 ) -> Understanding:
-    """Parse and ground a command, then turn it into goal stages; `mentions` are an earlier command's, for "it".
+    """Parse and ground a command, then turn it into goal stages; `mentions` are an earlier command's, for "it";
+    `habits` the household's habits said before (the understanding carries those in force after it).
 
     `nlu` names the reader: ``spacy`` the rules; ``llm`` the language model first, the rules when its
     goals fail the checks; ``auto`` the model only for a command the rules refuse as unparseable or
@@ -115,15 +118,17 @@ def understand(
     note = None
     if nlu == "llm":
         try:
-            return Understanding(command, None, read_with_model(command, scene, state), reader="llm")
+            return Understanding(command, None, read_with_model(command, scene, state), reader="llm",
+                                 habits=tuple(habits))
         except ModelReaderFailed as failure:
             note = f"the language model's goals were not used: {failure.message}"
     try:
-        return replace(_read_by_rules(command, scene, state, choose, mentions), reader_note=note)
+        return replace(_read_by_rules(command, scene, state, choose, mentions, habits), reader_note=note)
     except CogplanError as refusal:
         if nlu == "auto" and refusal.kind in ASKED_KINDS:
             try:
-                return Understanding(command, None, read_with_model(command, scene, state), reader="llm")
+                return Understanding(command, None, read_with_model(command, scene, state), reader="llm",
+                                     habits=tuple(habits))
             except ModelReaderFailed as failure:
                 note = f"the language model's goals were not used: {failure.message}"
         refusal.reader_note = note
@@ -131,11 +136,25 @@ def understand(
 
 
 def _read_by_rules(command: str, scene: Scene, state: WorldState, choose: Chooser | None,
-                   mentions: Sequence) -> Understanding:
+                   mentions: Sequence, habits: Sequence = ()) -> Understanding:
     from cogplan.language.constraints import check_goals, split_constraints
+    from cogplan.language.habit_places import place_by_habit
+    from cogplan.language.habits import in_force, read_statements
 
-    text, constraints = split_constraints(command, scene, state, mentions)
-    understanding = _read_the_rest(command, text, scene, state, choose, mentions)
+    said = read_statements(command, scene, state, mentions, choose)
+    habits = in_force(habits, said.stated)
+    if not said.rest:  # only statements: noted, nothing to do
+        from cogplan.language.habits import acknowledgement
+        from cogplan.language.questions import Answer
+
+        noted = Answer(command, acknowledgement(said.stated), ())
+        return Understanding(command, None, GoalStages((), scene), answer=noted, named=said.named, habits=habits,
+                             noted=said.stated)
+    mentions = (*mentions, *said.named)
+    placed = place_by_habit(said.rest, scene, state, mentions, habits, choose)
+    text, constraints = split_constraints(placed.text, scene, state, mentions)
+    understanding = replace(_read_the_rest(command, text, scene, state, placed.choose, mentions),
+                            habits=habits, noted=said.stated)
     if not constraints:
         return understanding
     check_goals(constraints, [goal for stage in understanding.goals.stages for goal in stage])
@@ -162,7 +181,7 @@ def _read_the_rest(command: str, text: str, scene: Scene, state: WorldState, cho
 
 def plan_command(
     command: str, scene: Scene, planner: str, timeout: float, choose: Chooser | None = None,
-    state: WorldState | None = None, mentions: Sequence = (), nlu: str = "spacy",
+    state: WorldState | None = None, mentions: Sequence = (), nlu: str = "spacy", habits: Sequence = (),
 ) -> CommandPlan:
     """Plan every stage of a command from `state` (the scene's initial state by default), leaving things as there."""
     from cogplan.planning import plan_for_goals
@@ -170,7 +189,7 @@ def plan_command(
     from cogplan.errors import PlanningTimeout, Unsolvable
 
     found = scene.initial_state if state is None else state
-    understanding = understand(command, scene, found, choose=choose, mentions=mentions, nlu=nlu)
+    understanding = understand(command, scene, found, choose=choose, mentions=mentions, nlu=nlu, habits=habits)
     named = left_as_commanded(understanding.goals.stages, scene)
     state = found
     plans = []
@@ -230,7 +249,8 @@ def run_command(
             if understanding.answer is not None:  # answered from what the robot observes, not the file
                 from cogplan.language.questions import read_question
 
-                understanding = replace(understanding, answer=read_question(command, scene, backend.perceive_state()))
+                understanding = replace(understanding, answer=read_question(command, scene, backend.perceive_state())
+                                        or understanding.answer)  # a statement's acknowledgement stays
             try:
                 report = execute_understanding(
                     understanding, scene, backend, planner, timeout, retries, max_replans, scene.initial_state, on_event)
@@ -314,6 +334,7 @@ def plan_payload(result: CommandPlan) -> dict:
         **understanding.reader_fields(),
         **({"answer": understanding.answer.to_json()} if understanding.answer is not None else {}),
         **({"constraints": understanding.constraints.to_json()} if understanding.constraints else {}),
+        **habits_fields(understanding),
     }
 
 
@@ -356,9 +377,18 @@ def run_payload(outcome: RunOutcome) -> dict:
         payload["answer"] = outcome.understanding.answer.to_json()
     if outcome.understanding is not None and outcome.understanding.constraints:
         payload["constraints"] = outcome.understanding.constraints.to_json()
+    payload.update(habits_fields(outcome.understanding))
     payload.update(outcome.extras)
     payload["wall_time_s"] = round(outcome.wall_time_s, 3)
     return payload
+
+
+def habits_fields(understanding: Understanding | None) -> dict:
+    """The JSON's habits in force for a command, and those it stated."""
+    if understanding is None:
+        return {"habits": []}
+    return {"habits": [habit.to_json() for habit in understanding.habits],
+            **({"noted": [habit.to_json() for habit in understanding.noted]} if understanding.noted else {})}
 
 
 def _backend_figures(backend) -> dict:
@@ -432,6 +462,8 @@ def describe_run(outcome: RunOutcome) -> str:
     if report.tidied:
         lines.append("Left as found: " + " ".join(report.tidied) + ".")
     lines.extend(f"Note: {note}" for note in report.notes)
+    if outcome.understanding is not None and outcome.understanding.noted:
+        lines.append("Noted: " + "; ".join(habit.text for habit in outcome.understanding.noted) + ".")
     if outcome.understanding is not None and outcome.understanding.constraints:
         lines.append("Kept to: " + "; ".join(outcome.understanding.constraints.said) + ".")
     goals = outcome.understanding.goals.final

@@ -25,7 +25,9 @@ META_COMMANDS = {
     ":state": "the facts that can change, as observed now",
     ":plan": "the last command's goals, plans and the steps carried out",
     ":tree": "the last command's behaviour tree, with the status of each node",
-    ":reset": "start again from the scene: a new backend, nothing mentioned",
+    ":reset": "start again from the scene: a new backend, nothing mentioned (the habits are kept)",
+    ":habits": "the household's habits told so far (\"we keep the mugs in the cabinet\")",
+    ":forget": "forget every habit, or those about a thing (:forget mugs)",
     ":help": "this list",
     ":quit": "end the session (also :exit, :q or Ctrl-D)",
 }
@@ -56,6 +58,7 @@ class Session:
         self.backend_options = dict(backend_options or {})
         self.choose = choose
         self.mentions: tuple = ()
+        self.habits: tuple = ()  # cogplan.language.habits.Habit: where this household keeps things, as told
         self.last: RunOutcome | None = None
         self.last_tree = ""
         self.backend = self._new_backend()
@@ -99,8 +102,9 @@ class Session:
 
         try:
             understanding = understand(command, self.scene, found, choose=self.choose, mentions=self.mentions,
-                                       nlu=self.nlu)
+                                       nlu=self.nlu, habits=self.habits)
             self.mentions = (understanding.mentions or self.mentions)[-MENTIONS_KEPT:]
+            self.habits = understanding.habits
             report = execute_understanding(understanding, self.scene, self.backend, self.planner, self.timeout,
                                            self.retries, self.max_replans, found, watch)
         except ExecutionInterrupted as stop:  # the report up to the stop: the steps done and the one stopped
@@ -116,10 +120,18 @@ class Session:
     def plan(self, command: str) -> CommandPlan:
         """Understand and plan `command` from the observed state, without running it (for benchmarks)."""
         return plan_command(command, self.scene, self.planner, self.timeout, choose=self.choose,
-                            state=self.state, mentions=self.mentions, nlu=self.nlu)
+                            state=self.state, mentions=self.mentions, nlu=self.nlu, habits=self.habits)
+
+    def forget(self, what: str = "") -> tuple:
+        """Drop the habits about `what` (all of them when empty); the habits forgotten."""
+        from cogplan.language.habits import forget
+
+        kept = forget(self.habits, what)
+        dropped, self.habits = tuple(h for h in self.habits if h not in kept), kept
+        return dropped
 
     def reset(self) -> None:
-        """Back to the scene's start: a new backend, nothing mentioned, no last command."""
+        """Back to the scene's start: a new backend, nothing mentioned, no last command (habits stay)."""
         self.backend.close()
         self.backend = self._new_backend()
         self.mentions, self.last, self.last_tree = (), None, ""
@@ -211,6 +223,10 @@ def _meta(session: Session, line: str, out: TextIO, json_mode: bool) -> None:
     elif word == ":reset":
         session.reset()
         result, text = {"reset": True}, f"back to the start of scene {session.scene.name}"
+    elif word in (":habits", ":forget"):
+        if word == ":forget":
+            session.forget(line[len(word):].strip())
+        result, text = habits_result(word, [habit.to_json() for habit in session.habits])
     else:
         result, text = _unknown_meta(word), None
         if not json_mode:
@@ -219,6 +235,14 @@ def _meta(session: Session, line: str, out: TextIO, json_mode: bool) -> None:
         print(json.dumps({"meta": word, **result}), file=out, flush=True)
     elif text is not None:
         print(text, file=out, flush=True)
+
+
+def habits_result(word: str, habits: list[dict]) -> tuple[dict, str]:
+    """`:habits` and `:forget`: the habits in force as JSON and as words."""
+    text = "\n".join(habit["text"] for habit in habits)
+    if word == ":forget":
+        return {"habits": habits}, "forgotten; " + (text or "no habits known now")
+    return {"habits": habits}, text or "no habits known (tell one: 'we keep the mugs in the cabinet')"
 
 
 def _command_lines(lines: Iterable[str] | None) -> tuple[bool, Iterator[str]]:
@@ -353,6 +377,10 @@ def _remote_meta(client, path: str, line: str, out: TextIO, json_mode: bool) -> 
     elif word == ":reset":
         client.post(f"{path}/reset", {})
         result, text = {"reset": True}, "back to the start of the scene"
+    elif word == ":habits":
+        result, text = habits_result(word, client.get(f"{path}/habits")["habits"])
+    elif word == ":forget":
+        result, text = habits_result(word, client.post(f"{path}/forget", {"what": line[len(word):].strip()})["habits"])
     elif word == ":help":
         result, text = {"commands": META_COMMANDS}, _help_text()
     else:

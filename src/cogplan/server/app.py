@@ -54,6 +54,12 @@ class _Settings(BaseModel):
     inject: list[str] | None = Field(None, max_length=50, description="pybullet: FAULT[=P] to stage")
 
 
+class _Forget(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    what: str = Field("", max_length=200, description="the thing whose habits to forget (\"mugs\"); empty: all")
+
+
 class _Command(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
@@ -168,6 +174,16 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
     def state(session_id: str) -> dict:
         """The facts that can change, as the backend observes them now."""
         return {"state": sessions.get(session_id).state()}
+
+    @app.get("/api/sessions/{session_id}/habits", tags=["sessions"])
+    def habits(session_id: str) -> dict:
+        """The household's habits the session was told ("we keep the mugs in the cabinet")."""
+        return {"habits": sessions.get(session_id).habits()}
+
+    @app.post("/api/sessions/{session_id}/forget", tags=["sessions"])
+    def forget(session_id: str, request: _Forget) -> dict:
+        """Forget the habits about a thing ("mugs"), or all of them when none is named."""
+        return {"habits": sessions.get(session_id).forget(request.what)}
 
     @app.get("/api/sessions/{session_id}/last", tags=["sessions"])
     def last_run(session_id: str) -> dict:

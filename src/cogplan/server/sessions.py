@@ -241,6 +241,20 @@ class ServerSession:
         finally:
             self._running.release()
 
+    def habits(self) -> list[dict]:
+        """The household's habits the session was told, as `cogplan run --json` gives them."""
+        return [habit.to_json() for habit in self.session.habits]
+
+    def forget(self, what: str = "") -> list[dict]:
+        """Forget the habits about `what` (all when empty); the habits left."""
+        if not self._running.acquire(blocking=False):
+            raise Busy(f"session {self.id} is running {self.showing.command!r}; cancel it first")
+        try:
+            self.session.forget(what)
+        finally:
+            self._running.release()
+        return self.habits()
+
     def state(self) -> list[str]:
         static = set(self.session.scene.domain.static)
         return sorted(str(a) for a in self.session.state if a.predicate not in static)
