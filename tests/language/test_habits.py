@@ -176,6 +176,23 @@ def test_run_json_gives_the_habits_in_force(kitchen, capfd, tmp_path, monkeypatc
     assert result["habits"][0]["where"] == "sofa"
 
 
+def test_a_served_session_keeps_habits_for_the_remote_shell(tmp_path):
+    import subprocess
+
+    from paths import COGPLAN
+    from serving import launched
+
+    with launched(tmp_path, "--backend", "symbolic") as served:
+        lines = ["cups go on the sofa", ":habits", "put the blue cup away", ":forget cups", ":habits"]
+        shell = subprocess.run([str(COGPLAN), "shell", "--json", "--server", served.url], input="\n".join(lines) + "\n",
+                               capture_output=True, text=True, timeout=120)
+    replies = [json.loads(line) for line in shell.stdout.splitlines()]
+    assert shell.returncode == 0 and replies[0]["answer"]["text"] == "noted: cups go on sofa"
+    assert [(h["what"], h["where"]) for h in replies[1]["habits"]] == [("cups", "sofa")]
+    assert replies[2]["goals"] == [["(on blue_cup sofa)"]] and replies[2]["success"]
+    assert replies[3] == {"meta": ":forget", "habits": []} and replies[4] == {"meta": ":habits", "habits": []}
+
+
 # --- the corpus: habit cases in ALFRED training rooms --------------------------------------------------------
 
 

@@ -202,7 +202,7 @@ def _one_place(place, said: str, scene: Scene, state: WorldState, choose) -> str
         return names[0]
     from cogplan.world.queries import describe_object
 
-    question = f"Which {place.noun} do you keep them in: {', '.join(names[:-1])} or {names[-1]}?"
+    question = f"Which {place.noun}: {', '.join(names[:-1])} or {names[-1]}?"
     if choose is None:
         raise AmbiguousReference(question, candidates=list(names))
     chosen = choose(question, list(names), [describe_object(n, scene, state) for n in names])
