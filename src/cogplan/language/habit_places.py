@@ -15,14 +15,13 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import Callable, Sequence
+from typing import Sequence
 
 from cogplan.errors import AmbiguousReference, UnknownObject
-from cogplan.language.habits import Habit, habit_words, _singular
+from cogplan.language.habits import Habit, habit_words, singular
+from cogplan.language.settling import Chooser
 from cogplan.world import Scene, WorldState
 from cogplan.world.queries import held, is_graspable
-
-Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
 
 _ADVERBS = r"(?:(?:usually|always|normally|generally|often|typically)\s+)*"
 _INTO = r"(?:back\s+)?(?:(?:in|on|into|onto|to|at|from)\s+)?"
@@ -131,7 +130,7 @@ def _habit_for(match: re.Match, text: str, scene: Scene, state: WorldState, ment
     for words in (list(reversed(before)), after):
         for word in words:
             found = _covering([word], habits, scene)
-            if found or _singular(word) in things or word in things:  # the nearest thing named decides
+            if found or singular(word) in things or word in things:  # the nearest thing named decides
                 return _chosen(found, text, scene)
     named = [n for m in reversed(tuple(mentions)) if m.role == "object" for n in m.names] or list(held(scene, state))
     nouns = [scene.object(name).noun for name in named if name in scene.objects and is_graspable(name, scene)]
@@ -149,7 +148,7 @@ def _thing_words(scene: Scene) -> set[str]:
 
 
 def _covering(words: Sequence[str], habits: Sequence[Habit], scene: Scene) -> list[Habit]:
-    forms = {form for word in words for form in (word, _singular(word))}
+    forms = {form for word in words for form in (word, singular(word))}
     return [habit for habit in habits if forms & habit_words(habit, scene)]
 
 

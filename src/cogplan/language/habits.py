@@ -117,10 +117,10 @@ def in_force(habits: Sequence[Habit], stated: Sequence[Habit]) -> tuple[Habit, .
 
 def forget(habits: Sequence[Habit], what: str = "") -> tuple[Habit, ...]:
     """The habits without those about `what` ("mugs", "mug", "the mugs"); without all when `what` is empty."""
-    words = {_singular(word) for word in _LEADING.sub("", what.lower().strip()).split()}
+    words = {singular(word) for word in _LEADING.sub("", what.lower().strip()).split()}
     if not words:
         return ()
-    return tuple(h for h in habits if not (words & ({_singular(w) for w in h.what.split()} | set(h.nouns))))
+    return tuple(h for h in habits if not (words & ({singular(w) for w in h.what.split()} | set(h.nouns))))
 
 
 def acknowledgement(stated: Sequence[Habit]) -> str:
@@ -130,7 +130,7 @@ def acknowledgement(stated: Sequence[Habit]) -> str:
 
 def habit_words(habit: Habit, scene: Scene) -> set[str]:
     """The single words that name what a habit covers: its subject's head, its nouns and their synonyms."""
-    words = {_singular(habit.what.split()[-1]), *habit.nouns}
+    words = {singular(habit.what.split()[-1]), *habit.nouns}
     words |= {word.lower() for word, target in scene.synonyms.items()
               if target.lower() in habit.nouns and " " not in word}
     return words
@@ -244,7 +244,8 @@ def _relation(where: str, said: str, scene: Scene) -> str:
     return {"inside": "in", "into": "in", "onto": "on", "on top of": "on"}.get(said, said)
 
 
-def _singular(word: str) -> str:
+def singular(word: str) -> str:
+    """A plural noun's singular, by English spelling: "knives" -> knife, "tomatoes" -> tomato."""
     if word.endswith("ives") and len(word) > 5:
         return word[:-3] + "fe"  # knives
     if word.endswith("oes") and len(word) > 4:
