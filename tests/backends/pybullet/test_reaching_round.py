@@ -1,8 +1,9 @@
-"""An item on the floor that one approach cannot reach: another side is tried, else it is plainly out of reach.
+"""An item on the floor the first approach cannot reach: another side is taken, else it is plainly out of reach.
 
-The apple is put on the kitchen floor by hand where the way the robot would first approach it
-fails: against the north wall (the hand, coming at it along the wall, stops short of it), and
-between the table and the south wall (the only floor within the arm's reach of it is too far).
+The apple is put on the kitchen floor by hand: against the north wall, where the hand coming
+from the side the robot arrives from would come down on the wall; in open floor with a grasp
+that misses, so that the retry must come from elsewhere; and between the table and the south
+wall, where the only floor within the arm's reach of it is too far for the arm.
 """
 
 from __future__ import annotations
@@ -25,8 +26,8 @@ AGAINST_THE_WALL = (1.2, 3.9, 0.036)  # the wall's face is at y = 3.95
 BETWEEN_TABLE_AND_WALL = (1.6, 0.5, 0.036)  # the table's edge at y = 0.6, the wall's face at y = 0.05
 
 
-def carry_out(kitchen, command: str, apple_at):
-    backend = PyBulletBackend(kitchen, seed=0)
+def carry_out(kitchen, command: str, apple_at, **options):
+    backend = PyBulletBackend(kitchen, seed=0, **options)
     backend.set_object_position("apple", apple_at)
     backend.advance(240)
     understanding = understand(command, kitchen)
@@ -34,15 +35,37 @@ def carry_out(kitchen, command: str, apple_at):
     return backend, report
 
 
-def test_an_apple_against_the_wall_is_picked_from_another_side(kitchen):
+def test_an_apple_against_the_wall_is_approached_where_the_hand_fits(kitchen):
+    from cogplan.backends.pybullet.manipulation import hand_fits
+    from cogplan.backends.pybullet.motion import floor_stance
+
+    backend = PyBulletBackend(kitchen, seed=0)
+    try:
+        backend.set_object_position("apple", AGAINST_THE_WALL)
+        backend.advance(240)
+        apple = backend.world.items["apple"]
+        default = floor_stance(backend.ctx, AGAINST_THE_WALL[:2])  # from the side the robot comes from
+        assert not hand_fits(backend.ctx, apple, default.yaw)  # the hand would come down on the wall
+        chosen = floor_stance(backend.ctx, AGAINST_THE_WALL[:2], hand_fits=lambda yaw: hand_fits(backend.ctx, apple, yaw))
+        assert chosen != default and hand_fits(backend.ctx, apple, chosen.yaw)
+    finally:
+        backend.close()
     backend, report = carry_out(kitchen, "pick up the apple and put it on the table", AGAINST_THE_WALL)
     try:
         assert report.success, report.error
         assert resting_on(backend, "apple", "table")  # really on the table, read from the bodies
-        assert report.retries == 1  # the first approach failed; the second, from elsewhere, did not
-        assert any("stopped" in incident and "short" in incident for incident in report.incidents), report.incidents
+        assert report.retries == 0 and report.replans == 0
+    finally:
+        backend.close()
+
+
+def test_a_floor_pick_that_missed_is_tried_again_from_another_side(kitchen):
+    backend, report = carry_out(kitchen, "pick up the apple", (2.5, 2.6, 0.036), faults={"grasp-miss": 1.0})
+    try:
+        assert report.success, report.error
+        assert any("closed on nothing" in incident for incident in report.incidents), report.incidents
         assert any("approached from another side" in incident for incident in report.incidents), report.incidents
-        assert report.replans == 0
+        assert position(backend, "apple")[2] > 0.5  # really up in the hand
     finally:
         backend.close()
 

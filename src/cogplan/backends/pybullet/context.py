@@ -60,8 +60,8 @@ class SimContext:
     # What went wrong or was put right during a skill ({"kind": "fault"|"recovery", "message": ...}),
     # for the executor to report; `layout_version` grows when an obstacle appears on the floor.
     incidents: list[dict[str, Any]] = field(default_factory=list)
-    # The floor stances from which picking an item failed, by item and where it lies (5 cm cells).
-    tried_stances: dict[tuple[str, int, int], list] = field(default_factory=dict)
+    # Where an item lay on the floor, and the stance from which picking it up failed, by item.
+    tried_stances: dict[str, list] = field(default_factory=dict)
     layout_version: int = 0
 
     def note_incident(self, kind: str, message: str, **data: Any) -> None:

@@ -7,7 +7,7 @@ Each helper is a generator over ticks like the motion primitives it is made of, 
 from __future__ import annotations
 
 import math
-from typing import Generator, Sequence, Union
+from typing import Callable, Generator, Sequence, Union
 
 import numpy as np
 import pybullet as p
@@ -99,17 +99,17 @@ def hold_offset(ctx: SimContext, item: ItemBody) -> float:
 
 def approach(
     ctx: SimContext, support: Support, target_xy: XY, low: float, high: float, reach: float | None = None,
-    tried: Sequence[Pose2D] = (),
+    tried: Sequence[Pose2D] = (), hand_fits: Callable[[float], bool] | None = None,
 ) -> Generator[str, None, Pose2D]:
     """Drive to a stance for work at `target_xy` between heights `low` and `high`, and set the
     torso lift for it: closer in when the hand must go high, anywhere free on a floor (unlike the
-    stances `tried` there). Returns the stance."""
+    stances `tried` there, where `hand_fits`). Returns the stance."""
     params = ctx.robot.params
     mount = mount_for(ctx, low)
     if reach is None and high - mount > 0.45:
         reach = params.reach - 0.1  # the arm reaches higher nearer its base
     if isinstance(support, Floor):
-        stance = floor_stance(ctx, target_xy, reach, tried)
+        stance = floor_stance(ctx, target_xy, reach, tried, hand_fits)
     else:
         stance = stance_for(ctx, support, target_xy, reach)
     yield from go_to(ctx, stance.x, stance.y, stance.yaw, f"approaching the {support.name.replace('_', ' ')}")
@@ -117,6 +117,42 @@ def approach(
         yield from lift(ctx, mount, "lowering the torso" if mount < ctx.robot.mount else "raising the torso")
     ctx.note_place(support.name)
     return stance
+
+
+NUDGED = 0.15  # an item on the floor this near where a pick failed lies as it did (a failed grasp may push it)
+HAND_HALF_LENGTH = 0.105  # the Panda hand's half-length along the fingers' travel
+HAND_HALF_WIDTH = 0.03  # and its half-width across it
+WRIST_RADIUS = 0.05  # the wrist's, just above the hand
+
+
+def hand_fits(ctx: SimContext, item: ItemBody, base_yaw: float) -> bool:
+    """Whether the open hand, gripping the item as it would with the base facing `base_yaw`,
+    comes down round it clear of everything but the item and the floor: rays along the hand's
+    footprint at the fingertips' height and at the hand's."""
+    if item.hollow is not None:
+        return True  # a vessel is pinched at its rim, wherever that is: no heading to prefer
+    yaw = _grasp_yaw(ctx, item, base_yaw)
+    lo, hi = p.getAABB(item.body, physicsClientId=ctx.client)
+    cx, cy, _ = centre_of(ctx, item.body)
+    along = np.array([math.sin(yaw), -math.cos(yaw)])  # the fingers close along this
+    across = np.array([-along[1], along[0]])
+    start = max(item.extents[0], item.extents[1]) / 2 + 0.003
+    grip = max(lo[2] + 0.015, hi[2] - 0.035)
+    starts, ends = [], []
+    levels = (  # the fingers, the hand, the wrist above it: height, half-length along, half-width across
+        (grip, ctx.robot.params.finger_open + 0.015, 0.01),
+        (grip + 0.06, HAND_HALF_LENGTH, HAND_HALF_WIDTH),
+        (grip + 0.14, WRIST_RADIUS, WRIST_RADIUS),
+    )
+    for z, length, width in levels:
+        for side in (1.0, -1.0):
+            for offset in (-width, 0.0, width):
+                base = np.array([cx, cy]) + across * offset
+                starts.append((*(base + along * side * start), z))
+                ends.append((*(base + along * side * length), z))
+    ignored = {item.body, ctx.world.floor, ctx.robot.body}
+    hits = p.rayTestBatch(starts, ends, physicsClientId=ctx.client)
+    return all(hit[0] < 0 or hit[0] in ignored for hit in hits)
 
 
 def _grasp_yaw(ctx: SimContext, item: ItemBody, natural: float) -> float:
@@ -222,16 +258,20 @@ def lift_and_check(ctx: SimContext, item: ItemBody, label: str) -> Ticks:
 def pick_up(ctx: SimContext, item: ItemBody, support: Support, label: str) -> Ticks:
     """Approach the item where it is, grasp it and lift it.
 
-    An item on the floor that could not be picked from one stance is approached from another
-    the next time (a retry or a replan), while it lies where it did; when every stance was
-    tried, the skill says plainly that the item cannot be reached.
+    An item on the floor is approached from where the hand fits down round it; one that could
+    not be picked from a stance is approached from another the next time (a retry or a replan),
+    while it lies within `NUDGED` of where it did; when every stance was tried, the skill says
+    plainly that the item cannot be reached.
     """
     require_empty_hand(ctx)
     centre = centre_of(ctx, item.body)
     lo, hi = p.getAABB(item.body, physicsClientId=ctx.client)
-    tried = ctx.tried_stances.setdefault((item.name, round(centre[0] / 0.05), round(centre[1] / 0.05)), [])
+    failed = ctx.tried_stances.setdefault(item.name, [])
+    tried = [stance for (x, y), stance in failed if math.hypot(x - centre[0], y - centre[1]) < NUDGED]
+    fits = (lambda yaw: hand_fits(ctx, item, yaw)) if isinstance(support, Floor) else None
     try:
-        stance = yield from approach(ctx, support, centre[:2], lo[2], hi[2] + ctx.skill.pregrasp_height, tried=tried)
+        stance = yield from approach(ctx, support, centre[:2], lo[2], hi[2] + ctx.skill.pregrasp_height, tried=tried,
+                                     hand_fits=fits)
     except Unreachable as unreachable:
         where = f"({centre[0]:.2f}, {centre[1]:.2f}) on the {support.name.replace('_', ' ')}"
         raise Unreachable(f"the {label} at {where} cannot be reached: {unreachable}") from None
@@ -243,7 +283,7 @@ def pick_up(ctx: SimContext, item: ItemBody, support: Support, label: str) -> Ti
         yield from lift_and_check(ctx, item, label)
     except SkillFailed:
         if isinstance(support, Floor):
-            tried.append(stance)
+            failed.append((centre[:2], stance))
         raise
     ctx.note_place(support.name)
 

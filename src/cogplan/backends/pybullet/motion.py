@@ -195,16 +195,21 @@ def stance_for(ctx: SimContext, furn: FurnitureBody, target_xy: XY, reach: float
     return Pose2D(spot[0], spot[1], math.atan2(target_xy[1] - spot[1], target_xy[0] - spot[0]))
 
 
-FLOOR_DIRECTIONS = 12  # stance directions tried round an item on the floor, 30 degrees apart
+FLOOR_DIRECTIONS = 12  # stance directions round an item on the floor, 30 degrees apart (and 12 between, if need be)
 FLOOR_APPROACHES = 4  # different stances tried for one item on the floor before it is out of reach
 
 
-def floor_stances(ctx: SimContext, target_xy: XY, reach: float | None = None) -> list[Pose2D]:
+def floor_stances(
+    ctx: SimContext, target_xy: XY, reach: float | None = None, hand_fits: Callable[[float], bool] | None = None,
+) -> list[Pose2D]:
     """Every stance on free floor for work at `target_xy`, facing it, best first.
 
     First at the arm's preferred reach, from the side the robot comes from turning away from it
     both ways; then nearer and farther ones within the arm's reach, for an item the preferred
-    ring cannot be stood on round (against a wall, between furniture).
+    ring cannot be stood on round (against a wall, between furniture). With `hand_fits` (does
+    the hand fit down round the item when the base faces this heading?), the stances where it
+    fits come first, the directions half-way between the usual ones included: an item against
+    a tall side is gripped with the fingers closing along that side.
     """
     params = ctx.robot.params
     preferred = params.reach if reach is None else reach
@@ -213,19 +218,28 @@ def floor_stances(ctx: SimContext, target_xy: XY, reach: float | None = None) ->
     grid = ctx.grid()
     here = ctx.robot.commanded
     start = math.atan2(here.y - target_xy[1], here.x - target_xy[0])
+    step = 2 * math.pi / FLOOR_DIRECTIONS
+    turns = [(k + 1) // 2 * step * (1 if k % 2 else -1) for k in range(FLOOR_DIRECTIONS)]
+    if hand_fits is not None:
+        turns += [turn + step / 2 for turn in turns]
     stances = []
     for r in dict.fromkeys(reaches):
         d = r + params.mount_forward
-        for k in range(FLOOR_DIRECTIONS):
-            turn = (k + 1) // 2 * (2 * math.pi / FLOOR_DIRECTIONS) * (1 if k % 2 else -1)
+        for turn in turns:
             a = start + turn
             x, y = target_xy[0] + math.cos(a) * d, target_xy[1] + math.sin(a) * d
             if grid.free(x, y):
                 stances.append(Pose2D(x, y, wrap_angle(a + math.pi)))
-    return stances
+    if hand_fits is None:
+        return stances
+    fits = {stance: hand_fits(stance.yaw) for stance in stances}
+    return sorted(stances, key=lambda stance: not fits[stance])
 
 
-def floor_stance(ctx: SimContext, target_xy: XY, reach: float | None = None, tried: Sequence[Pose2D] = ()) -> Pose2D:
+def floor_stance(
+    ctx: SimContext, target_xy: XY, reach: float | None = None, tried: Sequence[Pose2D] = (),
+    hand_fits: Callable[[float], bool] | None = None,
+) -> Pose2D:
     """Where the base stands to work at `target_xy` on open floor, unlike the stances `tried`.
 
     After a failed approach the next comes from another side (at least 45 degrees round) where
@@ -233,7 +247,7 @@ def floor_stance(ctx: SimContext, target_xy: XY, reach: float | None = None, tri
     free, the place is plainly out of reach (`Unreachable`).
     """
     x, y = target_xy
-    stances = floor_stances(ctx, target_xy, reach)
+    stances = floor_stances(ctx, target_xy, reach, hand_fits)
     if not stances:
         raise Unreachable("there is no free floor to stand on within the arm's reach of it")
     fresh = [s for s in stances if all(math.hypot(s.x - t.x, s.y - t.y) > 0.08 for t in tried)]
