@@ -37,7 +37,7 @@ class Head:
 
 def find_head(main: list[Word], context: GroundingContext) -> Head | None:
     command, scene = context.command, context.scene
-    head = _measure_head(main, context) or _find_whole_head(main, context)
+    head = _possessed_head(main, context) or _measure_head(main, context) or _find_whole_head(main, context)
     if head is None and len(main) > 1 and main[-1].lower in PART_NOUNS:
         whole = _find_whole_head(main[:-1], context)
         if whole is not None:
@@ -74,6 +74,23 @@ def _measure_head(main: list[Word], context: GroundingContext) -> Head | None:
             said = " ".join(w.text for w in main[k:])
             return Head(before.tiers, before.noun, f"{before.why} ('{said}' left out)", before.start, before.plural)
     return None
+
+
+def _possessed_head(main: list[Word], context: GroundingContext) -> Head | None:
+    """ "the floor lamp's light", "the fridge's door": what is owned names the owner itself or a part of it,
+    so the owner is what the phrase names ("the boy's cup" is the cup: what follows names something else)."""
+    k = next((k for k, w in enumerate(main) if w.tag == "POS" and 0 < k < len(main) - 1), None)
+    if k is None:
+        return None
+    owner = _find_whole_head(main[:k], context)
+    if owner is None or owner.noun == "thing":
+        return None
+    owned = main[k + 1 :]
+    after = None if owned[-1].lower in PART_NOUNS else _find_whole_head(owned, context)
+    if after is not None and not {n for tier in after.tiers for n in tier} & {n for tier in owner.tiers for n in tier}:
+        return None
+    said = " ".join(w.text for w in main[k:])
+    return Head(owner.tiers, owner.noun, f"{owner.why} ('{said}' is of it)", owner.start, owner.plural)
 
 
 def _plural_of_name(main: list[Word], start: int, context: GroundingContext) -> Head | None:
@@ -159,6 +176,9 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> Head | None
         head_noun = "thing"
         noun_why = f"'{last.lower}' fits any graspable object"
         plural = plural or last.lower in ("everything", "things", "objects", "items", "ones", "stuff")
+    own = _own_kind_head(last.lower, noun_tier, head_noun, len(main) - 1, context) if best is None and not plural else None
+    if own is not None:
+        return own
     if best is None and not plural and last.lower in vocabulary.usual:
         return _usual_head(last.lower, noun_tier, head_noun, len(main) - 1, context)
     if best is None and not plural and vocabulary.synonyms.get(last.lower) in vocabulary.name_phrases:
@@ -203,6 +223,17 @@ def _usual_head(word: str, noun_tier: tuple[str, ...], noun: str | None, start: 
     rest = tuple(n for n in noun_tier if n not in usual)
     why = f"'{word}' usually means {', '.join(usual)} here"
     return Head((usual, rest) if rest else (usual,), noun or noun_of(usual[0], context.scene), why, start, False, usual=True)
+
+
+def _own_kind_head(word: str, noun_tier: tuple[str, ...], noun: str | None, start: int, context: GroundingContext) -> Head | None:
+    """ "the knife" where a knife and a butter knife lie: the word is the own name of one kind among those of its
+    noun, and means that kind; how often people meant the other (the usual tables) does not outvote it."""
+    own = tuple(n for n in context.command.vocabulary.kinds.get(word, ()) if n in noun_tier)
+    if not own or len(own) == len(noun_tier):
+        return None
+    rest = tuple(n for n in noun_tier if n not in own)
+    why = f"'{word}' is the own name of {', '.join(own)}"
+    return Head((own, rest), noun or noun_of(own[0], context.scene), why, start, False, usual=True)
 
 
 def graspable_names(scene: Scene) -> tuple[str, ...]:

@@ -149,6 +149,8 @@ CONTENT_STATE_WORDS = frozenset({"filled", "full", "fill", "topped"})
 CONTENT_VERBS = frozenset({"has", "have", "holds", "contains", "carries"})  # "a pan that has a spatula in it"
 # Prepositions that name where an act verb acts, besides the target ones: "examine the book under the lamp".
 NEAR_PREPOSITIONS = frozenset({"under", "underneath", "beneath", "below", "by", "near", "beside"})
+# Words for the light a thing gives, to look by: "check the watch in the light of the floor lamp".
+LIGHT_WORDS = frozenset({"light", "lamplight", "glow"})
 # Words after an instrument saying it is working: "look at it with the lamp on", "by a lit lamp".
 WORKING_WORDS = frozenset({"on", "lit", "switched", "turned"})
 

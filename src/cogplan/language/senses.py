@@ -27,7 +27,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from cogplan.language.lexicon import TARGET_PREPOSITIONS
+from typing import Sequence
+
+from cogplan.language.lexicon import LIGHT_WORDS, TARGET_PREPOSITIONS
 from cogplan.world import DomainSpec, IntentSpec, Scene
 
 # Kinds whose argument is an object; the others name a place, or several roles.
@@ -49,6 +51,22 @@ def verb_senses(domain: DomainSpec) -> tuple[VerbSense, ...]:
     return tuple(
         VerbSense(words, intent.name, intent.kind) for intent in domain.intents.values() for words in intent.words
     )
+
+
+def sense_by_its_light(sense: VerbSense, words: Sequence, name_spans, scene: Scene) -> VerbSense:
+    """ "check the watch in the light of the floor lamp": a find verb whose words name the light of a thing
+    that an act of the domain works by (an act whose goals hold of its target too: examine's lamp switched
+    on) is that act; "look for the keys by the lamp's light" still looks for them."""
+    if sense.kind != "find" or not any(w.lower in LIGHT_WORDS for w in words) or "for" in (*sense.words, *(w.lower for w in words)):
+        return sense
+    indices = {w.i for w in words}
+    named = {n for (start, end), names in name_spans.items() if set(range(start, end)) & indices for n in names}
+    for candidate in verb_senses(scene.domain):
+        intent = scene.domain.intents[candidate.intent]
+        by_target = any("?target" in atom for goal in intent.goals for atom in goal.atoms)
+        if candidate.kind == "act" and by_target and any(scene.is_a(n, *intent.target_types) for n in named):
+            return candidate
+    return sense
 
 
 def role_intent(scene: Scene, role: str) -> IntentSpec | None:
