@@ -1,8 +1,9 @@
-"""The words of one scene: the phrases naming each object, its noun and colour, and the synonyms."""
+"""The words of one scene: the phrases naming each object, its noun and colour, its kind's own name, and the synonyms."""
 
 from __future__ import annotations
 
 import difflib
+import re
 from dataclasses import dataclass, field
 from typing import Mapping
 
@@ -19,6 +20,7 @@ class SceneVocabulary:
     synonyms: Mapping[str, str]  # "mug" -> "cup", "lounge" -> "living_room"
     colours: frozenset[str]
     usual: Mapping[str, tuple[str, ...]] = field(default_factory=dict)  # "table" -> ("coffee_table_1",): what it usually means
+    kinds: Mapping[str, tuple[str, ...]] = field(default_factory=dict)  # "knife" -> ("knife_1",): whose kind it names
 
     def noun_for(self, word: str) -> str | None:
         """The scene noun (or object name) a single word stands for, through the synonyms."""
@@ -66,13 +68,22 @@ def build_vocabulary(scene: Scene) -> SceneVocabulary:
         if target in scene.objects and target not in nouns and word not in name_phrases:
             name_phrases[word] = [target]
     colours = frozenset(obj.colour.lower() for obj in scene.objects.values() if obj.colour)
+    kinds: dict[str, list[str]] = {}
+    for obj in scene.objects.values():
+        kinds.setdefault(kind_name(obj.name), []).append(obj.name)
     return SceneVocabulary(
         name_phrases={phrase: tuple(names) for phrase, names in name_phrases.items()},
         nouns={noun: tuple(names) for noun, names in nouns.items()},
         synonyms=synonyms,
         colours=colours,
         usual=dict(scene.usual),
+        kinds={kind: tuple(names) for kind, names in kinds.items()},
     )
+
+
+def kind_name(name: str) -> str:
+    """The name of an object's kind: its identifier without its number ("butter_knife_2" is a butter knife)."""
+    return re.sub(r"(_\d+)+$", "", name).replace("_", " ")
 
 
 def scene_key(scene: Scene) -> tuple:
