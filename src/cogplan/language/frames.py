@@ -75,6 +75,7 @@ from cogplan.language.senses import (
     destination_types,
     object_types,
     role_intent_name,
+    sense_by_its_light,
     takes_objects,
 )
 from cogplan.world import Scene, parse_atom
@@ -151,7 +152,8 @@ class _Arguments:
 
 
 def clause_to_intents(clause: Clause, context: ClauseContext) -> tuple[list[Intent], FrameRecord, list[PhraseRecord]]:
-    sense = clause.sense
+    words = [w for group in clause.groups for w in group]
+    sense = sense_by_its_light(clause.sense, words, context.grounding.command.name_spans, context.grounding.scene)
     records: list[PhraseRecord] = []
     arguments = []
     groups = _with_contents_joined(clause.groups)
@@ -834,6 +836,8 @@ def _what_it_takes(obj: Grounding, target: Grounding, context: ClauseContext) ->
     taken = tuple(dict.fromkeys(n for t in tables for n in t["takes"] if n in scene.objects))
     if not taken or set(obj.names) & set(taken):
         return obj
+    # "put the towel in the sink", where the sink takes the hand towel but not the bath towel: those it takes of the noun
+    taken = tuple(n for n in taken if scene.object(n).noun == obj.noun) or taken
     why = f"{obj.reason}; {', '.join(target.names)} takes only {', '.join(taken)}"
     return replace(obj, names=taken, reason=why)
 
