@@ -151,5 +151,5 @@ def _meant_by_where_it_goes(stages: Sequence[tuple[Intent, ...]], scene: Scene) 
         taken = tuple(n for n in place.get("takes", ()) if n in scene.objects)
         nouns = {scene.object(n).noun for n in things if n in scene.objects}
         if taken and not set(things) & set(taken) and len(nouns) == 1 and (noun := nouns.pop()) in place.get("takes_words", ()):
-            meant[noun] = taken
+            meant[noun] = tuple(n for n in taken if scene.object(n).noun == noun) or taken  # those of its noun
     return meant
