@@ -23,6 +23,7 @@ from cogplan.language.frames import read_group
 from cogplan.language.intents import intents_for
 from cogplan.language.lexicon import CORRELATIVES
 from cogplan.language.references import Grounding, Mention
+from cogplan.language.senses import sense_by_its_light
 from cogplan.language.sharing import (
     into_the_vessel_settled,
     mention_coordinated_objects,
@@ -52,6 +53,7 @@ def read_clause(clause: Clause, context: Discourse) -> tuple[ClauseReading, Disc
 
     An error a pass raises is marked with the pass's name (`failed_pass`), for the explanation."""
     with _failing_as("frames", clause):
+        clause = _by_its_light(clause, context)
         read = read_frames(clause, context)
     with _failing_as("share", clause, read):
         shared = share_coordinated(clause, read, context)
@@ -72,6 +74,13 @@ def _reading(
         inherited_verb=clause.inherited_verb,
     )
     return ClauseReading(clause, tuple(read), tuple(shared), tuple(intents), frame, tuple(records))
+
+
+def _by_its_light(clause: Clause, context: Discourse) -> Clause:
+    """The clause with its sense as its words settle it: "check the watch in the light of the lamp" examines it."""
+    words = [w for group in clause.groups for w in group]
+    sense = sense_by_its_light(clause.sense, words, context.grounding.command.name_spans, context.grounding.scene)
+    return clause if sense is clause.sense else replace(clause, sense=sense)
 
 
 @contextmanager

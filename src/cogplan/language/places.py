@@ -79,6 +79,8 @@ def what_it_takes(obj: Grounding, target: Grounding, context: Discourse) -> Grou
     taken = tuple(dict.fromkeys(t for n in names for t in scene_value(scene, n, "takes") if t in scene.objects))
     if not taken or set(obj.names) & set(taken):
         return obj
+    # "put the towel in the sink", where the sink takes the hand towel but not the bath towel: those it takes of the noun
+    taken = tuple(n for n in taken if scene.object(n).noun == obj.noun) or taken
     why = f"{obj.reason}; {', '.join(target.names)} takes only {', '.join(taken)}"
     return replace(obj, names=taken, reason=why)
 
