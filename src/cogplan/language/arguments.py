@@ -14,22 +14,14 @@ from cogplan.language.lexicon import INSTRUMENT_PREPOSITIONS, TARGET_PREPOSITION
 from cogplan.language.references import Grounding, preposition_at
 from cogplan.language.senses import VerbSense
 
-
 # Prepositions that make a take verb carry its object somewhere: "get the cup to the table".
 CARRYING_PREPOSITIONS = {("to",), ("into",), ("onto",), ("towards",), ("toward",), ("over", "to"), ("back", "to"), ("on", "to"), ("in", "to")}
-
-
+# Prepositions that name who receives the object, after a verb of giving or fetching: "fetch the bowl for me".
 RECIPIENT_PREPOSITIONS = {("for",)}
-
-
 # Kinds whose clause can carry an object to a destination.
 CARRYING_KINDS = frozenset({"put", "carry", "give"})
-
-
 # Words that open where a carried object comes from: "move the book from the shelf to the bed".
 SOURCE_WORDS = frozenset({"from", "off"})
-
-
 # What "with X in ..." ends on when it says what holds X, not where: "with keys on it", "with a plate in hand".
 _HELD_WORDS = frozenset({"it", "them", "hand", "hands"})
 

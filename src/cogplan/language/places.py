@@ -26,7 +26,6 @@ from cogplan.language.senses import VerbSense, destination_types, takes_objects
 from cogplan.world import Scene
 from cogplan.world.queries import holders, is_graspable
 
-
 # Destination relations read as a place of the scene's: the word for each, in messages.
 PLACED_BY = {"beside": "next to", "under": "under"}
 
