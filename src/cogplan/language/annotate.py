@@ -17,6 +17,7 @@ from typing import Any, Mapping
 from cogplan.language.lexicon import FILLER_PHRASES, SEPARABLE_PARTICLES
 from cogplan.language.model import language_model
 from cogplan.language.senses import VerbSense, capabilities, verb_senses
+from cogplan.language.spelling import correct_spelling
 from cogplan.language.vocabulary import SceneVocabulary, build_vocabulary, scene_key
 from cogplan.world import Scene
 
@@ -66,7 +67,7 @@ def normalise(text: str) -> str:
 def annotate_command(text: str, scene: Scene) -> AnnotatedCommand:
     nlp = language_model()
     matchers = _scene_matchers(scene)
-    doc = nlp(normalise(text))
+    doc = nlp(correct_spelling(normalise(text), scene))  # "plce the clened mug": place the cleaned mug
     words = tuple(
         Word(t.i, t.text, t.lower_, t.lemma_.lower(), t.pos_, t.tag_, t.dep_, t.head.i) for t in doc
     )
