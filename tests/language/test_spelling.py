@@ -13,6 +13,7 @@ from cogplan.language.spelling import correct_spelling
     ("cut the apple, coold a slice", "cut the apple, cool a slice"),  # a verb where a clause begins
     ("examin the book", "examine the book"),
     ("put the wiped cup in the sink", "put the cleaned cup in the sink"),  # a participle of a domain verb
+    ("pick up the apple carefuly", "pick up the apple carefully"),  # no domain word is that close: English's
 ])
 def test_a_one_letter_slip_is_read_as_the_word_meant(kitchen, text, meant):
     assert correct_spelling(text, kitchen) == meant

@@ -54,8 +54,8 @@ class Speller:
             return self.rewrites.get(best := max(fitting, key=_english_count), best)
         if len(word) < _MIN_ENGLISH:
             return word
-        english = _english().lookup(word, Verbosity.TOP, max_edit_distance=1)
-        return english[0].term if english else word
+        english = [c for c in _one_edit(word) if _english_count(c)]
+        return max(english, key=_english_count) if english else word
 
 
 def correct_spelling(text: str, scene: Scene) -> str:
@@ -120,11 +120,9 @@ def _english_count(word: str) -> int:
     return _frequencies().get(word, 0)
 
 
-@functools.lru_cache(maxsize=1)
-def _english():
-    from symspellpy import SymSpell
-
-    spell = SymSpell(max_dictionary_edit_distance=1, prefix_length=8)
-    for word, count in _frequencies().items():
-        spell.create_dictionary_entry(word, count)
-    return spell
+def _one_edit(word: str) -> set[str]:
+    """Every string one letter left out, added, changed or two swapped from `word`."""
+    letters = "abcdefghijklmnopqrstuvwxyz"
+    splits = [(word[:k], word[k:]) for k in range(len(word) + 1)]
+    return ({a + b[1:] for a, b in splits if b} | {a + b[1] + b[0] + b[2:] for a, b in splits if len(b) > 1}
+            | {a + c + b[1:] for a, b in splits if b for c in letters} | {a + c + b for a, b in splits for c in letters})
