@@ -58,3 +58,9 @@ def test_the_text_shows_each_pass_under_its_number(kitchen):
     headings = [line for line in text.splitlines() if line.startswith("pass ")]
     assert headings == [f"pass {n} {name}:" for n, name in enumerate(PASS_ORDER, 1)]
     assert "stage 2: place red_cup in sink" in text
+
+
+def test_the_normalise_pass_shows_the_words_put_right(kitchen):
+    parsed = parse_command("plce the red cup in the sink", kitchen)
+    normalised = parsed.explanation.passes[0].output
+    assert normalised["spelling"] == ["plce -> place"] and normalised["words"][0] == "place"

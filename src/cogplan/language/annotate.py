@@ -57,6 +57,8 @@ class AnnotatedCommand:
     states: frozenset[str] = frozenset()  # the domain's state words: "chilled", "sliced"
     # The domain's verbs that only name what a later act is done with ([verbs] instrument): "use".
     instrument_verbs: frozenset[str] = frozenset()
+    # The words put right before parsing, as (said, read): ("plce", "place").
+    spelling: tuple[tuple[str, str], ...] = ()
 
 
 def normalise(text: str) -> str:
@@ -69,7 +71,9 @@ def normalise(text: str) -> str:
 def annotate_command(text: str, scene: Scene) -> AnnotatedCommand:
     nlp = language_model()
     matchers = _scene_matchers(scene)
-    doc = nlp(correct_spelling(normalise(text), scene))  # "plce the clened mug": place the cleaned mug
+    said = normalise(text)
+    corrected = correct_spelling(said, scene)  # "plce the clened mug": place the cleaned mug
+    doc = nlp(corrected)
     words = tuple(
         Word(t.i, t.text, t.lower_, t.lemma_.lower(), t.pos_, t.tag_, t.dep_, t.head.i) for t in doc
     )
@@ -105,6 +109,7 @@ def annotate_command(text: str, scene: Scene) -> AnnotatedCommand:
         capabilities=matchers.capabilities,
         states=frozenset(scene.domain.states),
         instrument_verbs=scene.domain.verbs("instrument"),
+        spelling=tuple((a, b) for a, b in zip(said.split(), corrected.split()) if a != b),
     )
 
 

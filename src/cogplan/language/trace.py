@@ -108,6 +108,7 @@ def _clause_line(clause: dict) -> str:
 def _normalised(command: AnnotatedCommand) -> dict:
     return {
         "words": [w.lower for w in command.words if w.i not in command.fillers],
+        "spelling": [f"{said} -> {read}" for said, read in command.spelling],
         "skipped": [w.lower for w in command.words if w.i in command.fillers],
         "verbs": [" ".join(w.lower for w in command.words[start:end]) + f" -> {sense.intent}"
                   for start, found in sorted(command.verb_senses.items()) for end, sense in found[:1]],
