@@ -50,3 +50,19 @@ def test_bench_optimal_compares_auto_with_the_known_optimum(cogplan, tmp_path):
 def test_bench_plan_refuses_an_engine_it_cannot_run_directly(cogplan):
     status, out, _ = cogplan("bench", "plan", "--engine", "tamer", "--json")
     assert status == 2 and out["error"]["kind"] == "usage"
+
+
+def test_the_problems_of_a_domain_added_by_cogplan_domains_are_benchmarked(monkeypatch, tmp_path):
+    from cogplan.engine_bench import benchmark_problems
+    from cogplan.world.scene import domain_folders
+
+    mine = tmp_path / "more" / "blocksworld"
+    (mine / "problems").mkdir(parents=True)
+    shutil.copy(BENCHMARKS / "blocks" / "domain.pddl", mine / "domain.pddl")
+    shutil.copy(BENCHMARKS / "blocks" / "p01.pddl", mine / "problems" / "p01.pddl")
+    monkeypatch.setenv("COGPLAN_DOMAINS", str(tmp_path / "more"))
+    problems = benchmark_problems(None, domain_folders())
+    added = [case for case in problems if case.domain == "blocksworld"]
+    assert [(case.problem, case.domain_file, case.problem_file) for case in added] == [
+        ("p01", mine / "domain.pddl", mine / "problems" / "p01.pddl")]
+    assert {"household", "warehouse"} <= {case.domain for case in problems}  # and the installed ones

@@ -1006,12 +1006,12 @@ def _bench_engines(args, out) -> int:
     from cogplan import engine_bench as bench
     from cogplan.bench import machine_description
     from cogplan.planning import available_planners
-    from cogplan.world.scene import domains_root
+    from cogplan.world.scene import domain_folders
 
     folder = Path(args.benchmarks) if args.benchmarks else bench.default_benchmarks_dir()
     if args.benchmarks and not folder.is_dir():
         raise UsageError(f"benchmark folder {folder} does not exist")
-    problems = bench.benchmark_problems(folder, domains_root())
+    problems = bench.benchmark_problems(folder, domain_folders())
     if not problems:
         raise UsageError("no PDDL problems found: give --benchmarks DIR")
     if folder is None:

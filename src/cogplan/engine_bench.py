@@ -12,7 +12,7 @@ import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Iterable, Sequence
+from typing import Callable, Iterable, Mapping, Sequence
 
 from cogplan.errors import CogplanError, UsageError
 
@@ -40,16 +40,17 @@ def default_benchmarks_dir() -> Path | None:
     return None
 
 
-def benchmark_problems(benchmarks: Path | None, domains: Path) -> list[BenchProblem]:
-    """Every `<domain>/pNN.pddl` under `benchmarks`, then every `domains/<name>/problems/*.pddl`."""
+def benchmark_problems(benchmarks: Path | None, domains: Mapping[str, Path]) -> list[BenchProblem]:
+    """Every `<domain>/pNN.pddl` under `benchmarks`, then every `problems/*.pddl` of the `domains`
+    (name -> folder: `world.scene.domain_folders()`, $COGPLAN_DOMAINS' included)."""
     found: list[BenchProblem] = []
     if benchmarks is not None:
         for domain_file in sorted(Path(benchmarks).glob("*/domain.pddl")):
             for problem_file in sorted(domain_file.parent.glob("p*.pddl")):
                 found.append(BenchProblem(domain_file.parent.name, problem_file.stem, domain_file, problem_file))
-    for problem_file in sorted(Path(domains).glob("*/problems/*.pddl")):
-        domain_file = problem_file.parent.parent / "domain.pddl"
-        found.append(BenchProblem(domain_file.parent.name, problem_file.stem, domain_file, problem_file))
+    for name, folder in sorted(domains.items()):
+        for problem_file in sorted(Path(folder).glob("problems/*.pddl")):
+            found.append(BenchProblem(name, problem_file.stem, Path(folder) / "domain.pddl", problem_file))
     return found
 
 
