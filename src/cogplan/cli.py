@@ -591,7 +591,7 @@ def _record_viewed(payload: dict) -> str | None:
 def _run_with_view(args, out) -> int:
     """`run --view`: the run in a session of a server on loopback, its live page's address printed first."""
     from cogplan.errors import Interrupted
-    from cogplan.server.run import DEFAULT_PORT, ServeConfig, Server
+    from cogplan.server.run import wait_for_a_viewer, watched_session
     from cogplan.server.sessions import SessionSpec
 
     if args.gui or args.record or args.trace:
@@ -602,41 +602,21 @@ def _run_with_view(args, out) -> int:
                        retries=args.retries, max_replans=args.max_replans, seed=args.seed, nlu=_nlu(args),
                        choose="nearest" if args.choose == "nearest" else "question", fail=tuple(args.fail),
                        inject=tuple(args.inject))
-    try:
-        server = Server(ServeConfig(port=DEFAULT_PORT if args.port is None else args.port, defaults=spec),
-                        record=_record_viewed)
-    except UsageError:
-        if args.port is not None:
-            raise
-        server = Server(ServeConfig(port=0, defaults=spec), record=_record_viewed)
-    thread = server.start_in_background()
-    try:
-        session = server.sessions.open(spec)
-        print(f"cogplan: watch the run at {server.url}/?session={session.id}", file=sys.stderr, flush=True)
-        deadline = time.monotonic() + VIEW_WAIT_S
-        while session.feed.viewers == 0 and time.monotonic() < deadline:
-            time.sleep(0.1)
+    with watched_session(spec, args.port, record=_record_viewed) as (server, session):
+        page = f"{server.url}/?session={session.id}"
+        print(f"cogplan: watch the run at {page}", file=sys.stderr, flush=True)
+        wait_for_a_viewer(session)
         payload = session.run(args.command)
-        if args.json:
-            print(json.dumps(payload), file=out, flush=True)
-        else:
-            print(session.showing.account, file=out, flush=True)
+        print(json.dumps(payload) if args.json else session.showing.account, file=out, flush=True)
         if sys.stdin.isatty() and session.feed.viewers:
-            print(f"cogplan: the page stays at {server.url}/?session={session.id}; Enter or Ctrl-C ends",
-                  file=sys.stderr, flush=True)
+            print(f"cogplan: the page stays at {page}; Enter or Ctrl-C ends", file=sys.stderr, flush=True)
             with contextlib.suppress(EOFError, KeyboardInterrupt):
                 input()
-    finally:
-        server.stop()
-        thread.join(timeout=30)
     error = payload.get("error")
     if error:
         print(f"cogplan: {error['message']}", file=sys.stderr)
         return 130 if error["kind"] == Interrupted.kind else _exit_status(error["kind"])
     return 0
-
-
-VIEW_WAIT_S = 10.0  # run --view: how long the run waits for the page to open before it starts anyway
 
 
 def _server_url(args) -> str | None:

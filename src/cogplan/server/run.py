@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+import contextlib
 import ipaddress
 import logging
 import socket
 import sys
 import threading
+import time
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import Callable, Iterator
 
 import uvicorn
 
@@ -17,6 +19,7 @@ from cogplan.server.sessions import SessionSpec, Sessions
 
 DEFAULT_PORT = 8765
 GRACE_S = 20  # after SIGTERM: how long running commands get to stop and connections to close
+VIEW_WAIT_S = 10.0  # run --view: how long the run waits for the page to open before it starts anyway
 
 
 @dataclass(frozen=True)
@@ -132,3 +135,33 @@ class _Uvicorn(uvicorn.Server):
         self._on_exit()
         super().handle_exit(sig, frame)
         self._captured_signals.clear()  # stopped as asked: exit 0, rather than die by the signal afterwards
+
+
+@contextlib.contextmanager
+def watched_session(spec: SessionSpec, port: int | None, record: Callable[[dict], str | None] | None = None,
+                    ) -> Iterator[tuple[Server, object]]:
+    """A server on loopback with one session for `cogplan run --view`, stopped on leaving.
+
+    The server takes `port` when given, else DEFAULT_PORT, else any free port (another
+    cogplan may hold the default). Yields (server, session).
+    """
+    try:
+        server = Server(ServeConfig(port=DEFAULT_PORT if port is None else port, defaults=spec), record=record)
+    except UsageError:
+        if port is not None:
+            raise
+        server = Server(ServeConfig(port=0, defaults=spec), record=record)
+    thread = server.start_in_background()
+    try:
+        yield server, server.sessions.open(spec)
+    finally:
+        server.stop()
+        thread.join(timeout=30)
+
+
+def wait_for_a_viewer(session, seconds: float = VIEW_WAIT_S) -> bool:
+    """Wait up to `seconds` for someone to open the session's page; whether someone did."""
+    deadline = time.monotonic() + seconds
+    while session.feed.viewers == 0 and time.monotonic() < deadline:
+        time.sleep(0.1)
+    return session.feed.viewers > 0
