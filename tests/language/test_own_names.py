@@ -28,10 +28,16 @@ def test_a_kind_is_named_by_its_identifier_less_its_number():
     assert kind_name("red_cup") == "red cup"
 
 
-@pytest.mark.parametrize("text", ["put the cleaned knife on the counter", "rinse the knife", "pick up a knife"])
+@pytest.mark.parametrize("text", ["put the cleaned knife on the counter", "rinse the knife", "pick up the knife"])
 def test_the_knife_is_the_knife_not_the_butter_knife_people_usually_meant(kitchen_with_knives, text):
     assert kitchen_with_knives.usual["knife"] == ("butter_knife_1",), "the prior says people meant the butter knife"
     assert "knife_1" in objects_of(text, kitchen_with_knives)
+
+
+def test_a_knife_may_be_any_knife_and_is_the_kind_people_usually_meant(kitchen_with_knives):
+    # "a knife" picks out no one knife: a butter knife is a knife too, and the usual table chooses
+    assert objects_of("pick up a knife", kitchen_with_knives) == ["butter_knife_1"]
+    assert objects_of("pick up knife", kitchen_with_knives) == ["butter_knife_1"], "no determiner says which"
 
 
 def test_the_butter_knife_is_still_named_by_its_own_name(kitchen_with_knives):

@@ -26,6 +26,7 @@ from cogplan.language.lexicon import (
     CHOICE_PHRASES,
     COLOURS,
     COUNTS,
+    DEFINITE_DETERMINERS,
     DETERMINERS,
     INDEFINITE_DETERMINERS,
     INDEFINITE_PRONOUNS,
@@ -87,8 +88,9 @@ def ground_noun_phrase(
     if problem:
         return Grounding(text, error=UnknownObject(problem, []))
     # "two bottles on the sink": a count says how many; where they were said to be may fit none
+    definite = any(w.lower in DEFINITE_DETERMINERS for w in words[:k])  # "the knife", not "a knife" nor "put knife"
     grounding = _ground_description(text, main, relations, plural, context, role_types, widen=indefinite or count > 1,
-                                    count=count)
+                                    count=count, definite=definite and not indefinite)
     if count and grounding.ok and grounding.plural:
         grounding = replace(grounding, count=count)
     if one_of and grounding.ok:
@@ -190,9 +192,10 @@ def _ground_description(
     role_types: Sequence[str] | None,
     widen: bool = False,
     count: int = 0,
+    definite: bool = False,
 ) -> Grounding:
     scene, state = context.scene, context.state
-    head = find_head(main, context)
+    head = find_head(main, context, definite=definite)
     if head is None:
         word = main[-1].lower
         close = [

@@ -35,9 +35,13 @@ class Head:
     usual: bool = False  # the first tier is what the word usually means, the rest what else it may
 
 
-def find_head(main: list[Word], context: GroundingContext) -> Head | None:
+def find_head(main: list[Word], context: GroundingContext, definite: bool = False) -> Head | None:
+    """The head of `main`; `definite`: a determiner says the phrase picks out one thing ("the knife"), so a
+    word that is one kind's own name means that kind, where "a knife" (or a bare "put knife in mug") may be
+    any knife, as people usually meant."""
     command, scene = context.command, context.scene
-    head = _possessed_head(main, context) or _measure_head(main, context) or _find_whole_head(main, context)
+    head = (_possessed_head(main, context) or _measure_head(main, context)
+            or _find_whole_head(main, context, definite))
     if head is None and len(main) > 1 and main[-1].lower in PART_NOUNS:
         whole = _find_whole_head(main[:-1], context)
         if whole is not None:
@@ -145,7 +149,7 @@ def _opening_part_head(main: list[Word], context: GroundingContext) -> Head | No
     return Head(tiers, "door", why, len(main) - 1, main[-1].lower == "doors")
 
 
-def _find_whole_head(main: list[Word], context: GroundingContext) -> Head | None:
+def _find_whole_head(main: list[Word], context: GroundingContext, definite: bool = False) -> Head | None:
     command, scene = context.command, context.scene
     vocabulary = command.vocabulary
     last = main[-1]
@@ -176,9 +180,10 @@ def _find_whole_head(main: list[Word], context: GroundingContext) -> Head | None
         head_noun = "thing"
         noun_why = f"'{last.lower}' fits any graspable object"
         plural = plural or last.lower in ("everything", "things", "objects", "items", "ones", "stuff")
-    own = _own_kind_head(last.lower, noun_tier, head_noun, len(main) - 1, context) if best is None and not plural else None
-    if own is not None:
-        return own
+    if definite and best is None and not plural:
+        own = _own_kind_head(last.lower, noun_tier, head_noun, len(main) - 1, context)
+        if own is not None:
+            return own
     if best is None and not plural and last.lower in vocabulary.usual:
         return _usual_head(last.lower, noun_tier, head_noun, len(main) - 1, context)
     if best is None and not plural and vocabulary.synonyms.get(last.lower) in vocabulary.name_phrases:
@@ -227,7 +232,8 @@ def _usual_head(word: str, noun_tier: tuple[str, ...], noun: str | None, start: 
 
 def _own_kind_head(word: str, noun_tier: tuple[str, ...], noun: str | None, start: int, context: GroundingContext) -> Head | None:
     """ "the knife" where a knife and a butter knife lie: the word is the own name of one kind among those of its
-    noun, and means that kind; how often people meant the other (the usual tables) does not outvote it."""
+    noun, and a definite phrase with it means that kind (one meaning the butter knife would have said so); how
+    often people meant the other (the usual tables) does not outvote it."""
     own = tuple(n for n in context.command.vocabulary.kinds.get(word, ()) if n in noun_tier)
     if not own or len(own) == len(noun_tier):
         return None

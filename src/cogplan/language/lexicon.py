@@ -68,6 +68,8 @@ SUBORDINATE_SUBJECT = frozenset({"you", "you've", "'ve", "have", "are", "'re", "
 
 DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "your", "our",
                          "some", "any", "either", "of"})
+# Determiners that pick out one thing the hearer can tell: "the knife" (a bare "put knife in mug" says not).
+DEFINITE_DETERMINERS = frozenset({"the", "this", "that", "my", "your", "our"})
 # Determiners that let any fitting object do: "put a cup in the sink" (with a singular noun).
 INDEFINITE_DETERMINERS = frozenset({"a", "an", "any", "some", "either"})
 # Words that stand for any one fitting object: "bring me something red".
