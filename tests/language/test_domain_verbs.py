@@ -83,14 +83,6 @@ object = ["plant"]
 goals = ["(handed ?object)"]
 [verbs]
 putting = ["move"]
-[scene_keys]
-takes = "the only plants this bed takes"
-takes_words = "the words that name them"
-otherwise = "where what this bed does not take goes instead"
-beside = "where what is put beside this goes"
-under = "where what is put under this goes"
-inside = "where what is put in this goes"
-carries_along = "a pot that carries what is named with it"
 """
 GARDEN_SCENE = """
 name = "plot"

@@ -1,4 +1,4 @@
-"""The scene keys the language passes read: each declared with its meaning in domain.toml, an undeclared one refused."""
+"""The scene keys the language passes read: each declared with its meaning (cogplan's catalog, or domain.toml), an undeclared one refused."""
 
 import dataclasses
 import re
@@ -9,7 +9,7 @@ import pytest
 import cogplan.language as language
 from cogplan.errors import UsageError
 from cogplan.language import parse_command
-from cogplan.language.scene_keys import scene_value
+from cogplan.language.scene_keys import catalog, declared_keys, scene_value
 from cogplan.world import load_scene
 
 LANGUAGE = Path(language.__file__).parent
@@ -32,9 +32,10 @@ def _keys_read() -> set[str]:
 def test_every_key_the_passes_read_is_declared_with_a_meaning(kitchen):
     read = _keys_read()
     assert {"beside", "under", "inside", "takes", "takes_words", "otherwise", "carries_along"} <= read
-    declared = kitchen.domain.scene_keys
-    assert read <= set(declared), f"read but not declared: {read - set(declared)}"
+    declared = catalog()
+    assert read <= set(declared), f"read but not declared in scene_keys.toml: {read - set(declared)}"
     assert all(len(meaning.split()) >= 4 for meaning in declared.values())
+    assert set(declared_keys(kitchen)) == set(declared)  # the household domain adds none of its own
 
 
 def test_no_pass_reads_a_scene_table_but_through_scene_keys():
@@ -64,9 +65,11 @@ def test_a_declared_key_of_the_scene_decides_where_things_go(tmp_path):
     assert [(i.obj, i.target) for i in stage] == [("apple", "counter")]
 
 
-def test_a_domain_that_does_not_declare_a_key_the_passes_read_is_told_so(tmp_path):
-    scene = _kitchen_with(tmp_path, 'beside = "counter"')
-    keys = {k: v for k, v in scene.domain.scene_keys.items() if k != "beside"}
-    undeclared = dataclasses.replace(scene, domain=dataclasses.replace(scene.domain, scene_keys=keys))
-    with pytest.raises(UsageError, match="'beside'"):
-        parse_command("put the apple next to the sink", undeclared)
+def test_a_key_a_domain_declares_of_its_own_can_be_read(tmp_path):
+    scene = _kitchen_with(tmp_path, 'beneath = "cabinet"')
+    with pytest.raises(UsageError, match="'beneath'"):
+        scene_value(scene, "sink", "beneath")
+    keys = {**scene.domain.scene_keys, "beneath": "where what is put beneath this object goes"}
+    declaring = dataclasses.replace(scene, domain=dataclasses.replace(scene.domain, scene_keys=keys))
+    assert scene_value(declaring, "sink", "beneath") == "cabinet"
+    assert declared_keys(declaring)["beneath"].startswith("where what is put beneath")
