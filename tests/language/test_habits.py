@@ -83,6 +83,8 @@ def test_instructions_are_not_statements(kitchen, text):
      [["(hot blue_cup)"], ["(in blue_cup drawer)"]]),
     ("The ball lives on the sofa. Put the ball in its usual spot.", [["(on ball sofa)"]]),
     ("books go on the coffee table; put the red book where we keep books", [["(on red_book coffee_table)"]]),
+    ("Once the apple is chilled, leave it where we usually keep fruit; fruit lives in the bowl on the counter.",
+     [["(cold apple)"], ["(in apple bowl)"]]),
 ])
 def test_a_statement_with_an_instruction_after_it_is_a_command(kitchen, command, expected):
     understanding = understand(command, kitchen)

@@ -20,3 +20,12 @@ def test_sequence_words_and_fillers_split_and_vanish(kitchen):
 
 def test_a_slip_for_an_article_is_no_join(kitchen):
     assert _segments("slice and apple", kitchen) == [("start", "slice", "apple")]
+
+
+def test_a_passive_clause_opened_by_once_acts_on_its_subject_first(kitchen):
+    assert _segments("once the apple is chilled, put it on the table", kitchen) == [
+        ("after", "chilled", "the apple"), ("and", "put", "it on the table")]
+    assert _segments("after the red cup has been rinsed, put it in the sink", kitchen)[0] == (
+        "after", "rinsed", "the red cup")
+    assert _segments("put the apple in the bowl once it is rinsed", kitchen) == [
+        ("start", "put", "the apple in the bowl"), ("after", "rinsed", "it")]

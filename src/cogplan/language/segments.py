@@ -35,6 +35,7 @@ from cogplan.language.references import preposition_at
 from cogplan.language.senses import VerbSense
 
 # How strongly a marker separates clauses; the strongest marker between two segments wins.
+MAX_PASSIVE_SUBJECT = 5  # words of a phrase that can be a passive clause's subject: "once the small red apple is chilled"
 _MARKER_STRENGTH = {"and": 0, "while": 1, "then": 1, "first": 2, "after": 2, "before": 2}
 # Words that may follow a particle set after its verb's object: "turn the lamp on in the corner".
 _AFTER_PARTICLE = frozenset({"that", "which", "in", "with", "while", "using", "by", "near", "for", "and", "then",
@@ -54,8 +55,9 @@ class Segment:
     split: tuple[tuple[str, VerbSense], ...] = ()
     alone: bool = False  # the first verb word is a verb without its particle too: "throw" (the can away)
     purpose: bool = False  # opened by "to" after the words of another verb: "pick up the cup to put it away"
-    # The pronoun and marker of a passive subordinate clause it falls in: "after it is cut and washed".
-    subject: tuple[Word, str] | None = None
+    # The subject and marker of a passive subordinate clause it falls in: "after it is cut and washed",
+    # "once the apple is chilled".
+    subject: tuple[tuple[Word, ...], str] | None = None
 
     @property
     def empty(self) -> bool:
@@ -137,7 +139,7 @@ def segments(units: list[Word], command: AnnotatedCommand) -> list[Segment]:
     segments: list[Segment] = []
     current: Segment | None = None
     pending: str | None = None
-    subject: tuple[Word, str] | None = None
+    subject: tuple[tuple[Word, ...], str] | None = None
     k = 0
     while k < len(units):
         word = units[k]
@@ -162,8 +164,9 @@ def segments(units: list[Word], command: AnnotatedCommand) -> list[Segment]:
             k += length
             if name in ("after", "before", "while"):
                 k = _past_subordinate_subject(units, k)
-                subject = (units[k], name) if _is_passive_subject(units, k) else None
-                k = _past_subordinate_subject(units, k + 2) if subject else k
+                size = _passive_subject_size(units, k)
+                subject = (tuple(units[k : k + size]), name) if size else None
+                k = _past_subordinate_subject(units, k + size + 1) if subject else k
             elif name != "and":
                 subject = None
             continue
@@ -224,9 +227,26 @@ def _past_subordinate_subject(units: list[Word], k: int) -> int:
     return k
 
 
-def _is_passive_subject(units: list[Word], k: int) -> bool:
-    """ "after it is cut", "once they have been rinsed": a pronoun and an auxiliary open a passive clause."""
-    return k + 1 < len(units) and units[k].lower in ("it", "they") and units[k + 1].lower in PASSIVE_AUXILIARIES
+def _passive_subject_size(units: list[Word], k: int) -> int:
+    """How many words at units[k] are the subject of a passive clause: "after it is cut", "once they have
+    been rinsed" (a pronoun), "once the apple is chilled" (a phrase a determiner opens); 0 for none."""
+    if k + 1 < len(units) and units[k].lower in ("it", "they") and units[k + 1].lower in PASSIVE_AUXILIARIES:
+        return 1
+    if k >= len(units) or units[k].lower not in DETERMINERS:
+        return 0
+    for size in range(2, MAX_PASSIVE_SUBJECT + 1):
+        end = k + size
+        if end >= len(units) or units[end - 1].pos in ("VERB", "AUX", "PUNCT"):
+            return 0
+        if units[end].lower in PASSIVE_AUXILIARIES and _participle_follows(units, end + 1):
+            return size
+    return 0
+
+
+def _participle_follows(units: list[Word], k: int) -> bool:
+    """ "chilled", "been rinsed": a past participle, after "been" if need be."""
+    k += k < len(units) and units[k].lower == "been"
+    return k < len(units) and units[k].tag in ("VBN", "VBD")
 
 
 def _give_passive_subject(segment: Segment) -> None:
@@ -234,8 +254,8 @@ def _give_passive_subject(segment: Segment) -> None:
     if segment.subject is None or segment.sense is None or segment.verb_words[0].tag not in ("VBN", "VBD"):
         return
     if not segment.args or segment.args[0].lower in PARTICLES or preposition_at(segment.args, 0, TARGET_PREPOSITIONS):
-        pronoun, marker = segment.subject
-        segment.args, segment.marker = [pronoun, *segment.args], marker
+        words, marker = segment.subject
+        segment.args, segment.marker = [*words, *segment.args], marker
 
 
 def _purpose_at(units: list[Word], k: int, command: AnnotatedCommand) -> int:
