@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 from alfred.helpers import TRAIN
 
-from cogplan.alfred.evaluate import evaluate
+from cogplan.alfred.evaluate import EvalOptions, evaluate
 from cogplan.alfred.tasks import read_tasks
 from cogplan.cli import main
 from cogplan.cluster import ray_session
@@ -20,6 +20,9 @@ from cogplan.cluster import ray_session
 pytestmark = pytest.mark.slow
 TASKS = 10  # the first ten training tasks: 30 distinct descriptions
 TIMING = {"wall_time_s", "physics_wall_time_s"}
+# One engine for every run compared: --planner auto takes an optimal plan only when the optimal search
+# finishes within seconds, which a loaded machine can change from one run to the next.
+PLANNER = "fast-downward"
 
 
 @pytest.fixture(scope="module")
@@ -33,7 +36,7 @@ def by_workers(tmp_path_factory) -> list[str]:
     """The records of the first TASKS training tasks, from two local worker processes."""
     output = tmp_path_factory.mktemp("workers") / "results.jsonl"
     assert main(["alfred", "eval", str(TRAIN), "--limit", str(TASKS), "--workers", "2", "--output", str(output),
-                 "--json"]) == 0
+                 "--planner", PLANNER, "--json"]) == 0
     return _records(output)
 
 
@@ -46,7 +49,7 @@ def _records(path: Path) -> list[str]:
 def test_the_cluster_gives_the_records_worker_processes_give(ray_cluster, by_workers, tmp_path, capfd):
     output = tmp_path / "results.jsonl"
     assert main(["alfred", "eval", str(TRAIN), "--limit", str(TASKS), "--cluster", "local", "--output", str(output),
-                 "--json"]) == 0
+                 "--planner", PLANNER, "--json"]) == 0
     summary = json.loads(capfd.readouterr().out.splitlines()[-1])
     assert summary["cluster"] == "local" and summary["workers"] == 2 and summary["descriptions"] == 30
     assert "internal" not in summary["errors"]
@@ -81,7 +84,7 @@ def test_a_task_whose_ray_worker_is_killed_runs_again_and_is_written_once(ray_cl
             else:
                 time.sleep(0.05)
 
-    run = evaluate(tasks, cluster="local", output=output, on_result=kill_a_busy_worker)
+    run = evaluate(tasks, EvalOptions(planner=PLANNER), cluster="local", output=output, on_result=kill_a_busy_worker)
     assert killed and killed[0][1] < 30, "a worker was killed while tasks remained"
     lines = [json.loads(line) for line in output.read_text().splitlines()]
     assert sorted((r["id"], r["description"]) for r in lines) == sorted(
