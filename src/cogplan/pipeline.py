@@ -8,7 +8,7 @@ from typing import Any, Callable, Sequence
 
 from cogplan.errors import CogplanError, ModelReaderFailed, UsageError
 from cogplan.goals import GoalStages, intents_to_goals, left_as_commanded, settle_choices, tidy_goals
-from cogplan.world import Atom, Scene, WorldState, goal_objects
+from cogplan.world import Atom, Scene, WorldState
 
 Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
 
