@@ -11,14 +11,14 @@ from __future__ import annotations
 
 import functools
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Mapping
 
 from cogplan.language.lexicon import FILLER_PHRASES, SEPARABLE_PARTICLES
 from cogplan.language.model import language_model
 from cogplan.language.senses import VerbSense, capabilities, verb_senses
 from cogplan.language.spelling import correct_spelling
-from cogplan.language.vocabulary import SceneVocabulary, build_vocabulary, scene_key
+from cogplan.language.vocabulary import KeyedScene, SceneVocabulary, build_vocabulary
 from cogplan.world import Scene
 
 
@@ -126,21 +126,13 @@ class _Matchers:
     capabilities: str
 
 
-@dataclass(frozen=True)
-class _KeyedScene:
-    """A scene compared by what its language depends on (scenes themselves are unhashable)."""
-
-    key: tuple
-    scene: Scene = field(compare=False, hash=False)
-
-
 def _scene_matchers(scene: Scene) -> _Matchers:
     """The matchers of a scene, built once per scene content and domain verbs."""
-    return _build_matchers(_KeyedScene(scene_key(scene), scene))
+    return _build_matchers(KeyedScene.of(scene))
 
 
 @functools.lru_cache(maxsize=16)
-def _build_matchers(keyed: _KeyedScene) -> _Matchers:
+def _build_matchers(keyed: KeyedScene) -> _Matchers:
     from spacy.matcher import DependencyMatcher, Matcher, PhraseMatcher
 
     scene = keyed.scene

@@ -20,7 +20,7 @@ from typing import Mapping
 
 from cogplan.language.lexical import domain_word_forms
 from cogplan.language.lexicon import DETERMINERS, JOIN_WORDS, SENTENCE_ENDS, SEQUENCE_WORDS
-from cogplan.language.vocabulary import build_vocabulary, scene_key
+from cogplan.language.vocabulary import KeyedScene, build_vocabulary
 from cogplan.world import Scene
 
 _WORD = re.compile(r"[a-z0-9]+(?:'[a-z]+)*")
@@ -74,23 +74,11 @@ def correct_spelling(text: str, scene: Scene) -> str:
 
 
 def speller_for(scene: Scene) -> Speller:
-    return _speller(_Keyed(scene_key(scene), scene))
-
-
-@dataclass(frozen=True)
-class _Keyed:
-    key: tuple
-    scene: Scene = None  # type: ignore[assignment]
-
-    def __hash__(self) -> int:
-        return hash(self.key)
-
-    def __eq__(self, other) -> bool:
-        return isinstance(other, _Keyed) and self.key == other.key
+    return _speller(KeyedScene.of(scene))
 
 
 @functools.lru_cache(maxsize=16)
-def _speller(keyed: _Keyed) -> Speller:
+def _speller(keyed: KeyedScene) -> Speller:
     from symspellpy import SymSpell
 
     scene = keyed.scene

@@ -97,3 +97,16 @@ def scene_key(scene: Scene) -> tuple:
         tuple(sorted(scene.synonyms.items())),
         tuple(sorted(scene.usual.items())),
     )
+
+
+@dataclass(frozen=True)
+class KeyedScene:
+    """A scene compared by what its language depends on (`scene_key`), for caches per scene: scenes
+    themselves are unhashable."""
+
+    key: tuple
+    scene: Scene = field(compare=False, hash=False)
+
+    @classmethod
+    def of(cls, scene: Scene) -> "KeyedScene":
+        return cls(scene_key(scene), scene)

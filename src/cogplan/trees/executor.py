@@ -188,10 +188,10 @@ def _run_stage(
             monitor.after_tick()
             raise
         tree.shutdown()
-        failed_state = backend.perceive_state()
-        for node in root.iterate():
-            if isinstance(node, RunAction) and node.cannot:
-                hopeless[str(node.action)] = (node.cannot, failed_state)
+        cannot = {str(node.action): node.cannot for node in root.iterate() if isinstance(node, RunAction) and node.cannot}
+        if cannot:
+            failed_in = backend.perceive_state()
+            hopeless.update((action, (why, failed_in)) for action, why in cannot.items())
 
 
 def _give_up_on_repeats(actions: Sequence[GroundAction], hopeless: dict[str, tuple[str, WorldState]],

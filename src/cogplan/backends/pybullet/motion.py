@@ -232,8 +232,8 @@ def floor_stances(
                 stances.append(Pose2D(x, y, wrap_angle(a + math.pi)))
     if hand_fits is None:
         return stances
-    fits = {stance: hand_fits(stance.yaw) for stance in stances}
-    return sorted(stances, key=lambda stance: not fits[stance])
+    fits = {heading: hand_fits(heading) for heading in {stance.yaw for stance in stances}}  # once a direction
+    return sorted(stances, key=lambda stance: not fits[stance.yaw])
 
 
 def floor_stance(
