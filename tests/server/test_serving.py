@@ -7,6 +7,7 @@ import json
 import signal
 import subprocess
 import threading
+import time
 
 import pytest
 from serving import launched, wait_until
@@ -113,3 +114,31 @@ def test_no_server_at_the_address_is_a_clear_error(capfd):
     status = main(["run", "pick up the ball", "--backend", "symbolic", "--server", "http://127.0.0.1:9"])
     err = capfd.readouterr().err
     assert status != 0 and "no cogplan server answers at http://127.0.0.1:9" in err and "Traceback" not in err
+
+
+def test_stopping_from_another_thread_delivers_all_that_was_published_and_closes_normally():
+    from websockets.exceptions import ConnectionClosed
+    from websockets.sync.client import connect
+
+    from cogplan.server.run import ServeConfig, Server
+    from cogplan.server.sessions import SessionSpec
+
+    server = Server(ServeConfig(port=0, defaults=SessionSpec(backend="symbolic")))
+    thread = server.start_in_background()
+    session = server.sessions.open(SessionSpec(backend="symbolic"))
+    received, code = [], None
+    with connect(f"{server.url.replace('http', 'ws')}/api/sessions/{session.id}/stream", open_timeout=10) as page:
+        assert json.loads(page.recv(timeout=30))["type"] == "hello"
+        for number in range(300):  # 6 MB, more than the socket holds: sending takes until the page reads
+            session.feed.publish({"type": "note", "number": number, "padding": "x" * 20_000})
+        stopping = threading.Thread(target=server.stop)  # at once, as `run --view` does when its run ends
+        stopping.start()
+        time.sleep(1.0)  # a page slow to read
+        try:
+            while True:
+                received.append(json.loads(page.recv(timeout=30))["number"])
+        except ConnectionClosed as closed:
+            code = closed.rcvd.code if closed.rcvd else None
+    stopping.join(timeout=30)
+    thread.join(timeout=30)
+    assert received == list(range(300)) and code == 1001 and not thread.is_alive()

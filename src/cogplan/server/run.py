@@ -20,6 +20,7 @@ from cogplan.server.sessions import SessionSpec, Sessions
 DEFAULT_PORT = 8765
 GRACE_S = 20  # after SIGTERM: how long running commands get to stop and connections to close
 VIEW_WAIT_S = 10.0  # run --view: how long the run waits for the page to open before it starts anyway
+DRAIN_S = 5.0  # stop(): how long viewers get to receive what was published before the server closes
 
 
 @dataclass(frozen=True)
@@ -112,7 +113,12 @@ class Server:
         return thread
 
     def stop(self) -> None:
+        """Stop from another thread: viewers first receive all that was published (the end of the run
+        included) and are closed normally; only then does uvicorn shut down, closing what remains."""
         self._stopping()
+        deadline = time.monotonic() + DRAIN_S
+        while any(session.feed.viewers for session in self.sessions.all()) and time.monotonic() < deadline:
+            time.sleep(0.05)
         self._uvicorn.should_exit = True
 
     def _stopping(self) -> None:
