@@ -79,6 +79,10 @@ class ExecutionFailed(CogplanError):
     kind = "execution_failed"
 
 
+class CannotBeDone(ExecutionFailed):
+    """A step the plan needs said it cannot be done as things stand, and replanning chose it again."""
+
+
 class BackendUnavailable(CogplanError):
     """An execution backend or renderer is not installed or cannot start here."""
 

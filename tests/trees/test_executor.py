@@ -4,6 +4,7 @@ import pytest
 
 from cogplan.backends.symbolic import SymbolicBackend
 from cogplan.errors import ExecutionFailed, Unsolvable
+from cogplan.goals import tidy_goals
 from cogplan.planning import plan_for_goals
 from cogplan.trees import execute_stages
 from cogplan.world import parse_atom
@@ -78,6 +79,28 @@ def test_a_container_opened_on_the_way_is_closed_again(kitchen):
     assert parse_atom("(open fridge)") not in report.final_state
     assert parse_atom("(on apple table)") in report.final_state
     assert report.executed[-1] == "(close fridge)"
+
+
+def test_tidying_a_step_says_it_cannot_do_is_put_off_to_the_end_then_left_with_a_note(kitchen):
+    why = "the ball lies in the way of the fridge's door"
+    backend = SymbolicBackend(kitchen, ticks_per_action=0, refusals={"close": why})
+    stages = [(parse_atom("(holding apple)"),), (parse_atom("(on apple table)"),)]
+    report = execute_stages(stages, backend, lambda state, gs: plan_for_goals(kitchen, state, gs),
+                            tidy=lambda state, gs: tidy_goals(kitchen, kitchen.initial_state, state, gs))
+    assert report.success and report.tidied == []
+    assert parse_atom("(on apple table)") in report.final_state and parse_atom("(open fridge)") in report.final_state
+    assert [note.split(":")[0] for note in report.notes] == ["put off to the end", "left as it is"]
+    assert all(f"(close fridge) cannot be done: {why}" in note for note in report.notes), report.notes
+    assert backend.attempts["close"] == 2  # once in the stage, once at the end: a repeat in the same state is not tried
+
+
+def test_a_step_that_cannot_be_done_for_the_goal_itself_ends_the_run_plainly(kitchen):
+    backend = SymbolicBackend(kitchen, ticks_per_action=0, refusals={"open": "the fridge's door is stuck"})
+    report = execute_stages([(parse_atom("(on apple table)"),)], backend,
+                            lambda state, gs: plan_for_goals(kitchen, state, gs))
+    assert not report.success and report.error.kind == "execution_failed"
+    assert report.error.message.startswith("(open fridge) cannot be done: the fridge's door is stuck")
+    assert backend.attempts["open"] == 1
 
 
 def test_a_tool_taken_goes_back_where_it_was(kitchen):

@@ -17,6 +17,7 @@ class _SymbolicSkill:
     fail: bool
     feedback: str = ""
     done: SkillStatus | None = None
+    cannot: str | None = None  # why it cannot be done, as a skill whose way is blocked says
 
     def step(self) -> SkillStatus:
         if self.done is not None:
@@ -25,7 +26,12 @@ class _SymbolicSkill:
             self.ticks_left -= 1
             self.feedback = "applying its effects"
             return SkillStatus.RUNNING
-        if self.fail:
+        refusal = self.backend.refusals.get(self.action.name)
+        if refusal is not None:
+            self.cannot = refusal
+            self.feedback = f"failed: {refusal}"
+            self.done = SkillStatus.FAILED
+        elif self.fail:
             self.feedback = f"{self.action.name} failed (injected)"
             self.done = SkillStatus.FAILED
         elif not self.action.applicable(self.backend.state):
@@ -47,12 +53,14 @@ class SymbolicBackend:
     """Applies each action's effects to the state after `ticks_per_action` ticks.
 
     `failures` maps an action name to how many of its attempts fail before it works,
-    so that retries, recovery and replanning can be exercised.
+    so that retries, recovery and replanning can be exercised; `refusals` maps an action name
+    to why it cannot be done at all (every attempt fails, saying so, as a blocked skill does).
     """
 
     scene: Scene
     ticks_per_action: int = 2
     failures: Mapping[str, int] = field(default_factory=dict)
+    refusals: Mapping[str, str] = field(default_factory=dict)
     name: str = "symbolic"
     state: WorldState = field(init=False)
     attempts: dict[str, int] = field(init=False, default_factory=dict)

@@ -9,7 +9,7 @@ import py_trees
 from py_trees.common import Status
 
 from cogplan.backends.base import Backend
-from cogplan.errors import CogplanError, ExecutionFailed, Interrupted, PlanningTimeout, Unsolvable
+from cogplan.errors import CannotBeDone, CogplanError, ExecutionFailed, Interrupted, PlanningTimeout, Unsolvable
 from cogplan.trees.behaviours import STATE_KEY, Recover, RunAction, TimeLimit
 from cogplan.trees.compiler import DEFAULT_RETRIES, Recoverable, no_recovery, compile_plan_to_tree
 from cogplan.trees.render import render_tree
@@ -128,7 +128,8 @@ def execute_stages(
 
 
 def _tidy_stage(index: int, goals: tuple, tidy: Tidier, run: dict, name: str | None = None) -> None:
-    """Run a stage with what tidying adds to it; without the additions when they cannot be planned."""
+    """Run a stage with what tidying adds to it; without the additions when they cannot be planned
+    or a step they need cannot be done now (a door an item lies in the way of shuts at the end instead)."""
     extra = tuple(atom for atom in tidy(run["backend"].perceive_state(), goals) if atom not in goals)
     if not extra:
         if name is None:
@@ -136,8 +137,10 @@ def _tidy_stage(index: int, goals: tuple, tidy: Tidier, run: dict, name: str | N
         return
     try:
         _run_stage(index, goals + extra, name=name, **run)
-    except (Unsolvable, PlanningTimeout) as error:
-        run["report"].notes.append(f"left as it is: {' '.join(map(str, extra))} ({error.message})")
+    except (Unsolvable, PlanningTimeout, CannotBeDone) as error:
+        later = isinstance(error, CannotBeDone) and name is None
+        run["report"].notes.append(f"{'put off to the end' if later else 'left as it is'}: "
+                                   f"{' '.join(map(str, extra))} ({error.message})")
         if name is None:
             _run_stage(index, goals, **run)
         return
@@ -201,7 +204,7 @@ def _give_up_on_repeats(actions: Sequence[GroundAction], hopeless: dict[str, tup
     for action in actions:
         why, failed_in = hopeless.get(str(action), (None, None))
         if why is not None and failed_in.facts == state.facts:
-            raise ExecutionFailed(f"{action} cannot be done: {why}", [str(atom) for atom in state.unmet(goals)])
+            raise CannotBeDone(f"{action} cannot be done: {why}", [str(atom) for atom in state.unmet(goals)])
 
 
 class _StepLog:

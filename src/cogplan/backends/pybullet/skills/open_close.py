@@ -11,9 +11,11 @@ from __future__ import annotations
 import math
 from typing import Generator
 
+import pybullet as p
+
 from cogplan.backends.pybullet import grasp, perception
 from cogplan.backends.pybullet.context import SimContext
-from cogplan.backends.pybullet.errors import SkillFailed
+from cogplan.backends.pybullet.errors import Obstructed, SkillFailed
 from cogplan.backends.pybullet.motion import (
     drive,
     go_to,
@@ -86,8 +88,70 @@ def _let_go(ctx: SimContext, lift: float = 0.1) -> Generator[str, None, None]:
     yield from move_hand(ctx, (hand[0], hand[1], hand[2] + lift), orn, "withdrawing the hand", tolerance=0.04)
 
 
+PRESSING_N = 15.0  # a door or drawer pressing an item this hard is stopped by it: the item is pinned, not pushed
+
+
+def swept_angle(furn: FurnitureBody, x: float, y: float) -> tuple[float, float]:
+    """Where the floor at (x, y) lies round a door's hinge: the angle from the door shut towards
+    where it opens, and the distance from the hinge."""
+    origin = furn.shape.model.moving.origin
+    lx, ly = furn.to_local_xy(x, y)
+    dx, dy = lx - origin[0], ly - origin[1]
+    return math.atan2(dx, dy), math.hypot(dx, dy)
+
+
+def item_in_the_way(ctx: SimContext, furn: FurnitureBody, closing: bool) -> str | None:
+    """The item the moving door or drawer presses on as hard as on something it cannot push aside,
+    if any: for a door, on the side it moves towards (an item it swings away from is let go, not pressed)."""
+    force: dict[int, float] = {}
+    for contact in p.getContactPoints(bodyA=furn.body, linkIndexA=0, physicsClientId=ctx.client):
+        force[contact[2]] = force.get(contact[2], 0.0) + contact[9]
+    door = furn.shape.model.moving.joint_type == "revolute"
+    angle = perception.joint_position(ctx.world, furn) if door else 0.0
+    for item in ctx.world.items.values():
+        if force.get(item.body, 0.0) <= PRESSING_N:
+            continue
+        if door:
+            x, y, _ = p.getBasePositionAndOrientation(item.body, physicsClientId=ctx.client)[0]
+            if (swept_angle(furn, x, y)[0] < angle) != closing:
+                continue
+        return item.name
+    return None
+
+
+def _stop_if_pressing(ctx: SimContext, furn: FurnitureBody, verb: str) -> None:
+    item = item_in_the_way(ctx, furn, closing=verb == "closing")
+    if item is not None:
+        ctx.robot.halt()
+        part = "door" if furn.shape.model.moving.joint_type == "revolute" else "drawer"
+        raise Obstructed(f"the {item.replace('_', ' ')} lies in the way of the {furn.name.replace('_', ' ')}'s "
+                         f"{part}: {verb} it would crush it")
+
+
+def door_pinning(ctx: SimContext, x: float, y: float, radius: float) -> FurnitureBody | None:
+    """The door left ajar whose sweep holds the floor at (x, y), pinning what lies there between the
+    door and its carcass (the hand could not come down there), when the door could open wider."""
+    for furn in ctx.world.furniture.values():
+        moving = furn.shape.model.moving
+        if moving is None or moving.joint_type != "revolute":
+            continue
+        angle = perception.joint_position(ctx.world, furn)
+        if not 0.03 < angle < moving.limits[1] - 0.4:
+            continue
+        swept, distance = swept_angle(furn, x, y)
+        if -0.05 <= swept <= angle + 0.1 and distance <= furn.shape.handle[1] + 0.07 + radius:
+            return furn
+    return None
+
+
+def swing_door_wide(ctx: SimContext, furn: FurnitureBody) -> Generator[str, None, None]:
+    """Open a door as far as `open` does, from however far it is open now."""
+    yield from _swing_door(ctx, furn, furn.shape.model.moving.limits[1] - 0.25, "opening")
+
+
 def _swing_door(ctx: SimContext, furn: FurnitureBody, goal: float, verb: str) -> Generator[str, None, None]:
-    """Grasp the handle and walk the base round the hinge with the door, the arm holding still."""
+    """Grasp the handle and walk the base round the hinge with the door, the arm holding still; stop
+    short of crushing an item in the door's way."""
     now = perception.joint_position(ctx.world, furn)
     stance = door_stance(ctx, furn, now)
     yield from go_to(ctx, stance.x, stance.y, stance.yaw, f"approaching the {furn.name}")
@@ -98,11 +162,18 @@ def _swing_door(ctx: SimContext, furn: FurnitureBody, goal: float, verb: str) ->
         for i in range(1, n + 1):
             ctx.robot.drive_to(door_stance(ctx, furn, now + (goal - now) * i / n))
             yield from tick(ctx, f"{verb} the {furn.name}")
+            _stop_if_pressing(ctx, furn, verb)
         for _ in range(40):
             if ctx.robot.base_arrived(0.02):
                 break
             yield from tick(ctx, f"{verb} the {furn.name}")
+            _stop_if_pressing(ctx, furn, verb)
         yield from wait(ctx, 0.2, f"{verb} the {furn.name}")
+    except Obstructed:
+        grasp.release_handle(ctx)
+        yield from _let_go(ctx)
+        yield from tuck(ctx, "withdrawing the arm")
+        raise
     finally:
         grasp.release_handle(ctx)
     yield from _let_go(ctx)
@@ -118,8 +189,14 @@ def _slide_drawer(ctx: SimContext, furn: FurnitureBody, goal: float, verb: str) 
         pose = ctx.robot.commanded
         nx, ny = furn.normal
         shift = goal - now
-        yield from drive(ctx, Pose2D(pose.x + nx * shift, pose.y + ny * shift, pose.yaw), f"{verb} the {furn.name}")
+        yield from drive(ctx, Pose2D(pose.x + nx * shift, pose.y + ny * shift, pose.yaw), f"{verb} the {furn.name}",
+                         watch=lambda: _stop_if_pressing(ctx, furn, verb))
         yield from wait(ctx, 0.2, f"{verb} the {furn.name}")
+    except Obstructed:
+        grasp.release_handle(ctx)
+        yield from _let_go(ctx)
+        yield from tuck(ctx, "withdrawing the arm")
+        raise
     finally:
         grasp.release_handle(ctx)
     yield from _let_go(ctx)
@@ -147,7 +224,7 @@ def open_container(ctx: SimContext, name: str) -> Program:
     furn = _articulated(ctx, name)
     moving = furn.shape.model.moving
     if moving.joint_type == "revolute":
-        yield from _swing_door(ctx, furn, moving.limits[1] - 0.25, "opening")
+        yield from swing_door_wide(ctx, furn)
     else:
         yield from _slide_drawer(ctx, furn, moving.limits[1] - 0.02, "opening")
     position = perception.joint_position(ctx.world, furn)

@@ -9,6 +9,7 @@ from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.errors import SkillFailed
 from cogplan.backends.pybullet.manipulation import (
     approach,
+    centre_of,
     held,
     Support,
     hold_offset,
@@ -21,6 +22,7 @@ from cogplan.backends.pybullet.manipulation import (
 from cogplan.backends.pybullet.placement import free_spot_on, free_spot_on_floor
 from cogplan.backends.pybullet.program import Program
 from cogplan.backends.pybullet.registry import skill
+from cogplan.backends.pybullet.skills.open_close import door_pinning, swing_door_wide
 from cogplan.backends.pybullet.world import Floor, ItemBody
 
 
@@ -34,6 +36,14 @@ def pick(ctx: SimContext, name: str, surface_name: str) -> Program:
     if found is None or found.name != support.name:
         where = f"on the {found.name.replace('_', ' ')}" if found is not None else "nowhere the robot can reach"
         raise SkillFailed(f"the {name.replace('_', ' ')} is not on the {surface_name.replace('_', ' ')}: it is {where}")
+    if isinstance(support, Floor):
+        x, y, _ = centre_of(ctx, item.body)
+        door = door_pinning(ctx, x, y, max(item.extents[:2]) / 2)
+        if door is not None:
+            label = name.replace("_", " ")
+            ctx.note_incident("recovery", f"the {door.name.replace('_', ' ')} was opened wider: the {label} lay "
+                                          f"between its door and the {door.name.replace('_', ' ')}")
+            yield from swing_door_wide(ctx, door)
     yield from pick_up(ctx, item, support, name)
     return True
 
