@@ -158,7 +158,8 @@ def _swing_door(ctx: SimContext, furn: FurnitureBody, goal: float, verb: str) ->
     yield from _grasp_handle(ctx, furn, now, _front_yaw(ctx, furn, now))
     dt = ctx.sim.steps_per_tick * ctx.sim.time_step
     n = max(1, int(abs(goal - now) / (ctx.skill.door_speed * dt)))
-    try:
+
+    def swing() -> Generator[str, None, None]:
         for i in range(1, n + 1):
             ctx.robot.drive_to(door_stance(ctx, furn, now + (goal - now) * i / n))
             yield from tick(ctx, f"{verb} the {furn.name}")
@@ -169,38 +170,41 @@ def _swing_door(ctx: SimContext, furn: FurnitureBody, goal: float, verb: str) ->
             yield from tick(ctx, f"{verb} the {furn.name}")
             _stop_if_pressing(ctx, furn, verb)
         yield from wait(ctx, 0.2, f"{verb} the {furn.name}")
-    except Obstructed:
-        grasp.release_handle(ctx)
-        yield from _let_go(ctx)
-        yield from tuck(ctx, "withdrawing the arm")
-        raise
-    finally:
-        grasp.release_handle(ctx)
-    yield from _let_go(ctx)
-    yield from tuck(ctx, "withdrawing the arm")
+
+    yield from _by_the_handle(ctx, swing())
 
 
 def _slide_drawer(ctx: SimContext, furn: FurnitureBody, goal: float, verb: str) -> Generator[str, None, None]:
     now = perception.joint_position(ctx.world, furn)
     yield from go_to_stance(ctx, furn, handle_point(furn, now)[:2])
     yield from _grasp_handle(ctx, furn, now, _front_yaw(ctx, furn, now))
-    try:
-        # The arm holds still and the base drives, pulling or pushing the drawer along its slide.
-        pose = ctx.robot.commanded
-        nx, ny = furn.normal
-        shift = goal - now
+    # The arm holds still and the base drives, pulling or pushing the drawer along its slide.
+    pose = ctx.robot.commanded
+    nx, ny = furn.normal
+    shift = goal - now
+
+    def slide() -> Generator[str, None, None]:
         yield from drive(ctx, Pose2D(pose.x + nx * shift, pose.y + ny * shift, pose.yaw), f"{verb} the {furn.name}",
                          watch=lambda: _stop_if_pressing(ctx, furn, verb))
         yield from wait(ctx, 0.2, f"{verb} the {furn.name}")
-    except Obstructed:
-        grasp.release_handle(ctx)
-        yield from _let_go(ctx)
-        yield from tuck(ctx, "withdrawing the arm")
-        raise
+
+    yield from _by_the_handle(ctx, slide())
+
+
+def _by_the_handle(ctx: SimContext, motion: Generator[str, None, None]) -> Generator[str, None, None]:
+    """Run `motion` with the handle held, then let go and withdraw the arm, also when an item in
+    the way stopped it (that is then raised); another failure lets go of the handle only."""
+    stopped: Obstructed | None = None
+    try:
+        yield from motion
+    except Obstructed as obstructed:
+        stopped = obstructed
     finally:
         grasp.release_handle(ctx)
     yield from _let_go(ctx)
     yield from tuck(ctx, "withdrawing the arm")
+    if stopped is not None:
+        raise stopped
 
 
 def go_to_stance(ctx: SimContext, furn: FurnitureBody, target_xy: XY) -> Generator[str, None, None]:
