@@ -1,11 +1,13 @@
-"""A door with an item in its way: it stops rather than crush it, it is opened wider to free an
-item it pins, and tidying that cannot shut it waits for the end and is then left with a note.
+"""A door with an item in its way: it stops rather than crush it and swings back, a door left ajar
+on an item is opened wider to free it, and tidying that cannot shut it waits for the end and is
+then left with a note.
 
 The items are put on the kitchen floor by hand, in front of the fridge's carcass where its door sweeps.
 """
 
 from __future__ import annotations
 
+import pybullet as p
 import pytest
 from checks import joint, position, resting_on
 
@@ -44,16 +46,21 @@ def test_a_door_closing_on_an_item_stops_and_says_what_is_in_its_way(kitchen):
         apple = position(backend, "apple")
         assert apple[0] > 0.771 + 0.035 - 0.005  # not pressed into the carcass
         assert abs(apple[1] - IN_THE_DOORS_WAY[1]) < 0.05 and abs(apple[2] - 0.035) < 0.005  # still on the floor
-        assert joint(backend, "fridge") > 0.05  # the door stopped at the apple
+        assert joint(backend, "fridge") > 1.0  # stopped at the apple, then swung back open: not left ajar
+        assert "(open fridge)" in {str(atom) for atom in backend.perceive_state().facts}
     finally:
         backend.close()
 
 
-def test_an_item_the_door_pins_is_freed_by_opening_the_door_wider_and_picked(kitchen):
-    backend = fridge_open_with(kitchen, "apple")
+def test_an_item_between_a_door_left_ajar_and_its_carcass_is_freed_by_opening_the_door_wider(kitchen):
+    """The hand cannot come down between them (without widening, the pick fails from every side)."""
+    backend = PyBulletBackend(kitchen, seed=0)
     try:
-        carry_out_skill(backend, "close", "fridge")  # stops at the apple, which it now pins
-        assert 0.05 < joint(backend, "fridge") < 0.6
+        p.resetJointState(backend.world.furniture["fridge"].body, 0, 0.25, physicsClientId=backend.client)
+        backend.advance(10)
+        backend.set_object_position("apple", (0.807, 3.2, 0.035))  # in the gap between the carcass and the door
+        backend.advance(240)
+        assert abs(joint(backend, "fridge") - 0.25) < 0.02 and abs(position(backend, "apple")[0] - 0.807) < 0.005
         understanding = understand("pick up the apple and put it on the table", kitchen)
         report = execute_understanding(understanding, kitchen, backend, "auto", 20, 3, 3, backend.perceive_state())
         assert report.success, report.error
@@ -64,15 +71,12 @@ def test_an_item_the_door_pins_is_freed_by_opening_the_door_wider_and_picked(kit
         backend.close()
 
 
-def test_tidying_stops_the_door_at_an_item_in_its_way_and_the_command_is_still_done(kitchen):
+def test_tidying_a_door_an_item_blocks_is_put_off_then_left_open_with_a_note(kitchen):
     backend = PyBulletBackend(kitchen, seed=0)
-    ended = []
     try:
         def ball_in_the_doors_way(event):
             if event.kind == "stage_done" and event.stage == 0:  # the apple is out: the ball rolls in front
                 backend.set_object_position("ball", IN_THE_DOORS_WAY)
-            if event.kind == "action_end":
-                ended.append(event.message)
 
         understanding = understand("take the apple out of the fridge and put it on the counter", kitchen)
         assert len(understanding.goals.stages) == 2
@@ -80,10 +84,11 @@ def test_tidying_stops_the_door_at_an_item_in_its_way_and_the_command_is_still_d
                                        on_event=ball_in_the_doors_way)
         assert report.success, report.error
         assert resting_on(backend, "apple", "counter")
-        assert any(message.startswith("(close fridge): failure") and "the ball lies in the way of the fridge's door"
-                   in message for message in ended), ended
+        assert [note.split(":")[0] for note in report.notes] == ["put off to the end", "left as it is"], report.notes
+        assert all("the ball lies in the way of the fridge's door" in note for note in report.notes)
+        assert report.tidied == []
         ball = position(backend, "ball")
         assert ball[0] > 0.771 + 0.035 - 0.005 and abs(ball[2] - 0.035) < 0.005  # not crushed into the carcass
-        assert joint(backend, "fridge") > 0.05  # the door stopped at the ball
+        assert joint(backend, "fridge") > 1.0  # left open, as the note says
     finally:
         backend.close()

@@ -128,9 +128,9 @@ def _stop_if_pressing(ctx: SimContext, furn: FurnitureBody, verb: str) -> None:
                          f"{part}: {verb} it would crush it")
 
 
-def door_pinning(ctx: SimContext, x: float, y: float, radius: float) -> FurnitureBody | None:
-    """The door left ajar whose sweep holds the floor at (x, y), pinning what lies there between the
-    door and its carcass (the hand could not come down there), when the door could open wider."""
+def ajar_door_over(ctx: SimContext, x: float, y: float, radius: float) -> FurnitureBody | None:
+    """The door left ajar whose sweep holds the floor at (x, y): what lies there is between the door
+    and its carcass, where the hand cannot come down, and the door could open wider."""
     for furn in ctx.world.furniture.values():
         moving = furn.shape.model.moving
         if moving is None or moving.joint_type != "revolute":
@@ -150,26 +150,36 @@ def swing_door_wide(ctx: SimContext, furn: FurnitureBody) -> Generator[str, None
 
 
 def _swing_door(ctx: SimContext, furn: FurnitureBody, goal: float, verb: str) -> Generator[str, None, None]:
-    """Grasp the handle and walk the base round the hinge with the door, the arm holding still; stop
-    short of crushing an item in the door's way."""
+    """Grasp the handle and walk the base round the hinge with the door, the arm holding still; short
+    of crushing an item in the door's way, stop and swing it back to where it was."""
     now = perception.joint_position(ctx.world, furn)
     stance = door_stance(ctx, furn, now)
     yield from go_to(ctx, stance.x, stance.y, stance.yaw, f"approaching the {furn.name}")
     yield from _grasp_handle(ctx, furn, now, _front_yaw(ctx, furn, now))
     dt = ctx.sim.steps_per_tick * ctx.sim.time_step
-    n = max(1, int(abs(goal - now) / (ctx.skill.door_speed * dt)))
 
-    def swing() -> Generator[str, None, None]:
-        for i in range(1, n + 1):
-            ctx.robot.drive_to(door_stance(ctx, furn, now + (goal - now) * i / n))
-            yield from tick(ctx, f"{verb} the {furn.name}")
-            _stop_if_pressing(ctx, furn, verb)
+    def swing_to(target: float, feedback: str, watch: bool = True) -> Generator[str, None, None]:
+        start = perception.joint_position(ctx.world, furn)
+        steps = max(1, int(abs(target - start) / (ctx.skill.door_speed * dt)))
+        for i in range(1, steps + 1):
+            ctx.robot.drive_to(door_stance(ctx, furn, start + (target - start) * i / steps))
+            yield from tick(ctx, feedback)
+            if watch:
+                _stop_if_pressing(ctx, furn, verb)
         for _ in range(40):
             if ctx.robot.base_arrived(0.02):
                 break
-            yield from tick(ctx, f"{verb} the {furn.name}")
-            _stop_if_pressing(ctx, furn, verb)
-        yield from wait(ctx, 0.2, f"{verb} the {furn.name}")
+            yield from tick(ctx, feedback)
+            if watch:
+                _stop_if_pressing(ctx, furn, verb)
+        yield from wait(ctx, 0.2, feedback)
+
+    def swing() -> Generator[str, None, None]:
+        try:
+            yield from swing_to(goal, f"{verb} the {furn.name}")
+        except Obstructed:  # back to where it was, not left pressing on the item nor ajar
+            yield from swing_to(now, f"swinging the {furn.name}'s door back", watch=False)
+            raise
 
     yield from _by_the_handle(ctx, swing())
 
@@ -184,8 +194,12 @@ def _slide_drawer(ctx: SimContext, furn: FurnitureBody, goal: float, verb: str) 
     shift = goal - now
 
     def slide() -> Generator[str, None, None]:
-        yield from drive(ctx, Pose2D(pose.x + nx * shift, pose.y + ny * shift, pose.yaw), f"{verb} the {furn.name}",
-                         watch=lambda: _stop_if_pressing(ctx, furn, verb))
+        try:
+            yield from drive(ctx, Pose2D(pose.x + nx * shift, pose.y + ny * shift, pose.yaw),
+                             f"{verb} the {furn.name}", watch=lambda: _stop_if_pressing(ctx, furn, verb))
+        except Obstructed:  # back to where it was, not left pressing on the item
+            yield from drive(ctx, pose, f"sliding the {furn.name} back")
+            raise
         yield from wait(ctx, 0.2, f"{verb} the {furn.name}")
 
     yield from _by_the_handle(ctx, slide())

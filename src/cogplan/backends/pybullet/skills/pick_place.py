@@ -22,7 +22,7 @@ from cogplan.backends.pybullet.manipulation import (
 from cogplan.backends.pybullet.placement import free_spot_on, free_spot_on_floor
 from cogplan.backends.pybullet.program import Program
 from cogplan.backends.pybullet.registry import skill
-from cogplan.backends.pybullet.skills.open_close import door_pinning, swing_door_wide
+from cogplan.backends.pybullet.skills.open_close import ajar_door_over, swing_door_wide
 from cogplan.backends.pybullet.world import Floor, ItemBody
 
 
@@ -38,7 +38,7 @@ def pick(ctx: SimContext, name: str, surface_name: str) -> Program:
         raise SkillFailed(f"the {name.replace('_', ' ')} is not on the {surface_name.replace('_', ' ')}: it is {where}")
     if isinstance(support, Floor):
         x, y, _ = centre_of(ctx, item.body)
-        door = door_pinning(ctx, x, y, max(item.extents[:2]) / 2)
+        door = ajar_door_over(ctx, x, y, max(item.extents[:2]) / 2)
         if door is not None:
             label = name.replace("_", " ")
             ctx.note_incident("recovery", f"the {door.name.replace('_', ' ')} was opened wider: the {label} lay "
