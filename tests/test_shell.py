@@ -143,7 +143,7 @@ def test_the_same_session_on_the_physics(tmp_path):
 
 
 def test_the_session_benchmark_times_every_example_command(kitchen):
-    from cogplan.bench import bench_shell
+    from cogplan.bench.stages import bench_shell
     from cogplan.examples import SEED_COMMANDS
 
     result = bench_shell(kitchen, repeats=1)

@@ -955,7 +955,7 @@ def handle_eval_language(args, out) -> int:
 
 
 def handle_bench(args, out) -> int:
-    from cogplan.bench import run_benchmarks
+    from cogplan.bench.stages import run_benchmarks
 
     if args.plot and args.what != "scale":
         raise UsageError("--plot draws the scale benchmark: cogplan bench scale --plot FILE.png")
@@ -979,22 +979,22 @@ def handle_bench(args, out) -> int:
         scale = results.pop("scale")
         results = {**results, **scale}
         if args.plot:
-            from cogplan.bench import plot_scale
+            from cogplan.bench.stages import plot_scale
 
             plot_scale(results, args.plot, results["machine"])
             results["plot"] = args.plot
     if args.json:
         print(json.dumps(results), file=out)
     else:
-        from cogplan.bench import describe_results
+        from cogplan.bench.stages import describe_results
 
         print(describe_results(results), file=out)
     return 0
 
 
 def _bench_engines(args, out) -> int:
-    from cogplan import engine_bench as bench
-    from cogplan.bench import machine_description
+    from cogplan.bench import engines as bench
+    from cogplan.bench.machine import machine_description
     from cogplan.planning import available_planners
     from cogplan.world.scene import domain_folders
 
@@ -1025,8 +1025,8 @@ def _bench_engines(args, out) -> int:
 
 
 def _bench_serve(args, out) -> int:
-    from cogplan.bench import machine_description
-    from cogplan.serve_bench import bench_serve, describe_serve_bench
+    from cogplan.bench.machine import machine_description
+    from cogplan.bench.serve import bench_serve, describe_serve_bench
 
     summary = bench_serve(_server_url(args), args.clients, args.commands,
                           token=os.environ.get("COGPLAN_TOKEN"), progress=lambda m: _progress(args, m))
@@ -1043,7 +1043,7 @@ def _bench_faults(args, out) -> int:
     if cluster is not None:
         import_ray()  # a missing Ray is told before any work
     from cogplan.backends.pybullet.faults import parse_injections
-    from cogplan.fault_bench import bench_faults, describe_fault_bench
+    from cogplan.bench.faults import bench_faults, describe_fault_bench
 
     try:
         chances = parse_injections(args.inject)

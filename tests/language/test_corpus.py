@@ -3,8 +3,8 @@
 import json
 from pathlib import Path
 
-from cogplan.language import benchmark_parsing, evaluate_corpus, parse_command
-from cogplan.language.bench import sample_commands
+from cogplan.bench.parsing import benchmark_parsing, sample_commands
+from cogplan.language import evaluate_corpus, parse_command
 from cogplan.language.corpus import read_corpus
 
 CORPUS = Path(__file__).resolve().parents[1] / "data" / "commands.jsonl"

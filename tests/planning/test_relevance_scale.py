@@ -79,7 +79,7 @@ def test_the_kitchen_command_means_the_same_in_every_generated_scene(generated):
 
 
 def test_the_scale_benchmark_gives_a_point_per_size_and_a_plot(tmp_path):
-    from cogplan.bench import bench_scale, plot_scale
+    from cogplan.bench.stages import bench_scale, plot_scale
 
     result = bench_scale(None, repeats=1, sizes=(20, 40), limit_s=20)
     assert [p["objects"] for p in result["points"]] == [20, 40]

@@ -192,7 +192,7 @@ def test_a_busy_session_is_409_and_cancel_halts_the_robot(api, server):
 
 
 def test_clients_in_sessions_of_their_own_are_all_answered_correctly(server):
-    from cogplan.serve_bench import load_test
+    from cogplan.bench.serve import load_test
 
     summary = load_test(server, clients=4, commands=10)
     assert summary["answered"] == 40 and summary["lost"] == 0

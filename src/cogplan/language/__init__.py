@@ -7,10 +7,9 @@ from typing import TYPE_CHECKING, Any
 # Who can read a command into goals (--nlu): the rules, a language model, or the model for what the rules refuse.
 READERS = ("spacy", "llm", "auto")
 
-__all__ = ["READERS", "parse_command", "ParsedCommand", "evaluate_corpus", "CorpusReport", "benchmark_parsing", "language_model"]
+__all__ = ["READERS", "parse_command", "ParsedCommand", "evaluate_corpus", "CorpusReport", "language_model"]
 
 if TYPE_CHECKING:
-    from cogplan.language.bench import benchmark_parsing
     from cogplan.language.corpus import CorpusReport, evaluate_corpus
     from cogplan.language.model import language_model
     from cogplan.language.parse import ParsedCommand, parse_command
@@ -20,7 +19,6 @@ _HOMES = {
     "ParsedCommand": "cogplan.language.parse",
     "evaluate_corpus": "cogplan.language.corpus",
     "CorpusReport": "cogplan.language.corpus",
-    "benchmark_parsing": "cogplan.language.bench",
     "language_model": "cogplan.language.model",
 }
 

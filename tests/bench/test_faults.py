@@ -6,7 +6,7 @@ import pytest
 
 from cogplan.cli import main
 from cogplan.errors import EXIT_STATUS
-from cogplan.fault_bench import BENCH_COMMANDS, SEED_COMMAND, bench_faults, kinds_in_reach
+from cogplan.bench.faults import BENCH_COMMANDS, SEED_COMMAND, bench_faults, kinds_in_reach
 
 QUICK = (SEED_COMMAND, "turn on the lamp and then turn it off", "go to the living room and find the blue book")
 CHANCES = {"grasp-slip": 0.5, "nav-blocked": 0.5, "perception-miss": 0.5, "grasp-miss": 0.5}
@@ -81,7 +81,7 @@ def test_bad_worker_counts_are_usage_errors(argv, capsys):
 @pytest.mark.pybullet
 @pytest.mark.slow
 def test_a_bowl_moved_with_an_apple_in_it_keeps_the_apple():
-    from cogplan.fault_bench import episode_specs, run_episode
+    from cogplan.bench.faults import episode_specs, run_episode
 
     # Episode 110 of the measured run: the bowl is moved to the table just before its pick.
     spec = episode_specs("kitchen", {"object-moved": 0.2, "grasp-slip": 0.3, "door-closed": 0.3,

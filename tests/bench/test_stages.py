@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from cogplan.bench import bench_pybullet, describe_results
+from cogplan.bench.stages import bench_pybullet, describe_results
 
 
 @pytest.mark.pybullet

@@ -27,7 +27,7 @@ from typing import Callable, Iterable, Mapping, Sequence
 SEED_COMMAND = "Pick up the red cup and place it on the table"
 
 # One command for each skill of the household domain on the kitchen scene, the skills each
-# plan uses beside navigate (tests/test_fault_bench.py checks that every declared skill is used).
+# plan uses beside navigate (tests/bench/test_faults.py checks that every declared skill is used).
 BENCH_COMMANDS = (
     SEED_COMMAND,  # pick, place
     "take the apple out of the fridge and put it on the counter",  # open, take-out, close

@@ -53,7 +53,7 @@ def test_bench_plan_refuses_an_engine_it_cannot_run_directly(cogplan):
 
 
 def test_the_problems_of_a_domain_added_by_cogplan_domains_are_benchmarked(monkeypatch, tmp_path):
-    from cogplan.engine_bench import benchmark_problems
+    from cogplan.bench.engines import benchmark_problems
     from cogplan.world.scene import domain_folders
 
     mine = tmp_path / "more" / "blocksworld"

@@ -2,34 +2,16 @@
 
 from __future__ import annotations
 
-import os
-import platform
 import statistics
 import time
 from pathlib import Path
 from typing import Callable
 
+from cogplan.bench.machine import machine_description
 from cogplan.examples import SEED_COMMANDS
 from cogplan.world import Scene
 
 Progress = Callable[[str], None]
-
-
-def machine_description() -> dict:
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as handle:
-            names = [line.split(":", 1)[1].strip() for line in handle if line.startswith("model name")]
-        cpu = names[0] if names else cpu
-    except OSError:
-        pass
-    memory_gib = None
-    try:
-        memory_gib = round(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2**30, 1)
-    except (ValueError, OSError):
-        pass
-    return {"cpu": cpu, "cores": os.cpu_count(), "memory_gib": memory_gib, "python": platform.python_version(),
-            "system": platform.platform()}
 
 
 def run_benchmarks(what: str, scene: Scene, repeats: int = 5, progress: Progress = lambda message: None) -> dict:
@@ -43,7 +25,7 @@ def run_benchmarks(what: str, scene: Scene, repeats: int = 5, progress: Progress
 
 
 def bench_language(scene: Scene, repeats: int) -> dict:
-    from cogplan.language import benchmark_parsing
+    from cogplan.bench.parsing import benchmark_parsing
 
     return benchmark_parsing(scene, repeats=max(repeats, 5))
 
