@@ -18,7 +18,7 @@ import warnings
 from dataclasses import dataclass
 from typing import Sequence
 
-from unified_planning.engines import CompilationKind, PlanGenerationResultStatus
+from unified_planning.engines import CompilationKind, PlanGenerationResultStatus, ValidationResultStatus
 from unified_planning.engines.results import POSITIVE_OUTCOMES
 from unified_planning.model import Problem
 from unified_planning.model.metrics import MinimizeSequentialPlanLength
@@ -580,7 +580,7 @@ def _validate(problem: Problem, plan: SequentialPlan, planner: str) -> str:
     with PlanValidator(name="sequential_plan_validator") as validator:
         validator.skip_checks = True  # it takes any sequential plan of a classical problem
         result = validator.validate(problem, plan)
-    if result.status.name != "VALID":
+    if result.status is not ValidationResultStatus.VALID:
         reason = getattr(result, "reason", None) or getattr(result, "inapplicable_action", None) or ""
         raise PlannerError(f"the plan from {planner} does not validate ({result.status.name}) {reason}".strip())
     return result.status.name
