@@ -191,3 +191,22 @@ def test_sessions_in_threads_plan_at_once_without_disturbing_each_other(kitchen)
         thread.join(timeout=120)
     assert errors == []
     assert all(found[index] == [expected[index]] * 5 for index in range(len(wanted)))
+
+
+def test_a_plan_that_skips_a_step_is_refused_by_unified_plannings_validator(kitchen):
+    from unified_planning.plans import ActionInstance, SequentialPlan
+
+    from cogplan.errors import PlannerError
+    from cogplan.planning.problem import build_problem, finished
+    from cogplan.planning.solver import _validate
+
+    problem = finished(build_problem(kitchen, kitchen.initial_state, goals("(on red_cup table)")))
+
+    def step(name, *args):
+        return ActionInstance(problem.action(name), tuple(problem.object(a) for a in args))
+
+    whole = [step("navigate", "kitchen", "counter"), step("pick", "red_cup", "counter"),
+             step("navigate", "counter", "table"), step("place", "red_cup", "table")]
+    assert _validate(problem, SequentialPlan(whole), "test") == "VALID"
+    with pytest.raises(PlannerError, match=r"does not validate \(INVALID\)"):
+        _validate(problem, SequentialPlan(whole[:1] + whole[2:]), "test")  # placing what was never picked
