@@ -116,9 +116,7 @@ class Server:
         """Stop from another thread: viewers first receive all that was published (the end of the run
         included) and are closed normally; only then does uvicorn shut down, closing what remains."""
         self._stopping()
-        deadline = time.monotonic() + DRAIN_S
-        while any(session.feed.viewers for session in self.sessions.all()) and time.monotonic() < deadline:
-            time.sleep(0.05)
+        _wait_until(lambda: not any(session.feed.viewers for session in self.sessions.all()), DRAIN_S)
         self._uvicorn.should_exit = True
 
     def _stopping(self) -> None:
@@ -167,7 +165,12 @@ def watched_session(spec: SessionSpec, port: int | None, record: Callable[[dict]
 
 def wait_for_a_viewer(session, seconds: float = VIEW_WAIT_S) -> bool:
     """Wait up to `seconds` for someone to open the session's page; whether someone did."""
+    return _wait_until(lambda: session.feed.viewers > 0, seconds)
+
+
+def _wait_until(done: Callable[[], bool], seconds: float, interval: float = 0.05) -> bool:
+    """Poll `done` until it holds or `seconds` pass; whether it holds."""
     deadline = time.monotonic() + seconds
-    while session.feed.viewers == 0 and time.monotonic() < deadline:
-        time.sleep(0.1)
-    return session.feed.viewers > 0
+    while not done() and time.monotonic() < deadline:
+        time.sleep(interval)
+    return done()
