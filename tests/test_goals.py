@@ -1,7 +1,8 @@
 import pytest
 
 from cogplan.errors import InvalidGoal
-from cogplan.goals import GoalStages, Intent, intents_to_goals, tidy_goals
+from cogplan.goals import GoalStages, intents_to_goals, tidy_goals
+from cogplan.language.intent import Intent
 from cogplan.world import AnyOf, parse_atom
 
 

@@ -18,37 +18,10 @@ from dataclasses import dataclass
 from typing import Iterable, Sequence
 
 from cogplan.errors import InvalidGoal
+from cogplan.language.intent import Intent
 from cogplan.world import AnyOf, Atom, Goal, Scene, WorldState, goal_objects, parse_atom
 from cogplan.world.queries import situation
-
-
-@dataclass(frozen=True)
-class Intent:
-    """One thing the user asked for, with scene object names already grounded.
-
-    `any_of` lists the objects an indefinite phrase allows ("a cup"): any one will do;
-    `any_target` likewise the destinations ("put the spoon in a cup").
-    """
-
-    verb: str
-    obj: str | None = None
-    target: str | None = None
-    relation: str | None = None  # the preposition before the target: "on"/"in" for place, "in"/"with" for act
-    any_of: tuple[str, ...] = ()
-    any_target: tuple[str, ...] = ()
-    # Goal templates over ?object that its phrase asks for too (the domain's [states]): "a chilled apple".
-    states: tuple[str, ...] = ()
-    # How many of `any_of` together: "put two apples in the sink" is any two of them.
-    count: int = 1
-
-    def __str__(self) -> str:
-        what = "any of " + "|".join(self.any_of) if self.any_of else (self.obj or "")
-        what = f"{self.count} of {what}" if self.count > 1 else what
-        parts = [self.verb, *(s.strip("()").split()[0] for s in self.states), what]
-        if self.target:
-            where = "any of " + "|".join(self.any_target) if self.any_target else self.target
-            parts += [self.relation or "to", where]
-        return " ".join(p for p in parts if p)
+from cogplan.world.slots import goal_slots
 
 
 @dataclass(frozen=True)
@@ -127,20 +100,6 @@ def _same_choice(earlier: Goal, later: Goal) -> bool:
     if not (isinstance(earlier, AnyOf) and isinstance(later, AnyOf) and earlier.over and later.over):
         return False
     return all(any(chosen & other for other in earlier.over) for chosen in later.over)
-
-
-def goal_slots(goal: Goal, scene: Scene | None) -> set[tuple[str, ...]]:
-    """Atoms sharing a slot cannot both be goals: an object is in one place, the hand holds one thing."""
-    if isinstance(goal, AnyOf):
-        return set().union(*(goal_slots(atom, scene) for atom in goal.atoms))
-    declared = scene.domain.slots.get(goal.predicate) if scene is not None else None
-    if declared is None:
-        return {(goal.predicate, *goal.args)}
-    slots = set()
-    for slot in declared:
-        words = slot.split()
-        slots.add(tuple(goal.args[int(w[1:]) - 1] if w.startswith("?") and w[1:].isdigit() else w for w in words))
-    return slots
 
 
 def intents_to_goals(intents: Iterable[Sequence[Intent]], scene: Scene) -> GoalStages:

@@ -3,7 +3,7 @@
 import pytest
 
 from cogplan.errors import UnparseableCommand
-from cogplan.goals import Intent
+from cogplan.language.intent import Intent
 from cogplan.language import parse_command
 
 

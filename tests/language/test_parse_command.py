@@ -3,7 +3,8 @@
 import pytest
 
 from cogplan.errors import AmbiguousReference, UnknownObject, UnparseableCommand
-from cogplan.goals import Intent, intents_to_goals
+from cogplan.goals import intents_to_goals
+from cogplan.language.intent import Intent
 from cogplan.language import parse_command
 
 

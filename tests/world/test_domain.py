@@ -71,7 +71,8 @@ def test_a_malformed_declaration_says_what_is_wrong(tmp_path, toml, fragment):
 
 def test_a_requirement_on_a_named_place_is_checked_and_on_a_missing_one_is_not(kitchen):
     from cogplan.errors import InvalidGoal
-    from cogplan.goals import Intent, intent_to_atoms
+    from cogplan.goals import intent_to_atoms
+    from cogplan.language.intent import Intent
 
     assert [str(a) for a in intent_to_atoms(Intent("heat", "tomato", "microwave", "in"), kitchen)] == ["(hot tomato)"]
     assert [str(a) for a in intent_to_atoms(Intent("heat", "tomato"), kitchen)] == ["(hot tomato)"]

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from cogplan.errors import InvalidGoal
-from cogplan.goals import Intent
+from cogplan.language.intent import Intent
 from cogplan.language.arguments import Arguments
 from cogplan.language.discourse import Discourse, PhraseRecord
 from cogplan.language.lexicon import TARGET_PREPOSITIONS

@@ -30,7 +30,8 @@ from typing import Mapping
 from cogplan.errors import ModelReaderFailed, ModelReplyRejected, UsageError
 from cogplan.language import READERS
 from cogplan.language.references import Mention
-from cogplan.goals import GoalStages, goal_slots
+from cogplan.goals import GoalStages
+from cogplan.world.slots import goal_slots
 from cogplan.world import Atom, Scene, WorldState, parse_atom
 
 # The refusals of the rule-based reader that `auto` asks the model about.

@@ -12,7 +12,7 @@ from dataclasses import asdict, dataclass, replace
 from typing import Callable, Sequence
 
 from cogplan.errors import CogplanError
-from cogplan.goals import Intent
+from cogplan.language.intent import Intent
 from cogplan.language.annotate import annotate_command
 from cogplan.language.clauses import split_clauses
 from cogplan.language.clauses import Clause

@@ -15,7 +15,7 @@ from typing import Iterator, Sequence
 
 from cogplan.errors import CogplanError
 
-from cogplan.goals import Intent
+from cogplan.language.intent import Intent
 from cogplan.language.arguments import Arguments, says_relation
 from cogplan.language.clauses import Clause
 from cogplan.language.discourse import Discourse, FrameRecord, PhraseRecord

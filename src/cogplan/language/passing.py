@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Sequence
 
-from cogplan.goals import Intent
+from cogplan.language.intent import Intent
 from cogplan.language.senses import role_intent_name
 from cogplan.world import Scene, parse_atom
 

@@ -13,7 +13,8 @@ from __future__ import annotations
 from typing import Callable, Sequence
 
 from cogplan.errors import AmbiguousReference, CogplanError
-from cogplan.goals import Intent, intent_to_atoms
+from cogplan.goals import intent_to_atoms
+from cogplan.language.intent import Intent
 from cogplan.language.references import Grounding, GroundingContext
 from cogplan.world import Scene
 from cogplan.world.queries import describe_object

@@ -7,7 +7,8 @@ import re
 from typing import Sequence
 
 from cogplan.errors import UnknownObject
-from cogplan.goals import GoalStages, Intent, intents_to_goals
+from cogplan.goals import GoalStages, intents_to_goals
+from cogplan.language.intent import Intent
 from cogplan.language.references import Mention
 from cogplan.world import Scene, WorldState
 from cogplan.world.queries import held, robot_place

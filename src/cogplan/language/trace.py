@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Sequence
 
-from cogplan.goals import Intent
+from cogplan.language.intent import Intent
 from cogplan.language.annotate import AnnotatedCommand
 from cogplan.language.arguments import Arguments
 from cogplan.language.clauses import Clause
