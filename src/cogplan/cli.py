@@ -412,7 +412,7 @@ def _chooser(args, scene) -> Callable | None:
 
 def _nlu(args) -> str:
     """The reader --nlu names, else COGPLAN_NLU's, else spacy."""
-    from cogplan.language.llm import reader_from_environment
+    from cogplan.language.readers.llm import reader_from_environment
 
     return args.nlu or reader_from_environment()
 
@@ -901,7 +901,7 @@ def handle_parse(args, out) -> int:
             raise
         if args.json:
             return _report_error(error, out, True, {"text": args.command, "passes": [p.to_json() for p in error.passes]})
-        from cogplan.language.trace import describe_passes
+        from cogplan.language.passes.trace import describe_passes
 
         print(f"command: {args.command}\n{describe_passes(error.passes)}", file=out)
         raise
@@ -931,7 +931,7 @@ def handle_parse(args, out) -> int:
 
 
 def handle_eval_language(args, out) -> int:
-    from cogplan.language import evaluate_corpus
+    from cogplan.corpus import evaluate_corpus
 
     scene = _load_scene(args)
     reports = []

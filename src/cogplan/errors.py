@@ -9,12 +9,12 @@ class CogplanError(Exception):
     """Base of every error a user can cause or meet; `kind` names it in JSON output."""
 
     kind = "error"
-    # Why a second reader (cogplan.language.llm) did not answer in the rules' place, for the CLI to show.
+    # Why a second reader (cogplan.language.readers.llm) did not answer in the rules' place, for the CLI to show.
     reader_note: str | None = None
-    # What the language passes gave before this error (cogplan.language.trace.PassOutput), for `cogplan parse`.
+    # What the language passes gave before this error (cogplan.language.passes.trace.PassOutput), for `cogplan parse`.
     passes: tuple = ()
     failed_pass: str | None = None  # the language pass that raised it: "frames", "intents", ...
-    partial_reading: object = None  # what the clause's passes before it gave (cogplan.language.passes.ClauseReading)
+    partial_reading: object = None  # what the clause's passes before it gave (cogplan.language.passes.order.ClauseReading)
 
     def __init__(self, message: str, candidates: Sequence[str] = ()) -> None:
         super().__init__(message)

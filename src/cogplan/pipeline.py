@@ -22,10 +22,10 @@ class Understanding:
     goals: GoalStages
     reader: str = "spacy"  # which reader produced the goals: "spacy" (the rules) or "llm"
     reader_note: str | None = None  # why the model's goals were not taken, when it was asked
-    answer: Any = None  # cogplan.language.questions.Answer: a question, answered; nothing is to be done
+    answer: Any = None  # cogplan.language.readers.questions.Answer: a question, answered; nothing is to be done
     named: tuple = ()  # what a reading without a parse named, for "it" next (shorthand's: the place, then the thing)
-    constraints: Any = None  # cogplan.language.constraints.Constraints: what no plan may do on the way
-    habits: tuple = ()  # cogplan.language.habits.Habit: the household's habits in force after this command
+    constraints: Any = None  # cogplan.language.readers.constraints.Constraints: what no plan may do on the way
+    habits: tuple = ()  # cogplan.language.readers.habits.Habit: the household's habits in force after this command
     noted: tuple = ()  # the habits this command stated
 
     @property
@@ -34,12 +34,12 @@ class Understanding:
         if self.named:
             return self.named
         if self.answer is not None:
-            from cogplan.language.references import Mention
+            from cogplan.language.records.references import Mention
 
             return (Mention(self.answer.about, len(self.answer.about) > 1, "object"),) if self.answer.about else ()
         if self.parsed is not None:
             return tuple(self.parsed.mentions)
-        from cogplan.language.llm import mentions_in_goals
+        from cogplan.language.readers.llm import mentions_in_goals
 
         return mentions_in_goals(self.goals)
 
@@ -110,7 +110,7 @@ def understand(
     naming an unknown object. Whenever the model's goals are not taken, the rules' answer (or
     error) stands, with a `reader_note` saying why.
     """
-    from cogplan.language.llm import ASKED_KINDS, READERS, read_with_model
+    from cogplan.language.readers.llm import ASKED_KINDS, READERS, read_with_model
 
     if nlu not in READERS:
         raise UsageError(f"--nlu takes {', '.join(READERS)}, not {nlu!r}")
@@ -137,15 +137,15 @@ def understand(
 
 def _read_by_rules(command: str, scene: Scene, state: WorldState, choose: Chooser | None,
                    mentions: Sequence, habits: Sequence = ()) -> Understanding:
-    from cogplan.language.constraints import check_goals, split_constraints
-    from cogplan.language.habit_places import place_by_habit
-    from cogplan.language.habits import in_force, read_statements
+    from cogplan.language.readers.constraints import check_goals, split_constraints
+    from cogplan.language.readers.habit_destinations import place_by_habit
+    from cogplan.language.readers.habits import in_force, read_statements
 
     said = read_statements(command, scene, state, mentions, choose)
     habits = in_force(habits, said.stated)
     if not said.rest:  # only statements: noted, nothing to do
-        from cogplan.language.habits import acknowledgement
-        from cogplan.language.questions import Answer
+        from cogplan.language.readers.habits import acknowledgement
+        from cogplan.language.readers.questions import Answer
 
         noted = Answer(command, acknowledgement(said.stated), ())
         return Understanding(command, None, GoalStages((), scene), answer=noted, named=said.named, habits=habits,
@@ -164,8 +164,8 @@ def _read_by_rules(command: str, scene: Scene, state: WorldState, choose: Choose
 def _read_the_rest(command: str, text: str, scene: Scene, state: WorldState, choose: Chooser | None,
                    mentions: Sequence) -> Understanding:
     from cogplan.language import parse_command
-    from cogplan.language.questions import read_question
-    from cogplan.language.shorthand import read_shorthand
+    from cogplan.language.readers.questions import read_question
+    from cogplan.language.readers.shorthand import read_shorthand
 
     answer = read_question(text, scene, state, mentions)
     if answer is not None:
@@ -247,7 +247,7 @@ def run_command(
             if prepare_backend is not None:
                 prepare_backend(backend)
             if understanding.answer is not None:  # answered from what the robot observes, not the file
-                from cogplan.language.questions import read_question
+                from cogplan.language.readers.questions import read_question
 
                 understanding = replace(understanding, answer=read_question(command, scene, backend.perceive_state())
                                         or understanding.answer)  # a statement's acknowledgement stays

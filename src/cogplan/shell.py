@@ -58,7 +58,7 @@ class Session:
         self.backend_options = dict(backend_options or {})
         self.choose = choose
         self.mentions: tuple = ()
-        self.habits: tuple = ()  # cogplan.language.habits.Habit: where this household keeps things, as told
+        self.habits: tuple = ()  # cogplan.language.readers.habits.Habit: where this household keeps things, as told
         self.last: RunOutcome | None = None
         self.last_tree = ""
         self.backend = self._new_backend()
@@ -124,7 +124,7 @@ class Session:
 
     def forget(self, what: str = "") -> tuple:
         """Drop the habits about `what` (all of them when empty); the habits forgotten."""
-        from cogplan.language.habits import forget
+        from cogplan.language.readers.habits import forget
 
         kept = forget(self.habits, what)
         dropped, self.habits = tuple(h for h in self.habits if h not in kept), kept

@@ -24,11 +24,11 @@ def physics_session(kitchen):
 @pytest.fixture
 def read_clauses(kitchen):
     """Read a command's clauses through the clause passes on the kitchen: (readings, the discourse left)."""
-    from cogplan.language.annotate import annotate_command
-    from cogplan.language.clauses import split_clauses
-    from cogplan.language.discourse import Discourse
-    from cogplan.language.passes import read_clause
-    from cogplan.language.references import GroundingContext
+    from cogplan.language.passes.normalise import annotate_command
+    from cogplan.language.passes.clauses import split_clauses
+    from cogplan.language.records.discourse import Discourse
+    from cogplan.language.passes.order import read_clause
+    from cogplan.language.records.references import GroundingContext
 
     def read(text, scene=kitchen):
         command = annotate_command(text, scene)

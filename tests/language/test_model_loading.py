@@ -3,7 +3,7 @@
 import pytest
 
 from cogplan.errors import BackendUnavailable
-from cogplan.language.model import language_model, load_first_model
+from cogplan.language.spacy_model import language_model, load_first_model
 
 
 def test_a_missing_package_falls_back_to_the_next():

@@ -209,7 +209,7 @@ class EvalRun:
 def check_options(options: EvalOptions) -> None:
     """A UsageError for options no run can take, before any work: an unknown chooser or reader, and on
     the physics a missing or malformed physical catalog (which every room's layout needs)."""
-    from cogplan.language.llm import READERS
+    from cogplan.language import READERS
 
     if options.choose not in CHOOSE_MODES:
         raise UsageError(f"--choose takes {' or '.join(CHOOSE_MODES)}, not {options.choose!r}")

@@ -11,8 +11,8 @@ import time
 from typing import Sequence
 
 from cogplan.errors import CogplanError
-from cogplan.language.lexicon import TARGET_PREPOSITIONS
-from cogplan.language.senses import destination_types, object_types, role_intent, verb_senses
+from cogplan.language.words.function_words import TARGET_PREPOSITIONS
+from cogplan.language.words.senses import destination_types, object_types, role_intent, verb_senses
 from cogplan.world import Scene, parse_atom
 
 
@@ -64,8 +64,8 @@ def _holds(requires: Sequence[str], name: str, scene: Scene) -> bool:
 
 def benchmark_parsing(scene: Scene, commands: Sequence[str] | None = None, repeats: int = 20) -> dict:
     """Median and 90th-percentile milliseconds per command over `repeats` passes of `commands`."""
-    from cogplan.language.model import language_model
-    from cogplan.language.parse import parse_command
+    from cogplan.language.spacy_model import language_model
+    from cogplan.language.passes.parse import parse_command
 
     commands = list(commands or ()) or sample_commands(scene)
     language_model()

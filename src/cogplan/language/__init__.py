@@ -7,19 +7,16 @@ from typing import TYPE_CHECKING, Any
 # Who can read a command into goals (--nlu): the rules, a language model, or the model for what the rules refuse.
 READERS = ("spacy", "llm", "auto")
 
-__all__ = ["READERS", "parse_command", "ParsedCommand", "evaluate_corpus", "CorpusReport", "language_model"]
+__all__ = ["READERS", "parse_command", "ParsedCommand", "language_model"]
 
 if TYPE_CHECKING:
-    from cogplan.language.corpus import CorpusReport, evaluate_corpus
-    from cogplan.language.model import language_model
-    from cogplan.language.parse import ParsedCommand, parse_command
+    from cogplan.language.spacy_model import language_model
+    from cogplan.language.passes.parse import ParsedCommand, parse_command
 
 _HOMES = {
-    "parse_command": "cogplan.language.parse",
-    "ParsedCommand": "cogplan.language.parse",
-    "evaluate_corpus": "cogplan.language.corpus",
-    "CorpusReport": "cogplan.language.corpus",
-    "language_model": "cogplan.language.model",
+    "parse_command": "cogplan.language.passes.parse",
+    "ParsedCommand": "cogplan.language.passes.parse",
+    "language_model": "cogplan.language.spacy_model",
 }
 
 

@@ -1,0 +1,183 @@
+"""`parse_command`: a plain-English command to ordered stages of grounded intents, with the reasons.
+
+It runs the language passes in their fixed order (docs/language.md): normalise words (annotate.py),
+split and order clauses (clauses.py), then for each clause the clause passes (passes.py: frames,
+grounding, vessels, places, sharing, intents), threading the discourse from clause to clause, and
+records each pass's output (trace.py).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, replace
+from typing import Callable, Sequence
+
+from cogplan.errors import CogplanError
+from cogplan.language.intent import Intent
+from cogplan.language.passes.normalise import annotate_command
+from cogplan.language.passes.clauses import split_clauses
+from cogplan.language.passes.clauses import Clause
+from cogplan.language.records.discourse import Discourse, FrameRecord, PhraseRecord
+from cogplan.language.passes.order import ClauseReading, mentions_in_text, read_clause
+from cogplan.language.passes.what_places_do import with_what_places_do
+from cogplan.language.words.scene_keys import scene_value
+from cogplan.language.records.references import GroundingContext, Mention
+from cogplan.language.words.senses import PLACE_KINDS
+from cogplan.language.passes.trace import PassOutput, describe_passes, pass_outputs, passes_before_error
+from cogplan.world import Scene, WorldState
+
+
+@dataclass(frozen=True)
+class TokenRecord:
+    """One token as the pipeline read it; `filler` marks politeness the parser skipped."""
+
+    text: str
+    lemma: str
+    pos: str
+    dep: str
+    filler: bool = False
+
+
+@dataclass(frozen=True)
+class Explanation:
+    """Why the command parsed as it did: tokens, verb frames, grounded phrases, ordering notes."""
+
+    tokens: tuple[TokenRecord, ...]
+    frames: tuple[FrameRecord, ...]
+    phrases: tuple[PhraseRecord, ...]
+    notes: tuple[str, ...] = ()
+    # What each pass gave, in the order they ran (trace.PASS_ORDER): where a reading went wrong.
+    passes: tuple[PassOutput, ...] = ()
+
+
+@dataclass(frozen=True)
+class ParsedCommand:
+    """A command's intents in the order the user wants them: one stage per clause."""
+
+    text: str
+    stages: tuple[tuple[Intent, ...], ...]
+    explanation: Explanation
+    # What the command named, in order, for pronouns in the next command: "now put it on the table".
+    mentions: tuple[Mention, ...] = ()
+
+    def to_json(self) -> dict:
+        return {
+            "text": self.text,
+            "stages": [[asdict(intent) for intent in stage] for stage in self.stages],
+            "explanation": {
+                "tokens": [asdict(t) for t in self.explanation.tokens],
+                "frames": [asdict(f) for f in self.explanation.frames],
+                "noun_phrases": [asdict(p) for p in self.explanation.phrases],
+                "notes": list(self.explanation.notes),
+            },
+            "passes": [found.to_json() for found in self.explanation.passes],
+        }
+
+    def describe(self) -> str:
+        lines = [f"command: {self.text}"]
+        for number, stage in enumerate(self.stages, 1):
+            lines.append(f"stage {number}: " + "; ".join(str(intent) for intent in stage))
+        lines.append("tokens: " + " ".join(
+            f"{t.text}/{t.pos}/{t.dep}" + ("(skipped)" if t.filler else "") for t in self.explanation.tokens
+        ))
+        for frame in self.explanation.frames:
+            inherited = " (verb repeated from before)" if frame.inherited_verb else ""
+            lines.append(f"verb '{frame.verb}' [{frame.sense}, {frame.order}]{inherited}: {', '.join(frame.intents)}")
+        for phrase in self.explanation.phrases:
+            lines.append(f"  {phrase.role} '{phrase.text}' -> {', '.join(phrase.names)}: {phrase.why}")
+        lines.extend(f"note: {note}" for note in self.explanation.notes)
+        if self.explanation.passes:
+            lines.append(describe_passes(self.explanation.passes))
+        return "\n".join(lines)
+
+
+def _first_word(clause: Clause) -> int:
+    return min((w.i for group in clause.groups for w in group), default=0)
+
+
+def parse_command(
+    text: str,
+    scene: Scene,
+    state: WorldState | None = None,
+    choose: Callable[[str, Sequence[str], Sequence[str]], str] | None = None,
+    mentions: Sequence[Mention] = (),
+) -> ParsedCommand:
+    """Parse and ground `text` against `scene` (relations against `state`, default the initial one).
+
+    `mentions` are what earlier commands named (their ParsedCommand.mentions), for pronouns.
+
+    Raises UnparseableCommand, UnknownObject, AmbiguousReference (unless `choose` picks one) or
+    InvalidGoal; `choose(question, names, descriptions)` is asked when a phrase fits several objects.
+    """
+    parsed = _parse(text, scene, state, choose, mentions, {})
+    meant = _meant_by_where_it_goes(parsed.stages, scene)
+    return _parse(text, scene, state, choose, mentions, meant) if meant else parsed
+
+
+def _parse(
+    text: str,
+    scene: Scene,
+    state: WorldState | None,
+    choose: Callable[[str, Sequence[str], Sequence[str]], str] | None,
+    mentions: Sequence[Mention],
+    meant: dict[str, tuple[str, ...]],
+) -> ParsedCommand:
+    state = scene.initial_state if state is None else state
+    command = annotate_command(text, scene)
+    try:
+        clauses, notes = split_clauses(command)
+    except CogplanError as error:
+        error.passes = passes_before_error(pass_outputs(command, (), (), (), ()), "clauses", error)
+        raise
+    context = Discourse(GroundingContext(command, scene, state), choose, mentions=tuple(mentions), meant=meant)
+    if len(clauses) > 1 and notes:  # clauses were reordered: a pronoun may point back in the text
+        context = replace(context, text_mentions=mentions_in_text(sorted(clauses, key=_first_word), context))
+    stages: list[tuple[Intent, ...]] = []
+    frames: list[FrameRecord] = []
+    phrases: list[PhraseRecord] = []
+    readings: list[ClauseReading] = []
+    together = False  # "turn on the lamp while holding the book": both hold at once, in one stage
+    for clause in clauses:
+        try:
+            reading, context = read_clause(clause, context)
+        except CogplanError as error:
+            partial = [error.partial_reading] if error.partial_reading is not None else []
+            done = pass_outputs(command, clauses, notes, [*readings, *partial], stages)
+            error.passes = passes_before_error(done, error.failed_pass or "frames", error, len(readings) + 1)
+            raise
+        readings.append(reading)
+        frames.append(reading.frame)
+        phrases.extend(reading.phrases)
+        intents = list(dict.fromkeys(reading.intents))
+        if intents and (together or clause.marker == "while") and stages and clause is not clauses[0]:
+            stages[-1] = tuple(dict.fromkeys((*stages[-1], *intents)))
+            together = False
+            continue
+        together = clause.marker == "while" and clause is clauses[0]
+        if clause.sense.kind in PLACE_KINDS and len(intents) > 1:
+            stages.extend((intent,) for intent in intents)  # "go to the kitchen and the living room": one after the other
+        elif intents and (not stages or set(stages[-1]) != set(intents)):
+            stages.append(tuple(intents))  # a stage repeating the one before adds nothing: "where is the ball? find it"
+    stages = with_what_places_do(stages, scene)
+    tokens = tuple(
+        TokenRecord(w.text, w.lemma, w.pos, w.dep, w.i in command.fillers) for w in command.words
+    )
+    passes = pass_outputs(command, clauses, notes, readings, stages)
+    explanation = Explanation(tokens, tuple(frames), tuple(phrases), tuple(notes), passes)
+    return ParsedCommand(text, tuple(stages), explanation, tuple(context.mentions))
+
+
+def _meant_by_where_it_goes(stages: Sequence[tuple[Intent, ...]], scene: Scene) -> dict[str, tuple[str, ...]]:
+    """ "chill a cup and put it in the coffee machine": a place its scene says takes only some things
+    (mugs) says which things a word that names them ("cup") meant from the start, when what it was read
+    as is none of them. Noun -> the things it means."""
+    meant: dict[str, tuple[str, ...]] = {}
+    for intent in (intent for stage in stages for intent in stage):
+        things = intent.any_of or ((intent.obj,) if intent.obj else ())
+        if intent.target is None or not things or intent.target not in scene.objects:
+            continue
+        taken = tuple(n for n in scene_value(scene, intent.target, "takes", ()) if n in scene.objects)
+        nouns = {scene.object(n).noun for n in things if n in scene.objects}
+        if (taken and not set(things) & set(taken) and len(nouns) == 1
+                and (noun := nouns.pop()) in scene_value(scene, intent.target, "takes_words", ())):
+            meant[noun] = tuple(n for n in taken if scene.object(n).noun == noun) or taken  # those of its noun
+    return meant

@@ -1,0 +1,59 @@
+"""The discourse state passed from pass to pass: what was named, what "it" is, the choices made.
+
+It is a frozen value; a pass returns a new one rather than changing it. The records of the explanation
+(phrases grounded, verb frames read) are kept beside it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Mapping
+
+from cogplan.language.records.references import Grounding, GroundingContext, Mention
+from cogplan.language.passes.settling import Chooser
+
+
+@dataclass(frozen=True)
+class PhraseRecord:
+    """One noun phrase of the explanation: its words, its role, what it grounded to and why."""
+
+    text: str
+    role: str  # object or target
+    names: tuple[str, ...]
+    why: str
+
+
+@dataclass(frozen=True)
+class FrameRecord:
+    """One clause of the explanation: the verb words, their sense, and the intents it gave."""
+
+    verb: str
+    sense: str  # "pick up -> pick": the verb words and the intent they name
+    order: str  # the clause's marker: start, and, then, first, after, before, while
+    intents: tuple[str, ...]
+    inherited_verb: bool
+
+
+@dataclass(frozen=True)
+class Discourse:
+    """What later clauses need from earlier ones: mentions for pronouns, the last object and destination.
+
+    A frozen value: each pass that learns something returns a new one (`with_mention`, `replace`)."""
+
+    grounding: GroundingContext
+    choose: Chooser | None
+    mentions: tuple[Mention, ...] = ()
+    last_target: Grounding | None = None
+    last_object: Grounding | None = None
+    last_recipient: bool = False  # the last clause named a recipient: "get me ..."
+    text_mentions: tuple[tuple[int, Mention], ...] = ()
+    elided_noun: str | None = None  # for the group being read: the noun it may leave out
+    # Objects the clause's earlier groups name, for "other" in a later one: "... and the other cup".
+    clause_mentions: tuple[Mention, ...] = ()
+    # Noun -> what it means in this command, from where a later clause puts it: "chill a cup, put it in
+    # the coffee machine" (which takes only mugs): the cup is a mug.
+    meant: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+
+    def with_mention(self, *mentions: Mention) -> Discourse:
+        """This discourse with `mentions` named last."""
+        return replace(self, mentions=(*self.mentions, *mentions))

@@ -1,0 +1,77 @@
+"""Constraints a command puts on the way there: things left where they are, actions not taken."""
+
+from __future__ import annotations
+
+import pytest
+
+from cogplan.errors import InvalidGoal
+from cogplan.language.readers.constraints import split_constraints
+from cogplan.pipeline import run_payload, understand
+from cogplan.shell import Session
+from cogplan.world import parse_atom
+
+
+@pytest.mark.parametrize("command, rest, untouched, withheld", [
+    ("put a cup in the sink but leave the red cup where it is", "put a cup in the sink", ("red_cup",), ()),
+    ("put the red cup on the table and don't touch the blue cup", "put the red cup on the table", ("blue_cup",), ()),
+    ("put the bowl on the table without opening the fridge", "put the bowl on the table", (), ("(openable fridge)",)),
+    ("put the bowl on the table without moving the apple", "put the bowl on the table", ("apple",), ()),
+    ("Put the bowl on the table, but keep the spoon as it is.", "Put the bowl on the table", ("spoon",), ()),
+    ("put the bowl on the table", "put the bowl on the table", (), ()),
+])
+def test_constraints_are_split_off_and_grounded(kitchen, command, rest, untouched, withheld):
+    text, constraints = split_constraints(command, kitchen, kitchen.initial_state)
+    assert text.rstrip(".") == rest
+    assert constraints.untouched == untouched
+    assert tuple(map(str, constraints.withheld)) == withheld
+
+
+@pytest.mark.parametrize("command, says", [
+    ("put the bowl on the table but leave the fridge alone", "without opening"),  # not a thing to pick up
+    ("put the red cup on the table but leave the red cup where it is", "says to leave red_cup alone"),
+    ("put the bowl on the table without juggling the apple", "no action of this domain"),
+    ("put the bowl on the table without opening the bowl", "cannot keep a plan from"),
+])
+def test_a_constraint_the_domain_cannot_keep_is_invalid_goal(kitchen, command, says):
+    with pytest.raises(InvalidGoal) as refused:
+        understand(command, kitchen)
+    assert says in refused.value.message
+
+
+def test_a_thing_left_where_it_is_is_never_moved_and_another_is_taken(kitchen):
+    session = Session(kitchen, "symbolic")
+    try:
+        events = []
+        outcome = session.run("put a cup in the sink but leave the red cup where it is", events.append)
+        assert outcome.report.success
+        assert outcome.report.executed[-1] == "(put-in blue_cup sink)"
+        assert not any("red_cup" in e.message for e in events if e.kind == "state")  # no step changed it
+        assert parse_atom("(on red_cup counter)") in session.state.facts
+        assert run_payload(outcome)["constraints"]["untouched"] == ["red_cup"]
+    finally:
+        session.close()
+
+
+def test_without_opening_the_fridge_what_needs_it_open_cannot_be_planned(kitchen):
+    session = Session(kitchen, "symbolic")
+    try:
+        blocked = session.run("bring me the apple without opening the fridge")
+        assert not blocked.report.success and blocked.report.error.kind == "unsolvable"
+        assert parse_atom("(open fridge)") not in session.state.facts and blocked.report.executed == []
+        fine = session.run("put the bowl on the table without opening the fridge")
+        assert fine.report.success and parse_atom("(open fridge)") not in session.state.facts
+    finally:
+        session.close()
+
+
+@pytest.mark.pybullet
+@pytest.mark.slow
+def test_on_pybullet_the_cup_left_where_it_is_stays_put(physics_session):
+    import numpy as np
+
+    session, checks = physics_session
+    before = np.array(checks.position(session.backend, "red_cup"))
+    outcome = session.run("put a cup in the sink but leave the red cup where it is")
+    assert outcome.report.success and outcome.report.executed[-1] == "(put-in blue_cup sink)"
+    assert np.linalg.norm(np.array(checks.position(session.backend, "red_cup")) - before) < 0.01  # untouched
+    assert checks.lying_in(session.backend, "blue_cup", "sink")  # the other cup really lies in the sink

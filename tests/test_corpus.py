@@ -1,0 +1,58 @@
+"""The command corpus: accuracy overall and per construct, and the report's forms."""
+
+import json
+from pathlib import Path
+
+from cogplan.bench.parsing import benchmark_parsing, sample_commands
+from cogplan.corpus import evaluate_corpus, read_corpus
+from cogplan.language import parse_command
+
+CORPUS = Path(__file__).resolve().parent / "data" / "commands.jsonl"
+
+
+def test_corpus_is_large_and_varied():
+    cases = read_corpus(CORPUS)
+    assert len(cases) >= 1100
+    assert sum(1 for case in cases if case.error) >= 25
+    assert {case.error for case in cases if case.error} == {"unparseable", "unknown_object", "ambiguous_reference", "invalid_goal"}
+    constructs = {c for case in cases for c in case.constructs}
+    for construct in ("politeness", "verb_synonym", "coordination", "order", "gapping", "pronoun",
+                      "attribute", "synonym", "relation", "location", "exact_name", "plural", "case_punct",
+                      "heat", "chill", "wash", "slice", "switch", "go_furniture", "indefinite", "bring_two", "floor"):
+        assert construct in constructs
+
+
+def test_every_corpus_command_gives_its_expected_result(kitchen):
+    report = evaluate_corpus(CORPUS, kitchen)
+    failures = "\n".join(f"{r.case.command!r}: got {r.got}" for r in report.failures)
+    assert report.accuracy == 1.0, failures
+
+
+def test_report_json_and_table(kitchen, tmp_path):
+    corpus = tmp_path / "two.jsonl"
+    corpus.write_text(
+        '{"command": "open the drawer", "constructs": ["seed"], "goals": [["(open drawer)"]]}\n'
+        '{"command": "pick up the cup", "constructs": ["seed"], "goals": [["(holding red_cup)"]]}\n'
+    )
+    report = evaluate_corpus(corpus, kitchen)
+    data = json.loads(json.dumps(report.to_json()))
+    assert data["total"] == 2 and data["passed"] == 1
+    assert data["constructs"]["seed"] == {"passed": 1, "total": 2, "accuracy": 0.5}
+    assert data["failures"][0]["got"].startswith("error ambiguous_reference")
+    assert "overall" in report.describe() and "50.0%" in report.describe()
+
+
+def test_the_parsing_benchmark_times_each_command_after_loading(kitchen):
+    # How fast is for `cogplan bench` to say (BENCHMARKS.md); a test on a shared machine checks what it reports.
+    timing = benchmark_parsing(kitchen, ["Pick up the red cup and place it on the table", "pick up the cup"], repeats=5)
+    assert timing["commands"] == 2 and timing["repeats"] == 5
+    assert 0 < timing["median_ms"] <= timing["p90_ms"]
+
+
+def test_the_default_benchmark_is_made_from_the_domains_intents(kitchen):
+    commands = sample_commands(kitchen)
+    intents = [name for name, intent in kitchen.domain.intents.items() if intent.words]
+    assert len(commands) == 2 * len(intents) - 1
+    assert "slice the apple" in commands and "turn on the microwave" in commands
+    for command in commands:
+        parse_command(command, kitchen)
