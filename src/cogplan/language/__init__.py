@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import Any, TYPE_CHECKING
 
 # Who can read a command into goals (--nlu): the rules, a language model, or the model for what the rules refuse.
 READERS = ("spacy", "llm", "auto")

@@ -17,9 +17,9 @@ from __future__ import annotations
 import difflib
 from dataclasses import dataclass
 
-from cogplan.language.passes.normalise import Word
-from cogplan.language.words.function_words import ANY_ITEM_NOUNS, COLOURS, OPENING_PARTS, PART_NOUNS
+from cogplan.language.records.annotated import Word
 from cogplan.language.records.references import GroundingContext, noun_of
+from cogplan.language.words.function_words import ANY_ITEM_NOUNS, COLOURS, OPENING_PARTS, PART_NOUNS
 from cogplan.world import Scene
 
 

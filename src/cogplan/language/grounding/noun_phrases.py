@@ -20,8 +20,10 @@ from dataclasses import replace
 from typing import Sequence
 
 from cogplan.errors import UnknownObject
-from cogplan.language.passes.normalise import Word
 from cogplan.language.grounding.heads import find_head
+from cogplan.language.grounding.pronouns import ground_pronoun, is_pronoun
+from cogplan.language.records.annotated import Word, phrase_text, preposition_at
+from cogplan.language.records.references import Grounding, GroundingContext
 from cogplan.language.words.function_words import (
     CHOICE_PHRASES,
     COLOURS,
@@ -40,8 +42,6 @@ from cogplan.language.words.function_words import (
     TARGET_PREPOSITIONS,
     TRAILING_COPULAS,
 )
-from cogplan.language.grounding.pronouns import ground_pronoun, is_pronoun
-from cogplan.language.records.references import Grounding, GroundingContext, phrase_text, preposition_at
 from cogplan.world.queries import describe_object, is_graspable, related, room_of
 
 _PLURAL_DETERMINERS = frozenset({"these", "those"}) | QUANTIFIERS
@@ -52,7 +52,8 @@ _BOUNDARY_PREPOSITIONS = {**TARGET_PREPOSITIONS, **RELATION_PREPOSITIONS}
 def ground_noun_phrase(
     words: Sequence[Word], context: GroundingContext, role_types: Sequence[str] | None = None
 ) -> Grounding:
-    """Ground one noun phrase; never raises: the error is in the result, raised when frames.py settles it."""
+    """Ground one noun phrase; never raises: the error is in the result, raised when the intents pass settles
+    it (settling.py)."""
     words = _without_state_particles(_strip_particles(words), context.scene)
     text = phrase_text(words)
     if not words:
@@ -359,12 +360,3 @@ def _apply_filters(
 
 def relation_word(relation: str) -> str:
     return {"at": "at/from", "near": "near"}.get(relation, relation)
-
-
-def ground_phrase(phrase: str, scene, state, mentions: Sequence = ()) -> Grounding:
-    """A noun phrase given on its own ("the red cup", "it"), grounded as in a command: for readers of
-    questions, shorthand and constraints, which find the phrase themselves."""
-    from cogplan.language.passes.normalise import annotate_command
-
-    command = annotate_command(phrase, scene)
-    return ground_noun_phrase(list(command.words), GroundingContext(command, scene, state, tuple(mentions)))

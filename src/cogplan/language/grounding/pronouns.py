@@ -13,6 +13,7 @@ from __future__ import annotations
 from typing import Sequence
 
 from cogplan.errors import UnknownObject
+from cogplan.language.records.references import Grounding, GroundingContext, Mention, noun_of
 from cogplan.language.words.function_words import (
     BARE_DESTINATION_WORDS,
     HERE_WORDS,
@@ -22,7 +23,6 @@ from cogplan.language.words.function_words import (
     RECIPIENT_WORDS,
     TARGET_PREPOSITIONS,
 )
-from cogplan.language.records.references import Grounding, GroundingContext, Mention, noun_of
 from cogplan.world import Scene, WorldState
 from cogplan.world.queries import held, holders, is_graspable, template_predicate
 

@@ -8,14 +8,18 @@ hand" holds the book meanwhile.
 
 from __future__ import annotations
 
-
-from cogplan.language.passes.normalise import Word
-from cogplan.language.records.arguments import Arguments, without_instrument
-from cogplan.language.records.discourse import Discourse
 from cogplan.language.grounding.noun_phrases import ground_noun_phrase
-from cogplan.language.words.function_words import INSTRUMENT_PREPOSITIONS, NEAR_PREPOSITIONS, TARGET_PREPOSITIONS, WORKING_WORDS
 from cogplan.language.passes.phrases import can_act_with, ground, with_mentions
-from cogplan.language.records.references import Grounding, preposition_at
+from cogplan.language.records.annotated import Word, preposition_at, without_instrument
+from cogplan.language.records.arguments import Arguments
+from cogplan.language.records.discourse import Discourse
+from cogplan.language.records.references import Grounding
+from cogplan.language.words.function_words import (
+    INSTRUMENT_PREPOSITIONS,
+    NEAR_PREPOSITIONS,
+    TARGET_PREPOSITIONS,
+    WORKING_WORDS,
+)
 from cogplan.language.words.senses import VerbSense, destination_types, object_types, role_intent_name, takes_objects
 from cogplan.world import Scene
 from cogplan.world.queries import is_graspable

@@ -15,10 +15,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from cogplan.errors import UnparseableCommand
-from cogplan.language.passes.normalise import AnnotatedCommand, Word
-from cogplan.language.words.function_words import CONTENT_WORDS, PHRASE_STARTS, TARGET_PREPOSITIONS
-from cogplan.language.records.references import preposition_at
-from cogplan.language.words.senses import OBJECT_KINDS, VerbSense
 from cogplan.language.passes.segments import (
     OBJECT_STARTS,
     Segment,
@@ -28,6 +24,9 @@ from cogplan.language.passes.segments import (
     segments_of,
     starts_preposition,
 )
+from cogplan.language.records.annotated import AnnotatedCommand, Word, preposition_at
+from cogplan.language.words.function_words import CONTENT_WORDS, PHRASE_STARTS, TARGET_PREPOSITIONS
+from cogplan.language.words.senses import OBJECT_KINDS, VerbSense
 
 
 @dataclass(frozen=True)

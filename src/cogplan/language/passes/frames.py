@@ -17,33 +17,9 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from cogplan.language.passes.acts import read_act
-from cogplan.language.passes.normalise import Word
-from cogplan.language.records.arguments import (
-    Arguments,
-    CARRYING_KINDS,
-    CARRYING_PREPOSITIONS,
-    RECIPIENT_PREPOSITIONS,
-    SOURCE_WORDS,
-    says_relation,
-    scene_intent,
-    without_instrument,
-)
-from cogplan.language.records.discourse import Discourse
 from cogplan.language.grounding.noun_phrases import ground_noun_phrase
-from cogplan.language.words.function_words import (
-    BARE_DESTINATION_WORDS,
-    CONTENT_STATE_WORDS,
-    DATIVE_KINDS,
-    DETERMINERS,
-    ORIGIN_CLAUSES,
-    ORIGIN_NOUNS,
-    ORIGIN_OWNERS,
-    PARTICLES,
-    QUANTIFIERS,
-    RECIPIENT_WORDS,
-    TARGET_PREPOSITIONS,
-)
+from cogplan.language.grounding.pronouns import operator_grounding
+from cogplan.language.passes.acts import read_act
 from cogplan.language.passes.phrases import ground, pronoun_at, pronoun_that_can, with_mentions
 from cogplan.language.passes.places import (
     PLACED_BY,
@@ -56,10 +32,35 @@ from cogplan.language.passes.places import (
     what_it_takes,
     where_it_was,
 )
-from cogplan.language.grounding.pronouns import operator_grounding
-from cogplan.language.records.references import Grounding, preposition_at
-from cogplan.language.words.senses import PLACE_KINDS, VerbSense, destination_types, takes_objects
 from cogplan.language.passes.vessels import carried_in, chained_destination, split_contents, with_contents
+from cogplan.language.records.annotated import Word, preposition_at, says_relation, without_instrument
+from cogplan.language.records.arguments import Arguments
+from cogplan.language.records.discourse import Discourse
+from cogplan.language.records.references import Grounding
+from cogplan.language.words.function_words import (
+    BARE_DESTINATION_WORDS,
+    CARRYING_PREPOSITIONS,
+    CONTENT_STATE_WORDS,
+    DATIVE_KINDS,
+    DETERMINERS,
+    ORIGIN_CLAUSES,
+    ORIGIN_NOUNS,
+    ORIGIN_OWNERS,
+    PARTICLES,
+    QUANTIFIERS,
+    RECIPIENT_PREPOSITIONS,
+    RECIPIENT_WORDS,
+    SOURCE_WORDS,
+    TARGET_PREPOSITIONS,
+)
+from cogplan.language.words.senses import (
+    CARRYING_KINDS,
+    PLACE_KINDS,
+    VerbSense,
+    declared_intent,
+    destination_types,
+    takes_objects,
+)
 from cogplan.world import Scene
 from cogplan.world.queries import is_graspable
 
@@ -171,7 +172,7 @@ def _read_words(words: list[Word], sense: VerbSense, context: Discourse) -> Argu
     if words and preposition_at(words, 0, TARGET_PREPOSITIONS):
         return _split_at(words, 0, sense, context, recipient)  # no object: "move to the kitchen"
     # A put verb needs a place in the words, unless it declares where things go: "throw away the tube on the toilet"
-    splits: list[int | None] = [None] if kind != "put" or scene_intent(sense, context).destination else []
+    splits: list[int | None] = [None] if kind != "put" or declared_intent(sense, context.grounding.scene).destination else []
     if len(words) > 1 and words[-1].lower in BARE_DESTINATION_WORDS and kind != "take":
         splits.append(len(words) - 1)  # "put the ball there"
     inside_preposition = 0  # "to" of "next to" is no preposition of its own
@@ -306,6 +307,6 @@ def _score(args: Arguments, position: int, context: Discourse, sense: VerbSense)
     # where the object was said to be is kept before where its destination was ("two CDs inside of the
     # safe on the ground": the safe, wherever it stands)
     exact = tuple(g is None or not g.relaxed for g in (args.obj, args.target))
-    own_types = scene_intent(sense, context).target_types
+    own_types = declared_intent(sense, context.grounding.scene).target_types
     verb_fits = not (target_fits and own_types) or all(scene.is_a(n, *own_types) for n in args.target.names)
     return (no_errors, exact, target_fits, holds_things, verb_fits, object_settled, target_settled, position)

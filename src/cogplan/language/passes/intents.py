@@ -10,14 +10,14 @@ from dataclasses import replace
 
 from cogplan.errors import InvalidGoal
 from cogplan.language.intent import Intent
-from cogplan.language.records.arguments import Arguments
-from cogplan.language.records.discourse import Discourse, PhraseRecord
-from cogplan.language.words.function_words import TARGET_PREPOSITIONS
 from cogplan.language.passes.places import unsaid_destination
-from cogplan.language.records.references import Grounding, Mention
-from cogplan.language.words.senses import PLACE_KINDS, VerbSense, role_intent_name, takes_objects
 from cogplan.language.passes.settling import settle_grounding
 from cogplan.language.passes.vessels import one_vessel, them_in_their_vessel
+from cogplan.language.records.arguments import Arguments
+from cogplan.language.records.discourse import Discourse, PhraseRecord
+from cogplan.language.records.references import Grounding, Mention
+from cogplan.language.words.function_words import TARGET_PREPOSITIONS
+from cogplan.language.words.senses import PLACE_KINDS, VerbSense, role_intent_name, takes_objects
 from cogplan.world import Scene
 from cogplan.world.queries import template_predicate
 

@@ -1,4 +1,4 @@
-"""Running spaCy once over a command and marking, with its rule matchers, what the parser needs.
+"""The normalise pass: spaCy run once over a command, and its rule matchers marking what the parser needs.
 
 The pipeline gives each token its lemma, tag and dependency; a `Matcher` marks the domain's verb
 phrases (senses.py) and politeness fillers (two-word verbs whose particle may follow the object, "turn the lamp on",
@@ -14,51 +14,13 @@ import re
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from cogplan.language.words.function_words import FILLER_PHRASES, SEPARABLE_PARTICLES
+from cogplan.language.records.annotated import AnnotatedCommand, Word
 from cogplan.language.spacy_model import language_model
+from cogplan.language.words.function_words import FILLER_PHRASES, SEPARABLE_PARTICLES
+from cogplan.language.words.scene_words import KeyedScene, SceneVocabulary, build_vocabulary
 from cogplan.language.words.senses import VerbSense, capabilities, verb_senses
 from cogplan.language.words.spelling import correct_spelling
-from cogplan.language.words.scene_words import KeyedScene, SceneVocabulary, build_vocabulary
 from cogplan.world import Scene
-
-
-@dataclass(frozen=True)
-class Word:
-    """One token of the command as the pipeline read it."""
-
-    i: int
-    text: str
-    lower: str
-    lemma: str
-    pos: str
-    tag: str
-    dep: str
-    head: int
-
-    @property
-    def is_plural_noun(self) -> bool:
-        return self.tag in ("NNS", "NNPS")
-
-
-@dataclass(frozen=True)
-class AnnotatedCommand:
-    """A command's words with the spans the matchers found, indexed by word position."""
-
-    text: str
-    words: tuple[Word, ...]
-    fillers: frozenset[int]
-    verb_senses: Mapping[int, tuple[tuple[int, VerbSense], ...]]  # start -> ((end, sense), ...) longest first
-    # word -> ((particle, sense), ...): verbs whose particle may come after the object, "turn the lamp on"
-    split_senses: Mapping[int, tuple[tuple[str, VerbSense], ...]]
-    name_spans: Mapping[tuple[int, int], tuple[str, ...]]  # (start, end) -> object names
-    unknown_actions: tuple[str, ...]  # lemmas of verbs with an object that no verb sense covers
-    vocabulary: SceneVocabulary
-    capabilities: str  # what the domain's verbs can do, for an error that finds none
-    states: frozenset[str] = frozenset()  # the domain's state words: "chilled", "sliced"
-    # The domain's verbs that only name what a later act is done with ([verbs] instrument): "use".
-    instrument_verbs: frozenset[str] = frozenset()
-    # The words put right before parsing, as (said, read): ("plce", "place").
-    spelling: tuple[tuple[str, str], ...] = ()
 
 
 def normalise(text: str) -> str:

@@ -14,16 +14,10 @@ from dataclasses import dataclass, replace
 from typing import Iterator, Sequence
 
 from cogplan.errors import CogplanError
-
 from cogplan.language.intent import Intent
-from cogplan.language.records.arguments import Arguments, says_relation
 from cogplan.language.passes.clauses import Clause
-from cogplan.language.records.discourse import Discourse, FrameRecord, PhraseRecord
 from cogplan.language.passes.frames import read_group
 from cogplan.language.passes.intents import intents_for
-from cogplan.language.words.function_words import CORRELATIVES
-from cogplan.language.records.references import Grounding, Mention
-from cogplan.language.words.senses import sense_by_its_light
 from cogplan.language.passes.sharing import (
     into_the_vessel_settled,
     mention_coordinated_objects,
@@ -34,6 +28,12 @@ from cogplan.language.passes.sharing import (
     two_of_a_kind,
 )
 from cogplan.language.passes.vessels import carried_together, more_contents, with_contents_joined
+from cogplan.language.records.annotated import says_relation
+from cogplan.language.records.arguments import Arguments
+from cogplan.language.records.discourse import Discourse, FrameRecord, PhraseRecord
+from cogplan.language.records.references import Grounding, Mention
+from cogplan.language.words.function_words import CORRELATIVES
+from cogplan.language.words.senses import sense_by_its_light
 
 
 @dataclass(frozen=True)

@@ -13,16 +13,15 @@ from typing import Callable, Sequence
 
 from cogplan.errors import CogplanError
 from cogplan.language.intent import Intent
+from cogplan.language.passes.clauses import Clause, split_clauses
 from cogplan.language.passes.normalise import annotate_command
-from cogplan.language.passes.clauses import split_clauses
-from cogplan.language.passes.clauses import Clause
-from cogplan.language.records.discourse import Discourse, FrameRecord, PhraseRecord
 from cogplan.language.passes.order import ClauseReading, mentions_in_text, read_clause
-from cogplan.language.passes.what_places_do import with_what_places_do
-from cogplan.language.words.scene_keys import scene_value
-from cogplan.language.records.references import GroundingContext, Mention
-from cogplan.language.words.senses import PLACE_KINDS
 from cogplan.language.passes.trace import PassOutput, describe_passes, pass_outputs, passes_before_error
+from cogplan.language.passes.what_places_do import with_what_places_do
+from cogplan.language.records.discourse import Discourse, FrameRecord, PhraseRecord
+from cogplan.language.records.references import GroundingContext, Mention
+from cogplan.language.words.scene_keys import scene_value
+from cogplan.language.words.senses import PLACE_KINDS
 from cogplan.world import Scene, WorldState
 
 

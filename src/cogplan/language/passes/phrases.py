@@ -9,12 +9,11 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from cogplan.language.passes.normalise import Word
-from cogplan.language.records.arguments import scene_intent
-from cogplan.language.records.discourse import Discourse
 from cogplan.language.grounding.noun_phrases import ground_noun_phrase
+from cogplan.language.records.annotated import Word
+from cogplan.language.records.discourse import Discourse
 from cogplan.language.records.references import Grounding, GroundingContext
-from cogplan.language.words.senses import VerbSense, object_types
+from cogplan.language.words.senses import VerbSense, declared_intent, object_types
 from cogplan.world import Scene, parse_atom
 
 
@@ -42,7 +41,7 @@ def pronoun_that_can(obj: Grounding, sense: VerbSense, context: Discourse) -> Gr
         return obj
     for mention in reversed(context.mentions):
         if mention.role == "object" and mention.names and all(_meets_needs(sense, n, scene) for n in mention.names):
-            why = f"{obj.reason}; the last that can be {scene_intent(sense, context).refusal}: {', '.join(mention.names)}"
+            why = f"{obj.reason}; the last that can be {declared_intent(sense, context.grounding.scene).refusal}: {', '.join(mention.names)}"
             return replace(obj, names=mention.names, reason=why, plural=mention.plural and not mention.indefinite,
                            indefinite=mention.indefinite, noun=scene.object(mention.names[0]).noun)
     return obj

@@ -14,15 +14,15 @@ from dataclasses import replace
 from typing import Sequence
 
 from cogplan.errors import InvalidGoal, UnknownObject
-from cogplan.language.passes.normalise import Word
-from cogplan.language.records.arguments import Arguments, CARRYING_PREPOSITIONS, SOURCE_WORDS, scene_intent
-from cogplan.language.records.discourse import Discourse
 from cogplan.language.grounding.noun_phrases import ground_noun_phrase
-from cogplan.language.words.function_words import OTHER_WORDS
 from cogplan.language.passes.phrases import ground, with_mentions
-from cogplan.language.records.references import Grounding, preposition_at
+from cogplan.language.records.annotated import Word, preposition_at
+from cogplan.language.records.arguments import Arguments
+from cogplan.language.records.discourse import Discourse
+from cogplan.language.records.references import Grounding
+from cogplan.language.words.function_words import CARRYING_PREPOSITIONS, OTHER_WORDS, SOURCE_WORDS
 from cogplan.language.words.scene_keys import has_scene_key, scene_value
-from cogplan.language.words.senses import VerbSense, destination_types, takes_objects
+from cogplan.language.words.senses import VerbSense, declared_intent, destination_types, takes_objects
 from cogplan.world import Scene
 from cogplan.world.queries import holders, is_graspable
 
@@ -103,7 +103,7 @@ def place_that_takes(obj: Grounding, target: Grounding, context: Discourse) -> G
 
 def unsaid_destination(sense: VerbSense, context: Discourse) -> Grounding | None:
     """ "throw away the can": where the verb's declared destination noun names, any one will do."""
-    phrase = scene_intent(sense, context).destination
+    phrase = declared_intent(sense, context.grounding.scene).destination
     if not phrase:
         return None
     vocabulary, scene = context.grounding.command.vocabulary, context.grounding.scene

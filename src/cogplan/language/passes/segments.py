@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from cogplan.language.passes.normalise import AnnotatedCommand, Word
+from cogplan.language.records.annotated import AnnotatedCommand, Word, preposition_at
 from cogplan.language.words.function_words import (
     COLOURS,
     DETERMINERS,
@@ -31,7 +31,6 @@ from cogplan.language.words.function_words import (
     SUBORDINATE_SUBJECT,
     TARGET_PREPOSITIONS,
 )
-from cogplan.language.records.references import preposition_at
 from cogplan.language.words.senses import VerbSense
 
 # How strongly a marker separates clauses; the strongest marker between two segments wins.

@@ -10,17 +10,15 @@ layer says why (InvalidGoal) rather than asking "which one?".
 
 from __future__ import annotations
 
-from typing import Callable, Sequence
+from typing import Sequence
 
 from cogplan.errors import AmbiguousReference, CogplanError
 from cogplan.goals import intent_to_atoms
 from cogplan.language.intent import Intent
+from cogplan.language.records.discourse import Chooser
 from cogplan.language.records.references import Grounding, GroundingContext
 from cogplan.world import Scene
 from cogplan.world.queries import describe_object
-
-# choose(question, names, descriptions) -> the name the user picked
-Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
 
 
 def settle_grounding(

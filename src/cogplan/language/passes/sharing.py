@@ -13,14 +13,14 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Sequence
 
-from cogplan.language.passes.normalise import Word
-from cogplan.language.records.arguments import Arguments, CARRYING_KINDS
 from cogplan.language.passes.clauses import Clause
-from cogplan.language.records.discourse import Discourse
-from cogplan.language.words.function_words import DETERMINERS, SIDE_WORDS, TARGET_PREPOSITIONS
 from cogplan.language.passes.places import returns_to
-from cogplan.language.records.references import Grounding, Mention, preposition_at
-from cogplan.language.words.senses import PLACE_KINDS, VerbSense, takes_objects
+from cogplan.language.records.annotated import Word, preposition_at
+from cogplan.language.records.arguments import Arguments
+from cogplan.language.records.discourse import Discourse
+from cogplan.language.records.references import Grounding, Mention
+from cogplan.language.words.function_words import DETERMINERS, SIDE_WORDS, TARGET_PREPOSITIONS
+from cogplan.language.words.senses import CARRYING_KINDS, PLACE_KINDS, VerbSense, takes_objects
 from cogplan.world.queries import is_graspable
 
 

@@ -12,10 +12,10 @@ from dataclasses import dataclass
 from typing import Any, Sequence
 
 from cogplan.language.intent import Intent
-from cogplan.language.passes.normalise import AnnotatedCommand
-from cogplan.language.records.arguments import Arguments
 from cogplan.language.passes.clauses import Clause
 from cogplan.language.passes.order import ClauseReading
+from cogplan.language.records.annotated import AnnotatedCommand
+from cogplan.language.records.arguments import Arguments
 from cogplan.language.records.references import Grounding
 
 # The passes in the order they run; the frame pass grounds, infers vessels and resolves places for

@@ -13,13 +13,13 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Sequence
 
-from cogplan.language.passes.normalise import Word
+from cogplan.language.grounding.noun_phrases import ground_noun_phrase
+from cogplan.language.passes.phrases import ground, with_mentions
+from cogplan.language.records.annotated import Word, preposition_at
 from cogplan.language.records.arguments import Arguments
 from cogplan.language.records.discourse import Discourse
-from cogplan.language.grounding.noun_phrases import ground_noun_phrase
+from cogplan.language.records.references import Grounding
 from cogplan.language.words.function_words import CONTENT_VERBS, CONTENT_WORDS, TARGET_PREPOSITIONS
-from cogplan.language.passes.phrases import ground, with_mentions
-from cogplan.language.records.references import Grounding, preposition_at
 from cogplan.language.words.scene_keys import scene_value
 from cogplan.language.words.senses import VerbSense, destination_types, object_types, takes_objects
 from cogplan.world import Scene

@@ -92,7 +92,7 @@ def _cut(text: str, pattern: re.Pattern) -> str:
 
 
 def _names(phrase: str, scene: Scene, state: WorldState, mentions: Sequence) -> tuple[str, ...]:
-    from cogplan.language.grounding.noun_phrases import ground_phrase
+    from cogplan.language.readers.phrases import ground_phrase
 
     grounding = ground_phrase(phrase, scene, state, mentions)
     if not grounding.names:

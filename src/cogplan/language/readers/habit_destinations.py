@@ -19,7 +19,7 @@ from typing import Sequence
 
 from cogplan.errors import AmbiguousReference, UnknownObject
 from cogplan.language.readers.habits import Habit, habit_words, singular
-from cogplan.language.passes.settling import Chooser
+from cogplan.language.records.discourse import Chooser
 from cogplan.world import Scene, WorldState
 from cogplan.world.queries import held, is_graspable
 
@@ -174,7 +174,7 @@ def _words_for_condition(condition: str, scene: Scene) -> set[str]:
 
 def _destination(habit: Habit, scene: Scene, state: WorldState) -> tuple[str, bool]:
     """How to say the habit's place so the reader finds it, and whether a question of which one must be answered."""
-    from cogplan.language.grounding.noun_phrases import ground_phrase
+    from cogplan.language.readers.phrases import ground_phrase
 
     spoken = habit.where.replace("_", " ")
     if ground_phrase(spoken, scene, state).names == (habit.where,):

@@ -173,7 +173,7 @@ def _where_and_after(where: str) -> tuple[str, str]:
 
 def _habit(match: re.Match, where_said: str, clause: str, scene: Scene, state: WorldState, mentions: Sequence,
            choose) -> Habit:
-    from cogplan.language.grounding.noun_phrases import ground_phrase
+    from cogplan.language.readers.phrases import ground_phrase
 
     what = match.group("what")
     things = ground_phrase(what, scene, state, mentions)

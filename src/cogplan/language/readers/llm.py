@@ -28,11 +28,11 @@ from dataclasses import dataclass, field
 from typing import Mapping
 
 from cogplan.errors import ModelReaderFailed, ModelReplyRejected, UsageError
+from cogplan.goals import GoalStages
 from cogplan.language import READERS
 from cogplan.language.records.references import Mention
-from cogplan.goals import GoalStages
-from cogplan.world.slots import goal_slots
 from cogplan.world import Atom, Scene, WorldState, parse_atom
+from cogplan.world.slots import goal_slots
 
 # The refusals of the rule-based reader that `auto` asks the model about.
 ASKED_KINDS = ("unparseable", "unknown_object")

@@ -93,7 +93,7 @@ def _condition(word: str, scene: Scene) -> str | None:
 
 def _names(words: Sequence[str], question: str, scene: Scene, state: WorldState, mentions: Sequence) -> tuple[str, ...]:
     """The objects a phrase of the question names (all of them if it fits several)."""
-    from cogplan.language.grounding.noun_phrases import ground_phrase
+    from cogplan.language.readers.phrases import ground_phrase
 
     phrase = " ".join(words)
     grounding = ground_phrase(phrase, scene, state, mentions)

@@ -48,7 +48,7 @@ def read_shorthand(text: str, scene: Scene, state: WorldState,
 
 
 def _named_held(phrase: str, scene: Scene, state: WorldState, mentions: Sequence, holding: Sequence[str]):
-    from cogplan.language.grounding.noun_phrases import ground_phrase
+    from cogplan.language.readers.phrases import ground_phrase
 
     grounding = ground_phrase(phrase, scene, state, mentions)
     if not grounding.names:

@@ -7,10 +7,12 @@ It is a frozen value; a pass returns a new one rather than changing it. The reco
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Mapping
+from typing import Callable, Mapping, Sequence
 
 from cogplan.language.records.references import Grounding, GroundingContext, Mention
-from cogplan.language.passes.settling import Chooser
+
+# choose(question, names, descriptions) -> the name the user picked
+Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
 
 
 @dataclass(frozen=True)

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from typing import Sequence
 
 from cogplan.errors import CogplanError
-from cogplan.language.passes.normalise import AnnotatedCommand, Word
+from cogplan.language.records.annotated import AnnotatedCommand
 from cogplan.world import Scene, WorldState
 
 
@@ -66,19 +66,6 @@ class GroundingContext:
     text_mentions: Sequence[tuple[int, Mention]] = field(default_factory=tuple)
     # The noun a phrase without one borrows: "the red [cup] and the blue cup", "the blue one".
     elided_noun: str | None = None
-
-
-def phrase_text(words: Sequence[Word]) -> str:
-    return " ".join(w.text for w in words)
-
-
-def preposition_at(words: Sequence[Word], k: int, table: dict) -> tuple[tuple[str, ...], int] | None:
-    """The longest preposition of `table` starting at words[k], and its length."""
-    for length in (5, 4, 3, 2, 1):
-        key = tuple(w.lower for w in words[k : k + length])
-        if len(key) == length and key in table:
-            return key, length
-    return None
 
 
 def noun_of(name: str, scene: Scene) -> str:

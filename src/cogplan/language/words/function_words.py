@@ -173,3 +173,12 @@ COLOURS = frozenset({"red", "blue", "green", "yellow", "orange", "purple", "pink
 # Nouns that fit any graspable object: "the red thing", "everything on the counter".
 ANY_ITEM_NOUNS = frozenset({"thing", "object", "item", "stuff", "things", "objects", "items",
                             "everything", "one", "ones", "something", "anything"})
+
+# Prepositions that make a take verb carry its object somewhere: "get the cup to the table".
+CARRYING_PREPOSITIONS = {("to",), ("into",), ("onto",), ("towards",), ("toward",), ("over", "to"), ("back", "to"), ("on", "to"), ("in", "to")}
+# Prepositions that name who receives the object, after a verb of giving or fetching: "fetch the bowl for me".
+RECIPIENT_PREPOSITIONS = {("for",)}
+# Words that open where a carried object comes from: "move the book from the shelf to the bed".
+SOURCE_WORDS = frozenset({"from", "off"})
+# What "with X in ..." ends on when it says what holds X, not where: "with keys on it", "with a plate in hand".
+HELD_WORDS = frozenset({"it", "them", "hand", "hands"})

@@ -26,7 +26,6 @@ told.
 from __future__ import annotations
 
 from dataclasses import dataclass
-
 from typing import Sequence
 
 from cogplan.language.words.function_words import LIGHT_WORDS, TARGET_PREPOSITIONS
@@ -35,6 +34,8 @@ from cogplan.world import DomainSpec, IntentSpec, Scene
 # Kinds whose argument is an object; the others name a place, or several roles.
 OBJECT_KINDS = frozenset({"take", "put", "give", "find", "act"})
 PLACE_KINDS = frozenset({"go", "come"})
+# Kinds whose clause can carry an object to a destination.
+CARRYING_KINDS = frozenset({"put", "carry", "give"})
 
 
 @dataclass(frozen=True)
@@ -139,3 +140,8 @@ def capabilities(domain: DomainSpec) -> str:
 def _target_types(domain: DomainSpec, role: str) -> tuple[str, ...]:
     intent = domain.intents.get(domain.role(role))
     return intent.target_types if intent is not None else ()
+
+
+def declared_intent(sense: VerbSense, scene: Scene) -> IntentSpec:
+    """The domain's declaration of the intent `sense` names."""
+    return scene.domain.intents[sense.intent]

@@ -18,9 +18,9 @@ import re
 from dataclasses import dataclass
 from typing import Mapping
 
-from cogplan.language.words.verb_forms import domain_word_forms
 from cogplan.language.words.function_words import DETERMINERS, JOIN_WORDS, SENTENCE_ENDS, SEQUENCE_WORDS
 from cogplan.language.words.scene_words import KeyedScene, build_vocabulary
+from cogplan.language.words.verb_forms import domain_word_forms
 from cogplan.world import Scene
 
 _WORD = re.compile(r"[a-z0-9]+(?:'[a-z]+)*")
