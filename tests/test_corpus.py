@@ -3,9 +3,10 @@
 import json
 from pathlib import Path
 
+from goal_layer import parse_command
+
 from cogplan.bench.parsing import benchmark_parsing, sample_commands
 from cogplan.corpus import evaluate_corpus, read_corpus
-from cogplan.language import parse_command
 
 CORPUS = Path(__file__).resolve().parent / "data" / "commands.jsonl"
 

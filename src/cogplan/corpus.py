@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cogplan.errors import CogplanError, UsageError
-from cogplan.goals import intents_to_goals
+from cogplan.goals import intent_to_atoms, intents_to_goals
 from cogplan.world import Scene
 
 
@@ -128,7 +128,7 @@ def evaluate_case(case: CorpusCase, scene: Scene) -> CaseResult:
             facts = sorted(answer.facts) if answer is not None else None
             return CaseResult(case, facts == sorted(case.answer or ()) and answer is not None,
                               f"answer {answer.text!r} from {json.dumps(facts)}" if answer else "no answer")
-        parsed = parse_command(case.command, scene)
+        parsed = parse_command(case.command, scene, goals_of=lambda intent: intent_to_atoms(intent, scene))
         stages = intents_to_goals(parsed.stages, scene).as_strings()
     except CogplanError as error:
         return CaseResult(case, case.error == error.kind, f"error {error.kind}: {error.message}")

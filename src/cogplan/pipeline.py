@@ -7,7 +7,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Callable, Sequence
 
 from cogplan.errors import CogplanError, ModelReaderFailed, UsageError
-from cogplan.goals import GoalStages, intents_to_goals, left_as_commanded, settle_choices, tidy_goals
+from cogplan.goals import GoalStages, intent_to_atoms, intents_to_goals, left_as_commanded, settle_choices, tidy_goals
 from cogplan.world import Atom, Scene, WorldState
 
 Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
@@ -41,7 +41,7 @@ class Understanding:
             return tuple(self.parsed.mentions)
         from cogplan.language.readers.llm import mentions_in_goals
 
-        return mentions_in_goals(self.goals)
+        return mentions_in_goals(self.goals.stages)
 
     def reader_fields(self) -> dict:
         """What the JSON output says of the reader."""
@@ -118,7 +118,7 @@ def understand(
     note = None
     if nlu == "llm":
         try:
-            return Understanding(command, None, read_with_model(command, scene, state), reader="llm",
+            return Understanding(command, None, GoalStages(read_with_model(command, scene, state), scene), reader="llm",
                                  habits=tuple(habits))
         except ModelReaderFailed as failure:
             note = f"the language model's goals were not used: {failure.message}"
@@ -127,8 +127,8 @@ def understand(
     except CogplanError as refusal:
         if nlu == "auto" and refusal.kind in ASKED_KINDS:
             try:
-                return Understanding(command, None, read_with_model(command, scene, state), reader="llm",
-                                     habits=tuple(habits))
+                return Understanding(command, None, GoalStages(read_with_model(command, scene, state), scene),
+                                     reader="llm", habits=tuple(habits))
             except ModelReaderFailed as failure:
                 note = f"the language model's goals were not used: {failure.message}"
         refusal.reader_note = note
@@ -172,10 +172,11 @@ def _read_the_rest(command: str, text: str, scene: Scene, state: WorldState, cho
         return Understanding(command, None, GoalStages((), scene), answer=answer)
     put_down = read_shorthand(text, scene, state, mentions)
     if put_down is not None:
-        goals, named = put_down
-        return Understanding(command, None, goals, named=named)
+        intents, named = put_down
+        return Understanding(command, None, intents_to_goals(intents, scene), named=named)
 
-    parsed = parse_command(text, scene, state, choose=choose, mentions=mentions)
+    parsed = parse_command(text, scene, state, choose=choose, mentions=mentions,
+                           goals_of=lambda intent: intent_to_atoms(intent, scene))
     return Understanding(command, parsed, intents_to_goals(parsed.stages, scene))
 
 

@@ -64,18 +64,22 @@ def _holds(requires: Sequence[str], name: str, scene: Scene) -> bool:
 
 def benchmark_parsing(scene: Scene, commands: Sequence[str] | None = None, repeats: int = 20) -> dict:
     """Median and 90th-percentile milliseconds per command over `repeats` passes of `commands`."""
-    from cogplan.language.spacy_model import language_model
+    from cogplan.goals import intent_to_atoms
     from cogplan.language.passes.parse import parse_command
+    from cogplan.language.spacy_model import language_model
+
+    def parse(command: str, scene: Scene):
+        return parse_command(command, scene, goals_of=lambda intent: intent_to_atoms(intent, scene))
 
     commands = list(commands or ()) or sample_commands(scene)
     language_model()
     for command in commands:  # warm the per-scene matchers and caches
-        _parse_quietly(parse_command, command, scene)
+        _parse_quietly(parse, command, scene)
     times_ms = []
     for _ in range(max(1, repeats)):
         for command in commands:
             start = time.perf_counter()
-            _parse_quietly(parse_command, command, scene)
+            _parse_quietly(parse, command, scene)
             times_ms.append((time.perf_counter() - start) * 1000)
     times_ms.sort()
     return {

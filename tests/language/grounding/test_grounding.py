@@ -2,10 +2,11 @@
 
 import pytest
 
+from goal_layer import parse_command
+
 from cogplan.errors import AmbiguousReference, InvalidGoal, UnknownObject
 from cogplan.goals import intents_to_goals
 from cogplan.language.intent import Intent
-from cogplan.language import parse_command
 from cogplan.world import WorldState
 
 

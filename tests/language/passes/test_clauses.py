@@ -2,9 +2,10 @@
 
 import pytest
 
+from goal_layer import parse_command
+
 from cogplan.errors import UnparseableCommand
 from cogplan.language.intent import Intent
-from cogplan.language import parse_command
 
 
 def test_a_gapped_verb_gives_one_intent_per_pair(kitchen):

@@ -2,7 +2,7 @@
 
 import json
 
-from cogplan.language import parse_command
+from goal_layer import parse_command
 
 
 def test_explanation_names_tokens_frames_and_reasons(kitchen):

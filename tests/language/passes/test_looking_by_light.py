@@ -3,9 +3,9 @@ floor lamp's light" is the floor lamp."""
 
 import pytest
 from alfred.helpers import small_task
+from goal_layer import parse_command
 
 from cogplan.alfred.scenes import load_catalog, scene_tables, scene_text
-from cogplan.language import parse_command
 from cogplan.world import load_scene
 
 

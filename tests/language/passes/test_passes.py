@@ -4,7 +4,8 @@ import dataclasses
 
 import pytest
 
-from cogplan.language import parse_command
+from goal_layer import goals_of, parse_command
+
 from cogplan.language.passes.normalise import annotate_command
 from cogplan.language.passes.clauses import split_clauses
 from cogplan.language.records.discourse import Discourse
@@ -16,7 +17,7 @@ from cogplan.language.passes.trace import PASS_ORDER
 def _discourse(text, scene):
     command = annotate_command(text, scene)
     clauses, _ = split_clauses(command)
-    return clauses, Discourse(GroundingContext(command, scene, scene.initial_state), None)
+    return clauses, Discourse(GroundingContext(command, scene, scene.initial_state), None, goals_of=goals_of(scene))
 
 
 def test_the_discourse_is_frozen_and_each_clause_returns_a_new_one(kitchen):

@@ -2,9 +2,10 @@
 
 import pytest
 
+from goal_layer import parse_command
+
 from cogplan.alfred.scenes import load_catalog, scene_tables, scene_text
 from cogplan.goals import intents_to_goals
-from cogplan.language import parse_command
 from cogplan.world import load_scene
 
 _TASK = {

@@ -10,9 +10,10 @@ import pytest
 
 from chat_server import Reply, completion, start_chat_server
 from paths import COGPLAN, PROJECT_ROOT
+from goal_layer import goals_from_reply, read_with_model
 
 from cogplan.errors import ModelReaderFailed, ModelReplyRejected, UnparseableCommand, UsageError
-from cogplan.language.readers.llm import ModelConfig, build_messages, goals_from_reply, read_with_model
+from cogplan.language.readers.llm import ModelConfig, build_messages
 from cogplan.pipeline import understand
 from cogplan.world import load_scene
 

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import pytest
 
+from goal_layer import read_shorthand
+
 from cogplan.errors import UnknownObject
 from cogplan.language.readers.questions import read_question
-from cogplan.language.readers.shorthand import read_shorthand
 from cogplan.pipeline import describe_run, run_payload
 from cogplan.shell import Session
 from cogplan.world import parse_atom

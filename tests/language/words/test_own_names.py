@@ -3,9 +3,9 @@ kinds the words do not tell apart."""
 
 import pytest
 from alfred.helpers import small_task
+from goal_layer import parse_command
 
 from cogplan.alfred.scenes import load_catalog, scene_tables, scene_text
-from cogplan.language import parse_command
 from cogplan.language.words.scene_words import kind_name
 from cogplan.world import load_scene
 

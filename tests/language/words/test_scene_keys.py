@@ -6,9 +6,10 @@ from pathlib import Path
 
 import pytest
 
+from goal_layer import parse_command
+
 import cogplan.language as language
 from cogplan.errors import UsageError
-from cogplan.language import parse_command
 from cogplan.language.words.scene_keys import catalog, declared_keys, scene_value
 from cogplan.world import load_scene
 

@@ -2,7 +2,8 @@
 
 import pytest
 
-from cogplan.language import parse_command
+from goal_layer import parse_command
+
 from cogplan.language.words.spelling import correct_spelling
 
 

@@ -9,7 +9,7 @@ records each pass's output (trace.py).
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, replace
-from typing import Callable, Sequence
+from typing import Sequence
 
 from cogplan.errors import CogplanError
 from cogplan.language.intent import Intent
@@ -18,7 +18,7 @@ from cogplan.language.passes.normalise import annotate_command
 from cogplan.language.passes.order import ClauseReading, mentions_in_text, read_clause
 from cogplan.language.passes.trace import PassOutput, describe_passes, pass_outputs, passes_before_error
 from cogplan.language.passes.what_places_do import with_what_places_do
-from cogplan.language.records.discourse import Discourse, FrameRecord, PhraseRecord
+from cogplan.language.records.discourse import Chooser, Discourse, FrameRecord, GoalsOf, PhraseRecord
 from cogplan.language.records.references import GroundingContext, Mention
 from cogplan.language.words.scene_keys import scene_value
 from cogplan.language.words.senses import PLACE_KINDS
@@ -97,28 +97,34 @@ def parse_command(
     text: str,
     scene: Scene,
     state: WorldState | None = None,
-    choose: Callable[[str, Sequence[str], Sequence[str]], str] | None = None,
+    choose: Chooser | None = None,
     mentions: Sequence[Mention] = (),
+    *,
+    goals_of: GoalsOf,
 ) -> ParsedCommand:
     """Parse and ground `text` against `scene` (relations against `state`, default the initial one).
 
     `mentions` are what earlier commands named (their ParsedCommand.mentions), for pronouns.
+    `goals_of` says what goal atoms an intent asks for (the goal layer's `intent_to_atoms`, raising
+    for an intent that makes no sense): of several candidates, an intent keeps those its goal makes
+    sense for and does not hold for yet ("rinse the cup": the one not clean).
 
     Raises UnparseableCommand, UnknownObject, AmbiguousReference (unless `choose` picks one) or
     InvalidGoal; `choose(question, names, descriptions)` is asked when a phrase fits several objects.
     """
-    parsed = _parse(text, scene, state, choose, mentions, {})
+    parsed = _parse(text, scene, state, choose, mentions, {}, goals_of)
     meant = _meant_by_where_it_goes(parsed.stages, scene)
-    return _parse(text, scene, state, choose, mentions, meant) if meant else parsed
+    return _parse(text, scene, state, choose, mentions, meant, goals_of) if meant else parsed
 
 
 def _parse(
     text: str,
     scene: Scene,
     state: WorldState | None,
-    choose: Callable[[str, Sequence[str], Sequence[str]], str] | None,
+    choose: Chooser | None,
     mentions: Sequence[Mention],
     meant: dict[str, tuple[str, ...]],
+    goals_of: GoalsOf,
 ) -> ParsedCommand:
     state = scene.initial_state if state is None else state
     command = annotate_command(text, scene)
@@ -127,7 +133,8 @@ def _parse(
     except CogplanError as error:
         error.passes = passes_before_error(pass_outputs(command, (), (), (), ()), "clauses", error)
         raise
-    context = Discourse(GroundingContext(command, scene, state), choose, mentions=tuple(mentions), meant=meant)
+    context = Discourse(GroundingContext(command, scene, state), choose, mentions=tuple(mentions), meant=meant,
+                        goals_of=goals_of)
     if len(clauses) > 1 and notes:  # clauses were reordered: a pronoun may point back in the text
         context = replace(context, text_mentions=mentions_in_text(sorted(clauses, key=_first_word), context))
     stages: list[tuple[Intent, ...]] = []

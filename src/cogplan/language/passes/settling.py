@@ -2,7 +2,8 @@
 
 A plural phrase means every candidate. Of several candidates for a singular one, an intent whose
 goal is known keeps those its goal makes sense for and does not hold for yet ("prune the rose":
-the prunable one; "rinse the cup": the one not clean). Then an indefinite phrase ("a cup") lets
+the prunable one; "rinse the cup": the one not clean); what its goal is, the goal layer says
+(`goals_of`, handed in: the language layer imports no goals). Then an indefinite phrase ("a cup") lets
 any of them do, as one group; a definite one ("the cup") asks `choose`, or raises
 AmbiguousReference; one that no candidate can play its role keeps the first, so that the goal
 layer says why (InvalidGoal) rather than asking "which one?".
@@ -13,24 +14,25 @@ from __future__ import annotations
 from typing import Sequence
 
 from cogplan.errors import AmbiguousReference, CogplanError
-from cogplan.goals import intent_to_atoms
 from cogplan.language.intent import Intent
-from cogplan.language.records.discourse import Chooser
+from cogplan.language.records.discourse import Chooser, GoalsOf
 from cogplan.language.records.references import Grounding, GroundingContext
 from cogplan.world import Scene
 from cogplan.world.queries import describe_object
 
 
 def settle_grounding(
-    grounding: Grounding, context: GroundingContext, choose: Chooser | None, intent: str | None = None
+    grounding: Grounding, context: GroundingContext, choose: Chooser | None, intent: str | None = None,
+    goals_of: GoalsOf | None = None,
 ) -> tuple[tuple[tuple[str, ...], ...], str]:
-    """The objects a phrase settles on, each group one any of whose names will do, and why."""
+    """The objects a phrase settles on, each group one any of whose names will do, and why; `intent`'s goal
+    (by `goals_of`) narrows several candidates to those it makes sense for."""
     if grounding.error is not None:
         raise grounding.error
     names = grounding.names
     why = grounding.reason
-    if intent is not None and len(names) > 1 and not grounding.plural:
-        names, note = _meaningful_candidates(intent, names, context)
+    if intent is not None and goals_of is not None and len(names) > 1 and not grounding.plural:
+        names, note = _meaningful_candidates(intent, names, context, goals_of)
         why += note
     if len(names) <= 1 or grounding.plural:
         return tuple((n,) for n in names), why
@@ -47,7 +49,9 @@ def settle_grounding(
     return ((chosen,),), why + f"; the user chose {chosen}"
 
 
-def _meaningful_candidates(intent: str, names: tuple[str, ...], context: GroundingContext) -> tuple[tuple[str, ...], str]:
+def _meaningful_candidates(
+    intent: str, names: tuple[str, ...], context: GroundingContext, goals_of: GoalsOf
+) -> tuple[tuple[str, ...], str]:
     """Of several candidates, those the intent's goal makes sense for and does not hold for yet.
 
     "prune the rose" is the prunable one, "rinse the cup" the one not clean; when the goal makes
@@ -57,7 +61,7 @@ def _meaningful_candidates(intent: str, names: tuple[str, ...], context: Groundi
     goals = {}
     for name in names:
         try:
-            goals[name] = intent_to_atoms(Intent(intent, name), scene)
+            goals[name] = goals_of(Intent(intent, name))
         except CogplanError:
             pass
     if not goals:

@@ -1,8 +1,8 @@
 """The second reader: a chat-completions model proposes goal stages for a command, and every atom is checked.
 
 The model is asked for goals, never for a plan: one JSON object ``{"goals": [["(in apple
-drawer)"], …]}``, a list of stages as `GoalStages` holds them (a Markdown code fence around it
-is accepted). Its prompt holds the command, the room's objects with their types, the facts
+drawer)"], …]}``, a list of stages of goal atoms, of which the goal layer makes its goal stages (a
+Markdown code fence around it is accepted). Its prompt holds the command, the room's objects with their types, the facts
 that hold, and the goals the domain can express. What a goal may be is what the rule-based
 reader could produce: an atom is taken when it is an instance of one of the domain's intent
 goal templates (``domain.toml``'s [intents] ``goals``), which fixes its predicate, its arity,
@@ -25,13 +25,12 @@ import os
 import re
 import time
 from dataclasses import dataclass, field
-from typing import Mapping
+from typing import Mapping, Sequence
 
 from cogplan.errors import ModelReaderFailed, ModelReplyRejected, UsageError
-from cogplan.goals import GoalStages
 from cogplan.language import READERS
 from cogplan.language.records.references import Mention
-from cogplan.world import Atom, Scene, WorldState, parse_atom
+from cogplan.world import Atom, Goal, Scene, WorldState, parse_atom
 from cogplan.world.slots import goal_slots
 
 # The refusals of the rule-based reader that `auto` asks the model about.
@@ -202,8 +201,8 @@ def _shown(value: object, limit: int = 60) -> str:
 # --- a reply ---------------------------------------------------------------------------------
 
 
-def goals_from_reply(reply: str, scene: Scene) -> GoalStages:
-    """The goal stages of a model's reply text, each atom checked (`check_atom`); else ModelReplyRejected."""
+def goals_from_reply(reply: str, scene: Scene) -> tuple[tuple[Atom, ...], ...]:
+    """The stages of goal atoms of a model's reply text, each atom checked (`check_atom`); else ModelReplyRejected."""
     text = reply.strip()
     fenced = _FENCE.match(text)
     if fenced:
@@ -239,7 +238,7 @@ def goals_from_reply(reply: str, scene: Scene) -> GoalStages:
             if atom not in atoms:
                 atoms.append(atom)
         checked.append(tuple(atoms))
-    return GoalStages(tuple(checked), scene)
+    return tuple(checked)
 
 
 # --- the prompt ------------------------------------------------------------------------------
@@ -252,11 +251,11 @@ a type the goal allows. Write (not (atom ...)) only where a negated form is list
 or actions. If the command asks for nothing these goals can express, reply {"goals": []}."""
 
 
-def mentions_in_goals(goals: GoalStages) -> tuple[Mention, ...]:
-    """What goals the model read name, for "it" in a later command: each atom's first object (what
-    is acted on) and, for a relation, where it goes; the last one named comes last."""
+def mentions_in_goals(stages: Sequence[Sequence[Goal]]) -> tuple[Mention, ...]:
+    """What the goal atoms the model read name, for "it" in a later command: each atom's first object
+    (what is acted on) and, for a relation, where it goes; the last one named comes last."""
     mentions: list[Mention] = []
-    for stage in goals.stages:
+    for stage in stages:
         for goal in stage:
             if not isinstance(goal, Atom) or goal.negated or not goal.args:
                 continue  # the model's goals are plain atoms; a negated one names nothing to go on with
@@ -287,8 +286,8 @@ def build_messages(command: str, scene: Scene, state: WorldState) -> list[dict]:
 
 
 def read_with_model(command: str, scene: Scene, state: WorldState | None = None,
-                    config: ModelConfig | None = None) -> GoalStages:
-    """Ask the model for `command`'s goal stages and check them; a ModelReaderFailed says why not."""
+                    config: ModelConfig | None = None) -> tuple[tuple[Atom, ...], ...]:
+    """Ask the model for `command`'s stages of goal atoms and check them; a ModelReaderFailed says why not."""
     config = config or ModelConfig.from_environment()
     try:
         reply = _ask(build_messages(command, scene, state or scene.initial_state), config)

@@ -7,7 +7,6 @@ import re
 from typing import Sequence
 
 from cogplan.errors import UnknownObject
-from cogplan.goals import GoalStages, intents_to_goals
 from cogplan.language.intent import Intent
 from cogplan.language.records.references import Mention
 from cogplan.world import Scene, WorldState
@@ -21,9 +20,10 @@ _PRONOUNS = {"it", "that", "this", "them", "those", "these", "everything"}
 
 
 def read_shorthand(text: str, scene: Scene, state: WorldState,
-                   mentions: Sequence = ()) -> tuple[GoalStages, tuple[Mention, ...]] | None:
-    """The goals of a put-down shorthand and what it named (the place, then the things, for "it" next);
-    None when `text` is not one (it names a place, or is another command).
+                   mentions: Sequence = ()) -> tuple[tuple[tuple[Intent, ...], ...], tuple[Mention, ...]] | None:
+    """The stages of intents of a put-down shorthand (one stage: each thing put there) and what it named
+    (the place, then the things, for "it" next); None when `text` is not one (it names a place, or is
+    another command).
 
     What is put down is what the robot holds ("it"), or the held thing a phrase names; the place is
     where the robot stands if things can be put on or in it, else the floor of the robot's room. With
@@ -43,8 +43,8 @@ def read_shorthand(text: str, scene: Scene, state: WorldState,
     place = _where_to_put(scene, state) if things else None
     if place is None:
         return None
-    goals = intents_to_goals([[_put(thing, place, scene) for thing in things]], scene)
-    return goals, (Mention((place,), False, "target"), Mention(tuple(things), len(things) > 1, "object"))
+    stages = (tuple(_put(thing, place, scene) for thing in things),)
+    return stages, (Mention((place,), False, "target"), Mention(tuple(things), len(things) > 1, "object"))
 
 
 def _named_held(phrase: str, scene: Scene, state: WorldState, mentions: Sequence, holding: Sequence[str]):

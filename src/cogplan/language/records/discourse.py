@@ -9,10 +9,15 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from typing import Callable, Mapping, Sequence
 
+from cogplan.language.intent import Intent
 from cogplan.language.records.references import Grounding, GroundingContext, Mention
+from cogplan.world import Goal
 
 # choose(question, names, descriptions) -> the name the user picked
 Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
+# The goal atoms an intent asks for, raising CogplanError for one that makes no sense: the goal layer's
+# `intent_to_atoms`, handed in by whoever reads the command (the language layer imports no goals).
+GoalsOf = Callable[[Intent], Sequence[Goal]]
 
 
 @dataclass(frozen=True)
@@ -55,6 +60,9 @@ class Discourse:
     # Noun -> what it means in this command, from where a later clause puts it: "chill a cup, put it in
     # the coffee machine" (which takes only mugs): the cup is a mug.
     meant: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    # What an intent's goal is, for settling which of several candidates it makes sense for (None: no goal
+    # layer to ask, and every candidate is kept).
+    goals_of: GoalsOf | None = None
 
     def with_mention(self, *mentions: Mention) -> Discourse:
         """This discourse with `mentions` named last."""
