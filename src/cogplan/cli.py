@@ -897,13 +897,11 @@ def handle_parse(args, out) -> int:
     try:
         understanding = understand(args.command, scene, choose=_interactive_chooser(args), nlu=_nlu(args))
     except CogplanError as error:  # show the passes up to the one that refused, so one sees where the reading went wrong
-        if not error.passes:
+        if error.reading is None:
             raise
         if args.json:
-            return _report_error(error, out, True, {"text": args.command, "passes": [p.to_json() for p in error.passes]})
-        from cogplan.language.passes.trace import describe_passes
-
-        print(f"command: {args.command}\n{describe_passes(error.passes)}", file=out)
+            return _report_error(error, out, True, {"text": args.command, **error.reading.trace_json()})
+        print(f"command: {args.command}\n{error.reading.describe_trace()}", file=out)
         raise
     _tell_reader(understanding)
     parsed = understanding.parsed

@@ -2,7 +2,16 @@
 
 from __future__ import annotations
 
-from typing import Sequence
+from typing import Protocol, Sequence
+
+
+class ReadSoFar(Protocol):
+    """What the language layer had read of a command when an error stopped it (cogplan.language makes
+    these): what each reader and pass gave up to the refusal, for `cogplan parse` to show."""
+
+    def trace_json(self) -> dict: ...  # {"readers": [...], "passes": [...]}
+
+    def describe_trace(self) -> str: ...  # the same, as text
 
 
 class CogplanError(Exception):
@@ -11,10 +20,8 @@ class CogplanError(Exception):
     kind = "error"
     # Why a second reader (cogplan.language.readers.llm) did not answer in the rules' place, for the CLI to show.
     reader_note: str | None = None
-    # What the language passes gave before this error (cogplan.language.passes.trace.PassOutput), for `cogplan parse`.
-    passes: tuple = ()
-    failed_pass: str | None = None  # the language pass that raised it: "frames", "intents", ...
-    partial_reading: object = None  # what the clause's passes before it gave (cogplan.language.passes.order.ClauseReading)
+    # What the language layer had read when this error stopped it, set on the way out; None from elsewhere.
+    reading: ReadSoFar | None = None
 
     def __init__(self, message: str, candidates: Sequence[str] = ()) -> None:
         super().__init__(message)

@@ -1,6 +1,6 @@
 """`cogplan parse` shows each language pass's output in order, as text and as JSON."""
 
-from cogplan.language.passes.trace import PASS_ORDER
+from cogplan.language.passes.order import PASS_ORDER
 
 
 def test_parse_json_lists_each_pass_and_its_output(cogplan):

@@ -11,7 +11,7 @@ from cogplan.language.passes.clauses import split_clauses
 from cogplan.language.records.discourse import Discourse
 from cogplan.language.passes.order import read_clause
 from cogplan.language.records.references import GroundingContext
-from cogplan.language.passes.trace import PASS_ORDER
+from cogplan.language.passes.order import PASS_ORDER
 
 
 def _discourse(text, scene):
@@ -65,3 +65,60 @@ def test_the_normalise_pass_shows_the_words_put_right(kitchen):
     parsed = parse_command("plce the red cup in the sink", kitchen)
     normalised = parsed.explanation.passes[0].output
     assert normalised["spelling"] == ["plce -> place"] and normalised["words"][0] == "place"
+
+
+def test_the_order_and_the_trace_derive_from_the_one_list_of_passes(kitchen):
+    from cogplan.language.passes.order import CLAUSE_PASSES, COMMAND_PASSES, GROUP_PASSES, PASSES
+
+    assert PASSES == (*COMMAND_PASSES, *GROUP_PASSES, *CLAUSE_PASSES)
+    assert PASS_ORDER == tuple(step.name for step in PASSES) == (
+        "normalise", "clauses", "frames", "ground", "places", "vessels", "share", "intents")
+    parsed = parse_command("put the red cup in the sink", kitchen)
+    assert tuple(found.name for found in parsed.explanation.passes) == PASS_ORDER
+
+
+def test_each_candidate_split_is_read_by_ground_places_and_vessels_before_one_is_kept(read_clauses):
+    (reading,), _ = read_clauses("put the red cup on the counter in the sink")
+    (group,) = reading.groups
+    splits = [c for c in group.candidates if c.reading == "split"]
+    assert [" ".join(w.text for w in c.target_words) for c in splits] == ["the counter in the sink", "the sink"]
+    assert all(c.grounded is not None and c.placed is not None and c.carried is not None for c in splits)
+    assert group.kept is splits[1] and group.arguments.target.names == ("sink",)
+
+
+def test_a_failure_while_grounding_is_reported_as_the_ground_pass(kitchen, monkeypatch):
+    # The grounder gives what it cannot find as a value, raised when a phrase is settled (the intents
+    # pass); a grounder that raises, as a domain's error would, stops the ground pass itself.
+    from cogplan.errors import UnknownObject
+    from cogplan.language.passes import phrases
+
+    grounder = phrases.ground_noun_phrase
+
+    def refusing(words, *args, **kwargs):
+        if any(w.lower == "dragon" for w in words):
+            raise UnknownObject("the grounder refuses dragons")
+        return grounder(words, *args, **kwargs)
+
+    monkeypatch.setattr(phrases, "ground_noun_phrase", refusing)
+    with pytest.raises(UnknownObject) as refused:
+        parse_command("pick up the ball, then put the dragon in the sink", kitchen)
+    trace = refused.value.reading.trace_json()["passes"]
+    assert [p["pass"] for p in trace] == ["normalise", "clauses", "frames", "ground"]
+    assert trace[-1]["output"] == {"error": "the grounder refuses dragons", "clause": 2}
+    assert [c["groups"][0]["object"] for c in trace[2]["output"]] == ["the ball", "the dragon"]
+
+
+def test_a_failure_while_resolving_places_is_reported_as_the_places_pass(kitchen, monkeypatch):
+    from cogplan.errors import InvalidGoal
+    from cogplan.language.passes import places
+
+    def refusing(landmark, relation, context):
+        raise InvalidGoal(f"no place {relation} {landmark.phrase}")
+
+    monkeypatch.setattr(places, "place_by", refusing)
+    with pytest.raises(InvalidGoal) as refused:
+        parse_command("put the red cup next to the bowl", kitchen)
+    trace = refused.value.reading.trace_json()["passes"]
+    assert [p["pass"] for p in trace][-2:] == ["ground", "places"]
+    assert trace[-1]["output"]["error"] == "no place beside the bowl"
+    assert trace[-2]["output"][0]["groups"][0] == {"object": "red_cup", "destination": "bowl"}

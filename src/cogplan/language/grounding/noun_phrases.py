@@ -54,7 +54,7 @@ def ground_noun_phrase(
 ) -> Grounding:
     """Ground one noun phrase; never raises: the error is in the result, raised when the intents pass settles
     it (settling.py)."""
-    words = _without_state_particles(_strip_particles(words), context.scene)
+    words = _without_state_particles(without_particles(words), context.scene)
     text = phrase_text(words)
     if not words:
         return Grounding(text, error=UnknownObject("a phrase names nothing", []))
@@ -119,7 +119,9 @@ def _as_mentioned(grounding: Grounding, context: GroundingContext) -> Grounding:
     return grounding
 
 
-def _strip_particles(words: Sequence[Word]) -> list[Word]:
+def without_particles(words: Sequence[Word]) -> list[Word]:
+    """A phrase's words without punctuation and the particles and adverbs around it: "it up", "the ball over
+    there", "chill it briefly" name it, the ball."""
     words = [w for w in words if w.pos != "PUNCT" and w.lower not in ("'", '"')]
     while words and (
         words[-1].lower in PARTICLES
@@ -297,7 +299,7 @@ def _ground_description(
 
 def _landmark_tiers(words: Sequence[Word], context: GroundingContext, grounded: Grounding) -> tuple[tuple[str, ...], ...]:
     """Exact-name landmarks first, then others of the same noun ("on the table" may mean the coffee table)."""
-    main = [w for w in _strip_particles(words) if w.lower not in DETERMINERS and w.lower not in QUANTIFIERS]
+    main = [w for w in without_particles(words) if w.lower not in DETERMINERS and w.lower not in QUANTIFIERS]
     head = find_head(main, context) if main else None
     if head is None or len(head.tiers) == 1:
         return (grounded.names,)

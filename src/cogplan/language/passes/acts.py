@@ -1,15 +1,20 @@
-"""Reading an ``act`` verb's words: its object, and where or with what it is done.
+"""Reading an ``act`` verb's words: the prepositions that may say where or with what it is done, and grounding each.
 
-"in the microwave" (or "with the microwave") is kept as the act's target when it fits the intent's
-target types, else it narrows the object ("clean the table in the living room"); "heat the egg inside
-the bin", said of an egg not in the bin, puts it there afterwards; "turn on the lamp with a book in
-hand" holds the book meanwhile.
+The frame pass proposes each preposition ("in the microwave", "with the microwave") as a candidate,
+then the object alone. The ground pass grounds them in that order: the first whose phrase fits the
+intent's target types and whose object is found is the act's target; one that does not fit narrows
+the object instead ("clean the table in the living room"), or, said of an object not there, is where
+it goes afterwards ("heat the egg inside the bin"). With none, the object is all the words, and
+"turn on the lamp with a book in hand" holds the book meanwhile.
 """
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from cogplan.language.grounding.noun_phrases import ground_noun_phrase
 from cogplan.language.passes.phrases import can_act_with, ground, with_mentions
+from cogplan.language.passes.readings import ACT, ACT_AT, Candidate, GroupReading
 from cogplan.language.records.annotated import Word, preposition_at, without_instrument
 from cogplan.language.records.arguments import Arguments
 from cogplan.language.records.discourse import Discourse
@@ -25,37 +30,50 @@ from cogplan.world import Scene
 from cogplan.world.queries import is_graspable
 
 
-def read_act(words: list[Word], sense: VerbSense, context: Discourse) -> Arguments:
-    """An object, and where or with what ("in the microwave", "with the microwave") when that
-    phrase fits the intent's target types; an instrument that does not fit is left out."""
-    scene = context.grounding.scene
+def act_candidates(words: list[Word], sense: VerbSense, scene: Scene) -> list[Candidate]:
+    """Each preposition that may say where or with what the act is done, with the place it names, then the object alone."""
     target_types = scene.domain.intents[sense.intent].target_types
+    found: list[Candidate] = []
     for k in range(0, len(words) if target_types else 0):
         if words[k].lower in INSTRUMENT_PREPOSITIONS or (words[k].lower in NEAR_PREPOSITIONS and k > 0):
             key, length, relation = (words[k].lower,), 1, words[k].lower
-        elif (found := preposition_at(words, k, TARGET_PREPOSITIONS)) is not None:
-            key, length = found
+        elif (at := preposition_at(words, k, TARGET_PREPOSITIONS)) is not None:
+            key, length = at
             relation = TARGET_PREPOSITIONS[key]
         else:
             continue
         place = without_instrument(words[k + length :])
         while len(place) > 1 and place[-1].lower in WORKING_WORDS:
             place = place[:-1]  # "with the lamp on"
-        if not place:
-            continue
-        target = ground_noun_phrase(place, with_mentions(context), target_types)
-        if not target.ok or not all(scene.is_a(n, *target_types) and can_act_with(sense, n, scene) for n in target.names):
-            if relation in ("on", "in") and (later := _act_then_put(words, k, place, sense, context)) is not None:
-                return later
-            continue  # "clean the table in the living room", "heat the egg in the bin": it says which one
-        obj = ground(without_instrument(words[:k]), sense, context) if k else None  # "and cool in the fridge"
-        if obj is None or obj.error is None:
-            return Arguments(obj, target, relation, False)
-    words, held = _held_in_hand(words, context)
-    if held is None and not target_types and not _acts_on_graspables(sense, scene):
+        if place:
+            found.append(Candidate(ACT_AT, tuple(words[:k]), tuple(place), key, relation))
+    return [*found, Candidate(ACT, object_words=tuple(words))]
+
+
+def ground_act_at(candidate: Candidate, group: GroupReading, context: Discourse) -> Candidate:
+    """The act done in or with what the phrase names, when that fits its target types (sound); one said of an
+    object not there, where it goes afterwards; else not sound ("clean the table in the living room": which one)."""
+    sense, scene = group.sense, context.grounding.scene
+    target_types = scene.domain.intents[sense.intent].target_types
+    place, k = list(candidate.target_words), len(candidate.object_words)
+    target = ground_noun_phrase(place, with_mentions(context), target_types)
+    if not target.ok or not all(scene.is_a(n, *target_types) and can_act_with(sense, n, scene) for n in target.names):
+        later = _act_then_put(list(group.words), k, place, sense, context) if candidate.relation in ("on", "in") else None
+        if later is not None:
+            return replace(candidate, grounded=later)
+        return replace(candidate, grounded=Arguments(None, target, candidate.relation, False), sound=False)
+    obj = ground(without_instrument(list(candidate.object_words)), sense, context) if k else None  # "and cool in the fridge"
+    return replace(candidate, grounded=Arguments(obj, target, candidate.relation, False), sound=obj is None or obj.error is None)
+
+
+def ground_act(candidate: Candidate, group: GroupReading, context: Discourse) -> Candidate:
+    """The act's object alone: an instrument that does not fit is left out, a thing held meanwhile kept."""
+    sense, scene = group.sense, context.grounding.scene
+    words, held = _held_in_hand(list(candidate.object_words), context)
+    if held is None and not scene.domain.intents[sense.intent].target_types and not _acts_on_graspables(sense, scene):
         words, held = _held_with(words, context)  # "turn on a lamp with a watch"; not "cut the tomato with the knife"
     words = [] if words and words[0].lower in INSTRUMENT_PREPOSITIONS else without_instrument(words)  # "fill with water"
-    return Arguments(ground(words, sense, context) if words else None, None, None, False, held)
+    return replace(candidate, grounded=Arguments(ground(words, sense, context) if words else None, None, None, False, held))
 
 
 def _act_then_put(words: list[Word], k: int, place: list[Word], sense: VerbSense, context: Discourse) -> Arguments | None:

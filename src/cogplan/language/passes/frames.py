@@ -1,42 +1,30 @@
-"""The frame pass: one group of a clause's words read into its object, destination and recipient.
+"""The frame pass: the ways one group of a clause's words can be read, each a `Candidate` for the passes after it.
 
 How the words are read depends on the verb's kind (senses.py). Where a group has several
-prepositions ("put the cup on the counter in the sink") each split into object and destination is
-grounded, its places resolved (places.py) and its vessel's contents split off (vessels.py), and the
-split whose destination fits the verb and whose object is found wins, a destination that can take
-the object ("the table in the living room") before one that cannot ("the living room"). A put verb
-that names no place goes to its intent's declared destination ("throw away the can": a bin). "take
-X" is the ``take`` role, "take X to the table" ``put``, "take X to me" ``give``, "take X to the
-kitchen" ``take`` then ``go``, "move to the kitchen" ``go``; "for me" after most verbs is politeness,
-after the domain's fetching verbs a recipient. "into pieces" after an act says what it makes of the
-object; "a slice of it" is the pronoun's object, sliced; "where it came from", "in its original spot"
-and "put it back" say the place is where the object was; "place to cups in a drawer" is two cups.
+prepositions ("put the cup on the counter in the sink"), each split into object and destination is a
+candidate; the ground, places and vessels passes read every one, and the choice keeps the split whose
+destination fits the verb and whose object is found (choice.py). A put verb that names no place goes
+to its intent's declared destination ("throw away the can": a bin). "take X" is the ``take`` role,
+"take X to the table" ``put``, "take X to me" ``give``, "take X to the kitchen" ``take`` then ``go``,
+"move to the kitchen" ``go``; "for me" after most verbs is politeness, after the domain's fetching
+verbs a recipient. "into pieces" after an act says what it makes of the object; "a slice of it" is
+the pronoun's object, sliced; "where it came from", "in its original spot" and "put it back" say the
+place is where the object was; "place to cups in a drawer" is two cups. An act's candidates are the
+prepositions that may say where or with what it is done, then its object alone (acts.py).
 """
 
 from __future__ import annotations
 
 from dataclasses import replace
+from typing import Sequence
 
 from cogplan.language.grounding.noun_phrases import ground_noun_phrase
-from cogplan.language.grounding.pronouns import operator_grounding
-from cogplan.language.passes.acts import read_act
-from cogplan.language.passes.phrases import ground, pronoun_at, pronoun_that_can, with_mentions
-from cogplan.language.passes.places import (
-    PLACED_BY,
-    from_anywhere,
-    one_to_another,
-    place_by,
-    place_inside,
-    place_that_takes,
-    unsaid_destination,
-    what_it_takes,
-    where_it_was,
-)
-from cogplan.language.passes.vessels import carried_in, chained_destination, split_contents, with_contents
+from cogplan.language.passes.acts import act_candidates
+from cogplan.language.passes.phrases import pronoun_at, with_mentions
+from cogplan.language.passes.readings import ANOTHER, Candidate, DESTINATION, GroupReading, OBJECT, SOUGHT, SPLIT
+from cogplan.language.passes.vessels import split_contents
 from cogplan.language.records.annotated import Word, preposition_at, says_relation, without_instrument
-from cogplan.language.records.arguments import Arguments
 from cogplan.language.records.discourse import Discourse
-from cogplan.language.records.references import Grounding
 from cogplan.language.words.function_words import (
     BARE_DESTINATION_WORDS,
     CARRYING_PREPOSITIONS,
@@ -46,41 +34,131 @@ from cogplan.language.words.function_words import (
     ORIGIN_CLAUSES,
     ORIGIN_NOUNS,
     ORIGIN_OWNERS,
-    PARTICLES,
+    OTHER_WORDS,
     QUANTIFIERS,
     RECIPIENT_PREPOSITIONS,
     RECIPIENT_WORDS,
     SOURCE_WORDS,
     TARGET_PREPOSITIONS,
 )
-from cogplan.language.words.senses import (
-    CARRYING_KINDS,
-    PLACE_KINDS,
-    VerbSense,
-    declared_intent,
-    destination_types,
-    takes_objects,
-)
+from cogplan.language.words.senses import CARRYING_KINDS, PLACE_KINDS, VerbSense, declared_intent
 from cogplan.world import Scene
 from cogplan.world.queries import is_graspable
 
 
-def read_group(words: list[Word], sense: VerbSense, context: Discourse) -> Arguments:
-    """The group's arguments, with the states what it says its object holds asks for ("a bowl of water"),
-    and, for "put it back" with no place said, where the object was."""
-    words = _without_result(words, context.grounding.scene)
-    words, said_states = _contents_states(words, context.grounding.scene)
-    words, part_states = _part_of_pronoun(words, context.grounding.scene)
-    said_states = (*said_states, *part_states)
+def propose_readings(group: GroupReading, context: Discourse) -> GroupReading:
+    """The group with its candidate readings, the states its words ask of its object ("a bowl of water"),
+    and whether they say it goes back where it was."""
+    scene = context.grounding.scene
+    words = _without_result(list(group.said), scene)
+    words, said_states = _contents_states(words, scene)
+    words, part_states = _part_of_pronoun(words, scene)
     words, origin = _without_origin(words)
-    args = _read_words(words, sense, context)
-    if said_states and args.obj is not None and args.obj.ok:
-        args = replace(args, obj=replace(args.obj, states=tuple(dict.fromkeys((*args.obj.states, *said_states)))))
-    if args.target is None and args.obj is not None and args.obj.ok and (origin or _puts_back(words, sense, context.grounding.scene)):
-        args = replace(args, target=where_it_was(args.obj, context), placed=(*args.placed, "back"))
-    if sense.kind == "act" and args.obj is not None and args.obj.ok and args.obj.reason.startswith("pronoun"):
-        args = replace(args, obj=pronoun_that_can(args.obj, sense, context))
-    return args
+    says_back = origin or _puts_back(words, group.sense, scene)
+    words, recipient, candidates = _candidates(words, group.sense, context)
+    return replace(group, words=tuple(words), recipient=recipient, states=(*said_states, *part_states),
+                   says_back=says_back, candidates=tuple(candidates))
+
+
+def _candidates(words: list[Word], sense: VerbSense, context: Discourse) -> tuple[list[Word], bool, list[Candidate]]:
+    """The words as read, whether they name a recipient, and the readings to try, by the verb's kind."""
+    kind = sense.kind
+    scene = context.grounding.scene
+    recipient = False
+    if words and words[-2:] and [w.lower for w in words[-2:]] == ["for", "me"] and not _names_recipient(sense, scene):
+        words = words[:-2]  # "for me" after most verbs is politeness
+    if len(words) > 1 and words[0].lower in RECIPIENT_WORDS and kind in DATIVE_KINDS:
+        recipient, words = True, words[1:]
+    if kind == "act":
+        return words, recipient, act_candidates(words, sense, scene)
+    if kind in ("take", "carry") and _names_only_a_source(words, context):
+        words = [pronoun_at(words[0]), *words]  # "put it in the fridge, remove from fridge": remove it
+    words, held, held_relation = split_contents(words) if kind in CARRYING_KINDS | {"take"} else (words, [], None)
+    words = without_instrument(_to_for_two(words) if kind in CARRYING_KINDS else words)
+    if kind in PLACE_KINDS:
+        return words, recipient, [_destination(words)]
+    candidates = [] if kind not in CARRYING_KINDS or (another := _from_one_to_another(words)) is None else [another]
+    if kind == "find":
+        if len(words) > 1 and words[0].lower in ("at", "for"):
+            words = words[1:]  # "look at the book"
+        sought = next((k for k, w in enumerate(words) if w.lower == "for" and k > 0), None)
+        if sought is not None:  # "search the kitchen for the spoon": what is sought follows "for"
+            words = words[sought + 1 :]
+        return words, recipient, [*candidates, Candidate(SOUGHT, object_words=tuple(words))]
+    if words and preposition_at(words, 0, TARGET_PREPOSITIONS):
+        return words, recipient, [*candidates, _split(words, 0)]  # no object: "move to the kitchen"
+    splits = _splits(words, sense, context)
+    return words, recipient, [*candidates, *(_split(words, split, held, held_relation) for split in splits)]
+
+
+def _splits(words: list[Word], sense: VerbSense, context: Discourse) -> list[int | None]:
+    """Where the words may split into object and destination (None: no destination said), in order."""
+    kind = sense.kind
+    scene = context.grounding.scene
+    # A put verb needs a place in the words, unless it declares where things go: "throw away the tube on the toilet"
+    splits: list[int | None] = [None] if kind != "put" or declared_intent(sense, scene).destination else []
+    if len(words) > 1 and words[-1].lower in BARE_DESTINATION_WORDS and kind != "take":
+        splits.append(len(words) - 1)  # "put the ball there"
+    inside_preposition = 0  # "to" of "next to" is no preposition of its own
+    for k in range(len(words)):
+        found = preposition_at(words, k, TARGET_PREPOSITIONS) if k >= inside_preposition else None
+        if found is None:
+            continue
+        key, length = found
+        inside_preposition = k + length
+        loose = kind == "take" or (kind in ("carry", "give") and sense.words[0] not in scene.domain.verbs("putting"))
+        if loose and key not in CARRYING_PREPOSITIONS and key not in RECIPIENT_PREPOSITIONS:
+            continue  # "take the mug on the table": "on" says which mug, not where it goes
+        if key in RECIPIENT_PREPOSITIONS and not _names_recipient(sense, scene):
+            continue
+        if k == 0 and kind != "put":
+            continue
+        if k > 1 and words[0].lower in ("it", "them") and says_relation(words, 1, "in"):
+            continue  # "put it inside the pot onto the sink": a pronoun takes no place after it to say which
+        splits.append(k)
+    return splits or [None]
+
+
+def _split(words: list[Word], split: int | None, held: Sequence[Word] = (), held_relation: str | None = None) -> Candidate:
+    """The reading that splits the words at `split` (a preposition; None: no destination said)."""
+    if split is None:
+        return Candidate(OBJECT, object_words=tuple(words), held=tuple(held), held_relation=held_relation)
+    found = preposition_at(words, split, TARGET_PREPOSITIONS) if split < len(words) - 1 else None
+    if found is None:  # a bare destination: "there", "here", "inside"
+        key, object_words, target_words = (), words[:split], words[split:]
+    else:
+        key, length = found
+        object_words, target_words = words[:split], words[split + length :]
+    return Candidate(SPLIT, tuple(object_words), tuple(target_words), key, TARGET_PREPOSITIONS.get(key),
+                     held=tuple(held), held_relation=held_relation)
+
+
+def _destination(words: list[Word]) -> Candidate:
+    """A place verb's words: the place, after its preposition ("go to the sofa")."""
+    found = preposition_at(words, 0, TARGET_PREPOSITIONS) if words else None
+    return Candidate(DESTINATION, target_words=tuple(words[found[1] :] if found is not None else words))
+
+
+def _from_one_to_another(words: list[Word]) -> Candidate | None:
+    """ "move the phones from one table to another": the object's words, the kind of place, and the phrase."""
+    start = next((k for k in range(1, len(words) - 3) if [w.lower for w in words[k : k + 2]] == ["from", "one"]), None)
+    to = next((j for j in range(start + 3, len(words) - 1) if words[j].lower == "to"), None) if start is not None else None
+    if to is None or not _says_another(words[to + 1 :]):
+        return None
+    return Candidate(ANOTHER, tuple(words[:start]), tuple(words[start + 2 : to]),
+                     phrase=" ".join(w.text for w in words[start:]))
+
+
+def _says_another(words: Sequence[Word]) -> bool:
+    """ "another", "another one", "the other", "the next one": one more of what was named before."""
+    said = [w.lower for w in words]
+    if said[:1] == ["another"]:
+        rest = said[1:]
+    elif said[:1] in (["the"], ["a"]) and said[1:2] and said[1] in OTHER_WORDS:
+        rest = said[2:]
+    else:
+        return False
+    return rest in ([], ["one"])
 
 
 def _contents_states(words: list[Word], scene: Scene) -> tuple[list[Word], tuple[str, ...]]:
@@ -144,66 +222,6 @@ def _puts_back(words: list[Word], sense: VerbSense, scene: Scene) -> bool:
     return sense.kind in ("put", "carry") and said_back
 
 
-def _read_words(words: list[Word], sense: VerbSense, context: Discourse) -> Arguments:
-    """The arguments of a group's words by the verb's kind; for a destination, the best-scoring split."""
-    kind = sense.kind
-    recipient = False
-    if words and words[-2:] and [w.lower for w in words[-2:]] == ["for", "me"] and not _names_recipient(sense, context.grounding.scene):
-        words = words[:-2]  # "for me" after most verbs is politeness
-    if len(words) > 1 and words[0].lower in RECIPIENT_WORDS and kind in DATIVE_KINDS:
-        recipient, words = True, words[1:]
-    if kind == "act":
-        return read_act(words, sense, context)
-    if kind in ("take", "carry") and _names_only_a_source(words, context):
-        words = [pronoun_at(words[0]), *words]  # "put it in the fridge, remove from fridge": remove it
-    words, held, held_relation = split_contents(words) if kind in CARRYING_KINDS | {"take"} else (words, [], None)
-    words = without_instrument(_to_for_two(words) if kind in CARRYING_KINDS else words)
-    if kind in PLACE_KINDS:
-        return _read_destination_only(words, sense, context)
-    if kind in CARRYING_KINDS and (elsewhere := one_to_another(words, sense, context)) is not None:
-        return replace(elsewhere, recipient=recipient, placed=("another",))
-    if kind == "find":
-        if len(words) > 1 and words[0].lower in ("at", "for"):
-            words = words[1:]  # "look at the book"
-        sought = next((k for k, w in enumerate(words) if w.lower == "for" and k > 0), None)
-        if sought is not None:  # "search the kitchen for the spoon": what is sought follows "for"
-            words = words[sought + 1 :]
-        return Arguments(ground(words, sense, context), None, None, recipient)
-    if words and preposition_at(words, 0, TARGET_PREPOSITIONS):
-        return _split_at(words, 0, sense, context, recipient)  # no object: "move to the kitchen"
-    # A put verb needs a place in the words, unless it declares where things go: "throw away the tube on the toilet"
-    splits: list[int | None] = [None] if kind != "put" or declared_intent(sense, context.grounding.scene).destination else []
-    if len(words) > 1 and words[-1].lower in BARE_DESTINATION_WORDS and kind != "take":
-        splits.append(len(words) - 1)  # "put the ball there"
-    inside_preposition = 0  # "to" of "next to" is no preposition of its own
-    for k in range(len(words)):
-        found = preposition_at(words, k, TARGET_PREPOSITIONS) if k >= inside_preposition else None
-        if found is None:
-            continue
-        key, length = found
-        inside_preposition = k + length
-        loose = kind == "take" or (kind in ("carry", "give") and sense.words[0] not in context.grounding.scene.domain.verbs("putting"))
-        if loose and key not in CARRYING_PREPOSITIONS and key not in RECIPIENT_PREPOSITIONS:
-            continue  # "take the mug on the table": "on" says which mug, not where it goes
-        if key in RECIPIENT_PREPOSITIONS and not _names_recipient(sense, context.grounding.scene):
-            continue
-        if k == 0 and kind != "put":
-            continue
-        if k > 1 and words[0].lower in ("it", "them") and says_relation(words, 1, "in"):
-            continue  # "put it inside the pot onto the sink": a pronoun takes no place after it to say which
-        splits.append(k)
-    if not splits:
-        splits = [None]
-    best: tuple[tuple, Arguments] | None = None
-    for position, split in enumerate(splits):
-        args = _split_at(words, split, sense, context, recipient)
-        score = _score(args, position, context, sense)
-        if best is None or score > best[0]:
-            best = (score, args)
-    assert best is not None
-    return with_contents(best[1], held, held_relation, sense, context)
-
-
 def _to_for_two(words: list[Word]) -> list[Word]:
     """ "place to cups in a drawer", "move to white rags to a shelf": "to" before a plural noun with a place
     still to come is a slip for "two"."""
@@ -215,7 +233,10 @@ def _to_for_two(words: list[Word]) -> list[Word]:
 
 
 def _names_only_a_source(words: list[Word], context: Discourse) -> bool:
-    """ "from the fridge": where the object comes from, and nothing graspable; not "from the fridge the egg"."""
+    """ "from the fridge": where the object comes from, and nothing graspable; not "from the fridge the egg".
+
+    The frame asks the grounder whether the words name a place only, to know whether the object is left
+    out; it keeps nothing of that grounding."""
     if len(words) < 2 or words[0].lower not in SOURCE_WORDS:
         return False
     place = ground_noun_phrase(words[1:], with_mentions(context))
@@ -226,87 +247,3 @@ def _names_only_a_source(words: list[Word], context: Discourse) -> bool:
 def _names_recipient(sense: VerbSense, scene: Scene) -> bool:
     """Whether a trailing "for me" names who receives the object rather than being polite."""
     return sense.kind == "give" or sense.words[0] in scene.domain.verbs("fetching")
-
-
-def _read_destination_only(words: list[Word], sense: VerbSense, context: Discourse) -> Arguments:
-    found = preposition_at(words, 0, TARGET_PREPOSITIONS) if words else None
-    if found is not None:
-        words = words[found[1] :]
-    if all(w.lower in PARTICLES for w in words):  # "come back", "come over"
-        if sense.kind == "come":
-            operator = operator_grounding("", f"'{sense.words[0]}'", context.grounding.scene)
-            return Arguments(None, operator, None, False)
-        return Arguments(None, None, None, False)
-    return Arguments(None, ground(words, sense, context), None, False)
-
-
-def _split_at(words: list[Word], split: int | None, sense: VerbSense, context: Discourse, recipient: bool) -> Arguments:
-    """The arguments when the words split at `split` (a preposition; None: no destination said)."""
-    if split is None:
-        unsaid = unsaid_destination(sense, context) if sense.kind == "put" else None
-        obj = ground(words, sense, context) if words else None
-        placed = ("destination",) if unsaid is not None else ()
-        if obj is not None and obj.ok and unsaid is not None and unsaid.ok:
-            taking = place_that_takes(obj, unsaid, context)  # "put away the fork": in a drawer
-            placed, unsaid = (*placed, *(("otherwise",) if taking is not unsaid else ())), taking
-        return Arguments(obj, unsaid, None, recipient, unsaid_target=unsaid is not None, placed=placed)
-    found = preposition_at(words, split, TARGET_PREPOSITIONS) if split < len(words) - 1 else None
-    if found is None:  # a bare destination: "there", "here", "inside"
-        key, object_words, target_words = (), words[:split], words[split:]
-    else:
-        key, length = found
-        object_words, target_words = words[:split], words[split + length :]
-    obj = ground(object_words, sense, context) if object_words else None
-    relation = TARGET_PREPOSITIONS.get(key)
-    scene = context.grounding.scene
-    target = ground_noun_phrase(target_words, with_mentions(context), destination_types(scene)) if target_words else None
-    if target is not None and not target.names and target.error is None:
-        target = None
-    placed: tuple[str, ...] = ()
-    said = target
-    if target is not None and target.ok and relation in PLACED_BY:
-        placed, target, relation = (relation,), place_by(target, relation, context), None
-    if target is not None and target.ok and relation == "in":
-        target, placed = _placed(target, place_inside(target, context), placed, "inside")
-    if obj is not None and obj.ok and target is not None and target.ok:
-        obj, placed = _placed(obj, what_it_takes(obj, target, context), placed, "takes")
-        target, placed = _placed(target, place_that_takes(obj, target, context), placed, "otherwise")
-    if target is not None and (target.error is not None or target.relaxed) and sense.kind in CARRYING_KINDS:
-        chained = chained_destination(target_words, context)
-        if chained is not None:
-            return Arguments(obj, chained[0], relation, recipient, onward=chained[1], placed=(*placed, "onward"),
-                             said_target=said)
-    misplaced = obj is not None and (obj.error is not None or obj.relaxed)
-    if misplaced and target is not None and target.ok and sense.kind in CARRYING_KINDS:
-        # only before "to": "put the box on a plate on the table" is the plate's own destination
-        carried = carried_in(object_words, sense, context) if key in CARRYING_PREPOSITIONS else None
-        if carried is not None:  # "move a knife in a mug to the sink" with no knife in a mug
-            return Arguments(carried[0], target, relation, recipient, contents=carried[1], contents_relation=carried[2],
-                             placed=placed, said_target=said)
-        if obj.error is not None:
-            obj, placed = _placed(obj, from_anywhere(object_words, sense, context) or obj, placed, "source left out")
-    return Arguments(obj, target, relation, recipient, placed=placed, said_target=said)
-
-
-def _placed(before: Grounding, after: Grounding, placed: tuple[str, ...], rule: str) -> tuple[Grounding, tuple[str, ...]]:
-    """`after`, and the place rules so far with `rule` added when it changed what `before` named."""
-    return after, (*placed, rule) if after is not before else placed
-
-
-def _score(args: Arguments, position: int, context: Discourse, sense: VerbSense) -> tuple:
-    """How good a split is: no errors, a destination found, then one that can take the object ("the
-    table in the living room" over "the living room", "the counter next to the bowl" over "the
-    bowl"), one of a type the verb's own intent takes ("throw away the tube on the toilet": not the
-    toilet), a settled object and destination, lateness."""
-    no_errors = all(g is None or g.error is None for g in (args.obj, args.target))
-    target_fits = args.target is not None and args.target.ok
-    scene = context.grounding.scene
-    holds_things = target_fits and all(takes_objects(n, scene) for n in args.target.names)
-    object_settled = args.obj is not None and args.obj.ok and not args.obj.ambiguous
-    target_settled = args.target is not None and args.target.ok and not args.target.ambiguous
-    # where the object was said to be is kept before where its destination was ("two CDs inside of the
-    # safe on the ground": the safe, wherever it stands)
-    exact = tuple(g is None or not g.relaxed for g in (args.obj, args.target))
-    own_types = declared_intent(sense, context.grounding.scene).target_types
-    verb_fits = not (target_fits and own_types) or all(scene.is_a(n, *own_types) for n in args.target.names)
-    return (no_errors, exact, target_fits, holds_things, verb_fits, object_settled, target_settled, position)

@@ -7,11 +7,14 @@ is returned with what was named (for "it" later), the last object, destination a
 from __future__ import annotations
 
 from dataclasses import replace
+from typing import Sequence
 
 from cogplan.errors import InvalidGoal
 from cogplan.language.intent import Intent
+from cogplan.language.passes.clauses import Clause
 from cogplan.language.passes.places import unsaid_destination
 from cogplan.language.passes.settling import settle_grounding
+from cogplan.language.passes.sharing import into_the_vessel_settled, mention_coordinated_objects, other_than_named
 from cogplan.language.passes.vessels import one_vessel, them_in_their_vessel
 from cogplan.language.records.arguments import Arguments
 from cogplan.language.records.discourse import Discourse, PhraseRecord
@@ -180,3 +183,23 @@ def _resolve(
         context = context.with_mention(Mention(grounding.landmarks, len(grounding.landmarks) > 1, "landmark"))
     any_one = len(groups) == 1 and len(settled) > 1
     return groups, context.with_mention(Mention(settled, (grounding.plural or len(settled) > 1) and not any_one, role, any_one))
+
+
+def emit_intents(
+    clause: Clause, arguments: Sequence[Arguments], context: Discourse
+) -> tuple[list[Intent], list[PhraseRecord], Discourse]:
+    """The intents pass: each group's intents, coordinated phrases naming different objects where they can."""
+    records: list[PhraseRecord] = []
+    intents: list[Intent] = []
+    named: list[tuple[Grounding, tuple[str, ...]]] = []  # each group's object phrase and what it settled on
+    mentioned_before = len(context.mentions)
+    for args in arguments:
+        args = other_than_named(args, named)
+        args = into_the_vessel_settled(args, named)
+        before = context.last_object
+        found, context = intents_for(clause.sense, args, context, records)
+        intents.extend(found)
+        if args.obj is not None and context.last_object is not None and context.last_object is not before:
+            named.append((args.obj, context.last_object.names))
+    context = mention_coordinated_objects(context.mentions[mentioned_before:], context)
+    return intents, records, context

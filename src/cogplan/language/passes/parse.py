@@ -1,9 +1,9 @@
 """`parse_command`: a plain-English command to ordered stages of grounded intents, with the reasons.
 
-It runs the language passes in their fixed order (docs/language.md): normalise words (annotate.py),
-split and order clauses (clauses.py), then for each clause the clause passes (passes.py: frames,
-grounding, vessels, places, sharing, intents), threading the discourse from clause to clause, and
-records each pass's output (trace.py).
+It runs the passes in their order (order.py; docs/language.md): the command passes once, then each
+clause's passes, threading the discourse from clause to clause; after the clauses, what a place does
+to something put there and moved on (what_places_do.py). It records what each pass gave (trace.py);
+a refusal carries the passes up to the one that refused (`PassesSoFar`, as the error's `reading`).
 """
 
 from __future__ import annotations
@@ -13,10 +13,16 @@ from typing import Sequence
 
 from cogplan.errors import CogplanError
 from cogplan.language.intent import Intent
-from cogplan.language.passes.clauses import Clause, split_clauses
-from cogplan.language.passes.normalise import annotate_command
-from cogplan.language.passes.order import ClauseReading, mentions_in_text, read_clause
-from cogplan.language.passes.trace import PassOutput, describe_passes, pass_outputs, passes_before_error
+from cogplan.language.passes.clauses import Clause
+from cogplan.language.passes.order import (
+    COMMAND_PASSES,
+    mentions_in_text,
+    pass_outputs,
+    passes_before_error,
+    read_clause_or_refusal,
+)
+from cogplan.language.passes.readings import ClauseReading, ClauseRefusal, ParseSoFar
+from cogplan.language.passes.trace import PassOutput, PassesSoFar, describe_passes
 from cogplan.language.passes.what_places_do import with_what_places_do
 from cogplan.language.records.discourse import Chooser, Discourse, FrameRecord, GoalsOf, PhraseRecord
 from cogplan.language.records.references import GroundingContext, Mention
@@ -44,7 +50,7 @@ class Explanation:
     frames: tuple[FrameRecord, ...]
     phrases: tuple[PhraseRecord, ...]
     notes: tuple[str, ...] = ()
-    # What each pass gave, in the order they ran (trace.PASS_ORDER): where a reading went wrong.
+    # What each pass gave, in the order they ran (order.PASSES): where a reading went wrong.
     passes: tuple[PassOutput, ...] = ()
 
 
@@ -71,7 +77,8 @@ class ParsedCommand:
             "passes": [found.to_json() for found in self.explanation.passes],
         }
 
-    def describe(self) -> str:
+    def describe(self, before_passes: Sequence[str] = ()) -> str:
+        """The parse as text; `before_passes` are lines to show before the passes (what the readers did)."""
         lines = [f"command: {self.text}"]
         for number, stage in enumerate(self.stages, 1):
             lines.append(f"stage {number}: " + "; ".join(str(intent) for intent in stage))
@@ -84,6 +91,7 @@ class ParsedCommand:
         for phrase in self.explanation.phrases:
             lines.append(f"  {phrase.role} '{phrase.text}' -> {', '.join(phrase.names)}: {phrase.why}")
         lines.extend(f"note: {note}" for note in self.explanation.notes)
+        lines.extend(before_passes)
         if self.explanation.passes:
             lines.append(describe_passes(self.explanation.passes))
         return "\n".join(lines)
@@ -110,7 +118,8 @@ def parse_command(
     sense for and does not hold for yet ("rinse the cup": the one not clean).
 
     Raises UnparseableCommand, UnknownObject, AmbiguousReference (unless `choose` picks one) or
-    InvalidGoal; `choose(question, names, descriptions)` is asked when a phrase fits several objects.
+    InvalidGoal, its `reading` the passes up to the one that refused; `choose(question, names,
+    descriptions)` is asked when a phrase fits several objects.
     """
     parsed = _parse(text, scene, state, choose, mentions, {}, goals_of)
     meant = _meant_by_where_it_goes(parsed.stages, scene)
@@ -127,32 +136,30 @@ def _parse(
     goals_of: GoalsOf,
 ) -> ParsedCommand:
     state = scene.initial_state if state is None else state
-    command = annotate_command(text, scene)
-    try:
-        clauses, notes = split_clauses(command)
-    except CogplanError as error:
-        error.passes = passes_before_error(pass_outputs(command, (), (), (), ()), "clauses", error)
-        raise
+    parse = ParseSoFar(text, scene)
+    for step in COMMAND_PASSES:
+        try:
+            parse = step.run(parse)
+        except CogplanError as error:
+            error.reading = PassesSoFar(passes_before_error(parse, step.name, error))
+            raise
+    command, clauses = parse.command, parse.clauses
+    assert command is not None
     context = Discourse(GroundingContext(command, scene, state), choose, mentions=tuple(mentions), meant=meant,
                         goals_of=goals_of)
-    if len(clauses) > 1 and notes:  # clauses were reordered: a pronoun may point back in the text
+    if len(clauses) > 1 and parse.notes:  # clauses were reordered: a pronoun may point back in the text
         context = replace(context, text_mentions=mentions_in_text(sorted(clauses, key=_first_word), context))
     stages: list[tuple[Intent, ...]] = []
-    frames: list[FrameRecord] = []
-    phrases: list[PhraseRecord] = []
     readings: list[ClauseReading] = []
     together = False  # "turn on the lamp while holding the book": both hold at once, in one stage
     for clause in clauses:
-        try:
-            reading, context = read_clause(clause, context)
-        except CogplanError as error:
-            partial = [error.partial_reading] if error.partial_reading is not None else []
-            done = pass_outputs(command, clauses, notes, [*readings, *partial], stages)
-            error.passes = passes_before_error(done, error.failed_pass or "frames", error, len(readings) + 1)
-            raise
+        found = read_clause_or_refusal(clause, context)
+        if isinstance(found, ClauseRefusal):
+            done = replace(parse, readings=(*readings, found.partial), stages=tuple(stages))
+            found.error.reading = PassesSoFar(passes_before_error(done, found.failed_pass, found.error, len(readings) + 1))
+            raise found.error
+        reading, context = found
         readings.append(reading)
-        frames.append(reading.frame)
-        phrases.extend(reading.phrases)
         intents = list(dict.fromkeys(reading.intents))
         if intents and (together or clause.marker == "while") and stages and clause is not clauses[0]:
             stages[-1] = tuple(dict.fromkeys((*stages[-1], *intents)))
@@ -164,11 +171,11 @@ def _parse(
         elif intents and (not stages or set(stages[-1]) != set(intents)):
             stages.append(tuple(intents))  # a stage repeating the one before adds nothing: "where is the ball? find it"
     stages = with_what_places_do(stages, scene)
-    tokens = tuple(
-        TokenRecord(w.text, w.lemma, w.pos, w.dep, w.i in command.fillers) for w in command.words
-    )
-    passes = pass_outputs(command, clauses, notes, readings, stages)
-    explanation = Explanation(tokens, tuple(frames), tuple(phrases), tuple(notes), passes)
+    parse = replace(parse, readings=tuple(readings), stages=tuple(stages))
+    tokens = tuple(TokenRecord(w.text, w.lemma, w.pos, w.dep, w.i in command.fillers) for w in command.words)
+    frames = tuple(reading.frame for reading in readings)
+    phrases = tuple(phrase for reading in readings for phrase in reading.phrases)
+    explanation = Explanation(tokens, frames, phrases, parse.notes, pass_outputs(parse))
     return ParsedCommand(text, tuple(stages), explanation, tuple(context.mentions))
 
 

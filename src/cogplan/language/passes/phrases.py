@@ -1,6 +1,6 @@
-"""The grounding pass as the clause passes use it: a noun phrase grounded against the discourse.
+"""A noun phrase grounded against the discourse, as the group passes ground their phrases.
 
-`ground` grounds words (grounding.py) with the mentions for pronouns, the noun a coordinated group
+`ground` grounds words (grounding/noun_phrases.py) with the mentions for pronouns, the noun a coordinated group
 leaves out, and what a word was found to mean in this command (``meant``). "put a tomato in a pan and
 cut it": an act's "it" is the last thing mentioned the act can be done to (`pronoun_that_can`).
 """

@@ -5,7 +5,11 @@ name where things put next to, under or in an object go ("by the sink": the coun
 drawer); ``takes`` and ``takes_words`` say a place takes only some things ("put the cup in the coffee
 machine": a mug); ``otherwise`` says where what a place does not take goes ("the fork in the cabinet": a
 drawer). Besides: a put verb's declared destination when none is said, where the object was ("put it
-back"), "from one table to another", and a source that fits nothing left out.
+back"), and "from one table to another".
+
+As a pass (`resolve_places`) the rules run on each candidate reading of a group, after the ground pass
+and before the vessels pass; "back" is kept for the reading the choice keeps, for only then is it
+known that the reading names no place of its own.
 """
 
 from __future__ import annotations
@@ -14,15 +18,12 @@ from dataclasses import replace
 from typing import Sequence
 
 from cogplan.errors import InvalidGoal, UnknownObject
-from cogplan.language.grounding.noun_phrases import ground_noun_phrase
-from cogplan.language.passes.phrases import ground, with_mentions
-from cogplan.language.records.annotated import Word, preposition_at
+from cogplan.language.passes.readings import ANOTHER, Candidate, GroupReading, OBJECT, SPLIT
 from cogplan.language.records.arguments import Arguments
 from cogplan.language.records.discourse import Discourse
 from cogplan.language.records.references import Grounding
-from cogplan.language.words.function_words import CARRYING_PREPOSITIONS, OTHER_WORDS, SOURCE_WORDS
 from cogplan.language.words.scene_keys import has_scene_key, scene_value
-from cogplan.language.words.senses import VerbSense, declared_intent, destination_types, takes_objects
+from cogplan.language.words.senses import VerbSense, declared_intent, takes_objects
 from cogplan.world import Scene
 from cogplan.world.queries import holders, is_graspable
 
@@ -127,57 +128,76 @@ def where_it_was(obj: Grounding, context: Discourse) -> Grounding | None:
     return Grounding("back", places, reason=why, noun=scene.object(places[0]).noun, indefinite=len(places) > 1)
 
 
-def one_to_another(words: list[Word], sense: VerbSense, context: Discourse) -> Arguments | None:
-    """ "move the phones from one table to another": to one of those things other than where the object is
-    (the same one, when it is the only one: "from one end of the desk to the other")."""
-    start = next((k for k in range(1, len(words) - 3) if [w.lower for w in words[k : k + 2]] == ["from", "one"]), None)
-    to = next((j for j in range(start + 3, len(words) - 1) if words[j].lower == "to"), None) if start is not None else None
-    if to is None or not _says_another(words[to + 1 :]):
-        return None
-    scene, state = context.grounding.scene, context.grounding.state
-    obj = ground(words[:start], sense, context)
-    place = ground_noun_phrase(words[start + 2 : to], with_mentions(context), destination_types(scene))
-    if not obj.ok or not place.ok or not all(takes_objects(n, scene) for n in place.names):
-        return None
-    where = {h for name in obj.names for h in holders(name, scene, state)}
-    others = tuple(n for n in place.names if n not in where) or place.names
-    why = f"{place.reason}; another than where {', '.join(obj.names)} is"
-    phrase = " ".join(w.text for w in words[start:])
-    return Arguments(obj, Grounding(phrase, others, reason=why, noun=place.noun, indefinite=len(others) > 1), None, False)
-
-
-def _says_another(words: Sequence[Word]) -> bool:
-    """ "another", "another one", "the other", "the next one": one more of what was named before."""
-    said = [w.lower for w in words]
-    if said[:1] == ["another"]:
-        rest = said[1:]
-    elif said[:1] in (["the"], ["a"]) and said[1:2] and said[1] in OTHER_WORDS:
-        rest = said[2:]
-    else:
-        return False
-    return rest in ([], ["one"])
-
-
-def from_anywhere(words: list[Word], sense: VerbSense, context: Discourse) -> Grounding | None:
-    """ "move the book from the night stand to the bed" with the book elsewhere: where it goes is what is
-    asked, so where it was said to come from, fitting nothing, is left out."""
-    start = next((k for k in range(1, len(words)) if words[k].lower in SOURCE_WORDS), None)
-    if start is None or _carries_on(words[start + 1 :]):
-        return None  # "from the stand to the chair at the table": a destination of its own follows
-    found = ground(words[:start], sense, context)
-    if not found.ok:
-        return None
-    said = " ".join(w.text for w in words[start:])
-    return replace(found, reason=f"{found.reason}; '{said}' fits none: left out", relaxed=True)
-
-
-def _carries_on(words: list[Word]) -> bool:
-    """Whether the words hold a carrying preposition of their own ("to the chair"), not one of "next to"."""
-    return any(preposition_at(words, k, CARRYING_PREPOSITIONS) and words[k - 1].lower not in ("next", "close")
-               for k in range(1, len(words)))
-
-
 def returns_to(sense: VerbSense, target: Grounding, scene: Scene) -> bool:
     """ "return to the table" after naming an object: the object goes back there (to a room, the robot does)."""
     return (sense.words[0] in scene.domain.verbs("returning") and target.ok and target.names[0] != scene.domain.role("operator")
             and all(takes_objects(n, scene) for n in target.names))
+
+
+def resolve_places(group: GroupReading, context: Discourse) -> GroupReading:
+    """The group with every candidate's destination resolved by the place rules, and for a reading whose
+    words say "back" and name no place, where its object was."""
+    return group.with_candidates(_placed(candidate, group, context) for candidate in group.candidates)
+
+
+def _placed(candidate: Candidate, group: GroupReading, context: Discourse) -> Candidate:
+    args = candidate.grounded
+    assert args is not None
+    if candidate.reading == OBJECT:
+        args = _declared_destination(args, group.sense, context)
+    elif candidate.reading == SPLIT:
+        args = _by_place_rules(args, context)
+    elif candidate.reading == ANOTHER:
+        another = _another_than_where(args, candidate.phrase, context)
+        if another is None:
+            return replace(candidate, placed=args, sound=False)
+        args = another
+    if group.says_back and args.target is None and args.obj is not None and args.obj.ok:
+        return replace(candidate, placed=args, goes_back=True, back=where_it_was(args.obj, context))
+    return replace(candidate, placed=args)
+
+
+def _declared_destination(args: Arguments, sense: VerbSense, context: Discourse) -> Arguments:
+    """No place said: a put verb's declared destination, or the kind of place there that takes the object
+    ("put away the fork": in a drawer)."""
+    unsaid = unsaid_destination(sense, context) if sense.kind == "put" else None
+    obj = args.obj
+    placed = ("destination",) if unsaid is not None else ()
+    if obj is not None and obj.ok and unsaid is not None and unsaid.ok:
+        taking = place_that_takes(obj, unsaid, context)
+        placed, unsaid = (*placed, *(("otherwise",) if taking is not unsaid else ())), taking
+    return Arguments(obj, unsaid, None, args.recipient, unsaid_target=unsaid is not None, placed=placed)
+
+
+def _by_place_rules(args: Arguments, context: Discourse) -> Arguments:
+    """The destination said, moved by the place rules that apply ("next to", "in" a desk, what a place takes)."""
+    obj, target, relation = args.obj, args.target, args.relation
+    placed: tuple[str, ...] = ()
+    if target is not None and target.ok and relation in PLACED_BY:
+        placed, target, relation = (relation,), place_by(target, relation, context), None
+    if target is not None and target.ok and relation == "in":
+        target, placed = _by_rule(target, place_inside(target, context), placed, "inside")
+    if obj is not None and obj.ok and target is not None and target.ok:
+        obj, placed = _by_rule(obj, what_it_takes(obj, target, context), placed, "takes")
+        target, placed = _by_rule(target, place_that_takes(obj, target, context), placed, "otherwise")
+    return replace(args, obj=obj, target=target, relation=relation, placed=placed)
+
+
+def _by_rule(before: Grounding, after: Grounding, placed: tuple[str, ...], rule: str) -> tuple[Grounding, tuple[str, ...]]:
+    """`after`, and the place rules so far with `rule` added when it changed what `before` named."""
+    return after, (*placed, rule) if after is not before else placed
+
+
+def _another_than_where(args: Arguments, phrase: str, context: Discourse) -> Arguments | None:
+    """ "move the phones from one table to another": to one of those things other than where the object is
+    (the same one, when it is the only one: "from one end of the desk to the other"); None when the words
+    name no such object or place."""
+    obj, place = args.obj, args.target
+    scene, state = context.grounding.scene, context.grounding.state
+    if obj is None or place is None or not obj.ok or not place.ok or not all(takes_objects(n, scene) for n in place.names):
+        return None
+    where = {h for name in obj.names for h in holders(name, scene, state)}
+    others = tuple(n for n in place.names if n not in where) or place.names
+    why = f"{place.reason}; another than where {', '.join(obj.names)} is"
+    destination = Grounding(phrase, others, reason=why, noun=place.noun, indefinite=len(others) > 1)
+    return Arguments(obj, destination, None, args.recipient, placed=("another",))

@@ -5,7 +5,8 @@ vessel is where the vessel goes ("put a pen in a mug, on the desk"); a gapped or
 the last object or destination ("put the apple on the table and then on the counter"); a recipient
 ("get me ...") is shared by coordinated objects; coordinated phrases name different objects where they
 can ("the toilet paper and an empty roll"); "a roll and a roll" of one kind is any two. "the red book and
-the blue book" are one group for a later "them".
+the blue book" are one group for a later "them". The share pass (`share_coordinated`) runs on a clause's
+groups as the group passes kept them, with the vessels that carry things named with them (vessels.py).
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from typing import Sequence
 
 from cogplan.language.passes.clauses import Clause
 from cogplan.language.passes.places import returns_to
+from cogplan.language.passes.vessels import carried_together, more_contents
 from cogplan.language.records.annotated import Word, preposition_at
 from cogplan.language.records.arguments import Arguments
 from cogplan.language.records.discourse import Discourse
@@ -22,6 +24,13 @@ from cogplan.language.records.references import Grounding, Mention
 from cogplan.language.words.function_words import DETERMINERS, SIDE_WORDS, TARGET_PREPOSITIONS
 from cogplan.language.words.senses import CARRYING_KINDS, PLACE_KINDS, VerbSense, takes_objects
 from cogplan.world.queries import is_graspable
+
+
+def share_coordinated(clause: Clause, arguments: Sequence[Arguments], context: Discourse) -> tuple[Arguments, ...]:
+    """The share pass: what coordinated groups leave out, and vessels that carry the others along."""
+    sense = clause.sense
+    shared = share_arguments(list(arguments), sense, clause, context)
+    return tuple(two_of_a_kind(more_contents(carried_together(shared, sense, context), sense, context)))
 
 
 def share_arguments(arguments: list[Arguments], sense: VerbSense, clause: Clause, context: Discourse) -> list[Arguments]:

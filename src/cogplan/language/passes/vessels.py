@@ -5,7 +5,12 @@ A vessel whose scene says it ``carries_along`` (a scene key), named with a small
 place, carries it there ("move a plate and a knife to the sink"), as does what is named after what it
 holds ("the plate with a knife and a tomato in the fridge"); a thing said to be in such a vessel where it
 is not goes in it ("move a knife in a mug to the sink"); "the plate on the table" where no plate is there
-is a vessel and where it goes in turn.
+is a vessel and where it goes in turn; a thing said to come from where it is not, with no vessel to carry
+it, is read without that source ("source left out").
+
+As a pass (`infer_vessels`) the rules run on each candidate reading of a group, after the places pass;
+the choice compares the readings before what their object is said to hold is added (`with_contents`).
+The rules across a clause's groups (`carried_together`, `more_contents`) run in the share pass.
 """
 
 from __future__ import annotations
@@ -15,13 +20,20 @@ from typing import Sequence
 
 from cogplan.language.grounding.noun_phrases import ground_noun_phrase
 from cogplan.language.passes.phrases import ground, with_mentions
+from cogplan.language.passes.readings import Candidate, GroupReading, SPLIT
 from cogplan.language.records.annotated import Word, preposition_at
 from cogplan.language.records.arguments import Arguments
 from cogplan.language.records.discourse import Discourse
 from cogplan.language.records.references import Grounding
-from cogplan.language.words.function_words import CONTENT_VERBS, CONTENT_WORDS, TARGET_PREPOSITIONS
+from cogplan.language.words.function_words import (
+    CARRYING_PREPOSITIONS,
+    CONTENT_VERBS,
+    CONTENT_WORDS,
+    SOURCE_WORDS,
+    TARGET_PREPOSITIONS,
+)
 from cogplan.language.words.scene_keys import scene_value
-from cogplan.language.words.senses import VerbSense, destination_types, object_types, takes_objects
+from cogplan.language.words.senses import CARRYING_KINDS, VerbSense, destination_types, object_types, takes_objects
 from cogplan.world import Scene
 from cogplan.world.queries import is_graspable
 
@@ -107,6 +119,25 @@ def chained_destination(words: list[Word], context: Discourse) -> tuple[Groundin
         if place.ok and all(takes_objects(n, scene) and n not in vessel.names for n in place.names):
             return vessel, place
     return None
+
+
+def from_anywhere(words: list[Word], sense: VerbSense, context: Discourse) -> Grounding | None:
+    """ "move the book from the night stand to the bed" with the book elsewhere: where it goes is what is
+    asked, so where it was said to come from, fitting nothing, is left out."""
+    start = next((k for k in range(1, len(words)) if words[k].lower in SOURCE_WORDS), None)
+    if start is None or _carries_on(words[start + 1 :]):
+        return None  # "from the stand to the chair at the table": a destination of its own follows
+    found = ground(words[:start], sense, context)
+    if not found.ok:
+        return None
+    said = " ".join(w.text for w in words[start:])
+    return replace(found, reason=f"{found.reason}; '{said}' fits none: left out", relaxed=True)
+
+
+def _carries_on(words: list[Word]) -> bool:
+    """Whether the words hold a carrying preposition of their own ("to the chair"), not one of "next to"."""
+    return any(preposition_at(words, k, CARRYING_PREPOSITIONS) and words[k - 1].lower not in ("next", "close")
+               for k in range(1, len(words)))
 
 
 def _carries_along(grounding: Grounding | None, scene: Scene) -> bool:
@@ -208,3 +239,40 @@ def them_in_their_vessel(
     if any(not is_graspable(n, scene) or takes_objects(n, scene) for g in rest for n in g):
         return None
     return vessels[0][0], rest
+
+
+def infer_vessels(group: GroupReading, context: Discourse) -> GroupReading:
+    """The group with every candidate's vessels and contents inferred; what the choice compares is each
+    reading before what its object is said to hold is added."""
+    return group.with_candidates(_carried(candidate, group, context) for candidate in group.candidates)
+
+
+def _carried(candidate: Candidate, group: GroupReading, context: Discourse) -> Candidate:
+    args = candidate.placed
+    assert args is not None
+    if candidate.reading == SPLIT:
+        args = _vessel_rules(args, candidate, group.sense, context)
+    held = with_contents(args, list(candidate.held), candidate.held_relation, group.sense, context)
+    return replace(candidate, carried=held, scored=args)
+
+
+def _vessel_rules(args: Arguments, candidate: Candidate, sense: VerbSense, context: Discourse) -> Arguments:
+    """A destination that fits nothing read as a vessel and where it goes ("the plate on the table"); an object
+    said to be in a vessel it is not in, put in it ("a knife in a mug"); else said to come from a place it is
+    not at, with that source left out."""
+    obj, target, relation, placed = args.obj, args.target, args.relation, args.placed
+    if target is not None and (target.error is not None or target.relaxed) and sense.kind in CARRYING_KINDS:
+        chained = chained_destination(list(candidate.target_words), context)
+        if chained is not None:
+            return Arguments(obj, chained[0], relation, args.recipient, onward=chained[1], placed=(*placed, "onward"))
+    misplaced = obj is not None and (obj.error is not None or obj.relaxed)
+    if misplaced and target is not None and target.ok and sense.kind in CARRYING_KINDS:
+        # only before "to": "put the box on a plate on the table" is the plate's own destination
+        carried = carried_in(list(candidate.object_words), sense, context) if candidate.preposition in CARRYING_PREPOSITIONS else None
+        if carried is not None:  # "move a knife in a mug to the sink" with no knife in a mug
+            return Arguments(carried[0], target, relation, args.recipient, contents=carried[1],
+                             contents_relation=carried[2], placed=placed)
+        if obj.error is not None:
+            left_out = from_anywhere(list(candidate.object_words), sense, context) or obj
+            obj, placed = left_out, (*placed, "source left out") if left_out is not obj else placed
+    return replace(args, obj=obj, placed=placed)

@@ -26,7 +26,5 @@ class Arguments:
     afterwards: Grounding | None = None
     # The target is the verb's declared destination, none being said: "put away the sponge".
     unsaid_target: bool = False
-    # The place rules that decided the destination, for the explanation: "beside", "inside", "otherwise", "back".
+    # The rules that decided the destination, for the explanation: "beside", "inside", "otherwise", "back".
     placed: tuple[str, ...] = ()
-    # The destination as its words grounded, before a place rule moved it: "next to the bowl" is the bowl.
-    said_target: Grounding | None = None
