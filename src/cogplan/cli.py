@@ -896,7 +896,7 @@ def handle_parse(args, out) -> int:
     scene = _load_scene(args)
     try:
         understanding = understand(args.command, scene, choose=_interactive_chooser(args), nlu=_nlu(args))
-    except CogplanError as error:  # show the passes up to the one that refused, so one sees where the reading went wrong
+    except CogplanError as error:  # show the readers and passes up to the one that refused, where the reading went wrong
         if error.reading is None:
             raise
         if args.json:
@@ -904,9 +904,8 @@ def handle_parse(args, out) -> int:
         print(f"command: {args.command}\n{error.reading.describe_trace()}", file=out)
         raise
     _tell_reader(understanding)
-    parsed = understanding.parsed
     if args.json:
-        payload = parsed.to_json() if parsed is not None else {"text": args.command, "stages": [], "explanation": None}
+        payload = understanding.reading.to_json()  # the parse, what each reader did, what each pass gave
         payload["goals"] = understanding.goals.as_strings()
         if understanding.answer is not None:
             payload["answer"] = understanding.answer.to_json()
@@ -917,11 +916,7 @@ def handle_parse(args, out) -> int:
         print(f"question: {args.command}\nanswer: {understanding.answer.text}\n"
               f"from: {' '.join(understanding.answer.facts) or 'nothing known'}", file=out)
         return 0
-    if parsed is None and understanding.reader == "spacy":
-        print(f"command: {args.command}\nread as a put-down shorthand: what is held goes where the robot is", file=out)
-    else:
-        print(parsed.describe() if parsed is not None else f"command: {args.command}\nread by the language model",
-              file=out)
+    print(understanding.reading.describe(), file=out)
     print("Goal stages:", file=out)
     for number, stage in enumerate(understanding.goals.as_strings(), start=1):
         print(f"  {number}. {' '.join(stage)}", file=out)

@@ -9,6 +9,9 @@ class ReadSoFar(Protocol):
     """What the language layer had read of a command when an error stopped it (cogplan.language makes
     these): what each reader and pass gave up to the refusal, for `cogplan parse` to show."""
 
+    @property
+    def reader_note(self) -> str | None: ...  # why the language model's goals were not used, when it was asked
+
     def trace_json(self) -> dict: ...  # {"readers": [...], "passes": [...]}
 
     def describe_trace(self) -> str: ...  # the same, as text
@@ -18,8 +21,6 @@ class CogplanError(Exception):
     """Base of every error a user can cause or meet; `kind` names it in JSON output."""
 
     kind = "error"
-    # Why a second reader (cogplan.language.readers.llm) did not answer in the rules' place, for the CLI to show.
-    reader_note: str | None = None
     # What the language layer had read when this error stopped it, set on the way out; None from elsewhere.
     reading: ReadSoFar | None = None
 
@@ -27,6 +28,11 @@ class CogplanError(Exception):
         super().__init__(message)
         self.message = message
         self.candidates = tuple(candidates)
+
+    @property
+    def reader_note(self) -> str | None:
+        """Why a second reader (the language model) did not answer in the rules' place, for the CLI to show."""
+        return self.reading.reader_note if self.reading is not None else None
 
     def to_json(self) -> dict:
         return {"kind": self.kind, "message": self.message, "candidates": list(self.candidates)}

@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field, replace
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, Sequence, TYPE_CHECKING
 
-from cogplan.errors import CogplanError, ModelReaderFailed, UsageError
+from cogplan.errors import CogplanError
 from cogplan.goals import GoalStages, intent_to_atoms, intents_to_goals, left_as_commanded, settle_choices, tidy_goals
 from cogplan.world import Atom, Scene, WorldState
+
+if TYPE_CHECKING:
+    from cogplan.language.readers.reading import Reading
 
 Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
 
@@ -27,21 +30,12 @@ class Understanding:
     constraints: Any = None  # cogplan.language.readers.constraints.Constraints: what no plan may do on the way
     habits: tuple = ()  # cogplan.language.readers.habits.Habit: the household's habits in force after this command
     noted: tuple = ()  # the habits this command stated
+    reading: Reading | None = None  # what the readers and the passes found, and what each did (cogplan parse)
 
     @property
     def mentions(self) -> tuple:
         """What this command named, for "it" in the next one (a session's)."""
-        if self.named:
-            return self.named
-        if self.answer is not None:
-            from cogplan.language.records.references import Mention
-
-            return (Mention(self.answer.about, len(self.answer.about) > 1, "object"),) if self.answer.about else ()
-        if self.parsed is not None:
-            return tuple(self.parsed.mentions)
-        from cogplan.language.readers.llm import mentions_in_goals
-
-        return mentions_in_goals(self.goals.stages)
+        return self.reading.mentions if self.reading is not None else ()
 
     def reader_fields(self) -> dict:
         """What the JSON output says of the reader."""
@@ -102,82 +96,29 @@ def understand(
     command: str, scene: Scene, state: WorldState | None = None, choose: Chooser | None = None, mentions: Sequence = (),
     nlu: str = "spacy", habits: Sequence = (),
 ) -> Understanding:
-    """Parse and ground a command, then turn it into goal stages; `mentions` are an earlier command's, for "it";
-    `habits` the household's habits said before (the understanding carries those in force after it).
+    """Read a command (the language layer's `read_command`), then turn what was read into goal stages;
+    `mentions` are an earlier command's, for "it"; `habits` the household's habits said before (the
+    understanding carries those in force after it).
 
     `nlu` names the reader: ``spacy`` the rules; ``llm`` the language model first, the rules when its
     goals fail the checks; ``auto`` the model only for a command the rules refuse as unparseable or
     naming an unknown object. Whenever the model's goals are not taken, the rules' answer (or
-    error) stands, with a `reader_note` saying why.
+    error) stands, with a `reader_note` saying why. An error carries what was read (its `reading`).
     """
-    from cogplan.language.readers.llm import ASKED_KINDS, READERS, read_with_model
+    from cogplan.language.readers.constraints import check_goals
+    from cogplan.language.readers.order import read_command
 
-    if nlu not in READERS:
-        raise UsageError(f"--nlu takes {', '.join(READERS)}, not {nlu!r}")
-    state = state or scene.initial_state
-    note = None
-    if nlu == "llm":
-        try:
-            return Understanding(command, None, GoalStages(read_with_model(command, scene, state), scene), reader="llm",
-                                 habits=tuple(habits))
-        except ModelReaderFailed as failure:
-            note = f"the language model's goals were not used: {failure.message}"
+    reading = read_command(command, scene, state, goals_of=lambda intent: intent_to_atoms(intent, scene),
+                           choose=choose, mentions=mentions, habits=habits, nlu=nlu)
     try:
-        return replace(_read_by_rules(command, scene, state, choose, mentions, habits), reader_note=note)
+        goals = GoalStages(reading.atoms, scene) if reading.atoms is not None else intents_to_goals(reading.intents, scene)
+        if reading.constraints:
+            check_goals(reading.constraints, [goal for stage in goals.stages for goal in stage])
     except CogplanError as refusal:
-        if nlu == "auto" and refusal.kind in ASKED_KINDS:
-            try:
-                return Understanding(command, None, GoalStages(read_with_model(command, scene, state), scene),
-                                     reader="llm", habits=tuple(habits))
-            except ModelReaderFailed as failure:
-                note = f"the language model's goals were not used: {failure.message}"
-        refusal.reader_note = note
+        refusal.reading = refusal.reading or reading
         raise
-
-
-def _read_by_rules(command: str, scene: Scene, state: WorldState, choose: Chooser | None,
-                   mentions: Sequence, habits: Sequence = ()) -> Understanding:
-    from cogplan.language.readers.constraints import check_goals, split_constraints
-    from cogplan.language.readers.habit_destinations import place_by_habit
-    from cogplan.language.readers.habits import in_force, read_statements
-
-    said = read_statements(command, scene, state, mentions, choose)
-    habits = in_force(habits, said.stated)
-    if not said.rest:  # only statements: noted, nothing to do
-        from cogplan.language.readers.habits import acknowledgement
-        from cogplan.language.readers.questions import Answer
-
-        noted = Answer(command, acknowledgement(said.stated), ())
-        return Understanding(command, None, GoalStages((), scene), answer=noted, named=said.named, habits=habits,
-                             noted=said.stated)
-    mentions = (*mentions, *said.named)
-    placed = place_by_habit(said.rest, scene, state, mentions, habits, choose)
-    text, constraints = split_constraints(placed.text, scene, state, mentions)
-    understanding = replace(_read_the_rest(command, text, scene, state, placed.choose, mentions),
-                            habits=habits, noted=said.stated)
-    if not constraints:
-        return understanding
-    check_goals(constraints, [goal for stage in understanding.goals.stages for goal in stage])
-    return replace(understanding, constraints=constraints)
-
-
-def _read_the_rest(command: str, text: str, scene: Scene, state: WorldState, choose: Chooser | None,
-                   mentions: Sequence) -> Understanding:
-    from cogplan.language import parse_command
-    from cogplan.language.readers.questions import read_question
-    from cogplan.language.readers.shorthand import read_shorthand
-
-    answer = read_question(text, scene, state, mentions)
-    if answer is not None:
-        return Understanding(command, None, GoalStages((), scene), answer=answer)
-    put_down = read_shorthand(text, scene, state, mentions)
-    if put_down is not None:
-        intents, named = put_down
-        return Understanding(command, None, intents_to_goals(intents, scene), named=named)
-
-    parsed = parse_command(text, scene, state, choose=choose, mentions=mentions,
-                           goals_of=lambda intent: intent_to_atoms(intent, scene))
-    return Understanding(command, parsed, intents_to_goals(parsed.stages, scene))
+    return Understanding(command, reading.parsed, goals, reading.reader, reading.reader_note, reading.answer,
+                         reading.named, reading.constraints, reading.habits, reading.noted, reading)
 
 
 def plan_command(

@@ -7,13 +7,17 @@ from typing import Any, TYPE_CHECKING
 # Who can read a command into goals (--nlu): the rules, a language model, or the model for what the rules refuse.
 READERS = ("spacy", "llm", "auto")
 
-__all__ = ["READERS", "parse_command", "ParsedCommand", "language_model"]
+__all__ = ["READERS", "read_command", "Reading", "parse_command", "ParsedCommand", "language_model"]
 
 if TYPE_CHECKING:
-    from cogplan.language.spacy_model import language_model
     from cogplan.language.passes.parse import ParsedCommand, parse_command
+    from cogplan.language.readers.order import read_command
+    from cogplan.language.readers.reading import Reading
+    from cogplan.language.spacy_model import language_model
 
 _HOMES = {
+    "read_command": "cogplan.language.readers.order",
+    "Reading": "cogplan.language.readers.reading",
     "parse_command": "cogplan.language.passes.parse",
     "ParsedCommand": "cogplan.language.passes.parse",
     "language_model": "cogplan.language.spacy_model",

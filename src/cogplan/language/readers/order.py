@@ -1,0 +1,184 @@
+"""The readers that run before the passes, in the order they run, and `read_command`, which runs them, then the passes.
+
+`READERS_IN_ORDER` is the one list. Each reader is given what is left of the command to read and
+what the readers before it found (a `Draft`), and returns the draft it leaves and what it did (JSON
+data, for `cogplan parse`), or ends the reading (a question answered, a statement noted, a shorthand).
+With ``--nlu llm`` the language model reads the whole command first; when its goals fail the checks,
+the rules read on, and a `reader_note` says why. With ``auto`` it is asked only when the rules refuse
+the command as unparseable or naming an unknown object (`ASKED_KINDS`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Callable, Sequence
+
+from cogplan.errors import CogplanError, ModelReaderFailed, UsageError
+from cogplan.language import READERS
+from cogplan.language.intent import Intent
+from cogplan.language.passes.parse import ParsedCommand, parse_command
+from cogplan.language.passes.trace import JsonValue, PassesSoFar
+from cogplan.language.readers.constraints import Constraints, split_constraints
+from cogplan.language.readers.habit_destinations import place_by_habit
+from cogplan.language.readers.habits import Habit, acknowledgement, in_force, read_statements
+from cogplan.language.readers.llm import ASKED_KINDS, read_with_model
+from cogplan.language.readers.questions import Answer, read_question
+from cogplan.language.readers.reading import ReaderOutput, Reading
+from cogplan.language.readers.shorthand import read_shorthand
+from cogplan.language.records.discourse import Chooser, GoalsOf
+from cogplan.language.records.references import Mention
+from cogplan.world import Scene, WorldState
+
+
+@dataclass(frozen=True)
+class Draft:
+    """A command as the readers have read it so far: what is left to read, what they found, what each did."""
+
+    command: str
+    text: str  # what is left to read
+    scene: Scene
+    state: WorldState
+    choose: Chooser | None
+    mentions: tuple[Mention, ...]  # for "it": an earlier command's, then what the statements named
+    habits: tuple[Habit, ...]
+    noted: tuple[Habit, ...] = ()
+    constraints: Constraints | None = None
+    reader_note: str | None = None
+    ask_model: bool = False
+    readers: tuple[ReaderOutput, ...] = ()
+    done: Reading | None = None  # set by a reader that read the rest of the command
+
+    def finished(self, *, parsed: ParsedCommand | None = None, intents: Sequence[Sequence[Intent]] = (),
+                 answer: Answer | None = None, named: Sequence[Mention] = ()) -> Reading:
+        """The reading, with what the readers found and what is given."""
+        return Reading(self.command, reader_note=self.reader_note, parsed=parsed,
+                       intents=tuple(tuple(stage) for stage in intents), answer=answer, named=tuple(named),
+                       constraints=self.constraints, habits=self.habits, noted=self.noted, readers=self.readers,
+                       passes=parsed.explanation.passes if parsed is not None else ())
+
+
+Reader = Callable[[Draft], "tuple[Draft, JsonValue] | None"]
+
+
+def _by_model(draft: Draft) -> tuple[Draft, JsonValue] | None:
+    """The language model's goal atoms for the whole command, when it is to be asked (None when it is not)."""
+    if not draft.ask_model:
+        return None
+    try:
+        atoms = read_with_model(draft.command, draft.scene, draft.state)
+    except ModelReaderFailed as failure:
+        note = f"the language model's goals were not used: {failure.message}"
+        return replace(draft, reader_note=note, ask_model=False), {"not used": failure.message}
+    done = Reading(draft.command, reader="llm", atoms=atoms, habits=draft.habits, readers=draft.readers)
+    return replace(draft, done=done), {"goals": [[str(atom) for atom in stage] for stage in atoms]}
+
+
+def _habits(draft: Draft) -> tuple[Draft, JsonValue]:
+    """The habits the command states; a command that only states them is noted, with an acknowledgement."""
+    said = read_statements(draft.text, draft.scene, draft.state, draft.mentions, draft.choose)
+    draft = replace(draft, habits=in_force(draft.habits, said.stated), noted=said.stated)
+    shown = {"stated": [habit.text for habit in said.stated], "rest": said.rest} if said.stated else None
+    if not said.rest:  # only statements: noted, nothing to do
+        noted = Answer(draft.command, acknowledgement(said.stated), ())
+        return replace(draft, done=draft.finished(answer=noted, named=said.named)), shown
+    return replace(draft, text=said.rest, mentions=(*draft.mentions, *said.named)), shown
+
+
+def _habit_destinations(draft: Draft) -> tuple[Draft, JsonValue]:
+    """ "put the mug away", "where it goes": the habit's place written into the command."""
+    placed = place_by_habit(draft.text, draft.scene, draft.state, draft.mentions, draft.habits, draft.choose)
+    shown = {"text": placed.text, "habits": [habit.text for habit in placed.used]} if placed.text != draft.text else None
+    return replace(draft, text=placed.text, choose=placed.choose), shown
+
+
+def _constraints(draft: Draft) -> tuple[Draft, JsonValue]:
+    """What must not happen on the way ("but leave the red cup where it is"), split off the command."""
+    text, constraints = split_constraints(draft.text, draft.scene, draft.state, draft.mentions)
+    return replace(draft, text=text, constraints=constraints or None), constraints.to_json() if constraints else None
+
+
+def _question(draft: Draft) -> tuple[Draft, JsonValue]:
+    """A question about the world, answered from the state: nothing is to be done."""
+    answer = read_question(draft.text, draft.scene, draft.state, draft.mentions)
+    if answer is None:
+        return draft, None
+    return replace(draft, done=draft.finished(answer=answer)), answer.to_json()
+
+
+def _shorthand(draft: Draft) -> tuple[Draft, JsonValue]:
+    """ "put it down": what is held goes where the robot is."""
+    put_down = read_shorthand(draft.text, draft.scene, draft.state, draft.mentions)
+    if put_down is None:
+        return draft, None
+    intents, named = put_down
+    shown = {"intents": [[str(intent) for intent in stage] for stage in intents]}
+    return replace(draft, done=draft.finished(intents=intents, named=named)), shown
+
+
+READERS_IN_ORDER: tuple[tuple[str, Reader], ...] = (
+    ("model", _by_model),  # with --nlu llm, first; with auto, once the rules refuse (read_command)
+    ("habits", _habits),  # readers/habits.py
+    ("habit destinations", _habit_destinations),  # readers/habit_destinations.py
+    ("constraints", _constraints),  # readers/constraints.py
+    ("question", _question),  # readers/questions.py
+    ("shorthand", _shorthand),  # readers/shorthand.py
+)
+
+
+def read_command(
+    command: str,
+    scene: Scene,
+    state: WorldState | None = None,
+    *,
+    goals_of: GoalsOf,
+    choose: Chooser | None = None,
+    mentions: Sequence[Mention] = (),
+    habits: Sequence[Habit] = (),
+    nlu: str = "spacy",
+) -> Reading:
+    """Read `command` with the readers in order, then the passes (`parse_command`) over what they leave.
+
+    `mentions` are an earlier command's, for "it"; `habits` the household's habits said before (the
+    reading carries those in force after it); `goals_of` what goal atoms an intent asks for (the goal
+    layer's), for settling which of several candidates is meant; `nlu` who reads: ``spacy`` the
+    rules, ``llm`` the language model first, ``auto`` the model for what the rules refuse. An error
+    raised on the way carries the reading so far (its `reading`: the readers and passes up to it).
+    """
+    if nlu not in READERS:
+        raise UsageError(f"--nlu takes {', '.join(READERS)}, not {nlu!r}")
+    draft = Draft(command, command, scene, state or scene.initial_state, choose, tuple(mentions), tuple(habits),
+                  ask_model=nlu == "llm")
+    running: str | None = None
+    try:
+        for running, reader in READERS_IN_ORDER:
+            draft = _record(draft, running, reader(draft))
+            if draft.done is not None:
+                return draft.done
+        running = None
+        parsed = parse_command(draft.text, scene, draft.state, choose=draft.choose, mentions=draft.mentions,
+                               goals_of=goals_of)
+        return draft.finished(parsed=parsed, intents=parsed.stages)
+    except CogplanError as refusal:
+        if nlu == "auto" and refusal.kind in ASKED_KINDS:
+            asked = _record(draft, "model", _by_model(replace(draft, habits=tuple(habits), ask_model=True)))
+            if asked.done is not None:
+                return asked.done
+            draft = replace(draft, reader_note=asked.reader_note, readers=asked.readers)
+        refusal.reading = _so_far(draft, refusal, running)
+        raise
+
+
+def _record(draft: Draft, name: str, found: tuple[Draft, JsonValue] | None) -> Draft:
+    """The draft a reader left, with what it did recorded; a reading it finished, with every record."""
+    if found is None:
+        return draft
+    after, shown = found
+    after = replace(after, readers=(*after.readers, ReaderOutput(name, shown)))
+    return replace(after, done=replace(after.done, readers=after.readers)) if after.done is not None else after
+
+
+def _so_far(draft: Draft, refusal: CogplanError, running: str | None) -> Reading:
+    """What was read when `refusal` stopped the reading: the readers (the one that refused with its error), the passes."""
+    readers = draft.readers if running is None else (*draft.readers, ReaderOutput(running, {"error": refusal.message}))
+    passes = refusal.reading.passes if isinstance(refusal.reading, PassesSoFar) else ()
+    return Reading(draft.command, reader_note=draft.reader_note, readers=readers, passes=passes)
