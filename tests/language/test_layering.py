@@ -44,6 +44,27 @@ def test_the_language_layer_imports_only_world_errors_and_itself():
     assert not wrong, "\n".join(wrong)
 
 
+# Within the layer, what each package may import of it (its __init__.py says so too): words are the bottom.
+WITHIN = {
+    "words": ("words",),
+    "records": ("words", "records", "intent"),
+    "grounding": ("words", "records", "grounding"),
+    "passes": ("words", "records", "grounding", "passes", "intent", "spacy_model"),
+    "readers": ("words", "records", "grounding", "passes", "readers", "intent"),
+}
+
+
+def test_each_package_of_the_layer_imports_only_those_below_it():
+    wrong = []
+    for package, allowed in WITHIN.items():
+        for path in sorted((LANGUAGE / package).rglob("*.py")):
+            for line, name in imported(path.read_text(), _package(path)):
+                if name.startswith("cogplan.language") and not name.startswith(
+                        tuple(f"cogplan.language.{below}" for below in allowed)):
+                    wrong.append(f"{path.relative_to(LANGUAGE)}:{line}: {name}")
+    assert not wrong, "\n".join(wrong)
+
+
 def test_a_lazy_or_dynamic_import_of_a_higher_layer_is_found():
     source = ("def settle():\n    from cogplan.goals import intent_to_atoms\n"
               "def plan():\n    import importlib\n    importlib.import_module('cogplan.planning')\n"

@@ -1,21 +1,27 @@
-"""The language layer: plain-English commands to grounded intents, with spaCy loaded only when used."""
+"""The language layer: plain-English commands to grounded intents (or goal atoms, from the language model).
+
+The readers (readers/) run first, then the passes (passes/), over the word resources (words/), the
+records they hand on (records/) and noun-phrase grounding (grounding/); `read_command` is the entry,
+`parse_command` the passes alone. spaCy loads on the first parse, not on import. The layer imports
+nothing of cogplan but `cogplan.world` and `cogplan.errors` (tests/language/test_layering.py): what an
+intent's goal is, the goal layer hands in (`goals_of`).
+"""
 
 from __future__ import annotations
 
-from typing import Any, TYPE_CHECKING
-
-# Who can read a command into goals (--nlu): the rules, a language model, or the model for what the rules refuse.
-READERS = ("spacy", "llm", "auto")
+from typing import TYPE_CHECKING, Any
 
 __all__ = ["READERS", "read_command", "Reading", "parse_command", "ParsedCommand", "language_model"]
 
 if TYPE_CHECKING:
     from cogplan.language.passes.parse import ParsedCommand, parse_command
+    from cogplan.language.readers import READERS
     from cogplan.language.readers.order import read_command
     from cogplan.language.readers.reading import Reading
     from cogplan.language.spacy_model import language_model
 
 _HOMES = {
+    "READERS": "cogplan.language.readers",
     "read_command": "cogplan.language.readers.order",
     "Reading": "cogplan.language.readers.reading",
     "parse_command": "cogplan.language.passes.parse",

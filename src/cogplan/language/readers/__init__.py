@@ -3,3 +3,6 @@ shorthand, the language model), in the order `order.READERS_IN_ORDER` gives, and
 
 These modules import `cogplan.world`, `cogplan.errors` and the rest of `cogplan.language`.
 """
+
+# Who can read a command into goals (--nlu): the rules, a language model, or the model for what the rules refuse.
+READERS = ("spacy", "llm", "auto")

@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
 from cogplan.errors import ModelReaderFailed, ModelReplyRejected, UsageError
-from cogplan.language import READERS
+from cogplan.language.readers import READERS
 from cogplan.language.records.references import Mention
 from cogplan.world import Atom, Goal, Scene, WorldState, parse_atom
 from cogplan.world.slots import goal_slots

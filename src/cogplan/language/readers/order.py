@@ -14,7 +14,7 @@ from dataclasses import dataclass, replace
 from typing import Callable, Sequence
 
 from cogplan.errors import CogplanError, ModelReaderFailed, UsageError
-from cogplan.language import READERS
+from cogplan.language.readers import READERS
 from cogplan.language.intent import Intent
 from cogplan.language.passes.parse import ParsedCommand, parse_command
 from cogplan.language.passes.trace import JsonValue, PassesSoFar
