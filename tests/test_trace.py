@@ -85,10 +85,10 @@ def test_the_plot_marks_steps_faults_and_replans(tmp_path):
     events = [
         {"kind": "run_start", "wall": 0, "command": "pick up the red cup"},
         {"kind": "action_start", "t": 0.5, "action": "(navigate kitchen counter)"},
-        {"kind": "action_end", "t": 4.0, "action": "(navigate kitchen counter)", "status": "success"},
+        {"kind": "action_end", "t": 4.0, "action": "(navigate kitchen counter)", "status": "succeeded"},
         {"kind": "fault", "t": 4.0, "fault": "object-moved", "message": "moved"},
         {"kind": "action_start", "t": 4.0, "action": "(pick red_cup counter)"},
-        {"kind": "action_end", "t": 4.1, "action": "(pick red_cup counter)", "status": "failure"},
+        {"kind": "action_end", "t": 4.1, "action": "(pick red_cup counter)", "status": "failed"},
         {"kind": "replan", "t": 5.0, "message": "replanning"},
         {"kind": "action_start", "t": 5.1, "action": "(navigate counter sofa)"},
     ]

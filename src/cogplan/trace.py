@@ -2,9 +2,9 @@
 
 Every line has `kind`, `wall` (seconds since the run began) and, where the backend simulates,
 `t` (simulated seconds); the rest are the event's fields: `message`, `stage`, `action`, `status`,
-`fault`, `added`/`removed`. Kinds: run_start, plan, action_start, action_end, retry, recovery,
-timeout, replan, fault, state, stage_done, interrupted, run_end. A run killed midway leaves every
-line whole up to its last event, so `read_trace` skips at most a torn last line.
+`fault`, `added`/`removed`. Kinds (cogplan.events.EventKind): run_start, then those in
+`events.TRACED`, then interrupted and run_end. A run killed midway leaves every line whole up to
+its last event, so `read_trace` skips at most a torn last line.
 """
 
 from __future__ import annotations
@@ -15,7 +15,8 @@ import time
 from pathlib import Path
 from typing import Any, Iterable
 
-TRACED = {"plan", "action_start", "action_end", "retry", "recovery", "timeout", "replan", "fault", "state", "stage_done"}
+from cogplan.events import TRACED, Event, EventKind, StepStatus
+
 
 
 class TraceWriter:
@@ -47,8 +48,8 @@ class TraceWriter:
         except OSError:  # a pipe or a special file: flushed is as far as it goes
             pass
 
-    def event(self, event) -> None:
-        """Write an executor event (cogplan.trees.executor.ExecutionEvent) if a trace keeps its kind."""
+    def event(self, event: Event) -> None:
+        """Write an executor event if a trace keeps its kind."""
         if event.kind in TRACED:
             fields = {k: v for k, v in event.data.items() if k not in ("kind", "stage", "message", "wall")}
             self.write(event.kind, stage=event.stage, message=event.message, **fields)
@@ -73,14 +74,15 @@ def read_trace(path: str | Path) -> list[dict]:
 
 def describe_trace(events: Iterable[dict]) -> str:
     """A timeline: simulated (or wall) time, the kind of event, what happened."""
-    marks = {"fault": "!!", "replan": "~>", "retry": "<>", "recovery": "+ ", "timeout": "!!", "interrupted": "^C"}
+    marks = {EventKind.FAULT: "!!", EventKind.REPLAN: "~>", EventKind.RETRY: "<>", EventKind.RECOVERY: "+ ",
+             EventKind.TIMEOUT: "!!", EventKind.INTERRUPTED: "^C"}
     lines = []
     for event in events:
         t = event.get("t")
         when = f"{t:7.2f} s" if isinstance(t, (int, float)) else f"{event.get('wall', 0):7.2f} w"
         kind = event.get("kind", "?")
         text = event.get("message") or event.get("command") or ""
-        if kind == "run_end":
+        if kind == EventKind.RUN_END:
             text = ("succeeded" if event.get("success") else "failed") + (f": {text}" if text else "")
         lines.append(f"{when}  {marks.get(kind, '  ')} {kind:<12} {text}")
     return "\n".join(lines)
@@ -101,16 +103,16 @@ def plot_trace(events: list[dict], path: str | Path) -> Path:
     bars: list[tuple[str, float, float, str]] = []
     open_at: dict[str, float] = {}
     for event in events:
-        if event.get("kind") == "action_start":
+        if event.get("kind") == EventKind.ACTION_START:
             key = ("recovering from " + event["action"]) if event.get("recover") else event["action"]
             open_at[key] = when(event)
             if key not in rows:
                 rows.append(key)
-        elif event.get("kind") == "action_end":
+        elif event.get("kind") == EventKind.ACTION_END:
             key = ("recovering from " + event["action"]) if event.get("recover") else event["action"]
             start = open_at.pop(key, when(event))
             bars.append((key, start, max(when(event) - start, 0.15), event.get("status", "")))
-    colours = {"success": "#3a9a4a", "failure": "#d0402b", "cancelled": "#888888"}
+    colours = {StepStatus.SUCCEEDED: "#3a9a4a", StepStatus.FAILED: "#d0402b", StepStatus.CANCELLED: "#888888"}
     end = max((when(e) for e in events), default=1.0)
     fig, ax = plt.subplots(figsize=(11, 1.4 + 0.42 * max(len(rows), 1)))
     index = {name: i for i, name in enumerate(rows)}
@@ -122,11 +124,11 @@ def plot_trace(events: list[dict], path: str | Path) -> Path:
     shown: set[str] = set()
     for event in events:
         kind = event.get("kind")
-        if kind == "replan":
+        if kind == EventKind.REPLAN:
             ax.axvline(when(event), color="#7a3db8", linestyle="--", linewidth=1.2,
                        label=None if "replan" in shown else "replan")
             shown.add("replan")
-        elif kind in ("fault", "timeout", "interrupted"):
+        elif kind in (EventKind.FAULT, EventKind.TIMEOUT, EventKind.INTERRUPTED):
             ax.axvline(when(event), color="#d0402b", linestyle=":", linewidth=1.5,
                        label=None if kind in shown else kind.replace("_", " "))
             ax.text(when(event), -0.55, " " + (event.get("fault") or kind), color="#d0402b", fontsize=8, va="top")
@@ -138,7 +140,7 @@ def plot_trace(events: list[dict], path: str | Path) -> Path:
     ax.set_xlim(0, end * 1.02 + 0.5)
     timed = any("t" in e for e in events)
     ax.set_xlabel("simulated time (s)" if timed else "wall time (s)")
-    first = next((e for e in events if e.get("kind") == "run_start"), {})
+    first = next((e for e in events if e.get("kind") == EventKind.RUN_START), {})
     ax.set_title(first.get("command", "run"), fontsize=10)
     from matplotlib.patches import Patch
 

@@ -121,8 +121,8 @@ def test_the_events_say_when_each_action_started_and_ended_and_what_was_retried(
     assert report.success and report.retries == 1
     picks = [(e.kind, e.data.get("status")) for e in events
              if e.kind in ("action_start", "action_end", "retry") and e.data.get("action") == "(pick red_cup counter)"]
-    assert picks == [("action_start", None), ("action_end", "failure"), ("retry", None), ("action_start", None),
-                     ("action_end", "success")]
+    assert picks == [("action_start", None), ("action_end", "failed"), ("retry", None), ("action_start", None),
+                     ("action_end", "succeeded")]
     states = [e for e in events if e.kind == "state"]
     assert any("(holding red_cup)" in e.data["added"] for e in states)
     assert any("tried again" in text and "(pick red_cup counter)" in text for text in report.incidents)

@@ -9,6 +9,7 @@ import py_trees
 from py_trees.common import Status
 
 from cogplan.backends.base import Backend
+from cogplan.events import Event, EventKind, StepStatus
 from cogplan.errors import CannotBeDone, CogplanError, ExecutionFailed, Interrupted, PlanningTimeout, Unsolvable
 from cogplan.trees.behaviours import STATE_KEY, Recover, RunAction, TimeLimit
 from cogplan.trees.compiler import DEFAULT_RETRIES, Recoverable, no_recovery, compile_plan_to_tree
@@ -28,25 +29,6 @@ Planner = Callable[[WorldState, Sequence[Atom]], _Plan]
 Tidier = Callable[[WorldState, Sequence[Atom]], Sequence[Atom]]
 
 
-@dataclass(frozen=True)
-class ExecutionEvent:
-    """Something the operator may want to see, or a trace keep: a new plan, a finished step, a replan.
-
-    Kinds: "plan", "feedback" (what the running action is doing), "step", "replan", "stage_done",
-    "tick" (after every tick, `data["root"]` the tree, for a live view),
-    and for the trace "action_start", "action_end", "retry", "recovery" (a recovery branch or a
-    skill's own), "timeout", "fault" (the world changed under the run: an injected fault) and
-    "state" (what perception saw change). `data` holds the figures (the backend's simulated
-    time `t` where it has one, the action, added and removed atoms).
-    """
-
-    kind: str
-    stage: int
-    message: str
-    tree_text: str = ""
-    data: dict = field(default_factory=dict)
-
-
 @dataclass
 class ExecutionReport:
     """What happened in a run, for the JSON output and the account to the operator."""
@@ -62,13 +44,12 @@ class ExecutionReport:
     notes: list[str] = field(default_factory=list)
     retries: int = 0  # attempts of a step after its first
     incidents: list[str] = field(default_factory=list)  # what went wrong, and what was done, in plain words
-    # Every step begun, in order: {"action", "status" (one of STEP_STATUSES), "stage", "plan" (its index in plans)}.
+    # Every step begun, in order: {"action", "status" (a StepStatus), "stage", "plan" (its index in plans)}.
     steps: list[dict] = field(default_factory=list)
 
 
-# What became of a step: done; failed past its retries (and recovery); stopped while it ran
-# (Ctrl-C, a cancel); not needed, its effects held already.
-STEP_STATUSES = ("succeeded", "failed", "cancelled", "skipped")
+# A py_trees status that ends a step or an action, in the protocol's words.
+_STATUS_OF = {Status.SUCCESS: StepStatus.SUCCEEDED, Status.FAILURE: StepStatus.FAILED}
 
 
 class ExecutionInterrupted(KeyboardInterrupt):
@@ -89,7 +70,7 @@ def execute_stages(
     retries: int = DEFAULT_RETRIES,
     max_replans: int = DEFAULT_MAX_REPLANS,
     max_ticks: int = DEFAULT_MAX_TICKS,
-    on_event: Callable[[ExecutionEvent], None] | None = None,
+    on_event: Callable[[Event], None] | None = None,
     recoverable: Recoverable = no_recovery,
     tidy: Tidier | None = None,
 ) -> ExecutionReport:
@@ -118,7 +99,7 @@ def execute_stages(
     except CogplanError as error:
         report.error = error
     except KeyboardInterrupt as stop:  # the tree has been stopped (see _run_stage); the caller decides what next
-        stopped = [step["action"] for step in report.steps if step["status"] == "cancelled"]
+        stopped = [step["action"] for step in report.steps if step["status"] == StepStatus.CANCELLED]
         during = f" during {stopped[-1]}" if stopped else ""
         report.error = Interrupted(f"interrupted{during}: the world is as the robot left it")
         report.final_state = backend.perceive_state()
@@ -156,7 +137,7 @@ def _run_stage(
     while True:
         state = backend.perceive_state()
         if state.holds_all(goals):
-            emit(ExecutionEvent("stage_done", index, "goals hold: " + " ".join(map(str, goals))))
+            emit(Event(EventKind.STAGE_DONE, index, "goals hold: " + " ".join(map(str, goals))))
             return
         if attempts > 0:
             if report.replans >= max_replans:
@@ -166,7 +147,7 @@ def _run_stage(
                     [str(atom) for atom in state.unmet(goals)],
                 )
             report.replans += 1
-            emit(ExecutionEvent("replan", index, f"replanning from the observed state (replan {report.replans})",
+            emit(Event(EventKind.REPLAN, index, f"replanning from the observed state (replan {report.replans})",
                                 data={"replan": report.replans, "unmet": [str(a) for a in state.unmet(goals)]}))
         attempts += 1
         plan = planner(state, goals)
@@ -180,7 +161,7 @@ def _run_stage(
         tree = py_trees.trees.BehaviourTree(root)
         tree.setup(backend=backend)
         blackboard.set(STATE_KEY, state)
-        emit(ExecutionEvent("plan", index, "plan: " + " ".join(steps), render_tree(root), data={"steps": steps}))
+        emit(Event(EventKind.PLAN, index, "plan: " + " ".join(steps), render_tree(root), data={"steps": steps}))
         monitor = _Monitor(root, backend, report, index, emit, state)
         log = _StepLog(root, plan.actions, report, index, len(report.plans) - 1)
         try:
@@ -224,7 +205,7 @@ class _StepLog:
             skipped = step.children[0].status is Status.SUCCESS  # its effects held already
             if step.status is Status.SUCCESS and not skipped:
                 self.report.executed.append(str(action))
-            self._log(step, action, "skipped" if skipped else "succeeded" if step.status is Status.SUCCESS else "failed")
+            self._log(step, action, StepStatus.SKIPPED if skipped else _STATUS_OF[step.status])
             ended.append(step)
         return ended
 
@@ -233,16 +214,16 @@ class _StepLog:
         self.ended()
         for step, action in self.steps:
             if step.status is Status.RUNNING and step.id not in self.logged:
-                self._log(step, action, "cancelled")
+                self._log(step, action, StepStatus.CANCELLED)
 
-    def _log(self, step, action, status: str) -> None:
+    def _log(self, step, action, status: StepStatus) -> None:
         self.logged.add(step.id)
         self.report.steps.append({"action": str(action), "status": status, "stage": self.stage, "plan": self.plan})
 
 
-def _timestamped(emit: Callable[[ExecutionEvent], None], backend: Backend) -> Callable[[ExecutionEvent], None]:
+def _timestamped(emit: Callable[[Event], None], backend: Backend) -> Callable[[Event], None]:
     """`emit` with the backend's simulated time put in each event's data (where it simulates)."""
-    def stamped(event: ExecutionEvent) -> None:
+    def stamped(event: Event) -> None:
         clock = getattr(backend, "sim_time_s", None)
         if clock is not None and "t" not in event.data:
             event.data["t"] = round(float(clock), 3)
@@ -273,15 +254,15 @@ class _Monitor:
         for node in started:
             self._started(node)
         for incident in getattr(self.backend, "take_incidents", lambda: [])():
-            kind = incident.get("kind", "fault")
-            self.emit(ExecutionEvent(kind, self.stage, incident["message"], data=dict(incident)))
+            kind = EventKind(incident.get("kind", EventKind.FAULT))
+            self.emit(Event(kind, self.stage, incident["message"], data=dict(incident)))
             self.report.incidents.append(incident["message"])
         for node in started:
             self._ended(node)
         for node in self.root.iterate():
             if isinstance(node, TimeLimit) and node.timed_out and self.seen.get(node.id) != (0, Status.FAILURE):
                 self.seen[node.id] = (0, Status.FAILURE)
-                self.emit(ExecutionEvent("timeout", self.stage, f"{node.decorated.name}: {node.feedback_message}",
+                self.emit(Event(EventKind.TIMEOUT, self.stage, f"{node.decorated.name}: {node.feedback_message}",
                                          data={"action": node.decorated.name}))
                 self.report.incidents.append(f"{node.decorated.name} ran past its time limit and was stopped")
 
@@ -299,26 +280,26 @@ class _Monitor:
     def _started(self, node) -> None:
         action = str(node.action)
         if isinstance(node, Recover):
-            self.emit(ExecutionEvent("recovery", self.stage, f"{action}: back to a safe pose",
+            self.emit(Event(EventKind.RECOVERY, self.stage, f"{action}: back to a safe pose",
                                      data={"action": action}))
             self.report.incidents.append(f"after {action} failed, the arm went back to a safe pose")
         elif node.starts > 1:
             self.report.retries += 1
             why = self.last_failure.get(node.id, "it failed")
-            self.emit(ExecutionEvent("retry", self.stage, f"{action}: attempt {node.starts}",
+            self.emit(Event(EventKind.RETRY, self.stage, f"{action}: attempt {node.starts}",
                                      data={"action": action, "attempt": node.starts}))
             self.report.incidents.append(f"{action} was tried again after {why}")
-        self.emit(ExecutionEvent("action_start", self.stage, self._label(node),
+        self.emit(Event(EventKind.ACTION_START, self.stage, self._label(node),
                                  data={"action": action, "attempt": node.starts, "recover": isinstance(node, Recover)}))
 
     def _ended(self, node) -> None:
         before = self._before[node.id]
         action = str(node.action)
         if node.status in (Status.SUCCESS, Status.FAILURE) or (node.status is Status.INVALID and before[1] is Status.RUNNING):
-            status = "cancelled" if node.status is Status.INVALID else node.status.value.lower()
+            status = StepStatus.CANCELLED if node.status is Status.INVALID else _STATUS_OF[node.status]
             if node.status is Status.FAILURE:
                 self.last_failure[node.id] = "it failed: " + node.feedback_message.removeprefix("failed: ")
-            self.emit(ExecutionEvent("action_end", self.stage, f"{self._label(node)}: {status} ({node.feedback_message})",
+            self.emit(Event(EventKind.ACTION_END, self.stage, f"{self._label(node)}: {status} ({node.feedback_message})",
                                      data={"action": action, "status": status, "feedback": node.feedback_message,
                                            "recover": isinstance(node, Recover)}))
             self._state_change()
@@ -329,7 +310,7 @@ class _Monitor:
         removed = sorted(str(a) for a in self.state.facts - state.facts)
         self.state = state
         if added or removed:
-            self.emit(ExecutionEvent("state", self.stage, " ".join([f"+{a}" for a in added] + [f"-{a}" for a in removed]),
+            self.emit(Event(EventKind.STATE, self.stage, " ".join([f"+{a}" for a in added] + [f"-{a}" for a in removed]),
                                      data={"added": added, "removed": removed}))
 
 
@@ -339,13 +320,13 @@ def _tick_until_done(tree, root, max_ticks, report, index, emit, monitor: _Monit
         tree.tick()
         report.ticks += 1
         monitor.after_tick()
-        emit(ExecutionEvent("tick", index, "", data={"root": root}))  # for live viewers; traces keep no ticks
+        emit(Event(EventKind.TICK, index, "", data={"root": root}))  # for live viewers; traces keep no ticks
         tip = root.tip()
         if isinstance(tip, (RunAction, Recover)) and tip.status is Status.RUNNING and tip.feedback_message != last_feedback:
             last_feedback = tip.feedback_message
-            emit(ExecutionEvent("feedback", index, f"{tip.name}: {last_feedback}"))
+            emit(Event(EventKind.FEEDBACK, index, f"{tip.name}: {last_feedback}"))
         for step in log.ended():
-            emit(ExecutionEvent("step", index, f"{step.name}: {step.status.value}", render_tree(root, show_status=True)))
+            emit(Event(EventKind.STEP, index, f"{step.name}: {step.status.value}", render_tree(root, show_status=True)))
         if root.status is not Status.RUNNING:
             return root.status
         if report.ticks >= max_ticks:

@@ -48,6 +48,9 @@ var timeline_paper = null;
   };
 
   let sessionId = params.get("session");
+  // The protocol's words (cogplan.events), sent by the server in every hello: the kinds of event, the
+  // statuses of a step and the messages of the feed. Only "hello" itself is known before the first one.
+  let K = {}, S = {}, M = { hello: "hello" };
 
   // ---------------------------------------------------------------- HTTP and the stream
 
@@ -119,14 +122,17 @@ var timeline_paper = null;
   }
 
   function handle(message) {
+    if (message.type === M.hello) {
+      restore(message);
+      return;
+    }
     switch (message.type) {
-      case "hello": restore(message); break;
-      case "run_start": startRun(message.command); break;
-      case "event": addTraceLine(message.event); break;
-      case "tree": queueTree(message.tree); break;
-      case "plan": renderPlan(message); break;
-      case "frame": renderFrame(message.jpeg, message.t); break;
-      case "run_end": endRun(message.result, message.account); break;
+      case M.run_start: startRun(message.command); break;
+      case M.event: addTraceLine(message.event); break;
+      case M.tree: queueTree(message.tree); break;
+      case M.plan: renderPlan(message); break;
+      case M.frame: renderFrame(message.jpeg, message.t); break;
+      case M.run_end: endRun(message.result, message.account); break;
       default: console.warn("cogplan: unknown message", message.type);
     }
   }
@@ -188,6 +194,7 @@ var timeline_paper = null;
   // ---------------------------------------------------------------- hello: the run as it stands
 
   function restore(hello) {
+    ({ kinds: K, statuses: S, messages: M } = hello.protocol);
     reconnectDelay = RECONNECT_FIRST_S;
     setConnection("connected");
     setSession(hello.session);
@@ -201,7 +208,7 @@ var timeline_paper = null;
     view.traceLines = 0;
     forgetPlans();
     const command = session.command || (hello.result && hello.result.command);
-    if (command) addTraceLine({ kind: "run_start", message: command, data: {} });
+    if (command) addTraceLine({ kind: K.run_start, message: command, data: {} });
     (hello.trace || []).forEach(addTraceLine);
 
     if (hello.tree) queueTree(hello.tree);
@@ -232,7 +239,7 @@ var timeline_paper = null;
     view.result = null;
     forgetPlans();
     renderPlanList();
-    addTraceLine({ kind: "run_start", message: command, data: {} });
+    addTraceLine({ kind: K.run_start, message: command, data: {} });
   }
 
   let shownResult = null;  // which run's end is shown: the stream, the hello and the POST may each bring it
@@ -251,8 +258,8 @@ var timeline_paper = null;
     if (result && result.success) markAllDone();
     if (fromHello || !again) {
       addTraceLine({
-        kind: "run_end", message: result && result.error ? result.error.message : "",
-        data: { status: result && result.success ? "success" : "failure" },
+        kind: K.run_end, message: result && result.error ? result.error.message : "",
+        data: { status: result && result.success ? S.succeeded : S.failed },
       });
     }
     if (account || !again) setAccount(account || (result && result.error ? result.error.message : ""), result);
@@ -268,7 +275,7 @@ var timeline_paper = null;
   function setAccount(text, result) {
     const box = $("account");
     box.textContent = text || "";
-    box.className = result ? (result.success ? "success" : "failure") : "";
+    box.className = result ? (result.success ? S.succeeded : S.failed) : "";
     view.account = text || null;
   }
 
@@ -429,13 +436,13 @@ var timeline_paper = null;
 
   function notePlanEvent(event) {
     const data = event.data || {};
-    if (event.kind === "plan" && typeof event.stage === "number") {
+    if (event.kind === K.plan && typeof event.stage === "number") {
       planEventStages.push(event.stage);
       planSuccesses.push([]);
-    } else if (event.kind === "action_end" && data.status === "success" && !data.recover && planSuccesses.length) {
+    } else if (event.kind === K.action_end && data.status === S.succeeded && !data.recover && planSuccesses.length) {
       planSuccesses[planSuccesses.length - 1].push(data.action);
       renderPlanList();
-    } else if (event.kind === "stage_done" && typeof event.stage === "number") {
+    } else if (event.kind === K.stage_done && typeof event.stage === "number") {
       plan.finished.add(event.stage);
       renderPlanList();
     }
@@ -537,7 +544,7 @@ var timeline_paper = null;
   // ---------------------------------------------------------------- the trace
 
   function addTraceLine(event) {
-    if (!event || event.kind === "feedback") return;  // feedback shows on the line under the tree
+    if (!event || event.kind === K.feedback) return;  // feedback shows on the line under the tree
     const data = event.data || {};
     notePlanEvent(event);
     const list = $("trace");
@@ -552,7 +559,7 @@ var timeline_paper = null;
     kind.textContent = event.kind.replace("_", " ");
     const text = document.createElement("span");
     text.className = "message";
-    text.textContent = event.kind === "run_end" ? (data.status === "success" ? "succeeded" : "failed") +
+    text.textContent = event.kind === K.run_end ? data.status +
       (event.message ? ": " + event.message : "") : (event.message || "");
     item.append(when, kind, text);
     list.append(item);
