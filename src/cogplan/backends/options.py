@@ -35,7 +35,7 @@ def backend_options(
         raise UsageError("--fail injects failures into the symbolic backend only (add --backend symbolic)")
     options: dict = {"gui": gui, "seed": seed, "record": record}
     if inject:
-        from cogplan.backends.pybullet.faults import parse_injections
+        from cogplan.backends.pybullet.fault_kinds import parse_injections
 
         try:
             options["faults"] = parse_injections(list(inject))

@@ -11,7 +11,7 @@ import numpy as np
 import pybullet as p
 import pytest
 
-from cogplan.backends.pybullet.world import COLOURS
+from cogplan.backends.pybullet.items import COLOURS
 from cogplan.world.scene import domains_root, scene_from_tables
 from checks import body_of, finger_contacts, position, resting_on
 from paths import PROJECT_ROOT

@@ -28,7 +28,8 @@ from cogplan.backends.pybullet.appliance_models import Fixtures, fixtures_for
 from cogplan.backends.pybullet.furniture import model_of
 from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.registry import perception_test, setup_hook
-from cogplan.backends.pybullet.world import FurnitureBody, ItemBody, World, interior_box_world, local_to_world
+from cogplan.backends.pybullet.world import FurnitureBody, World, interior_box_world, local_to_world
+from cogplan.backends.pybullet.items import ItemBody
 from cogplan.world import Scene
 
 BULB_OFF = (0.80, 0.80, 0.76, 1.0)

@@ -28,14 +28,14 @@ import pybullet as p
 from cogplan.backends.pybullet import grasp, perception
 from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.errors import SkillFailed
+from cogplan.backends.pybullet.fault_kinds import FAULT_KINDS
 from cogplan.backends.pybullet.manipulation import support_of
 from cogplan.backends.pybullet.navigation import plan_path
 from cogplan.backends.pybullet.placement import free_spot_on, free_spot_on_floor
-from cogplan.backends.pybullet.world import Floor, ItemBody
+from cogplan.backends.pybullet.world import Floor
+from cogplan.backends.pybullet.items import ItemBody
 from cogplan.world import GroundAction
 
-FAULT_KINDS = ("grasp-slip", "grasp-miss", "object-moved", "knocked-to-floor", "door-closed", "nav-blocked",
-               "perception-miss")
 SLIP_AFTER_S = 0.4
 MISS_BY = 0.12  # metres the item sits aside of where the hand closes
 OBSTACLE = (0.3, 0.3, 0.45)  # size of the box that blocks a path
@@ -44,23 +44,6 @@ OBSTACLE_AHEAD = (0.9, 1.2, 0.7, 1.5)  # metres ahead of the base along its path
 
 def _words(name: str) -> str:
     return name.replace("_", " ")
-
-
-def parse_injections(specs: list[str]) -> dict[str, float]:
-    """`["grasp-slip=0.3", "door-closed"]` → {"grasp-slip": 0.3, "door-closed": 1.0}; ValueError with a message."""
-    chances: dict[str, float] = {}
-    for spec in specs:
-        name, _, value = spec.partition("=")
-        if name not in FAULT_KINDS:
-            raise ValueError(f"unknown fault {name!r}; choose from {', '.join(FAULT_KINDS)}")
-        try:
-            chance = float(value) if value else 1.0
-        except ValueError:
-            raise ValueError(f"--inject {spec!r}: the probability must be a number from 0 to 1") from None
-        if not 0.0 <= chance <= 1.0:  # also refuses nan
-            raise ValueError(f"--inject {spec!r}: the probability must be a number from 0 to 1")
-        chances[name] = chance
-    return chances
 
 
 @dataclass

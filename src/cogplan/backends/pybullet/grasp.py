@@ -11,7 +11,8 @@ import pybullet as p
 
 from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.robot import HAND_LINK
-from cogplan.backends.pybullet.world import FurnitureBody, ItemBody
+from cogplan.backends.pybullet.world import FurnitureBody
+from cogplan.backends.pybullet.items import ItemBody
 
 ITEM_GRIP_FORCE = 300.0
 HANDLE_GRIP_FORCE = 400.0

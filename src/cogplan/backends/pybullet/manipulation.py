@@ -29,7 +29,8 @@ from cogplan.backends.pybullet.motion import (
 )
 from cogplan.backends.pybullet.params import XY, XYZ, Pose2D
 from cogplan.backends.pybullet.robot import top_down, wrap_angle
-from cogplan.backends.pybullet.world import Floor, FurnitureBody, ItemBody
+from cogplan.backends.pybullet.world import Floor, FurnitureBody
+from cogplan.backends.pybullet.items import ItemBody
 
 Ticks = Generator[str, None, None]
 Support = Union[FurnitureBody, Floor]

@@ -31,7 +31,8 @@ from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.params import SkillParams
 from cogplan.backends.pybullet.registry import PERCEPTION_TESTS, perception_test
 from cogplan.backends.pybullet.robot import Robot
-from cogplan.backends.pybullet.world import Floor, FurnitureBody, ItemBody, World, interior_box_world
+from cogplan.backends.pybullet.world import Floor, FurnitureBody, World, interior_box_world
+from cogplan.backends.pybullet.items import ItemBody
 from cogplan.world import Atom, WorldState
 
 USER_RADIUS = 0.8

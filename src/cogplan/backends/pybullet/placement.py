@@ -9,7 +9,8 @@ import pybullet as p
 
 from cogplan.backends.pybullet.errors import SkillFailed
 from cogplan.backends.pybullet.navigation import Grid
-from cogplan.backends.pybullet.world import Floor, FurnitureBody, ItemBody, World, interior_box_world, local_to_world
+from cogplan.backends.pybullet.world import Floor, FurnitureBody, World, interior_box_world, local_to_world
+from cogplan.backends.pybullet.items import ItemBody
 
 
 def _footprints(client: int, world: World, leaving_out: str) -> list[tuple[float, float, float]]:

@@ -15,7 +15,8 @@ from cogplan.backends.pybullet.motion import move_hand, tuck
 from cogplan.backends.pybullet.program import Program
 from cogplan.backends.pybullet.registry import skill
 from cogplan.backends.pybullet.robot import top_down
-from cogplan.backends.pybullet.world import FurnitureBody, ItemBody
+from cogplan.backends.pybullet.world import FurnitureBody
+from cogplan.backends.pybullet.items import ItemBody
 
 
 def wipe_marks(ctx: SimContext, surface: FurnitureBody, sponge: ItemBody) -> None:

@@ -20,7 +20,7 @@ from cogplan.backends.pybullet.manipulation import centre_of, held
 from cogplan.backends.pybullet.motion import go_to, let_go, move_hand, tuck, wait
 from cogplan.backends.pybullet.program import Program
 from cogplan.backends.pybullet.registry import perception_test, setup_hook, skill
-from cogplan.backends.pybullet.world import ItemBody
+from cogplan.backends.pybullet.items import ItemBody
 
 OPERATOR_REACH = 0.95  # metres from the operator's spot, horizontally, that the operator's hand reaches
 HAND_HEIGHT = 0.4  # an item lower than this is on the floor or a table, not in the operator's hand

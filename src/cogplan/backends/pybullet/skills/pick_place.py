@@ -23,7 +23,8 @@ from cogplan.backends.pybullet.placement import free_spot_on, free_spot_on_floor
 from cogplan.backends.pybullet.program import Program
 from cogplan.backends.pybullet.registry import skill
 from cogplan.backends.pybullet.skills.open_close import ajar_door_over, swing_door_wide
-from cogplan.backends.pybullet.world import Floor, ItemBody
+from cogplan.backends.pybullet.world import Floor
+from cogplan.backends.pybullet.items import ItemBody
 
 
 @skill("pick")

@@ -23,7 +23,8 @@ from cogplan.backends.pybullet.motion import move_hand, tuck, wait
 from cogplan.backends.pybullet.program import Program
 from cogplan.backends.pybullet.registry import skill
 from cogplan.backends.pybullet.robot import top_down
-from cogplan.backends.pybullet.world import ITEM_FRICTION, FurnitureBody, ItemBody
+from cogplan.backends.pybullet.world import FurnitureBody
+from cogplan.backends.pybullet.items import ITEM_FRICTION, ItemBody
 
 SLICES = 2
 TIP_INSET = 0.03  # the part of the blade that cuts: this far in from the knife's end
