@@ -11,6 +11,12 @@ from paths import COGPLAN
 from cogplan.world import load_scene
 
 
+@pytest.fixture(autouse=True)
+def runs_kept_apart(tmp_path, monkeypatch):
+    """Every run a test makes is recorded in the test's own folder, never among the user's runs."""
+    monkeypatch.setenv("COGPLAN_RUNS_DIR", str(tmp_path / "runs"))
+
+
 @pytest.fixture(scope="session")
 def kitchen():
     return load_scene("kitchen")

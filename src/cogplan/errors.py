@@ -95,6 +95,18 @@ class Interrupted(CogplanError):
     kind = "interrupted"
 
 
+class Busy(CogplanError):
+    """A session is running another command; it takes one at a time."""
+
+    kind = "busy"
+
+
+class NotFound(CogplanError):
+    """What a request names is not there (a session closed, or never made)."""
+
+    kind = "not_found"
+
+
 class ModelReaderFailed(CogplanError):
     """The language model gave no usable goals (no endpoint, no reply in time); the rules answer instead."""
 

@@ -34,7 +34,7 @@ DUMP_SCENE, DUMP_PLANNER = "kitchen", "pyperplan"
 
 def example_trees(scene_name: str = DUMP_SCENE, planner: str = DUMP_PLANNER) -> dict:
     """Command → its freshly planned and compiled tree, for every example command."""
-    from cogplan.pipeline import plan_command
+    from cogplan.session import plan_command
     from cogplan.world import load_scene
 
     scene = load_scene(scene_name)

@@ -6,8 +6,8 @@ from alfred.helpers import small_task
 
 from cogplan.alfred.evaluate import EvalOptions, evaluate, make_jobs, summarize
 from cogplan.alfred.scenes import scene_tables, scene_text
-from cogplan.choosing import nearest_chooser
-from cogplan.pipeline import plan_command
+from cogplan.session.choosing import nearest_chooser
+from cogplan.session import plan_command
 from cogplan.world import load_scene
 
 FIELDS = {"id", "description", "success", "goals", "plan", "final_state", "error", "task_type", "achieved",

@@ -13,7 +13,7 @@ CHANCES = {"grasp-slip": 0.5, "nav-blocked": 0.5, "perception-miss": 0.5, "grasp
 
 
 def test_the_commands_use_every_skill_the_domain_declares(kitchen):
-    from cogplan.pipeline import plan_command
+    from cogplan.session import plan_command
 
     used = {kitchen.domain.skill_for(action.name)
             for command in BENCH_COMMANDS for action in plan_command(command, kitchen, "pyperplan", 60).actions}
@@ -75,7 +75,7 @@ def test_workers_and_a_ray_cluster_give_the_episodes_one_gives_and_the_tables_ad
 def test_bad_worker_counts_are_usage_errors(argv, capsys):
     assert main(argv) == EXIT_STATUS["usage"]
     err = capsys.readouterr().err
-    assert "--workers" in err and "Traceback" not in err
+    assert argv[2] in err and "Traceback" not in err  # the option refused is named
 
 
 @pytest.mark.pybullet

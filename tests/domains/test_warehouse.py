@@ -3,7 +3,7 @@
 import pytest
 
 from cogplan.errors import AmbiguousReference
-from cogplan.pipeline import plan_command, understand
+from cogplan.session import plan_command, understand
 from cogplan.world import load_scene
 
 

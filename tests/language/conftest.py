@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from cogplan.shell import Session
+from cogplan.session import RunConfig, Session
 
 
 @pytest.fixture
@@ -16,7 +16,7 @@ def physics_session(kitchen):
     """A PyBullet session on the kitchen, and the body checks of tests/backends/pybullet/checks.py."""
     sys.path.insert(0, str(Path(__file__).parents[1] / "backends" / "pybullet"))
     checks = importlib.import_module("checks")
-    session = Session(kitchen, "pybullet")
+    session = Session(RunConfig(backend="pybullet"), kitchen)
     yield session, checks
     session.close()
 

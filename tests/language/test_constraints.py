@@ -6,8 +6,8 @@ import pytest
 
 from cogplan.errors import InvalidGoal
 from cogplan.language.constraints import split_constraints
-from cogplan.pipeline import run_payload, understand
-from cogplan.shell import Session
+from cogplan.events import EventKind
+from cogplan.session import RunConfig, Session, understand
 from cogplan.world import parse_atom
 
 
@@ -39,21 +39,21 @@ def test_a_constraint_the_domain_cannot_keep_is_invalid_goal(kitchen, command, s
 
 
 def test_a_thing_left_where_it_is_is_never_moved_and_another_is_taken(kitchen):
-    session = Session(kitchen, "symbolic")
+    session = Session(RunConfig(backend="symbolic"), kitchen)
     try:
         events = []
         outcome = session.run("put a cup in the sink but leave the red cup where it is", events.append)
         assert outcome.report.success
         assert outcome.report.executed[-1] == "(put-in blue_cup sink)"
-        assert not any("red_cup" in e.message for e in events if e.kind == "state")  # no step changed it
+        assert not any("red_cup" in e.message for e in events if e.kind == EventKind.STATE)  # no step changed it
         assert parse_atom("(on red_cup counter)") in session.state.facts
-        assert run_payload(outcome)["constraints"]["untouched"] == ["red_cup"]
+        assert outcome.to_json()["constraints"]["untouched"] == ["red_cup"]
     finally:
         session.close()
 
 
 def test_without_opening_the_fridge_what_needs_it_open_cannot_be_planned(kitchen):
-    session = Session(kitchen, "symbolic")
+    session = Session(RunConfig(backend="symbolic"), kitchen)
     try:
         blocked = session.run("bring me the apple without opening the fridge")
         assert not blocked.report.success and blocked.report.error.kind == "unsolvable"

@@ -14,11 +14,11 @@ import pytest
 from cogplan.alfred.goals import achieved
 from cogplan.alfred.scenes import load_catalog, scene_tables, scene_text
 from cogplan.alfred.tasks import iter_tasks
-from cogplan.choosing import nearest_chooser
+from cogplan.cli.shell import interact
 from cogplan.errors import UnknownObject
 from cogplan.language.habits import forget, read_statements
-from cogplan.pipeline import describe_run, run_command, run_payload, understand
-from cogplan.shell import Session, interact
+from cogplan.session import RunConfig, Session, run_once, understand
+from cogplan.session.choosing import nearest_chooser
 from cogplan.world import load_scene
 from paths import PROJECT_ROOT
 
@@ -129,7 +129,7 @@ def test_forget_drops_the_habits_about_a_thing_or_all(kitchen):
 @pytest.fixture
 def session(kitchen):
     """A shell session on the kitchen, on the symbolic backend."""
-    session = Session(kitchen, "symbolic")
+    session = Session(RunConfig(backend="symbolic"), kitchen)
     yield session
     session.close()
 
@@ -137,7 +137,7 @@ def session(kitchen):
 def test_a_session_remembers_habits_and_a_statement_does_nothing(session):
     found = session.state
     noted = session.run("the ball lives on the sofa")
-    payload = run_payload(noted)
+    payload = noted.to_json()
     assert noted.report.success and noted.report.executed == [] and session.state == found and payload["plan"] == []
     assert payload["answer"]["text"] == "noted: ball goes on sofa"
     assert payload["habits"] == [{"what": "ball", "where": "sofa", "relation": "on", "condition": "",
@@ -145,7 +145,7 @@ def test_a_session_remembers_habits_and_a_statement_does_nothing(session):
     assert session.run("put the ball on the table").report.success
     back = session.run("put the ball back where it lives")
     assert back.report.success and "(on ball sofa)" in {str(a) for a in session.state}
-    assert [h["where"] for h in run_payload(back)["habits"]] == ["sofa"]
+    assert [h["where"] for h in back.to_json()["habits"]] == ["sofa"]
     session.run("cups go in the drawer")
     assert session.run("put the red cup in the sink").report.success
     assert session.run("put it back").understanding.goals.as_strings() == [["(in red_cup drawer)"]]
@@ -153,7 +153,7 @@ def test_a_session_remembers_habits_and_a_statement_does_nothing(session):
 
 def test_habits_and_forget_in_the_shell(session, capsys):
     told = ["we keep the cups on the sofa", "books go on the coffee table", ":habits", ":forget cups", ":habits"]
-    interact(session, sys.stdout, describe=describe_run, lines=told)
+    interact(session, sys.stdout, lines=told)
     assert capsys.readouterr().out.splitlines() == [
         "noted: cups go on sofa", "noted: books go on coffee_table", "cups go on sofa", "books go on coffee_table",
         "forgotten; books go on coffee_table", "books go on coffee_table"]
@@ -217,10 +217,11 @@ def run_case(case: dict, task: dict, folder: Path) -> bool:
     scene = load_scene(path)
     chooser = nearest_chooser(" ".join(case["lines"]), scene, "auto", 20.0)
     if len(case["lines"]) == 1:
-        outcome = run_command(case["lines"][0], scene, "symbolic", "auto", 20.0, 3, 3, choose=chooser)
+        outcome = run_once(case["lines"][0], RunConfig(backend="symbolic", timeout=20.0, keep_records=False), scene,
+                           choose=chooser)
         final = outcome.report.final_state
     else:
-        session = Session(scene, "symbolic", choose=chooser)
+        session = Session(RunConfig(backend="symbolic", timeout=20.0, keep_records=False), scene, choose=chooser)
         try:
             for line in case["lines"]:
                 session.run(line)

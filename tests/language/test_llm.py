@@ -13,7 +13,7 @@ from paths import COGPLAN, PROJECT_ROOT
 
 from cogplan.errors import ModelReaderFailed, ModelReplyRejected, UnparseableCommand, UsageError
 from cogplan.language.llm import ModelConfig, build_messages, goals_from_reply, read_with_model
-from cogplan.pipeline import understand
+from cogplan.session import understand
 from cogplan.world import load_scene
 
 KEY = "sk-test-9Zq4-NEVER-PRINT-ME"
@@ -251,9 +251,9 @@ def test_alfred_eval_auto_reports_the_reader_of_each_description(endpoint):
 
 
 def test_in_a_session_it_after_a_command_the_model_read_is_what_its_goals_named(endpoint, kitchen):
-    from cogplan.shell import Session
+    from cogplan.session import RunConfig, Session
 
-    session = Session(kitchen, "symbolic", timeout=30, nlu="auto")
+    session = Session(RunConfig(backend="symbolic", timeout=30, reader="auto"), kitchen)
     try:
         session.run("find the ball")
         first = session.run(REFUSED)  # the model's goals: (on red_cup table)

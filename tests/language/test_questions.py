@@ -7,8 +7,7 @@ import pytest
 from cogplan.errors import UnknownObject
 from cogplan.language.questions import read_question
 from cogplan.language.shorthand import read_shorthand
-from cogplan.pipeline import describe_run, run_payload
-from cogplan.shell import Session
+from cogplan.session import RunConfig, Session
 from cogplan.world import parse_atom
 
 
@@ -79,14 +78,14 @@ def test_with_nothing_held_put_it_down_is_left_to_the_rules(kitchen):
 
 
 def test_in_a_session_a_question_does_nothing_and_it_carries_over(kitchen):
-    session = Session(kitchen, "symbolic")
+    session = Session(RunConfig(backend="symbolic"), kitchen)
     try:
         before = session.state
         asked = session.run("where is the red cup?")
         assert asked.report.success and asked.report.executed == [] and session.state == before
-        payload = run_payload(asked)
+        payload = asked.to_json()
         assert payload["answer"]["facts"] == ["(on red_cup counter)"] and payload["plan"] == []
-        assert describe_run(asked) == "The red cup is on the counter in the kitchen."
+        assert asked.account() == "The red cup is on the counter in the kitchen."
         brought = session.run("pick it up")  # "it" is what the question was about
         assert "(holding red_cup)" in {str(a) for a in session.state}
         assert brought.report.success

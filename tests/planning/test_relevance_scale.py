@@ -72,7 +72,7 @@ def test_generation_is_deterministic_for_a_seed():
 
 
 def test_the_kitchen_command_means_the_same_in_every_generated_scene(generated):
-    from cogplan.pipeline import understand
+    from cogplan.session import understand
 
     understanding = understand("put the red cup on the table", generated)
     assert understanding.goals.as_strings()[-1] == ["(on red_cup table)"]

@@ -121,11 +121,11 @@ def test_stopping_from_another_thread_delivers_all_that_was_published_and_closes
     from websockets.sync.client import connect
 
     from cogplan.server.run import ServeConfig, Server
-    from cogplan.server.sessions import SessionSpec
+    from cogplan.session import RunConfig
 
-    server = Server(ServeConfig(port=0, defaults=SessionSpec(backend="symbolic")))
+    server = Server(ServeConfig(port=0, defaults=RunConfig(backend="symbolic")))
     thread = server.start_in_background()
-    session = server.sessions.open(SessionSpec(backend="symbolic"))
+    session = server.sessions.open(RunConfig(backend="symbolic"))
     received, code = [], None
     with connect(f"{server.url.replace('http', 'ws')}/api/sessions/{session.id}/stream", open_timeout=10) as page:
         assert json.loads(page.recv(timeout=30))["type"] == "hello"

@@ -76,19 +76,20 @@ def run_task(job: Mapping[str, Any], options: EvalOptions) -> list[dict]:
 
 
 def run_description(job: Mapping[str, Any], text: str, scene, options: EvalOptions) -> dict:
-    from cogplan.choosing import nearest_chooser
-    from cogplan.pipeline import run_command
+    from cogplan.session import RunConfig, run_once
+    from cogplan.session.choosing import nearest_chooser
 
     started = time.monotonic()
     chooser = nearest_chooser(text, scene, options.planner, options.timeout) if options.choose == "nearest" else None
+    config = RunConfig(backend=options.backend, planner=options.planner, timeout=options.timeout,
+                       retries=options.retries, max_replans=options.max_replans, seed=options.seed, reader=options.nlu,
+                       keep_records=False)  # the results file is the record
     try:
-        backend_options = {"seed": options.seed} if options.backend == "pybullet" else None
-        outcome = run_command(text, scene, options.backend, options.planner, options.timeout, options.retries,
-                              options.max_replans, backend_options=backend_options, choose=chooser, nlu=options.nlu)
-    except CogplanError as error:
+        outcome = run_once(text, config, scene, choose=chooser, front_end="alfred")
+    except CogplanError as error:  # the session could not be made (a room the physics cannot lay out)
         return _failed(job, text, error, chooser, started)
-    except Exception as exc:  # a bug in cogplan: count it and go on with the next description
-        return _failed(job, text, InternalError(f"internal error: {type(exc).__name__}: {exc}"), chooser, started)
+    if not outcome.understood or isinstance(outcome.error, InternalError):
+        return _failed(job, text, outcome.error, chooser, started)
     report = outcome.report
     ran = report.final_state is not None and (bool(report.executed) or report.error is None)
     return {
@@ -105,7 +106,7 @@ def run_description(job: Mapping[str, Any], text: str, scene, options: EvalOptio
         "replans": report.replans,
         "wall_time_s": round(time.monotonic() - started, 3),
         "backend": options.backend,
-        **{k: outcome.extras[k] for k in ("sim_time_s", "physics_wall_time_s") if k in outcome.extras},
+        **{k: outcome.figures[k] for k in ("sim_time_s", "physics_wall_time_s") if k in outcome.figures},
         **outcome.understanding.reader_fields(),
     }
 

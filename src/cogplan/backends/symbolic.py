@@ -10,7 +10,7 @@ from cogplan.world import GroundAction, Scene, WorldState
 
 
 @dataclass
-class _SymbolicSkill:
+class SymbolicSkill:
     backend: "SymbolicBackend"
     action: GroundAction
     ticks_left: int
@@ -69,16 +69,16 @@ class SymbolicBackend:
         self.state = self.scene.initial_state
         self._failures_left = dict(self.failures)
 
-    def start(self, action: GroundAction) -> _SymbolicSkill:
+    def start(self, action: GroundAction) -> SymbolicSkill:
         self.attempts[action.name] = self.attempts.get(action.name, 0) + 1
         fail = self._failures_left.get(action.name, 0) > 0
         if fail:
             self._failures_left[action.name] -= 1
-        return _SymbolicSkill(self, action, self.ticks_per_action, fail)
+        return SymbolicSkill(self, action, self.ticks_per_action, fail)
 
-    def recover(self, action: GroundAction) -> _SymbolicSkill:
+    def recover(self, action: GroundAction) -> SymbolicSkill:
         # Nothing to undo in a world without physics: recovery is one tick of waiting.
-        return _SymbolicSkill(self, GroundAction("recover", action.args), 1, False)
+        return SymbolicSkill(self, GroundAction("recover", action.args), 1, False)
 
     def perceive_state(self) -> WorldState:
         return self.state

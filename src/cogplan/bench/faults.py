@@ -71,7 +71,7 @@ def kinds_in_reach(skills: Sequence[str]) -> tuple[str, ...]:
 
 def command_reach(command: str, scene, planner: str, timeout: float) -> tuple[str, ...]:
     """The fault kinds in reach of a command: its plan on the symbolic model from the scene's start."""
-    from cogplan.pipeline import plan_command
+    from cogplan.session import plan_command
 
     plan = plan_command(command, scene, planner, timeout)
     return kinds_in_reach([scene.domain.skill_for(action.name) for action in plan.actions])
@@ -90,10 +90,8 @@ def episode_specs(
 
 def run_episode(spec: Mapping) -> dict:
     """Run one episode on the PyBullet backend: what happened, as JSON values (the same wherever it runs)."""
-    from cogplan.backends import create_backend
     from cogplan.errors import CogplanError
-    from cogplan.pipeline import execute_understanding, understand
-    from cogplan.planning.solver import plans_remembered
+    from cogplan.session import RunConfig, Session
 
     started = time.monotonic()
     result = {"episode": spec["episode"], "command": spec["command"], "seed": spec["seed"], "success": False,
@@ -101,26 +99,29 @@ def run_episode(spec: Mapping) -> dict:
               "incidents": []}
     recovery = spec["recovery"]
     retries, max_replans = (3, 3) if recovery else (1, 0)
+    config = RunConfig(backend="pybullet", planner=spec["planner"], timeout=spec["timeout"], retries=retries,
+                       max_replans=max_replans, recovery=recovery, seed=spec["seed"],
+                       faults=tuple(f"{kind}={chance}" for kind, chance in spec["chances"].items()), keep_records=False)
     try:
-        scene = _scene(spec["scene"])
-        with plans_remembered():
-            understanding = understand(spec["command"], scene)
-            backend = create_backend("pybullet", scene, seed=spec["seed"], faults=dict(spec["chances"]))
-            try:
-                armed = sorted(backend.faults.armed) if backend.faults is not None else []
-                report = execute_understanding(understanding, scene, backend, spec["planner"], spec["timeout"],
-                                               retries, max_replans, scene.initial_state, recover=recovery)
-                staged = list(backend.faults.staged) if backend.faults is not None else []
-            finally:
-                backend.close()
+        session = Session(config, _scene(spec["scene"]), front_end="bench")
     except CogplanError as error:
         result.update(reason=error.kind, message=error.message)
     else:
-        error = report.error
-        result.update(success=bool(report.success), retries=report.retries, replans=report.replans, armed=armed,
-                      faults=staged, incidents=list(report.incidents),
-                      reason=None if report.success else (error.kind if error else "unknown"),
-                      message=None if report.success or error is None else error.message)
+        try:
+            outcome = session.run(spec["command"])
+            faults = session.backend.faults if session.started else None
+            armed = sorted(faults.armed) if faults is not None else []
+            staged = list(faults.staged) if faults is not None else []
+        finally:
+            session.close()
+        report, error = outcome.report, outcome.error
+        if not outcome.understood:
+            result.update(reason=error.kind, message=error.message)
+        else:
+            result.update(success=bool(report.success), retries=report.retries, replans=report.replans, armed=armed,
+                          faults=staged, incidents=list(report.incidents),
+                          reason=None if report.success else (error.kind if error else "unknown"),
+                          message=None if report.success or error is None else error.message)
     result["wall_s"] = round(time.monotonic() - started, 3)
     return result
 

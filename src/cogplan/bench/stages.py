@@ -32,7 +32,7 @@ def bench_language(scene: Scene, repeats: int) -> dict:
 
 def bench_planning(scene: Scene, repeats: int) -> dict:
     """Median planning time of every example command's stages, per planner, interleaved run by run."""
-    from cogplan.pipeline import plan_command
+    from cogplan.session import plan_command
 
     planners = ("pyperplan", "fast-downward")
     times: dict[str, list[float]] = {planner: [] for planner in planners}
@@ -66,15 +66,16 @@ def bench_pybullet(scene: Scene, repeats: int, commands=PYBULLET_COMMANDS) -> di
     physics (physics ratio), over the whole run's wall time (end to end), and how many runs succeeded.
     A failed run's ratios count too: its physics ran all the same.
     """
-    from cogplan.pipeline import run_command, understand
+    from cogplan.session import RunConfig, run_once, understand
 
     understand(commands[0], scene)  # warm-up: the language model loaded
     runs: dict[str, list[dict]] = {command: [] for command in commands}
     for seed in range(repeats):
         for command in commands:
-            outcome = run_command(command, scene, "pybullet", "pyperplan", 60, 3, 3, backend_options={"seed": seed})
-            sim = outcome.extras.get("sim_time_s", 0.0)
-            physics = outcome.extras.get("physics_wall_time_s", 0.0)
+            config = RunConfig(backend="pybullet", planner="pyperplan", seed=seed, keep_records=False)
+            outcome = run_once(command, config, scene, front_end="bench")
+            sim = outcome.figures.get("sim_time_s", 0.0)
+            physics = outcome.figures.get("physics_wall_time_s", 0.0)
             runs[command].append({"success": outcome.report.success, "sim": sim, "wall": outcome.wall_time_s,
                                   "physics": sim / physics if physics else 0.0, "end_to_end": sim / outcome.wall_time_s})
 
@@ -113,11 +114,11 @@ def bench_scale(scene: Scene, repeats: int, sizes=SCALE_SIZES, limit_s: float = 
     import tempfile
 
     from cogplan.errors import PlanningTimeout
-    from cogplan.pipeline import understand
     from cogplan.planning import plan_for_goals
     from cogplan.planning.relevance import relevant_objects
     from cogplan.planning.solver import _shape
     from cogplan.world import load_scene
+    from cogplan.session import understand
     from cogplan.world.generate import write_generated_scene
 
     points = []
@@ -207,9 +208,9 @@ def plot_scale(result: dict, path: str | Path, machine: dict | None = None) -> P
 def bench_shell(scene: Scene, repeats: int) -> dict:
     """In one `cogplan shell` session on the symbolic backend, after warm-up: understand, plan and compile each
     example command from the session's state (median ms per command); nothing is executed."""
-    from cogplan.shell import Session
+    from cogplan.session import RunConfig, Session
 
-    session = Session(scene, "symbolic")
+    session = Session(RunConfig(backend="symbolic", keep_records=False), scene, front_end="bench")
     try:
         session.warm_up()
         for command in SEED_COMMANDS:  # warm-up: the parser's and planner's caches

@@ -135,7 +135,7 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
     @app.post("/api/sessions", status_code=201, tags=["sessions"])
     def open_session(settings: _Settings) -> dict:
         """A new session: its own world (the scene at its start) and backend."""
-        return sessions.open(sessions.spec(**settings.model_dump())).describe()
+        return sessions.open(sessions.config(**settings.model_dump())).describe()
 
     @app.get("/api/sessions/{session_id}", tags=["sessions"])
     def session_info(session_id: str) -> dict:
@@ -151,12 +151,14 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
     def run_command(session_id: str, request: _Command) -> dict:
         """Run a command to its end in the session; the result is what `cogplan run --json` prints.
         409 while the session runs another (unless `wait`)."""
-        return sessions.get(session_id).run(request.command, wait=request.wait)
+        return sessions.get(session_id).run(request.command, wait=request.wait).to_json()
 
     @app.post("/api/sessions/{session_id}/plan", tags=["commands"])
     def plan_in_session(session_id: str, request: _Command) -> dict:
         """Understand and plan a command from the session's observed state, without running it."""
-        return sessions.get(session_id).plan(request.command)
+        from cogplan.session.presentation import plan_payload
+
+        return plan_payload(sessions.get(session_id).plan(request.command))
 
     @app.post("/api/sessions/{session_id}/cancel", tags=["commands"])
     def cancel(session_id: str) -> dict:
@@ -220,28 +222,22 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
     def run_once(request: _OneShot) -> dict:
         """Run one command in a new world and close it, as `cogplan run --json` does."""
         settings = request.model_dump(exclude={"command", "account"})
-        session = sessions.open(sessions.spec(**settings))
+        session = sessions.open(sessions.config(**settings))
         try:
             result = session.run(request.command)
-            return {"result": result, "account": session.showing.account} if request.account else result
+            return {"result": result.to_json(), "account": result.account()} if request.account else result.to_json()
         finally:
             sessions.close(session.id)
 
     @app.post("/api/plan", tags=["one-shot"])
     def plan_once(request: _OneShot) -> dict:
         """Understand and plan one command from the scene's start, as `cogplan plan --json` does."""
-        from cogplan.pipeline import plan_command, plan_payload, unfinished_payload
+        from cogplan.session import Session
+        from cogplan.session.presentation import plan_payload, unfinished_payload
 
-        spec = sessions.spec(**request.model_dump(exclude={"command", "account", "fail", "inject", "backend", "seed"}))
-        scene = sessions.scene(spec.scene)
-        choose = None
-        if spec.choose == "nearest":
-            from cogplan.choosing import nearest_chooser
-
-            choose = nearest_chooser(request.command, scene, spec.planner, spec.timeout)
+        config = sessions.config(**request.model_dump(exclude={"command", "account", "fail", "inject", "backend", "seed"}))
         try:
-            return plan_payload(plan_command(request.command, scene, spec.planner, spec.timeout, choose=choose,
-                                             nlu=spec.nlu))
+            return plan_payload(Session(config, sessions.scene(config.scene)).plan(request.command))
         except CogplanError as error:
             if error.kind in ("usage", "backend_unavailable"):
                 raise

@@ -15,7 +15,8 @@ from typing import Callable, Iterator
 import uvicorn
 
 from cogplan.errors import UsageError
-from cogplan.server.sessions import SessionSpec, Sessions
+from cogplan.server.sessions import Sessions
+from cogplan.session.config import RunConfig
 
 DEFAULT_PORT = 8765
 GRACE_S = 20  # after SIGTERM: how long running commands get to stop and connections to close
@@ -28,7 +29,7 @@ class ServeConfig:
     host: str = "127.0.0.1"
     port: int = DEFAULT_PORT
     token: str | None = None
-    defaults: SessionSpec = field(default_factory=SessionSpec)
+    defaults: RunConfig = field(default_factory=lambda: RunConfig(durable_trace=False))
     max_body_bytes: int = 64 * 1024
     max_sessions: int = 16
     access_log: bool = False
@@ -77,12 +78,12 @@ def address_of(sock: socket.socket) -> str:
 class Server:
     """The sessions, the app and uvicorn; `run()` serves until SIGTERM, Ctrl-C or `stop()`."""
 
-    def __init__(self, config: ServeConfig, record: Callable[[dict], str | None] | None = None) -> None:
+    def __init__(self, config: ServeConfig, front_end: str = "serve") -> None:
         from cogplan.server.app import ApiLimits, create_app
 
         check_config(config)
         self.config = config
-        self.sessions = Sessions(config.defaults, record, limit=config.max_sessions)
+        self.sessions = Sessions(config.defaults, limit=config.max_sessions, front_end=front_end)
         self.sock = bind(config.host, config.port)
         self.url = address_of(self.sock)
         app = create_app(self.sessions, ApiLimits(config.token, config.max_body_bytes))
@@ -94,10 +95,10 @@ class Server:
     def warm_up(self) -> None:
         """Read the default scene and load the language model and the planner before the first command."""
         from cogplan.language import language_model
-        from cogplan.planning.solver import _shape
+        from cogplan.planning.solver import _shape as domain_shape
 
         language_model()
-        _shape(self.sessions.scene(self.config.defaults.scene))
+        domain_shape(self.sessions.scene(self.config.defaults.scene))
 
     def run(self) -> None:
         try:
@@ -142,22 +143,21 @@ class _Uvicorn(uvicorn.Server):
 
 
 @contextlib.contextmanager
-def watched_session(spec: SessionSpec, port: int | None, record: Callable[[dict], str | None] | None = None,
-                    ) -> Iterator[tuple[Server, object]]:
+def watched_session(config: RunConfig, port: int | None) -> Iterator[tuple[Server, object]]:
     """A server on loopback with one session for `cogplan run --view`, stopped on leaving.
 
     The server takes `port` when given, else DEFAULT_PORT, else any free port (another
     cogplan may hold the default). Yields (server, session).
     """
     try:
-        server = Server(ServeConfig(port=DEFAULT_PORT if port is None else port, defaults=spec), record=record)
+        server = Server(ServeConfig(port=DEFAULT_PORT if port is None else port, defaults=config), front_end="run")
     except UsageError:
         if port is not None:
             raise
-        server = Server(ServeConfig(port=0, defaults=spec), record=record)
+        server = Server(ServeConfig(port=0, defaults=config), front_end="run")
     thread = server.start_in_background()
     try:
-        yield server, server.sessions.open(spec)
+        yield server, server.sessions.open(config)
     finally:
         server.stop()
         thread.join(timeout=30)

@@ -13,7 +13,8 @@ from checks import joint, position, resting_on
 
 from cogplan.backends.base import SkillStatus
 from cogplan.backends.pybullet import PyBulletBackend
-from cogplan.pipeline import execute_understanding, understand
+from cogplan.events import EventKind
+from cogplan.session import RunConfig, execute_understanding, understand
 from cogplan.world import GroundAction
 
 pytestmark = [pytest.mark.pybullet, pytest.mark.slow]
@@ -62,7 +63,7 @@ def test_an_item_between_a_door_left_ajar_and_its_carcass_is_freed_by_opening_th
         backend.advance(240)
         assert abs(joint(backend, "fridge") - 0.25) < 0.02 and abs(position(backend, "apple")[0] - 0.807) < 0.005
         understanding = understand("pick up the apple and put it on the table", kitchen)
-        report = execute_understanding(understanding, kitchen, backend, "auto", 20, 3, 3, backend.perceive_state())
+        report = execute_understanding(understanding, kitchen, backend, RunConfig(timeout=20), backend.perceive_state())
         assert report.success, report.error
         assert resting_on(backend, "apple", "table")  # read from the bodies
         assert any("opened wider" in incident for incident in report.incidents), report.incidents
@@ -75,12 +76,12 @@ def test_tidying_a_door_an_item_blocks_is_put_off_then_left_open_with_a_note(kit
     backend = PyBulletBackend(kitchen, seed=0)
     try:
         def ball_in_the_doors_way(event):
-            if event.kind == "stage_done" and event.stage == 0:  # the apple is out: the ball rolls in front
+            if event.kind == EventKind.STAGE_DONE and event.stage == 0:  # the apple is out: the ball rolls in front
                 backend.set_object_position("ball", IN_THE_DOORS_WAY)
 
         understanding = understand("take the apple out of the fridge and put it on the counter", kitchen)
         assert len(understanding.goals.stages) == 2
-        report = execute_understanding(understanding, kitchen, backend, "auto", 20, 3, 3, kitchen.initial_state,
+        report = execute_understanding(understanding, kitchen, backend, RunConfig(timeout=20), kitchen.initial_state,
                                        on_event=ball_in_the_doors_way)
         assert report.success, report.error
         assert resting_on(backend, "apple", "counter")

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from cogplan.backends.pybullet.faults import FaultInjector, parse_injections
-from cogplan.trace import TraceWriter, read_trace
+from cogplan.backends.pybullet.fault_kinds import parse_injections
+from cogplan.backends.pybullet.faults import FaultInjector
+from cogplan.trace import read_trace
 
 pytestmark = [pytest.mark.pybullet]
 
@@ -14,14 +15,13 @@ PICK_AND_PLACE = "Pick up the red cup and place it on the table"
 
 
 def run_with(kitchen, tmp_path, command: str, fault: str):
-    from cogplan.pipeline import run_command
+    from cogplan.session import RunConfig, run_once
 
-    trace = TraceWriter(tmp_path / "trace.jsonl")
-    outcome = run_command(command, kitchen, "pybullet", "pyperplan", 60, 3, 3,
-                          backend_options={"seed": 1, "faults": {fault: 1.0}}, on_event=trace.event)
-    trace.close()
+    config = RunConfig(backend="pybullet", planner="pyperplan", timeout=60, seed=1, faults=(f"{fault}=1",),
+                       trace=str(tmp_path / "trace.jsonl"))
+    outcome = run_once(command, config, kitchen)
     assert outcome.report.success, outcome.report.error
-    events = read_trace(trace.path)
+    events = read_trace(tmp_path / "trace.jsonl")
     faults = [e for e in events if e["kind"] == "fault"]
     assert [e["fault"] for e in faults] == [fault]
     return outcome.report, events
@@ -52,7 +52,7 @@ def test_a_cup_displaced_before_the_pick_is_fetched_from_where_it_is(kitchen, tm
     moved_to = next(e for e in events if e["kind"] == "fault")["to"]
     assert where is None or moved_to == where
     assert "replan" in kinds_after_fault(events)
-    failed = [e for e in events if e["kind"] == "action_end" and e["status"] == "failure"]
+    failed = [e for e in events if e["kind"] == "action_end" and e["status"] == "failed"]
     assert failed and "not on the counter" in failed[0]["feedback"]  # the skill did not improvise
     assert report.executed[-1] == f"(pick red_cup {moved_to})"
 

@@ -15,15 +15,23 @@ pytestmark = [pytest.mark.pybullet, pytest.mark.slow]
 
 @pytest.fixture
 def run_command():
-    from cogplan.pipeline import run_command
+    """Run a command on a new PyBullet world of the kitchen (seed 1), after `prepare(backend)` if given."""
+    from cogplan.backends.pybullet import PyBulletBackend
+    from cogplan.session import RunConfig, Session
+
+    def run_command(command, kitchen, prepare=None):
+        backend = PyBulletBackend(kitchen, seed=1)
+        if prepare is not None:
+            prepare(backend)
+        config = RunConfig(backend="pybullet", planner="pyperplan", timeout=60, retries=2, max_replans=2, seed=1)
+        with Session(config, kitchen, backend=backend) as session:
+            return session.run(command)
 
     return run_command
 
 
 def run(run_command, kitchen, command, prepare=None):
-    outcome = run_command(
-        command, kitchen, "pybullet", "pyperplan", 60, 2, 2, backend_options={"seed": 1}, prepare_backend=prepare,
-    )
+    outcome = run_command(command, kitchen, prepare)
     report = outcome.report
     assert report.success, report.error
     state = report.final_state
@@ -50,7 +58,7 @@ def test_a_cup_put_on_the_floor_by_hand_is_picked_up(kitchen, run_command):
     outcome, perceived = run(run_command, kitchen, "pick up the red cup", prepare=drop_cup)
     assert "(holding red_cup)" in perceived
     assert "(pick red_cup kitchen_floor)" in outcome.report.executed
-    assert outcome.extras["sim_time_s"] > 5.0
+    assert outcome.figures["sim_time_s"] > 5.0
 
 
 def test_a_cup_moved_by_hand_is_still_fetched(kitchen, run_command):

@@ -15,7 +15,7 @@ import pytest
 from checks import position, resting_on
 
 from cogplan.backends.pybullet import PyBulletBackend
-from cogplan.pipeline import execute_understanding, understand
+from cogplan.session import RunConfig, execute_understanding, understand
 from cogplan.trees.executor import _give_up_on_repeats
 from cogplan.errors import ExecutionFailed
 from cogplan.world import Atom, GroundAction, WorldState
@@ -31,7 +31,7 @@ def carry_out(kitchen, command: str, apple_at, **options):
     backend.set_object_position("apple", apple_at)
     backend.advance(240)
     understanding = understand(command, kitchen)
-    report = execute_understanding(understanding, kitchen, backend, "auto", 20, 3, 3, kitchen.initial_state)
+    report = execute_understanding(understanding, kitchen, backend, RunConfig(timeout=20), kitchen.initial_state)
     return backend, report
 
 

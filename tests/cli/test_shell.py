@@ -9,8 +9,8 @@ import pytest
 from paths import COGPLAN
 
 from cogplan.backends import SkillStatus
-from cogplan.backends.symbolic import SymbolicBackend, _SymbolicSkill
-from cogplan.shell import Session
+from cogplan.backends.symbolic import SymbolicBackend, SymbolicSkill
+from cogplan.session import RunConfig, RunInterrupted, Session
 
 
 def shell(tmp_path, lines, *args, timeout=240):
@@ -67,7 +67,7 @@ def test_text_mode_prints_the_account_of_each_command(tmp_path):
 
 @pytest.fixture
 def session(kitchen):
-    made = Session(kitchen, "symbolic", timeout=30)
+    made = Session(RunConfig(backend="symbolic", timeout=30), kitchen)
     yield made
     made.close()
 
@@ -97,7 +97,7 @@ def test_leaving_things_as_found_means_as_at_the_start_of_the_command(session):
     assert outcome.report.tidied == ["(not (open fridge))"]
 
 
-class _InterruptingSkill(_SymbolicSkill):
+class _InterruptingSkill(SymbolicSkill):
     """A skill during which Ctrl-C is pressed: it runs one tick, then the interrupt comes."""
 
     def step(self):
@@ -125,9 +125,10 @@ class _InterruptedOnce(SymbolicBackend):
 
 
 def test_ctrl_c_stops_the_running_command_and_not_the_session(kitchen):
-    session = Session(kitchen, "symbolic")
-    session.backend = _InterruptedOnce(kitchen)
-    stopped = session.run("pick up the red cup")
+    session = Session(RunConfig(backend="symbolic"), kitchen, backend=_InterruptedOnce(kitchen))
+    with pytest.raises(RunInterrupted) as interrupted:  # Ctrl-C: the command stops, its result kept
+        session.run("pick up the red cup")
+    stopped = interrupted.value.result
     assert stopped.report.error.kind == "interrupted" and not stopped.report.success
     assert session.backend.cancelled == ["(navigate kitchen counter)"]  # the tree was stopped: its skill cancelled
     assert session.run("pick up the red cup").report.success
@@ -219,7 +220,7 @@ def test_at_a_terminal_it_prompts_asks_and_keeps_a_history(tmp_path):
 def test_ctrl_c_at_the_prompt_drops_the_line_and_the_session_goes_on(monkeypatch, capsys):
     # At a terminal Ctrl-C reaches input() as KeyboardInterrupt; a pseudo-terminal cannot time
     # it reliably against readline, so the prompt's reader is given one here.
-    from cogplan import shell
+    from cogplan.cli import prompt
 
     typed = iter([KeyboardInterrupt, "pick up the ball", EOFError])
 
@@ -229,8 +230,8 @@ def test_ctrl_c_at_the_prompt_drops_the_line_and_the_session_goes_on(monkeypatch
             raise line
         return line
 
-    monkeypatch.setattr(shell, "_read_line", read_line)
-    monkeypatch.setattr(shell, "_start_history", lambda: None)
-    monkeypatch.setattr(shell, "_save_history", lambda history: None)
-    assert list(shell._prompted_lines()) == ["pick up the ball"]
+    monkeypatch.setattr(prompt, "read_line", read_line)
+    monkeypatch.setattr(prompt, "start_history", lambda: None)
+    monkeypatch.setattr(prompt, "save_history", lambda history: None)
+    assert list(prompt.prompted_lines()) == ["pick up the ball"]
 

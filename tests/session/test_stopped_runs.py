@@ -5,8 +5,10 @@ import json
 
 import pytest
 
-from cogplan.pipeline import RunInterrupted, describe_run, run_command, run_payload
-from cogplan.shell import Session, interact
+from cogplan.events import EventKind
+
+from cogplan.cli.shell import interact
+from cogplan.session import RunConfig, RunInterrupted, Session, run_once
 from cogplan.world import parse_atom
 
 COMMAND = "put the red cup on the table"  # one stage: (navigate …), (pick …), (navigate …), (place …)
@@ -17,7 +19,7 @@ def _interrupt_after_steps(count: int):
     ended = []
 
     def on_event(event) -> None:
-        if event.kind == "step":
+        if event.kind == EventKind.STEP:
             ended.append(event.message)
             if len(ended) == count:
                 raise KeyboardInterrupt
@@ -34,18 +36,18 @@ def _assert_stopped_after_two_steps(steps, plans):
 
 def test_ctrl_c_in_run_keeps_the_steps_done_and_the_one_stopped(kitchen):
     with pytest.raises(KeyboardInterrupt) as stopped:  # the run still stops, as Ctrl-C stops it
-        run_command(COMMAND, kitchen, "symbolic", "pyperplan", 60, retries=3, max_replans=2,
-                    on_event=_interrupt_after_steps(2))
+        run_once(COMMAND, RunConfig(backend="symbolic", planner="pyperplan", retries=3, max_replans=2), kitchen,
+                 on_event=_interrupt_after_steps(2))
     assert isinstance(stopped.value, RunInterrupted)
-    outcome = stopped.value.outcome
+    outcome = stopped.value.result
     report = outcome.report
     assert report.error.kind == "interrupted" and not report.success
     assert report.executed == ["(navigate kitchen counter)", "(pick red_cup counter)"]
     assert report.final_state.holds(parse_atom("(holding red_cup)"))  # what was done stays done
-    payload = run_payload(outcome)
+    payload = outcome.to_json()
     _assert_stopped_after_two_steps(payload["steps"], payload["plans"])
     assert payload["plan"] == report.executed  # `plan` still means the steps that succeeded
-    account = describe_run(outcome)
+    account = outcome.account()
     assert "Carried out: (navigate kitchen counter), (pick red_cup counter)." in account
     assert "1. (navigate kitchen counter): done" in account and "2. (pick red_cup counter): done" in account
     assert "(place red_cup table)" in account.split("Planned and not begun:")[1]  # what was left
@@ -71,21 +73,14 @@ def test_a_run_out_of_replans_lists_what_was_done_and_what_failed(cogplan):
 
 @pytest.mark.pybullet
 def test_a_session_on_the_physics_stopped_mid_plan_accounts_for_and_records_its_steps(kitchen, tmp_path, monkeypatch):
-    from cogplan.records import record_run
-
     monkeypatch.setenv("COGPLAN_RUNS_DIR", str(tmp_path / "runs"))
-    session = Session(kitchen, "pybullet", planner="pyperplan", backend_options={"seed": 1})
-    out, accounts = io.StringIO(), []
-
-    def describe(outcome) -> str:
-        accounts.append(describe_run(outcome))
-        return accounts[-1]
-
+    session = Session(RunConfig(backend="pybullet", planner="pyperplan", seed=1), kitchen)
+    out = io.StringIO()
     try:
-        interact(session, out, json_mode=False, on_event=_interrupt_after_steps(2), describe=describe,
-                 record=lambda payload: str(record_run(payload)), lines=[COMMAND])
+        interact(session, out, json_mode=False, on_event=_interrupt_after_steps(2), lines=[COMMAND])
         state = session.state
         report = session.last.report
+        accounts = [session.last.account()]
     finally:
         session.close()
     # The physics holds what the two steps did, and the robot stopped short of the table.
@@ -100,7 +95,7 @@ def test_a_session_on_the_physics_stopped_mid_plan_accounts_for_and_records_its_
 
 
 def test_a_cancel_in_the_shell_json_keeps_the_steps(kitchen):
-    session = Session(kitchen, "symbolic", planner="pyperplan")
+    session = Session(RunConfig(backend="symbolic", planner="pyperplan"), kitchen)
     out = io.StringIO()
     try:
         interact(session, out, json_mode=True, on_event=_interrupt_after_steps(2), lines=[COMMAND, COMMAND])

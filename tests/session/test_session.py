@@ -1,8 +1,9 @@
-"""The whole pipeline on the symbolic backend: the household's commands reach their goals and leave things as found."""
+"""A session on the symbolic backend: the household's commands reach their goals and leave things as found."""
 
 import pytest
 
-from cogplan.pipeline import plan_command, run_command
+from cogplan.backends.symbolic import SymbolicBackend
+from cogplan.session import RunConfig, Session, plan_command
 from cogplan.world import parse_atom
 
 # Command -> atoms that must hold in the final state.
@@ -20,8 +21,12 @@ HOUSEHOLD = [
 
 
 def _run(kitchen, command, prepare=None):
-    return run_command(command, kitchen, "symbolic", "pyperplan", 60, retries=3, max_replans=2,
-                       backend_options={"ticks_per_action": 0}, prepare_backend=prepare)
+    backend = SymbolicBackend(kitchen, ticks_per_action=0)
+    if prepare is not None:
+        prepare(backend)
+    config = RunConfig(backend="symbolic", planner="pyperplan", timeout=60, retries=3, max_replans=2)
+    with Session(config, kitchen, backend=backend) as session:
+        return session.run(command)
 
 
 @pytest.mark.parametrize("command, atoms", HOUSEHOLD)

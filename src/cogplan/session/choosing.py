@@ -60,7 +60,7 @@ class NearestChooser:
         return chosen
 
     def _cost(self, answers: list[str], timeout: float) -> float:
-        from cogplan.pipeline import plan_command
+        from cogplan.session.plans import plan_command
 
         try:
             plan = plan_command(self.command, self.scene, self.planner, timeout, choose=_answering(answers))

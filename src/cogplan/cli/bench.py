@@ -1,0 +1,188 @@
+"""`cogplan bench WHAT`: the benchmarks, each a sub-command with only its own options, results as medians with the machine."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+from cogplan.cli import options
+from cogplan.cli.output import progress, progress_bar
+from cogplan.errors import UsageError
+
+STAGES = {  # the stage benchmarks: name -> what it measures
+    "language": "parsing and grounding the example commands",
+    "planning": "parse + plan + validate each example command, per planner",
+    "pybullet": "commands end to end on the physics: simulated time over wall time",
+    "shell": "understanding, planning and compiling in one session",
+    "all": "language, planning and pybullet",
+}
+
+
+def add_parser(commands) -> None:
+    bench = commands.add_parser("bench", help="benchmark a stage and print medians")
+    which = bench.add_subparsers(dest="bench", metavar="WHAT", parser_class=options.Parser, required=True)
+
+    def repeats(p: argparse.ArgumentParser, default: int = 5) -> None:
+        p.add_argument("--repeats", type=options.AT_LEAST_ONE, default=default,
+                       help=f"repetitions per case (default: {default})")
+
+    for name, what in STAGES.items():
+        p = which.add_parser(name, help=what)
+        repeats(p)
+        options.scene_and_json(p)
+    p = which.add_parser("scale", help="planning time against scene size, with and without pruning")
+    repeats(p)
+    p.add_argument("--plot", type=options.FILE_OUT, metavar="FILE.png", help="also plot the times to FILE.png")
+    options.json_output(p)
+    p = which.add_parser("plan", help="cogplan against the bare engines on the benchmark PDDL files")
+    benchmark_files(p)
+    p.add_argument("--engine", action="append", metavar="NAME",
+                   help="an engine to compare, repeatable (default: pyperplan and fast-downward)")
+    repeats(p, default=1)
+    options.json_output(p)
+    p = which.add_parser("optimal", help="--planner auto's plan lengths against expected.csv")
+    benchmark_files(p)
+    options.json_output(p)
+    p = which.add_parser("faults", help="seeded episodes with faults injected, success with and without recovery")
+    p.add_argument("--episodes", type=options.AT_LEAST_ONE, default=10, help="seeded episodes to run (default: 10)")
+    options.injecting(p, "each episode")
+    p.add_argument("--no-recovery", action="store_true", help="one attempt per step, no recovery, no replans")
+    p.add_argument("--seed", type=int, default=0, help="the first episode's seed (default: 0)")
+    p.add_argument("--workers", type=options.AT_LEAST_ONE, metavar="K",
+                   help="worker processes to run the episodes in (default: min(2, cores)); with --cluster local: Ray's CPUs")
+    p.add_argument("--cluster", metavar="ADDRESS", default=None,
+                   help="each episode a Ray task: local, auto or ray://HOST:10001 (default: $COGPLAN_CLUSTER, "
+                        "else worker processes); needs pip install 'cogplan[cluster]'")
+    options.scene_and_json(p)
+    p = which.add_parser("startup", help="one-shot run and plan against a process that only loads spaCy's model")
+    repeats(p)
+    options.json_output(p)
+    p = which.add_parser("serve", help="a server under load, and one-shot commands sent to it")
+    p.add_argument("--clients", type=options.AT_LEAST_ONE, default=4, help="clients at once, each its own session (default: 4)")
+    p.add_argument("--commands", type=options.AT_LEAST_ONE, default=25, help="commands each client sends (default: 25)")
+    p.add_argument("--server", metavar="URL", default=None,
+                   help="load the server at URL (default: one started for the benchmark on loopback)")
+    options.json_output(p)
+
+
+def benchmark_files(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--benchmarks", metavar="DIR",
+                   help="IPC problems as <domain>/pNN.pddl with expected.csv (default: $COGPLAN_BENCHMARKS, "
+                   "./benchmarks or ../shared/benchmarks); the domains' own problems are always run")
+    p.add_argument("--limit", type=options.SECONDS, default=20.0, metavar="SECONDS",
+                   help="time limit per run (default: 20)")
+
+
+def run(args: argparse.Namespace, out) -> int:
+    handler = {"faults": _faults, "serve": _serve, "plan": _engines, "optimal": _engines,
+               "startup": _startup}.get(args.bench, _stages)
+    return handler(args, out)
+
+
+def _stages(args: argparse.Namespace, out) -> int:
+    from cogplan.bench.stages import describe_results, run_benchmarks
+
+    scene = None
+    if args.bench != "scale":
+        from cogplan.world import load_scene
+
+        scene = load_scene(args.scene)
+    results = run_benchmarks(args.bench, scene, repeats=args.repeats, progress=lambda m: progress(args, m))
+    if args.bench == "scale":  # its points at the top: {"points": [...], "machine": ...}
+        scale = results.pop("scale")
+        results = {**results, **scale}
+        if args.plot:
+            from cogplan.bench.stages import plot_scale
+
+            plot_scale(results, args.plot, results["machine"])
+            results["plot"] = args.plot
+    print(json.dumps(results) if args.json else describe_results(results), file=out)
+    return 0
+
+
+def _engines(args: argparse.Namespace, out) -> int:
+    from cogplan.bench import engines as bench
+    from cogplan.bench.machine import machine_description
+    from cogplan.planning import available_planners
+    from cogplan.world.scene import domain_folders
+
+    folder = Path(args.benchmarks) if args.benchmarks else bench.default_benchmarks_dir()
+    if args.benchmarks and not folder.is_dir():
+        raise UsageError(f"benchmark folder {folder} does not exist")
+    problems = bench.benchmark_problems(folder, domain_folders())
+    if not problems:
+        raise UsageError("no PDDL problems found: give --benchmarks DIR")
+    if folder is None:
+        progress(args, "no benchmark folder found (give --benchmarks DIR): the domains' own problems only")
+    told = lambda message: progress(args, message)  # noqa: E731
+    if args.bench == "plan":
+        engines = args.engine or list(bench.ENGINES)
+        for engine in engines:
+            if engine not in bench.ENGINES or engine not in available_planners():
+                raise UsageError(f"cannot compare {engine!r}: choose from {', '.join(bench.ENGINES)}", list(bench.ENGINES))
+        result = bench.bench_engines(problems, engines, args.repeats, args.limit, told)
+        describe = bench.describe_engines
+    else:
+        result = bench.bench_optimality(problems, bench.expected_lengths(folder), args.limit, told)
+        describe = bench.describe_optimality
+    result = {"machine": machine_description(), "benchmarks": None if folder is None else str(folder), **result}
+    print(json.dumps(result) if args.json else describe(result), file=out)
+    return 0
+
+
+def _startup(args: argparse.Namespace, out) -> int:
+    from cogplan.bench.machine import machine_description
+    from cogplan.bench.startup import bench_startup, describe_startup
+
+    result = {"machine": machine_description(),
+              **bench_startup(args.repeats, progress=lambda message: progress(args, message))}
+    print(json.dumps(result) if args.json else describe_startup(result), file=out)
+    return 0
+
+
+def _serve(args: argparse.Namespace, out) -> int:
+    from cogplan.bench.machine import machine_description
+    from cogplan.bench.serve import bench_serve, describe_serve_bench
+    from cogplan.cli.remote import server_url
+
+    summary = bench_serve(server_url(args), args.clients, args.commands,
+                          token=os.environ.get("COGPLAN_TOKEN"), progress=lambda m: progress(args, m))
+    summary = {"machine": machine_description(), **summary}
+    print(json.dumps(summary) if args.json else describe_serve_bench(summary), file=out)
+    return 0 if summary["load"]["lost"] == 0 and summary["load"]["correct"] == summary["load"]["sent"] else 1
+
+
+def _faults(args: argparse.Namespace, out) -> int:
+    from cogplan.alfred.evaluate import default_workers
+    from cogplan.backends.pybullet.fault_kinds import parse_injections
+    from cogplan.cluster import cluster_address, import_ray
+    from cogplan.world import load_scene
+    from cogplan.world.layout import laid_out
+
+    cluster = cluster_address(args.cluster)
+    if cluster is not None:
+        import_ray()  # a missing Ray is told before any work
+    from cogplan.bench.faults import bench_faults, describe_fault_bench
+
+    try:
+        chances = parse_injections(args.inject)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    scene = load_scene(args.scene)
+    laid_out(scene)  # a room the physics cannot lay out is a usage error now, not 10 failed episodes
+    bar = progress_bar() if not args.json and sys.stderr.isatty() else None
+    summary = bench_faults(scene, chances, args.episodes, seed=args.seed, recovery=not args.no_recovery,
+                           workers=args.workers or default_workers(), on_episode=bar, cluster=cluster)
+    if bar is not None:
+        print(file=sys.stderr)
+    if args.json:
+        print(json.dumps({**summary, "success": True, "error": None}), file=out)
+    else:
+        print(describe_fault_bench(summary), file=out)
+    if summary["interrupted"]:
+        print("cogplan: interrupted; the summary holds the episodes that came back", file=sys.stderr)
+        return 130
+    return 0

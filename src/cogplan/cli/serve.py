@@ -1,0 +1,51 @@
+"""`cogplan serve`: a server holding the language model, the planner and the backends, its sessions over HTTP
+and a live page of each run."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+
+from cogplan.cli import options
+from cogplan.cli.output import progress
+
+
+def add_parser(commands) -> None:
+    p = commands.add_parser("serve", help="a server holding the language model, planner and backends: sessions over HTTP "
+                            "and a live page of each run at /")
+    p.add_argument("--host", default="127.0.0.1",
+                   help="address to listen on (default: 127.0.0.1, this machine only; any other needs --token)")
+    p.add_argument("--port", type=options.NOT_NEGATIVE, default=8765, help="port (default: 8765; 0: any free one)")
+    p.add_argument("--scene", default=options.DEFAULT_SCENE,
+                   help=f"the sessions' scene unless they name one (default: {options.DEFAULT_SCENE})")
+    options.backend_choice(p, "the sessions' backend unless they name one (default: the scene's or the domain's)")
+    options.planning(p)
+    options.reading(p)
+    p.add_argument("--token", default=None,
+                   help="clients must send 'Authorization: Bearer TOKEN' (default: $COGPLAN_TOKEN; needed off loopback)")
+    p.add_argument("--max-sessions", type=options.AT_LEAST_ONE, default=16, help="sessions open at once (default: 16)")
+    p.add_argument("--max-body", type=options.AT_LEAST_ONE, default=64 * 1024, metavar="BYTES",
+                   help="largest request body accepted (default: 65536; larger: 413)")
+    p.add_argument("--access-log", action="store_true", help="log every request")
+    p.add_argument("--json", action="store_true", help="print the address as one JSON object once listening")
+
+
+def run(args: argparse.Namespace, out) -> int:
+    from cogplan.server.run import ServeConfig, Server
+
+    token = args.token or os.environ.get("COGPLAN_TOKEN") or None
+    config = ServeConfig(host=args.host, port=args.port, token=token,
+                         defaults=options.config_from(args, chooser="ask", durable_trace=False),
+                         max_body_bytes=args.max_body, max_sessions=args.max_sessions, access_log=args.access_log)
+    server = Server(config)
+    progress(args, "loading the scene, the language model and the planner...")
+    server.warm_up()
+    print(f"cogplan serve: the live page at {server.url}/ and the API at {server.url}/docs; Ctrl-C stops",
+          file=sys.stderr, flush=True)
+    if args.json:
+        print(json.dumps({"url": server.url, "docs": server.url + "/docs", "token": bool(token)}), file=out, flush=True)
+    server.run()
+    print("cogplan serve: stopped", file=sys.stderr)
+    return 0
