@@ -7,7 +7,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Callable, Sequence
 
 from cogplan.errors import CogplanError, ModelReaderFailed, UsageError
-from cogplan.goals import GoalStages, intents_to_goals, left_as_commanded, settle_choices, tidy_goals
+from cogplan.goals import GoalStages, intents_to_goals, left_as_commanded, tidy_goals
 from cogplan.world import Atom, Scene, WorldState
 
 Chooser = Callable[[str, Sequence[str], Sequence[str]], str]
@@ -184,7 +184,7 @@ def plan_command(
     state: WorldState | None = None, mentions: Sequence = (), nlu: str = "spacy", habits: Sequence = (),
 ) -> CommandPlan:
     """Plan every stage of a command from `state` (the scene's initial state by default), leaving things as there."""
-    from cogplan.planning import plan_for_goals
+    from cogplan.planning import plan_for_goals, settle_choices
 
     from cogplan.errors import PlanningTimeout, Unsolvable
 
@@ -285,7 +285,7 @@ def execute_understanding(
     What the command opens or takes on the way is put back as it was in `found`; without
     `recover`, no step gets a recovery branch.
     """
-    from cogplan.planning import plan_for_goals
+    from cogplan.planning import plan_for_goals, settle_choices
     from cogplan.trees import ExecutionReport, execute_stages
 
     if understanding.answer is not None:  # a question: answered, nothing done

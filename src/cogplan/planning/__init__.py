@@ -5,6 +5,7 @@ Names map one to one: a scene object is a UP object of the same name, an atom
 comes back as a `GroundAction` with the action's conditions and effects substituted.
 """
 
+from cogplan.planning.choices import expand_choices, settle_choices
 from cogplan.planning.problem import build_problem, load_pddl_problem, write_pddl
 from cogplan.planning.solver import (
     DEFAULT_PLANNER,
@@ -21,8 +22,10 @@ __all__ = [
     "action_parameters",
     "available_planners",
     "build_problem",
+    "expand_choices",
     "load_pddl_problem",
     "plan_for_goals",
+    "settle_choices",
     "solve_problem",
     "write_pddl",
 ]

@@ -28,7 +28,7 @@ from unified_planning.shortcuts import Compiler, OneshotPlanner, PlanValidator
 from cogplan.errors import PlannerError, PlanningTimeout, Unsolvable, UsageError
 from cogplan.planning.problem import build_problem, finished, goal_expression, ground_action, planning_environment
 from cogplan.planning.relevance import cached_shape, relevance
-from cogplan.goals import expand_choices
+from cogplan.planning.choices import expand_choices
 from cogplan.world import AnyOf, Atom, Goal, GroundAction, Scene, WorldState
 
 AUTO = "auto"

@@ -1,7 +1,9 @@
+"""Intents compiled to goal atoms, and what the domain cannot express refused."""
+
 import pytest
 
 from cogplan.errors import InvalidGoal
-from cogplan.goals import GoalStages, intents_to_goals, tidy_goals
+from cogplan.goals import intents_to_goals
 from cogplan.language.intent import Intent
 from cogplan.world import AnyOf, parse_atom
 
@@ -50,29 +52,6 @@ def test_each_verb_maps_to_its_goal_atoms(kitchen):
 def test_goals_impossible_by_type_are_invalid(kitchen, intent):
     with pytest.raises(InvalidGoal):
         intents_to_goals([[intent]], kitchen)
-
-
-def test_later_stages_keep_lasting_results_and_drop_superseded_ones(kitchen):
-    stages = GoalStages((
-        atoms("(holding red_cup)"),
-        atoms("(on red_cup table)"),
-        atoms("(holding blue_cup)"),
-        atoms("(on blue_cup counter)", "(robot-at kitchen)"),
-        atoms("(robot-at living_room)"),
-    ), kitchen)
-    cumulative = [[str(a) for a in stage] for stage in stages.cumulative()]
-    assert cumulative[0] == ["(holding red_cup)"]
-    assert cumulative[1] == ["(on red_cup table)"]
-    assert cumulative[2] == ["(on red_cup table)", "(holding blue_cup)"]
-    assert cumulative[3] == ["(on red_cup table)", "(on blue_cup counter)", "(robot-at kitchen)"]
-    assert cumulative[4] == ["(on red_cup table)", "(on blue_cup counter)", "(robot-at living_room)"]
-
-
-def test_holding_lasts_until_the_hand_or_the_object_is_needed_elsewhere(kitchen):
-    stages = GoalStages((atoms("(open fridge)"), atoms("(holding apple)"), atoms("(not (open fridge))")), kitchen)
-    assert [str(a) for a in stages.final] == ["(holding apple)", "(not (open fridge))"]
-    swapped = GoalStages((atoms("(holding red_cup)"), atoms("(holding blue_cup)")), kitchen)
-    assert [str(a) for a in swapped.final] == ["(holding blue_cup)"]
 
 
 def test_one_stage_cannot_ask_for_two_places_of_one_object(kitchen):
@@ -126,42 +105,3 @@ def test_a_count_is_any_that_many_of_the_objects(kitchen):
         atoms("(on apple sofa)", "(on pen sofa)"),
         atoms("(on ball sofa)", "(on pen sofa)"),
     ))
-
-
-def test_a_container_things_are_only_put_in_is_shut_again(kitchen):
-    initial = kitchen.initial_state
-    opened = initial.with_changes(add=[parse_atom("(open fridge)")])
-    put = atoms("(in tomato fridge)")
-    assert tidy_goals(kitchen, initial, opened, put) == atoms("(not (open fridge))")
-    asked = atoms("(in tomato fridge)", "(open fridge)")
-    assert tidy_goals(kitchen, initial, opened, asked) == ()
-
-
-def test_a_choice_made_stays_made():
-    from cogplan.goals import settle_choices
-    from cogplan.world import WorldState
-
-    heated = WorldState(frozenset(atoms("(hot egg_2)")))
-    linked = AnyOf((atoms("(hot egg_1)", "(on egg_1 table)"), atoms("(hot egg_2)", "(on egg_2 table)"),
-                    atoms("(hot egg_3)", "(on egg_3 table)")))
-    assert settle_choices([linked], heated) == atoms("(hot egg_2)", "(on egg_2 table)")  # the egg heated
-    either = AnyOf((atoms("(on egg_1 table)"), atoms("(on egg_2 table)")))
-    on_table = WorldState(frozenset(atoms("(on egg_2 table)")))
-    assert settle_choices([either], on_table) == atoms("(on egg_2 table)")
-    assert settle_choices([either], heated) == (either,)  # nothing done yet: every option stays
-
-
-def test_options_alike_but_for_objects_in_the_same_situation_are_planned_once(tmp_path):
-    from cogplan.goals import settle_choices
-    from cogplan.world import load_scene
-
-    path = tmp_path / "room.toml"
-    path.write_text('domain = "household"\n[rooms.kitchen]\n[furniture.table]\ntype = "surface"\nroom = "kitchen"\n'
-                    '[furniture.sink]\ntype = "container"\nroom = "kitchen"\n'
-                    '[items.egg_1]\nnoun = "egg"\n[items.egg_2]\nnoun = "egg"\n[items.egg_3]\nnoun = "egg"\n'
-                    '[state]\nfacts = ["(robot-at kitchen)", "(hand-empty)", "(on egg_1 table)", "(on egg_2 table)", '
-                    '"(in egg_3 sink)"]\n')
-    scene = load_scene(path)
-    eggs = AnyOf(tuple(atoms(f"(hot egg_{k})") for k in (1, 2, 3)), tuple(frozenset({f"egg_{k}"}) for k in (1, 2, 3)))
-    (settled,) = settle_choices([eggs], scene.initial_state, scene)
-    assert settled.options == (atoms("(hot egg_1)"), atoms("(hot egg_3)"))  # egg_2 is where egg_1 is, as egg_1 is
