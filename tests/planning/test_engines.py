@@ -2,7 +2,7 @@ from unified_planning.shortcuts import OneshotPlanner
 
 from cogplan.planning import build_problem, load_pddl_problem, plan_for_goals
 from cogplan.planning.engines import FastDownward, _plan_reader
-from cogplan.planning.problem import planning_environment
+from cogplan.planning.environment import planning_environment
 from cogplan.world import parse_atom
 
 from paths import BENCHMARKS

@@ -1,9 +1,8 @@
 from unified_planning.io import PDDLReader
-from unified_planning.model import Problem
 
 from cogplan.errors import InvalidGoal
 from cogplan.planning import build_problem, write_pddl
-from cogplan.planning.problem import every_initial_value, ground_action
+from cogplan.planning.problem import ground_action
 from cogplan.world import parse_atom
 
 import pytest
@@ -70,19 +69,3 @@ def test_a_pruned_problem_keeps_only_the_actions_its_objects_can_ground(kitchen)
     assert sorted(action.name for action in problem.actions) == ["navigate", "pick", "place"]
     full = build_problem(kitchen, kitchen.initial_state, [parse_atom("(on red_cup table)")])
     assert {"heat", "open"} <= {action.name for action in full.actions}
-
-
-def test_a_built_problem_works_out_its_kind_once(kitchen):
-    problem = build_problem(kitchen, kitchen.initial_state, [parse_atom("(on red_cup table)")])
-    assert problem.kind is problem.kind
-    assert problem.kind.has_negative_conditions()
-
-
-def test_every_initial_value_matches_unified_plannings_own_table(kitchen):
-    problem = build_problem(kitchen, kitchen.initial_state, [parse_atom("(on red_cup table)")])
-    explicit = len(problem.explicit_initial_values)
-    ours = every_initial_value(problem)
-    theirs = dict(Problem.initial_values.fget(problem.clone()))
-    assert list(ours.items()) == list(theirs.items())  # the same values, in the same order
-    assert len(ours) > explicit  # the closed world's false facts are there
-    assert len(problem.explicit_initial_values) == explicit  # and were not copied into the explicit ones

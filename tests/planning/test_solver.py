@@ -197,7 +197,8 @@ def test_a_plan_that_skips_a_step_is_refused_by_unified_plannings_validator(kitc
     from unified_planning.plans import ActionInstance, SequentialPlan
 
     from cogplan.errors import PlannerError
-    from cogplan.planning.problem import build_problem, finished
+    from cogplan.planning.built import finished
+    from cogplan.planning.problem import build_problem
     from cogplan.planning.solver import _validate
 
     problem = finished(build_problem(kitchen, kitchen.initial_state, goals("(on red_cup table)")))

@@ -18,7 +18,7 @@ from up_fast_downward.utils import introduce_artificial_goal_action
 from up_pyperplan.engine import EngineImpl as PyperplanEngine
 from up_pyperplan.engine import OptEngineImpl as PyperplanOptimalEngine
 
-from cogplan.planning.problem import finished
+from cogplan.planning.built import finished
 
 # Registered in the UP factory under the engines' own names (see planning_environment).
 ENGINES = {"fast-downward": "FastDownward", "fast-downward-opt": "FastDownwardOptimal",

@@ -3,43 +3,18 @@
 from __future__ import annotations
 
 import functools
-import itertools
-import warnings
 from pathlib import Path
 from typing import Iterable
 
-import unified_planning as up
 from unified_planning.exceptions import UPException
 from unified_planning.io import PDDLReader, PDDLWriter
-from unified_planning.model import Object, OperatorKind, Problem
-from unified_planning.model.types import domain_item, domain_size
+from unified_planning.model import Object, Problem
 from unified_planning.model.metrics import MinimizeSequentialPlanLength
 
 from cogplan.errors import InvalidGoal, UsageError
+from cogplan.planning.built import finished
+from cogplan.planning.environment import planning_environment
 from cogplan.world import AnyOf, Atom, Goal, GroundAction, Scene, WorldState
-
-
-def planning_environment() -> up.environment.Environment:
-    """The UP environment, set up once: quiet, and allowing an action and a predicate one name."""
-    env = up.environment.get_environment()
-    if not getattr(env, "_cogplan_ready", False):
-        env.credits_stream = None
-        # PDDL keeps actions and predicates apart: `open` and `clean` are both.
-        env.error_used_name = False
-        warnings.filterwarnings("ignore", message="Name .* already defined", category=UserWarning)
-        _register_engines(env)
-        env._cogplan_ready = True
-    return env
-
-
-def _register_engines(env: up.environment.Environment) -> None:
-    """Put cogplan's subclasses of installed engines (cogplan.planning.engines) in their place."""
-    try:
-        from cogplan.planning.engines import ENGINES
-    except ImportError:  # an engine's package is missing: UP's own engines stay as they are
-        return
-    for name, class_name in ENGINES.items():
-        env.factory.add_engine(name, "cogplan.planning.engines", class_name)
 
 
 @functools.lru_cache(maxsize=8)
@@ -59,78 +34,6 @@ def domain_problem(domain_path: Path) -> Problem:
     if not path.is_file():
         raise UsageError(f"domain file {path} does not exist")
     return _domain_problem(str(path.resolve()), path.stat().st_mtime).clone()
-
-
-class BuiltProblem(Problem):
-    """A problem cogplan has finished building, whose kind, initial values and static fluents
-    are worked out once.
-
-    UP recomputes each on every access (its own docs ask to call `kind` and `initial_values`
-    "as seldom as possible"), and one solve asks for them again and again: the engine check,
-    the compiler, the planner's conversion, the validator and its simulator. cogplan never
-    changes a problem once built, so the first answers stand.
-    """
-
-    @property
-    def kind(self) -> "up.model.ProblemKind":
-        return self._once("kind", lambda: Problem.kind.fget(self))
-
-    @property
-    def initial_values(self) -> dict:
-        return self._once("initial_values", lambda: every_initial_value(self))
-
-    def _get_static_and_unused_fluents(self):
-        static, unused = self._once("static_and_unused", lambda: Problem._get_static_and_unused_fluents(self))
-        return set(static), set(unused)  # callers may change the sets they get
-
-    def _once(self, name: str, compute):
-        cache = self.__dict__.setdefault("_cogplan_once", {})
-        if name not in cache:
-            cache[name] = compute()
-        return cache[name]
-
-
-def every_initial_value(problem: Problem) -> dict:
-    """UP's `initial_values` (each grounded fluent's value, defaults included), in its order.
-
-    UP's own builds every ground fluent through type-checked calls and then copies the
-    defaults into the problem's explicit values, so that every state a simulator starts from
-    the explicit values carries them all. This builds the same table from UP's expression
-    manager directly and leaves the explicit values as they were set.
-    """
-    manager = problem.environment.expression_manager
-    values = dict(problem.explicit_initial_values)
-    defaults = problem.fluents_defaults
-    for fluent in problem.fluents:
-        default = defaults.get(fluent)
-        if default is None:
-            continue  # without a default, only the explicit values exist
-        domains = [_domain(problem, parameter.type) for parameter in fluent.signature]
-        # UP numbers groundings with the first parameter varying fastest.
-        for reversed_args in itertools.product(*reversed(domains)):
-            ground = manager.create_node(OperatorKind.FLUENT_EXP, tuple(reversed(reversed_args)), payload=fluent)
-            values.setdefault(ground, default)
-    return values
-
-
-def _domain(problem: Problem, parameter_type) -> list:
-    if parameter_type.is_user_type():
-        manager = problem.environment.expression_manager
-        return [manager.ObjectExp(obj) for obj in problem.objects(parameter_type)]
-    return [domain_item(problem, parameter_type, index) for index in range(domain_size(problem, parameter_type))]
-
-
-def finished(problem: Problem, kind: "up.model.ProblemKind | None" = None) -> Problem:
-    """Mark `problem` as built: no more changes, so what it is can be kept (see BuiltProblem).
-
-    `kind`, when given, is taken as the problem's kind without working it out: a compiler's
-    own account of the kind it produces.
-    """
-    if type(problem) is Problem:
-        problem.__class__ = BuiltProblem  # UP's clone() and compilers make plain Problems
-    if kind is not None and isinstance(problem, BuiltProblem):
-        problem._once("kind", lambda: kind)
-    return problem
 
 
 def build_problem(

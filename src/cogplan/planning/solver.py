@@ -26,7 +26,9 @@ from unified_planning.plans import ActionInstance, SequentialPlan
 from unified_planning.shortcuts import Compiler, OneshotPlanner, PlanValidator
 
 from cogplan.errors import PlannerError, PlanningTimeout, Unsolvable, UsageError
-from cogplan.planning.problem import build_problem, finished, goal_expression, ground_action, planning_environment
+from cogplan.planning.built import finished
+from cogplan.planning.environment import planning_environment
+from cogplan.planning.problem import build_problem, goal_expression, ground_action
 from cogplan.planning.relevance import cached_shape, relevance
 from cogplan.planning.choices import expand_choices
 from cogplan.world import AnyOf, Atom, Goal, GroundAction, Scene, WorldState
