@@ -235,7 +235,7 @@ def run_command(
     Ctrl-C during execution raises RunInterrupted with the outcome so far, once the backend is closed.
     """
     from cogplan.backends import create_backend
-    from cogplan.planning.solver import plans_remembered
+    from cogplan.planning import plans_remembered
     from cogplan.trees import ExecutionInterrupted
 
     started = time.monotonic()

@@ -75,10 +75,10 @@ class Session:
     def warm_up(self) -> None:
         """Load the language model and the planning layer now rather than on the first command."""
         from cogplan.language import language_model
-        from cogplan.planning.solver import _shape
+        from cogplan.planning import warm_up
 
         language_model()
-        _shape(self.scene)
+        warm_up(self.scene)
 
     def run(self, command: str, on_event: Callable | None = None) -> RunOutcome:
         """Understand `command` against the observed state, then plan and execute it on the session's backend.

@@ -1,8 +1,7 @@
 from unified_planning.shortcuts import OneshotPlanner
 
-from cogplan.planning import build_problem, load_pddl_problem, plan_for_goals
-from cogplan.planning.engines import FastDownward, _plan_reader
-from cogplan.planning.environment import planning_environment
+from cogplan.planning import build_problem, load_pddl_problem, plan_for_goals, planning_environment
+from cogplan.planning.engines import FastDownward, plan_reader
 from cogplan.world import parse_atom
 
 from paths import BENCHMARKS
@@ -11,12 +10,12 @@ from paths import BENCHMARKS
 def test_fast_downward_by_name_is_the_engine_that_keeps_one_plan_reader(kitchen):
     planning_environment()
     problem = build_problem(kitchen, kitchen.initial_state, [parse_atom("(on red_cup table)")])
-    _plan_reader.cache_clear()
+    plan_reader.cache_clear()
     with OneshotPlanner(name="fast-downward") as engine:
         assert isinstance(engine, FastDownward)
         first = engine.solve(problem)
         second = engine.solve(problem)
-    assert _plan_reader.cache_info().misses == 1 and _plan_reader.cache_info().hits == 1
+    assert plan_reader.cache_info().misses == 1 and plan_reader.cache_info().hits == 1
     assert [str(step) for step in first.plan.actions] == [str(step) for step in second.plan.actions]
     assert first.plan.actions[-1].action.name == "place"
 

@@ -4,9 +4,7 @@ import pytest
 from unified_planning.plans import ActionInstance, SequentialPlan
 from unified_planning.shortcuts import PlanValidator
 
-from cogplan.planning import build_problem, plan_for_goals
-from cogplan.planning.relevance import relevant_objects
-from cogplan.planning.solver import _shape
+from cogplan.planning import build_problem, domain_shape, plan_for_goals, relevant_objects
 from cogplan.world import parse_atom
 
 GOALS = [
@@ -32,7 +30,7 @@ def validate_in_full(scene, state, goals, actions):
 @pytest.mark.parametrize("texts", GOALS, ids=lambda g: " ".join(g))
 def test_pruned_plans_are_valid_in_the_full_problem(kitchen, texts):
     goals = [parse_atom(t) for t in texts]
-    kept = relevant_objects(_shape(kitchen), kitchen, kitchen.initial_state, goals)
+    kept = relevant_objects(domain_shape(kitchen), kitchen, kitchen.initial_state, goals)
     assert len(kept) < len(kitchen.objects)
     result = plan_for_goals(kitchen, kitchen.initial_state, goals)
     assert {arg for action in result.actions for arg in action.args} <= kept | {"user"}
@@ -40,10 +38,10 @@ def test_pruned_plans_are_valid_in_the_full_problem(kitchen, texts):
 
 
 def test_pruning_keeps_what_a_goal_needs_and_drops_the_rest(kitchen):
-    kept = relevant_objects(_shape(kitchen), kitchen, kitchen.initial_state, [parse_atom("(hot tomato)")])
+    kept = relevant_objects(domain_shape(kitchen), kitchen, kitchen.initial_state, [parse_atom("(hot tomato)")])
     assert {"tomato", "microwave", "counter", "kitchen"} <= kept  # the item, the heater, its place, the robot's
     assert not {"fridge", "knife", "ball", "sofa", "lamp"} & kept
-    sliced = relevant_objects(_shape(kitchen), kitchen, kitchen.initial_state, [parse_atom("(sliced tomato)")])
+    sliced = relevant_objects(domain_shape(kitchen), kitchen, kitchen.initial_state, [parse_atom("(sliced tomato)")])
     assert {"knife", "drawer"} <= sliced  # the tool and what holds it
 
 
@@ -51,7 +49,7 @@ def test_what_the_robot_holds_is_kept_so_the_hand_can_be_freed(kitchen):
     holding = kitchen.initial_state.with_changes(
         add=[parse_atom("(holding ball)")], delete=[parse_atom("(on ball sofa)"), parse_atom("(hand-empty)")])
     goals = [parse_atom("(on red_cup table)")]
-    assert "ball" in relevant_objects(_shape(kitchen), kitchen, holding, goals)
+    assert "ball" in relevant_objects(domain_shape(kitchen), kitchen, holding, goals)
     result = plan_for_goals(kitchen, holding, goals)
     assert validate_in_full(kitchen, holding, goals, result.actions) == "VALID"
 
@@ -61,7 +59,7 @@ def test_a_pruned_problem_that_loses_the_way_is_planned_in_full(kitchen):
     # stands on some surface, and no kept object is one: the full problem has them all.
     state = kitchen.initial_state.with_changes(add=[parse_atom("(in bowl fridge)")], delete=[parse_atom("(on bowl counter)")])
     goals = [parse_atom("(in apple bowl)")]
-    kept = relevant_objects(_shape(kitchen), kitchen, state, goals)
+    kept = relevant_objects(domain_shape(kitchen), kitchen, state, goals)
     assert not [name for name in kept if kitchen.is_a(name, "surface")]
     result = plan_for_goals(kitchen, state, goals)
     assert any(a.name == "put-in-vessel" for a in result.actions)

@@ -6,9 +6,7 @@ import pytest
 from unified_planning.plans import ActionInstance, SequentialPlan
 from unified_planning.shortcuts import PlanValidator
 
-from cogplan.planning import build_problem, plan_for_goals
-from cogplan.planning.relevance import relevant_objects
-from cogplan.planning.solver import _shape
+from cogplan.planning import build_problem, domain_shape, plan_for_goals, relevant_objects
 from cogplan.world import load_scene, parse_atom
 from cogplan.world.generate import generate_scene_tables, scene_toml
 
@@ -59,7 +57,7 @@ def test_generated_scenes_have_the_size_asked_and_the_kitchen_names(generated):
 def test_every_pruned_plan_is_valid_in_the_full_problem(generated):
     for texts in goals_for(generated):
         goals = [parse_atom(t) for t in texts]
-        kept = relevant_objects(_shape(generated), generated, generated.initial_state, goals)
+        kept = relevant_objects(domain_shape(generated), generated, generated.initial_state, goals)
         assert len(kept) < len(generated.objects), texts
         result = plan_for_goals(generated, generated.initial_state, goals)
         assert result.actions, texts

@@ -103,7 +103,7 @@ def _direct_pyperplan(case: BenchProblem, limit: float) -> tuple[float, int | No
     from pyperplan.planner import HEURISTICS, SEARCHES, search_plan
 
     from cogplan.errors import PlanningTimeout
-    from cogplan.planning.solver import deadline
+    from cogplan.planning import deadline
 
     started = time.perf_counter()
     try:

@@ -93,7 +93,7 @@ def run_episode(spec: Mapping) -> dict:
     from cogplan.backends import create_backend
     from cogplan.errors import CogplanError
     from cogplan.pipeline import execute_understanding, understand
-    from cogplan.planning.solver import plans_remembered
+    from cogplan.planning import plans_remembered
 
     started = time.monotonic()
     result = {"episode": spec["episode"], "command": spec["command"], "seed": spec["seed"], "success": False,

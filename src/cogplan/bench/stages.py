@@ -114,9 +114,7 @@ def bench_scale(scene: Scene, repeats: int, sizes=SCALE_SIZES, limit_s: float = 
 
     from cogplan.errors import PlanningTimeout
     from cogplan.pipeline import understand
-    from cogplan.planning import plan_for_goals
-    from cogplan.planning.relevance import relevant_objects
-    from cogplan.planning.solver import _shape
+    from cogplan.planning import domain_shape, plan_for_goals, relevant_objects
     from cogplan.world import load_scene
     from cogplan.world.generate import write_generated_scene
 
@@ -146,7 +144,7 @@ def bench_scale(scene: Scene, repeats: int, sizes=SCALE_SIZES, limit_s: float = 
                         unpruned_too = False
                     else:
                         unpruned_too = unpruned[-1] <= limit_s
-            kept = max(len(relevant_objects(_shape(world), world, world.initial_state, g)) for g in stages)
+            kept = max(len(relevant_objects(domain_shape(world), world, world.initial_state, g)) for g in stages)
             points.append({
                 "objects": len(world.objects),
                 "pruned_s": round(statistics.median(pruned), 3),

@@ -1,12 +1,17 @@
-"""AnyOf goals as planning meets them: a choice made stays made, and each way to choose listed."""
+"""AnyOf goals as planning meets them: a choice made stays made, each way to choose listed, the cheapest planned."""
 
 from __future__ import annotations
 
 import itertools
-from typing import Sequence
+import time
+from typing import TYPE_CHECKING, Callable, Sequence
 
+from cogplan.errors import PlanningTimeout, Unsolvable
 from cogplan.world import AnyOf, Atom, Goal, Scene, WorldState
 from cogplan.world.queries import situation
+
+if TYPE_CHECKING:
+    from cogplan.planning.oneshot import PlanResult
 
 
 def settle_choices(goals: Sequence[Goal], state: WorldState, scene: Scene | None = None) -> tuple[Goal, ...]:
@@ -57,6 +62,29 @@ def expand_choices(goals: Sequence[Goal], limit: int = 16) -> list[tuple[Atom, .
     if count > limit:
         return None
     return [tuple(dict.fromkeys(a for option in combo for a in option)) for combo in itertools.product(*choices)]
+
+
+def cheapest(choices: Sequence[tuple[Atom, ...]], plan: Callable[[tuple[Atom, ...], float], PlanResult],
+             timeout: float, planner: str) -> PlanResult:
+    """The shortest of the plans `plan(goals, seconds left)` gives for each choice (the first on a
+    tie), within `timeout` seconds; a choice that cannot be reached in time is passed over."""
+    started = time.monotonic()
+    best: PlanResult | None = None
+    failure: Exception | None = None
+    for goals in choices:
+        remaining = timeout - (time.monotonic() - started)
+        if remaining <= 0:
+            break
+        try:
+            result = plan(goals, remaining)
+        except (Unsolvable, PlanningTimeout) as exc:
+            failure = failure or exc
+            continue
+        if best is None or len(result.actions) < len(best.actions):
+            best = result
+    if best is None:
+        raise failure or PlanningTimeout(f"{planner} found no plan within {timeout:g} s")
+    return best
 
 
 def _one_choice(options: list[tuple[Atom, ...]], over: tuple[frozenset[str], ...] = ()) -> list[Goal]:

@@ -26,15 +26,18 @@ ENGINES = {"fast-downward": "FastDownward", "fast-downward-opt": "FastDownwardOp
 
 
 @functools.lru_cache(maxsize=4)
-def _plan_reader(environment) -> PDDLReader:
-    # A PDDLReader builds its whole PDDL grammar when made, about 40 ms; reading a plan
-    # string uses none of it, and the reader keeps no state between plans.
+def plan_reader(environment) -> PDDLReader:
+    """The one PDDLReader of `environment` that reads the engines' plans back.
+
+    A PDDLReader builds its whole PDDL grammar when made, about 40 ms; reading a plan string
+    uses none of it, and the reader keeps no state between plans.
+    """
     return PDDLReader(environment)
 
 
 class _OneReader:
     def _plan_from_str(self, problem, plan_str, get_item_named):
-        return _plan_reader(problem.environment).parse_plan_string(problem, plan_str, get_item_named)
+        return plan_reader(problem.environment).parse_plan_string(problem, plan_str, get_item_named)
 
 
 class FastDownward(_OneReader, FastDownwardPDDLPlanner):

@@ -28,6 +28,7 @@ from typing import Iterable, Sequence
 
 from unified_planning.model import Problem
 
+from cogplan.planning.problem import domain_problem
 from cogplan.world import AnyOf, Atom, Goal, Scene, WorldState
 
 
@@ -54,7 +55,8 @@ class DomainShape:
     static: frozenset[str]
 
 
-def domain_shape(domain: Problem) -> DomainShape:
+def shape_of(domain: Problem) -> DomainShape:
+    """The shape of a domain read as a problem."""
     actions = []
     changed: set[str] = set()
     for action in domain.actions:
@@ -189,8 +191,12 @@ def _with_holders(keep: set[str], scene: Scene, state: WorldState) -> set[str]:
     return {name for name in keep if name in scene.objects}
 
 
-@functools.lru_cache(maxsize=8)
-def cached_shape(domain_path: str, mtime: float) -> DomainShape:
-    from cogplan.planning.problem import domain_problem
+def domain_shape(scene: Scene) -> DomainShape:
+    """The shape of the scene's domain, read once per domain file (again once the file changes)."""
+    path = scene.domain_path
+    return _cached_shape(str(path.resolve()), path.stat().st_mtime)
 
-    return domain_shape(domain_problem(domain_path))
+
+@functools.lru_cache(maxsize=8)
+def _cached_shape(domain_path: str, mtime: float) -> DomainShape:
+    return shape_of(domain_problem(domain_path))

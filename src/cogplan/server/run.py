@@ -94,10 +94,10 @@ class Server:
     def warm_up(self) -> None:
         """Read the default scene and load the language model and the planner before the first command."""
         from cogplan.language import language_model
-        from cogplan.planning.solver import _shape
+        from cogplan.planning import warm_up
 
         language_model()
-        _shape(self.sessions.scene(self.config.defaults.scene))
+        warm_up(self.sessions.scene(self.config.defaults.scene))
 
     def run(self) -> None:
         try:
