@@ -5,10 +5,11 @@ Names map one to one: a scene object is a UP object of the same name, an atom
 comes back as a `GroundAction` with the action's conditions and effects substituted.
 
 The package may import `cogplan.world` and `cogplan.errors`, nothing else of cogplan; it is
-the only one that imports unified_planning.
+the only one that imports unified_planning. `environment` comes first: it defers ConfigSpace
+before unified-planning is imported.
 """
 
-from cogplan.planning.environment import AUTO, available_planners, planning_environment
+from cogplan.planning.environment import AUTO, available_planners, planning_environment  # first: see above
 from cogplan.planning.choices import expand_choices, settle_choices
 from cogplan.planning.deadlines import deadline
 from cogplan.planning.memo import plans_remembered
