@@ -5,6 +5,9 @@ ALFRED type, the crowd's descriptions and the task's goal. Names carry over unch
 object ``counter_top_1`` of a task is the scene object ``counter_top_1``; its ALFRED type
 ``CounterTop`` becomes a household type and words through ``domains/household/alfred.toml``.
 The goal is read only to score results (goals.py), never to understand a description.
+
+A front end for batch work: it runs each description through the session (`cogplan.session`) and may
+import the world and the layers below it; nothing but the CLI and the benchmarks imports it.
 """
 
 from cogplan.alfred.goals import TASK_TYPES, achieved, achieved_strict

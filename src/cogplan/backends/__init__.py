@@ -1,4 +1,8 @@
-"""Execution backends behind one small interface, chosen by name and imported on demand."""
+"""Execution backends behind one small interface (base.py), chosen by name and imported on demand.
+
+A backend carries out ground actions as skills stepped tick by tick and reports the state it observes.
+It may import the world and the errors only; only `backends.pybullet` imports PyBullet.
+"""
 
 from __future__ import annotations
 

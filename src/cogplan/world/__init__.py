@@ -1,4 +1,7 @@
-"""The symbolic world: atoms, states, ground actions and scenes, shared by every stage."""
+"""The symbolic world: atoms, states, ground actions and scenes, shared by every stage.
+
+A leaf: it imports nothing of cogplan but the errors, and every layer may import it.
+"""
 
 from cogplan.world.actions import GroundAction
 from cogplan.world.atoms import AnyOf, Atom, Goal, WorldState, goal_objects, parse_atom
