@@ -1,4 +1,4 @@
-"""The language layer imports only cogplan.world, cogplan.errors and itself: at the top of a module or inside a
+"""The language layer imports only cogplan.world, cogplan.errors, cogplan.caching and itself: at the top of a module or inside a
 function, by an import statement or by importlib (docs/language.md)."""
 
 import ast
@@ -7,7 +7,7 @@ from pathlib import Path
 import cogplan.language
 
 LANGUAGE = Path(cogplan.language.__file__).parent
-ALLOWED = ("cogplan.world", "cogplan.errors", "cogplan.language")
+ALLOWED = ("cogplan.world", "cogplan.errors", "cogplan.caching", "cogplan.language")
 FORBIDDEN = ("cogplan.goals", "cogplan.planning", "cogplan.trees", "cogplan.backends", "cogplan.server",
              "cogplan.cli", "cogplan.pipeline", "cogplan.shell")
 
@@ -35,7 +35,7 @@ def _package(path: Path) -> str:
     return ".".join(path.relative_to(LANGUAGE.parents[1]).with_suffix("").parts[:-1])
 
 
-def test_the_language_layer_imports_only_world_errors_and_itself():
+def test_the_language_layer_imports_only_world_errors_caching_and_itself():
     modules = sorted(LANGUAGE.rglob("*.py"))
     assert len(modules) > 30
     wrong = [f"{path.relative_to(LANGUAGE)}:{line}: {name}" for path in modules

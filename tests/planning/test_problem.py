@@ -69,3 +69,23 @@ def test_a_pruned_problem_keeps_only_the_actions_its_objects_can_ground(kitchen)
     assert sorted(action.name for action in problem.actions) == ["navigate", "pick", "place"]
     full = build_problem(kitchen, kitchen.initial_state, [parse_atom("(on red_cup table)")])
     assert {"heat", "open"} <= {action.name for action in full.actions}
+
+
+@pytest.mark.parametrize("domain", ["household", "warehouse"])
+def test_a_domain_read_from_its_kept_parse_equals_one_read_by_pddlreader(domain, tmp_path, monkeypatch):
+    """The parse kept on disk (cogplan.caching) gives the problem PDDLReader gives; a damaged entry is parsed again."""
+    from cogplan.planning.environment import planning_environment
+    from cogplan.planning.problem import _domain_problem
+    from paths import PROJECT_ROOT
+
+    monkeypatch.setenv("COGPLAN_CACHE_DIR", str(tmp_path))
+    planning_environment()
+    path = str(PROJECT_ROOT / "src" / "cogplan" / "domains" / domain / "domain.pddl")
+    straight = PDDLReader().parse_problem(path)
+    first = _domain_problem.__wrapped__(path, 0.0)
+    (entry,) = (tmp_path / "pddl-domain").glob("*.pickle")
+    kept = _domain_problem.__wrapped__(path, 0.0)
+    entry.write_bytes(b"not a pickle")
+    again = _domain_problem.__wrapped__(path, 0.0)
+    assert first == straight and kept == straight and again == straight
+    assert entry.read_bytes() != b"not a pickle"

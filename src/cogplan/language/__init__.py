@@ -3,7 +3,7 @@
 The readers (readers/) run first, then the passes (passes/), over the word resources (words/), the
 records they hand on (records/) and noun-phrase grounding (grounding/); `read_command` is the entry,
 `parse_command` the passes alone. spaCy loads on the first parse, not on import. The layer imports
-nothing of cogplan but `cogplan.world` and `cogplan.errors` (tests/language/test_layering.py): what an
+nothing of cogplan but `cogplan.world`, `cogplan.errors` and `cogplan.caching` (tests/language/test_layering.py): what an
 intent's goal is, the goal layer hands in (`goals_of`).
 """
 

@@ -4,7 +4,7 @@ Names map one to one: a scene object is a UP object of the same name, an atom
 ``(on red_cup table)`` is the fluent ``on`` applied to those objects, and a plan step
 comes back as a `GroundAction` with the action's conditions and effects substituted.
 
-The package may import `cogplan.world` and `cogplan.errors`, nothing else of cogplan; it is
+The package may import `cogplan.world`, `cogplan.errors` and `cogplan.caching`, nothing else of cogplan; it is
 the only one that imports unified_planning. `environment` comes first: it defers ConfigSpace
 before unified-planning is imported.
 """

@@ -3,14 +3,17 @@
 from __future__ import annotations
 
 import functools
+import hashlib
 from pathlib import Path
 from typing import Iterable
 
 from unified_planning.exceptions import UPException
 from unified_planning.io import PDDLReader, PDDLWriter
+from unified_planning.io.pddl_reader import PDDLGrammar
 from unified_planning.model import Object, Problem
 from unified_planning.model.metrics import MinimizeSequentialPlanLength
 
+from cogplan.caching import cached_pickle
 from cogplan.errors import InvalidGoal, UsageError
 from cogplan.planning.built import finished
 from cogplan.planning.environment import planning_environment
@@ -21,11 +24,32 @@ from cogplan.world import AnyOf, Atom, Goal, GroundAction, Scene, WorldState
 def _domain_problem(domain_path: str, mtime: float) -> Problem:
     planning_environment()
     try:
-        return PDDLReader().parse_problem(domain_path)
+        return _read_domain(Path(domain_path).read_text(encoding="utf-8-sig"))
+    except OSError as exc:
+        raise UsageError(f"cannot read domain {domain_path}: {exc}") from exc
     except (UPException, SyntaxError, ValueError, KeyError) as exc:
         raise UsageError(f"cannot read domain {domain_path}: {exc}") from exc
     except Exception as exc:  # the PDDL grammar raises pyparsing's own errors
         raise UsageError(f"cannot read domain {domain_path}: {exc}") from exc
+
+
+def _read_domain(text: str) -> Problem:
+    """The domain `text` as unified-planning's PDDLReader reads it, its grammar's parse kept on disk.
+
+    Parsing the domain with the PDDL grammar is most of what reading it costs (a tenth of a one-shot
+    command); the parse is the same for the same text and the same pyparsing and unified-planning,
+    so it is kept (cogplan.caching) and the reader builds the problem from it. A reader without
+    that step reads the text itself.
+    """
+    reader = PDDLReader()
+    lowered = text.replace("\t", " ").lower()  # as parse_problem_string does before parsing
+    build = getattr(reader, "_parse_problem", None)
+    if build is None:
+        return reader.parse_problem_string(text)
+    key = hashlib.sha256(lowered.encode()).hexdigest()
+    parsed = cached_pickle("pddl-domain", key, lambda: PDDLGrammar().domain.parse_string(lowered, parse_all=True),
+                           libraries=("pyparsing", "unified-planning"))
+    return build(parsed, lowered, None, None)
 
 
 def domain_problem(domain_path: Path) -> Problem:

@@ -14,6 +14,7 @@ import functools
 from dataclasses import dataclass
 from typing import Mapping
 
+from cogplan.caching import cached
 from cogplan.language.words.function_words import CONTENT_STATE_WORDS, PARTICLES
 from cogplan.world import DomainSpec
 
@@ -45,12 +46,31 @@ def past_participles(verb: str) -> tuple[str, ...]:
 
 
 def domain_word_forms(domain: DomainSpec) -> DomainWordForms:
-    """The word forms of `domain`'s verbs, worked out once per declaration of its verbs and states."""
+    """The word forms of `domain`'s verbs, worked out once per declaration of its verbs and states.
+
+    Kept on disk too (see cogplan.caching): lemminflect's lexicon takes half a second to load, more
+    than a one-shot command spends on anything else of the language layer.
+    """
     key = (domain.name, str(domain.path), tuple((i.name, i.words) for i in domain.intents.values()),
            tuple(sorted(domain.states.items())))
     if key not in _FORMS:
-        _FORMS[key] = _forms(domain)
+        lexicon = (sorted(CONTENT_STATE_WORDS), sorted(PARTICLES))  # what _forms reads besides the domain
+        _FORMS[key] = cached("word-forms", (key, lexicon), lambda: _forms(domain), _forms_to_json, _forms_from_json,
+                             libraries=("lemminflect",))
     return _FORMS[key]
+
+
+def _forms_to_json(forms: DomainWordForms) -> dict:
+    return {"verbs": sorted(forms.verbs), "inflections": sorted(forms.inflections),
+            "state_participles": dict(forms.state_participles)}
+
+
+def _forms_from_json(data: dict) -> DomainWordForms:
+    participles = data["state_participles"]
+    if not isinstance(participles, dict):
+        raise TypeError("state_participles is not a mapping")
+    return DomainWordForms(frozenset(map(str, data["verbs"])), frozenset(map(str, data["inflections"])),
+                           {str(k): str(v) for k, v in participles.items()})
 
 
 _FORMS: dict[tuple, DomainWordForms] = {}
