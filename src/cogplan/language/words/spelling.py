@@ -36,7 +36,11 @@ class Speller:
     known: frozenset[str]  # the domain's and the scene's words, every one
     verbs: frozenset[str]  # base forms of the domain's verbs
     rewrites: Mapping[str, str]  # participles read as state words: "wiped" -> "cleaned"
-    domain: object  # a SymSpell of the domain's and the scene's words
+
+    @property
+    def symspell(self):
+        """A SymSpell of the known words, built the first time a word is not one of them."""
+        return _symspell(self.known)
 
     def correct(self, word: str, opens_clause: bool, after_determiner: bool) -> str:
         """`word` as it was meant: itself when known, else the closest known word that fits its place."""
@@ -46,7 +50,7 @@ class Speller:
             return word
         from symspellpy import Verbosity
 
-        close = [s.term for s in self.domain.lookup(word, Verbosity.ALL, max_edit_distance=1)]
+        close = [s.term for s in self.symspell.lookup(word, Verbosity.ALL, max_edit_distance=1)]
         if close:
             verbs = [c for c in close if c in self.verbs]
             others = [c for c in close if c not in self.verbs]
@@ -79,8 +83,6 @@ def speller_for(scene: Scene) -> Speller:
 
 @functools.lru_cache(maxsize=16)
 def _speller(keyed: KeyedScene) -> Speller:
-    from symspellpy import SymSpell
-
     scene = keyed.scene
     domain = scene.domain
     forms = domain_word_forms(domain)
@@ -90,10 +92,17 @@ def _speller(keyed: KeyedScene) -> Speller:
                *(" ".join(words) for intent in domain.intents.values() for words in intent.words)]
     known = {word for phrase in phrases for word in phrase.split() if word.isalpha()}
     known |= forms.inflections | set(forms.state_participles)
+    return Speller(frozenset(known), forms.verbs, dict(forms.state_participles))
+
+
+@functools.lru_cache(maxsize=16)
+def _symspell(known: frozenset[str]):
+    from symspellpy import SymSpell
+
     spell = SymSpell(max_dictionary_edit_distance=1, prefix_length=8)
-    for word in known:
+    for word in sorted(known):
         spell.create_dictionary_entry(word, max(1, _english_count(word)))
-    return Speller(frozenset(known), forms.verbs, dict(forms.state_participles), spell)
+    return spell
 
 
 @functools.lru_cache(maxsize=1)
