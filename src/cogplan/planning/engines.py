@@ -35,16 +35,25 @@ def plan_reader(environment) -> PDDLReader:
     return PDDLReader(environment)
 
 
+class _Uncredited:
+    """No credits to print: cogplan turns the credits stream off, and UP, seeing credits, reads the
+    caller's stack to name it in them (inspect.stack reads every frame's source, 0.1 s a call)."""
+
+    @staticmethod
+    def get_credits(**kwargs):
+        return None
+
+
 class _OneReader:
     def _plan_from_str(self, problem, plan_str, get_item_named):
         return plan_reader(problem.environment).parse_plan_string(problem, plan_str, get_item_named)
 
 
-class FastDownward(_OneReader, FastDownwardPDDLPlanner):
+class FastDownward(_Uncredited, _OneReader, FastDownwardPDDLPlanner):
     """UP's Fast Downward (LAMA by default)."""
 
 
-class FastDownwardOptimal(_OneReader, FastDownwardOptimalPDDLPlanner):
+class FastDownwardOptimal(_Uncredited, _OneReader, FastDownwardOptimalPDDLPlanner):
     """UP's Fast Downward with A* and LM-cut."""
 
     def _solve(self, problem, heuristic=None, timeout=None, output_stream=None):
@@ -91,9 +100,9 @@ def _operators_by_name(step):
     return on_sorted_task
 
 
-class Pyperplan(_OperatorsByName, _TrueFactsSet, PyperplanEngine):
+class Pyperplan(_Uncredited, _OperatorsByName, _TrueFactsSet, PyperplanEngine):
     """UP's pyperplan (weighted A* with h_add)."""
 
 
-class PyperplanOptimal(_OperatorsByName, _TrueFactsSet, PyperplanOptimalEngine):
+class PyperplanOptimal(_Uncredited, _OperatorsByName, _TrueFactsSet, PyperplanOptimalEngine):
     """UP's pyperplan with A* and LM-cut."""

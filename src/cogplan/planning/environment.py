@@ -12,10 +12,12 @@ import importlib.abc
 import importlib.machinery
 import importlib.util
 import logging
+import os
 import sys
 import threading
 import types
 import warnings
+from pathlib import PurePath
 
 
 class _DeferredPackage(types.ModuleType):
@@ -130,8 +132,12 @@ def defer_package(name: str, names: tuple[str, ...]) -> None:
 
 
 defer_package("ConfigSpace", ("ConfigurationSpace",))
+# Unified-planning's problem and plan modules import networkx (0.15 s) for causal graphs and
+# partial-order plans, which cogplan never asks for; annotations name nx.DiGraph when they load.
+defer_package("networkx", ("DiGraph",))
 
 import unified_planning as up  # noqa: E402  (after the stand-in, which must come first)
+import unified_planning.engines.factory as _factory  # noqa: E402
 
 # The planner that chooses the engines itself (cogplan.planning.portfolio); any other name is an engine's.
 AUTO = "auto"
@@ -139,6 +145,27 @@ AUTO = "auto"
 # unified-planning's environment (its expression manager and caches) is not safe for threads: one planning
 # call at a time, which costs a server nothing, as planning holds the interpreter anyway.
 PLANNING_LOCK = threading.RLock()
+
+
+def _config_locations() -> list[str]:
+    """UP's `get_possible_config_locations`, the same list of up.ini files, found without inspect.stack.
+
+    UP looks for its configuration beside the program that runs and in the home directory; it
+    finds the program as the outermost frame's file with inspect.stack(), which reads the source
+    of every frame on the stack, about 0.2 s of a one-shot command. The outermost frame is
+    the same without reading any source.
+    """
+    frame = sys._getframe()
+    while frame.f_back is not None:
+        frame = frame.f_back
+    files = []
+    for folder in PurePath(os.path.abspath(frame.f_code.co_filename)).parents:
+        files += [os.path.join(folder, "up.ini"), os.path.join(folder, ".up.ini")]
+    home = os.path.expanduser("~")
+    return files + [os.path.join(home, name) for name in ("up.ini", ".up.ini", ".uprc")]
+
+
+_factory.get_possible_config_locations = _config_locations  # before any environment makes its factory
 
 
 def planning_environment() -> up.environment.Environment:
