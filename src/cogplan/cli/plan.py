@@ -32,7 +32,8 @@ def run(args: argparse.Namespace, out) -> int:
     from cogplan.session import Session
     from cogplan.session.presentation import describe_plan, plan_payload, unfinished_payload
 
-    session = Session(options.config_from(args), choose=interactive_chooser(args), front_end="plan")
+    session = Session(options.config_from(args), choose=interactive_chooser(args), front_end="plan",
+                      acts=False)
     try:
         progress(args, f"planning with {args.planner} (limit {args.timeout:g} s)...")
         result = session.plan(args.command)

@@ -39,17 +39,18 @@ class Session:
     """One world and its backend, and what was said, kept from one command to the next."""
 
     def __init__(self, config: RunConfig | None = None, scene: Scene | None = None, *, backend=None,
-                 choose: Chooser | None = None, front_end: str = "session") -> None:
+                 choose: Chooser | None = None, front_end: str = "session", acts: bool = True) -> None:
         """`scene` defaults to `config.scene` read from its file; `backend` to one started on the first
         command that acts; `choose` answers "which one?" (a person at a terminal, or a chooser of one's
-        own), else `config.chooser` says who does; `front_end` names the front end in the run records."""
+        own), else `config.chooser` says who does; `front_end` names the front end in the run records.
+        A session that only plans (not `acts`) leaves the room unlaid: a layout is the backend's."""
         from cogplan.world import load_scene
 
         self.config = config or RunConfig()
         self.scene = scene if scene is not None else load_scene(self.config.scene)
         self.backend_name = self.config.backend_for(self.scene)
         self._options = self.config.backend_options(self.backend_name)  # what the backend cannot do is said now
-        if self.backend_name == "pybullet" and backend is None:
+        if acts and self.backend_name == "pybullet" and backend is None:
             from cogplan.world.layout import laid_out
 
             laid_out(self.scene)  # a room that cannot be laid out is a usage error now, not a failed run
