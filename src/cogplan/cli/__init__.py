@@ -8,6 +8,9 @@ errors load nothing heavy; what a command needs is imported when it runs.
 
 from __future__ import annotations
 
+import atexit
+import functools
+import gc
 import importlib
 import os
 import sys
@@ -37,10 +40,21 @@ def build_parser():
     return parser
 
 
+@functools.cache
+def _exit_without_collecting() -> None:
+    """Freeze what is alive once every other exit handler has run (atexit runs the first registered last).
+
+    Python's last collections at exit walk every object a command loaded (spaCy's, unified-planning's),
+    a tenth of a one-shot command; the process is ending, so its memory goes with it unwalked.
+    """
+    atexit.register(gc.freeze)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run `cogplan ARGV…`; the exit status (0, or the status of the error's kind)."""
     from cogplan.cli.output import report_error, stdout_for_results
 
+    _exit_without_collecting()
     argv = list(sys.argv[1:] if argv is None else argv)
     wants_json = "--json" in argv
     with stdout_for_results() as out:
