@@ -20,20 +20,32 @@ MAX_LINES = 400
 
 # What each part of cogplan may import of cogplan, besides itself: the layers below it. The front
 # ends (cli, server, ros2, bench, alfred) sit on the session; the session on everything under it.
-LEAVES = {"errors", "events", "records", "trace", "client"}
+_CORE = {"session", "trees", "planning", "goals", "language", "backends", "world", "errors", "events", "records",
+         "trace", "caching"}
 LAYERS = {
     "errors": set(),
     "events": set(),
     "records": set(),
+    "caching": set(),
     "trace": {"events"},
     "client": {"errors"},
+    "cluster": {"errors"},
+    "pool": {"errors"},
     "world": {"errors"},
-    "language": {"world", "errors"},
+    "language": {"world", "errors", "caching"},
     "goals": {"language", "world", "errors"},
-    "planning": {"world", "errors"},
+    "planning": {"world", "errors", "caching"},
     "backends": {"world", "errors"},
     "trees": {"backends", "world", "errors", "events"},
-    "session": {"trees", "planning", "goals", "language", "backends", "world", "errors", "events", "records", "trace"},
+    "session": _CORE - {"session"},
+    "corpus": {"goals", "language", "world", "errors"},
+    "examples": {"session", "trees", "world"},
+    "server": _CORE,
+    "ros2": _CORE,
+    "alfred": _CORE | {"cluster", "pool"},
+    "bench": _CORE | {"server", "ros2", "client", "cluster", "pool", "examples"},
+    "cli": _CORE | {"server", "ros2", "alfred", "bench", "client", "cluster", "pool", "corpus", "examples"},
+    "__main__": {"cli"},
 }
 
 
@@ -148,6 +160,12 @@ def test_each_layer_imports_only_the_layers_below_it(layer):
     assert wrong == []
 
 
+def test_every_part_of_cogplan_has_its_place_in_the_layers():
+    """A new package or top-level module says what it may import before the layer check can pass over it."""
+    parts = {_layer(name) for name in modules()} - {""}
+    assert sorted(parts - set(LAYERS)) == []
+
+
 def test_no_module_is_over_400_lines():
     long = {name: lines for name, path in modules().items() if (lines := len(path.read_text().splitlines())) > MAX_LINES}
     assert long == {}
@@ -157,3 +175,14 @@ def test_a_real_cycle_and_a_private_import_would_be_found(tmp_path):
     """The checks themselves catch what they look for."""
     assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
     assert _cycles({"a": {"b"}, "b": set()}) == []
+
+
+def test_goals_are_written_without_the_planning_library():
+    """Goals are atoms over the scene's names; only planning/ turns them into unified-planning's objects."""
+    found = sorted({f"{name}: {node.module if isinstance(node, ast.ImportFrom) else alias.name}"
+                    for name, path in modules().items() if _layer(name) == "goals"
+                    for node in _runtime_nodes(ast.parse(path.read_text()))
+                    if isinstance(node, (ast.Import, ast.ImportFrom))
+                    for alias in node.names
+                    if ((node.module or "") if isinstance(node, ast.ImportFrom) else alias.name).startswith("unified_planning")})
+    assert found == []
