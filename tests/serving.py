@@ -29,11 +29,11 @@ def free_port() -> int:
         return probe.getsockname()[1]
 
 
-def request(method: str, url: str, body: dict | None = None, timeout: float = 10.0,
-            token: str | None = None) -> tuple[int, dict | None]:
-    """One HTTP request with a JSON body; the status and the parsed JSON answer."""
+def request(method: str, url: str, body: dict | None = None, timeout: float = 10.0, token: str | None = None,
+            headers: dict | None = None) -> tuple[int, dict | None]:
+    """One HTTP request with a JSON body (and `headers`: Host, Origin…); the status and the parsed JSON answer."""
     data = json.dumps(body).encode() if body is not None else None
-    headers = {"Content-Type": "application/json"} if body is not None else {}
+    headers = {**({"Content-Type": "application/json"} if body is not None else {}), **(headers or {})}
     if token:
         headers["Authorization"] = f"Bearer {token}"
     try:
@@ -53,8 +53,8 @@ class Served:
     log: Path
 
     def request(self, method: str, path: str, body: dict | None = None, token: str | None = None,
-                timeout: float = 10.0) -> tuple[int, dict | None]:
-        return request(method, self.url + path, body, timeout, token)
+                timeout: float = 10.0, headers: dict | None = None) -> tuple[int, dict | None]:
+        return request(method, self.url + path, body, timeout, token, headers)
 
     def output(self) -> str:
         return self.log.read_text()
@@ -69,16 +69,16 @@ def wait_until(condition, what: str, limit_s: float = 60.0) -> None:
 
 
 @contextlib.contextmanager
-def launched(folder: Path, *options: str) -> Iterator[Served]:
-    """`cogplan serve OPTIONS` on a free port, its runs recorded in FOLDER/runs. At the end it must stop on
-    SIGTERM (unless the test stopped it) with status 0, and its output must hold no traceback."""
+def launched(folder: Path, *options: str, host: str = "127.0.0.1", env: dict | None = None) -> Iterator[Served]:
+    """`cogplan serve OPTIONS` on a free port, its runs recorded in FOLDER/runs, asked for at `host`. At the end
+    it must stop on SIGTERM (unless the test stopped it) with status 0, and its output must hold no traceback."""
     port = free_port()
     log_path = folder / "serve.log"
-    env = {**os.environ, "COGPLAN_RUNS_DIR": str(folder / "runs")}
+    env = {**os.environ, "COGPLAN_RUNS_DIR": str(folder / "runs"), **(env or {})}
     with log_path.open("w") as log:
         process = subprocess.Popen([str(COGPLAN), "serve", "--port", str(port), *options], stdin=subprocess.DEVNULL,
                                    stdout=log, stderr=subprocess.STDOUT, env=env)
-    served = Served(f"http://127.0.0.1:{port}", process, log_path)
+    served = Served(f"http://{host}:{port}", process, log_path)
     deadline = time.monotonic() + SERVER_START_S
     while True:
         if process.poll() is not None:

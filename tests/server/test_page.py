@@ -134,6 +134,19 @@ def test_a_symbolic_run_is_drawn_as_it_ticks(live_server, browser):
     assert view["frames"] == 0
 
 
+@pytest.mark.parametrize("name", ["localhost", "127.0.0.1"])
+def test_the_page_drives_the_server_by_either_loopback_name(live_server, browser, name):
+    """The page's own requests (Host NAME, Origin http://NAME:PORT) pass the Host and Origin checks."""
+    status, session = live_server.request("POST", "/api/sessions", {"backend": "symbolic"})
+    port = live_server.url.rsplit(":", 1)[1]
+    browser.get(f"http://{name}:{port}/?session={session['id']}")
+    wait_until_connected(browser)
+    send(browser, COMMAND)
+    view = wait_for_run_end(browser, 45)
+    assert view["result"]["success"] is True and "Done" in browser.find_element(By.ID, "account").text
+    assert "refused" not in live_server.output()
+
+
 def test_a_replan_shows_the_plan_it_replaced(live_server, browser):
     open_session(live_server, browser, "symbolic", fail=["pick=4"])  # past its retries: the stage is replanned
     send(browser, COMMAND)

@@ -25,10 +25,17 @@ def add_parser(commands) -> None:
     options.reading(p)
     p.add_argument("--token", default=None,
                    help="clients must send 'Authorization: Bearer TOKEN' (default: $COGPLAN_TOKEN; needed off loopback)")
+    p.add_argument("--allowed-host", action="append", default=[], metavar="NAME",
+                   help="a host name clients may reach the server by, besides localhost, 127.0.0.1, [::1] and the "
+                   "address listened on; others are refused (421), against DNS rebinding; repeatable; '*': any "
+                   "(only with --token)")
+    p.add_argument("--allowed-origin", action="append", default=[], metavar="ORIGIN",
+                   help="a site (https://HOST[:PORT]) whose web pages may drive the server, besides its own pages; "
+                   "repeatable (default: none; programs that send no Origin are not concerned)")
     p.add_argument("--max-sessions", type=options.AT_LEAST_ONE, default=16, help="sessions open at once (default: 16)")
     p.add_argument("--max-body", type=options.AT_LEAST_ONE, default=64 * 1024, metavar="BYTES",
                    help="largest request body accepted (default: 65536; larger: 413)")
-    p.add_argument("--access-log", action="store_true", help="log every request")
+    p.add_argument("--access-log", action="store_true", help="log every request (a token in a URL hidden)")
     p.add_argument("--json", action="store_true", help="print the address as one JSON object once listening")
 
 
@@ -38,7 +45,8 @@ def run(args: argparse.Namespace, out) -> int:
     token = args.token or os.environ.get("COGPLAN_TOKEN") or None
     config = ServeConfig(host=args.host, port=args.port, token=token,
                          defaults=options.config_from(args, chooser="ask", durable_trace=False),
-                         max_body_bytes=args.max_body, max_sessions=args.max_sessions, access_log=args.access_log)
+                         max_body_bytes=args.max_body, max_sessions=args.max_sessions, access_log=args.access_log,
+                         allowed_hosts=tuple(args.allowed_host), allowed_origins=tuple(args.allowed_origin))
     server = Server(config)
     progress(args, "loading the scene, the language model and the planner...")
     server.warm_up()

@@ -3,10 +3,7 @@
 from __future__ import annotations
 
 import asyncio
-import hmac
 import json
-import logging
-from dataclasses import dataclass
 from importlib import resources
 from typing import Literal
 
@@ -19,20 +16,13 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.websockets import WebSocketDisconnect
 
 from cogplan.errors import CogplanError
+from cogplan.server.guard import ApiLimits, Guard
 from cogplan.server.sessions import NoSuchSession, ServerSession, Sessions
 
-log = logging.getLogger("cogplan.serve")
-
-MAX_BODY_BYTES = 64 * 1024  # a command, a session's settings: far less than this
 # An error of a request (not of a run: those are in the run's result) and its HTTP status.
 _STATUS = {"busy": 409, "not_found": 404, "usage": 400, "unauthorized": 401, "too_large": 413,
-           "backend_unavailable": 503, "viewer_unavailable": 503, "invalid_request": 422, "internal": 500}
-
-
-@dataclass(frozen=True)
-class ApiLimits:
-    token: str | None = None  # when set, every /api/ request but /api/health needs it (Bearer, or ?token= for pages)
-    max_body_bytes: int = MAX_BODY_BYTES
+           "backend_unavailable": 503, "viewer_unavailable": 503, "invalid_request": 422, "internal": 500,
+           "host_not_allowed": 421, "origin_not_allowed": 403}
 
 
 class _Settings(BaseModel):
@@ -76,7 +66,7 @@ def error_response(status: int, kind: str, message: str, **extra) -> JSONRespons
     return JSONResponse({"error": {"kind": kind, "message": message, **extra}}, status_code=status)
 
 
-def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
+def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> Guard:
     """The server's ASGI app over `sessions`: the FastAPI app (`.app`) inside the guard of `limits`."""
     from cogplan import __version__
 
@@ -243,7 +233,7 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
                 raise
             return unfinished_payload(request.command, error)
 
-    return _Guard(app, limits)
+    return Guard(app, limits)
 
 
 async def _feed(websocket: WebSocket, session: ServerSession) -> None:
@@ -289,87 +279,3 @@ def _static_file(name: str) -> Response:
         return error_response(404, "not_found", f"no page file {name}")
     return Response(path.read_bytes(), media_type=media.get(name.rsplit(".", 1)[-1], "application/octet-stream"),
                     headers={"Cache-Control": "no-cache"})
-
-
-class _Guard:
-    """The outermost layer: the token, the body size limit, and a last catch so that no traceback
-    ever reaches a client (or the server's output) whatever goes wrong inside."""
-
-    def __init__(self, app, limits: ApiLimits) -> None:
-        self.app, self.limits = app, limits
-
-    async def __call__(self, scope, receive, send) -> None:
-        if scope["type"] not in ("http", "websocket"):
-            return await self.app(scope, receive, send)
-        path = scope.get("path", "")
-        if self.limits.token and path.startswith("/api/") and path != "/api/health" and not self._authorised(scope):
-            if scope["type"] == "websocket":
-                await send({"type": "websocket.close", "code": 4401, "reason": "a token is needed"})
-                return
-            return await _send_json(send, 401, "unauthorized",
-                                    "this server needs its token: Authorization: Bearer TOKEN (or ?token=TOKEN)")
-        if scope["type"] == "http":
-            replayed = await self._whole_body(scope, receive, send)
-            if replayed is None:
-                return
-            receive = replayed
-        started = False
-
-        async def watched_send(message) -> None:
-            nonlocal started
-            if message["type"] == "http.response.start":
-                started = True
-            await send(message)
-
-        try:
-            await self.app(scope, receive, watched_send)
-        except Exception as exc:  # a bug: one line in the server's log, a JSON error to the client
-            log.error("internal error on %s %s: %s: %s", scope.get("method", "WS"), path, type(exc).__name__, exc)
-            if scope["type"] == "http" and not started:
-                await _send_json(send, 500, "internal", f"internal error: {type(exc).__name__}: {exc}")
-
-    def _authorised(self, scope) -> bool:
-        expected = self.limits.token.encode()
-        for name, value in scope.get("headers", []):
-            if name == b"authorization" and hmac.compare_digest(value, b"Bearer " + expected):
-                return True
-        from urllib.parse import parse_qs
-
-        given = parse_qs(scope.get("query_string", b"").decode("latin-1")).get("token", [])
-        return any(hmac.compare_digest(token.encode(), expected) for token in given)
-
-    async def _whole_body(self, scope, receive, send):
-        """The request's body read up to the limit, handed on as one message; None when refused."""
-        limit = self.limits.max_body_bytes
-        declared = dict(scope.get("headers", [])).get(b"content-length")
-        too_large = f"the request body is over the server's limit of {limit} bytes"
-        if declared is not None and declared.isdigit() and int(declared) > limit:
-            await _send_json(send, 413, "too_large", too_large)
-            return None
-        body, more = b"", True
-        while more:
-            message = await receive()
-            if message["type"] == "http.disconnect":
-                return None
-            body += message.get("body", b"")
-            more = message.get("more_body", False)
-            if len(body) > limit:
-                await _send_json(send, 413, "too_large", too_large)
-                return None
-        handed = False
-
-        async def replay():
-            nonlocal handed
-            if not handed:
-                handed = True
-                return {"type": "http.request", "body": body, "more_body": False}
-            return await receive()
-
-        return replay
-
-
-async def _send_json(send, status: int, kind: str, message: str) -> None:
-    body = json.dumps({"error": {"kind": kind, "message": message}}).encode()
-    await send({"type": "http.response.start", "status": status,
-                "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())]})
-    await send({"type": "http.response.body", "body": body})

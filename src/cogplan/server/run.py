@@ -15,8 +15,11 @@ from typing import Callable, Iterator
 import uvicorn
 
 from cogplan.errors import UsageError
+from cogplan.server.hosts import HostPolicy, checked_policy
 from cogplan.server.sessions import Sessions
 from cogplan.session.config import RunConfig
+
+log = logging.getLogger("cogplan.serve")
 
 DEFAULT_PORT = 8765
 GRACE_S = 20  # after SIGTERM: how long running commands get to stop and connections to close
@@ -33,6 +36,8 @@ class ServeConfig:
     max_body_bytes: int = 64 * 1024
     max_sessions: int = 16
     access_log: bool = False
+    allowed_hosts: tuple[str, ...] = ()  # names besides the address listened on that Host may give ("*": any)
+    allowed_origins: tuple[str, ...] = ()  # sites whose pages may drive the server, besides its own
 
 
 def is_loopback(host: str) -> bool:
@@ -51,6 +56,7 @@ def check_config(config: ServeConfig) -> None:
                          "(or COGPLAN_TOKEN), which every client must send as 'Authorization: Bearer TOKEN'")
     if config.token is not None and len(config.token) < 8:
         raise UsageError("--token must be at least 8 characters")
+    checked_policy(config.host, config.port, False, config.allowed_hosts, config.allowed_origins, config.token)
 
 
 def bind(host: str, port: int) -> socket.socket:
@@ -79,18 +85,22 @@ class Server:
     """The sessions, the app and uvicorn; `run()` serves until SIGTERM, Ctrl-C or `stop()`."""
 
     def __init__(self, config: ServeConfig, front_end: str = "serve") -> None:
-        from cogplan.server.app import ApiLimits, create_app
+        from cogplan.server.app import create_app
+        from cogplan.server.guard import ApiLimits
 
         check_config(config)
         self.config = config
         self.sessions = Sessions(config.defaults, limit=config.max_sessions, front_end=front_end)
         self.sock = bind(config.host, config.port)
         self.url = address_of(self.sock)
-        app = create_app(self.sessions, ApiLimits(config.token, config.max_body_bytes))
-        uv_config = uvicorn.Config(app, log_level="warning", access_log=config.access_log, lifespan="off",
+        hosts = HostPolicy(config.host, self.sock.getsockname()[1], False, config.allowed_hosts,
+                           config.allowed_origins)
+        app = create_app(self.sessions, ApiLimits(config.token, config.max_body_bytes, hosts, config.access_log))
+        # uvicorn's own access log would show a ?token= in the clear: the guard keeps the log instead.
+        uv_config = uvicorn.Config(app, log_level="warning", access_log=False, lifespan="off",
                                    timeout_graceful_shutdown=GRACE_S, ws="websockets-sansio")
         self._uvicorn = _Uvicorn(uv_config, on_exit=self._stopping)
-        logging.getLogger("cogplan.serve").setLevel(logging.INFO)
+        _log_to_stderr()
 
     def warm_up(self) -> None:
         """Read the default scene and load the language model and the planner before the first command."""
@@ -126,6 +136,24 @@ class Server:
             session.feed.publish_end()
         if stopped:
             print(f"cogplan serve: stopping {stopped} running command(s)", file=sys.stderr, flush=True)
+
+
+class _Stderr(logging.StreamHandler):
+    """A handler writing to whatever standard error is when a line is logged (a test may have replaced it)."""
+
+    def emit(self, record: logging.LogRecord) -> None:
+        self.stream = sys.stderr
+        super().emit(record)
+
+
+def _log_to_stderr() -> None:
+    """The server's log (refusals, errors, the access log) on standard error, each line marked as cogplan serve's."""
+    if not any(isinstance(handler, _Stderr) for handler in log.handlers):
+        handler = _Stderr()
+        handler.setFormatter(logging.Formatter("cogplan serve: %(message)s"))
+        log.addHandler(handler)
+        log.propagate = False
+    log.setLevel(logging.INFO)
 
 
 class _Uvicorn(uvicorn.Server):
