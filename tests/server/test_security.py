@@ -1,8 +1,11 @@
-"""cogplan serve made safe to expose, against real servers: the Host and Origin checks."""
+"""cogplan serve made safe to expose, against real servers: the Host and Origin checks, the scenes a request may
+name, TLS with a client that verifies the certificate, the token kept out of the log, and the warning off loopback."""
 
 from __future__ import annotations
 
 import json
+import subprocess
+from pathlib import Path
 from urllib.parse import urlsplit
 
 import pytest
@@ -10,6 +13,11 @@ from serving import launched, wait_until
 from websockets.exceptions import InvalidStatus
 from websockets.sync.client import connect
 
+from cogplan.world.scene import domains_root
+from paths import COGPLAN
+
+WAREHOUSE = domains_root() / "warehouse" / "scenes" / "warehouse.toml"
+DEPOT = WAREHOUSE.read_text().replace('name = "warehouse"', 'name = "depot"')  # a scene file of one's own
 DASHBOARD = "https://dashboard.example"
 
 
@@ -75,9 +83,86 @@ def test_a_page_of_another_site_may_not_drive_the_server_nor_open_its_feed(guard
                "the refusal in the server's log", 10)
 
 
+def test_a_scene_path_is_refused_listing_the_named_scenes(guarded, tmp_path):
+    readable = tmp_path / "depot.toml"
+    readable.write_text(DEPOT)  # a good scene file the server could read
+    for scene in ("/etc/passwd", "../../../../etc/passwd", str(readable), str(WAREHOUSE), "depot.toml"):
+        for path, body in (("/api/sessions", {"scene": scene}), ("/api/run", {"command": "lift the red crate",
+                                                                               "scene": scene})):
+            status, answer = guarded.request("POST", path, body)
+            assert status == 400 and answer["error"]["kind"] == "usage", (scene, answer)
+            assert {"kitchen", "warehouse"} <= set(answer["error"]["candidates"])
+            assert "scene_toml" in answer["error"]["message"] and "root:" not in json.dumps(answer)
+    status, answer = guarded.request("POST", "/api/sessions", {"scene": "no-such-room"})
+    assert status == 400 and "no scene named 'no-such-room'" in answer["error"]["message"]
+    status, session = guarded.request("POST", "/api/sessions", {"scene": "warehouse"})
+    assert status == 201 and session["scene"] == "warehouse"
+
+
+def test_scene_toml_in_the_request_is_read_as_a_scene_file_is(guarded):
+    status, session = guarded.request("POST", "/api/sessions", {"scene_toml": DEPOT})
+    assert status == 201 and session["scene"] == "depot" and session["backend"] == "symbolic"
+    status, result = guarded.request("POST", f"/api/sessions/{session['id']}/commands",
+                                     {"command": "move the red crate to dock 1"})
+    assert result["success"] and "(stored red_crate dock_1)" in result["final_state"]
+    status, result = guarded.request("POST", "/api/run", {"command": "scan the green crate", "scene_toml": DEPOT})
+    assert status == 200 and result["success"]
+    refused = {
+        "not TOML": "name = [unclosed",
+        "malformed": DEPOT + '\n[objects.ghost]\ntype = "spaceship"\n',
+        "not installed": DEPOT.replace('domain = "warehouse"', 'domain = "../../../tmp/elsewhere"'),
+        "names no domain": DEPOT.replace('domain = "warehouse"', ""),
+    }
+    for why, text in refused.items():
+        status, answer = guarded.request("POST", "/api/sessions", {"scene_toml": text})
+        assert status == 400 and answer["error"]["kind"] == "usage" and why in answer["error"]["message"], answer
+    status, answer = guarded.request("POST", "/api/sessions", {"scene_toml": DEPOT, "scene": "kitchen"})
+    assert status == 400 and "not both" in answer["error"]["message"]
+    status, answer = guarded.request("POST", "/api/sessions", {"scene_toml": DEPOT + "#" * 300_000})
+    assert status == 422 and answer["error"]["fields"] == ["scene_toml"]
+
+
+def test_run_server_with_a_scene_file_sends_its_content(guarded, tmp_path):
+    scene = tmp_path / "depot.toml"
+    scene.write_text(DEPOT)
+    done = subprocess.run([str(COGPLAN), "run", "move the blue crate to dock 2", "--server", guarded.url, "--scene",
+                           str(scene), "--json"], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert "(stored blue_crate dock_2)" in json.loads(done.stdout)["final_state"]
+
+
+@pytest.fixture(scope="module")
+def scene_folder(tmp_path_factory):
+    """A `cogplan serve --scene-dir` and its folder: rooms/depot.toml in it, a link out of it, a scene beside it."""
+    root = tmp_path_factory.mktemp("scene-dir")
+    folder = root / "scenes"
+    (folder / "rooms").mkdir(parents=True)
+    (folder / "rooms" / "depot.toml").write_text(DEPOT)
+    (root / "outside.toml").write_text(DEPOT.replace('"depot"', '"outside"'))
+    (folder / "escape.toml").symlink_to(root / "outside.toml")
+    with launched(root, "--backend", "symbolic", "--scene-dir", str(folder)) as served:
+        yield served, folder
+
+
+def test_with_a_scene_dir_only_the_files_under_it_are_read(scene_folder):
+    served, folder = scene_folder
+    for scene in ("rooms/depot.toml", str(folder / "rooms" / "depot.toml"), "rooms/../rooms/depot.toml"):
+        status, session = served.request("POST", "/api/sessions", {"scene": scene})
+        assert status == 201 and session["scene"] == "depot", (scene, session)
+    assert served.request("POST", "/api/sessions", {"scene": "kitchen"})[1]["scene"] == "kitchen"
+    for scene in ("../outside.toml", "escape.toml", str(folder.parent / "outside.toml"), "/etc/passwd"):
+        status, answer = served.request("POST", "/api/sessions", {"scene": scene})
+        assert status == 400 and "not under the server's scene folder" in answer["error"]["message"], (scene, answer)
+    status, answer = served.request("POST", "/api/sessions", {"scene": "rooms/missing.toml"})
+    assert status == 400 and "rooms/depot.toml" in answer["error"]["candidates"]
+    assert "escape.toml" not in answer["error"]["candidates"]
+    assert str(folder) not in answer["error"]["message"]  # the server's folder is its own business
+
+
 @pytest.mark.parametrize("options, problem", [
     (["--allowed-host", "*"], "--token"),
     (["--allowed-origin", "evil.example"], "--allowed-origin takes an origin"),
+    (["--scene-dir", "no-such-folder"], "is not a folder"),
 ])
 def test_security_options_that_cannot_be_honoured_stop_the_server_before_it_starts(tmp_path, capfd, monkeypatch,
                                                                                    options, problem):

@@ -34,15 +34,34 @@ def refuse_local_options(args: argparse.Namespace) -> None:
 
 def session_settings(args: argparse.Namespace) -> dict:
     """What a request to the server asks for, from the command line; what is not given is the server's default."""
-    scene = args.scene
+    scene, scene_toml = args.scene, None
     if scene.endswith(".toml") and Path(scene).is_file():
-        scene = str(Path(scene).resolve())  # the server reads it (it runs on this machine, or shares its files)
-    settings = {"scene": scene, "planner": args.planner, "timeout": args.timeout, "nlu": args.nlu,
+        scene, scene_toml = None, scene_file_content(Path(scene))  # the server opens no file a request names
+    settings = {"scene": scene, "scene_toml": scene_toml, "planner": args.planner, "timeout": args.timeout, "nlu": args.nlu,
                 "choose": "nearest" if getattr(args, "choose", "ask") == "nearest" else None}
     if hasattr(args, "backend"):
         settings.update(backend=args.backend, retries=args.retries, max_replans=args.max_replans, seed=args.seed,
                         fail=args.fail or None, inject=getattr(args, "inject", None) or None)
     return {key: value for key, value in settings.items() if value is not None}
+
+
+def scene_file_content(path: Path) -> str:
+    """A scene file's TOML to send to a server, naming its domain: a file in a domain's scenes/ folder
+    names it by where it is, which the server cannot see."""
+    import tomllib
+
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise UsageError(f"cannot read scene file {path}: {getattr(exc, 'strerror', None) or exc}") from None
+    try:
+        names_domain = "domain" in tomllib.loads(text)
+    except tomllib.TOMLDecodeError:
+        return text  # the server says what is wrong with it, as it would with the file
+    folder = path.resolve().parent
+    if not names_domain and folder.name == "scenes" and (folder.parent / "domain.pddl").is_file():
+        return f"domain = {json.dumps(folder.parent.name)}\n" + text
+    return text
 
 
 def plan_or_run_remotely(args: argparse.Namespace, out, verb: str) -> int:

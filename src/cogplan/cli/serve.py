@@ -32,6 +32,9 @@ def add_parser(commands) -> None:
     p.add_argument("--allowed-origin", action="append", default=[], metavar="ORIGIN",
                    help="a site (https://HOST[:PORT]) whose web pages may drive the server, besides its own pages; "
                    "repeatable (default: none; programs that send no Origin are not concerned)")
+    p.add_argument("--scene-dir", metavar="DIR", default=None,
+                   help="requests may also name scene files under DIR by path (default: none, only named scenes "
+                   "and scene TOML sent in the request)")
     p.add_argument("--max-sessions", type=options.AT_LEAST_ONE, default=16, help="sessions open at once (default: 16)")
     p.add_argument("--max-body", type=options.AT_LEAST_ONE, default=64 * 1024, metavar="BYTES",
                    help="largest request body accepted (default: 65536; larger: 413)")
@@ -46,7 +49,8 @@ def run(args: argparse.Namespace, out) -> int:
     config = ServeConfig(host=args.host, port=args.port, token=token,
                          defaults=options.config_from(args, chooser="ask", durable_trace=False),
                          max_body_bytes=args.max_body, max_sessions=args.max_sessions, access_log=args.access_log,
-                         allowed_hosts=tuple(args.allowed_host), allowed_origins=tuple(args.allowed_origin))
+                         allowed_hosts=tuple(args.allowed_host), allowed_origins=tuple(args.allowed_origin),
+                         scene_dir=args.scene_dir)
     server = Server(config)
     progress(args, "loading the scene, the language model and the planner...")
     server.warm_up()

@@ -17,6 +17,7 @@ from starlette.websockets import WebSocketDisconnect
 
 from cogplan.errors import CogplanError
 from cogplan.server.guard import ApiLimits, Guard
+from cogplan.server.scenes import MAX_SCENE_TOML_BYTES
 from cogplan.server.sessions import NoSuchSession, ServerSession, Sessions
 
 # An error of a request (not of a run: those are in the run's result) and its HTTP status.
@@ -30,7 +31,11 @@ class _Settings(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    scene: str | None = Field(None, min_length=1, max_length=1000, description="a scene name or a .toml path on the server")
+    scene: str | None = Field(None, min_length=1, max_length=1000,
+                              description="a named scene of the installed domains (kitchen, warehouse…); with the "
+                                          "server's --scene-dir, also a .toml file under that folder")
+    scene_toml: str | None = Field(None, min_length=1, max_length=MAX_SCENE_TOML_BYTES,
+                                   description="a scene file's content, read as that file would be (instead of scene)")
     backend: Literal["symbolic", "pybullet"] | None = None
     planner: str | None = Field(None, min_length=1, max_length=100)
     timeout: float | None = Field(None, gt=0, le=3600, description="planning time limit per call, seconds")
@@ -125,7 +130,7 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> Guard:
     @app.post("/api/sessions", status_code=201, tags=["sessions"])
     def open_session(settings: _Settings) -> dict:
         """A new session: its own world (the scene at its start) and backend."""
-        return sessions.open(sessions.config(**settings.model_dump())).describe()
+        return sessions.open(*sessions.requested(settings.model_dump())).describe()
 
     @app.get("/api/sessions/{session_id}", tags=["sessions"])
     def session_info(session_id: str) -> dict:
@@ -212,7 +217,7 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> Guard:
     def run_once(request: _OneShot) -> dict:
         """Run one command in a new world and close it, as `cogplan run --json` does."""
         settings = request.model_dump(exclude={"command", "account"})
-        session = sessions.open(sessions.config(**settings))
+        session = sessions.open(*sessions.requested(settings))
         try:
             result = session.run(request.command)
             return {"result": result.to_json(), "account": result.account()} if request.account else result.to_json()
@@ -225,9 +230,10 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> Guard:
         from cogplan.session import Session
         from cogplan.session.presentation import plan_payload, unfinished_payload
 
-        config = sessions.config(**request.model_dump(exclude={"command", "account", "fail", "inject", "backend", "seed"}))
+        config, scene = sessions.requested(request.model_dump(exclude={"command", "account", "fail", "inject", "backend",
+                                                                       "seed"}))
         try:
-            return plan_payload(Session(config, sessions.scene(config.scene)).plan(request.command))
+            return plan_payload(Session(config, scene).plan(request.command))
         except CogplanError as error:
             if error.kind in ("usage", "backend_unavailable"):
                 raise

@@ -10,12 +10,14 @@ import sys
 import threading
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Callable, Iterator
 
 import uvicorn
 
 from cogplan.errors import UsageError
 from cogplan.server.hosts import HostPolicy, checked_policy
+from cogplan.server.scenes import SceneRules
 from cogplan.server.sessions import Sessions
 from cogplan.session.config import RunConfig
 
@@ -38,6 +40,7 @@ class ServeConfig:
     access_log: bool = False
     allowed_hosts: tuple[str, ...] = ()  # names besides the address listened on that Host may give ("*": any)
     allowed_origins: tuple[str, ...] = ()  # sites whose pages may drive the server, besides its own
+    scene_dir: str | None = None  # the folder whose scene files requests may name by path
 
 
 def is_loopback(host: str) -> bool:
@@ -56,6 +59,8 @@ def check_config(config: ServeConfig) -> None:
                          "(or COGPLAN_TOKEN), which every client must send as 'Authorization: Bearer TOKEN'")
     if config.token is not None and len(config.token) < 8:
         raise UsageError("--token must be at least 8 characters")
+    if config.scene_dir is not None and not Path(config.scene_dir).is_dir():
+        raise UsageError(f"--scene-dir {config.scene_dir!r} is not a folder")
     checked_policy(config.host, config.port, False, config.allowed_hosts, config.allowed_origins, config.token)
 
 
@@ -90,7 +95,8 @@ class Server:
 
         check_config(config)
         self.config = config
-        self.sessions = Sessions(config.defaults, limit=config.max_sessions, front_end=front_end)
+        scenes = SceneRules(Path(config.scene_dir) if config.scene_dir else None)
+        self.sessions = Sessions(config.defaults, limit=config.max_sessions, front_end=front_end, scene_rules=scenes)
         self.sock = bind(config.host, config.port)
         self.url = address_of(self.sock)
         hosts = HostPolicy(config.host, self.sock.getsockname()[1], False, config.allowed_hosts,

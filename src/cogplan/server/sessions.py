@@ -9,6 +9,7 @@ import threading
 from typing import Any
 
 from cogplan.errors import NotFound, UsageError
+from cogplan.server.scenes import SceneRules, scene_from_toml
 from cogplan.session.config import RunConfig
 from cogplan.session.live import LiveSession
 
@@ -90,10 +91,12 @@ class ServerSession(LiveSession):
 class Sessions:
     """The server's sessions by id, with the scenes they are made from read once."""
 
-    def __init__(self, defaults: RunConfig, limit: int = 16, front_end: str = "serve") -> None:
+    def __init__(self, defaults: RunConfig, limit: int = 16, front_end: str = "serve",
+                 scene_rules: SceneRules = SceneRules()) -> None:
         self.defaults = defaults
         self.limit = limit
         self.front_end = front_end
+        self.scene_rules = scene_rules
         self._sessions: dict[str, ServerSession] = {}
         self._scenes: dict[str, Any] = {}
         self._lock = threading.Lock()
@@ -108,7 +111,27 @@ class Sessions:
             raise UsageError(f"unknown session setting(s): {', '.join(unknown)}")
         return self.defaults.with_(**chosen)
 
+    def requested(self, settings: dict) -> tuple[RunConfig, Any]:
+        """The RunConfig and the scene of a request's settings (the API's names; None: not given): its scene a
+        named one, a file under the scene folder, or `scene_toml`'s content (`scene.SceneRules`)."""
+        settings = dict(settings)
+        scene_toml, scene = settings.pop("scene_toml", None), settings.get("scene")
+        if scene_toml is not None and scene is not None:
+            raise UsageError("give scene (a scene's name) or scene_toml (a scene file's content), not both")
+        config = self.config(**settings)
+        if scene_toml is not None:
+            return config, scene_from_toml(scene_toml)
+        if scene is None:
+            return config, self.scene(config.scene)
+        if not self.scene_rules.is_named(scene):
+            return config, self.scene_rules.load(scene)
+        with self._lock:  # a named scene: read once
+            if scene not in self._scenes:
+                self._scenes[scene] = self.scene_rules.load(scene)
+            return config, self._scenes[scene]
+
     def scene(self, name: str):
+        """The scene of the server's own settings (a name, or a path its operator gave), read once."""
         from cogplan.world import load_scene
 
         with self._lock:
@@ -116,11 +139,13 @@ class Sessions:
                 self._scenes[name] = load_scene(name)
             return self._scenes[name]
 
-    def open(self, config: RunConfig) -> ServerSession:
+    def open(self, config: RunConfig, scene=None) -> ServerSession:
+        """A new session of `config`, in `scene` (else the scene `config` names, read once)."""
         if len(self._sessions) >= self.limit:
             raise UsageError(f"the server holds its limit of {self.limit} sessions; close one first "
                              "(DELETE /api/sessions/ID)")
-        session = ServerSession(config, self.scene(config.scene), front_end=self.front_end)
+        session = ServerSession(config, scene if scene is not None else self.scene(config.scene),
+                                front_end=self.front_end)
         with self._lock:
             self._sessions[session.id] = session
         return session
