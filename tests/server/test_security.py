@@ -83,6 +83,12 @@ def test_a_page_of_another_site_may_not_drive_the_server_nor_open_its_feed(guard
                "the refusal in the server's log", 10)
 
 
+def test_a_loopback_client_is_given_the_paths_of_the_trace_and_record(guarded):
+    status, result = guarded.request("POST", "/api/run", {"command": "pick up the ball"})
+    assert Path(result["trace"]).is_file() and Path(result["record"]).is_file()
+    assert result["trace_id"] == Path(result["trace"]).name and result["record_id"] == Path(result["record"]).name
+
+
 def test_a_scene_path_is_refused_listing_the_named_scenes(guarded, tmp_path):
     readable = tmp_path / "depot.toml"
     readable.write_text(DEPOT)  # a good scene file the server could read

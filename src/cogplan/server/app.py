@@ -19,6 +19,7 @@ from cogplan.errors import CogplanError
 from cogplan.server.guard import ApiLimits, Guard
 from cogplan.server.scenes import MAX_SCENE_TOML_BYTES
 from cogplan.server.sessions import NoSuchSession, ServerSession, Sessions
+from cogplan.server.visibility import is_loopback_client, message_for, result_for
 
 # An error of a request (not of a run: those are in the run's result) and its HTTP status.
 _STATUS = {"busy": 409, "not_found": 404, "usage": 400, "unauthorized": 401, "too_large": 413,
@@ -143,10 +144,12 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> Guard:
         return Response(status_code=204)
 
     @app.post("/api/sessions/{session_id}/commands", tags=["commands"])
-    def run_command(session_id: str, request: _Command) -> dict:
-        """Run a command to its end in the session; the result is what `cogplan run --json` prints.
-        409 while the session runs another (unless `wait`)."""
-        return sessions.get(session_id).run(request.command, wait=request.wait).to_json()
+    def run_command(session_id: str, request: _Command, asked: Request) -> dict:
+        """Run a command to its end in the session; the result is what `cogplan run --json` prints (a client
+        not on the server's machine gets `trace_id` and `record_id` for the paths). 409 while the session runs
+        another (unless `wait`)."""
+        result = sessions.get(session_id).run(request.command, wait=request.wait).to_json()
+        return result_for(result, is_loopback_client(asked.scope))
 
     @app.post("/api/sessions/{session_id}/plan", tags=["commands"])
     def plan_in_session(session_id: str, request: _Command) -> dict:
@@ -183,10 +186,18 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> Guard:
         return {"habits": sessions.get(session_id).forget(request.what)}
 
     @app.get("/api/sessions/{session_id}/last", tags=["sessions"])
-    def last_run(session_id: str) -> dict:
+    def last_run(session_id: str, asked: Request) -> dict:
         """The last command: its result, plans and account."""
         showing = sessions.get(session_id).showing
-        return {"command": showing.command, "result": showing.result, "plan": showing.plan, "account": showing.account}
+        return {"command": showing.command, "result": result_for(showing.result, is_loopback_client(asked.scope)),
+                "plan": showing.plan, "account": showing.account}
+
+    @app.get("/api/sessions/{session_id}/trace", tags=["sessions"])
+    def trace(session_id: str, trace_id: str | None = None) -> dict:
+        """A command's trace, the events its trace file holds: the session's last, or the one of `trace_id`
+        (as a run's result gives it)."""
+        trace_id, events = sessions.get(session_id).trace(trace_id)
+        return {"trace_id": trace_id, "events": events}
 
     @app.get("/api/sessions/{session_id}/tree", tags=["sessions"])
     def tree(session_id: str) -> dict:
@@ -211,16 +222,17 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> Guard:
             await websocket.close(code=4404, reason="no such session")
             return
         await websocket.accept()
-        await _feed(websocket, session)
+        await _feed(websocket, session, is_loopback_client(websocket.scope))
 
     @app.post("/api/run", tags=["one-shot"])
-    def run_once(request: _OneShot) -> dict:
+    def run_once(request: _OneShot, asked: Request) -> dict:
         """Run one command in a new world and close it, as `cogplan run --json` does."""
         settings = request.model_dump(exclude={"command", "account"})
         session = sessions.open(*sessions.requested(settings))
         try:
             result = session.run(request.command)
-            return {"result": result.to_json(), "account": result.account()} if request.account else result.to_json()
+            payload = result_for(result.to_json(), is_loopback_client(asked.scope))
+            return {"result": payload, "account": result.account()} if request.account else payload
         finally:
             sessions.close(session.id)
 
@@ -242,12 +254,12 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> Guard:
     return Guard(app, limits)
 
 
-async def _feed(websocket: WebSocket, session: ServerSession) -> None:
-    queue = session.feed.join()
+async def _feed(websocket: WebSocket, session: ServerSession, loopback: bool) -> None:
+    queue = session.feed.join(loopback)
     listening = asyncio.ensure_future(_until_closed(websocket))
     try:
         hello = await asyncio.to_thread(session.hello)
-        await websocket.send_text(json.dumps(hello, default=str))
+        await websocket.send_text(json.dumps(message_for(hello, loopback), default=str))
         while True:
             waiting = asyncio.ensure_future(queue.get())
             done, _ = await asyncio.wait({waiting, listening}, return_when=asyncio.FIRST_COMPLETED)

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 from urllib.parse import parse_qsl, urlencode
 
 from cogplan.server.hosts import STATE_CHANGING, HostPolicy
+from cogplan.server.visibility import is_loopback_client
 
 log = logging.getLogger("cogplan.serve")
 
@@ -74,7 +75,8 @@ class Guard:
         except Exception as exc:  # a bug: one line in the server's log, a JSON error to the client
             log.error("internal error on %s %s: %s: %s", _method(scope), scope.get("path", ""), type(exc).__name__, exc)
             if scope["type"] == "http" and status["code"] is None:
-                await send_json(send, 500, "internal", f"internal error: {type(exc).__name__}: {exc}")
+                detail = f": {exc}" if is_loopback_client(scope) else " (the server's log says more)"
+                await send_json(send, 500, "internal", f"internal error: {type(exc).__name__}{detail}")
 
     def _refusal(self, scope, headers: dict[bytes, bytes]) -> tuple[int, str, str, str] | None:
         """(status, kind, message to the client, reason for the log) of a request refused; None when it may go on."""

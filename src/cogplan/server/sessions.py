@@ -6,14 +6,18 @@ from __future__ import annotations
 import asyncio
 import json
 import threading
+from pathlib import Path
 from typing import Any
 
 from cogplan.errors import NotFound, UsageError
+from cogplan.events import MessageType
 from cogplan.server.scenes import SceneRules, scene_from_toml
+from cogplan.server.visibility import file_id, message_for
 from cogplan.session.config import RunConfig
 from cogplan.session.live import LiveSession
 
 QUEUE_LIMIT = 500  # messages waiting for one slow viewer before the oldest are dropped
+TRACES_KEPT = 1000  # of a session's runs, the traces `GET /api/sessions/ID/trace` serves by id
 # The API's names for a session's settings, and the RunConfig field each sets.
 SETTINGS = {"scene": "scene", "backend": "backend", "planner": "planner", "timeout": "timeout", "retries": "retries",
             "max_replans": "max_replans", "seed": "seed", "nlu": "reader", "choose": "chooser", "fail": "failures",
@@ -28,16 +32,17 @@ class NoSuchSession(NotFound):
 
 class LiveFeed:
     """Messages for every connected viewer of one session, handed from the run's thread to each
-    viewer's event loop; a viewer too slow to keep up loses its oldest messages, not the run."""
+    viewer's event loop; a viewer too slow to keep up loses its oldest messages, not the run. A viewer
+    not on this machine is sent the run results without the server's paths (`visibility.message_for`)."""
 
     def __init__(self) -> None:
-        self._viewers: dict[asyncio.Queue, asyncio.AbstractEventLoop] = {}
+        self._viewers: dict[asyncio.Queue, tuple[asyncio.AbstractEventLoop, bool]] = {}
         self._lock = threading.Lock()
 
-    def join(self) -> asyncio.Queue:
+    def join(self, loopback: bool = True) -> asyncio.Queue:
         queue: asyncio.Queue = asyncio.Queue()
         with self._lock:
-            self._viewers[queue] = asyncio.get_running_loop()
+            self._viewers[queue] = (asyncio.get_running_loop(), loopback)
         return queue
 
     def leave(self, queue: asyncio.Queue) -> None:
@@ -49,12 +54,14 @@ class LiveFeed:
         return len(self._viewers)
 
     def publish(self, message: dict) -> None:
-        text = json.dumps(message, default=str)
         with self._lock:
             viewers = list(self._viewers.items())
-        for queue, loop in viewers:
+        texts: dict[bool, str] = {}
+        for queue, (loop, loopback) in viewers:
+            if loopback not in texts:
+                texts[loopback] = json.dumps(message_for(message, loopback), default=str)
             try:
-                loop.call_soon_threadsafe(_offer, queue, text)
+                loop.call_soon_threadsafe(_offer, queue, texts[loopback])
             except RuntimeError:  # that viewer's loop has closed
                 self.leave(queue)
 
@@ -62,7 +69,7 @@ class LiveFeed:
         """Tell every viewer the feed ends (the server is stopping)."""
         with self._lock:
             viewers = list(self._viewers.items())
-        for queue, loop in viewers:
+        for queue, (loop, _) in viewers:
             try:
                 loop.call_soon_threadsafe(queue.put_nowait, None)
             except RuntimeError:
@@ -76,16 +83,40 @@ def _offer(queue: asyncio.Queue, text: str) -> None:
 
 
 class ServerSession(LiveSession):
-    """A live session served over HTTP: its messages go to the pages watching, frames only while one does."""
+    """A live session served over HTTP: its messages go to the pages watching, frames only while one does;
+    the traces of its runs are kept by id, for `trace()`."""
 
     def __init__(self, config: RunConfig, scene=None, front_end: str = "serve") -> None:
         super().__init__(config, scene, front_end=front_end)
         self.feed = LiveFeed()
+        self.traces: dict[str, str] = {}  # a trace's id: its path, for the session's runs in order
         self.listen(self.feed.publish)
+        self.listen(self._keep_trace)
         self.show_camera_while(lambda: self.feed.viewers > 0)
 
     def describe(self) -> dict:
         return {**super().describe(), "viewers": self.feed.viewers}
+
+    def trace(self, trace_id: str | None = None) -> tuple[str, list[dict]]:
+        """A run's trace, the last one unless `trace_id` names another of this session's: its id and events."""
+        if trace_id is None and self.traces:
+            trace_id = next(reversed(self.traces))
+        path = self.traces.get(trace_id) if trace_id is not None else None
+        if path is None:
+            raise NotFound(f"session {self.id} has no trace {trace_id!r}" if trace_id is not None
+                           else f"session {self.id} has run no command with a trace yet")
+        try:
+            lines = Path(path).read_text(encoding="utf-8").splitlines()
+        except OSError:
+            raise NotFound(f"trace {trace_id!r} of session {self.id} is no longer kept") from None
+        return trace_id, [json.loads(line) for line in lines if line.strip()]
+
+    def _keep_trace(self, message: dict) -> None:
+        path = (message.get("result") or {}).get("trace") if message.get("type") == MessageType.RUN_END else None
+        if path:
+            self.traces[file_id(path)] = path
+            while len(self.traces) > TRACES_KEPT:
+                self.traces.pop(next(iter(self.traces)))
 
 
 class Sessions:

@@ -245,7 +245,7 @@ var timeline_paper = null;
   let shownResult = null;  // which run's end is shown: the stream, the hello and the POST may each bring it
 
   function resultKey(result) {
-    return result ? result.record || result.trace || JSON.stringify(result) : null;
+    return result ? result.record_id || result.trace_id || JSON.stringify(result) : null;
   }
 
   // `fromHello`: the trace was just rebuilt and needs its last line again.
