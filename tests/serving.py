@@ -7,6 +7,7 @@ import json
 import os
 import signal
 import socket
+import ssl
 import subprocess
 import time
 import urllib.error
@@ -30,14 +31,15 @@ def free_port() -> int:
 
 
 def request(method: str, url: str, body: dict | None = None, timeout: float = 10.0, token: str | None = None,
-            headers: dict | None = None) -> tuple[int, dict | None]:
+            headers: dict | None = None, context: ssl.SSLContext | None = None) -> tuple[int, dict | None]:
     """One HTTP request with a JSON body (and `headers`: Host, Origin…); the status and the parsed JSON answer."""
     data = json.dumps(body).encode() if body is not None else None
     headers = {**({"Content-Type": "application/json"} if body is not None else {}), **(headers or {})}
     if token:
         headers["Authorization"] = f"Bearer {token}"
     try:
-        with urllib.request.urlopen(urllib.request.Request(url, data, headers, method=method), timeout=timeout) as answer:
+        with urllib.request.urlopen(urllib.request.Request(url, data, headers, method=method), timeout=timeout,
+                                    context=context) as answer:
             status, text = answer.status, answer.read()
     except urllib.error.HTTPError as error:
         status, text = error.code, error.read()
@@ -51,10 +53,11 @@ class Served:
     url: str
     process: subprocess.Popen
     log: Path
+    context: ssl.SSLContext | None = None  # https: what trusts the server's certificate
 
     def request(self, method: str, path: str, body: dict | None = None, token: str | None = None,
                 timeout: float = 10.0, headers: dict | None = None) -> tuple[int, dict | None]:
-        return request(method, self.url + path, body, timeout, token, headers)
+        return request(method, self.url + path, body, timeout, token, headers, self.context)
 
     def output(self) -> str:
         return self.log.read_text()
@@ -69,16 +72,20 @@ def wait_until(condition, what: str, limit_s: float = 60.0) -> None:
 
 
 @contextlib.contextmanager
-def launched(folder: Path, *options: str, host: str = "127.0.0.1", env: dict | None = None) -> Iterator[Served]:
-    """`cogplan serve OPTIONS` on a free port, its runs recorded in FOLDER/runs, asked for at `host`. At the end
-    it must stop on SIGTERM (unless the test stopped it) with status 0, and its output must hold no traceback."""
+def launched(folder: Path, *options: str, host: str = "127.0.0.1", cafile: Path | None = None,
+             env: dict | None = None) -> Iterator[Served]:
+    """`cogplan serve OPTIONS` on a free port, its runs recorded in FOLDER/runs; asked for at `host` (with
+    --tls-cert among the options: over HTTPS, trusting `cafile`). At the end it must stop on SIGTERM (unless
+    the test stopped it) with status 0, and its output must hold no traceback."""
     port = free_port()
     log_path = folder / "serve.log"
     env = {**os.environ, "COGPLAN_RUNS_DIR": str(folder / "runs"), **(env or {})}
     with log_path.open("w") as log:
         process = subprocess.Popen([str(COGPLAN), "serve", "--port", str(port), *options], stdin=subprocess.DEVNULL,
                                    stdout=log, stderr=subprocess.STDOUT, env=env)
-    served = Served(f"http://{host}:{port}", process, log_path)
+    tls = "--tls-cert" in options
+    context = ssl.create_default_context(cafile=str(cafile) if cafile else None) if tls else None
+    served = Served(f"{'https' if tls else 'http'}://{host}:{port}", process, log_path, context)
     deadline = time.monotonic() + SERVER_START_S
     while True:
         if process.poll() is not None:

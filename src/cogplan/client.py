@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import json
 import os
+import ssl
+import stat
 import urllib.error
 import urllib.request
 from dataclasses import dataclass
@@ -13,12 +15,20 @@ from cogplan.errors import CogplanError, UsageError
 
 SERVER_ENV = "COGPLAN_SERVER"
 TOKEN_ENV = "COGPLAN_TOKEN"
+TOKEN_FILE_ENV = "COGPLAN_TOKEN_FILE"
+CAFILE_ENV = "COGPLAN_CAFILE"
 
 
 class ServerUnreachable(CogplanError):
     """No cogplan server answers at the address given."""
 
     kind = "server_unreachable"
+
+
+class ServerUntrusted(CogplanError):
+    """The server's TLS certificate could not be verified: it may not be the server meant."""
+
+    kind = "server_untrusted"
 
 
 class ServerRefused(CogplanError):
@@ -42,11 +52,40 @@ def server_address(given: str | None) -> str | None:
     return url.rstrip("/")
 
 
+def token_from_environment() -> str | None:
+    """The token of $COGPLAN_TOKEN, else of the file $COGPLAN_TOKEN_FILE names; None when neither is set."""
+    token = os.environ.get(TOKEN_ENV) or None
+    if token is not None:
+        return token
+    path = os.environ.get(TOKEN_FILE_ENV) or None
+    return read_token_file(path) if path is not None else None
+
+
+def read_token_file(path: str) -> str:
+    """The token a file holds (its first line), refusing a file others than its owner may read or write."""
+    try:
+        with open(path, encoding="utf-8") as handle:
+            mode = os.fstat(handle.fileno()).st_mode
+            text = handle.read()
+    except OSError as exc:
+        raise UsageError(f"{TOKEN_FILE_ENV}: cannot read the token file {path}: {exc.strerror or exc}") from None
+    except UnicodeDecodeError:
+        raise UsageError(f"{TOKEN_FILE_ENV}: the token file {path} is not text") from None
+    if mode & (stat.S_IRWXG | stat.S_IRWXO):
+        raise UsageError(f"{TOKEN_FILE_ENV}: the token file {path} has mode {stat.S_IMODE(mode):04o}, so others "
+                         f"than its owner may read it; make it private with chmod 600 {path}")
+    token = text.strip().splitlines()[0].strip() if text.strip() else ""
+    if not token:
+        raise UsageError(f"{TOKEN_FILE_ENV}: the token file {path} is empty")
+    return token
+
+
 @dataclass(frozen=True)
 class Client:
     url: str
     token: str | None = None
     timeout: float = 3600.0  # a command runs to its end before the answer comes
+    cafile: str | None = None  # https: the certificate authority to trust (default: $COGPLAN_CAFILE, else the system's)
 
     def get(self, path: str) -> dict:
         return self._send("GET", path, None)
@@ -61,19 +100,35 @@ class Client:
         data = json.dumps(body).encode() if body is not None else None
         request = urllib.request.Request(self.url + path, data=data, method=method)
         request.add_header("Content-Type", "application/json")
-        token = self.token or os.environ.get(TOKEN_ENV)
+        token = self.token or token_from_environment()
         if token:
             request.add_header("Authorization", f"Bearer {token}")
         try:
-            with urllib.request.urlopen(request, timeout=self.timeout) as response:
+            with urllib.request.urlopen(request, timeout=self.timeout, context=self._tls()) as response:
                 text = response.read()
         except urllib.error.HTTPError as exc:
             raise _refusal(exc) from None
-        except (urllib.error.URLError, ConnectionError, TimeoutError) as exc:
+        except (urllib.error.URLError, ConnectionError, TimeoutError, ssl.SSLError) as exc:
             reason = getattr(exc, "reason", exc)
+            if isinstance(reason, ssl.SSLCertVerificationError):
+                raise ServerUntrusted(
+                    f"the server at {self.url} is not trusted: its certificate could not be verified "
+                    f"({reason.verify_message or reason}); give --cafile FILE (or {CAFILE_ENV}) with the certificate "
+                    "of the authority that signed it, or the server's own certificate if it signed itself") from None
             raise ServerUnreachable(f"no cogplan server answers at {self.url} ({reason}); start one with "
                                     "`cogplan serve`, or leave out --server and COGPLAN_SERVER") from None
         return json.loads(text) if text else None
+
+    def _tls(self) -> ssl.SSLContext | None:
+        """https: a context verifying the server's certificate and name, against --cafile or the system's CAs."""
+        if not self.url.startswith("https://"):
+            return None
+        cafile = self.cafile or os.environ.get(CAFILE_ENV) or None
+        try:
+            return ssl.create_default_context(cafile=cafile)
+        except (OSError, ssl.SSLError) as exc:
+            raise UsageError(f"--cafile {cafile}: cannot read certificates from it "
+                             f"({getattr(exc, 'strerror', None) or exc})") from None
 
 
 def _refusal(exc: urllib.error.HTTPError) -> ServerRefused:

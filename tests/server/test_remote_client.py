@@ -140,3 +140,4 @@ def test_a_client_on_another_machine_is_shown_ids_not_paths(other_machine, tmp_p
     assert kinds[0] == "run_start" and kinds[-1] == "run_end" and "action_end" in kinds
     assert seen["one_shot"]["result"]["success"] and seen["one_shot"]["account"].startswith("Done:")
     assert one_shot["success"]
+    assert f"warning: serving plain HTTP on {address}" in served.output()  # off loopback without TLS

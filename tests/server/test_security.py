@@ -4,6 +4,8 @@ name, TLS with a client that verifies the certificate, the token kept out of the
 from __future__ import annotations
 
 import json
+import os
+import shutil
 import subprocess
 from pathlib import Path
 from urllib.parse import urlsplit
@@ -19,6 +21,7 @@ from paths import COGPLAN
 WAREHOUSE = domains_root() / "warehouse" / "scenes" / "warehouse.toml"
 DEPOT = WAREHOUSE.read_text().replace('name = "warehouse"', 'name = "depot"')  # a scene file of one's own
 DASHBOARD = "https://dashboard.example"
+TOKEN = "a-token-for-the-security-tests"
 
 
 @pytest.fixture(scope="module")
@@ -165,7 +168,91 @@ def test_with_a_scene_dir_only_the_files_under_it_are_read(scene_folder):
     assert str(folder) not in answer["error"]["message"]  # the server's folder is its own business
 
 
+def _certificates(folder: Path) -> tuple[Path, Path, Path]:
+    """A private certificate authority, and a certificate it signed for localhost and 127.0.0.1 with its key."""
+    if shutil.which("openssl") is None:
+        why = "the HTTPS test makes its certificates with the openssl command: apt-get install openssl"
+        if os.environ.get("CI"):
+            pytest.fail(why)
+        pytest.skip(why)
+    ca, ca_key, cert, key, request = (folder / name for name in ("ca.pem", "ca.key", "server.pem", "server.key",
+                                                                 "server.csr"))
+    extensions = folder / "server.ext"
+    extensions.write_text("subjectAltName = DNS:localhost, IP:127.0.0.1\nbasicConstraints = CA:FALSE\n"
+                          "keyUsage = digitalSignature, keyEncipherment\nextendedKeyUsage = serverAuth\n"
+                          "subjectKeyIdentifier = hash\nauthorityKeyIdentifier = keyid\n")
+    new_key = ["-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes"]
+    for command in (
+        ["req", "-x509", *new_key, "-keyout", ca_key, "-out", ca, "-days", "2", "-subj", "/CN=cogplan test CA"],
+        ["req", *new_key, "-keyout", key, "-out", request, "-subj", "/CN=localhost"],
+        ["x509", "-req", "-in", request, "-CA", ca, "-CAkey", ca_key, "-set_serial", "2", "-days", "2",
+         "-out", cert, "-extfile", extensions],
+    ):
+        subprocess.run(["openssl", *map(str, command)], check=True, capture_output=True, timeout=60)
+    return ca, cert, key
+
+
+def test_https_and_wss_and_a_client_that_refuses_an_unknown_certificate(tmp_path):
+    ca, cert, key = _certificates(tmp_path)
+    with launched(tmp_path, "--backend", "symbolic", "--tls-cert", str(cert), "--tls-key", str(key),
+                  cafile=ca) as served:
+        assert served.url.startswith("https://127.0.0.1:")
+        status, session = served.request("POST", "/api/sessions", {})
+        assert status == 201
+        with connect(_stream_url(served, session["id"]), ssl=served.context, open_timeout=10) as websocket:
+            assert json.loads(websocket.recv(timeout=10))["type"] == "hello"
+        command = [str(COGPLAN), "run", "pick up the ball", "--backend", "symbolic", "--server", served.url]
+        env = {key: value for key, value in os.environ.items() if key != "COGPLAN_CAFILE"}
+        untrusted = subprocess.run(command, capture_output=True, text=True, timeout=60, env=env)
+        assert untrusted.returncode != 0 and untrusted.stdout == ""
+        assert "is not trusted" in untrusted.stderr and "--cafile" in untrusted.stderr
+        assert "Traceback" not in untrusted.stderr
+        trusted = subprocess.run(command + ["--cafile", str(ca)], capture_output=True, text=True, timeout=60, env=env)
+        assert trusted.returncode == 0 and trusted.stdout.startswith("Done:"), trusted.stderr
+    assert "plain HTTP" not in served.output()
+
+
+def test_off_loopback_the_server_warns_of_clear_text_and_keeps_the_token_out_of_its_log(tmp_path):
+    token_file = tmp_path / "token"
+    token_file.write_text(TOKEN + "\n")
+    token_file.chmod(0o600)
+    env = {"COGPLAN_TOKEN": "", "COGPLAN_TOKEN_FILE": str(token_file)}
+    with launched(tmp_path, "--host", "0.0.0.0", "--backend", "symbolic", "--access-log", env=env) as served:
+        assert served.request("POST", "/api/sessions", {})[0] == 401  # the token of the file is needed
+        status, session = served.request("POST", "/api/sessions", {}, token=TOKEN)
+        assert status == 201
+        served.request("GET", f"/api/sessions/{session['id']}?token={TOKEN}")
+        served.request("GET", f"/api/sessions/{session['id']}?token=not-{TOKEN}")
+        with connect(_stream_url(served, session["id"]) + f"?token={TOKEN}", open_timeout=10) as websocket:
+            assert json.loads(websocket.recv(timeout=10))["type"] == "hello"
+        assert served.request("GET", "/api/health", headers={"Host": "evil.example"})[0] == 421
+        done = subprocess.run([str(COGPLAN), "run", "pick up the ball", "--backend", "symbolic", "--server",
+                               served.url], capture_output=True, text=True, timeout=60, env={**os.environ, **env})
+        assert done.returncode == 0, done.stderr  # the client reads the token file too
+        wait_until(lambda: "[hidden]" in served.output(), "the access log", 10)
+    output = served.output()
+    assert "warning: serving plain HTTP on 0.0.0.0" in output and "--tls-cert" in output
+    assert TOKEN not in output and f'"GET /api/sessions/{session["id"]}?token=[hidden]" 200' in output
+
+
+@pytest.mark.parametrize("mode, problem", [(0o644, "chmod 600"), (0o640, "chmod 600"), (None, "cannot read")])
+def test_a_token_file_others_may_read_or_that_is_missing_is_refused(tmp_path, capfd, monkeypatch, mode, problem):
+    from cogplan.cli import main
+
+    token_file = tmp_path / "token"
+    if mode is not None:
+        token_file.write_text(TOKEN)
+        token_file.chmod(mode)
+    monkeypatch.delenv("COGPLAN_TOKEN", raising=False)
+    monkeypatch.setenv("COGPLAN_TOKEN_FILE", str(token_file))
+    status = main(["serve", "--port", "0"])
+    err = capfd.readouterr().err
+    assert status == 2 and problem in err and "COGPLAN_TOKEN_FILE" in err and TOKEN not in err
+
+
 @pytest.mark.parametrize("options, problem", [
+    (["--tls-cert", "server.pem"], "go together"),
+    (["--tls-cert", "missing.pem", "--tls-key", "missing.key"], "cannot serve TLS"),
     (["--allowed-host", "*"], "--token"),
     (["--allowed-origin", "evil.example"], "--allowed-origin takes an origin"),
     (["--scene-dir", "no-such-folder"], "is not a folder"),

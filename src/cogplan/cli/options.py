@@ -165,7 +165,11 @@ def remote(p: argparse.ArgumentParser) -> None:
     p.add_argument("--server", metavar="URL", default=None,
                    help="send the work to a running `cogplan serve` at URL, e.g. http://127.0.0.1:8765 "
                    "(default: $COGPLAN_SERVER; none: work here)")
-    p.add_argument("--token", default=None, help="the server's token, if it has one (default: $COGPLAN_TOKEN)")
+    p.add_argument("--token", default=None, help="the server's token, if it has one (default: $COGPLAN_TOKEN, else "
+                   "the file $COGPLAN_TOKEN_FILE names)")
+    p.add_argument("--cafile", metavar="FILE", default=None,
+                   help="https: trust the server's certificate if this certificate authority (PEM) signed it, or it "
+                   "is this certificate (default: $COGPLAN_CAFILE, else the system's authorities)")
 
 
 def backend_choice(p: argparse.ArgumentParser, help: str) -> None:

@@ -22,7 +22,7 @@ def client_for(args: argparse.Namespace):
     from cogplan.client import Client
 
     refuse_local_options(args)
-    return Client(server_url(args), args.token)
+    return Client(server_url(args), args.token, cafile=getattr(args, "cafile", None))
 
 
 def refuse_local_options(args: argparse.Namespace) -> None:

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 
 from cogplan.cli import options
@@ -24,7 +23,8 @@ def add_parser(commands) -> None:
     options.planning(p)
     options.reading(p)
     p.add_argument("--token", default=None,
-                   help="clients must send 'Authorization: Bearer TOKEN' (default: $COGPLAN_TOKEN; needed off loopback)")
+                   help="clients must send 'Authorization: Bearer TOKEN' (default: $COGPLAN_TOKEN, else the first line "
+                   "of the file $COGPLAN_TOKEN_FILE names, which must be mode 0600; needed off loopback)")
     p.add_argument("--allowed-host", action="append", default=[], metavar="NAME",
                    help="a host name clients may reach the server by, besides localhost, 127.0.0.1, [::1] and the "
                    "address listened on; others are refused (421), against DNS rebinding; repeatable; '*': any "
@@ -35,6 +35,8 @@ def add_parser(commands) -> None:
     p.add_argument("--scene-dir", metavar="DIR", default=None,
                    help="requests may also name scene files under DIR by path (default: none, only named scenes "
                    "and scene TOML sent in the request)")
+    p.add_argument("--tls-cert", metavar="FILE", default=None, help="serve HTTPS and WSS with this certificate (PEM)")
+    p.add_argument("--tls-key", metavar="FILE", default=None, help="the private key of --tls-cert (PEM)")
     p.add_argument("--max-sessions", type=options.AT_LEAST_ONE, default=16, help="sessions open at once (default: 16)")
     p.add_argument("--max-body", type=options.AT_LEAST_ONE, default=64 * 1024, metavar="BYTES",
                    help="largest request body accepted (default: 65536; larger: 413)")
@@ -43,14 +45,15 @@ def add_parser(commands) -> None:
 
 
 def run(args: argparse.Namespace, out) -> int:
+    from cogplan.client import token_from_environment
     from cogplan.server.run import ServeConfig, Server
 
-    token = args.token or os.environ.get("COGPLAN_TOKEN") or None
+    token = args.token or token_from_environment()
     config = ServeConfig(host=args.host, port=args.port, token=token,
                          defaults=options.config_from(args, chooser="ask", durable_trace=False),
                          max_body_bytes=args.max_body, max_sessions=args.max_sessions, access_log=args.access_log,
                          allowed_hosts=tuple(args.allowed_host), allowed_origins=tuple(args.allowed_origin),
-                         scene_dir=args.scene_dir)
+                         scene_dir=args.scene_dir, tls_cert=args.tls_cert, tls_key=args.tls_key)
     server = Server(config)
     progress(args, "loading the scene, the language model and the planner...")
     server.warm_up()

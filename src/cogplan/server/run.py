@@ -6,6 +6,7 @@ import contextlib
 import ipaddress
 import logging
 import socket
+import ssl
 import sys
 import threading
 import time
@@ -41,6 +42,12 @@ class ServeConfig:
     allowed_hosts: tuple[str, ...] = ()  # names besides the address listened on that Host may give ("*": any)
     allowed_origins: tuple[str, ...] = ()  # sites whose pages may drive the server, besides its own
     scene_dir: str | None = None  # the folder whose scene files requests may name by path
+    tls_cert: str | None = None  # with tls_key: serve HTTPS and WSS
+    tls_key: str | None = None
+
+    @property
+    def tls(self) -> bool:
+        return self.tls_cert is not None
 
 
 def is_loopback(host: str) -> bool:
@@ -59,9 +66,34 @@ def check_config(config: ServeConfig) -> None:
                          "(or COGPLAN_TOKEN), which every client must send as 'Authorization: Bearer TOKEN'")
     if config.token is not None and len(config.token) < 8:
         raise UsageError("--token must be at least 8 characters")
+    if (config.tls_cert is None) != (config.tls_key is None):
+        raise UsageError("--tls-cert and --tls-key go together: the certificate (PEM) and its private key")
+    if config.tls:
+        tls_context(config)
     if config.scene_dir is not None and not Path(config.scene_dir).is_dir():
         raise UsageError(f"--scene-dir {config.scene_dir!r} is not a folder")
-    checked_policy(config.host, config.port, False, config.allowed_hosts, config.allowed_origins, config.token)
+    checked_policy(config.host, config.port, config.tls, config.allowed_hosts, config.allowed_origins, config.token)
+
+
+def tls_context(config: ServeConfig) -> ssl.SSLContext:
+    """The server's TLS context, loaded now so that an unreadable certificate or key is said before starting."""
+    context = ssl.create_default_context(ssl.Purpose.CLIENT_AUTH)
+    try:
+        context.load_cert_chain(config.tls_cert, config.tls_key)
+    except (OSError, ssl.SSLError) as exc:
+        reason = getattr(exc, "strerror", None) or getattr(exc, "reason", None) or exc
+        raise UsageError(f"cannot serve TLS with --tls-cert {config.tls_cert} and --tls-key {config.tls_key}: "
+                         f"{reason} (both PEM files: the certificate, and its private key unencrypted)") from None
+    return context
+
+
+def clear_text_warning(config: ServeConfig) -> str | None:
+    """What to warn of at start-up: a server reachable from other machines without TLS sends its token in clear."""
+    if is_loopback(config.host) or config.tls:
+        return None
+    return (f"warning: serving plain HTTP on {config.host}: the token and every command travel in clear, readable "
+            "by anyone on the network path; give --tls-cert FILE and --tls-key FILE to serve HTTPS "
+            "(see docs/security.md)")
 
 
 def bind(host: str, port: int) -> socket.socket:
@@ -81,9 +113,9 @@ def bind(host: str, port: int) -> socket.socket:
     return sock
 
 
-def address_of(sock: socket.socket) -> str:
+def address_of(sock: socket.socket, tls: bool = False) -> str:
     host, port = sock.getsockname()[:2]
-    return f"http://{'[' + host + ']' if ':' in host else host}:{port}"
+    return f"{'https' if tls else 'http'}://{'[' + host + ']' if ':' in host else host}:{port}"
 
 
 class Server:
@@ -98,15 +130,19 @@ class Server:
         scenes = SceneRules(Path(config.scene_dir) if config.scene_dir else None)
         self.sessions = Sessions(config.defaults, limit=config.max_sessions, front_end=front_end, scene_rules=scenes)
         self.sock = bind(config.host, config.port)
-        self.url = address_of(self.sock)
-        hosts = HostPolicy(config.host, self.sock.getsockname()[1], False, config.allowed_hosts,
+        self.url = address_of(self.sock, config.tls)
+        hosts = HostPolicy(config.host, self.sock.getsockname()[1], config.tls, config.allowed_hosts,
                            config.allowed_origins)
         app = create_app(self.sessions, ApiLimits(config.token, config.max_body_bytes, hosts, config.access_log))
         # uvicorn's own access log would show a ?token= in the clear: the guard keeps the log instead.
         uv_config = uvicorn.Config(app, log_level="warning", access_log=False, lifespan="off",
-                                   timeout_graceful_shutdown=GRACE_S, ws="websockets-sansio")
+                                   timeout_graceful_shutdown=GRACE_S, ws="websockets-sansio",
+                                   ssl_certfile=config.tls_cert, ssl_keyfile=config.tls_key)
         self._uvicorn = _Uvicorn(uv_config, on_exit=self._stopping)
         _log_to_stderr()
+        warning = clear_text_warning(config)
+        if warning:
+            log.warning(warning)
 
     def warm_up(self) -> None:
         """Read the default scene and load the language model and the planner before the first command."""
