@@ -3,6 +3,7 @@ checked) and a one-shot command's process wall time sent to a server against run
 
 from __future__ import annotations
 
+import os
 import statistics
 import subprocess
 import sys
@@ -96,16 +97,18 @@ def one_shot_times(url: str, repeats: int = 10, local_repeats: int = 3, token: s
     """The process wall time of `cogplan run ONE_SHOT --backend symbolic`, sent to the server at `url`
     (`repeats` times) and run in its own process (`local_repeats` times), taken side by side."""
     program = [str(Path(sys.executable).parent / "cogplan"), "run", ONE_SHOT, "--backend", "symbolic", "--json"]
+    # the token goes in the environment: a command line is visible to every user of the machine (ps)
+    env = {**os.environ, "COGPLAN_TOKEN": token} if token else None
 
     def timed(extra: list[str]) -> float:
         started = time.monotonic()
-        done = subprocess.run(program + extra, capture_output=True, text=True)
+        done = subprocess.run(program + extra, capture_output=True, text=True, env=env)
         elapsed = time.monotonic() - started
         if done.returncode != 0:
             raise RuntimeError(f"cogplan run {' '.join(extra)} failed: {done.stderr.strip()[-300:]}")
         return elapsed
 
-    remote = ["--server", url] + (["--token", token] if token else [])
+    remote = ["--server", url]
     served = [timed(remote) for _ in range(repeats)]
     local = [timed([]) for _ in range(local_repeats)]
     return {"command": ONE_SHOT, "served_s": _median(served), "served_runs": len(served),

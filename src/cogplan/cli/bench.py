@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 from pathlib import Path
 
@@ -147,9 +146,10 @@ def _serve(args: argparse.Namespace, out) -> int:
     from cogplan.bench.machine import machine_description
     from cogplan.bench.serve import bench_serve, describe_serve_bench
     from cogplan.cli.remote import server_url
+    from cogplan.client import token_from_environment
 
     summary = bench_serve(server_url(args), args.clients, args.commands,
-                          token=os.environ.get("COGPLAN_TOKEN"), progress=lambda m: progress(args, m))
+                          token=token_from_environment(), progress=lambda m: progress(args, m))
     summary = {"machine": machine_description(), **summary}
     print(json.dumps(summary) if args.json else describe_serve_bench(summary), file=out)
     return 0 if summary["load"]["lost"] == 0 and summary["load"]["correct"] == summary["load"]["sent"] else 1
