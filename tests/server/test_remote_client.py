@@ -14,7 +14,8 @@ bound to the host's end (`cogplan serve --host 10.213.X.1 --token TOKEN`), so wh
 arrives from 10.213.X.2, not from a loopback address; the client runs in the namespace with
 `ip netns exec cogplan-PID python -c CLIENT` and `ip netns exec cogplan-PID cogplan run --server …`. The
 namespace (and with it its end of the cable) and the host's end are deleted when the test ends, whether it
-passed or failed. Without root or `ip` the test is skipped, saying what it needs (.ci/run installs iproute2).
+passed or failed. Without root, `ip` or the right to make a namespace the test cannot run and says what it needs:
+skipped, or failed where $CI is set (.ci/run installs iproute2).
 """
 
 from __future__ import annotations
@@ -26,18 +27,23 @@ import shutil
 import subprocess
 import sys
 from dataclasses import dataclass
+from pathlib import Path
 
 import pytest
 from serving import launched
+
+import cogplan
+from cogplan.world.scene import domains_root
 
 from paths import COGPLAN
 
 TOKEN = "a-token-for-the-remote-client"
 NETWORK = ipaddress.ip_network("10.213.0.0/16")
 # The client in the namespace: a session, a command while it watches the live feed, then everything that
-# tells of the run (the answer, the feed's run_end, a late viewer's hello, /last, the trace, a one-shot run).
+# tells of the run (the answer, the feed's run_end, a late viewer's hello, /last, the trace, a one-shot run),
+# and the answers to requests refused (a scene path, a malformed scene_toml, a trace id that is a path).
 CLIENT = r"""
-import json, sys, urllib.request
+import json, sys, urllib.error, urllib.request
 from websockets.sync.client import connect
 
 url, token = sys.argv[1], sys.argv[2]
@@ -47,6 +53,13 @@ def call(method, path, body=None):
     headers = {"Authorization": "Bearer " + token, "Content-Type": "application/json"}
     with urllib.request.urlopen(urllib.request.Request(url + path, data, headers, method=method), timeout=60) as got:
         return json.loads(got.read())
+
+def refused(method, path, body=None):
+    try:
+        call(method, path, body)
+    except urllib.error.HTTPError as error:
+        return {"status": error.code, **json.loads(error.read())}
+    raise SystemExit(f"{method} {path} was not refused")
 
 session = call("POST", "/api/sessions", {})
 path = "/api/sessions/" + session["id"]
@@ -62,7 +75,10 @@ with connect(stream, open_timeout=10, proxy=None) as late:
 print(json.dumps({"command": command, "run_end": ended, "hello": hello, "last": call("GET", path + "/last"),
                   "trace": call("GET", path + "/trace"),
                   "by_id": call("GET", path + "/trace?trace_id=" + command["trace_id"]),
-                  "one_shot": call("POST", "/api/run", {"command": "pick up the ball", "account": True})}))
+                  "one_shot": call("POST", "/api/run", {"command": "pick up the ball", "account": True}),
+                  "refusals": [refused("POST", "/api/sessions", {"scene": "/etc/passwd"}),
+                               refused("POST", "/api/sessions", {"scene_toml": "domain = 'kitchen'\n[objects.x]"}),
+                               refused("GET", path + "/trace?trace_id=../../etc/passwd")]}))
 """
 
 
@@ -79,14 +95,21 @@ class OtherMachine:
                               timeout=timeout)
 
 
+def cannot_run(why: str) -> None:
+    """The test cannot run here, and says why: a failure on CI (which runs as root with iproute2), a skip elsewhere."""
+    if os.environ.get("CI"):
+        pytest.fail(why)
+    pytest.skip(why)
+
+
 @pytest.fixture
 def other_machine():
     if os.geteuid() != 0:
-        pytest.skip("a client on another machine is played by a network namespace, which needs root "
-                    "(ip netns add, ip link add … type veth): run the tests as root, as CI does")
+        cannot_run("a client on another machine is played by a network namespace, which needs root "
+                   "(ip netns add, ip link add … type veth): run the tests as root, as CI does")
     if shutil.which("ip") is None:
-        pytest.skip("a client on another machine is played by a network namespace, made with iproute2's ip "
-                    "command: apt-get install iproute2 (.ci/run installs it)")
+        cannot_run("a client on another machine is played by a network namespace, made with iproute2's ip "
+                   "command: apt-get install iproute2 (.ci/run installs it)")
     pid = os.getpid()
     block = NETWORK.network_address + (pid % (NETWORK.num_addresses // 4)) * 4
     machine = OtherMachine(f"cogplan-{pid}", str(block + 1), str(block + 2))
@@ -95,8 +118,8 @@ def other_machine():
     try:
         made = subprocess.run(["ip", "netns", "add", machine.name], capture_output=True, text=True)
         if made.returncode != 0:
-            pytest.skip(f"cannot make a network namespace here (ip netns add: {made.stderr.strip()}); it needs root "
-                        "with CAP_SYS_ADMIN and CAP_NET_ADMIN, which a restricted container may not give")
+            cannot_run(f"cannot make a network namespace here (ip netns add: {made.stderr.strip()}); it needs root "
+                       "with CAP_SYS_ADMIN and CAP_NET_ADMIN, which a restricted container may not give")
         for step in (
             ["ip", "link", "add", host_end, "type", "veth", "peer", "name", namespace_end],
             ["ip", "link", "set", namespace_end, "netns", machine.name],
@@ -119,7 +142,8 @@ def other_machine():
 
 def test_a_client_on_another_machine_is_shown_ids_not_paths(other_machine, tmp_path):
     address = other_machine.server_address
-    with launched(tmp_path, "--host", address, "--token", TOKEN, "--backend", "symbolic", host=address) as served:
+    with launched(tmp_path, "--host", address, "--token", TOKEN, "--backend", "symbolic", "--access-log",
+                  host=address) as served:
         client = other_machine.run([sys.executable, "-c", CLIENT, served.url, TOKEN])
         assert client.returncode == 0, client.stderr
         cli = other_machine.run([str(COGPLAN), "run", "pick up the ball", "--server", served.url, "--token", TOKEN,
@@ -127,7 +151,10 @@ def test_a_client_on_another_machine_is_shown_ids_not_paths(other_machine, tmp_p
         assert cli.returncode == 0, cli.stderr
     seen, one_shot = json.loads(client.stdout), json.loads(cli.stdout)
     runs = tmp_path / "runs"
-    assert str(tmp_path) not in client.stdout + cli.stdout  # the server's runs folder, where traces and records are
+    assert f"{other_machine.client_address}:" in served.output()  # the access log: from the namespace, not loopback
+    for folder in (tmp_path, domains_root(), Path(cogplan.__file__).parent):  # the runs folder, the scenes, the code
+        assert str(folder) not in client.stdout + cli.stdout, folder
+    assert [refusal["status"] for refusal in seen["refusals"]] == [400, 400, 404]
     command = seen["command"]
     assert command["success"] and (runs / command["trace_id"]).is_file() and (runs / command["record_id"]).is_file()
     for result in (command, seen["run_end"]["result"], seen["hello"]["result"], seen["last"]["result"]):

@@ -222,7 +222,11 @@ def test_off_loopback_the_server_warns_of_clear_text_and_keeps_the_token_out_of_
         status, session = served.request("POST", "/api/sessions", {}, token=TOKEN)
         assert status == 201
         served.request("GET", f"/api/sessions/{session['id']}?token={TOKEN}")
-        served.request("GET", f"/api/sessions/{session['id']}?token=not-{TOKEN}")
+        for wrong in ({"path": f"/api/sessions/{session['id']}?token=not-{TOKEN}"},
+                      {"path": f"/api/sessions/{session['id']}", "token": f"not-{TOKEN}"},
+                      {"path": f"/api/sessions/{session['id']}", "token": TOKEN[:-1]}):  # one character short
+            status, answer = served.request("GET", **wrong)
+            assert status == 401 and TOKEN[:-1] not in json.dumps(answer)  # a token is never echoed
         with connect(_stream_url(served, session["id"]) + f"?token={TOKEN}", open_timeout=10) as websocket:
             assert json.loads(websocket.recv(timeout=10))["type"] == "hello"
         assert served.request("GET", "/api/health", headers={"Host": "evil.example"})[0] == 421
