@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Sequence
 
-from cogplan.goals import left_as_commanded, settle_choices, tidy_goals
+from cogplan.goals import left_as_commanded, tidy_goals
 from cogplan.session.understanding import Chooser, Understanding, understand
 from cogplan.world import Atom, GroundAction, Scene, WorldState
 
@@ -62,7 +62,7 @@ def plan_understanding(understanding: Understanding, scene: Scene, found: WorldS
     stage that cannot be planned with that tidying is planned without it.
     """
     from cogplan.errors import PlanningTimeout, Unsolvable
-    from cogplan.planning import plan_for_goals
+    from cogplan.planning import plan_for_goals, settle_choices
 
     named = left_as_commanded(understanding.goals.stages, scene)
     state = found

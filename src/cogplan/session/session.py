@@ -90,10 +90,10 @@ class Session:
     def warm_up(self) -> None:
         """Load the language model and the planning layer now, and start the backend, rather than on the first command."""
         from cogplan.language import language_model
-        from cogplan.planning.solver import _shape as domain_shape
+        from cogplan.planning import warm_up
 
         language_model()
-        domain_shape(self.scene)
+        warm_up(self.scene)
         self.backend  # noqa: B018 - started now
 
     # --- understanding and planning ----------------------------------------------------------------
@@ -109,7 +109,7 @@ class Session:
 
     def plan(self, command: str) -> CommandPlan:
         """Understand and plan `command` from the state now, without running it."""
-        from cogplan.planning.solver import plans_remembered
+        from cogplan.planning import plans_remembered
 
         with plans_remembered():
             understanding = understand(command, self.scene, self.state, choose=self._chooser(command),
@@ -136,7 +136,7 @@ class Session:
         same way but the result is returned. With `last`, the session closes before the run is
         recorded, so that the record names the recording the backend saved on closing.
         """
-        from cogplan.planning.solver import plans_remembered
+        from cogplan.planning import plans_remembered
 
         self._cancel.clear()
         started = time.monotonic()
@@ -275,8 +275,8 @@ def execute_understanding(understanding: Understanding, scene: Scene, backend, c
     What the command opens or takes on the way is put back as it was in `found`; without
     `config.recovery`, no step gets a recovery branch. A question is answered: nothing is done.
     """
-    from cogplan.goals import left_as_commanded, settle_choices, tidy_goals
-    from cogplan.planning import plan_for_goals
+    from cogplan.goals import left_as_commanded, tidy_goals
+    from cogplan.planning import plan_for_goals, settle_choices
     from cogplan.trees import execute_stages
 
     if understanding.answer is not None:
