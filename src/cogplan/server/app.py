@@ -3,10 +3,7 @@
 from __future__ import annotations
 
 import asyncio
-import hmac
 import json
-import logging
-from dataclasses import dataclass
 from importlib import resources
 from typing import Literal
 
@@ -19,20 +16,15 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.websockets import WebSocketDisconnect
 
 from cogplan.errors import CogplanError
+from cogplan.server.guard import ApiLimits, Guard
+from cogplan.server.scenes import MAX_SCENE_TOML_BYTES
 from cogplan.server.sessions import NoSuchSession, ServerSession, Sessions
+from cogplan.server.visibility import is_loopback_client, message_for, result_for
 
-log = logging.getLogger("cogplan.serve")
-
-MAX_BODY_BYTES = 64 * 1024  # a command, a session's settings: far less than this
 # An error of a request (not of a run: those are in the run's result) and its HTTP status.
 _STATUS = {"busy": 409, "not_found": 404, "usage": 400, "unauthorized": 401, "too_large": 413,
-           "backend_unavailable": 503, "viewer_unavailable": 503, "invalid_request": 422, "internal": 500}
-
-
-@dataclass(frozen=True)
-class ApiLimits:
-    token: str | None = None  # when set, every /api/ request but /api/health needs it (Bearer, or ?token= for pages)
-    max_body_bytes: int = MAX_BODY_BYTES
+           "backend_unavailable": 503, "viewer_unavailable": 503, "invalid_request": 422, "internal": 500,
+           "host_not_allowed": 421, "origin_not_allowed": 403}
 
 
 class _Settings(BaseModel):
@@ -40,7 +32,11 @@ class _Settings(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    scene: str | None = Field(None, min_length=1, max_length=1000, description="a scene name or a .toml path on the server")
+    scene: str | None = Field(None, min_length=1, max_length=1000,
+                              description="a named scene of the installed domains (kitchen, warehouse…); with the "
+                                          "server's --scene-dir, also a .toml file under that folder")
+    scene_toml: str | None = Field(None, min_length=1, max_length=MAX_SCENE_TOML_BYTES,
+                                   description="a scene file's content, read as that file would be (instead of scene)")
     backend: Literal["symbolic", "pybullet"] | None = None
     planner: str | None = Field(None, min_length=1, max_length=100)
     timeout: float | None = Field(None, gt=0, le=3600, description="planning time limit per call, seconds")
@@ -76,7 +72,7 @@ def error_response(status: int, kind: str, message: str, **extra) -> JSONRespons
     return JSONResponse({"error": {"kind": kind, "message": message, **extra}}, status_code=status)
 
 
-def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
+def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> Guard:
     """The server's ASGI app over `sessions`: the FastAPI app (`.app`) inside the guard of `limits`."""
     from cogplan import __version__
 
@@ -135,7 +131,7 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
     @app.post("/api/sessions", status_code=201, tags=["sessions"])
     def open_session(settings: _Settings) -> dict:
         """A new session: its own world (the scene at its start) and backend."""
-        return sessions.open(sessions.config(**settings.model_dump())).describe()
+        return sessions.open(*sessions.requested(settings.model_dump())).describe()
 
     @app.get("/api/sessions/{session_id}", tags=["sessions"])
     def session_info(session_id: str) -> dict:
@@ -148,10 +144,12 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
         return Response(status_code=204)
 
     @app.post("/api/sessions/{session_id}/commands", tags=["commands"])
-    def run_command(session_id: str, request: _Command) -> dict:
-        """Run a command to its end in the session; the result is what `cogplan run --json` prints.
-        409 while the session runs another (unless `wait`)."""
-        return sessions.get(session_id).run(request.command, wait=request.wait).to_json()
+    def run_command(session_id: str, request: _Command, asked: Request) -> dict:
+        """Run a command to its end in the session; the result is what `cogplan run --json` prints (a client
+        not on the server's machine gets `trace_id` and `record_id` for the paths). 409 while the session runs
+        another (unless `wait`)."""
+        result = sessions.get(session_id).run(request.command, wait=request.wait).to_json()
+        return result_for(result, is_loopback_client(asked.scope))
 
     @app.post("/api/sessions/{session_id}/plan", tags=["commands"])
     def plan_in_session(session_id: str, request: _Command) -> dict:
@@ -188,10 +186,18 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
         return {"habits": sessions.get(session_id).forget(request.what)}
 
     @app.get("/api/sessions/{session_id}/last", tags=["sessions"])
-    def last_run(session_id: str) -> dict:
+    def last_run(session_id: str, asked: Request) -> dict:
         """The last command: its result, plans and account."""
         showing = sessions.get(session_id).showing
-        return {"command": showing.command, "result": showing.result, "plan": showing.plan, "account": showing.account}
+        return {"command": showing.command, "result": result_for(showing.result, is_loopback_client(asked.scope)),
+                "plan": showing.plan, "account": showing.account}
+
+    @app.get("/api/sessions/{session_id}/trace", tags=["sessions"])
+    def trace(session_id: str, trace_id: str | None = None) -> dict:
+        """A command's trace, the events its trace file holds: the session's last, or the one of `trace_id`
+        (as a run's result gives it)."""
+        trace_id, events = sessions.get(session_id).trace(trace_id)
+        return {"trace_id": trace_id, "events": events}
 
     @app.get("/api/sessions/{session_id}/tree", tags=["sessions"])
     def tree(session_id: str) -> dict:
@@ -216,16 +222,17 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
             await websocket.close(code=4404, reason="no such session")
             return
         await websocket.accept()
-        await _feed(websocket, session)
+        await _feed(websocket, session, is_loopback_client(websocket.scope))
 
     @app.post("/api/run", tags=["one-shot"])
-    def run_once(request: _OneShot) -> dict:
+    def run_once(request: _OneShot, asked: Request) -> dict:
         """Run one command in a new world and close it, as `cogplan run --json` does."""
         settings = request.model_dump(exclude={"command", "account"})
-        session = sessions.open(sessions.config(**settings))
+        session = sessions.open(*sessions.requested(settings))
         try:
             result = session.run(request.command)
-            return {"result": result.to_json(), "account": result.account()} if request.account else result.to_json()
+            payload = result_for(result.to_json(), is_loopback_client(asked.scope))
+            return {"result": payload, "account": result.account()} if request.account else payload
         finally:
             sessions.close(session.id)
 
@@ -235,23 +242,24 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> "_Guard":
         from cogplan.session import Session
         from cogplan.session.presentation import plan_payload, unfinished_payload
 
-        config = sessions.config(**request.model_dump(exclude={"command", "account", "fail", "inject", "backend", "seed"}))
+        config, scene = sessions.requested(request.model_dump(exclude={"command", "account", "fail", "inject", "backend",
+                                                                       "seed"}))
         try:
-            return plan_payload(Session(config, sessions.scene(config.scene)).plan(request.command))
+            return plan_payload(Session(config, scene).plan(request.command))
         except CogplanError as error:
             if error.kind in ("usage", "backend_unavailable"):
                 raise
             return unfinished_payload(request.command, error)
 
-    return _Guard(app, limits)
+    return Guard(app, limits)
 
 
-async def _feed(websocket: WebSocket, session: ServerSession) -> None:
-    queue = session.feed.join()
+async def _feed(websocket: WebSocket, session: ServerSession, loopback: bool) -> None:
+    queue = session.feed.join(loopback)
     listening = asyncio.ensure_future(_until_closed(websocket))
     try:
         hello = await asyncio.to_thread(session.hello)
-        await websocket.send_text(json.dumps(hello, default=str))
+        await websocket.send_text(json.dumps(message_for(hello, loopback), default=str))
         while True:
             waiting = asyncio.ensure_future(queue.get())
             done, _ = await asyncio.wait({waiting, listening}, return_when=asyncio.FIRST_COMPLETED)
@@ -289,87 +297,3 @@ def _static_file(name: str) -> Response:
         return error_response(404, "not_found", f"no page file {name}")
     return Response(path.read_bytes(), media_type=media.get(name.rsplit(".", 1)[-1], "application/octet-stream"),
                     headers={"Cache-Control": "no-cache"})
-
-
-class _Guard:
-    """The outermost layer: the token, the body size limit, and a last catch so that no traceback
-    ever reaches a client (or the server's output) whatever goes wrong inside."""
-
-    def __init__(self, app, limits: ApiLimits) -> None:
-        self.app, self.limits = app, limits
-
-    async def __call__(self, scope, receive, send) -> None:
-        if scope["type"] not in ("http", "websocket"):
-            return await self.app(scope, receive, send)
-        path = scope.get("path", "")
-        if self.limits.token and path.startswith("/api/") and path != "/api/health" and not self._authorised(scope):
-            if scope["type"] == "websocket":
-                await send({"type": "websocket.close", "code": 4401, "reason": "a token is needed"})
-                return
-            return await _send_json(send, 401, "unauthorized",
-                                    "this server needs its token: Authorization: Bearer TOKEN (or ?token=TOKEN)")
-        if scope["type"] == "http":
-            replayed = await self._whole_body(scope, receive, send)
-            if replayed is None:
-                return
-            receive = replayed
-        started = False
-
-        async def watched_send(message) -> None:
-            nonlocal started
-            if message["type"] == "http.response.start":
-                started = True
-            await send(message)
-
-        try:
-            await self.app(scope, receive, watched_send)
-        except Exception as exc:  # a bug: one line in the server's log, a JSON error to the client
-            log.error("internal error on %s %s: %s: %s", scope.get("method", "WS"), path, type(exc).__name__, exc)
-            if scope["type"] == "http" and not started:
-                await _send_json(send, 500, "internal", f"internal error: {type(exc).__name__}: {exc}")
-
-    def _authorised(self, scope) -> bool:
-        expected = self.limits.token.encode()
-        for name, value in scope.get("headers", []):
-            if name == b"authorization" and hmac.compare_digest(value, b"Bearer " + expected):
-                return True
-        from urllib.parse import parse_qs
-
-        given = parse_qs(scope.get("query_string", b"").decode("latin-1")).get("token", [])
-        return any(hmac.compare_digest(token.encode(), expected) for token in given)
-
-    async def _whole_body(self, scope, receive, send):
-        """The request's body read up to the limit, handed on as one message; None when refused."""
-        limit = self.limits.max_body_bytes
-        declared = dict(scope.get("headers", [])).get(b"content-length")
-        too_large = f"the request body is over the server's limit of {limit} bytes"
-        if declared is not None and declared.isdigit() and int(declared) > limit:
-            await _send_json(send, 413, "too_large", too_large)
-            return None
-        body, more = b"", True
-        while more:
-            message = await receive()
-            if message["type"] == "http.disconnect":
-                return None
-            body += message.get("body", b"")
-            more = message.get("more_body", False)
-            if len(body) > limit:
-                await _send_json(send, 413, "too_large", too_large)
-                return None
-        handed = False
-
-        async def replay():
-            nonlocal handed
-            if not handed:
-                handed = True
-                return {"type": "http.request", "body": body, "more_body": False}
-            return await receive()
-
-        return replay
-
-
-async def _send_json(send, status: int, kind: str, message: str) -> None:
-    body = json.dumps({"error": {"kind": kind, "message": message}}).encode()
-    await send({"type": "http.response.start", "status": status,
-                "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())]})
-    await send({"type": "http.response.body", "body": body})
