@@ -31,6 +31,7 @@ class EventKind(enum.StrEnum):
     STAGE_DONE = "stage_done"  # a stage's goals hold
     TICK = "tick"  # after every tick of the tree (data: root, the tree itself); for live views only
     INTERRUPTED = "interrupted"  # Ctrl-C or a cancel stopped the run
+    WAITING = "waiting"  # a front end waits for what a command needs before it runs (a remote performer)
     RUN_END = "run_end"  # the command ended (data: success, replans, retries)
 
 

@@ -44,3 +44,12 @@ class Backend(Protocol):
         ...
 
     def close(self) -> None: ...
+
+
+@runtime_checkable
+class BackendMaker(Protocol):
+    """Makes a session's backend that is not one of `BACKENDS` by name (the ROS 2 node's remote performers)."""
+
+    name: str  # the backend's name in results and run records
+
+    def __call__(self, scene) -> Backend: ...

@@ -16,6 +16,7 @@ import time
 from dataclasses import dataclass, field
 from typing import Callable, Iterator
 
+from cogplan.backends.base import BackendMaker
 from cogplan.errors import Busy, NotFound
 from cogplan.events import SHOWN, Event, EventKind, MessageType, protocol
 from cogplan.session.config import RunConfig
@@ -45,8 +46,9 @@ class Showing:
 class LiveSession:
     """A `Session` behind a lock, with a cancel and listeners: what a served or ROS 2 session is."""
 
-    def __init__(self, config: RunConfig, scene: Scene | None = None, front_end: str = "serve") -> None:
-        self.session = Session(config, scene, front_end=front_end)
+    def __init__(self, config: RunConfig, scene: Scene | None = None, front_end: str = "serve",
+                 make_backend: BackendMaker | None = None) -> None:
+        self.session = Session(config, scene, front_end=front_end, make_backend=make_backend)
         self.session.backend  # noqa: B018 - started now: a viewer sees the world before the first command
         self.created = time.time()
         self.showing = Showing()

@@ -18,6 +18,7 @@ import uuid
 from dataclasses import replace
 from typing import Callable, Sequence
 
+from cogplan.backends.base import BackendMaker
 from cogplan.errors import CogplanError, InternalError, Interrupted, UsageError
 from cogplan.events import Event, EventKind
 from cogplan.session.config import RunConfig
@@ -39,15 +40,18 @@ class Session:
     """One world and its backend, and what was said, kept from one command to the next."""
 
     def __init__(self, config: RunConfig | None = None, scene: Scene | None = None, *, backend=None,
-                 choose: Chooser | None = None, front_end: str = "session") -> None:
+                 choose: Chooser | None = None, front_end: str = "session",
+                 make_backend: BackendMaker | None = None) -> None:
         """`scene` defaults to `config.scene` read from its file; `backend` to one started on the first
-        command that acts; `choose` answers "which one?" (a person at a terminal, or a chooser of one's
-        own), else `config.chooser` says who does; `front_end` names the front end in the run records."""
+        command that acts (by `make_backend` when given, again after each reset, else by name); `choose`
+        answers "which one?" (a person at a terminal, or a chooser of one's own), else `config.chooser`
+        says who does; `front_end` names the front end in the run records."""
         from cogplan.world import load_scene
 
         self.config = config or RunConfig()
         self.scene = scene if scene is not None else load_scene(self.config.scene)
-        self.backend_name = self.config.backend_for(self.scene)
+        self._make_backend = make_backend
+        self.backend_name = make_backend.name if make_backend is not None else self.config.backend_for(self.scene)
         self._options = self.config.backend_options(self.backend_name)  # what the backend cannot do is said now
         if self.backend_name == "pybullet" and backend is None:
             from cogplan.world.layout import laid_out
@@ -71,7 +75,9 @@ class Session:
         """The backend, started now if no command has needed it yet."""
         if self._closed:
             raise UsageError(f"session {self.id} is closed")
-        if self._backend is None:
+        if self._backend is None and self._make_backend is not None:
+            self._backend = self._make_backend(self.scene)
+        elif self._backend is None:
             from cogplan.backends import create_backend
 
             self._backend = create_backend(self.backend_name, self.scene, **self._options)

@@ -242,6 +242,13 @@ class Robot:
     def finger_gap(self) -> float:
         return sum(s[0] for s in p.getJointStates(self.body, FINGERS, physicsClientId=self.client))
 
+    def joint_positions(self) -> dict[str, float]:
+        """Every joint the robot moves by its URDF name (the torso lift as `torso_lift`, its mount height in m)."""
+        joints = ARM_JOINTS + FINGERS
+        names = [p.getJointInfo(self.body, j, physicsClientId=self.client)[1].decode() for j in joints]
+        states = p.getJointStates(self.body, joints, physicsClientId=self.client)
+        return {"torso_lift": self.mount, **{name: state[0] for name, state in zip(names, states)}}
+
     def fingers_touching(self, body: int, link: int = -1, margin: float = 0.002) -> tuple[bool, bool]:
         def touching(finger):
             points = p.getClosestPoints(
