@@ -16,7 +16,8 @@ from typing import Sequence
 from cogplan.errors import CogplanError, InternalError, UsageError
 
 # The commands in the order `cogplan --help` lists them, each the module of that name here.
-COMMANDS = ("plan", "run", "trace", "shell", "serve", "tree", "solve", "scene", "parse", "eval_language", "bench", "alfred")
+COMMANDS = ("plan", "run", "trace", "shell", "serve", "ros2", "perform", "tree", "solve", "scene", "parse", "eval_language",
+            "bench", "alfred")
 
 
 def build_parser():
