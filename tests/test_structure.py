@@ -148,6 +148,19 @@ def test_each_layer_imports_only_the_layers_below_it(layer):
     assert wrong == []
 
 
+ROS2_MODULES = ("rclpy", "std_msgs", "std_srvs", "geometry_msgs", "sensor_msgs", "action_msgs", "cogplan_interfaces")
+
+
+def test_only_the_ros2_package_imports_ros_2():
+    found = []
+    for name, path in modules().items():
+        for node in _runtime_nodes(ast.parse(path.read_text(), str(path))):
+            names = [alias.name for alias in node.names] if isinstance(node, ast.Import) else \
+                [node.module or ""] if isinstance(node, ast.ImportFrom) and not node.level else []
+            found += [f"{name} imports {n}" for n in names if n.split(".")[0] in ROS2_MODULES]
+    assert [line for line in found if not line.startswith(f"{PACKAGE}.ros2")] == []
+
+
 def test_no_module_is_over_400_lines():
     long = {name: lines for name, path in modules().items() if (lines := len(path.read_text().splitlines())) > MAX_LINES}
     assert long == {}

@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-HEAVY = ("unified_planning", "spacy", "py_trees", "pybullet", "matplotlib")
+HEAVY = ("unified_planning", "spacy", "py_trees", "pybullet", "matplotlib", "rclpy")
 
 PROBE = """
 import contextlib, io, json, sys
@@ -32,6 +32,10 @@ def loaded_after(argv):
     (["--help"], 0),
     ([], 0),
     (["shell", "--help"], 0),
+    (["ros2", "--help"], 0),
+    (["perform", "--help"], 0),
+    (["ros2", "--queue", "-1"], 2),
+    (["perform", "--action-time", "soon"], 2),
     (["run"], 2),  # no command: a usage error
     (["plan", "pick up the ball", "--timeout", "soon"], 2),
     (["shell", "--retries", "0"], 2),
