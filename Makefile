@@ -1,8 +1,11 @@
 # cogplan: `make demo` runs the main job, `make test` the whole suite; both install first.
+# EXTRAS: the extras installed with it; `make test EXTRAS=test,ros2` adds ROS 2 (its tests are skipped without it).
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
+EXTRAS ?= test
 VENV   := .venv
 BIN    := $(VENV)/bin
-STAMP  := $(VENV)/.installed
+comma  := ,
+STAMP  := $(VENV)/.installed-$(subst $(comma),-,$(EXTRAS))
 DEMO_COMMAND := Pick up the red cup and place it on the table
 
 .PHONY: install demo test trees bench clean
@@ -14,7 +17,7 @@ $(BIN)/python:
 
 $(STAMP): $(BIN)/python pyproject.toml
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test]'
+	$(BIN)/python -m pip install --quiet -e '.[$(EXTRAS)]'
 	@touch $(STAMP)
 
 install: $(STAMP)

@@ -1,4 +1,12 @@
-"""Fixtures for the ROS 2 tests: a DDS domain per module, cogplan processes in it, and a plain rclpy client."""
+"""Fixtures for the ROS 2 tests: a DDS domain per module, cogplan processes in it, and a plain rclpy client.
+
+Without ROS 2 the tests that talk DDS are skipped, saying what they need; with COGPLAN_REQUIRE_ROS2=1
+(as `.ci/run` sets) a missing ROS 2, or typed interfaces not built, is an error instead.
+"""
+
+import importlib.util
+import os
+from pathlib import Path
 
 import pytest
 
@@ -6,12 +14,26 @@ from rosnodes import NEEDS_ROS2, NodeClient, Processes, clean_dead_segments, ros
 
 from cogplan.ros2.environment import ros2_installed
 
+HERE = Path(__file__).parent
+REQUIRED = os.environ.get("COGPLAN_REQUIRE_ROS2") == "1"
+NEEDS_INTERFACES = "needs the typed interfaces: cogplan ros2 --build-interfaces (.ci/run builds them)"
+
 
 def pytest_collection_modifyitems(config, items):
-    """Every test here that talks DDS is marked ros2, and skipped, saying what it needs, where ROS 2 is not installed."""
+    """Tests marked ros2 (or interfaces) skipped where ROS 2 (or the typed action) is not installed, an error where
+    it is required; each module here in one xdist worker, as its tests share the module's node and performer."""
+    absent = {mark: why for mark, why, present in (
+        ("ros2", NEEDS_ROS2, ros2_installed()),
+        ("interfaces", NEEDS_INTERFACES, importlib.util.find_spec("cogplan_interfaces") is not None)) if not present}
+    wanted = {mark: why for mark, why in absent.items() if any(item.get_closest_marker(mark) for item in items)}
+    if REQUIRED and wanted:
+        raise pytest.UsageError(f"COGPLAN_REQUIRE_ROS2=1, but the ROS 2 tests cannot run: {'; '.join(wanted.values())}")
     for item in items:
-        if "ros2" in item.keywords and not ros2_installed():
-            item.add_marker(pytest.mark.skip(reason=NEEDS_ROS2))
+        for mark, why in wanted.items():
+            if item.get_closest_marker(mark):
+                item.add_marker(pytest.mark.skip(reason=why))
+        if item.path.parent == HERE:
+            item.add_marker(pytest.mark.xdist_group(f"ros2-{item.path.stem}"))
 
 
 @pytest.fixture(scope="module")

@@ -1,16 +1,13 @@
 """The typed RunCommand action (`cogplan ros2 --build-interfaces`): a goal gets feedback and its result, a cancelled
-goal ends CANCELED. Skipped, saying why, where cogplan_interfaces is not built."""
+goal ends CANCELED. Skipped, saying why, where cogplan_interfaces is not built (conftest.py)."""
 
-import importlib.util
 import json
 
 import pytest
 
 from rosnodes import wait_for
 
-pytestmark = [pytest.mark.ros2, pytest.mark.slow,
-              pytest.mark.skipif(importlib.util.find_spec("cogplan_interfaces") is None,
-                                 reason="needs the typed interfaces: cogplan ros2 --build-interfaces (.ci/run builds them)")]
+pytestmark = [pytest.mark.ros2, pytest.mark.interfaces, pytest.mark.slow]
 
 
 @pytest.fixture(scope="module")
