@@ -1,9 +1,11 @@
 """Reading the node's command messages without ROS: plain text, JSON with an id, and every refusal's kind."""
 
 import json
+import os
 
 import pytest
 
+from cogplan.errors import UsageError
 from cogplan.ros2.contract import COMMAND_LIMIT, Command, Refused, read_command, refused_payload
 from cogplan.ros2.environment import prepare
 from cogplan.ros2.protocol import action_of, check_namespace, dynamic_facts, perform_request, state_from
@@ -65,13 +67,13 @@ def test_namespaces_are_read_as_ros_names():
         check_namespace("robot-1")
 
 
-def test_discovery_stays_on_this_host_unless_asked(monkeypatch):
-    monkeypatch.delenv("ROS_AUTOMATIC_DISCOVERY_RANGE", raising=False)
+def test_discovery_stays_on_this_host_unless_asked_whatever_the_environment_said(monkeypatch):
     monkeypatch.delenv("FASTDDS_DEFAULT_PROFILES_FILE", raising=False)
+    monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "SUBNET")
     chosen = prepare()
-    assert chosen["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "LOCALHOST"
+    assert chosen["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "LOCALHOST" == os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"]
     assert chosen["FASTDDS_DEFAULT_PROFILES_FILE"].endswith("fastdds_fast_discovery.xml")
     monkeypatch.setenv("FASTDDS_DEFAULT_PROFILES_FILE", "/mine.xml")
-    monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "SUBNET")
-    assert prepare() == {"ROS_AUTOMATIC_DISCOVERY_RANGE": "SUBNET", "FASTDDS_DEFAULT_PROFILES_FILE": "/mine.xml"}
-    assert prepare("localhost")["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "LOCALHOST"
+    assert prepare("subnet") == {"ROS_AUTOMATIC_DISCOVERY_RANGE": "SUBNET", "FASTDDS_DEFAULT_PROFILES_FILE": "/mine.xml"}
+    with pytest.raises(UsageError, match="--discovery is one of localhost, subnet"):
+        prepare("everywhere")

@@ -49,9 +49,9 @@ def add_parser(commands) -> None:
 
 
 def discovery(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--discovery", choices=("localhost", "subnet"), default=None,
-                   help="where DDS looks for peers: this host only, or the subnet (default: "
-                        "$ROS_AUTOMATIC_DISCOVERY_RANGE, else localhost)")
+    p.add_argument("--discovery", choices=("localhost", "subnet"), default="localhost",
+                   help="where DDS looks for peers: this host only, or the subnet too; sets "
+                        "ROS_AUTOMATIC_DISCOVERY_RANGE, whatever it was (default: localhost)")
 
 
 def run(args: argparse.Namespace, out) -> int:

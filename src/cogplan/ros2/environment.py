@@ -1,8 +1,10 @@
 """What ROS 2 reads from the environment when rclpy starts (the discovery range, the FastDDS profile), set first.
 
 rmw and FastDDS read these variables once, as the first node starts, so `prepare` runs before
-rclpy is imported; a variable the user set is kept. `ROS_LOCALHOST_ONLY` is gone in Kilted (it is
-silently ignored): the range is `ROS_AUTOMATIC_DISCOVERY_RANGE`.
+rclpy is imported. The discovery range is always cogplan's `--discovery` (localhost unless asked
+for the subnet), so that a node is never reachable from other hosts by accident; a FastDDS profile
+the user named is kept. `ROS_LOCALHOST_ONLY` is gone in Kilted (it is silently ignored): the range
+is `ROS_AUTOMATIC_DISCOVERY_RANGE`.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from types import ModuleType
 from cogplan.errors import BackendUnavailable, UsageError
 
 DISCOVERY = {"localhost": "LOCALHOST", "subnet": "SUBNET"}  # --discovery: ROS_AUTOMATIC_DISCOVERY_RANGE
+DEFAULT_DISCOVERY = "localhost"
 INSTALL_HINT = "install cogplan's ROS 2 extra: pip install 'cogplan[ros2]'"
 
 
@@ -25,19 +28,16 @@ def fast_discovery_profile() -> Path:
     return Path(str(resources.files("cogplan.ros2") / "data" / "fastdds_fast_discovery.xml"))
 
 
-def prepare(discovery: str | None = None) -> dict[str, str]:
+def prepare(discovery: str = DEFAULT_DISCOVERY) -> dict[str, str]:
     """Set the discovery range and the FastDDS profile for this process and its children, before rclpy starts.
 
-    `discovery` (localhost or subnet) sets the range; None keeps the user's, else LOCALHOST: the node
-    is found only on this host unless asked. The profile is cogplan's unless the user names one.
-    Returns what is in force.
+    `discovery` is localhost (ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST: peers on this host only) or
+    subnet (SUBNET), whatever the variable said before. The profile is cogplan's unless the user
+    names one. Returns what is in force.
     """
-    if discovery is not None:
-        if discovery not in DISCOVERY:
-            raise UsageError(f"--discovery is one of {', '.join(DISCOVERY)}, not {discovery!r}", list(DISCOVERY))
-        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = DISCOVERY[discovery]
-    else:
-        os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    if discovery not in DISCOVERY:
+        raise UsageError(f"--discovery is one of {', '.join(DISCOVERY)}, not {discovery!r}", list(DISCOVERY))
+    os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = DISCOVERY[discovery]
     os.environ.setdefault("FASTDDS_DEFAULT_PROFILES_FILE", str(fast_discovery_profile()))
     return {key: os.environ[key] for key in ("ROS_AUTOMATIC_DISCOVERY_RANGE", "FASTDDS_DEFAULT_PROFILES_FILE")}
 

@@ -16,6 +16,7 @@ from typing import Any, Callable
 from cogplan.errors import BackendUnavailable, CogplanError, Interrupted
 from cogplan.ros2.contract import (CANCEL, COMMAND, FEEDBACK, NODE_NAME, RESET, RESULT, STATE, TREE, Refused, encode,
                                    qos_profiles, read_command)
+from cogplan.ros2.environment import DEFAULT_DISCOVERY
 from cogplan.ros2.performers import PerformerLink, RemotePerformers
 from cogplan.ros2.process import RosProcess
 from cogplan.ros2.protocol import DEFAULT_PERFORMER, HEARTBEAT_LIMIT_S
@@ -37,7 +38,7 @@ class NodeOptions:
     performer: str = DEFAULT_PERFORMER
     heartbeat_limit: float = HEARTBEAT_LIMIT_S
     performer_wait: float = PERFORMER_WAIT_S
-    discovery: str | None = None  # localhost or subnet; None: the user's ROS_AUTOMATIC_DISCOVERY_RANGE, else localhost
+    discovery: str = DEFAULT_DISCOVERY  # localhost or subnet: ROS_AUTOMATIC_DISCOVERY_RANGE, set before rclpy starts
 
 
 class _Outlet:

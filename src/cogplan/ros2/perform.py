@@ -16,6 +16,7 @@ from typing import Any, Callable
 
 from cogplan.backends.base import Backend, SkillStatus
 from cogplan.events import StepStatus
+from cogplan.ros2.environment import DEFAULT_DISCOVERY
 from cogplan.ros2.protocol import (ACCEPTED, CANCEL, FACTS, HEARTBEAT_PERIOD_S, PERCEIVE, PERFORM, PING, PONG,
                                    PROGRESS, PROGRESS_EVERY_S, PROTOCOL, RESET, RESULT, action_of, decode,
                                    dynamic_facts, encode, performer_topics, qos_profiles)
@@ -199,7 +200,7 @@ class Performer:
 
 
 def run_performer(scene: Scene, backend: str, options: dict, name: str, namespace: str = "",
-                  action_time: float = 0.0, discovery: str | None = None,
+                  action_time: float = 0.0, discovery: str = DEFAULT_DISCOVERY,
                   announce: Callable[[dict], None] = lambda ready: None) -> int:
     """Be performer `name` until SIGTERM or Ctrl-C: the backend started, then the heartbeat; 0 when stopped."""
     from cogplan.backends import create_backend

@@ -12,7 +12,7 @@ import signal
 import threading
 from typing import Any
 
-from cogplan.ros2.environment import domain_id, prepare, require
+from cogplan.ros2.environment import DEFAULT_DISCOVERY, domain_id, prepare, require
 
 EXECUTOR_THREADS = 4  # commands, control services, the performer link, the typed action
 
@@ -20,7 +20,7 @@ EXECUTOR_THREADS = 4  # commands, control services, the performer link, the type
 class RosProcess:
     """This process's rclpy context, its one node and the executor spinning it."""
 
-    def __init__(self, node_name: str, namespace: str = "", discovery: str | None = None,
+    def __init__(self, node_name: str, namespace: str = "", discovery: str = DEFAULT_DISCOVERY,
                  threads: int = EXECUTOR_THREADS) -> None:
         self.stopping = threading.Event()
         for sig in (signal.SIGTERM, signal.SIGINT):  # first: a signal during start-up is a stop, not a kill
