@@ -17,7 +17,7 @@ EXAMPLE = PROJECT_ROOT / "docs" / "examples" / "ros2_performer.py"
 SEED = "Pick up the red cup and place it on the table"
 
 
-def test_the_example_is_under_100_lines_and_plain_rclpy():
+def test_the_example_is_under_100_lines_plain_rclpy_and_the_one_the_docs_show():
     code = EXAMPLE.read_text()
     assert len(code.splitlines()) < 100
     imported = {alias.name.split(".")[0] for node in ast.walk(ast.parse(code)) if isinstance(node, ast.Import)
@@ -26,6 +26,7 @@ def test_the_example_is_under_100_lines_and_plain_rclpy():
                  if isinstance(node, ast.ImportFrom) and node.module}
     assert "rclpy" in imported and "std_msgs" in imported
     assert imported <= {"json", "sys", "time", "uuid", "rclpy", "std_msgs"}, "plain rclpy: nothing of cogplan"
+    assert code.strip() in (PROJECT_ROOT / "docs" / "ros2.md").read_text(), "docs/ros2.md shows the file as it is"
 
 
 @pytest.mark.ros2
