@@ -1,5 +1,5 @@
-"""ROS 2 for tests: a DDS domain of the test's own, `cogplan ros2` and `cogplan perform` in subprocesses, and a
-plain rclpy client of the node's contract (docs/ros2.md). Imports rclpy only when a client is made."""
+"""ROS 2 for tests: a DDS domain of the test's own, `cogplan ros2` and `cogplan perform` in subprocesses, and the
+plain rclpy client of the node's contract (cogplan.ros2.client). Imports rclpy only when a client is made."""
 
 from __future__ import annotations
 
@@ -20,6 +20,8 @@ import pytest
 
 from paths import COGPLAN
 
+from cogplan.ros2 import client
+from cogplan.ros2.client import NodeClient  # noqa: F401 - the tests' client
 from cogplan.ros2.environment import fast_discovery_profile
 
 LOCKS = Path("/tmp/cogplan_ros_domains")  # one lock file per domain id, held by the test that uses it
@@ -118,109 +120,10 @@ class Processes:
 
 
 def wait_for(condition, what: str, timeout: float = 30.0, every: float = 0.02) -> Any:
-    deadline = time.monotonic() + timeout
-    while True:
-        value = condition()
-        if value:
-            return value
-        if time.monotonic() > deadline:
-            pytest.fail(f"waited {timeout:g} s for {what}")
-        time.sleep(every)
-
-
-class NodeClient:
-    """A plain rclpy client of the node's String contract: commands out; results, feedback, state and trees in."""
-
-    def __init__(self, domain: int, namespace: str = "") -> None:
-        import rclpy
-        from rclpy.context import Context
-        from rclpy.executors import SingleThreadedExecutor
-        from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-        from std_msgs.msg import String
-        from std_srvs.srv import Trigger
-
-        self._string, self._trigger = String, Trigger
-        self.base = f"{namespace}/cogplan"
-        self.context = Context()
-        rclpy.init(context=self.context, domain_id=domain)  # a context of its own installs no signal handlers
-        self.node = rclpy.create_node(f"test_client_{os.getpid()}_{id(self)}", context=self.context)
-        self._lock = threading.Lock()
-        self.results: list[dict] = []
-        self.feedback: list[dict] = []
-        self.states: list[dict] = []
-        self.trees: list[dict] = []
-        latched = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
-                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        for topic, into, qos in (("result", self.results, 100), ("feedback", self.feedback, 1000),
-                                 ("state", self.states, latched), ("tree", self.trees, 10)):
-            self.node.create_subscription(String, f"{self.base}/{topic}", self._keeper(into), qos)
-        self.commands = self.node.create_publisher(String, f"{self.base}/command", 100)
-        self.services = {name: self.node.create_client(Trigger, f"{self.base}/{name}") for name in ("cancel", "reset")}
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
-        self._spinning = threading.Thread(target=self.executor.spin, daemon=True)
-        self._spinning.start()
-        self._probes = 0
-
-    def _keeper(self, into: list):
-        def keep(message) -> None:
-            with self._lock:
-                into.append(json.loads(message.data))
-        return keep
-
-    def send(self, text: str) -> None:
-        self.commands.publish(self._string(data=text))
-
-    def send_json(self, command: str, id: str) -> None:
-        self.send(json.dumps({"id": id, "command": command}))
-
-    def connect(self, timeout: float = 30.0) -> None:
-        """Until the node answers: an empty probe command sent every 0.3 s until its result comes back."""
-        def answered() -> bool:
-            self._probes += 1
-            probe = f"probe-{self._probes}"
-            self.send_json("", probe)
-            deadline = time.monotonic() + 0.3
-            while time.monotonic() < deadline:
-                if self.find(self.results, probe):
-                    return True
-                time.sleep(0.01)
-            return False
-        wait_for(answered, f"the node at {self.base} to answer", timeout, every=0)
-
-    def find(self, items: list[dict], id: str) -> list[dict]:
-        with self._lock:
-            return [item for item in items if item.get("id") == id]
-
-    def result(self, id: str, timeout: float = 60.0) -> dict:
-        return wait_for(lambda: self.find(self.results, id), f"the result of {id!r}", timeout)[0]
-
-    def events(self, id: str, timeout: float = 10.0) -> list[dict]:
-        """The command's feedback once its run_end came, in the order it arrived."""
-        wait_for(lambda: any(e["kind"] == "run_end" for e in self.find(self.feedback, id)),
-                 f"the run_end feedback of {id!r}", timeout)
-        return self.find(self.feedback, id)
-
-    def run(self, command: str, id: str | None = None, timeout: float = 60.0) -> dict:
-        self.send_json(command, id) if id is not None else self.send(command)
-        return self.result(id or command, timeout)
-
-    def call(self, service: str, timeout: float = 30.0) -> Any:
-        client = self.services[service]
-        assert client.wait_for_service(timeout_sec=timeout), f"no {self.base}/{service} service"
-        future = client.call_async(self._trigger.Request())
-        wait_for(future.done, f"the answer of {self.base}/{service}", timeout)
-        return future.result()
-
-    def latest_state(self) -> list[str]:
-        with self._lock:
-            return self.states[-1]["state"] if self.states else []
-
-    def close(self) -> None:
-        self.executor.shutdown()
-        self._spinning.join(5)
-        self.node.destroy_node()
-        self.context.try_shutdown()
+    try:
+        return client.wait_for(condition, what, timeout, every)
+    except TimeoutError as exc:
+        pytest.fail(str(exc))
 
 
 def clean_dead_segments(older_than_s: float = 60.0) -> int:

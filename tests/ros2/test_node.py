@@ -100,8 +100,7 @@ def test_commands_sent_together_are_queued_and_answered_in_order(client):
         client.send_json(command, f"queued-{number}")
     results = [client.result(f"queued-{number}") for number in range(len(ROUND))]
     assert all(result["success"] for result in results), [r["error"] for r in results]
-    with client._lock:
-        order = [r["id"] for r in client.results if r["id"].startswith("queued-")]
+    order = [r["id"] for r in list(client.results) if r["id"].startswith("queued-")]
     assert order == [f"queued-{number}" for number in range(len(ROUND))]
 
 

@@ -54,7 +54,7 @@ def load_test(url: str, clients: int = 4, commands: int = 25, backend: str = "sy
         "answered": answered, "correct": answered - len(wrong), "lost": clients * commands - answered,
         "wrong": wrong[:10], "elapsed_s": round(elapsed, 2),
         "throughput_per_s": round(answered / elapsed, 2) if elapsed else None,
-        "latency_ms": _percentiles(latencies),
+        "latency_ms": percentiles(latencies),
     }
     if progress is not None:
         progress(f"{answered}/{clients * commands} answered in {elapsed:.1f} s")
@@ -84,7 +84,7 @@ def _client(client: Client, backend: str, commands: int, run: ClientRun) -> None
     client.delete(f"/api/sessions/{session['id']}")
 
 
-def _percentiles(values: list[float]) -> dict:
+def percentiles(values: list[float]) -> dict:
     if not values:
         return {"p50": None, "p95": None, "max": None}
     cuts = statistics.quantiles(values, n=20, method="inclusive") if len(values) > 1 else [values[0]] * 19

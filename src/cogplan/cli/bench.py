@@ -66,6 +66,15 @@ def add_parser(commands) -> None:
     p.add_argument("--server", metavar="URL", default=None,
                    help="load the server at URL (default: one started for the benchmark on loopback)")
     options.json_output(p)
+    p = which.add_parser("ros2", help="the cogplan ros2 node against cogplan serve's HTTP API, clients at once, and "
+                         "remote PyBullet performers against local skills (needs pip install 'cogplan[ros2]')")
+    p.add_argument("--runs", type=options.AT_LEAST_ONE, default=20,
+                   help="round trips of one command to each, taken in turns (default: 20)")
+    p.add_argument("--clients", type=options.AT_LEAST_ONE, default=4, help="clients at once on the node (default: 4)")
+    p.add_argument("--commands", type=options.AT_LEAST_ONE, default=25, help="commands each client sends (default: 25)")
+    p.add_argument("--seed-runs", type=options.AT_LEAST_ONE, default=5,
+                   help="runs of the seed command on PyBullet with remote performers and with local skills (default: 5)")
+    options.json_output(p)
 
 
 def benchmark_files(p: argparse.ArgumentParser) -> None:
@@ -77,7 +86,7 @@ def benchmark_files(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace, out) -> int:
-    handler = {"faults": _faults, "serve": _serve, "plan": _engines, "optimal": _engines,
+    handler = {"faults": _faults, "serve": _serve, "ros2": _ros2, "plan": _engines, "optimal": _engines,
                "startup": _startup}.get(args.bench, _stages)
     return handler(args, out)
 
@@ -153,6 +162,18 @@ def _serve(args: argparse.Namespace, out) -> int:
     summary = {"machine": machine_description(), **summary}
     print(json.dumps(summary) if args.json else describe_serve_bench(summary), file=out)
     return 0 if summary["load"]["lost"] == 0 and summary["load"]["correct"] == summary["load"]["sent"] else 1
+
+
+def _ros2(args: argparse.Namespace, out) -> int:
+    from cogplan.bench.machine import machine_description
+    from cogplan.bench.ros2 import bench_ros2, describe_ros2_bench
+
+    summary = bench_ros2(args.runs, args.clients, args.commands, args.seed_runs,
+                         say=lambda message: print(f"cogplan bench ros2: {message}", file=sys.stderr, flush=True))
+    summary = {"machine": machine_description(), **summary}
+    print(json.dumps(summary) if args.json else describe_ros2_bench(summary), file=out)
+    return 0 if summary["load"]["met"] and not any(summary[part]["wrong"] for part in ("round_trip", "remote_performers")) \
+        else 1
 
 
 def _faults(args: argparse.Namespace, out) -> int:

@@ -55,14 +55,19 @@ class _Outlet:
     def _send(self, name: str, payload: dict) -> None:
         self.publishers[name].publish(self._string(data=encode(payload)))
 
+    def _send_if_read(self, name: str, payload: dict) -> None:
+        """Volatile messages no one reads are not encoded at all (a tree snapshot is kilobytes of JSON a tick)."""
+        if self.publishers[name].get_subscription_count() > 0:
+            self._send(name, payload)
+
     def result(self, payload: dict) -> None:
         self._send(RESULT, payload)
 
     def feedback(self, payload: dict) -> None:
-        self._send(FEEDBACK, payload)
+        self._send_if_read(FEEDBACK, payload)
 
     def tree(self, payload: dict) -> None:
-        self._send(TREE, payload)
+        self._send_if_read(TREE, payload)
 
     def state(self, payload: dict) -> None:
         self._send(STATE, payload)
