@@ -1,4 +1,4 @@
 """Benchmarks, one module per benchmark (`cogplan bench …`): each stage (`stages`), parsing (`parsing`),
-planning against the bare engines (`engines`), faults injected (`faults`) and a server under load
-(`serve`), and a one-shot command's start-up (`startup`); measured side by side in one run and reported with
+planning against the bare engines (`engines`), faults injected (`faults`), a server under load
+(`serve`), the ROS 2 node against it (`ros2`), and a one-shot command's start-up (`startup`); measured side by side in one run and reported with
 the machine (`machine`). A front end like the CLI: it may import any part of cogplan but the CLI."""

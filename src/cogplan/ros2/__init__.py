@@ -12,4 +12,5 @@ Only this package imports rclpy, and only when a ROS 2 command runs: importing i
     perform.py      the performer node (`cogplan perform`): actions carried out in a world of its own
     interfaces.py   the typed `RunCommand` action, when `cogplan_interfaces` is built
     build.py        building `cogplan_interfaces` into this Python environment
+    client.py       a plain rclpy client of the node's String contract (the benchmark's and the tests')
 """
