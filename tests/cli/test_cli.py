@@ -91,6 +91,16 @@ def test_plan_says_what_it_leaves_as_found(cogplan):
     assert status == 0 and out["tidied"] == ["(not (open fridge))"] and "(open fridge)" not in out["final_state"]
 
 
+def test_plan_gives_its_partial_order(cogplan):
+    """One robot: every step needs the one before it (it stands where the last one left it), stages in turn."""
+    status, out, _ = cogplan("plan", SEED, "--json")
+    assert status == 0 and out["order"] == [[0, 1], [1, 2], [2, 3]]
+    status, text, _ = cogplan("plan", SEED)
+    assert status == 0 and "Order: each step needs the one before it." in text
+    status, out, _ = cogplan("plan", "take the blue sky off the table", "--json")
+    assert status != 0 and out["order"] == [] and out["plan"] == []
+
+
 def test_solve_benchmark_with_fast_downward(cogplan):
     status, out, _ = cogplan("solve", str(BENCHMARKS / "logistics/domain.pddl"), str(BENCHMARKS / "logistics/p05.pddl"),
                              "--planner", "fast-downward", "--json")

@@ -38,7 +38,7 @@ def run(args: argparse.Namespace, out) -> int:
         progress(args, f"planning with {args.planner} (limit {args.timeout:g} s)...")
         result = session.plan(args.command)
     except CogplanError as error:
-        return report_error(error, out, args.json, unfinished_payload(args.command))
+        return report_error(error, out, args.json, unfinished_payload(args.command, order=[]))
     tell_reader(result.understanding)
     payload = plan_payload(result)
     if args.pddl:

@@ -249,7 +249,7 @@ def create_app(sessions: Sessions, limits: ApiLimits = ApiLimits()) -> Guard:
         except CogplanError as error:
             if error.kind in ("usage", "backend_unavailable"):
                 raise
-            return unfinished_payload(request.command, error)
+            return unfinished_payload(request.command, error, order=[])
 
     return Guard(app, limits)
 

@@ -28,6 +28,13 @@ class CommandPlan:
         return tuple(action for plan in self.stage_plans for action in plan.actions)
 
     @property
+    def order(self) -> tuple[tuple[int, int], ...]:
+        """Which steps (indices into `actions`) must come before which: the plan's partial order."""
+        from cogplan.planning.ordering import staged_order
+
+        return staged_order([plan.actions for plan in self.stage_plans])
+
+    @property
     def optimal(self) -> bool:
         """Every stage's plan proven shortest (the whole may still be longer than one plan for all stages)."""
         return all(plan.optimal for plan in self.stage_plans)

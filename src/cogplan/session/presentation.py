@@ -29,6 +29,7 @@ def plan_payload(result: CommandPlan) -> dict:
         "command": understanding.command,
         "goals": understanding.goals.as_strings(),
         "plan": [str(action) for action in result.actions],
+        "order": [list(edge) for edge in result.order],
         "success": True,
         "final_state": result.final_state.sorted_strings() if result.final_state is not None else [],
         "replans": 0,
@@ -95,10 +96,24 @@ def describe_plan(payload: dict, planner: str = "auto") -> str:
     quality = "proven optimal" if payload["optimal"] else "not proven optimal"
     lines.append(f"Plan ({len(payload['plan'])} steps, {engines}, {quality}, validated):")
     lines += [f"  {number}. {step}" for number, step in enumerate(payload["plan"], start=1)]
+    if payload["plan"]:
+        lines.append(describe_order(len(payload["plan"]), payload["order"]))
     lines += ["Tree:", payload["tree"].rstrip("\n")]
     if payload.get("pddl"):
         lines.append(f"PDDL written: {' '.join(payload['pddl'])}")
     return "\n".join(lines)
+
+
+def describe_order(count: int, order) -> str:
+    """The plan's partial order in a line: the groups of steps (numbered from 1) that may run at once, in turn."""
+    from cogplan.planning.ordering import may_run_together
+
+    layers = may_run_together(count, [tuple(edge) for edge in order])
+    if all(len(layer) == 1 for layer in layers):
+        return "Order: each step needs the one before it."
+    groups = ("{" + ", ".join(str(step + 1) for step in layer) + "}" if len(layer) > 1 else str(layer[0] + 1)
+              for layer in layers)
+    return "Order (the steps in braces may run at once): " + " → ".join(groups)
 
 
 def describe_run(result: RunResult) -> str:
