@@ -10,6 +10,7 @@ before unified-planning is imported.
 """
 
 from cogplan.planning.environment import AUTO, available_planners, planning_environment  # first: see above
+from cogplan.planning.blocking import Blocking, blocking_changes
 from cogplan.planning.choices import expand_choices, settle_choices
 from cogplan.planning.deadlines import deadline
 from cogplan.planning.memo import plans_remembered
@@ -28,11 +29,13 @@ from cogplan.planning.validation import unreachable_goals, validate_plan
 
 __all__ = [
     "AUTO",
+    "Blocking",
     "DEFAULT_PLANNER",
     "DEFAULT_TIMEOUT_S",
     "PlanResult",
     "action_parameters",
     "available_planners",
+    "blocking_changes",
     "build_problem",
     "deadline",
     "domain_shape",

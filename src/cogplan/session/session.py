@@ -19,7 +19,7 @@ from dataclasses import replace
 from typing import Callable, Sequence
 
 from cogplan.backends.base import BackendMaker
-from cogplan.errors import CogplanError, InternalError, Interrupted, UsageError
+from cogplan.errors import CogplanError, InternalError, Interrupted, Unsolvable, UsageError
 from cogplan.events import Event, EventKind
 from cogplan.session.config import RunConfig
 from cogplan.session.plans import CommandPlan, plan_understanding
@@ -283,6 +283,7 @@ def execute_understanding(understanding: Understanding, scene: Scene, backend, c
     `config.recovery`, no step gets a recovery branch. A question is answered: nothing is done.
     """
     from cogplan.goals import left_as_commanded, tidy_goals
+    from cogplan.session.unreachable import explained
     from cogplan.planning import plan_for_goals, settle_choices
     from cogplan.trees import execute_stages
 
@@ -292,8 +293,11 @@ def execute_understanding(understanding: Understanding, scene: Scene, backend, c
 
     def plan(state: WorldState, goals: Sequence[Atom]):
         planning = kept.planning_state(state) if kept else state
-        return plan_for_goals(scene, planning, settle_choices(goals, state, scene), planner=config.planner,
-                              timeout=config.timeout)
+        settled = settle_choices(goals, state, scene)
+        try:
+            return plan_for_goals(scene, planning, settled, planner=config.planner, timeout=config.timeout)
+        except Unsolvable as error:  # the world changed under the run: say what blocks the goal now
+            raise explained(error, scene, kept.planning_state(found) if kept else found, planning, settled) from None
 
     named = left_as_commanded(understanding.goals.stages, scene)
 
