@@ -13,6 +13,9 @@ from cogplan.errors import EXIT_STATUS
     (["run", "go to the sofa", "--inject", "grasp-slip=nan"], "from 0 to 1"),
     (["run", "go to the sofa", "--backend", "symbolic", "--inject", "grasp-slip"], "needs the pybullet backend"),
     (["bench", "faults", "--inject", "grasp-slip=1.5"], "from 0 to 1"),
+    (["bench", "faults", "--inject", "all=1.5"], "from 0 to 1"),
+    (["bench", "faults", "--inject", "all", "--inject", "everything"], "unknown fault"),
+    (["run", "go to the sofa", "--inject", "all=often"], "from 0 to 1"),
     (["bench", "language", "--inject", "grasp-slip"], "bench faults"),
     (["trace", "/nonexistent/trace.jsonl"], "does not exist"),
 ])

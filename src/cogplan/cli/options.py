@@ -190,11 +190,12 @@ def executing(p: argparse.ArgumentParser, per: str) -> None:
 
 
 def injecting(p: argparse.ArgumentParser, what: str) -> None:
-    from cogplan.backends.pybullet.fault_kinds import FAULT_KINDS
+    from cogplan.backends.pybullet.fault_kinds import FAULT_KINDS, default_rates_text
 
     p.add_argument("--inject", action="append", default=[], metavar="FAULT=P",
-                   help=f"pybullet: stage FAULT with probability P (default 1) in {what}; repeatable; faults: "
-                   + ", ".join(FAULT_KINDS))
+                   help=f"pybullet: stage FAULT with probability P (default 1) in {what}; repeatable, a later one "
+                   f"overriding; faults: {', '.join(FAULT_KINDS)}; 'all' arms every kind at its default rate "
+                   f"({default_rates_text()}), 'all=P' every kind at P (e.g. --inject all --inject grasp-slip=0.5)")
 
 
 def reader_of(args: argparse.Namespace) -> str:
