@@ -211,3 +211,16 @@ def test_a_reader_leaving_early_gets_no_traceback():
     done.wait(timeout=60)
     assert "Traceback" not in err and "BrokenPipeError" not in err
     assert done.returncode in (0, 141)
+
+
+def test_a_run_whose_tidying_cannot_be_done_succeeds_and_says_what_was_left(cogplan):
+    command = "put the apple on the table"
+    status, out, _ = cogplan("run", command, "--backend", "symbolic", "--fail", "close=100", "--json")
+    assert status == 0 and out["success"] and out["error"] is None
+    assert "(on apple table)" in out["final_state"] and "(open fridge)" in out["final_state"]
+    [left] = out["tidy_left"]
+    assert left["goals"] == ["(not (open fridge))"] and "failed after" in left["why"]
+    assert any("tidying was given up" in text for text in out["incidents"])
+    status, text, _ = cogplan("run", command, "--backend", "symbolic", "--fail", "close=100")
+    assert status == 0 and "Done: 'put the apple on the table'" in text
+    assert "Tidying left undone: (not (open fridge)), because tidy up failed after" in text

@@ -132,3 +132,39 @@ def test_a_replan_is_told_in_plain_words(kitchen):
     report, _ = _run(kitchen, failures={"pick": 3})
     assert any(text.startswith("the robot replanned from what it saw") for text in report.incidents)
     assert not any("back to a safe pose" in text for text in report.incidents)  # no recovery branches here
+
+
+def test_a_tidy_step_refused_after_the_goal_holds_leaves_the_command_done_saying_what_was_left(kitchen):
+    why = "the fridge's door is held shut by a strap"
+    report = _tidy_run(kitchen, ["(on apple table)"], refusals={"close": why})
+    assert report.success and report.error is None
+    assert parse_atom("(on apple table)") in report.final_state and parse_atom("(open fridge)") in report.final_state
+    assert report.tidy_left == [{"goals": ["(not (open fridge))"], "why": f"(close fridge) cannot be done: {why}"}]
+    assert any("tidying was given up" in text and "(not (open fridge))" in text for text in report.incidents)
+    assert report.tidied == []
+
+
+def test_replans_used_up_by_tidying_leave_the_command_done_and_the_goals_budget_untouched(kitchen):
+    """Taking the apple out fails past its retries (a replan of the goals'); the close never works (tidying's)."""
+    backend = SymbolicBackend(kitchen, ticks_per_action=0, failures={"take-out": 3, "close": 100})
+    stages = [(parse_atom("(holding apple)"),), (parse_atom("(on apple table)"),)]
+    report = execute_stages(stages, backend, lambda state, gs: plan_for_goals(kitchen, state, gs), retries=3,
+                            max_replans=1, tidy=lambda state, gs: tidy_goals(kitchen, kitchen.initial_state, state, gs))
+    assert report.success, report.error
+    assert parse_atom("(on apple table)") in report.final_state and parse_atom("(open fridge)") in report.final_state
+    # stage 2's tidying and the last tidying each used up their one replan: the goals' one went on taking the apple out
+    assert report.replans == 3 and backend.attempts["take-out"] == 4
+    assert [note.split(":")[0] for note in report.notes] == ["put off to the end", "left as it is"]
+    [left] = report.tidy_left
+    assert left["goals"] == ["(not (open fridge))"] and "tidy up failed after 1 replan(s)" in left["why"]
+
+
+def test_tidying_is_planned_with_the_stage_it_follows(kitchen):
+    """The fridge is shut in stage 2's own plan, once the hand is free, not in a plan of its own after it."""
+    backend = SymbolicBackend(kitchen, ticks_per_action=0)
+    stages = [(parse_atom("(holding apple)"),), (parse_atom("(on apple table)"),)]
+    report = execute_stages(stages, backend, lambda state, gs: plan_for_goals(kitchen, state, gs),
+                            tidy=lambda state, gs: tidy_goals(kitchen, kitchen.initial_state, state, gs))
+    assert report.success and report.tidied == ["(not (open fridge))"] and report.tidy_left == []
+    assert len(report.plans) == 2 and "(close fridge)" in report.plans[1]
+    assert report.executed.index("(close fridge)") > report.executed.index("(place apple table)")

@@ -76,7 +76,8 @@ def run_payload(result: RunResult) -> dict:
         "replans": report.replans,
         "error": error,
         "plans": report.plans, "steps": report.steps, "backend": result.backend, "ticks": report.ticks,
-        "tidied": report.tidied, "notes": report.notes, "retries": report.retries, "incidents": report.incidents,
+        "tidied": report.tidied, "tidy_left": report.tidy_left, "notes": report.notes, "retries": report.retries,
+        "incidents": report.incidents,
         **understanding_fields(result.understanding),
         **dict(result.figures),
         **where,
@@ -138,6 +139,8 @@ def describe_run(result: RunResult) -> str:
             lines.append(f"  - {text}" + (f" ({count} times)" if count > 1 else ""))
     if report.tidied:
         lines.append("Left as found: " + " ".join(report.tidied) + ".")
+    for left in report.tidy_left:
+        lines.append(f"Tidying left undone: {' '.join(left['goals'])}, because {left['why']}.")
     lines.extend(f"Note: {note}" for note in report.notes)
     if understanding.noted:
         lines.append("Noted: " + "; ".join(habit.text for habit in understanding.noted) + ".")

@@ -44,6 +44,8 @@ class ExecutionReport:
     notes: list[str] = field(default_factory=list)
     retries: int = 0  # attempts of a step after its first
     incidents: list[str] = field(default_factory=list)  # what went wrong, and what was done, in plain words
+    # Tidying given up on at the end, the command done: {"goals": [atoms], "why": the reason}.
+    tidy_left: list[dict] = field(default_factory=list)
     # Every step begun, in order: {"action", "status" (a StepStatus), "stage", "plan" (its index in plans)}.
     steps: list[dict] = field(default_factory=list)
 
@@ -78,23 +80,27 @@ def execute_stages(
 
     `stages` are the goals that must hold after each stage (see GoalStages.cumulative). With
     `tidy`, each later stage also undoes what the stages before it left (a container open, a
-    tool out), and a last stage what the last one left; a stage that cannot be planned with
-    them runs without them, and the command still counts as done, with a note.
+    tool out), and a last stage what the last one left, planned with the stage's goals so that
+    a door is shut while the robot stands at it. Tidying never fails a command: it replans on a
+    budget of its own, and what it cannot do is put off to the end, then left, with a note, an
+    incident and an entry in `tidy_left`; the stage's goals, if they no longer hold, are reached
+    alone on theirs (`max_replans` for the goals of the whole command).
     """
     report = ExecutionReport()
     emit = _timestamped(on_event or (lambda event: None), backend)
     blackboard = py_trees.blackboard.Client(name="executor")
     blackboard.register_key(key=STATE_KEY, access=py_trees.common.Access.WRITE)
-    run = dict(backend=backend, planner=planner, retries=retries, max_replans=max_replans, max_ticks=max_ticks,
+    run = dict(backend=backend, planner=planner, retries=retries, max_ticks=max_ticks,
                report=report, blackboard=blackboard, emit=emit, recoverable=recoverable)
+    budget = _Budget(max_replans)  # the goals'; tidying's attempts have budgets of their own
     try:
         for index, goals in enumerate(stages):
             if tidy is None or index == 0:
-                _run_stage(index, tuple(goals), **run)
+                _run_stage(index, tuple(goals), budget=budget, **run)
             else:
-                _tidy_stage(index, tuple(goals), tidy, run)
+                _tidy_stage(index, tuple(goals), tidy, run, budget)
         if tidy is not None and stages:
-            _tidy_stage(len(stages), tuple(stages[-1]), tidy, run, name="tidy up")
+            _tidy_stage(len(stages), tuple(stages[-1]), tidy, run, budget, name="tidy up")
         report.success = True
     except CogplanError as error:
         report.error = error
@@ -108,28 +114,43 @@ def execute_stages(
     return report
 
 
-def _tidy_stage(index: int, goals: tuple, tidy: Tidier, run: dict, name: str | None = None) -> None:
-    """Run a stage with what tidying adds to it; without the additions when they cannot be planned
-    or a step they need cannot be done now (a door an item lies in the way of shuts at the end instead)."""
-    extra = tuple(atom for atom in tidy(run["backend"].perceive_state(), goals) if atom not in goals)
+@dataclass
+class _Budget:
+    """Replans allowed, and those spent."""
+
+    limit: int
+    spent: int = 0
+
+
+def _tidy_stage(index: int, goals: tuple, tidy: Tidier, run: dict, budget: _Budget, name: str | None = None) -> None:
+    """Run a stage with what tidying adds to it, on a replan budget of its own. When the additions cannot
+    be planned or done, they are put off to the end (a door an item lies in the way of shuts then), and
+    there left as they are, the command done; the stage's goals, if they do not hold, are reached alone."""
+    report, backend = run["report"], run["backend"]
+    extra = tuple(atom for atom in tidy(backend.perceive_state(), goals) if atom not in goals)
     if not extra:
         if name is None:
-            _run_stage(index, goals, **run)
+            _run_stage(index, goals, budget=budget, **run)
         return
     try:
-        _run_stage(index, goals + extra, name=name, **run)
-    except (Unsolvable, PlanningTimeout, CannotBeDone) as error:
-        later = isinstance(error, CannotBeDone) and name is None
-        run["report"].notes.append(f"{'put off to the end' if later else 'left as it is'}: "
-                                   f"{' '.join(map(str, extra))} ({error.message})")
-        if name is None:
-            _run_stage(index, goals, **run)
+        _run_stage(index, goals + extra, name=name, budget=_Budget(budget.limit), **run)
+    except (Unsolvable, PlanningTimeout, CannotBeDone, ExecutionFailed) as error:
+        state = backend.perceive_state()
+        left = [str(atom) for atom in extra if not state.holds(atom)] or [str(atom) for atom in extra]
+        at_the_end = name is not None
+        report.notes.append(f"{'left as it is' if at_the_end else 'put off to the end'}: {' '.join(left)} "
+                            f"({error.message})")
+        if at_the_end:
+            report.tidy_left.append({"goals": left, "why": error.message})
+            report.incidents.append(f"tidying was given up, the command done: {' '.join(left)} left ({error.message})")
+        if not state.holds_all(goals):
+            _run_stage(index, goals, budget=budget, **run)
         return
-    run["report"].tidied.extend(str(atom) for atom in extra if str(atom) not in run["report"].tidied)
+    report.tidied.extend(str(atom) for atom in extra if str(atom) not in report.tidied)
 
 
 def _run_stage(
-    index, goals, backend, planner, retries, max_replans, max_ticks, report, blackboard, emit, recoverable,
+    index, goals, backend, planner, retries, budget: _Budget, max_ticks, report, blackboard, emit, recoverable,
     name: str | None = None,
 ) -> None:
     attempts = 0
@@ -140,13 +161,14 @@ def _run_stage(
             emit(Event(EventKind.STAGE_DONE, index, "goals hold: " + " ".join(map(str, goals))))
             return
         if attempts > 0:
-            if report.replans >= max_replans:
+            if budget.spent >= budget.limit:
                 raise ExecutionFailed(
-                    f"stage {index + 1} failed after {report.replans} replan(s); still unmet: "
+                    f"{name or f'stage {index + 1}'} failed after {budget.spent} replan(s); still unmet: "
                     + " ".join(map(str, state.unmet(goals))),
                     [str(atom) for atom in state.unmet(goals)],
                 )
             report.replans += 1
+            budget.spent += 1
             emit(Event(EventKind.REPLAN, index, f"replanning from the observed state (replan {report.replans})",
                                 data={"replan": report.replans, "unmet": [str(a) for a in state.unmet(goals)]}))
         attempts += 1

@@ -72,24 +72,43 @@ def test_an_item_between_a_door_left_ajar_and_its_carcass_is_freed_by_opening_th
         backend.close()
 
 
+def run_with_the_ball_rolling_in_front_of_the_fridge(kitchen, backend, command: str, stages: int):
+    """Run `command`; once its first stage's goals hold, the ball rolls in front of the fridge's door."""
+    def ball_in_the_doors_way(event):
+        if event.kind == EventKind.STAGE_DONE and event.stage == 0:
+            backend.set_object_position("ball", IN_THE_DOORS_WAY)
+
+    understanding = understand(command, kitchen)
+    assert len(understanding.goals.stages) == stages
+    report = execute_understanding(understanding, kitchen, backend, RunConfig(timeout=20), kitchen.initial_state,
+                                   on_event=ball_in_the_doors_way)
+    assert report.success, report.error
+    ball = position(backend, "ball")
+    assert ball[0] > 0.771 + 0.035 - 0.005 and abs(ball[2] - 0.035) < 0.005  # not crushed into the carcass
+    assert joint(backend, "fridge") > 1.0  # left open
+    return report
+
+
 def test_tidying_a_door_an_item_blocks_is_put_off_then_left_open_with_a_note(kitchen):
     backend = PyBulletBackend(kitchen, seed=0)
-    try:
-        def ball_in_the_doors_way(event):
-            if event.kind == EventKind.STAGE_DONE and event.stage == 0:  # the apple is out: the ball rolls in front
-                backend.set_object_position("ball", IN_THE_DOORS_WAY)
-
-        understanding = understand("take the apple out of the fridge and put it on the counter", kitchen)
-        assert len(understanding.goals.stages) == 2
-        report = execute_understanding(understanding, kitchen, backend, RunConfig(timeout=20), kitchen.initial_state,
-                                       on_event=ball_in_the_doors_way)
-        assert report.success, report.error
+    try:  # the apple is out of the fridge when the ball rolls in front
+        report = run_with_the_ball_rolling_in_front_of_the_fridge(
+            kitchen, backend, "take the apple out of the fridge and put it on the counter", stages=2)
         assert resting_on(backend, "apple", "counter")
         assert [note.split(":")[0] for note in report.notes] == ["put off to the end", "left as it is"], report.notes
         assert all("the ball lies in the way of the fridge's door" in note for note in report.notes)
-        assert report.tidied == []
-        ball = position(backend, "ball")
-        assert ball[0] > 0.771 + 0.035 - 0.005 and abs(ball[2] - 0.035) < 0.005  # not crushed into the carcass
-        assert joint(backend, "fridge") > 1.0  # left open, as the note says
+        assert report.tidied == [] and [left["goals"] for left in report.tidy_left] == [["(not (open fridge))"]]
+    finally:
+        backend.close()
+
+
+def test_a_door_blocked_once_the_goal_holds_is_left_open_and_the_command_is_done(kitchen):
+    backend = PyBulletBackend(kitchen, seed=0)
+    try:  # one stage: the apple is on the table when the ball rolls in front; only tidying is left
+        report = run_with_the_ball_rolling_in_front_of_the_fridge(kitchen, backend, "put the apple on the table", stages=1)
+        assert resting_on(backend, "apple", "table")  # read from the bodies
+        [left] = report.tidy_left
+        assert left["goals"] == ["(not (open fridge))"] and "the ball lies in the way of the fridge's door" in left["why"]
+        assert any("tidying was given up" in text for text in report.incidents), report.incidents
     finally:
         backend.close()
