@@ -7,6 +7,8 @@ import pytest
 
 from paths import COGPLAN
 
+from cogplan.ros2.process import GIL_SWITCH_INTERVAL_S
+
 
 @pytest.mark.ros2
 @pytest.mark.parametrize("given, inherited, in_force", [
@@ -18,6 +20,7 @@ def test_the_performer_process_runs_with_the_range_of_its_option(processes, monk
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", inherited)
     performer = processes.start("perform", "--backend", "symbolic", "--name", f"d{len(processes.spawned)}", *given)
     assert performer.ready["discovery"] == in_force
+    assert performer.ready["gil_switch_interval_s"] == pytest.approx(GIL_SWITCH_INTERVAL_S)  # not Python's 5 ms
     assert performer.stop() == 0
 
 

@@ -9,6 +9,7 @@ failed ("performer shutting down") before the process exits 0.
 from __future__ import annotations
 
 import collections
+import sys
 import threading
 import time
 import uuid
@@ -217,7 +218,8 @@ def run_performer(scene: Scene, backend: str, options: dict, name: str, namespac
     topics = performer_topics(name, namespace)
     announce({"performer": name, "boot": performer.boot, "backend": backend, "scene": scene.name,
               "request": topics.request, "events": topics.events, "heartbeat": topics.heartbeat,
-              "domain": ros.domain, "discovery": ros.environment["ROS_AUTOMATIC_DISCOVERY_RANGE"]})
+              "domain": ros.domain, "discovery": ros.environment["ROS_AUTOMATIC_DISCOVERY_RANGE"],
+              "gil_switch_interval_s": sys.getswitchinterval()})
     ros.wait()
     performer.stop()
     ros.flush(performer.events)

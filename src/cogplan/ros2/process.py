@@ -9,12 +9,18 @@ the process then ends its work, publishes what it owes, and calls `close()`.
 from __future__ import annotations
 
 import signal
+import sys
 import threading
 from typing import Any
 
 from cogplan.ros2.environment import DEFAULT_DISCOVERY, domain_id, prepare, require
 
 EXECUTOR_THREADS = 4  # commands, control services, the performer link, the typed action
+# How long a thread holds the GIL before one waiting for it gets it (Python's default is 5 ms). The run (ticking
+# a tree, stepping PyBullet) is Python that never blocks; rclpy's executor threads release and retake the GIL
+# many times for each message, and on an idle machine each retaking waited out the interval: a command's round
+# trip took 0.2-0.4 s instead of 16 ms, and a performer's heartbeat arrived 2 s late (BENCHMARKS.md, "ROS 2").
+GIL_SWITCH_INTERVAL_S = 0.0001
 
 
 class RosProcess:
@@ -25,6 +31,7 @@ class RosProcess:
         self.stopping = threading.Event()
         for sig in (signal.SIGTERM, signal.SIGINT):  # first: a signal during start-up is a stop, not a kill
             signal.signal(sig, lambda *_: self.stopping.set())
+        sys.setswitchinterval(GIL_SWITCH_INTERVAL_S)
         self.environment = prepare(discovery)
         self.domain = domain_id()
         rclpy, executors, signals = require("rclpy", "rclpy.executors", "rclpy.signals")
