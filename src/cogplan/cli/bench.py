@@ -48,7 +48,13 @@ def add_parser(commands) -> None:
     p = which.add_parser("faults", help="seeded episodes with faults injected, success with and without recovery")
     p.add_argument("--episodes", type=options.AT_LEAST_ONE, default=10, help="seeded episodes to run (default: 10)")
     options.injecting(p, "each episode")
-    p.add_argument("--no-recovery", action="store_true", help="one attempt per step, no recovery, no replans")
+    modes = p.add_mutually_exclusive_group()
+    modes.add_argument("--no-recovery", action="store_true", help="one attempt per step, no recovery, no replans")
+    modes.add_argument("--sweep", nargs="?", const="0.1,0.2,0.3,0.4", metavar="RATES",
+                       help="the episodes at each overall fault rate of RATES (default 0.1,0.2,0.3,0.4: every kind "
+                            "at that chance, then --inject's), with recovery and without")
+    p.add_argument("--plot", metavar="FILE.png", default=None,
+                   help="with --sweep: draw success against the rate, with recovery and without")
     p.add_argument("--seed", type=int, default=0, help="the first episode's seed (default: 0)")
     p.add_argument("--workers", type=options.AT_LEAST_ONE, metavar="K",
                    help="worker processes to run the episodes in (default: min(2, cores)); with --cluster local: Ray's CPUs")
@@ -192,8 +198,12 @@ def _faults(args: argparse.Namespace, out) -> int:
         chances = parse_injections(args.inject)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
+    if args.plot is not None and args.sweep is None:
+        raise UsageError("--plot draws a sweep: give --sweep too")
     scene = load_scene(args.scene)
     laid_out(scene)  # a room the physics cannot lay out is a usage error now, not 10 failed episodes
+    if args.sweep is not None:
+        return _fault_sweep(args, out, scene, cluster)
     bar = progress_bar() if not args.json and sys.stderr.isatty() else None
     summary = bench_faults(scene, chances, args.episodes, seed=args.seed, recovery=not args.no_recovery,
                            workers=args.workers or default_workers(), on_episode=bar, cluster=cluster)
@@ -205,5 +215,36 @@ def _faults(args: argparse.Namespace, out) -> int:
         print(describe_fault_bench(summary), file=out)
     if summary["interrupted"]:
         print("cogplan: interrupted; the summary holds the episodes that came back", file=sys.stderr)
+        return 130
+    return 0
+
+
+def _fault_sweep(args: argparse.Namespace, out, scene, cluster) -> int:
+    from cogplan.alfred.evaluate import default_workers
+    from cogplan.backends.pybullet.fault_kinds import parse_injections
+    from cogplan.bench.faults import bench_faults
+    from cogplan.bench.sweep import describe_sweep, parse_rates, plot_sweep, sweep_faults
+
+    try:
+        rates = parse_rates(args.sweep)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+
+    def run(chances, recovery):
+        return bench_faults(scene, chances, args.episodes, seed=args.seed, recovery=recovery,
+                            workers=args.workers or default_workers(), cluster=cluster)
+
+    result = sweep_faults(run, lambda rate: parse_injections([f"all={rate}", *args.inject]), rates,
+                          progress=lambda message: print(f"cogplan bench faults: {message}", file=sys.stderr))
+    if args.plot is not None:
+        result["plot"] = str(plot_sweep(result, args.plot))
+    if args.json:
+        print(json.dumps({**result, "scene": scene.name, "seed": args.seed, "success": True, "error": None}), file=out)
+    else:
+        print(describe_sweep(result), file=out)
+        if args.plot is not None:
+            print(f"plot written: {result['plot']}", file=out)
+    if result["interrupted"]:
+        print("cogplan: interrupted; the sweep holds the rates that came back", file=sys.stderr)
         return 130
     return 0
