@@ -51,6 +51,8 @@ def test_failures_past_every_replan_exit_non_zero(cogplan):
     ("go to the garage", "unknown_object"),
     ("asdf qwerty", "unparseable"),
     ("pick up the cup", "ambiguous_reference"),
+    ("", "unparseable"),  # not a habit noted, nor a question answered
+    ("  \t ", "unparseable"),
 ])
 def test_bad_commands_get_their_error_kind(cogplan, command, kind):
     status, out, err = cogplan("run", command, "--backend", "symbolic", "--json")

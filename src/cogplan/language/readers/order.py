@@ -13,7 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Callable, Sequence
 
-from cogplan.errors import CogplanError, ModelReaderFailed, UsageError
+from cogplan.errors import CogplanError, ModelReaderFailed, UnparseableCommand, UsageError
 from cogplan.language.readers import READERS
 from cogplan.language.intent import Intent
 from cogplan.language.passes.parse import ParsedCommand, parse_command
@@ -125,6 +125,9 @@ READERS_IN_ORDER: tuple[tuple[str, Reader], ...] = (
 )
 
 
+EMPTY_COMMAND = "the command is empty: say what the robot should do"
+
+
 def read_command(
     command: str,
     scene: Scene,
@@ -146,6 +149,8 @@ def read_command(
     """
     if nlu not in READERS:
         raise UsageError(f"--nlu takes {', '.join(READERS)}, not {nlu!r}")
+    if not command.strip():  # no reader may take silence for a habit, a question or a goal
+        raise UnparseableCommand(EMPTY_COMMAND)
     draft = Draft(command, command, scene, state or scene.initial_state, choose, tuple(mentions), tuple(habits),
                   ask_model=nlu == "llm")
     running: str | None = None
