@@ -110,3 +110,24 @@ def test_on_pybullet_questions_read_the_physics_and_put_it_down_sets_it_down(phy
     assert put.report.success and put.report.executed == ["(place blue_cup table)"]
     assert checks.resting_on(session.backend, "blue_cup", "table")  # the cup really rests on the table again
     assert checks.position(session.backend, "blue_cup")[2] < lifted
+
+
+@pytest.mark.parametrize("question, text, facts", [
+    ("Is there anything in the fridge?", "Yes: the green apple is in the fridge.", ["(in apple fridge)"]),
+    ("is anything on the sofa?", "Yes: the orange ball is on the sofa.", ["(on ball sofa)"]),
+    ("Is there anything in the microwave?", "No: nothing is in the microwave.", []),
+    ("Is there a cup on the table?", "Yes: the blue cup is on the table.", ["(on blue_cup table)"]),
+    ("are there any cups on the sofa?",
+     "No: the red cup is on the counter in the kitchen. The blue cup is on the table in the kitchen.",
+     ["(on red_cup counter)", "(on blue_cup table)"]),
+])
+def test_a_yes_no_question_is_answered_for_what_it_asks_in_one_line(kitchen, question, text, facts):
+    """Not a line for every object of the house: "anything" asks what is there, "a cup" whether one is."""
+    answer = read_question(question, kitchen, kitchen.initial_state)
+    assert answer.text == text and sorted(answer.facts) == sorted(facts)
+    assert answer.text.count("Yes") + answer.text.count("No:") == 1
+
+
+def test_anything_follows_the_state(kitchen):
+    emptied = _state(kitchen, add=["(on apple counter)"], delete=["(in apple fridge)"])
+    assert read_question("is there anything in the fridge?", kitchen, emptied).text == "No: nothing is in the fridge."

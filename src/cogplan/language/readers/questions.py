@@ -64,8 +64,14 @@ def read_question(text: str, scene: Scene, state: WorldState, mentions: Sequence
     if len(words) >= 3 and words[0] in ("is", "are"):
         if len(words) >= 4 and any(w in _RELATIONS for w in words[2:-1]):
             at = next(k for k in range(2, len(words) - 1) if words[k] in _RELATIONS)
-            things = _names(words[1:at], text, scene, state, mentions)
             holders = _names(words[at + 1:], text, scene, state, mentions)
+            asked = [w for w in words[1:at] if w != "there"]  # "is there a cup on the table?"
+            if asked in (["anything"], ["something"]):
+                return _anything(text, _RELATIONS[words[at]], holders, scene, state)
+            if len(asked) > 1 and asked[0] in _SOME:  # "any cups", "a cup": is one of them there?
+                return _one_of(text, _names(asked[1:], text, scene, state, mentions), _RELATIONS[words[at]],
+                               holders, scene, state)
+            things = _names(asked, text, scene, state, mentions)
             return _related(text, things, _RELATIONS[words[at]], holders, scene, state)
         condition = _condition(words[-1], scene)
         if condition is not None:
@@ -75,6 +81,7 @@ def read_question(text: str, scene: Scene, state: WorldState, mentions: Sequence
 
 
 _RELATIONS = {"on": "on", "in": "in", "inside": "in", "on top of": "on"}
+_SOME = ("a", "an", "any", "some")  # a yes/no question naming a kind asks whether one of its kind is there
 
 
 def _plain_words(text: str) -> list[str]:
@@ -187,6 +194,28 @@ def _related(question: str, things: tuple[str, ...], relation: str, holders: tup
             lines.append(f"No: {elsewhere.text[0].lower()}{elsewhere.text[1:]}")
             facts += elsewhere.facts
     return Answer(question, " ".join(lines), tuple(facts), things)
+
+
+def _anything(question: str, relation: str, holders: tuple[str, ...], scene: Scene, state: WorldState) -> Answer:
+    """ "Is there anything in the fridge?": yes, and what, or no; one line, not one per object of the house."""
+    found = sorted(a for holder in holders for a in state.matching(relation, None, holder))
+    if not found:
+        return Answer(question, f"No: nothing is {relation} {_listed(holders, scene)}.", (), holders)
+    return Answer(question, f"Yes: {_listed([a.args[0] for a in found], scene)} {_be(found)} {relation} "
+                            f"{_listed(list(dict.fromkeys(a.args[1] for a in found)), scene)}.",
+                  tuple(str(a) for a in found), holders)
+
+
+def _one_of(question: str, things: tuple[str, ...], relation: str, holders: tuple[str, ...], scene: Scene,
+            state: WorldState) -> Answer:
+    """ "Is there a cup on the table?": yes, naming those that are, or no, saying where they are instead."""
+    found = [Atom(relation, (thing, holder)) for thing in things for holder in holders
+             if Atom(relation, (thing, holder)) in state]
+    if found:
+        return _anything(question, relation, tuple(dict.fromkeys(a.args[1] for a in found)), scene,
+                         WorldState(frozenset(found)))
+    elsewhere = _where(question, things, scene, state)
+    return Answer(question, f"No: {elsewhere.text[0].lower()}{elsewhere.text[1:]}", elsewhere.facts, things)
 
 
 def _in_condition(question: str, things: tuple[str, ...], word: str, template: str, scene: Scene,
