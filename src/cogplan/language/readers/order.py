@@ -19,6 +19,7 @@ from cogplan.language.intent import Intent
 from cogplan.language.passes.parse import ParsedCommand, parse_command
 from cogplan.language.passes.trace import JsonValue, PassesSoFar
 from cogplan.language.readers.constraints import Constraints, split_constraints
+from cogplan.language.readers.corrections import apply_corrections
 from cogplan.language.readers.habit_destinations import place_by_habit
 from cogplan.language.readers.habits import Habit, acknowledgement, in_force, read_statements
 from cogplan.language.readers.llm import ASKED_KINDS, read_with_model
@@ -73,6 +74,15 @@ def _by_model(draft: Draft) -> tuple[Draft, JsonValue] | None:
     return replace(draft, done=done), {"goals": [[str(atom) for atom in stage] for stage in atoms]}
 
 
+def _corrections(draft: Draft) -> tuple[Draft, JsonValue]:
+    """ "in the sink, no wait, on the table": each correction put in place of what it corrects."""
+    from cogplan.language.words.verb_forms import domain_word_forms
+
+    text, corrections = apply_corrections(draft.text, domain_word_forms(draft.scene.domain).verbs)
+    shown = {"text": text, "corrections": [c.to_json() for c in corrections]} if text != draft.text else None
+    return replace(draft, text=text), shown
+
+
 def _habits(draft: Draft) -> tuple[Draft, JsonValue]:
     """The habits the command states; a command that only states them is noted, with an acknowledgement."""
     said = read_statements(draft.text, draft.scene, draft.state, draft.mentions, draft.choose)
@@ -117,6 +127,7 @@ def _shorthand(draft: Draft) -> tuple[Draft, JsonValue]:
 
 READERS_IN_ORDER: tuple[tuple[str, Reader], ...] = (
     ("model", _by_model),  # with --nlu llm, first; with auto, once the rules refuse (read_command)
+    ("corrections", _corrections),  # readers/corrections.py
     ("habits", _habits),  # readers/habits.py
     ("habit destinations", _habit_destinations),  # readers/habit_destinations.py
     ("constraints", _constraints),  # readers/constraints.py
