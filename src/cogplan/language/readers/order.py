@@ -19,6 +19,7 @@ from cogplan.language.intent import Intent
 from cogplan.language.passes.parse import ParsedCommand, parse_command
 from cogplan.language.passes.trace import JsonValue, PassesSoFar
 from cogplan.language.readers.constraints import Constraints, split_constraints
+from cogplan.language.readers.conditions import read_conditions
 from cogplan.language.readers.corrections import apply_corrections
 from cogplan.language.readers.habit_destinations import place_by_habit
 from cogplan.language.readers.habits import Habit, acknowledgement, in_force, read_statements
@@ -107,6 +108,15 @@ def _constraints(draft: Draft) -> tuple[Draft, JsonValue]:
     return replace(draft, text=text, constraints=constraints or None), constraints.to_json() if constraints else None
 
 
+def _conditions(draft: Draft) -> tuple[Draft, JsonValue]:
+    """ "make sure the fridge is closed" is "close the fridge"; "check whether it is open" is "is it open?"."""
+    found = read_conditions(draft.text, draft.scene.domain)
+    if found is None:
+        return draft, None
+    text, kind = found
+    return replace(draft, text=text), {"text": text, "as": kind}
+
+
 def _question(draft: Draft) -> tuple[Draft, JsonValue]:
     """A question about the world, answered from the state: nothing is to be done."""
     answer = read_question(draft.text, draft.scene, draft.state, draft.mentions)
@@ -131,6 +141,7 @@ READERS_IN_ORDER: tuple[tuple[str, Reader], ...] = (
     ("habits", _habits),  # readers/habits.py
     ("habit destinations", _habit_destinations),  # readers/habit_destinations.py
     ("constraints", _constraints),  # readers/constraints.py
+    ("conditions", _conditions),  # readers/conditions.py
     ("question", _question),  # readers/questions.py
     ("shorthand", _shorthand),  # readers/shorthand.py
 )
