@@ -82,13 +82,15 @@ def plan_understanding(understanding: Understanding, scene: Scene, found: WorldS
             a for a in tidy_goals(scene, found, state, goals, named) if a not in goals)
         if index == len(stages) and not tidy:
             break
+        planning = understanding.constraints.planning_state(state) if understanding.constraints else state
         try:
-            planning = understanding.constraints.planning_state(state) if understanding.constraints else state
             plan = plan_for_goals(scene, planning, goals + tidy, planner=planner, timeout=timeout)
         except (Unsolvable, PlanningTimeout):
             if index == len(stages):
-                break
-            plan, tidy = plan_for_goals(scene, state, goals, planner=planner, timeout=timeout), ()
+                break  # the last tidying cannot be planned: left undone
+            if not tidy:
+                raise
+            plan, tidy = plan_for_goals(scene, planning, goals, planner=planner, timeout=timeout), ()
         for action in plan.actions:
             state = action.apply(state)
         plans.append(plan)

@@ -18,6 +18,9 @@ from cogplan.world import parse_atom
     ("put the bowl on the table without moving the apple", "put the bowl on the table", ("apple",), ()),
     ("Put the bowl on the table, but keep the spoon as it is.", "Put the bowl on the table", ("spoon",), ()),
     ("put the bowl on the table", "put the bowl on the table", (), ()),
+    ("Don't open the fridge, just bring me the tomato", "bring me the tomato", (), ("(openable fridge)",)),
+    ("bring me the red book, but do not turn on the lamp", "bring me the red book", (), ("(switchable lamp)",)),
+    ("don't forget to close the fridge", "don't forget to close the fridge", (), ()),  # no action is forgetting
 ])
 def test_constraints_are_split_off_and_grounded(kitchen, command, rest, untouched, withheld):
     text, constraints = split_constraints(command, kitchen, kitchen.initial_state)
@@ -75,3 +78,13 @@ def test_on_pybullet_the_cup_left_where_it_is_stays_put(physics_session):
     assert outcome.report.success and outcome.report.executed[-1] == "(put-in blue_cup sink)"
     assert np.linalg.norm(np.array(checks.position(session.backend, "red_cup")) - before) < 0.01  # untouched
     assert checks.lying_in(session.backend, "blue_cup", "sink")  # the other cup really lies in the sink
+
+
+def test_plan_keeps_to_a_constraint_as_run_does(cogplan):
+    """The apple is in the shut fridge: a plan that may not open it has no way there, in plan as in run."""
+    for verb in ("plan", "run"):
+        status, out, _ = cogplan(verb, "bring me the apple, but don't open the fridge", "--json",
+                                 *(("--backend", "symbolic") if verb == "run" else ()))
+        assert status != 0 and out["error"]["kind"] == "unsolvable", verb
+    status, out, _ = cogplan("plan", "Don't open the fridge, just bring me the tomato", "--json")
+    assert status == 0 and "(open fridge)" not in out["plan"] and out["plan"][-1] == "(hand-over tomato)"

@@ -15,6 +15,9 @@ _LEAVE = re.compile(r"(?:,?\s*\b(?:but|and)\s+|,\s*|^)(?:please\s+)?(?:leave|kee
                     r"(?:where (?:it is|they are)|as (?:it is|they are)|alone|in place|untouched)(?=$|[,.;!])")
 _DONT = re.compile(r"(?:,?\s*\b(?:but|and)\s+|,\s*|^)(?:please\s+)?(?:don't|do not|dont|never)\s+"
                    r"(?:touch|move|disturb)\s+(?P<what>.+?)(?=$|[,.;!]|\s+(?:and|but|then)\s)")
+_DONT_DO = re.compile(r"(?:,?\s*\b(?:but|and)\s+|,\s*|^)(?:please\s+)?(?:don't|do not|dont|never)\s+"
+                      r"(?P<verb>[a-z]+)(?:\s+(?P<particle>up|on|off|down|out))?\s+(?P<what>.+?)"
+                      r"(?=$|[,.;!]|\s+(?:and|but|then)\s)(?:[,.;!]\s*(?:just|only|simply)\b)?")
 _WITHOUT = re.compile(r",?\s*\bwithout\s+(?P<verb>[a-z]+ing)(?:\s+(?P<particle>up|on|off|down|out))?\s+(?P<what>.+?)"
                       r"(?=$|[,.;!]|\s+(?:and|but|then)\s)")
 _HANDS_OFF_VERBS = {"touching", "moving", "disturbing", "using", "handling"}
@@ -57,6 +60,13 @@ def split_constraints(text: str, scene: Scene, state: WorldState, mentions: Sequ
             untouched += _hands_off(match.group("what"), scene, state, mentions)
             said.append(_plain(match.group(0)))
         rest = _cut(rest, pattern)
+    for match in list(_DONT_DO.finditer(rest.lower())):  # "don't open the fridge": as "without opening the fridge"
+        if not _intents_for(_verb_forms(_gerund(match.group("verb")), match.group("particle")), scene):
+            continue  # "don't forget to …" is no constraint
+        withheld += _without(_gerund(match.group("verb")), match.group("particle"), match.group("what"), scene, state,
+                             mentions)
+        said.append(_plain(match.group(0)))
+        rest = rest[:match.start()] + rest[match.end():]
     for match in list(_WITHOUT.finditer(rest.lower())):
         verb = match.group("verb")
         if verb in _HANDS_OFF_VERBS:
@@ -65,6 +75,7 @@ def split_constraints(text: str, scene: Scene, state: WorldState, mentions: Sequ
             withheld += _without(verb, match.group("particle"), match.group("what"), scene, state, mentions)
         said.append(_plain(match.group(0)))
     rest = _cut(rest, _WITHOUT)
+    rest = re.sub(r"^\s*(?:just|only|simply)\s+", "", rest.strip(" ,;")) if said else rest
     return rest.strip(" ,;") or text, Constraints(tuple(dict.fromkeys(untouched)), tuple(dict.fromkeys(withheld)),
                                                  tuple(said))
 
@@ -112,8 +123,7 @@ def _hands_off(phrase: str, scene: Scene, state: WorldState, mentions: Sequence)
 def _without(verb: str, particle: str | None, phrase: str, scene: Scene, state: WorldState,
              mentions: Sequence) -> list[Atom]:
     """The static facts that doing `verb` to the thing needs, by the domain's intent for the verb."""
-    words = _verb_forms(verb, particle)
-    intents = [spec for spec in scene.domain.intents.values() if any(" ".join(w) in words for w in spec.words)]
+    intents = _intents_for(_verb_forms(verb, particle), scene)
     if not intents:
         raise InvalidGoal(f"'without {verb} {phrase}': no action of this domain is called '{verb}'")
     facts: list[Atom] = []
@@ -125,6 +135,16 @@ def _without(verb: str, particle: str | None, phrase: str, scene: Scene, state: 
                               f"ing {name} (nothing it declares is needed for that)")
         facts += kept
     return facts
+
+
+def _intents_for(words: set[str], scene: Scene) -> list:
+    """The domain's intents said with one of `words`."""
+    return [spec for spec in scene.domain.intents.values() if any(" ".join(w) in words for w in spec.words)]
+
+
+def _gerund(verb: str) -> str:
+    """open -> opening, close -> closing."""
+    return (verb[:-1] if verb.endswith("e") and not verb.endswith("ee") else verb) + "ing"
 
 
 def _verb_forms(gerund: str, particle: str | None) -> set[str]:
