@@ -160,9 +160,13 @@ def bench_faults(
     commands: Sequence[str] = BENCH_COMMANDS,
     on_episode: Callable[[dict, int, int], None] | None = None,
     cluster: str | None = None,
+    tables: Mapping | None = None,
+    room: Mapping | None = None,
 ) -> dict:
     """Run the episodes over `workers` processes, or as Ray tasks on `cluster` (cogplan.cluster's address;
-    `workers` is then a local Ray's CPUs); the summary `cogplan bench faults --json` prints.
+    `workers` is then a local Ray's CPUs); the summary `cogplan bench faults --json` prints. A scene with no
+    file (a generated home, an ALFRED room) is given by its `tables`, which travel with each episode; `room`
+    (cli/rooms.py's description of the scene and its commands) is put in the summary as it is.
 
     Ctrl-C stops the run: the summary then holds the episodes that came back, with `interrupted`.
     """
@@ -171,16 +175,21 @@ def bench_faults(
     started = time.monotonic()
     used = list(dict.fromkeys(commands[k % len(commands)] for k in range(min(episodes, len(commands)))))
     reach = {command: command_reach(command, scene, planner, timeout) for command in used}
+    if tables is not None:
+        specs = episode_specs({"name": scene.name, "tables": dict(tables)}, chances, episodes, seed, recovery, planner,
+                              timeout, commands)
     if cluster is None:
-        specs = episode_specs(str(scene.path), chances, episodes, seed, recovery, planner, timeout, commands)
+        if tables is None:
+            specs = episode_specs(str(scene.path), chances, episodes, seed, recovery, planner, timeout, commands)
         runs = run_specs(run_episode, specs, workers, lost_episode)
     else:  # the scene travels with each episode: the cluster's nodes share no files with this one
         import tomllib
 
         from cogplan.cluster import run_on_cluster
 
-        carried = {"name": scene.name, "tables": tomllib.loads(scene.path.read_text(encoding="utf-8"))}
-        specs = episode_specs(carried, chances, episodes, seed, recovery, planner, timeout, commands)
+        if tables is None:
+            carried = {"name": scene.name, "tables": tomllib.loads(scene.path.read_text(encoding="utf-8"))}
+            specs = episode_specs(carried, chances, episodes, seed, recovery, planner, timeout, commands)
         runs = run_on_cluster(run_episode, specs, cluster, num_cpus=workers, lost=lost_episode)
     results: list[dict] = []
     interrupted = False
@@ -192,7 +201,7 @@ def bench_faults(
     except KeyboardInterrupt:
         interrupted = True
     summary = summarize(results, reach)
-    return {"commands": used, "episodes": len(results), "asked": episodes, "seed": seed, "inject": dict(chances),
+    return {"scene": scene.name, "room": dict(room) if room is not None else None, "commands": used, "episodes": len(results), "asked": episodes, "seed": seed, "inject": dict(chances),
             "recovery": recovery, "planner": planner, "workers": workers, "cluster": cluster, "interrupted": interrupted,
             "wall_time_s": round(time.monotonic() - started, 1), **summary}
 
@@ -235,7 +244,7 @@ def summarize(results: Iterable[dict], reach: Mapping[str, Sequence[str]]) -> di
 
 def describe_fault_bench(summary: dict) -> str:
     rate = "n/a" if summary["success_rate"] is None else f"{summary['success_rate']:.2f}"
-    lines = [f"{summary['episodes']} episode(s) of {len(summary['commands'])} command(s) from seed {summary['seed']}"
+    lines = [f"{summary['episodes']} episode(s) of {len(summary['commands'])} command(s) in {summary['scene']} from seed {summary['seed']}"
              f"{' (interrupted)' if summary['interrupted'] else ''}, faults {summary['inject'] or 'none'}, "
              f"recovery {'on' if summary['recovery'] else 'off'}, {summary['workers']} worker(s)",
              f"  success rate {rate}, mean retries {summary['mean_retries']:.2f}, mean replans "

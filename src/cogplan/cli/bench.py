@@ -55,7 +55,18 @@ def add_parser(commands) -> None:
     p.add_argument("--cluster", metavar="ADDRESS", default=None,
                    help="each episode a Ray task: local, auto or ray://HOST:10001 (default: $COGPLAN_CLUSTER, "
                         "else worker processes); needs pip install 'cogplan[cluster]'")
-    options.scene_and_json(p)
+    room = p.add_mutually_exclusive_group()
+    room.add_argument("--scene", metavar="FILE|NAME",
+                      help="run in this scene the every-skill commands that plan there (default: all of them on the kitchen)")
+    room.add_argument("--generate", type=options.AT_LEAST_ONE, metavar="N",
+                      help="run in the home `cogplan scene --generate N --seed S` makes (S is --seed, also the first "
+                           "episode's) the every-skill commands that still plan there")
+    room.add_argument("--alfred-task", metavar="ID",
+                      help="run in the room of this ALFRED task (its id, or its scene file's stem) the task's own "
+                           "descriptions that plan there")
+    p.add_argument("--tasks", metavar="TASKS.jsonl[.gz]",
+                   help="with --alfred-task: the ALFRED task file (default: ../shared/alfred/train.jsonl.gz)")
+    options.json_output(p)
     p = which.add_parser("startup", help="one-shot run and plan against a process that only loads spaCy's model")
     repeats(p)
     options.json_output(p)
@@ -180,7 +191,7 @@ def _faults(args: argparse.Namespace, out) -> int:
     from cogplan.alfred.evaluate import default_workers
     from cogplan.backends.pybullet.fault_kinds import parse_injections
     from cogplan.cluster import cluster_address, import_ray
-    from cogplan.world import load_scene
+    from cogplan.cli.rooms import bench_room
     from cogplan.world.layout import laid_out
 
     cluster = cluster_address(args.cluster)
@@ -192,11 +203,15 @@ def _faults(args: argparse.Namespace, out) -> int:
         chances = parse_injections(args.inject)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
-    scene = load_scene(args.scene)
+    if args.tasks is not None and args.alfred_task is None:
+        raise UsageError("--tasks is only for --alfred-task (see cogplan bench faults --help)")
+    room = bench_room(args.scene, args.generate, args.seed, args.alfred_task, args.tasks)
+    scene = room.scene
     laid_out(scene)  # a room the physics cannot lay out is a usage error now, not 10 failed episodes
     bar = progress_bar() if not args.json and sys.stderr.isatty() else None
     summary = bench_faults(scene, chances, args.episodes, seed=args.seed, recovery=not args.no_recovery,
-                           workers=args.workers or default_workers(), on_episode=bar, cluster=cluster)
+                           workers=args.workers or default_workers(), commands=room.commands, on_episode=bar,
+                           cluster=cluster, tables=room.tables, room=room.to_json() if room.kind != "kitchen" else None)
     if bar is not None:
         print(file=sys.stderr)
     if args.json:
