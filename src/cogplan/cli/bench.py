@@ -49,7 +49,7 @@ def add_parser(commands) -> None:
     p.add_argument("--episodes", type=options.AT_LEAST_ONE, default=10, help="seeded episodes to run (default: 10)")
     options.injecting(p, "each episode")
     p.add_argument("--no-recovery", action="store_true", help="one attempt per step, no recovery, no replans")
-    p.add_argument("--seed", type=int, default=0, help="the first episode's seed (default: 0)")
+    p.add_argument("--seed", type=int, default=0, help="the first episode's seed, and with --generate the home's (default: 0)")
     p.add_argument("--workers", type=options.AT_LEAST_ONE, metavar="K",
                    help="worker processes to run the episodes in (default: min(2, cores)); with --cluster local: Ray's CPUs")
     p.add_argument("--cluster", metavar="ADDRESS", default=None,
