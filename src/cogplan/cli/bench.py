@@ -55,13 +55,24 @@ def add_parser(commands) -> None:
                             "at that chance, then --inject's), with recovery and without")
     p.add_argument("--plot", metavar="FILE.png", default=None,
                    help="with --sweep: draw success against the rate, with recovery and without")
-    p.add_argument("--seed", type=int, default=0, help="the first episode's seed (default: 0)")
+    p.add_argument("--seed", type=int, default=0, help="the first episode's seed, and with --generate the home's (default: 0)")
     p.add_argument("--workers", type=options.AT_LEAST_ONE, metavar="K",
                    help="worker processes to run the episodes in (default: min(2, cores)); with --cluster local: Ray's CPUs")
     p.add_argument("--cluster", metavar="ADDRESS", default=None,
                    help="each episode a Ray task: local, auto or ray://HOST:10001 (default: $COGPLAN_CLUSTER, "
                         "else worker processes); needs pip install 'cogplan[cluster]'")
-    options.scene_and_json(p)
+    room = p.add_mutually_exclusive_group()
+    room.add_argument("--scene", metavar="FILE|NAME",
+                      help="run in this scene the every-skill commands that plan there (default: all of them on the kitchen)")
+    room.add_argument("--generate", type=options.AT_LEAST_ONE, metavar="N",
+                      help="run in the home `cogplan scene --generate N --seed S` makes (S is --seed, also the first "
+                           "episode's) the every-skill commands that still plan there")
+    room.add_argument("--alfred-task", metavar="ID",
+                      help="run in the room of this ALFRED task (its id, or its scene file's stem) the task's own "
+                           "descriptions that plan there")
+    p.add_argument("--tasks", metavar="TASKS.jsonl[.gz]",
+                   help="with --alfred-task: the ALFRED task file (default: ../shared/alfred/train.jsonl.gz)")
+    options.json_output(p)
     p = which.add_parser("startup", help="one-shot run and plan against a process that only loads spaCy's model")
     repeats(p)
     options.json_output(p)
@@ -186,7 +197,7 @@ def _faults(args: argparse.Namespace, out) -> int:
     from cogplan.alfred.evaluate import default_workers
     from cogplan.backends.pybullet.fault_kinds import parse_injections
     from cogplan.cluster import cluster_address, import_ray
-    from cogplan.world import load_scene
+    from cogplan.cli.rooms import bench_room
     from cogplan.world.layout import laid_out
 
     cluster = cluster_address(args.cluster)
@@ -200,13 +211,17 @@ def _faults(args: argparse.Namespace, out) -> int:
         raise UsageError(str(exc)) from None
     if args.plot is not None and args.sweep is None:
         raise UsageError("--plot draws a sweep: give --sweep too")
-    scene = load_scene(args.scene)
+    if args.tasks is not None and args.alfred_task is None:
+        raise UsageError("--tasks is only for --alfred-task (see cogplan bench faults --help)")
+    room = bench_room(args.scene, args.generate, args.seed, args.alfred_task, args.tasks)
+    scene = room.scene
     laid_out(scene)  # a room the physics cannot lay out is a usage error now, not 10 failed episodes
     if args.sweep is not None:
-        return _fault_sweep(args, out, scene, cluster)
+        return _fault_sweep(args, out, room, cluster)
     bar = progress_bar() if not args.json and sys.stderr.isatty() else None
     summary = bench_faults(scene, chances, args.episodes, seed=args.seed, recovery=not args.no_recovery,
-                           workers=args.workers or default_workers(), on_episode=bar, cluster=cluster)
+                           workers=args.workers or default_workers(), commands=room.commands, on_episode=bar,
+                           cluster=cluster, tables=room.tables, room=room.to_json() if room.kind != "kitchen" else None)
     if bar is not None:
         print(file=sys.stderr)
     if args.json:
@@ -219,7 +234,7 @@ def _faults(args: argparse.Namespace, out) -> int:
     return 0
 
 
-def _fault_sweep(args: argparse.Namespace, out, scene, cluster) -> int:
+def _fault_sweep(args: argparse.Namespace, out, room, cluster) -> int:
     from cogplan.alfred.evaluate import default_workers
     from cogplan.backends.pybullet.fault_kinds import parse_injections
     from cogplan.bench.faults import bench_faults
@@ -231,15 +246,17 @@ def _fault_sweep(args: argparse.Namespace, out, scene, cluster) -> int:
         raise UsageError(str(exc)) from None
 
     def run(chances, recovery):
-        return bench_faults(scene, chances, args.episodes, seed=args.seed, recovery=recovery,
-                            workers=args.workers or default_workers(), cluster=cluster)
+        return bench_faults(room.scene, chances, args.episodes, seed=args.seed, recovery=recovery,
+                            workers=args.workers or default_workers(), commands=room.commands, cluster=cluster,
+                            tables=room.tables, room=room.to_json() if room.kind != "kitchen" else None)
 
     result = sweep_faults(run, lambda rate: parse_injections([f"all={rate}", *args.inject]), rates,
                           progress=lambda message: print(f"cogplan bench faults: {message}", file=sys.stderr))
     if args.plot is not None:
         result["plot"] = str(plot_sweep(result, args.plot))
     if args.json:
-        print(json.dumps({**result, "scene": scene.name, "seed": args.seed, "success": True, "error": None}), file=out)
+        print(json.dumps({**result, "scene": room.scene.name, "seed": args.seed, "success": True, "error": None}),
+              file=out)
     else:
         print(describe_sweep(result), file=out)
         if args.plot is not None:
