@@ -43,7 +43,7 @@ LAYERS = {
     "server": _CORE,
     "ros2": _CORE,
     "alfred": _CORE | {"cluster", "pool"},
-    "bench": _CORE | {"server", "ros2", "client", "cluster", "pool", "examples"},
+    "bench": _CORE | {"server", "ros2", "alfred", "client", "cluster", "pool", "examples"},
     "cli": _CORE | {"server", "ros2", "alfred", "bench", "client", "cluster", "pool", "corpus", "examples"},
     "__main__": {"cli"},
 }

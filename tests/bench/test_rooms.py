@@ -7,7 +7,7 @@ import pytest
 
 from alfred.helpers import small_task, write_tasks
 from cogplan.bench.faults import BENCH_COMMANDS, SEED_COMMAND
-from cogplan.cli.rooms import bench_room
+from cogplan.bench.rooms import bench_room
 from cogplan.cli import main
 from cogplan.errors import EXIT_STATUS, UsageError
 

@@ -166,7 +166,7 @@ def bench_faults(
     """Run the episodes over `workers` processes, or as Ray tasks on `cluster` (cogplan.cluster's address;
     `workers` is then a local Ray's CPUs); the summary `cogplan bench faults --json` prints. A scene with no
     file (a generated home, an ALFRED room) is given by its `tables`, which travel with each episode; `room`
-    (cli/rooms.py's description of the scene and its commands) is put in the summary as it is.
+    (bench/rooms.py's description of the scene and its commands) is put in the summary as it is.
 
     Ctrl-C stops the run: the summary then holds the episodes that came back, with `interrupted`.
     """

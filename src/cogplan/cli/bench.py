@@ -197,7 +197,7 @@ def _faults(args: argparse.Namespace, out) -> int:
     from cogplan.alfred.evaluate import default_workers
     from cogplan.backends.pybullet.fault_kinds import parse_injections
     from cogplan.cluster import cluster_address, import_ray
-    from cogplan.cli.rooms import bench_room
+    from cogplan.bench.rooms import bench_room
     from cogplan.world.layout import laid_out
 
     cluster = cluster_address(args.cluster)

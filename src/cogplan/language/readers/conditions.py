@@ -17,7 +17,7 @@ from cogplan.world import DomainSpec
 _GOAL = re.compile(r"^(?:please\s+)?(?:make\s+sure|ensure|see\s+(?:to\s+it\s+)?that|check\s+that)\s+(?:that\s+)?(.+)$",
                    re.I)
 _QUESTION = re.compile(r"^(?:please\s+)?(?:(?:go\s+and\s+|go\s+)?(?:check|see|find\s+out)\s+(?:whether|if))\s+(.+)$", re.I)
-_IS = re.compile(r"^(.+?)\s+(is|are)\s+(?:(?:on|in|inside|on top of)\s+(.+)|(\w+))$", re.I)
+_IS = re.compile(r"^(.+?)\s+(is|are)\s+(.+)$", re.I)
 _RELATION = re.compile(r"^(.+?)\s+(?:is|are)\s+(on|in|inside|on top of)\s+(.+)$", re.I)
 
 
@@ -30,8 +30,7 @@ def read_conditions(text: str, domain: DomainSpec) -> tuple[str, str] | None:
         found = _IS.match(clause)
         if found is None:
             return None
-        subject, be = found.group(1), found.group(2)
-        rest = clause[found.end(2):].strip()
+        subject, be, rest = found.groups()
         return f"{be} {subject} {rest}?", "question"
     goal = _GOAL.match(said)
     if goal is None:
@@ -42,9 +41,9 @@ def read_conditions(text: str, domain: DomainSpec) -> tuple[str, str] | None:
         subject, relation, holder = related.groups()
         return f"put {subject} {'in' if relation.lower() == 'inside' else relation} {holder}", "goal"
     found = _IS.match(clause)
-    if found is None or found.group(4) is None:
+    if found is None or len(found.group(3).split()) != 1:
         return None
-    verb = _verb_reaching(found.group(4).lower(), domain)
+    verb = _verb_reaching(found.group(3).lower(), domain)
     return (f"{verb} {found.group(1)}", "goal") if verb else None
 
 

@@ -1,4 +1,4 @@
-"""The room `cogplan bench faults` runs in, and the commands that apply there (a CLI module: it reads ALFRED tasks).
+"""The room `cogplan bench faults` runs in, and the commands that apply there (an ALFRED task's room among them).
 
 Without a room option the bench runs the every-skill list (`BENCH_COMMANDS`) on the kitchen, as it
 always has. With one:
