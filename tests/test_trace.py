@@ -39,8 +39,8 @@ def test_a_run_killed_midway_leaves_whole_json_lines(tmp_path):
     trace = tmp_path / "killed.jsonl"
     process = _start_run(tmp_path, trace)
     try:
-        _wait_for(trace, "action_start", process)
-        time.sleep(0.5)
+        _wait_for(trace, "action_start", process)  # the first step begun; the whole run takes well over 0.1 s
+        time.sleep(0.05)
     finally:
         process.send_signal(signal.SIGKILL)
         process.communicate()
