@@ -21,6 +21,7 @@ EXECUTOR_THREADS = 4  # commands, control services, the performer link, the type
 # many times for each message, and on an idle machine each retaking waited out the interval: a command's round
 # trip took 0.2-0.4 s instead of 16 ms, and a performer's heartbeat arrived 2 s late (BENCHMARKS.md, "ROS 2").
 GIL_SWITCH_INTERVAL_S = 0.0001
+SPIN_PERIOD_S = 0.1  # how long one spin waits for work; bounds how soon `close()` finds the spinning thread ended
 
 
 class RosProcess:
@@ -41,6 +42,7 @@ class RosProcess:
         self.executor = executors.MultiThreadedExecutor(num_threads=threads)
         self.executor.add_node(self.node)
         self._spinning: threading.Thread | None = None
+        self._closing = threading.Event()
 
     @property
     def name(self) -> str:
@@ -51,10 +53,12 @@ class RosProcess:
         self._spinning.start()
 
     def _spin(self) -> None:
+        """Spin until `close()` asks; the loop ends before the executor's pool is shut, never racing it."""
         from rclpy.executors import ExternalShutdownException
 
         try:
-            self.executor.spin()
+            while not self._closing.is_set() and self._rclpy.ok():
+                self.executor.spin_once(timeout_sec=SPIN_PERIOD_S)
         except ExternalShutdownException:
             pass
 
@@ -74,9 +78,14 @@ class RosProcess:
                 pass
 
     def close(self) -> None:
-        """Stop spinning and join the executor's thread, then destroy the node and end rclpy."""
-        self.executor.shutdown(timeout_sec=5.0)
+        """Stop spinning and join the spinning thread, then shut the executor, destroy the node and end rclpy.
+
+        The order matters: shutting the executor while its thread still spins made that thread's next
+        `submit` raise "cannot schedule new futures after shutdown" on stopping.
+        """
+        self._closing.set()
         if self._spinning is not None:
             self._spinning.join(timeout=5.0)
+        self.executor.shutdown(timeout_sec=5.0)
         self.node.destroy_node()
         self._rclpy.try_shutdown()
