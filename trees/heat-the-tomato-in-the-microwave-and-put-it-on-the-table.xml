@@ -30,7 +30,24 @@
           </Fallback>
         </Sequence>
       </ReactiveFallback>
-      <ReactiveFallback name="3. (navigate microwave counter)">
+      <ReactiveFallback name="3. (switch-on microwave)">
+        <AtomsHold name="already done?" atoms="(switched-on microwave)" />
+        <Sequence name="do">
+          <AtomsHold name="preconditions hold?" atoms="(switchable microwave) (not (switched-on microwave)) (robot-at microwave)" />
+          <Fallback name="act or recover">
+            <RetryUntilSuccessful name="retry ×3" num_attempts="3">
+              <Timeout name="within 90 s" msec="90000">
+                <SwitchOn name="(switch-on microwave)" a="microwave" />
+              </Timeout>
+            </RetryUntilSuccessful>
+            <Sequence name="recover">
+              <Recover name="back to a safe pose" action="(switch-on microwave)" />
+              <AtomsHold name="done after all?" atoms="(switched-on microwave)" />
+            </Sequence>
+          </Fallback>
+        </Sequence>
+      </ReactiveFallback>
+      <ReactiveFallback name="4. (navigate microwave counter)">
         <AtomsHold name="already done?" atoms="(robot-at counter) (not (robot-at microwave))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at microwave) (not (robot-at counter))" />
@@ -41,7 +58,7 @@
           </RetryUntilSuccessful>
         </Sequence>
       </ReactiveFallback>
-      <ReactiveFallback name="4. (pick tomato counter)">
+      <ReactiveFallback name="5. (pick tomato counter)">
         <AtomsHold name="already done?" atoms="(holding tomato) (not (on tomato counter)) (not (hand-empty))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(on tomato counter) (robot-at counter) (hand-empty)" />
@@ -58,7 +75,7 @@
           </Fallback>
         </Sequence>
       </ReactiveFallback>
-      <ReactiveFallback name="5. (navigate counter microwave)">
+      <ReactiveFallback name="6. (navigate counter microwave)">
         <AtomsHold name="already done?" atoms="(robot-at microwave) (not (robot-at counter))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at counter) (not (robot-at microwave))" />
@@ -69,7 +86,7 @@
           </RetryUntilSuccessful>
         </Sequence>
       </ReactiveFallback>
-      <ReactiveFallback name="6. (put-in tomato microwave)">
+      <ReactiveFallback name="7. (put-in tomato microwave)">
         <AtomsHold name="already done?" atoms="(in tomato microwave) (hand-empty) (not (holding tomato))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(holding tomato) (open microwave) (robot-at microwave)" />
@@ -86,7 +103,7 @@
           </Fallback>
         </Sequence>
       </ReactiveFallback>
-      <ReactiveFallback name="7. (close microwave)">
+      <ReactiveFallback name="8. (close microwave)">
         <AtomsHold name="already done?" atoms="(not (open microwave))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(openable microwave) (open microwave) (robot-at microwave) (hand-empty)" />
@@ -103,24 +120,18 @@
           </Fallback>
         </Sequence>
       </ReactiveFallback>
-      <ReactiveFallback name="8. (heat tomato microwave)">
-        <AtomsHold name="already done?" atoms="(hot tomato) (not (cold tomato))" />
+      <ReactiveFallback name="9. (heat tomato microwave)">
+        <AtomsHold name="already done?" atoms="(hot tomato) (not (cold tomato)) (not (switched-on microwave))" />
         <Sequence name="do">
-          <AtomsHold name="preconditions hold?" atoms="(in tomato microwave) (heats microwave) (not (open microwave)) (robot-at microwave) (hand-empty)" />
-          <Fallback name="act or recover">
-            <RetryUntilSuccessful name="retry ×3" num_attempts="3">
-              <Timeout name="within 180 s" msec="180000">
-                <Heat name="(heat tomato microwave)" o="tomato" c="microwave" />
-              </Timeout>
-            </RetryUntilSuccessful>
-            <Sequence name="recover">
-              <Recover name="back to a safe pose" action="(heat tomato microwave)" />
-              <AtomsHold name="done after all?" atoms="(hot tomato) (not (cold tomato))" />
-            </Sequence>
-          </Fallback>
+          <AtomsHold name="preconditions hold?" atoms="(in tomato microwave) (heats microwave) (not (open microwave)) (switched-on microwave)" />
+          <RetryUntilSuccessful name="retry ×3" num_attempts="3">
+            <Timeout name="within 180 s" msec="180000">
+              <Heat name="(heat tomato microwave)" o="tomato" c="microwave" />
+            </Timeout>
+          </RetryUntilSuccessful>
         </Sequence>
       </ReactiveFallback>
-      <ReactiveFallback name="9. (open microwave)">
+      <ReactiveFallback name="10. (open microwave)">
         <AtomsHold name="already done?" atoms="(open microwave)" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(openable microwave) (not (open microwave)) (robot-at microwave) (hand-empty)" />
@@ -137,7 +148,7 @@
           </Fallback>
         </Sequence>
       </ReactiveFallback>
-      <ReactiveFallback name="10. (take-out tomato microwave)">
+      <ReactiveFallback name="11. (take-out tomato microwave)">
         <AtomsHold name="already done?" atoms="(holding tomato) (not (in tomato microwave)) (not (hand-empty))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(in tomato microwave) (open microwave) (robot-at microwave) (hand-empty)" />
@@ -154,7 +165,7 @@
           </Fallback>
         </Sequence>
       </ReactiveFallback>
-      <ReactiveFallback name="11. (navigate microwave table)">
+      <ReactiveFallback name="12. (navigate microwave table)">
         <AtomsHold name="already done?" atoms="(robot-at table) (not (robot-at microwave))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at microwave) (not (robot-at table))" />
@@ -165,7 +176,7 @@
           </RetryUntilSuccessful>
         </Sequence>
       </ReactiveFallback>
-      <ReactiveFallback name="12. (place tomato table)">
+      <ReactiveFallback name="13. (place tomato table)">
         <AtomsHold name="already done?" atoms="(on tomato table) (hand-empty) (not (holding tomato))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(holding tomato) (robot-at table)" />
@@ -182,7 +193,7 @@
           </Fallback>
         </Sequence>
       </ReactiveFallback>
-      <ReactiveFallback name="13. (navigate table microwave)">
+      <ReactiveFallback name="14. (navigate table microwave)">
         <AtomsHold name="already done?" atoms="(robot-at microwave) (not (robot-at table))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at table) (not (robot-at microwave))" />
@@ -193,7 +204,7 @@
           </RetryUntilSuccessful>
         </Sequence>
       </ReactiveFallback>
-      <ReactiveFallback name="14. (close microwave)">
+      <ReactiveFallback name="15. (close microwave)">
         <AtomsHold name="already done?" atoms="(not (open microwave))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(openable microwave) (open microwave) (robot-at microwave) (hand-empty)" />
@@ -244,6 +255,9 @@
     </Action>
     <Action ID="Recover">
       <input_port name="action" type="std::string">the plan step that failed every attempt, in PDDL</input_port>
+    </Action>
+    <Action ID="SwitchOn">
+      <input_port name="a" type="std::string">argument 1 of the PDDL action switch-on</input_port>
     </Action>
     <Action ID="TakeOut">
       <input_port name="o" type="std::string">argument 1 of the PDDL action take-out</input_port>

@@ -22,6 +22,7 @@ HOUSEHOLD_COMMANDS = (
     "put the apple in the bowl and put the bowl on the table",
     "bring me the apple and the ball",
     "put a cup in the sink",
+    "heat the tomato in the microwave and put the red cup in the sink",  # the microwave heats while the robot goes on
 )
 
 

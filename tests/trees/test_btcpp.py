@@ -13,6 +13,7 @@ from cogplan.trees import compile_plan_to_tree, render_tree
 from cogplan.trees.behaviours import AtomsHold, Recover, RunAction, TimeLimit
 from cogplan.trees.btcpp import describe_tree, read_btcpp_xml, to_btcpp_xml
 from cogplan.trees.compiler import compile_step
+from cogplan.trees.parallel import ParallelSteps, WaitFor
 from cogplan.world import GroundAction
 
 from paths import PROJECT_ROOT
@@ -30,7 +31,12 @@ def assert_mirrors(node, behaviour, seen):
     where = f"at {behaviour.name!r}"
     assert node.name == behaviour.name, where
     seen.add(node.kind)
-    if isinstance(behaviour, Sequence):
+    if isinstance(behaviour, ParallelSteps):  # every branch must succeed, one failing fails it
+        assert (node.kind, node.attributes) == ("Parallel", {"success_count": str(len(behaviour.children)),
+                                                             "failure_count": "1"}), where
+    elif isinstance(behaviour, WaitFor):
+        assert (node.kind, node.attributes) == ("WaitForSteps", {"steps": ";".join(str(s.action) for s in behaviour.steps)})
+    elif isinstance(behaviour, Sequence):
         assert node.kind == ("Sequence" if behaviour.memory else "ReactiveSequence"), where
     elif isinstance(behaviour, Selector):
         assert node.kind == ("Fallback" if behaviour.memory else "ReactiveFallback"), where

@@ -189,6 +189,12 @@ def executing(p: argparse.ArgumentParser, per: str) -> None:
     p.add_argument("--quiet", action="store_true", help=f"print only the account at the end of the {per}")
 
 
+def sequencing(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--sequential", action="store_true",
+                   help="one step at a time, even where the plan lets steps overlap (an appliance working while "
+                   "the robot does something else); for comparison (default: overlap them)")
+
+
 def injecting(p: argparse.ArgumentParser, what: str) -> None:
     from cogplan.backends.pybullet.fault_kinds import FAULT_KINDS, default_rates_text
 
@@ -214,6 +220,6 @@ def config_from(args: argparse.Namespace, **fixed: Any) -> RunConfig:
         "seed": getattr(args, "seed", 0), "reader": reader_of(args), "chooser": getattr(args, "choose", "ask"),
         "failures": tuple(getattr(args, "fail", None) or ()), "faults": tuple(getattr(args, "inject", None) or ()),
         "gui": getattr(args, "gui", False), "recording": getattr(args, "record", None),
-        "trace": getattr(args, "trace", None),
+        "trace": getattr(args, "trace", None), "sequential": getattr(args, "sequential", False),
     }
     return RunConfig(**{**given, **fixed})

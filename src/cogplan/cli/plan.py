@@ -16,6 +16,7 @@ def add_parser(commands) -> None:
     p.add_argument("command", help="the command, in quotes")
     options.scene_and_json(p)
     options.planning(p)
+    options.sequencing(p)
     options.remote(p)
     p.add_argument("--pddl", type=options.FOLDER_OUT, metavar="DIR",
                    help="also write domain.pddl and problem.pddl of the first stage to DIR")

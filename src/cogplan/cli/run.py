@@ -17,6 +17,7 @@ def add_parser(commands) -> None:
     p.add_argument("command", help="the command, in quotes")
     options.scene_and_json(p)
     options.planning(p)
+    options.sequencing(p)
     options.executing(p, "run")
     p.add_argument("--record", type=options.ANY_OUT, metavar="FILE.gif|DIR",
                    help="pybullet: record the run as a GIF or a folder of PNG frames")

@@ -21,6 +21,7 @@ def add_parser(commands) -> None:
                    help=f"the sessions' scene unless they name one (default: {options.DEFAULT_SCENE})")
     options.backend_choice(p, "the sessions' backend unless they name one (default: the scene's or the domain's)")
     options.planning(p)
+    options.sequencing(p)
     options.reading(p)
     p.add_argument("--token", default=None,
                    help="clients must send 'Authorization: Bearer TOKEN' (default: $COGPLAN_TOKEN, else the first line "

@@ -32,6 +32,7 @@ def add_parser(commands) -> None:
     p = commands.add_parser("shell", help="an interactive session: the world, the backend and what was said carry over")
     options.scene_and_json(p)
     options.planning(p)
+    options.sequencing(p)
     options.executing(p, "command")
     options.reading(p)
     options.remote(p)

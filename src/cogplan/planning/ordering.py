@@ -25,7 +25,7 @@ def plan_order(actions: Sequence[GroundAction]) -> tuple[Edge, ...]:
     writes = [frozenset(action.add_effects) | frozenset(action.delete_effects) for action in actions]
     needed = {(i, j) for j in range(len(actions)) for i in range(j)
               if writes[i] & (reads[j] | writes[j]) or reads[i] & writes[j]}
-    return _reduced(len(actions), needed)
+    return transitive_reduction(len(actions), needed)
 
 
 def staged_order(stages: Sequence[Sequence[GroundAction]]) -> tuple[Edge, ...]:
@@ -39,7 +39,7 @@ def staged_order(stages: Sequence[Sequence[GroundAction]]) -> tuple[Edge, ...]:
         if steps:
             previous = steps
         offset += len(actions)
-    return _reduced(offset, edges)
+    return transitive_reduction(offset, edges)
 
 
 def may_run_together(count: int, order: Iterable[Edge]) -> list[list[int]]:
@@ -55,7 +55,7 @@ def may_run_together(count: int, order: Iterable[Edge]) -> list[list[int]]:
     return layers
 
 
-def _reduced(count: int, edges: set[Edge]) -> tuple[Edge, ...]:
+def transitive_reduction(count: int, edges: set[Edge]) -> tuple[Edge, ...]:
     """`edges` less each one that a path through other edges implies; steps are in topological order already."""
     after: dict[int, set[int]] = {step: set() for step in range(count)}
     for i, j in edges:

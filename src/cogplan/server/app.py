@@ -48,6 +48,7 @@ class _Settings(BaseModel):
         None, description="an ambiguous reference: a question back (default), or the candidate with the cheapest plan")
     fail: list[str] | None = Field(None, max_length=50, description="symbolic: ACTION[=N] to fail N times")
     inject: list[str] | None = Field(None, max_length=50, description="pybullet: FAULT[=P] to stage")
+    sequential: bool | None = Field(None, description="one step at a time, not overlapping steps the plan lets overlap")
 
 
 class _Forget(BaseModel):

@@ -45,6 +45,7 @@ class RunConfig:
     trace: str | None = None  # where a one-shot run's trace goes; None: beside the run records
     durable_trace: bool = True  # each trace line fsync'ed (a one-shot run); a session's many runs only flush
     keep_records: bool = True  # a record and a trace of every command; batch runs keep their own results
+    sequential: bool = False  # one step at a time, even where the plan lets steps overlap (for comparison)
 
     def __post_init__(self) -> None:
         if self.reader not in READERS:

@@ -22,6 +22,7 @@ class CommandPlan:
     final_state: WorldState  # what the plan's effects predict, not an observation
     scene: Scene | None = None
     tidy: tuple[Atom, ...] = ()  # what the last stage undoes to leave things as found
+    sequential: bool = False  # run one step at a time (`--sequential`), not overlapping where the plan lets them
 
     @property
     def actions(self) -> tuple[GroundAction, ...]:
@@ -29,10 +30,25 @@ class CommandPlan:
 
     @property
     def order(self) -> tuple[tuple[int, int], ...]:
-        """Which steps (indices into `actions`) must come before which: the plan's partial order."""
+        """Which steps (indices into `actions`) must come before which: the plan's partial order, with an
+        appliance's work going on into the next stage (`planning.scheduling.overlapped_order`)."""
         from cogplan.planning.ordering import staged_order
+        from cogplan.planning.scheduling import overlapped_order
 
-        return staged_order([plan.actions for plan in self.stage_plans])
+        stages = [plan.actions for plan in self.stage_plans]
+        if self.scene is None:
+            return staged_order(stages)
+        return overlapped_order(stages, [self.scene.domain.needs_robot(action) for action in self.actions])
+
+    def schedule(self):
+        """When each step is expected to start and end (`planning.scheduling.Schedule`): the robot doing one
+        step at a time and appliances working beside it, or everything in turn when `sequential`."""
+        from cogplan.planning.scheduling import schedule_plan, sequential_schedule, step_durations
+
+        durations = step_durations(self.actions, self.scene) if self.scene is not None else (5.0,) * len(self.actions)
+        if self.sequential or self.scene is None:
+            return sequential_schedule(durations)
+        return schedule_plan(durations, self.order, [self.scene.domain.needs_robot(a) for a in self.actions])
 
     @property
     def optimal(self) -> bool:
@@ -40,15 +56,22 @@ class CommandPlan:
         return all(plan.optimal for plan in self.stage_plans)
 
     def tree(self, retries: int | None = None):
-        """The plan compiled into a behaviour tree (a py_trees root), as the executor would run it in one stage."""
+        """The plan compiled into a behaviour tree (a py_trees root), as the executor would run it in one stage:
+        parallel branches where steps may overlap, one step after another when `sequential`."""
         from cogplan.planning import action_parameters
         from cogplan.trees import compile_plan_to_tree
         from cogplan.trees.compiler import DEFAULT_RETRIES, no_recovery
+        from cogplan.trees.parallel import compile_parallel_plan
 
         recoverable = self.scene.domain.recovers if self.scene is not None else no_recovery
         parameters = action_parameters(self.scene) if self.scene is not None else None
-        return compile_plan_to_tree(self.actions, retries=retries or DEFAULT_RETRIES, recoverable=recoverable,
-                                    parameters=parameters)
+        options = dict(retries=retries or DEFAULT_RETRIES, recoverable=recoverable, parameters=parameters)
+        if self.sequential or self.scene is None or len(self.actions) < 2:
+            return compile_plan_to_tree(self.actions, **options)
+        schedule = self.schedule()
+        edges = sorted(set(self.order) | set(schedule.robot_edges()))
+        by_start = sorted(range(len(self.actions)), key=lambda i: (schedule.starts[i], i))
+        return compile_parallel_plan(self.actions, edges, branch_order=by_start, **options)
 
 
 def plan_command(

@@ -30,6 +30,7 @@ def plan_payload(result: CommandPlan) -> dict:
         "goals": understanding.goals.as_strings(),
         "plan": [str(action) for action in result.actions],
         "order": [list(edge) for edge in result.order],
+        **_schedule_fields(result),
         "success": True,
         "final_state": result.final_state.sorted_strings() if result.final_state is not None else [],
         "replans": 0,
@@ -40,6 +41,11 @@ def plan_payload(result: CommandPlan) -> dict:
         "optimal": result.optimal,
         **understanding_fields(understanding),
     }
+
+
+def _schedule_fields(result: CommandPlan) -> dict:
+    schedule = result.schedule()
+    return {"schedule": schedule.to_json(), "makespan_s": round(schedule.makespan_s, 2), "sequential": result.sequential}
 
 
 def understanding_fields(understanding: Understanding | None) -> dict:
@@ -77,7 +83,7 @@ def run_payload(result: RunResult) -> dict:
         "error": error,
         "plans": report.plans, "steps": report.steps, "backend": result.backend, "ticks": report.ticks,
         "tidied": report.tidied, "tidy_left": report.tidy_left, "notes": report.notes, "retries": report.retries,
-        "incidents": report.incidents,
+        "incidents": report.incidents, "makespan_s": report.makespan_s,
         **understanding_fields(result.understanding),
         **dict(result.figures),
         **where,
@@ -99,10 +105,20 @@ def describe_plan(payload: dict, planner: str = "auto") -> str:
     lines += [f"  {number}. {step}" for number, step in enumerate(payload["plan"], start=1)]
     if payload["plan"]:
         lines.append(describe_order(len(payload["plan"]), payload["order"]))
+        lines.extend(describe_schedule(payload))
     lines += ["Tree:", payload["tree"].rstrip("\n")]
     if payload.get("pddl"):
         lines.append(f"PDDL written: {' '.join(payload['pddl'])}")
     return "\n".join(lines)
+
+
+def describe_schedule(payload: dict) -> list[str]:
+    """The expected schedule, a line a step in order of start: when it starts and ends, in simulated seconds."""
+    how = "one step at a time" if payload.get("sequential") else "the robot one step at a time, appliances beside it"
+    lines = [f"Schedule (expected, {how}; {payload['makespan_s']:.0f} s in all):"]
+    for slot in sorted(payload["schedule"], key=lambda slot: (slot["start"], slot["step"])):
+        lines.append(f"  {slot['start']:6.1f}-{slot['end']:6.1f} s  {slot['step'] + 1}. {payload['plan'][slot['step']]}")
+    return lines
 
 
 def describe_order(count: int, order) -> str:
@@ -131,6 +147,8 @@ def describe_run(result: RunResult) -> str:
         lines.append("Nothing needed doing: the goal already held." if report.success else "No step succeeded.")
     if not report.success:
         lines.extend(_steps_up_to_the_end(report))
+    if report.makespan_s is not None and report.executed:
+        lines.append(f"Makespan: {report.makespan_s:.1f} s of simulated time, first action's start to last one's end.")
     if report.replans:
         lines.append(f"Replanned {report.replans} time(s) from the observed state.")
     if report.incidents:

@@ -121,7 +121,8 @@ class Session:
         with plans_remembered():
             understanding = understand(command, self.scene, self.state, choose=self._chooser(command),
                                        mentions=self.mentions, nlu=self.config.reader, habits=self.habits)
-            return plan_understanding(understanding, self.scene, self.state, self.config.planner, self.config.timeout)
+            planned = plan_understanding(understanding, self.scene, self.state, self.config.planner, self.config.timeout)
+            return replace(planned, sequential=self.config.sequential)
 
     def _chooser(self, command: str) -> Chooser | None:
         if self.choose is not None:
@@ -285,6 +286,7 @@ def execute_understanding(understanding: Understanding, scene: Scene, backend, c
     from cogplan.goals import left_as_commanded, tidy_goals
     from cogplan.session.unreachable import explained
     from cogplan.planning import plan_for_goals, settle_choices
+    from cogplan.planning.scheduling import plan_orderer
     from cogplan.trees import execute_stages
 
     if understanding.answer is not None:
@@ -307,6 +309,7 @@ def execute_understanding(understanding: Understanding, scene: Scene, backend, c
     return execute_stages(
         understanding.goals.cumulative(), backend, plan, retries=config.retries, max_replans=config.max_replans,
         on_event=on_event, recoverable=scene.domain.recovers if config.recovery else (lambda name: False), tidy=tidy,
+        orderer=None if config.sequential else plan_orderer(scene),
     )
 
 

@@ -12,6 +12,7 @@ from py_trees.composites import Selector, Sequence
 from py_trees.decorators import Retry
 
 from cogplan.trees.behaviours import AtomsHold, Recover, RunAction, TimeLimit
+from cogplan.trees.parallel import ParallelSteps, WaitFor
 
 FORMAT = "4"
 # The node types BT.CPP v4's factory registers itself (bt_factory.cpp), which an action's type may not take.
@@ -23,10 +24,11 @@ BUILTIN_TYPES = frozenset({
     "UnsetBlackboard", "SubTree", "Precondition", "Switch2", "Switch3", "Switch4", "Switch5", "Switch6", "LoopInt",
     "LoopBool", "LoopDouble", "LoopString", "WasEntryUpdated", "SkipUnlessUpdated", "WaitValueUpdate",
 })
-ATOMS_HOLD, RECOVER = "AtomsHold", "Recover"
+ATOMS_HOLD, RECOVER, WAIT_FOR = "AtomsHold", "Recover", "WaitForSteps"
 PORT_DESCRIPTIONS = {
     ATOMS_HOLD: {"atoms": "PDDL literals that must all hold in the observed state"},
     RECOVER: {"action": "the plan step that failed every attempt, in PDDL"},
+    WAIT_FOR: {"steps": "the plan steps that must have succeeded first, ';' between them; RUNNING until then"},
 }
 # BT.CPP's reserved attributes (basic_types.cpp: IsReservedAttribute) and the characters a port name may not hold.
 _RESERVED_PORTS = frozenset({"name", "ID", "_autoremap", "_failureIf", "_successIf", "_skipIf", "_while",
@@ -129,6 +131,8 @@ def _convert(behaviour: py_trees.behaviour.Behaviour, models: dict[str, tuple[No
         return BTNode("Sequence" if behaviour.memory else "ReactiveSequence", behaviour.name, {}, children)
     if isinstance(behaviour, Selector):
         return BTNode("Fallback" if behaviour.memory else "ReactiveFallback", behaviour.name, {}, children)
+    if isinstance(behaviour, ParallelSteps):  # every branch must succeed; the first to fail fails it
+        return BTNode("Parallel", behaviour.name, {"success_count": str(len(children)), "failure_count": "1"}, children)
     if isinstance(behaviour, Retry):  # both give num_failures attempts in all
         return BTNode("RetryUntilSuccessful", behaviour.name, {"num_attempts": str(behaviour.num_failures)}, children)
     if isinstance(behaviour, TimeLimit):
@@ -138,6 +142,9 @@ def _convert(behaviour: py_trees.behaviour.Behaviour, models: dict[str, tuple[No
     if isinstance(behaviour, AtomsHold):
         ports = {"atoms": " ".join(map(str, behaviour.atoms))}
         return _leaf(ATOMS_HOLD, "Condition", PORT_DESCRIPTIONS[ATOMS_HOLD], behaviour, ports, models)
+    if isinstance(behaviour, WaitFor):
+        ports = {"steps": ";".join(str(step.action) for step in behaviour.steps)}
+        return _leaf(WAIT_FOR, "Action", PORT_DESCRIPTIONS[WAIT_FOR], behaviour, ports, models)
     if isinstance(behaviour, Recover):
         ports = {"action": str(behaviour.action)}
         return _leaf(RECOVER, "Action", PORT_DESCRIPTIONS[RECOVER], behaviour, ports, models)
@@ -152,7 +159,8 @@ def _convert(behaviour: py_trees.behaviour.Behaviour, models: dict[str, tuple[No
         return _leaf(kind, "Action", described, behaviour, ports, models)
     raise TypeError(
         f"{behaviour.name!r} is a {type(behaviour).__name__}, which has no BehaviorTree.CPP counterpart here: "
-        "the export knows Sequence, Selector, Retry, TimeLimit, Success, AtomsHold, RunAction and Recover"
+        "the export knows Sequence, Selector, Parallel, Retry, TimeLimit, Success, AtomsHold, WaitFor, RunAction "
+        "and Recover"
     )
 
 

@@ -91,4 +91,22 @@ def compile_step(
         memory=True,
         children=[AtomsHold("preconditions hold?", action.preconditions), act],
     )
-    return Selector(name=label, memory=False, children=[AtomsHold("already done?", action.effects), run])
+    return PlanStep(label, action, index, children=[AtomsHold("already done?", action.effects), run])
+
+
+class PlanStep(Selector):
+    """One plan step's subtree (see the module docstring), knowing its action and its number in the plan."""
+
+    def __init__(self, name: str, action: GroundAction, index: int, children: Sequence[py_trees.behaviour.Behaviour]):
+        super().__init__(name=name, memory=False, children=list(children))
+        self.action, self.index = action, index
+
+    @property
+    def skipped(self) -> bool:
+        """It succeeded because its effects held already."""
+        return self.status is py_trees.common.Status.SUCCESS and self.children[0].status is py_trees.common.Status.SUCCESS
+
+
+def plan_steps(root: py_trees.behaviour.Behaviour) -> list[PlanStep]:
+    """The steps of a compiled plan's tree, in the plan's order."""
+    return sorted((node for node in root.iterate() if isinstance(node, PlanStep)), key=lambda step: step.index)

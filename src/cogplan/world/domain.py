@@ -14,9 +14,12 @@ import re
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
 from cogplan.errors import UsageError
+
+if TYPE_CHECKING:
+    from cogplan.world.actions import GroundAction
 
 # How the language layer reads a verb's arguments (see domain.toml's [intents] comment).
 INTENT_KINDS = ("take", "put", "carry", "go", "come", "give", "find", "act")
@@ -48,11 +51,16 @@ class IntentSpec:
 
 @dataclass(frozen=True)
 class ActionSpec:
-    """How a PDDL action is carried out: the backend skill behind it, and whether it gets recovery."""
+    """How a PDDL action is carried out: the backend skill behind it, whether it gets recovery, and about
+    how long it takes (simulated seconds; DISTANCE for a drive, timed by its length; None when undeclared)."""
 
     name: str
     skill: str
     recover: bool = False
+    duration: float | str | None = None
+
+
+DISTANCE = "distance"  # an [actions] duration: the drive's length at [schedule]'s speed
 
 
 @dataclass(frozen=True)
@@ -93,6 +101,17 @@ class DomainSpec:
     verb_roles: Mapping[str, frozenset[str]] = field(default_factory=dict)
     # The keys of a scene object's table the language layer reads, with what each means ([scene_keys]).
     scene_keys: Mapping[str, str] = field(default_factory=dict)
+    # The robot's own predicates ([predicates] robot): actions reading or changing one need the robot. None
+    # declared: every action does, and a plan runs one step at a time.
+    robot: tuple[str, ...] = ()
+    schedule: Mapping[str, float] = field(default_factory=dict)  # [schedule]: drive speed and overheads
+
+    def needs_robot(self, action: "GroundAction") -> bool:
+        """Whether `action` reads or changes the robot's own state (always, when the domain declares none)."""
+        if not self.robot:
+            return True
+        atoms = (*action.preconditions, *action.add_effects, *action.delete_effects)
+        return any(atom.predicate in self.robot for atom in atoms)
 
     def verbs(self, role: str) -> frozenset[str]:
         """The verbs declared under `role` in [verbs]; none when the domain declares none."""
@@ -179,7 +198,8 @@ def _from_tables(spec: Path, pddl: Path, data: Mapping[str, Any]) -> DomainSpec:
     predicates = data.get("predicates", {})
     tidy = data.get("tidy", {})
     actions = {
-        name: ActionSpec(name, str(table.get("skill", name)), bool(table.get("recover", False)))
+        name: ActionSpec(name, str(table.get("skill", name)), bool(table.get("recover", False)),
+                         _duration(name, table.get("duration")))
         for name, table in data.get("actions", {}).items()
     }
     return DomainSpec(
@@ -204,7 +224,17 @@ def _from_tables(spec: Path, pddl: Path, data: Mapping[str, Any]) -> DomainSpec:
         conditions={k.lower(): str(v) for k, v in data.get("conditions", {}).items()},
         verb_roles=_verb_roles(data.get("verbs", {}), intents),
         scene_keys={k: str(v) for k, v in data.get("scene_keys", {}).items()},
+        robot=tuple(predicates.get("robot", ())),
+        schedule={k: float(v) for k, v in data.get("schedule", {}).items()},
     )
+
+
+def _duration(action: str, value: Any) -> float | str | None:
+    if value is None or value == DISTANCE:
+        return value
+    if isinstance(value, (int, float)) and not isinstance(value, bool) and value >= 0:
+        return float(value)
+    raise ValueError(f"action {action!r}: duration must be seconds (a number) or {DISTANCE!r}, not {value!r}")
 
 
 # [verbs] roles whose verbs must be the first word of an intent's words; the others name verbs of no intent.

@@ -47,14 +47,15 @@ class ApplianceParams:
     room_c: float = 20.0
     oven_c: float = 100.0  # what the running microwave heats an item towards
     fridge_c: float = 3.0
-    heat_rate: float = 0.3  # 1/s: towards the oven's heat in the running microwave
+    heat_rate: float = 0.06  # 1/s: towards the oven's heat in the running microwave (20 -> 85 C in about 28 s)
     cool_rate: float = 0.6  # 1/s: towards the fridge's air in the closed fridge...
     fridge_power: float = 0.5  # ...but at most this many C/s, its bounded cooling power: 20 -> 6 C in about 28 s,
     # and a heated item put away in the fridge stays hot for 1.5 minutes after its door is shut
     drift_rate: float = 0.003  # 1/s: a hot item stays hot for a few minutes in the room
     hot_at: float = 40.0  # (hot X) above this
     cold_at: float = 10.0  # (cold X) below this
-    heat_to: float = 85.0  # what the heat skill waits for: 20 -> 85 C in about 5.6 s
+    heat_to: float = 85.0  # what the microwave's timer heats to, then stops by itself
+    oven_timer_s: float = 60.0  # the longest the microwave runs at one press, whatever it holds
     cool_to: float = 6.0  # what the cool skill waits for
     rinse_rate: float = 0.8  # dirt per second under the stream (an item starts with 1)
     stream_radius: float = 0.012  # of the water column, seen
@@ -78,6 +79,7 @@ class ApplianceBody:
     button: int
     on: bool = False
     armed: bool = True
+    running_s: float = 0.0  # since it was last switched on
     bulb: int | None = None
     indicator: int | None = None
     stream: int | None = None  # the water stream's body while the faucet runs
@@ -239,8 +241,11 @@ class Appliances:
                 self._show(app, not app.on)
             elif pushed <= self.params.release_at:
                 app.armed = True
+        for app in self.appliances.values():
+            app.running_s = app.running_s + dt if app.on else 0.0
         ovens = [self.world.furniture[n] for n in self.heaters
                  if self.is_on(n) and self.is_closed(self.world.furniture[n])]
+        self._time_out(ovens)
         fridges = [self.world.furniture[n] for n in self.coolers if self.is_closed(self.world.furniture[n])]
         streams = [(app, self.stream_footprint(app.name)) for app in self.appliances.values()
                    if app.on and app.fixtures.nozzle is not None and app.runs_into in self.world.furniture]
@@ -262,6 +267,16 @@ class Appliances:
                 condition.dirt = max(0.0, condition.dirt - params.rinse_rate * dt)
                 if condition.dirt == 0.0:
                     self._show_dirt(item, condition)
+
+    def _time_out(self, ovens: list[FurnitureBody]) -> None:
+        """The microwave's timer: it switches itself off once what it holds is heated through, or after
+        `oven_timer_s`, so that heating needs no one standing by to stop it."""
+        for oven in ovens:
+            inside = [name for name, item in self.world.items.items() if perception.lies_in(self.world, item, oven)]
+            app = self.appliances[oven.name]
+            done = inside and all(self.items[name].temperature >= self.params.heat_to for name in inside)
+            if done or app.running_s >= self.params.oven_timer_s:
+                self._show(app, False)
 
     def _under(self, item: ItemBody, faucet: ApplianceBody, spot) -> bool:
         sink = self.world.furniture[faucet.runs_into]

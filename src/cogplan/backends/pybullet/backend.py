@@ -170,6 +170,10 @@ class PyBulletBackend:
     def advance(self, steps: int) -> None:
         self.ctx.advance(steps)
 
+    def begin_tick(self) -> None:
+        """The executor begins a tick of the tree: skills running side by side step the world once in it."""
+        self.ctx.begin_tick()
+
     # --- the Backend protocol --------------------------------------------------------------
 
     def start(self, action: GroundAction) -> GeneratorSkill:

@@ -63,6 +63,10 @@ class SimContext:
     # Where an item lay on the floor, and the stance from which picking it up failed, by item.
     tried_stances: dict[str, list] = field(default_factory=dict)
     layout_version: int = 0
+    # The tree's tick (`begin_tick`), and the last tick the world was stepped in: several skills running
+    # side by side step it once a tick between them. None: no tree ticks, every skill's tick steps.
+    frame: int | None = None
+    stepped_frame: int | None = None
 
     def note_incident(self, kind: str, message: str, **data: Any) -> None:
         self.incidents.append({"kind": kind, "message": message, "t": round(self.sim_time_s, 3), **data})
@@ -70,6 +74,17 @@ class SimContext:
     @property
     def sim_time_s(self) -> float:
         return self.steps * self.sim.time_step
+
+    def begin_tick(self) -> None:
+        """A new tick of the tree begins: the next skill to tick steps the world."""
+        self.frame = 0 if self.frame is None else self.frame + 1
+
+    def tick_once(self) -> None:
+        """One tick's physics steps, unless another skill has stepped them in this tick of the tree already."""
+        if self.frame is not None and self.stepped_frame == self.frame:
+            return
+        self.stepped_frame = self.frame
+        self.advance(self.sim.steps_per_tick)
 
     def advance(self, steps: int) -> None:
         """Run `steps` physics steps, moving the base's constraint towards its goal on each."""

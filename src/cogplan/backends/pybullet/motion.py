@@ -28,7 +28,9 @@ class PathBlocked(SkillFailed):
 
 
 def tick(ctx: SimContext, feedback: str) -> Ticks:
-    ctx.advance(ctx.sim.steps_per_tick)
+    """One slice of the world, then control back to the tree. Skills running side by side share the
+    tree's tick: only the first of them to reach here steps the physics (`SimContext.tick_once`)."""
+    ctx.tick_once()
     yield feedback
 
 

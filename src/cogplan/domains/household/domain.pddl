@@ -98,16 +98,17 @@
     :precondition (and (in ?o ?c) (faucet-at ?f ?c) (robot-at ?c) (hand-empty))
     :effect (clean ?o))
 
-  ; Run a closed microwave with the item inside until it is hot.
+  ; The closed microwave, switched on with the item inside, heats it alone and stops by itself when
+  ; it is hot (its timer): the robot is free meanwhile, and no robot fact is read.
   (:action heat
     :parameters (?o - item ?c - container)
-    :precondition (and (in ?o ?c) (heats ?c) (not (open ?c)) (robot-at ?c) (hand-empty))
-    :effect (and (hot ?o) (not (cold ?o))))
+    :precondition (and (in ?o ?c) (heats ?c) (not (open ?c)) (switched-on ?c))
+    :effect (and (hot ?o) (not (cold ?o)) (not (switched-on ?c))))
 
-  ; Wait by the closed fridge with the item inside until it is cold.
+  ; The closed fridge chills the item inside alone, the robot free meanwhile.
   (:action cool
     :parameters (?o - item ?c - container)
-    :precondition (and (in ?o ?c) (cools ?c) (not (open ?c)) (robot-at ?c) (hand-empty))
+    :precondition (and (in ?o ?c) (cools ?c) (not (open ?c)))
     :effect (and (cold ?o) (not (hot ?o))))
 
   ; Cut an item lying on a surface with a held knife.

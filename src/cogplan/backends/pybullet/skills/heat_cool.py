@@ -1,13 +1,13 @@
-"""heat and cool: wait by a closed appliance with the item inside until the item's temperature is reached.
+"""heat and cool: the appliance's own work, waited for, the robot not needed: the item's temperature reached.
 
-heat presses the microwave's switch, waits while the simulated temperature rises and presses it
-again; cool stands by the closed fridge. Both read the temperature appliances.py simulates, and
-fail at once if the door is open or the item is not inside.
+heat follows switch-on: the running microwave heats the item and its timer stops it (appliances.py);
+cool is the closed fridge chilling it. Neither moves the robot, so they run beside the robot's
+steps. Both read the temperature appliances.py simulates, and fail at once if the door is open or
+the item is not inside.
 """
 
 from __future__ import annotations
 
-import math
 from typing import Callable
 
 from cogplan.backends.pybullet import perception
@@ -15,10 +15,9 @@ from cogplan.backends.pybullet.appliances import Appliances, appliances_of
 from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.errors import SkillFailed
 from cogplan.backends.pybullet.manipulation import furniture_named, item_named
-from cogplan.backends.pybullet.motion import Ticks, go_to, tick
+from cogplan.backends.pybullet.motion import Ticks, tick
 from cogplan.backends.pybullet.program import Program
 from cogplan.backends.pybullet.registry import skill
-from cogplan.backends.pybullet.skills.switch import switch_to
 from cogplan.backends.pybullet.world import FurnitureBody
 
 WAIT_LIMIT_S = 60.0  # simulated seconds an item may take to get hot or cold (about 28 s to chill)
@@ -44,9 +43,13 @@ def _closed_with(ctx: SimContext, name: str, container_name: str, kind: str, ver
 def wait_for(
     ctx: SimContext, state: Appliances, name: str, container: FurnitureBody, done: Callable[[], bool], verb: str
 ) -> Ticks:
-    """Tick until `done()`, failing if the door opens or the item leaves the container meanwhile."""
+    """Tick until `done()`, failing if the door opens or the item leaves the container meanwhile.
+
+    The limit is on the simulated clock: with other skills running beside it, one of its ticks may
+    see none of the world's steps (`tick`)."""
     label = name.replace("_", " ")
-    for _ in range(int(WAIT_LIMIT_S / (ctx.sim.steps_per_tick * ctx.sim.time_step))):
+    until = ctx.sim_time_s + WAIT_LIMIT_S
+    while ctx.sim_time_s < until:
         if done():
             return
         _inside_closed(ctx, state, name, container)
@@ -57,25 +60,15 @@ def wait_for(
 @skill("heat")
 def heat(ctx: SimContext, name: str, oven_name: str) -> Program:
     state, oven = _closed_with(ctx, name, oven_name, "heaters", "heat")
-    target = state.params.heat_to
-    yield from switch_to(ctx, oven_name, True)
-    try:
-        yield from wait_for(ctx, state, name, oven, lambda: state.temperature(name) >= target, "heating")
-    except SkillFailed:
-        yield from switch_to(ctx, oven_name, False)  # not left running empty or open
-        raise
-    yield from switch_to(ctx, oven_name, False)
-    ctx.note_place(oven_name)
+    if not state.is_on(oven_name) and not state.is_hot(name):
+        raise SkillFailed(f"the {oven_name.replace('_', ' ')} is not running")
+    yield from wait_for(ctx, state, name, oven, lambda: not state.is_on(oven_name), "heating")
     return state.is_hot(name)
 
 
 @skill("cool")
 def cool(ctx: SimContext, name: str, fridge_name: str) -> Program:
     state, fridge = _closed_with(ctx, name, fridge_name, "coolers", "cool")
-    x, y = ctx.world.approaches[fridge_name]
-    nx, ny = fridge.normal
-    yield from go_to(ctx, x, y, math.atan2(-ny, -nx), f"going to the {fridge_name}")
-    ctx.note_place(fridge_name)
     target = state.params.cool_to
     yield from wait_for(ctx, state, name, fridge, lambda: state.temperature(name) <= target, "chilling")
     return state.is_cold(name)
