@@ -61,6 +61,8 @@ class SymbolicBackend:
     ticks_per_action: int = 2
     failures: Mapping[str, int] = field(default_factory=dict)
     refusals: Mapping[str, str] = field(default_factory=dict)
+    # Ticks by action name where they differ from `ticks_per_action`: an appliance's slow work beside the robot's.
+    ticks_for: Mapping[str, int] = field(default_factory=dict)
     name: str = "symbolic"
     state: WorldState = field(init=False)
     attempts: dict[str, int] = field(init=False, default_factory=dict)
@@ -74,7 +76,7 @@ class SymbolicBackend:
         fail = self._failures_left.get(action.name, 0) > 0
         if fail:
             self._failures_left[action.name] -= 1
-        return SymbolicSkill(self, action, self.ticks_per_action, fail)
+        return SymbolicSkill(self, action, self.ticks_for.get(action.name, self.ticks_per_action), fail)
 
     def recover(self, action: GroundAction) -> SymbolicSkill:
         # Nothing to undo in a world without physics: recovery is one tick of waiting.

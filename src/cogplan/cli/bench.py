@@ -76,6 +76,10 @@ def add_parser(commands) -> None:
     p = which.add_parser("startup", help="one-shot run and plan against a process that only loads spaCy's model")
     repeats(p)
     options.json_output(p)
+    p = which.add_parser("parallel", help="commands with independent parts on PyBullet, overlapped and one step at a "
+                         "time: success both ways and the makespan ratio")
+    p.add_argument("--seed", type=int, default=1, help="the simulation's seed (default: 1)")
+    options.json_output(p)
     p = which.add_parser("serve", help="a server under load, and one-shot commands sent to it")
     p.add_argument("--clients", type=options.AT_LEAST_ONE, default=4, help="clients at once, each its own session (default: 4)")
     p.add_argument("--commands", type=options.AT_LEAST_ONE, default=25, help="commands each client sends (default: 25)")
@@ -103,7 +107,7 @@ def benchmark_files(p: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace, out) -> int:
     handler = {"faults": _faults, "serve": _serve, "ros2": _ros2, "plan": _engines, "optimal": _engines,
-               "startup": _startup}.get(args.bench, _stages)
+               "startup": _startup, "parallel": _parallel}.get(args.bench, _stages)
     return handler(args, out)
 
 
@@ -166,6 +170,17 @@ def _startup(args: argparse.Namespace, out) -> int:
               **bench_startup(args.repeats, progress=lambda message: progress(args, message))}
     print(json.dumps(result) if args.json else describe_startup(result), file=out)
     return 0
+
+
+def _parallel(args: argparse.Namespace, out) -> int:
+    from cogplan.bench.machine import machine_description
+    from cogplan.bench.parallel import bench_parallel, describe_parallel
+
+    result = {"machine": machine_description(),
+              **bench_parallel(seed=args.seed, progress=lambda message: progress(args, message))}
+    print(json.dumps(result) if args.json else describe_parallel(result), file=out)
+    everything = len(result["commands"])
+    return 0 if result["succeeded"] == {"parallel": everything, "sequential": everything} else 1
 
 
 def _serve(args: argparse.Namespace, out) -> int:

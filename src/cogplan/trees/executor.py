@@ -109,7 +109,7 @@ def execute_stages(
     blackboard.register_key(key=STATE_KEY, access=py_trees.common.Access.WRITE)
     run = dict(backend=backend, planner=planner, retries=retries, max_ticks=max_ticks,
                report=report, blackboard=blackboard, emit=emit, recoverable=recoverable, orderer=orderer,
-               carried=[])
+               carried=[], seen=[backend.perceive_state()])
     budget = _Budget(max_replans)  # the goals'; tidying's attempts have budgets of their own
     try:
         for index, goals in enumerate(stages):
@@ -175,7 +175,8 @@ def _tidy_stage(index: int, goals: tuple, tidy: Tidier, run: dict, budget: _Budg
 
 def _run_stage(
     index, goals, backend, planner, retries, budget: _Budget, max_ticks, report, blackboard, emit, recoverable,
-    orderer: Orderer | None = None, carried: list | None = None, name: str | None = None, hand_over: bool = False,
+    orderer: Orderer | None = None, carried: list | None = None, seen: list | None = None, name: str | None = None,
+    hand_over: bool = False,
 ) -> None:
     """Plan and run until `goals` hold. With `hand_over` (a stage with one after it, run in parallel), the
     stage ends once only an appliance's work is left running: that tree is carried on, ticked beside the
@@ -218,7 +219,7 @@ def _run_stage(
         tree.setup(backend=backend)
         blackboard.set(STATE_KEY, state)
         emit(Event(EventKind.PLAN, index, "plan: " + " ".join(steps), render_tree(root), data={"steps": steps}))
-        own = Running(tree, root, Monitor(root, backend, report, index, emit, state),
+        own = Running(tree, root, Monitor(root, backend, report, index, emit, state, seen),
                       StepLog(root, report, index, len(report.plans) - 1), robot_steps if hand_over else None)
         try:
             handed = _tick_until_done(own, carried, max_ticks, report, index, emit, getattr(backend, "begin_tick", None))

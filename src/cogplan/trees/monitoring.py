@@ -63,11 +63,15 @@ class Monitor:
     actions started and ended, retries, recoveries, time-outs, faults the backend reports and
     atoms perception saw appear or vanish."""
 
-    def __init__(self, root, backend: Backend, report: ExecutionReport, stage: int, emit, state: WorldState):
+    def __init__(self, root, backend: Backend, report: ExecutionReport, stage: int, emit, state: WorldState,
+                 seen: list | None = None):
+        """`seen` holds the state last perceived, shared by the monitors of trees ticked together, so that
+        each change of the world is told once, by whichever tree saw it first."""
+        self._seen = seen if seen is not None else [state]
+        self._seen[0] = state
         self.root, self.backend, self.report, self.stage, self.emit = root, backend, report, stage, emit
         self.seen: dict[Any, tuple[int, Status]] = {}
         self._before: dict[Any, tuple[int, Status]] = {}
-        self.state = state
         self.last_failure: dict[Any, str] = {}
 
     def after_tick(self) -> None:
@@ -136,9 +140,10 @@ class Monitor:
 
     def _state_change(self) -> None:
         state = self.backend.perceive_state()
-        added = sorted(str(a) for a in state.facts - self.state.facts)
-        removed = sorted(str(a) for a in self.state.facts - state.facts)
-        self.state = state
+        before = self._seen[0]
+        added = sorted(str(a) for a in state.facts - before.facts)
+        removed = sorted(str(a) for a in before.facts - state.facts)
+        self._seen[0] = state
         if added or removed:
             self.emit(Event(EventKind.STATE, self.stage, " ".join([f"+{a}" for a in added] + [f"-{a}" for a in removed]),
                                      data={"added": added, "removed": removed}))

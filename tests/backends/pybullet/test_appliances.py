@@ -130,12 +130,16 @@ def test_a_heated_item_put_in_the_fridge_stays_hot_for_a_while(backend):
     assert Atom("hot", ("tomato",)) not in backend.perceive_state()
 
 
-def test_heat_runs_the_microwave_until_the_tomato_is_hot(backend, succeed):
+def test_the_microwave_switched_on_heats_the_tomato_and_its_timer_stops_it(backend, succeed):
     state = state_of(backend)
     put(backend, "tomato", "microwave")
+    succeed(backend, "switch-on", "microwave")
+    assert state.is_on("microwave") and state.temperature("tomato") < state.params.heat_to
+    started = backend.sim_time_s
     succeed(backend, "heat", "tomato", "microwave")
     assert state.temperature("tomato") >= state.params.heat_to
-    assert not state.is_on("microwave")
+    assert not state.is_on("microwave"), "the timer switched it off"
+    assert 15.0 < backend.sim_time_s - started < 45.0, "heating takes about half a minute of simulated time"
     perceived = backend.perceive_state()
     assert Atom("hot", ("tomato",)) in perceived and Atom("switched-on", ("microwave",)) not in perceived
 
@@ -148,6 +152,12 @@ def test_heat_refuses_an_open_door_and_an_empty_oven(backend, run_skill, succeed
     skill = run_skill(backend, "heat", "tomato", "microwave")
     assert skill.step() is SkillStatus.FAILED and "open" in skill.feedback
     assert not state_of(backend).is_on("microwave")
+
+
+def test_heat_refuses_a_microwave_not_running(backend, run_skill):
+    put(backend, "tomato", "microwave")
+    skill = run_skill(backend, "heat", "tomato", "microwave")
+    assert skill.step() is SkillStatus.FAILED and "not running" in skill.feedback
 
 
 def test_cool_waits_by_the_fridge_until_the_tomato_is_cold(backend, succeed):
