@@ -190,6 +190,10 @@ def executing(p: argparse.ArgumentParser, per: str) -> None:
 
 
 def sequencing(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--robots", type=AT_LEAST_ONE, default=None, metavar="N",
+                   help="robots in the scene, sharing the work: robot1 is the scene's own, the others start where it "
+                   "does or where the scene's [[robots]] tables say; their atoms name them, (holding robot2 apple) "
+                   "(default: 1, or the scene's own count)")
     p.add_argument("--sequential", action="store_true",
                    help="one step at a time, even where the plan lets steps overlap (an appliance working while "
                    "the robot does something else); for comparison (default: overlap them)")
@@ -221,5 +225,6 @@ def config_from(args: argparse.Namespace, **fixed: Any) -> RunConfig:
         "failures": tuple(getattr(args, "fail", None) or ()), "faults": tuple(getattr(args, "inject", None) or ()),
         "gui": getattr(args, "gui", False), "recording": getattr(args, "record", None),
         "trace": getattr(args, "trace", None), "sequential": getattr(args, "sequential", False),
+        "robots": getattr(args, "robots", None),
     }
     return RunConfig(**{**given, **fixed})

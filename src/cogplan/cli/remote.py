@@ -39,7 +39,8 @@ def session_settings(args: argparse.Namespace) -> dict:
         scene, scene_toml = None, scene_file_content(Path(scene))  # the server opens no file a request names
     settings = {"scene": scene, "scene_toml": scene_toml, "planner": args.planner, "timeout": args.timeout, "nlu": args.nlu,
                 "choose": "nearest" if getattr(args, "choose", "ask") == "nearest" else None,
-                "sequential": True if getattr(args, "sequential", False) else None}
+                "sequential": True if getattr(args, "sequential", False) else None,
+                "robots": getattr(args, "robots", None)}
     if hasattr(args, "backend"):
         settings.update(backend=args.backend, retries=args.retries, max_replans=args.max_replans, seed=args.seed,
                         fail=args.fail or None, inject=getattr(args, "inject", None) or None)

@@ -52,12 +52,22 @@ def _read_domain(text: str) -> Problem:
     return build(parsed, lowered, None, None)
 
 
-def domain_problem(domain_path: Path) -> Problem:
-    """A fresh copy of the domain as a problem without objects, initial state or goals."""
+def domain_problem(domain_path: Path, robot_predicates: tuple[str, ...] = ()) -> Problem:
+    """A fresh copy of the domain as a problem without objects, initial state or goals; with
+    `robot_predicates`, the domain for several robots (`planning.robots`)."""
     path = Path(domain_path)
     if not path.is_file():
         raise UsageError(f"domain file {path} does not exist")
+    if robot_predicates:
+        return _robots_problem(str(path.resolve()), path.stat().st_mtime, tuple(robot_predicates)).clone()
     return _domain_problem(str(path.resolve()), path.stat().st_mtime).clone()
+
+
+@functools.lru_cache(maxsize=8)
+def _robots_problem(domain_path: str, mtime: float, robot_predicates: tuple[str, ...]) -> Problem:
+    from cogplan.planning.robots import robot_domain
+
+    return robot_domain(_domain_problem(domain_path, mtime), robot_predicates)
 
 
 def build_problem(
@@ -66,7 +76,7 @@ def build_problem(
 ) -> Problem:
     """The problem of reaching `goals` from `state` with the objects of `scene` (only `objects`, if given)
     and the domain's actions (only those named in `actions`, if given)."""
-    problem = domain_problem(scene.domain_path)
+    problem = domain_problem(scene.domain_path, scene.domain.robot if scene.robots else ())
     problem.name = name
     kept = None if objects is None else set(objects)
     for obj in scene.objects.values():

@@ -194,9 +194,9 @@ def _with_holders(keep: set[str], scene: Scene, state: WorldState) -> set[str]:
 def domain_shape(scene: Scene) -> DomainShape:
     """The shape of the scene's domain, read once per domain file (again once the file changes)."""
     path = scene.domain_path
-    return _cached_shape(str(path.resolve()), path.stat().st_mtime)
+    return _cached_shape(str(path.resolve()), path.stat().st_mtime, scene.domain.robot if scene.robots else ())
 
 
 @functools.lru_cache(maxsize=8)
-def _cached_shape(domain_path: str, mtime: float) -> DomainShape:
-    return shape_of(domain_problem(domain_path))
+def _cached_shape(domain_path: str, mtime: float, robot_predicates: tuple[str, ...] = ()) -> DomainShape:
+    return shape_of(domain_problem(domain_path, robot_predicates))

@@ -29,22 +29,34 @@ class Schedule:
 
     starts: tuple[float, ...]
     ends: tuple[float, ...]
-    robot_order: tuple[int, ...]
+    robot_order: tuple[int, ...]  # the robots' steps in the order they begin
+    performers: tuple = ()  # by step: who does it (a robot's name, True for the one robot, or nothing)
 
     @property
     def makespan_s(self) -> float:
         return max(self.ends, default=0.0)
 
     def robot_edges(self) -> tuple[Edge, ...]:
-        """The robot's steps one after another, as edges (either way round: the robot may reorder its steps)."""
-        return tuple(zip(self.robot_order, self.robot_order[1:]))
+        """Each robot's steps one after another, as edges (either way round: a robot may reorder its steps)."""
+        edges = []
+        last: dict = {}
+        for step in self.robot_order:
+            who = self.performers[step] if self.performers else True
+            if who in last:
+                edges.append((last[who], step))
+            last[who] = step
+        return tuple(edges)
 
     def to_json(self) -> list[dict]:
         return [{"step": i, "start": round(s, 2), "end": round(e, 2)} for i, (s, e) in enumerate(zip(self.starts, self.ends))]
 
 
-def schedule_plan(durations: Sequence[float], order: Sequence[Edge], needs_robot: Sequence[bool]) -> Schedule:
-    """The schedule of steps with these durations, kept in `order`, the robot doing one step at a time."""
+def schedule_plan(durations: Sequence[float], order: Sequence[Edge], needs_robot: Sequence[bool | str | None]
+                  ) -> Schedule:
+    """The schedule of steps with these durations, kept in `order`, each robot doing one step at a time.
+
+    `needs_robot` says, by step, who does it: a robot's name (`performers`), True for the one robot,
+    or nothing (False, None) for an appliance's work."""
     count = len(durations)
     before: dict[int, set[int]] = {step: set() for step in range(count)}
     after: dict[int, set[int]] = {step: set() for step in range(count)}
@@ -54,7 +66,8 @@ def schedule_plan(durations: Sequence[float], order: Sequence[Edge], needs_robot
     tail = _tails(durations, after)
     starts, ends = [0.0] * count, [0.0] * count
     placed: set[int] = set()
-    robot_free, robot_order = 0.0, []
+    free: dict = {}  # when each robot is next free
+    robot_order: list[int] = []
     while len(placed) < count:
         ready = [s for s in range(count) if s not in placed and before[s] <= placed]
         for step in (s for s in ready if not needs_robot[s]):  # an appliance's work starts as soon as it may
@@ -64,19 +77,20 @@ def schedule_plan(durations: Sequence[float], order: Sequence[Edge], needs_robot
         ready = [s for s in ready if needs_robot[s]]
         if not ready:
             continue
-        earliest = {s: max([robot_free, *(ends[p] for p in before[s])]) for s in ready}
+        earliest = {s: max([free.get(needs_robot[s], 0.0), *(ends[p] for p in before[s])]) for s in ready}
         step = min(ready, key=lambda s: (earliest[s], -tail[s], s))
         starts[step], ends[step] = earliest[step], earliest[step] + durations[step]
-        robot_free = ends[step]
+        free[needs_robot[step]] = ends[step]
         robot_order.append(step)
         placed.add(step)
-    return Schedule(tuple(starts), tuple(ends), tuple(robot_order))
+    return Schedule(tuple(starts), tuple(ends), tuple(robot_order), tuple(needs_robot))
 
 
 def sequential_schedule(durations: Sequence[float]) -> Schedule:
     """Every step after the one before it, as the plan lists them: what a run with `--sequential` does."""
     starts = tuple(sum(durations[:i]) for i in range(len(durations)))
-    return Schedule(starts, tuple(s + d for s, d in zip(starts, durations)), tuple(range(len(durations))))
+    return Schedule(starts, tuple(s + d for s, d in zip(starts, durations)), tuple(range(len(durations))),
+                    (True,) * len(durations))
 
 
 def _tails(durations: Sequence[float], after: Mapping[int, set[int]]) -> dict[int, float]:
@@ -150,13 +164,22 @@ def plan_orderer(scene: Scene):
 
     def order(actions: Sequence[GroundAction]) -> tuple[tuple[Edge, ...], tuple[int, ...], frozenset[int]]:
         edges = plan_order(actions)
-        robot = [scene.domain.needs_robot(action) for action in actions]
+        robot = performers(actions, scene)
         schedule = schedule_plan(step_durations(actions, scene), edges, robot)
         kept = tuple(sorted(set(edges) | set(schedule.robot_edges())))
         by_start = tuple(sorted(range(len(actions)), key=lambda i: (schedule.starts[i], i)))
         return kept, by_start, frozenset(i for i, needs in enumerate(robot) if needs)
 
     return order
+
+
+def performers(actions: Sequence[GroundAction], scene: Scene) -> list:
+    """Who does each step: the robot it names when the scene has several, True for its one robot, None for
+    an appliance's work (a step reading no robot fact)."""
+    from cogplan.world.robots import robot_of
+
+    return [(robot_of(action.args, scene.robots) or True) if scene.domain.needs_robot(action) else None
+            for action in actions]
 
 
 def overlapped_order(stages: Sequence[Sequence[GroundAction]], needs_robot: Sequence[bool]) -> tuple[Edge, ...]:

@@ -49,6 +49,7 @@ class _Settings(BaseModel):
     fail: list[str] | None = Field(None, max_length=50, description="symbolic: ACTION[=N] to fail N times")
     inject: list[str] | None = Field(None, max_length=50, description="pybullet: FAULT[=P] to stage")
     sequential: bool | None = Field(None, description="one step at a time, not overlapping steps the plan lets overlap")
+    robots: int | None = Field(None, ge=1, le=9, description="robots in the scene, sharing the work")
 
 
 class _Forget(BaseModel):

@@ -21,7 +21,7 @@ TRACES_KEPT = 1000  # of a session's runs, the traces `GET /api/sessions/ID/trac
 # The API's names for a session's settings, and the RunConfig field each sets.
 SETTINGS = {"scene": "scene", "backend": "backend", "planner": "planner", "timeout": "timeout", "retries": "retries",
             "max_replans": "max_replans", "seed": "seed", "nlu": "reader", "choose": "chooser", "fail": "failures",
-            "inject": "faults", "sequential": "sequential"}
+            "inject": "faults", "sequential": "sequential", "robots": "robots"}
 # The API's words for who answers "which one?": a question back, or the cheapest plan.
 CHOOSE_WORDS = {"question": "ask", "nearest": "nearest"}
 

@@ -46,6 +46,7 @@ class RunConfig:
     durable_trace: bool = True  # each trace line fsync'ed (a one-shot run); a session's many runs only flush
     keep_records: bool = True  # a record and a trace of every command; batch runs keep their own results
     sequential: bool = False  # one step at a time, even where the plan lets steps overlap (for comparison)
+    robots: int | None = None  # robots in the scene; None: the scene's own count (1 + its [[robots]] tables)
 
     def __post_init__(self) -> None:
         if self.reader not in READERS:
@@ -56,6 +57,8 @@ class RunConfig:
             raise UsageError(f"unknown backend {self.backend!r}; choose one of {', '.join(BACKENDS)}", list(BACKENDS))
         if self.timeout <= 0:
             raise UsageError("the planning time limit must be positive")
+        if self.robots is not None and not 1 <= self.robots <= 9:
+            raise UsageError(f"a scene has 1 to 9 robots, not {self.robots}")
 
     def with_(self, **given: Any) -> "RunConfig":
         """This configuration with what is given (None: not given, the value here stays)."""

@@ -43,12 +43,12 @@ class CommandPlan:
     def schedule(self):
         """When each step is expected to start and end (`planning.scheduling.Schedule`): the robot doing one
         step at a time and appliances working beside it, or everything in turn when `sequential`."""
-        from cogplan.planning.scheduling import schedule_plan, sequential_schedule, step_durations
+        from cogplan.planning.scheduling import performers, schedule_plan, sequential_schedule, step_durations
 
         durations = step_durations(self.actions, self.scene) if self.scene is not None else (5.0,) * len(self.actions)
         if self.sequential or self.scene is None:
             return sequential_schedule(durations)
-        return schedule_plan(durations, self.order, [self.scene.domain.needs_robot(a) for a in self.actions])
+        return schedule_plan(durations, self.order, performers(self.actions, self.scene))
 
     @property
     def optimal(self) -> bool:
@@ -92,7 +92,8 @@ def plan_understanding(understanding: Understanding, scene: Scene, found: WorldS
     stage that cannot be planned with that tidying is planned without it.
     """
     from cogplan.errors import PlanningTimeout, Unsolvable
-    from cogplan.planning import plan_for_goals, settle_choices
+    from cogplan.planning import settle_choices
+    from cogplan.planning.allocation import plan_for_robots
 
     named = left_as_commanded(understanding.goals.stages, scene)
     state = found
@@ -107,13 +108,13 @@ def plan_understanding(understanding: Understanding, scene: Scene, found: WorldS
             break
         planning = understanding.constraints.planning_state(state) if understanding.constraints else state
         try:
-            plan = plan_for_goals(scene, planning, goals + tidy, planner=planner, timeout=timeout)
+            plan = plan_for_robots(scene, planning, goals + tidy, planner, timeout, understanding.robots(scene))
         except (Unsolvable, PlanningTimeout):
             if index == len(stages):
                 break  # the last tidying cannot be planned: left undone
             if not tidy:
                 raise
-            plan, tidy = plan_for_goals(scene, planning, goals, planner=planner, timeout=timeout), ()
+            plan, tidy = plan_for_robots(scene, planning, goals, planner, timeout, understanding.robots(scene)), ()
         for action in plan.actions:
             state = action.apply(state)
         plans.append(plan)

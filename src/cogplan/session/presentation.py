@@ -114,7 +114,7 @@ def describe_plan(payload: dict, planner: str = "auto") -> str:
 
 def describe_schedule(payload: dict) -> list[str]:
     """The expected schedule, a line a step in order of start: when it starts and ends, in simulated seconds."""
-    how = "one step at a time" if payload.get("sequential") else "the robot one step at a time, appliances beside it"
+    how = "one step at a time" if payload.get("sequential") else "each robot one step at a time, appliances beside"
     lines = [f"Schedule (expected, {how}; {payload['makespan_s']:.0f} s in all):"]
     for slot in sorted(payload["schedule"], key=lambda slot: (slot["start"], slot["step"])):
         lines.append(f"  {slot['start']:6.1f}-{slot['end']:6.1f} s  {slot['step'] + 1}. {payload['plan'][slot['step']]}")

@@ -51,9 +51,16 @@ class Session:
 
         self.config = config or RunConfig()
         self.scene = scene if scene is not None else load_scene(self.config.scene)
+        if not self.scene.robots:
+            from cogplan.world.robots import robots_in, with_robots
+
+            self.scene = with_robots(self.scene, self.config.robots or robots_in(self.scene))
         self._make_backend = make_backend
         self.backend_name = make_backend.name if make_backend is not None else self.config.backend_for(self.scene)
         self._options = self.config.backend_options(self.backend_name)  # what the backend cannot do is said now
+        if self.scene.robots and self.backend_name == "pybullet" and backend is None and make_backend is None:
+            raise UsageError(f"{len(self.scene.robots)} robots act on the symbolic backend; the PyBullet simulation "
+                             "has one robot so far: add --backend symbolic, or leave out --robots")
         if acts and self.backend_name == "pybullet" and backend is None:
             from cogplan.world.layout import laid_out
 
@@ -285,7 +292,8 @@ def execute_understanding(understanding: Understanding, scene: Scene, backend, c
     """
     from cogplan.goals import left_as_commanded, tidy_goals
     from cogplan.session.unreachable import explained
-    from cogplan.planning import plan_for_goals, settle_choices
+    from cogplan.planning import settle_choices
+    from cogplan.planning.allocation import plan_for_robots
     from cogplan.planning.scheduling import plan_orderer
     from cogplan.trees import execute_stages
 
@@ -297,7 +305,7 @@ def execute_understanding(understanding: Understanding, scene: Scene, backend, c
         planning = kept.planning_state(state) if kept else state
         settled = settle_choices(goals, state, scene)
         try:
-            return plan_for_goals(scene, planning, settled, planner=config.planner, timeout=config.timeout)
+            return plan_for_robots(scene, planning, settled, config.planner, config.timeout, understanding.robots(scene))
         except Unsolvable as error:  # the world changed under the run: say what blocks the goal now
             raise explained(error, scene, kept.planning_state(found) if kept else found, planning, settled) from None
 

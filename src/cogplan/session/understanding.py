@@ -41,6 +41,14 @@ class Understanding:
         """What this command named, for "it" in the next one (a session's)."""
         return self.reading.mentions if self.reading is not None else ()
 
+    def robots(self, scene: Scene) -> tuple[str, ...] | None:
+        """The robots that may do the work: those the command does not keep out ("robot 2, …" keeps out
+        the others); None with one robot."""
+        if not scene.robots:
+            return None
+        kept_out = set(self.constraints.untouched) if self.constraints else set()
+        return tuple(robot for robot in scene.robots if robot not in kept_out)
+
     def reader_fields(self) -> dict:
         """What the JSON output says of the reader."""
         return {"reader": self.reader, **({"reader_note": self.reader_note} if self.reader_note else {})}
@@ -66,6 +74,12 @@ def understand(
                            choose=choose, mentions=mentions, habits=habits, nlu=nlu)
     try:
         goals = GoalStages(reading.atoms, scene) if reading.atoms is not None else intents_to_goals(reading.intents, scene)
+        if scene.robots:  # "(holding apple)": any robot the command lets act may hold it
+            from cogplan.goals.robots import robot_goals
+
+            kept_out = set(reading.constraints.untouched) if reading.constraints else set()
+            robots = [robot for robot in scene.robots if robot not in kept_out]
+            goals = GoalStages(tuple(tuple(robot_goals(stage, scene, robots)) for stage in goals.stages), scene)
         if reading.constraints:
             check_goals(reading.constraints, [goal for stage in goals.stages for goal in stage])
     except CogplanError as refusal:

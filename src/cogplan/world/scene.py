@@ -99,6 +99,8 @@ class Scene:
     # A word naming things of several kinds, and the ones people usually mean by it: in a room with a
     # coffee table and a side table, "the table" is most often the coffee table.
     usual: Mapping[str, tuple[str, ...]] = field(default_factory=dict, compare=False, hash=False)
+    # The robots' names when there are several (world.robots): their atoms name them. () for one robot.
+    robots: tuple[str, ...] = ()
 
     def object(self, name: str) -> SceneObject:
         return self.objects[name]

@@ -41,6 +41,11 @@ class Constraints:
         dropped = [atom for atom in state.facts if set(atom.args) & set(self.untouched)]
         return state.with_changes(delete=[*dropped, *(a for a in self.withheld if a in state.facts)])
 
+    def joined(self, other: "Constraints") -> "Constraints":
+        """These and `other`'s, each once."""
+        return Constraints(tuple(dict.fromkeys((*other.untouched, *self.untouched))),
+                           tuple(dict.fromkeys((*other.withheld, *self.withheld))), (*other.said, *self.said))
+
     def allows(self, action) -> bool:
         return not set(action.args) & set(self.untouched)
 

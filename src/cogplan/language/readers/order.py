@@ -102,10 +102,21 @@ def _habit_destinations(draft: Draft) -> tuple[Draft, JsonValue]:
     return replace(draft, text=placed.text, choose=placed.choose), shown
 
 
+def _addressee(draft: Draft) -> tuple[Draft, JsonValue]:
+    """ "Robot 2, bring me the apple": the other robots kept out of the plan (readers/addressee.py)."""
+    from cogplan.language.readers.addressee import split_addressee
+
+    text, constraints = split_addressee(draft.text, draft.scene)
+    if constraints is None:
+        return draft, None
+    return replace(draft, text=text, constraints=constraints), constraints.to_json()
+
+
 def _constraints(draft: Draft) -> tuple[Draft, JsonValue]:
     """What must not happen on the way ("but leave the red cup where it is"), split off the command."""
     text, constraints = split_constraints(draft.text, draft.scene, draft.state, draft.mentions)
-    return replace(draft, text=text, constraints=constraints or None), constraints.to_json() if constraints else None
+    joined = constraints.joined(draft.constraints) if draft.constraints else constraints
+    return replace(draft, text=text, constraints=joined or None), constraints.to_json() if constraints else None
 
 
 def _conditions(draft: Draft) -> tuple[Draft, JsonValue]:
@@ -138,6 +149,7 @@ def _shorthand(draft: Draft) -> tuple[Draft, JsonValue]:
 READERS_IN_ORDER: tuple[tuple[str, Reader], ...] = (
     ("model", _by_model),  # with --nlu llm, first; with auto, once the rules refuse (read_command)
     ("corrections", _corrections),  # readers/corrections.py
+    ("addressee", _addressee),  # readers/addressee.py
     ("habits", _habits),  # readers/habits.py
     ("habit destinations", _habit_destinations),  # readers/habit_destinations.py
     ("constraints", _constraints),  # readers/constraints.py
