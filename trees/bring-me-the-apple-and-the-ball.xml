@@ -2,7 +2,7 @@
 <root BTCPP_format="4" main_tree_to_execute="plan">
   <BehaviorTree ID="plan">
     <Sequence name="plan">
-      <ReactiveFallback name="1. (navigate kitchen fridge)">
+      <Fallback name="1. (navigate kitchen fridge)">
         <AtomsHold name="already done?" atoms="(robot-at fridge) (not (robot-at kitchen))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at kitchen) (not (robot-at fridge))" />
@@ -12,8 +12,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="2. (open fridge)">
+      </Fallback>
+      <Fallback name="2. (open fridge)">
         <AtomsHold name="already done?" atoms="(open fridge)" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(openable fridge) (not (open fridge)) (robot-at fridge) (hand-empty)" />
@@ -29,8 +29,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="3. (take-out apple fridge)">
+      </Fallback>
+      <Fallback name="3. (take-out apple fridge)">
         <AtomsHold name="already done?" atoms="(holding apple) (not (in apple fridge)) (not (hand-empty))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(in apple fridge) (open fridge) (robot-at fridge) (hand-empty)" />
@@ -46,8 +46,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="4. (navigate fridge user)">
+      </Fallback>
+      <Fallback name="4. (navigate fridge user)">
         <AtomsHold name="already done?" atoms="(robot-at user) (not (robot-at fridge))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at fridge) (not (robot-at user))" />
@@ -57,8 +57,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="5. (hand-over apple)">
+      </Fallback>
+      <Fallback name="5. (hand-over apple)">
         <AtomsHold name="already done?" atoms="(delivered apple) (hand-empty) (not (holding apple))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(holding apple) (robot-at user)" />
@@ -74,8 +74,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="6. (navigate user sofa)">
+      </Fallback>
+      <Fallback name="6. (navigate user sofa)">
         <AtomsHold name="already done?" atoms="(robot-at sofa) (not (robot-at user))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at user) (not (robot-at sofa))" />
@@ -85,8 +85,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="7. (pick ball sofa)">
+      </Fallback>
+      <Fallback name="7. (pick ball sofa)">
         <AtomsHold name="already done?" atoms="(holding ball) (not (on ball sofa)) (not (hand-empty))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(on ball sofa) (robot-at sofa) (hand-empty)" />
@@ -102,8 +102,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="8. (navigate sofa user)">
+      </Fallback>
+      <Fallback name="8. (navigate sofa user)">
         <AtomsHold name="already done?" atoms="(robot-at user) (not (robot-at sofa))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at sofa) (not (robot-at user))" />
@@ -113,8 +113,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="9. (hand-over ball)">
+      </Fallback>
+      <Fallback name="9. (hand-over ball)">
         <AtomsHold name="already done?" atoms="(delivered ball) (hand-empty) (not (holding ball))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(holding ball) (robot-at user)" />
@@ -130,8 +130,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="10. (navigate user fridge)">
+      </Fallback>
+      <Fallback name="10. (navigate user fridge)">
         <AtomsHold name="already done?" atoms="(robot-at fridge) (not (robot-at user))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at user) (not (robot-at fridge))" />
@@ -141,8 +141,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="11. (close fridge)">
+      </Fallback>
+      <Fallback name="11. (close fridge)">
         <AtomsHold name="already done?" atoms="(not (open fridge))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(openable fridge) (open fridge) (robot-at fridge) (hand-empty)" />
@@ -158,7 +158,7 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
+      </Fallback>
     </Sequence>
   </BehaviorTree>
   <TreeNodesModel>

@@ -2,7 +2,7 @@
 <root BTCPP_format="4" main_tree_to_execute="plan">
   <BehaviorTree ID="plan">
     <Sequence name="plan">
-      <ReactiveFallback name="1. (navigate kitchen sink)">
+      <Fallback name="1. (navigate kitchen sink)">
         <AtomsHold name="already done?" atoms="(robot-at sink) (not (robot-at kitchen))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at kitchen) (not (robot-at sink))" />
@@ -12,8 +12,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="2. (take-out sponge sink)">
+      </Fallback>
+      <Fallback name="2. (take-out sponge sink)">
         <AtomsHold name="already done?" atoms="(holding sponge) (not (in sponge sink)) (not (hand-empty))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(in sponge sink) (open sink) (robot-at sink) (hand-empty)" />
@@ -29,8 +29,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="3. (navigate sink counter)">
+      </Fallback>
+      <Fallback name="3. (navigate sink counter)">
         <AtomsHold name="already done?" atoms="(robot-at counter) (not (robot-at sink))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at sink) (not (robot-at counter))" />
@@ -40,8 +40,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="4. (clean counter sponge)">
+      </Fallback>
+      <Fallback name="4. (clean counter sponge)">
         <AtomsHold name="already done?" atoms="(clean counter)" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(holding sponge) (wipes sponge) (robot-at counter)" />
@@ -57,8 +57,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="5. (navigate counter sink)">
+      </Fallback>
+      <Fallback name="5. (navigate counter sink)">
         <AtomsHold name="already done?" atoms="(robot-at sink) (not (robot-at counter))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at counter) (not (robot-at sink))" />
@@ -68,8 +68,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="6. (put-in sponge sink)">
+      </Fallback>
+      <Fallback name="6. (put-in sponge sink)">
         <AtomsHold name="already done?" atoms="(in sponge sink) (hand-empty) (not (holding sponge))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(holding sponge) (open sink) (robot-at sink)" />
@@ -85,7 +85,7 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
+      </Fallback>
     </Sequence>
   </BehaviorTree>
   <TreeNodesModel>

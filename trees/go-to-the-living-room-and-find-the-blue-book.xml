@@ -2,7 +2,7 @@
 <root BTCPP_format="4" main_tree_to_execute="plan">
   <BehaviorTree ID="plan">
     <Sequence name="plan">
-      <ReactiveFallback name="1. (navigate kitchen living_room)">
+      <Fallback name="1. (navigate kitchen living_room)">
         <AtomsHold name="already done?" atoms="(robot-at living_room) (not (robot-at kitchen))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at kitchen) (not (robot-at living_room))" />
@@ -12,8 +12,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="2. (navigate living_room bookshelf)">
+      </Fallback>
+      <Fallback name="2. (navigate living_room bookshelf)">
         <AtomsHold name="already done?" atoms="(robot-at bookshelf) (not (robot-at living_room))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at living_room) (not (robot-at bookshelf))" />
@@ -23,8 +23,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="3. (find blue_book bookshelf)">
+      </Fallback>
+      <Fallback name="3. (find blue_book bookshelf)">
         <AtomsHold name="already done?" atoms="(found blue_book)" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(on blue_book bookshelf) (robot-at bookshelf)" />
@@ -34,7 +34,7 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
+      </Fallback>
     </Sequence>
   </BehaviorTree>
   <TreeNodesModel>

@@ -2,7 +2,7 @@
 <root BTCPP_format="4" main_tree_to_execute="plan">
   <BehaviorTree ID="plan">
     <Sequence name="plan">
-      <ReactiveFallback name="1. (navigate kitchen microwave)">
+      <Fallback name="1. (navigate kitchen microwave)">
         <AtomsHold name="already done?" atoms="(robot-at microwave) (not (robot-at kitchen))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at kitchen) (not (robot-at microwave))" />
@@ -12,8 +12,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="2. (open microwave)">
+      </Fallback>
+      <Fallback name="2. (open microwave)">
         <AtomsHold name="already done?" atoms="(open microwave)" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(openable microwave) (not (open microwave)) (robot-at microwave) (hand-empty)" />
@@ -29,8 +29,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="3. (switch-on microwave)">
+      </Fallback>
+      <Fallback name="3. (switch-on microwave)">
         <AtomsHold name="already done?" atoms="(switched-on microwave)" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(switchable microwave) (not (switched-on microwave)) (robot-at microwave)" />
@@ -46,8 +46,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="4. (navigate microwave counter)">
+      </Fallback>
+      <Fallback name="4. (navigate microwave counter)">
         <AtomsHold name="already done?" atoms="(robot-at counter) (not (robot-at microwave))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at microwave) (not (robot-at counter))" />
@@ -57,8 +57,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="5. (pick tomato counter)">
+      </Fallback>
+      <Fallback name="5. (pick tomato counter)">
         <AtomsHold name="already done?" atoms="(holding tomato) (not (on tomato counter)) (not (hand-empty))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(on tomato counter) (robot-at counter) (hand-empty)" />
@@ -74,8 +74,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="6. (navigate counter microwave)">
+      </Fallback>
+      <Fallback name="6. (navigate counter microwave)">
         <AtomsHold name="already done?" atoms="(robot-at microwave) (not (robot-at counter))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at counter) (not (robot-at microwave))" />
@@ -85,8 +85,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="7. (put-in tomato microwave)">
+      </Fallback>
+      <Fallback name="7. (put-in tomato microwave)">
         <AtomsHold name="already done?" atoms="(in tomato microwave) (hand-empty) (not (holding tomato))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(holding tomato) (open microwave) (robot-at microwave)" />
@@ -102,8 +102,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="8. (close microwave)">
+      </Fallback>
+      <Fallback name="8. (close microwave)">
         <AtomsHold name="already done?" atoms="(not (open microwave))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(openable microwave) (open microwave) (robot-at microwave) (hand-empty)" />
@@ -119,8 +119,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="9. (heat tomato microwave)">
+      </Fallback>
+      <Fallback name="9. (heat tomato microwave)">
         <AtomsHold name="already done?" atoms="(hot tomato) (not (cold tomato)) (not (switched-on microwave))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(in tomato microwave) (heats microwave) (not (open microwave)) (switched-on microwave)" />
@@ -130,8 +130,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="10. (open microwave)">
+      </Fallback>
+      <Fallback name="10. (open microwave)">
         <AtomsHold name="already done?" atoms="(open microwave)" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(openable microwave) (not (open microwave)) (robot-at microwave) (hand-empty)" />
@@ -147,8 +147,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="11. (take-out tomato microwave)">
+      </Fallback>
+      <Fallback name="11. (take-out tomato microwave)">
         <AtomsHold name="already done?" atoms="(holding tomato) (not (in tomato microwave)) (not (hand-empty))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(in tomato microwave) (open microwave) (robot-at microwave) (hand-empty)" />
@@ -164,8 +164,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="12. (navigate microwave table)">
+      </Fallback>
+      <Fallback name="12. (navigate microwave table)">
         <AtomsHold name="already done?" atoms="(robot-at table) (not (robot-at microwave))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at microwave) (not (robot-at table))" />
@@ -175,8 +175,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="13. (place tomato table)">
+      </Fallback>
+      <Fallback name="13. (place tomato table)">
         <AtomsHold name="already done?" atoms="(on tomato table) (hand-empty) (not (holding tomato))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(holding tomato) (robot-at table)" />
@@ -192,8 +192,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="14. (navigate table microwave)">
+      </Fallback>
+      <Fallback name="14. (navigate table microwave)">
         <AtomsHold name="already done?" atoms="(robot-at microwave) (not (robot-at table))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at table) (not (robot-at microwave))" />
@@ -203,8 +203,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="15. (close microwave)">
+      </Fallback>
+      <Fallback name="15. (close microwave)">
         <AtomsHold name="already done?" atoms="(not (open microwave))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(openable microwave) (open microwave) (robot-at microwave) (hand-empty)" />
@@ -220,7 +220,7 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
+      </Fallback>
     </Sequence>
   </BehaviorTree>
   <TreeNodesModel>

@@ -4,7 +4,7 @@
     <Parallel name="plan" success_count="13" failure_count="1">
       <Sequence name="branch 1">
         <WaitForSteps name="after: nothing" steps="" />
-        <ReactiveFallback name="1. (navigate kitchen microwave)">
+        <Fallback name="1. (navigate kitchen microwave)">
           <AtomsHold name="already done?" atoms="(robot-at microwave) (not (robot-at kitchen))" />
           <Sequence name="do">
             <AtomsHold name="preconditions hold?" atoms="(robot-at kitchen) (not (robot-at microwave))" />
@@ -14,11 +14,11 @@
               </Timeout>
             </RetryUntilSuccessful>
           </Sequence>
-        </ReactiveFallback>
+        </Fallback>
       </Sequence>
       <Sequence name="branch 3">
         <WaitForSteps name="after: 1" steps="(navigate kitchen microwave)" />
-        <ReactiveFallback name="3. (open microwave)">
+        <Fallback name="3. (open microwave)">
           <AtomsHold name="already done?" atoms="(open microwave)" />
           <Sequence name="do">
             <AtomsHold name="preconditions hold?" atoms="(openable microwave) (not (open microwave)) (robot-at microwave) (hand-empty)" />
@@ -34,11 +34,11 @@
               </Sequence>
             </Fallback>
           </Sequence>
-        </ReactiveFallback>
+        </Fallback>
       </Sequence>
       <Sequence name="branch 2">
         <WaitForSteps name="after: 1, 3" steps="(navigate kitchen microwave);(open microwave)" />
-        <ReactiveFallback name="2. (switch-on microwave)">
+        <Fallback name="2. (switch-on microwave)">
           <AtomsHold name="already done?" atoms="(switched-on microwave)" />
           <Sequence name="do">
             <AtomsHold name="preconditions hold?" atoms="(switchable microwave) (not (switched-on microwave)) (robot-at microwave)" />
@@ -54,11 +54,11 @@
               </Sequence>
             </Fallback>
           </Sequence>
-        </ReactiveFallback>
+        </Fallback>
       </Sequence>
       <Sequence name="branch 4">
         <WaitForSteps name="after: 2, 3" steps="(switch-on microwave);(open microwave)" />
-        <ReactiveFallback name="4. (navigate microwave counter)">
+        <Fallback name="4. (navigate microwave counter)">
           <AtomsHold name="already done?" atoms="(robot-at counter) (not (robot-at microwave))" />
           <Sequence name="do">
             <AtomsHold name="preconditions hold?" atoms="(robot-at microwave) (not (robot-at counter))" />
@@ -68,11 +68,11 @@
               </Timeout>
             </RetryUntilSuccessful>
           </Sequence>
-        </ReactiveFallback>
+        </Fallback>
       </Sequence>
       <Sequence name="branch 5">
         <WaitForSteps name="after: 4" steps="(navigate microwave counter)" />
-        <ReactiveFallback name="5. (pick tomato counter)">
+        <Fallback name="5. (pick tomato counter)">
           <AtomsHold name="already done?" atoms="(holding tomato) (not (on tomato counter)) (not (hand-empty))" />
           <Sequence name="do">
             <AtomsHold name="preconditions hold?" atoms="(on tomato counter) (robot-at counter) (hand-empty)" />
@@ -88,11 +88,11 @@
               </Sequence>
             </Fallback>
           </Sequence>
-        </ReactiveFallback>
+        </Fallback>
       </Sequence>
       <Sequence name="branch 6">
         <WaitForSteps name="after: 5" steps="(pick tomato counter)" />
-        <ReactiveFallback name="6. (navigate counter microwave)">
+        <Fallback name="6. (navigate counter microwave)">
           <AtomsHold name="already done?" atoms="(robot-at microwave) (not (robot-at counter))" />
           <Sequence name="do">
             <AtomsHold name="preconditions hold?" atoms="(robot-at counter) (not (robot-at microwave))" />
@@ -102,11 +102,11 @@
               </Timeout>
             </RetryUntilSuccessful>
           </Sequence>
-        </ReactiveFallback>
+        </Fallback>
       </Sequence>
       <Sequence name="branch 7">
         <WaitForSteps name="after: 6" steps="(navigate counter microwave)" />
-        <ReactiveFallback name="7. (put-in tomato microwave)">
+        <Fallback name="7. (put-in tomato microwave)">
           <AtomsHold name="already done?" atoms="(in tomato microwave) (hand-empty) (not (holding tomato))" />
           <Sequence name="do">
             <AtomsHold name="preconditions hold?" atoms="(holding tomato) (open microwave) (robot-at microwave)" />
@@ -122,11 +122,11 @@
               </Sequence>
             </Fallback>
           </Sequence>
-        </ReactiveFallback>
+        </Fallback>
       </Sequence>
       <Sequence name="branch 8">
         <WaitForSteps name="after: 7" steps="(put-in tomato microwave)" />
-        <ReactiveFallback name="8. (close microwave)">
+        <Fallback name="8. (close microwave)">
           <AtomsHold name="already done?" atoms="(not (open microwave))" />
           <Sequence name="do">
             <AtomsHold name="preconditions hold?" atoms="(openable microwave) (open microwave) (robot-at microwave) (hand-empty)" />
@@ -142,11 +142,11 @@
               </Sequence>
             </Fallback>
           </Sequence>
-        </ReactiveFallback>
+        </Fallback>
       </Sequence>
       <Sequence name="branch 9">
         <WaitForSteps name="after: 8" steps="(close microwave)" />
-        <ReactiveFallback name="9. (heat tomato microwave)">
+        <Fallback name="9. (heat tomato microwave)">
           <AtomsHold name="already done?" atoms="(hot tomato) (not (cold tomato)) (not (switched-on microwave))" />
           <Sequence name="do">
             <AtomsHold name="preconditions hold?" atoms="(in tomato microwave) (heats microwave) (not (open microwave)) (switched-on microwave)" />
@@ -156,11 +156,11 @@
               </Timeout>
             </RetryUntilSuccessful>
           </Sequence>
-        </ReactiveFallback>
+        </Fallback>
       </Sequence>
       <Sequence name="branch 10">
         <WaitForSteps name="after: 8" steps="(close microwave)" />
-        <ReactiveFallback name="10. (navigate microwave counter)">
+        <Fallback name="10. (navigate microwave counter)">
           <AtomsHold name="already done?" atoms="(robot-at counter) (not (robot-at microwave))" />
           <Sequence name="do">
             <AtomsHold name="preconditions hold?" atoms="(robot-at microwave) (not (robot-at counter))" />
@@ -170,11 +170,11 @@
               </Timeout>
             </RetryUntilSuccessful>
           </Sequence>
-        </ReactiveFallback>
+        </Fallback>
       </Sequence>
       <Sequence name="branch 11">
         <WaitForSteps name="after: 10" steps="(navigate microwave counter)" />
-        <ReactiveFallback name="11. (pick red_cup counter)">
+        <Fallback name="11. (pick red_cup counter)">
           <AtomsHold name="already done?" atoms="(holding red_cup) (not (on red_cup counter)) (not (hand-empty))" />
           <Sequence name="do">
             <AtomsHold name="preconditions hold?" atoms="(on red_cup counter) (robot-at counter) (hand-empty)" />
@@ -190,11 +190,11 @@
               </Sequence>
             </Fallback>
           </Sequence>
-        </ReactiveFallback>
+        </Fallback>
       </Sequence>
       <Sequence name="branch 12">
         <WaitForSteps name="after: 11" steps="(pick red_cup counter)" />
-        <ReactiveFallback name="12. (navigate counter sink)">
+        <Fallback name="12. (navigate counter sink)">
           <AtomsHold name="already done?" atoms="(robot-at sink) (not (robot-at counter))" />
           <Sequence name="do">
             <AtomsHold name="preconditions hold?" atoms="(robot-at counter) (not (robot-at sink))" />
@@ -204,11 +204,11 @@
               </Timeout>
             </RetryUntilSuccessful>
           </Sequence>
-        </ReactiveFallback>
+        </Fallback>
       </Sequence>
       <Sequence name="branch 13">
         <WaitForSteps name="after: 12" steps="(navigate counter sink)" />
-        <ReactiveFallback name="13. (put-in red_cup sink)">
+        <Fallback name="13. (put-in red_cup sink)">
           <AtomsHold name="already done?" atoms="(in red_cup sink) (hand-empty) (not (holding red_cup))" />
           <Sequence name="do">
             <AtomsHold name="preconditions hold?" atoms="(holding red_cup) (open sink) (robot-at sink)" />
@@ -224,7 +224,7 @@
               </Sequence>
             </Fallback>
           </Sequence>
-        </ReactiveFallback>
+        </Fallback>
       </Sequence>
     </Parallel>
   </BehaviorTree>

@@ -2,7 +2,7 @@
 <root BTCPP_format="4" main_tree_to_execute="plan">
   <BehaviorTree ID="plan">
     <Sequence name="plan">
-      <ReactiveFallback name="1. (navigate kitchen sofa)">
+      <Fallback name="1. (navigate kitchen sofa)">
         <AtomsHold name="already done?" atoms="(robot-at sofa) (not (robot-at kitchen))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at kitchen) (not (robot-at sofa))" />
@@ -12,8 +12,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="2. (pick ball sofa)">
+      </Fallback>
+      <Fallback name="2. (pick ball sofa)">
         <AtomsHold name="already done?" atoms="(holding ball) (not (on ball sofa)) (not (hand-empty))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(on ball sofa) (robot-at sofa) (hand-empty)" />
@@ -29,7 +29,7 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
+      </Fallback>
     </Sequence>
   </BehaviorTree>
   <TreeNodesModel>

@@ -2,7 +2,7 @@
 <root BTCPP_format="4" main_tree_to_execute="plan">
   <BehaviorTree ID="plan">
     <Sequence name="plan">
-      <ReactiveFallback name="1. (navigate kitchen counter)">
+      <Fallback name="1. (navigate kitchen counter)">
         <AtomsHold name="already done?" atoms="(robot-at counter) (not (robot-at kitchen))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at kitchen) (not (robot-at counter))" />
@@ -12,8 +12,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="2. (pick red_cup counter)">
+      </Fallback>
+      <Fallback name="2. (pick red_cup counter)">
         <AtomsHold name="already done?" atoms="(holding red_cup) (not (on red_cup counter)) (not (hand-empty))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(on red_cup counter) (robot-at counter) (hand-empty)" />
@@ -29,8 +29,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="3. (navigate counter table)">
+      </Fallback>
+      <Fallback name="3. (navigate counter table)">
         <AtomsHold name="already done?" atoms="(robot-at table) (not (robot-at counter))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at counter) (not (robot-at table))" />
@@ -40,8 +40,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="4. (place red_cup table)">
+      </Fallback>
+      <Fallback name="4. (place red_cup table)">
         <AtomsHold name="already done?" atoms="(on red_cup table) (hand-empty) (not (holding red_cup))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(holding red_cup) (robot-at table)" />
@@ -57,7 +57,7 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
+      </Fallback>
     </Sequence>
   </BehaviorTree>
   <TreeNodesModel>

@@ -2,7 +2,7 @@
 <root BTCPP_format="4" main_tree_to_execute="plan">
   <BehaviorTree ID="plan">
     <Sequence name="plan">
-      <ReactiveFallback name="1. (navigate kitchen fridge)">
+      <Fallback name="1. (navigate kitchen fridge)">
         <AtomsHold name="already done?" atoms="(robot-at fridge) (not (robot-at kitchen))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at kitchen) (not (robot-at fridge))" />
@@ -12,8 +12,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="2. (open fridge)">
+      </Fallback>
+      <Fallback name="2. (open fridge)">
         <AtomsHold name="already done?" atoms="(open fridge)" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(openable fridge) (not (open fridge)) (robot-at fridge) (hand-empty)" />
@@ -29,8 +29,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="3. (take-out apple fridge)">
+      </Fallback>
+      <Fallback name="3. (take-out apple fridge)">
         <AtomsHold name="already done?" atoms="(holding apple) (not (in apple fridge)) (not (hand-empty))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(in apple fridge) (open fridge) (robot-at fridge) (hand-empty)" />
@@ -46,8 +46,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="4. (navigate fridge counter)">
+      </Fallback>
+      <Fallback name="4. (navigate fridge counter)">
         <AtomsHold name="already done?" atoms="(robot-at counter) (not (robot-at fridge))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at fridge) (not (robot-at counter))" />
@@ -57,8 +57,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="5. (put-in-vessel apple bowl counter)">
+      </Fallback>
+      <Fallback name="5. (put-in-vessel apple bowl counter)">
         <AtomsHold name="already done?" atoms="(in apple bowl) (hand-empty) (not (holding apple))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(holding apple) (on bowl counter) (robot-at counter)" />
@@ -74,8 +74,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="6. (navigate counter fridge)">
+      </Fallback>
+      <Fallback name="6. (navigate counter fridge)">
         <AtomsHold name="already done?" atoms="(robot-at fridge) (not (robot-at counter))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at counter) (not (robot-at fridge))" />
@@ -85,8 +85,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="7. (close fridge)">
+      </Fallback>
+      <Fallback name="7. (close fridge)">
         <AtomsHold name="already done?" atoms="(not (open fridge))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(openable fridge) (open fridge) (robot-at fridge) (hand-empty)" />
@@ -102,8 +102,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="8. (navigate fridge counter)">
+      </Fallback>
+      <Fallback name="8. (navigate fridge counter)">
         <AtomsHold name="already done?" atoms="(robot-at counter) (not (robot-at fridge))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at fridge) (not (robot-at counter))" />
@@ -113,8 +113,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="9. (pick bowl counter)">
+      </Fallback>
+      <Fallback name="9. (pick bowl counter)">
         <AtomsHold name="already done?" atoms="(holding bowl) (not (on bowl counter)) (not (hand-empty))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(on bowl counter) (robot-at counter) (hand-empty)" />
@@ -130,8 +130,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="10. (navigate counter table)">
+      </Fallback>
+      <Fallback name="10. (navigate counter table)">
         <AtomsHold name="already done?" atoms="(robot-at table) (not (robot-at counter))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at counter) (not (robot-at table))" />
@@ -141,8 +141,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="11. (place bowl table)">
+      </Fallback>
+      <Fallback name="11. (place bowl table)">
         <AtomsHold name="already done?" atoms="(on bowl table) (hand-empty) (not (holding bowl))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(holding bowl) (robot-at table)" />
@@ -158,7 +158,7 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
+      </Fallback>
     </Sequence>
   </BehaviorTree>
   <TreeNodesModel>

@@ -2,7 +2,7 @@
 <root BTCPP_format="4" main_tree_to_execute="plan">
   <BehaviorTree ID="plan">
     <Sequence name="plan">
-      <ReactiveFallback name="1. (navigate kitchen drawer)">
+      <Fallback name="1. (navigate kitchen drawer)">
         <AtomsHold name="already done?" atoms="(robot-at drawer) (not (robot-at kitchen))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at kitchen) (not (robot-at drawer))" />
@@ -12,8 +12,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="2. (open drawer)">
+      </Fallback>
+      <Fallback name="2. (open drawer)">
         <AtomsHold name="already done?" atoms="(open drawer)" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(openable drawer) (not (open drawer)) (robot-at drawer) (hand-empty)" />
@@ -29,8 +29,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="3. (take-out knife drawer)">
+      </Fallback>
+      <Fallback name="3. (take-out knife drawer)">
         <AtomsHold name="already done?" atoms="(holding knife) (not (in knife drawer)) (not (hand-empty))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(in knife drawer) (open drawer) (robot-at drawer) (hand-empty)" />
@@ -46,8 +46,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="4. (navigate drawer counter)">
+      </Fallback>
+      <Fallback name="4. (navigate drawer counter)">
         <AtomsHold name="already done?" atoms="(robot-at counter) (not (robot-at drawer))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at drawer) (not (robot-at counter))" />
@@ -57,8 +57,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="5. (slice tomato counter knife)">
+      </Fallback>
+      <Fallback name="5. (slice tomato counter knife)">
         <AtomsHold name="already done?" atoms="(sliced tomato)" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(on tomato counter) (sliceable tomato) (holding knife) (cuts knife) (robot-at counter)" />
@@ -74,8 +74,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="6. (navigate counter drawer)">
+      </Fallback>
+      <Fallback name="6. (navigate counter drawer)">
         <AtomsHold name="already done?" atoms="(robot-at drawer) (not (robot-at counter))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at counter) (not (robot-at drawer))" />
@@ -85,8 +85,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="7. (put-in knife drawer)">
+      </Fallback>
+      <Fallback name="7. (put-in knife drawer)">
         <AtomsHold name="already done?" atoms="(in knife drawer) (hand-empty) (not (holding knife))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(holding knife) (open drawer) (robot-at drawer)" />
@@ -102,8 +102,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="8. (close drawer)">
+      </Fallback>
+      <Fallback name="8. (close drawer)">
         <AtomsHold name="already done?" atoms="(not (open drawer))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(openable drawer) (open drawer) (robot-at drawer) (hand-empty)" />
@@ -119,7 +119,7 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
+      </Fallback>
     </Sequence>
   </BehaviorTree>
   <TreeNodesModel>

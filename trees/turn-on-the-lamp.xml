@@ -2,7 +2,7 @@
 <root BTCPP_format="4" main_tree_to_execute="plan">
   <BehaviorTree ID="plan">
     <Sequence name="plan">
-      <ReactiveFallback name="1. (navigate kitchen lamp)">
+      <Fallback name="1. (navigate kitchen lamp)">
         <AtomsHold name="already done?" atoms="(robot-at lamp) (not (robot-at kitchen))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at kitchen) (not (robot-at lamp))" />
@@ -12,8 +12,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="2. (switch-on lamp)">
+      </Fallback>
+      <Fallback name="2. (switch-on lamp)">
         <AtomsHold name="already done?" atoms="(switched-on lamp)" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(switchable lamp) (not (switched-on lamp)) (robot-at lamp)" />
@@ -29,7 +29,7 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
+      </Fallback>
     </Sequence>
   </BehaviorTree>
   <TreeNodesModel>

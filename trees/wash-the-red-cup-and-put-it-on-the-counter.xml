@@ -2,7 +2,7 @@
 <root BTCPP_format="4" main_tree_to_execute="plan">
   <BehaviorTree ID="plan">
     <Sequence name="plan">
-      <ReactiveFallback name="1. (navigate kitchen counter)">
+      <Fallback name="1. (navigate kitchen counter)">
         <AtomsHold name="already done?" atoms="(robot-at counter) (not (robot-at kitchen))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at kitchen) (not (robot-at counter))" />
@@ -12,8 +12,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="2. (pick red_cup counter)">
+      </Fallback>
+      <Fallback name="2. (pick red_cup counter)">
         <AtomsHold name="already done?" atoms="(holding red_cup) (not (on red_cup counter)) (not (hand-empty))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(on red_cup counter) (robot-at counter) (hand-empty)" />
@@ -29,8 +29,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="3. (navigate counter sink)">
+      </Fallback>
+      <Fallback name="3. (navigate counter sink)">
         <AtomsHold name="already done?" atoms="(robot-at sink) (not (robot-at counter))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at counter) (not (robot-at sink))" />
@@ -40,8 +40,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="4. (put-in red_cup sink)">
+      </Fallback>
+      <Fallback name="4. (put-in red_cup sink)">
         <AtomsHold name="already done?" atoms="(in red_cup sink) (hand-empty) (not (holding red_cup))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(holding red_cup) (open sink) (robot-at sink)" />
@@ -57,8 +57,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="5. (rinse red_cup sink faucet)">
+      </Fallback>
+      <Fallback name="5. (rinse red_cup sink faucet)">
         <AtomsHold name="already done?" atoms="(clean red_cup)" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(in red_cup sink) (faucet-at faucet sink) (robot-at sink) (hand-empty)" />
@@ -74,8 +74,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="6. (take-out red_cup sink)">
+      </Fallback>
+      <Fallback name="6. (take-out red_cup sink)">
         <AtomsHold name="already done?" atoms="(holding red_cup) (not (in red_cup sink)) (not (hand-empty))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(in red_cup sink) (open sink) (robot-at sink) (hand-empty)" />
@@ -91,8 +91,8 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="7. (navigate sink counter)">
+      </Fallback>
+      <Fallback name="7. (navigate sink counter)">
         <AtomsHold name="already done?" atoms="(robot-at counter) (not (robot-at sink))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(robot-at sink) (not (robot-at counter))" />
@@ -102,8 +102,8 @@
             </Timeout>
           </RetryUntilSuccessful>
         </Sequence>
-      </ReactiveFallback>
-      <ReactiveFallback name="8. (place red_cup counter)">
+      </Fallback>
+      <Fallback name="8. (place red_cup counter)">
         <AtomsHold name="already done?" atoms="(on red_cup counter) (hand-empty) (not (holding red_cup))" />
         <Sequence name="do">
           <AtomsHold name="preconditions hold?" atoms="(holding red_cup) (robot-at counter)" />
@@ -119,7 +119,7 @@
             </Sequence>
           </Fallback>
         </Sequence>
-      </ReactiveFallback>
+      </Fallback>
     </Sequence>
   </BehaviorTree>
   <TreeNodesModel>

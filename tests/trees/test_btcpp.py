@@ -69,8 +69,8 @@ def test_every_xml_dump_mirrors_the_tree_of_its_command():
         assert document.tree_id == "plan"
         assert_mirrors(document.tree, tree, seen)
         assert document.tree == describe_tree(tree)
-    assert {"Sequence", "ReactiveFallback", "Fallback", "RetryUntilSuccessful", "Timeout", "AtomsHold", "Recover",
-            "Navigate", "Pick", "Place"} <= seen
+    assert {"Sequence", "Fallback", "Parallel", "WaitForSteps", "RetryUntilSuccessful", "Timeout", "AtomsHold",
+            "Recover", "Navigate", "Pick", "Place"} <= seen
 
 
 def test_the_model_declares_every_leaf_type_with_its_ports(kitchen, plan_in):
@@ -98,7 +98,7 @@ def test_the_model_declares_every_leaf_type_with_its_ports(kitchen, plan_in):
 def test_a_step_with_recovery_is_a_fallback_to_the_recover_action(plan_in):
     (pick,) = [a for a in plan_in("(holding red_cup)") if a.name == "pick"]
     step = read_btcpp_xml(to_btcpp_xml(compile_step(pick, 2, recover=True))).tree
-    assert (step.kind, step.name) == ("ReactiveFallback", "2. (pick red_cup counter)")
+    assert (step.kind, step.name) == ("Fallback", "2. (pick red_cup counter)")  # the skip is decided as it begins
     act = step.children[1].children[1]
     assert (act.kind, act.name) == ("Fallback", "act or recover")
     attempt, recovery = act.children

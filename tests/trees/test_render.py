@@ -26,7 +26,8 @@ def test_dot_labels_are_plain_names_and_memory_is_a_double_border(kitchen, plan_
     assert not [label for label in labels if label.endswith("*")]
     assert labels.count("do") == 4 and labels.count("retry ×3") == 4
     doubled = {node.get_label().strip('"') for node in graph.get_nodes() if str(node.get("peripheries")) == "2"}
-    assert doubled == {"plan", "do", "act or recover", "recover"}
+    steps = {f"{number}. {action}" for number, action in enumerate(plan_in("(on red_cup table)"), start=1)}
+    assert doubled == {"plan", "do", "act or recover", "recover"} | steps
     ids = [node.get_name() for node in graph.get_nodes() if node.get_name() not in ("node", "edge", "graph")]
     assert len(ids) == len(set(ids))
 

@@ -63,6 +63,9 @@ class SymbolicBackend:
     refusals: Mapping[str, str] = field(default_factory=dict)
     # Ticks by action name where they differ from `ticks_per_action`: an appliance's slow work beside the robot's.
     ticks_for: Mapping[str, int] = field(default_factory=dict)
+    # Simulated seconds a tick of the tree stands for; with it each action takes its domain.toml duration and
+    # the backend has a clock (`sim_time_s`), for makespans. None: no clock, `ticks_per_action` ticks each.
+    seconds_per_tick: float | None = None
     name: str = "symbolic"
     state: WorldState = field(init=False)
     attempts: dict[str, int] = field(init=False, default_factory=dict)
@@ -70,6 +73,25 @@ class SymbolicBackend:
     def __post_init__(self) -> None:
         self.state = self.scene.initial_state
         self._failures_left = dict(self.failures)
+        self._ticks = 0
+        if self.seconds_per_tick is not None:
+            self.ticks_for = {**self._timed_ticks(), **self.ticks_for}
+
+    def _timed_ticks(self) -> dict[str, int]:
+        """Each action's ticks from its declared duration (a drive's, the domain's unknown-drive time)."""
+        domain = self.scene.domain
+        ticks = {}
+        for name, spec in domain.actions.items():
+            seconds = spec.duration if isinstance(spec.duration, float) else domain.schedule.get("unknown_drive", 6.0)
+            ticks[name] = max(1, round(seconds / self.seconds_per_tick))
+        return ticks
+
+    def begin_tick(self) -> None:
+        self._ticks += 1
+
+    @property
+    def sim_time_s(self) -> float | None:
+        return None if self.seconds_per_tick is None else self._ticks * self.seconds_per_tick
 
     def start(self, action: GroundAction) -> SymbolicSkill:
         self.attempts[action.name] = self.attempts.get(action.name, 0) + 1

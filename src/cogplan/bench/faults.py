@@ -79,11 +79,11 @@ def command_reach(command: str, scene, planner: str, timeout: float) -> tuple[st
 
 def episode_specs(
     scene: str | Mapping, chances: Mapping[str, float], episodes: int, seed: int = 0, recovery: bool = True,
-    planner: str = "pyperplan", timeout: float = 60.0, commands: Sequence[str] = BENCH_COMMANDS,
+    planner: str = "pyperplan", timeout: float = 60.0, commands: Sequence[str] = BENCH_COMMANDS, robots: int = 1,
 ) -> list[dict]:
     """What `run_episode` is given for each episode; `scene` is a scene's name or path, or
     {"name": …, "tables": …} with a scene file's tables."""
-    return [{"episode": k, "command": commands[k % len(commands)], "scene": scene, "seed": seed + k,
+    return [{"episode": k, "command": commands[k % len(commands)], "scene": scene, "seed": seed + k, "robots": robots,
              "chances": dict(chances), "recovery": recovery, "planner": planner, "timeout": timeout}
             for k in range(episodes)]
 
@@ -101,7 +101,8 @@ def run_episode(spec: Mapping) -> dict:
     retries, max_replans = (3, 3) if recovery else (1, 0)
     config = RunConfig(backend="pybullet", planner=spec["planner"], timeout=spec["timeout"], retries=retries,
                        max_replans=max_replans, recovery=recovery, seed=spec["seed"],
-                       faults=tuple(f"{kind}={chance}" for kind, chance in spec["chances"].items()), keep_records=False)
+                       faults=tuple(f"{kind}={chance}" for kind, chance in spec["chances"].items()), keep_records=False,
+                       robots=spec.get("robots", 1))
     try:
         session = Session(config, _scene(spec["scene"]), front_end="bench")
     except CogplanError as error:
@@ -162,6 +163,7 @@ def bench_faults(
     cluster: str | None = None,
     tables: Mapping | None = None,
     room: Mapping | None = None,
+    robots: int = 1,
 ) -> dict:
     """Run the episodes over `workers` processes, or as Ray tasks on `cluster` (cogplan.cluster's address;
     `workers` is then a local Ray's CPUs); the summary `cogplan bench faults --json` prints. A scene with no
@@ -177,10 +179,10 @@ def bench_faults(
     reach = {command: command_reach(command, scene, planner, timeout) for command in used}
     if tables is not None:
         specs = episode_specs({"name": scene.name, "tables": dict(tables)}, chances, episodes, seed, recovery, planner,
-                              timeout, commands)
+                              timeout, commands, robots)
     if cluster is None:
         if tables is None:
-            specs = episode_specs(str(scene.path), chances, episodes, seed, recovery, planner, timeout, commands)
+            specs = episode_specs(str(scene.path), chances, episodes, seed, recovery, planner, timeout, commands, robots)
         runs = run_specs(run_episode, specs, workers, lost_episode)
     else:  # the scene travels with each episode: the cluster's nodes share no files with this one
         import tomllib
@@ -189,7 +191,7 @@ def bench_faults(
 
         if tables is None:
             carried = {"name": scene.name, "tables": tomllib.loads(scene.path.read_text(encoding="utf-8"))}
-            specs = episode_specs(carried, chances, episodes, seed, recovery, planner, timeout, commands)
+            specs = episode_specs(carried, chances, episodes, seed, recovery, planner, timeout, commands, robots)
         runs = run_on_cluster(run_episode, specs, cluster, num_cpus=workers, lost=lost_episode)
     results: list[dict] = []
     interrupted = False
@@ -201,7 +203,7 @@ def bench_faults(
     except KeyboardInterrupt:
         interrupted = True
     summary = summarize(results, reach)
-    return {"scene": scene.name, "room": dict(room) if room is not None else None, "commands": used, "episodes": len(results), "asked": episodes, "seed": seed, "inject": dict(chances),
+    return {"scene": scene.name, "robots": robots, "room": dict(room) if room is not None else None, "commands": used, "episodes": len(results), "asked": episodes, "seed": seed, "inject": dict(chances),
             "recovery": recovery, "planner": planner, "workers": workers, "cluster": cluster, "interrupted": interrupted,
             "wall_time_s": round(time.monotonic() - started, 1), **summary}
 
@@ -244,7 +246,8 @@ def summarize(results: Iterable[dict], reach: Mapping[str, Sequence[str]]) -> di
 
 def describe_fault_bench(summary: dict) -> str:
     rate = "n/a" if summary["success_rate"] is None else f"{summary['success_rate']:.2f}"
-    lines = [f"{summary['episodes']} episode(s) of {len(summary['commands'])} command(s) in {summary['scene']} from seed {summary['seed']}"
+    lines = [f"{summary['episodes']} episode(s) of {len(summary['commands'])} command(s) in {summary['scene']}"
+             f"{' with ' + str(summary['robots']) + ' robots' if summary.get('robots', 1) > 1 else ''} from seed {summary['seed']}"
              f"{' (interrupted)' if summary['interrupted'] else ''}, faults {summary['inject'] or 'none'}, "
              f"recovery {'on' if summary['recovery'] else 'off'}, {summary['workers']} worker(s)",
              f"  success rate {rate}, mean retries {summary['mean_retries']:.2f}, mean replans "

@@ -70,6 +70,8 @@ def add_parser(commands) -> None:
     room.add_argument("--alfred-task", metavar="ID",
                       help="run in the room of this ALFRED task (its id, or its scene file's stem) the task's own "
                            "descriptions that plan there")
+    p.add_argument("--robots", type=options.AT_LEAST_ONE, default=1, metavar="N",
+                   help="robots in the room, sharing each episode's work (default: 1)")
     p.add_argument("--tasks", metavar="TASKS.jsonl[.gz]",
                    help="with --alfred-task: the ALFRED task file (default: ../shared/alfred/train.jsonl.gz)")
     options.json_output(p)
@@ -79,6 +81,9 @@ def add_parser(commands) -> None:
     p = which.add_parser("parallel", help="commands with independent parts on PyBullet, overlapped and one step at a "
                          "time: success both ways and the makespan ratio")
     p.add_argument("--seed", type=int, default=1, help="the simulation's seed (default: 1)")
+    p.add_argument("--group", action="append", default=[], choices=("kitchen-1", "kitchen-2", "home-2", "depot-3"),
+                   help="run this group only; repeatable (default: all four: the kitchen with 1 and 2 robots, a "
+                   "generated home with 2, the depot with 3 forklifts)")
     options.json_output(p)
     p = which.add_parser("serve", help="a server under load, and one-shot commands sent to it")
     p.add_argument("--clients", type=options.AT_LEAST_ONE, default=4, help="clients at once, each its own session (default: 4)")
@@ -174,13 +179,15 @@ def _startup(args: argparse.Namespace, out) -> int:
 
 def _parallel(args: argparse.Namespace, out) -> int:
     from cogplan.bench.machine import machine_description
-    from cogplan.bench.parallel import bench_parallel, describe_parallel
+    from cogplan.bench.parallel import GROUPS, bench_parallel, describe_parallel
 
+    groups = tuple(dict.fromkeys(args.group)) or GROUPS
     result = {"machine": machine_description(),
-              **bench_parallel(seed=args.seed, progress=lambda message: progress(args, message))}
+              **bench_parallel(groups, seed=args.seed, progress=lambda message: progress(args, message))}
     print(json.dumps(result) if args.json else describe_parallel(result), file=out)
-    everything = len(result["commands"])
-    return 0 if result["succeeded"] == {"parallel": everything, "sequential": everything} else 1
+    everything = all(group["succeeded"] == {"parallel": len(group["commands"]), "sequential": len(group["commands"])}
+                     for group in result["groups"])
+    return 0 if everything else 1
 
 
 def _serve(args: argparse.Namespace, out) -> int:
@@ -236,7 +243,8 @@ def _faults(args: argparse.Namespace, out) -> int:
     bar = progress_bar() if not args.json and sys.stderr.isatty() else None
     summary = bench_faults(scene, chances, args.episodes, seed=args.seed, recovery=not args.no_recovery,
                            workers=args.workers or default_workers(), commands=room.commands, on_episode=bar,
-                           cluster=cluster, tables=room.tables, room=room.to_json() if room.kind != "kitchen" else None)
+                           cluster=cluster, tables=room.tables, room=room.to_json() if room.kind != "kitchen" else None,
+                           robots=args.robots)
     if bar is not None:
         print(file=sys.stderr)
     if args.json:
@@ -263,7 +271,8 @@ def _fault_sweep(args: argparse.Namespace, out, room, cluster) -> int:
     def run(chances, recovery):
         return bench_faults(room.scene, chances, args.episodes, seed=args.seed, recovery=recovery,
                             workers=args.workers or default_workers(), commands=room.commands, cluster=cluster,
-                            tables=room.tables, room=room.to_json() if room.kind != "kitchen" else None)
+                            tables=room.tables, room=room.to_json() if room.kind != "kitchen" else None,
+                            robots=args.robots)
 
     result = sweep_faults(run, lambda rate: parse_injections([f"all={rate}", *args.inject]), rates,
                           progress=lambda message: print(f"cogplan bench faults: {message}", file=sys.stderr))

@@ -1,7 +1,7 @@
 """Sharing a command's work among robots: its goals in independent parts, each given to the robot that finishes it first.
 
 One optimal plan for several robots is the shortest in steps, not in time: it may give every step
-to one robot. So the goals are split into parts that share no item (putting the cup on the table
+to one robot, or send two to crowd one place. So the goals are split into parts that share no item (putting the cup on the table
 and the book on the sofa are two; the cup's heating and its being put away are one), largest part
 first, and each part is planned for each robot in turn, the others kept out of it, from the state
 the parts before leave; the robot that would finish it earliest, by the domain's durations, takes
@@ -49,7 +49,7 @@ def shared_plan(scene: Scene, state: WorldState, goals: Sequence[Goal], plan: Pl
     """A plan reaching `goals`, its parts shared among `robots` (the scene's by default)."""
     robots = tuple(robots or scene.robots)
     parts = goal_parts(goals, scene)
-    if len(robots) < 2 or len(parts) < 2:
+    if len(robots) < 2:
         return plan(_keeping(state, scene, robots), goals)
     try:
         return _allocated(scene, state, parts, plan, durations, robots)

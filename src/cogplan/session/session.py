@@ -58,9 +58,6 @@ class Session:
         self._make_backend = make_backend
         self.backend_name = make_backend.name if make_backend is not None else self.config.backend_for(self.scene)
         self._options = self.config.backend_options(self.backend_name)  # what the backend cannot do is said now
-        if self.scene.robots and self.backend_name == "pybullet" and backend is None and make_backend is None:
-            raise UsageError(f"{len(self.scene.robots)} robots act on the symbolic backend; the PyBullet simulation "
-                             "has one robot so far: add --backend symbolic, or leave out --robots")
         if acts and self.backend_name == "pybullet" and backend is None:
             from cogplan.world.layout import laid_out
 

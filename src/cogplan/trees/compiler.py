@@ -2,7 +2,7 @@
 
 Each step ``(pick red_cup counter)`` becomes::
 
-    ?  (pick red_cup counter)                  Selector: skip when already done
+    ?  (pick red_cup counter)                  Selector(memory): skip when already done
     ├─ effects hold?                           AtomsHold(effects)
     └─ →  do                                   Sequence(memory)
        ├─ preconditions hold?                  AtomsHold(preconditions)
@@ -12,7 +12,10 @@ Each step ``(pick red_cup counter)`` becomes::
              ├─ Recover                        back to a safe pose
              └─ effects hold?                  succeeded after all?
 
-and the root runs the steps in order, with memory. T, an attempt's limit in the backend's
+and the root runs the steps in order, with memory. The skip is decided when the step begins: with
+memory, an action under way is not cut short because its effects show before it has finished (the
+cup rests on the table while the arm still draws back), which the state another robot's or an
+appliance's step refreshes meanwhile would otherwise do. T, an attempt's limit in the backend's
 (simulated) seconds, is sized to the action: `time_limit_for`.
 """
 
@@ -98,7 +101,7 @@ class PlanStep(Selector):
     """One plan step's subtree (see the module docstring), knowing its action and its number in the plan."""
 
     def __init__(self, name: str, action: GroundAction, index: int, children: Sequence[py_trees.behaviour.Behaviour]):
-        super().__init__(name=name, memory=False, children=list(children))
+        super().__init__(name=name, memory=True, children=list(children))
         self.action, self.index = action, index
 
     @property

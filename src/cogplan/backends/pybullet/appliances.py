@@ -55,7 +55,7 @@ class ApplianceParams:
     hot_at: float = 40.0  # (hot X) above this
     cold_at: float = 10.0  # (cold X) below this
     heat_to: float = 85.0  # what the microwave's timer heats to, then stops by itself
-    oven_timer_s: float = 60.0  # the longest the microwave runs at one press, whatever it holds
+    oven_timer_s: float = 60.0  # the longest the microwave runs shut at one press, whatever it holds
     cool_to: float = 6.0  # what the cool skill waits for
     rinse_rate: float = 0.8  # dirt per second under the stream (an item starts with 1)
     stream_radius: float = 0.012  # of the water column, seen
@@ -241,10 +241,11 @@ class Appliances:
                 self._show(app, not app.on)
             elif pushed <= self.params.release_at:
                 app.armed = True
-        for app in self.appliances.values():
-            app.running_s = app.running_s + dt if app.on else 0.0
         ovens = [self.world.furniture[n] for n in self.heaters
                  if self.is_on(n) and self.is_closed(self.world.furniture[n])]
+        for app in self.appliances.values():  # the timer runs while the appliance works: a microwave only shut
+            works = app.on and (app.name not in self.heaters or app.furniture in ovens)
+            app.running_s = app.running_s + dt if works else (app.running_s if app.on else 0.0)
         self._time_out(ovens)
         fridges = [self.world.furniture[n] for n in self.coolers if self.is_closed(self.world.furniture[n])]
         streams = [(app, self.stream_footprint(app.name)) for app in self.appliances.values()

@@ -100,7 +100,12 @@ class PyBulletBackend:
         faults: Mapping[str, float] | None = None,
     ):
         load_extensions()
+        robots = scene.robots
         self.scene = scene = laid_out(scene)  # poses for every body, as skills and perception read them
+        if robots and not scene.robots:  # the layout is read from the scene's tables, which have one robot
+            from cogplan.world.robots import with_robots
+
+            self.scene = scene = with_robots(scene, len(robots))
         self.seed = seed
         self.recording_path: Path | None = None
         self.client = connect(gui)
@@ -111,14 +116,21 @@ class PyBulletBackend:
             with stdout_to_stderr():
                 world = build_world(self.client, scene, seed)
                 let_rest(self.client, world, sim)
-                bot = Robot(self.client, robot, start_pose(scene, world))
+                names = scene.robots or (None,)
+                bot = Robot(self.client, robot, start_pose(scene, world, names[0]))
                 self.ctx = SimContext(
                     self.client, scene, scene.domain, world, bot, sim, skill,
                     realtime=gui if realtime is None else realtime,  # pace the simulation to the clock, to watch it
+                    name=names[0],
                 )
-                start = next((a.args[0] for a in scene.initial_state if a.predicate == "robot-at" and a.args), None)
-                if start is not None:
-                    self.ctx.note_place(start)
+                self.contexts = {names[0]: self.ctx}  # by robot name (None: the one robot)
+                for name in names[1:]:
+                    pose = free_start(self.ctx, start_pose(scene, world, name))
+                    self.contexts[name] = self.ctx.for_robot(Robot(self.client, robot, pose), name)
+                for name, ctx in self.contexts.items():
+                    start = start_place(scene, name)
+                    if start is not None:
+                        ctx.note_place(start)
                 for hook in SETUP_HOOKS:
                     hook(self.ctx)
                 self.faults = None
@@ -178,24 +190,34 @@ class PyBulletBackend:
 
     def start(self, action: GroundAction) -> GeneratorSkill:
         name = self.ctx.domain.skill_for(action.name)
+        ctx, local = self._performer(action)
         if self.faults is not None:
-            self.faults.on_action_start(self.ctx, action)
-        return GeneratorSkill(str(action), self._program(name, action.args, str(action)), on_cancel=self.ctx.stop)
+            self.faults.on_action_start(ctx, local)
+        return GeneratorSkill(str(action), self._program(ctx, name, local.args, str(action)), on_cancel=ctx.stop)
 
     def recover(self, action: GroundAction) -> GeneratorSkill:
-        return GeneratorSkill(f"recovering from {action}", self._program(RECOVER, (), "recover"), self.ctx.stop)
+        ctx, _ = self._performer(action)
+        return GeneratorSkill(f"recovering from {action}", self._program(ctx, RECOVER, (), "recover"), ctx.stop)
 
-    def _program(self, name: str, args: tuple[str, ...], label: str) -> Program:
+    def _performer(self, action: GroundAction) -> tuple[SimContext, GroundAction]:
+        """The context of the robot an action names (its first argument, when there are several), and the
+        action as that robot's skills take it, without the robot."""
+        if len(self.contexts) == 1 or not action.args or action.args[0] not in self.contexts:
+            return self.ctx, action
+        return self.contexts[action.args[0]], GroundAction(action.name, action.args[1:], action.preconditions,
+                                                            action.add_effects, action.delete_effects)
+
+    def _program(self, ctx: SimContext, name: str, args: tuple[str, ...], label: str) -> Program:
         program = SKILLS.get(name)
         if program is None:
             return failed(f"the robot has no skill {name!r}")
         try:
-            return program(self.ctx, *args)
+            return _counted(ctx, program(ctx, *args))
         except TypeError:
             return failed(f"{label} has the wrong number of arguments for the skill {name!r}")
 
     def perceive_state(self) -> WorldState:
-        return perception.perceive(self.ctx)
+        return perception.perceive(self.ctx, self.contexts)
 
     def take_incidents(self) -> list[dict]:
         """What went wrong (injected faults) or was put right inside a skill since the last call."""
@@ -233,11 +255,49 @@ class PyBulletBackend:
         self.close()
 
 
-def start_pose(scene: Scene, world: World) -> Pose2D:
+def _counted(ctx: SimContext, program: Program) -> Program:
+    """`program`, with its robot counted busy while it runs (`SimContext.busy`)."""
+    ctx.busy += 1
+    try:
+        return (yield from program)
+    finally:
+        ctx.busy -= 1
+
+
+def start_place(scene: Scene, robot: str | None = None) -> str | None:
+    """The place the initial facts put the robot at (`robot` names it when there are several)."""
+    for atom in scene.initial_state:
+        if atom.predicate == "robot-at" and atom.args:
+            if robot is None and len(atom.args) == 1:
+                return atom.args[0]
+            if robot is not None and atom.args[0] == robot and len(atom.args) == 2:
+                return atom.args[1]
+    return None
+
+
+def start_pose(scene: Scene, world: World, robot: str | None = None) -> Pose2D:
     """Where the robot starts: the waypoint of the place the initial facts put it at."""
-    places = [a.args[0] for a in scene.initial_state if a.predicate == "robot-at"]
-    x, y = world.waypoints.get(places[0] if places else "", (1.0, 1.0))
+    x, y = world.waypoints.get(start_place(scene, robot) or "", (1.0, 1.0))
     return Pose2D(x, y, 0.0)
+
+
+START_SPACING_M = 0.9  # a robot starting where another stands starts this far from it, on free floor
+
+
+def free_start(ctx: SimContext, pose: Pose2D) -> Pose2D:
+    """`pose`, or free floor near it clear of the robots placed so far (their bodies are in `ctx.grid()`)."""
+    from cogplan.backends.pybullet.navigation import nearest_free
+
+    grid = ctx.grid()  # the robots placed so far block the floor they stand on, inflated by a radius
+    for ring in (0.0, START_SPACING_M, 2 * START_SPACING_M):
+        for k in range(8 if ring else 1):
+            x = pose.x + ring * math.cos(k * math.pi / 4)
+            y = pose.y + ring * math.sin(k * math.pi / 4)
+            spot = nearest_free(grid, x, y, max_radius=0.3)
+            if spot is not None and all(math.hypot(spot[0] - r.base_pose().x, spot[1] - r.base_pose().y)
+                                        > START_SPACING_M * 0.8 for r in ctx.shared.robots):
+                return Pose2D(spot[0], spot[1], pose.yaw)
+    raise BackendUnavailable("no free floor to start another robot on near the first one")
 
 
 SNAPSHOT_PARAMS = RecordParams(size=(960, 720))

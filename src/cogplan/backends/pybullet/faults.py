@@ -47,17 +47,27 @@ def _words(name: str) -> str:
 
 
 @dataclass
-class FaultInjector:
-    """Stages the armed faults at their moments: `on_action_start` from the backend, `tick` as a ticker."""
+class RobotWatch:
+    """What one robot is doing, for the faults staged during its actions."""
 
-    armed: set[str]
-    rng: random.Random
     action: GroundAction | None = None
     skill: str = ""
     previous: tuple[str, tuple[str, ...]] | None = None  # the skill and arguments of the action before
     started_step: int = 0
     path_at_start: list = field(default_factory=list)  # the path driven before this action began
+
+
+@dataclass
+class FaultInjector:
+    """Stages the armed faults at their moments: `on_action_start` from the backend, `tick` as a ticker.
+
+    Each robot's actions are watched apart (`watches`, by its context): with several robots, a fault
+    staged while one drives is staged on that robot, whichever robot's skill stepped the world."""
+
+    armed: set[str]
+    rng: random.Random
     staged: list[str] = field(default_factory=list)
+    watches: dict = field(default_factory=dict)  # id of a robot's SimContext -> (the context, its RobotWatch)
 
     @classmethod
     def drawn(cls, chances: Mapping[str, float], seed: int) -> "FaultInjector":
@@ -71,32 +81,36 @@ class FaultInjector:
         ctx.note_incident("fault", message, fault=kind, **data)
 
     def on_action_start(self, ctx: SimContext, action: GroundAction) -> None:
-        if self.action is not None:
-            self.previous = (self.skill, self.action.args)
-        self.action, self.skill, self.started_step = action, ctx.domain.skill_for(action.name), ctx.steps
-        self.path_at_start = ctx.last_path
+        watch = self.watches.setdefault(id(ctx), (ctx, RobotWatch()))[1]
+        if watch.action is not None:
+            watch.previous = (watch.skill, watch.action.args)
+        watch.action, watch.skill, watch.started_step = action, ctx.domain.skill_for(action.name), ctx.steps
+        watch.path_at_start = ctx.last_path
         if not self.armed:
             return
-        if self.skill == "pick" and action.args:
+        if watch.skill == "pick" and action.args:
             self._displace(ctx, action.args[0])
-        if self.skill == "find" and "perception-miss" in self.armed and action.args:
+        if watch.skill == "find" and "perception-miss" in self.armed and action.args:
             ctx.extras["miss_sight_of"] = action.args[0]
             self._fire(ctx, "perception-miss", f"the camera missed the {_words(action.args[0])} the first time it looked",
                        item=action.args[0])
-        if "door-closed" in self.armed and self.previous and self.previous[0] == "open" and self.skill != "close":
-            self._shut(ctx, self.previous[1][0])
+        if "door-closed" in self.armed and watch.previous and watch.previous[0] == "open" and watch.skill != "close":
+            self._shut(ctx, watch.previous[1][0])
 
-    def tick(self, ctx: SimContext, steps: int) -> None:
-        if not self.armed or self.action is None:
-            return
-        if "grasp-slip" in self.armed and self.skill == "navigate" and ctx.grasp.item is not None:
-            if (ctx.steps - self.started_step) * ctx.sim.time_step >= SLIP_AFTER_S:
+    def tick(self, stepped: SimContext, steps: int) -> None:
+        for ctx, watch in list(self.watches.values()):
+            if self.armed and watch.action is not None:
+                self._during(ctx, watch)
+
+    def _during(self, ctx: SimContext, watch: RobotWatch) -> None:
+        if "grasp-slip" in self.armed and watch.skill == "navigate" and ctx.grasp.item is not None:
+            if (ctx.steps - watch.started_step) * ctx.sim.time_step >= SLIP_AFTER_S:
                 self._slip(ctx)
-        if "grasp-miss" in self.armed and self.skill == "pick" and ctx.grasp.item is None:
+        if "grasp-miss" in self.armed and watch.skill == "pick" and ctx.grasp.item is None:
             if ctx.robot.finger_target == 0.0:
-                self._miss(ctx, self.action.args[0])
-        fresh_path = ctx.last_path is not self.path_at_start and len(ctx.last_path) > 1
-        if "nav-blocked" in self.armed and self.skill in ("navigate", "find") and fresh_path:
+                self._miss(ctx, watch.action.args[0])
+        fresh_path = ctx.last_path is not watch.path_at_start and len(ctx.last_path) > 1
+        if "nav-blocked" in self.armed and watch.skill in ("navigate", "find") and fresh_path:
             if ctx.robot.commanded != ctx.robot.goal:  # under way along the path it planned
                 self._block(ctx)
 

@@ -26,6 +26,10 @@ REROUTES = 2  # times a drive plans a new path when something turns up on the on
 class PathBlocked(SkillFailed):
     """Something now stands on the rest of the path the base is following."""
 
+    def __init__(self, message: str, by_robots: bool = False) -> None:
+        super().__init__(message)
+        self.by_robots = by_robots  # only other robots stand there: they move on, or are asked to
+
 
 def tick(ctx: SimContext, feedback: str) -> Ticks:
     """One slice of the world, then control back to the tree. Skills running side by side share the
@@ -86,7 +90,9 @@ def follow_path(
         route = [(here.x, here.y)] + ahead
         if not all(line_free(grid, a, b) for a, b in zip(route, route[1:])):
             robot.halt()
-            raise PathBlocked(f"{feedback}: something blocks the path")
+            without = ctx.grid(robots=False) if ctx.other_robots() else None
+            by_robots = without is not None and all(line_free(without, a, b) for a, b in zip(route, route[1:]))
+            raise PathBlocked(f"{feedback}: {'another robot' if by_robots else 'something'} blocks the path", by_robots)
 
     for index, (x, y) in enumerate(points[1:], start=1):
         ahead = points[index:]
@@ -118,10 +124,10 @@ def go_to(
             yield from drive(ctx, Pose2D(start.x, start.y, yaw), feedback)
         yield from settle_lift(ctx, feedback)
         return
-    for attempt in range(REROUTES + 1):
-        path = plan_path(ctx.grid(), (start.x, start.y), (x, y))
-        if path is None:
-            raise SkillFailed(f"{feedback}: no collision-free path to ({x:.2f}, {y:.2f})")
+    yield from wait_for_room(ctx, x, y, feedback)
+    attempt, gave_way = 0, 0
+    while True:
+        path = yield from path_past_robots(ctx, (start.x, start.y), (x, y), feedback)
         heading = yaw
         if stop_short > 0.0:
             path = _shorten(path, stop_short)
@@ -131,13 +137,90 @@ def go_to(
         try:
             yield from follow_path(ctx, path, heading, feedback)
             break
-        except PathBlocked:
+        except PathBlocked as blocked:
+            if blocked.by_robots and gave_way < GIVE_WAY_TIMES:  # traffic: let the other pass, then go on
+                gave_way += 1
+                clear_the_way(ctx, path)
+                yield from wait(ctx, GIVE_WAY_S, f"{feedback}: letting another robot pass")
+                start = ctx.robot.commanded
+                continue
             if attempt == REROUTES:
                 raise
+            attempt += 1
             ctx.note_incident("recovery", "an obstacle turned up on the path; the robot stopped and re-routed round it")
             yield from wait(ctx, 0.2, f"{feedback}: re-routing round an obstacle")
             start = ctx.robot.commanded
     yield from settle_lift(ctx, feedback)
+
+
+ROOM_WAIT_S = 90.0  # the longest a robot waits for another to leave the spot it drives to
+GIVE_WAY_S = 1.0  # a robot whose path another robot crosses waits this long, then plans its way again
+GIVE_WAY_TIMES = 40
+
+
+def wait_for_room(ctx: SimContext, x: float, y: float, feedback: str) -> Ticks:
+    """Wait while another robot stands where this one is to stop, so that two never share a spot. A robot
+    at work there moves on when its plan says; an idle one is asked to make room (`make_room`). The wait
+    is cut off after `ROOM_WAIT_S`."""
+    def in_the_way() -> list:
+        return [other for other in ctx.others()
+                if math.hypot(other.robot.base_pose().x - x, other.robot.base_pose().y - y) < 2.2 * other.robot.params.radius]
+
+    if not in_the_way():
+        return
+    until = ctx.sim_time_s + ROOM_WAIT_S
+    while blockers := in_the_way():
+        if ctx.sim_time_s >= until:
+            raise SkillFailed(f"{feedback}: another robot has stood there for {ROOM_WAIT_S:.0f} s")
+        for other in blockers:
+            if not other.busy:
+                make_room(other, (x, y), ctx)
+        yield from tick(ctx, f"{feedback}: waiting for another robot to make room")
+
+
+def clear_the_way(ctx: SimContext, way: Sequence[tuple[float, float]]) -> None:
+    """Ask each idle robot standing on `way` to make room (a robot at work moves on by its plan)."""
+    for other in ctx.others():
+        pose = other.robot.base_pose()
+        near = min(way, key=lambda point: math.hypot(point[0] - pose.x, point[1] - pose.y), default=None)
+        if not other.busy and near is not None and math.hypot(near[0] - pose.x, near[1] - pose.y) < 3 * other.robot.params.radius:
+            make_room(other, near, ctx)
+
+
+def make_room(idle: SimContext, spot: tuple[float, float], asking: SimContext) -> None:
+    """Send an idle robot a short way off `spot`, along free floor, clear of the robot asking and the others."""
+    robot = idle.robot
+    if robot.goal != robot.commanded:
+        return  # already on its way
+    here = robot.base_pose()
+    grid = idle.grid(robots=False)
+    others = [other.robot.base_pose() for other in idle.others()]
+    for distance in (1.0, 1.4, 1.8):
+        for k in range(8):
+            angle = math.atan2(here.y - spot[1], here.x - spot[0]) + k * math.pi / 4 * (1 if k % 2 else -1)
+            tx, ty = spot[0] + distance * math.cos(angle), spot[1] + distance * math.sin(angle)
+            clear = all(math.hypot(tx - o.x, ty - o.y) > 2.5 * robot.params.radius for o in others)
+            if clear and grid.free(tx, ty) and line_free(grid, (here.x, here.y), (tx, ty)):
+                robot.drive_to(Pose2D(tx, ty, here.yaw))
+                idle.note_incident("recovery", f"{idle.name or 'a robot'} stood where {asking.name or 'another'} "
+                                   "was going and moved aside")
+                return
+
+
+def path_past_robots(ctx: SimContext, start: XY, goal: XY, feedback: str) -> Generator[str, None, list]:
+    """A collision-free path from `start` to `goal`; while only other robots block every way (a doorway one
+    drives through), wait for them to move on, up to `ROOM_WAIT_S`."""
+    until = ctx.sim_time_s + ROOM_WAIT_S
+    while True:
+        path = plan_path(ctx.grid(), start, goal)
+        if path is not None:
+            return path
+        if not ctx.other_robots() or plan_path(ctx.grid(robots=False), start, goal) is None:
+            raise SkillFailed(f"{feedback}: no collision-free path to ({goal[0]:.2f}, {goal[1]:.2f})")
+        if ctx.sim_time_s >= until:
+            raise SkillFailed(f"{feedback}: other robots have blocked the way for {ROOM_WAIT_S:.0f} s")
+        clear_the_way(ctx, plan_path(ctx.grid(robots=False), start, goal) or [])
+        yield from wait(ctx, 0.5, f"{feedback}: waiting for another robot to pass")
 
 
 def lift(ctx: SimContext, height: float, feedback: str) -> Ticks:

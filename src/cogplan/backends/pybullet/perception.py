@@ -175,20 +175,31 @@ def _base_place(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
     return [(place,)] if place else []
 
 
+def held_by(ctx: SimContext) -> ItemBody | None:
+    """The item the robot holds: the one its grip's constraint carries, else one between both fingers.
+
+    The constraint stands in for the grip's friction (grasp.py): while it is in force the item goes
+    where the hand goes, even in a moment when a thin one (a pen) touches a finger less than the margin."""
+    if ctx.grasp.item is not None and ctx.grasp.item[1] in ctx.world.items:
+        return ctx.world.items[ctx.grasp.item[1]]
+    return held_item(ctx.world, ctx.robot)
+
+
 @perception_test("no-grasp")
 def _no_grasp(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
-    return [] if held_item(ctx.world, ctx.robot) else [()]
+    return [] if held_by(ctx) else [()]
 
 
 @perception_test("grasped")
 def _grasped(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
-    held = held_item(ctx.world, ctx.robot)
+    held = held_by(ctx)
     return [(held.name,)] if held else []
 
 
 def _loose_items(ctx: SimContext) -> list[ItemBody]:
-    held = held_item(ctx.world, ctx.robot)
-    return [item for item in ctx.world.items.values() if held is None or item.name != held.name]
+    """The items no robot holds."""
+    held = {item.name for item in (held_by(robot_ctx) for robot_ctx in (ctx.shared.contexts or [ctx])) if item}
+    return [item for item in ctx.world.items.values() if item.name not in held]
 
 
 @perception_test("rests-on")
@@ -236,11 +247,19 @@ def _seen(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
     return [(name,) for name in sorted(ctx.found)]
 
 
-def perceive(ctx: SimContext) -> WorldState:
-    """The state the physics shows now: each perceived predicate by its tests, static facts as given."""
+def perceive(ctx: SimContext, robots: dict | None = None) -> WorldState:
+    """The state the physics shows now: each perceived predicate by its tests, static facts as given.
+
+    With several robots (`robots`: name -> its context), the robot's own predicates are tested for each
+    robot, its name put first: `(holding robot2 apple)`."""
     static = set(ctx.domain.static)
+    own = set(ctx.domain.robot) if robots and len(robots) > 1 else set()
     facts: set[Atom] = {atom for atom in ctx.scene.initial_state if atom.predicate in static}
     for predicate, test_name in ctx.domain.perception.items():
         for test in PERCEPTION_TESTS.get(test_name, ()):
-            facts.update(Atom(predicate, tuple(args)) for args in test(ctx, predicate))
+            if predicate in own:
+                for name, robot_ctx in robots.items():
+                    facts.update(Atom(predicate, (name, *args)) for args in test(robot_ctx, predicate))
+            else:
+                facts.update(Atom(predicate, tuple(args)) for args in test(ctx, predicate))
     return WorldState(frozenset(facts))
