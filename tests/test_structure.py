@@ -20,8 +20,8 @@ MAX_LINES = 400
 
 # What each part of cogplan may import of cogplan, besides itself: the layers below it. The front
 # ends (cli, server, ros2, bench, alfred) sit on the session; the session on everything under it.
-_CORE = {"session", "trees", "planning", "goals", "language", "backends", "world", "errors", "events", "records",
-         "trace", "caching"}
+_CORE = {"session", "memory", "trees", "planning", "goals", "language", "backends", "world", "errors", "events",
+         "records", "trace", "caching"}
 LAYERS = {
     "errors": set(),
     "events": set(),
@@ -37,6 +37,7 @@ LAYERS = {
     "planning": {"world", "errors", "caching"},
     "backends": {"world", "errors"},
     "trees": {"backends", "world", "errors", "events"},
+    "memory": {"world", "errors", "records"},
     "session": _CORE - {"session"},
     "corpus": {"goals", "language", "world", "errors"},
     "examples": {"session", "trees", "world"},

@@ -132,6 +132,12 @@ class ModelReplyRejected(ModelReaderFailed):
     kind = "llm_rejected"
 
 
+class MemoryUnusable(CogplanError):
+    """The household memory's file cannot be opened, read or written (not a database, no permission, locked too long)."""
+
+    kind = "memory_unusable"
+
+
 class InternalError(CogplanError):
     """Something went wrong inside cogplan itself; a bug to report."""
 
@@ -149,6 +155,7 @@ EXIT_STATUS = {
     "planner_error": 9,
     "execution_failed": 10,
     "backend_unavailable": 11,
+    "memory_unusable": 12,
     "interrupted": 130,
 }
 
