@@ -13,8 +13,11 @@ from cogplan.world import load_scene
 
 @pytest.fixture(autouse=True)
 def runs_kept_apart(tmp_path, monkeypatch):
-    """Every run a test makes is recorded in the test's own folder, never among the user's runs."""
+    """Every run a test makes is recorded in the test's own folder, never among the user's runs; and no run
+    reads or writes a household memory unless its test names one (`--memory PATH`, `RunConfig(memory=…)`),
+    so no test touches the user's memory nor depends on what an earlier one told."""
     monkeypatch.setenv("COGPLAN_RUNS_DIR", str(tmp_path / "runs"))
+    monkeypatch.setenv("COGPLAN_MEMORY", "off")
 
 
 @pytest.fixture(scope="session")

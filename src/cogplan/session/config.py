@@ -45,6 +45,9 @@ class RunConfig:
     trace: str | None = None  # where a one-shot run's trace goes; None: beside the run records
     durable_trace: bool = True  # each trace line fsync'ed (a one-shot run); a session's many runs only flush
     keep_records: bool = True  # a record and a trace of every command; batch runs keep their own results
+    # The household memory's file (habits, named places, preferences kept between runs); None: a clean run
+    # that neither reads nor writes one, as the evaluations, the benchmarks and the tests run.
+    memory: str | None = None
 
     def __post_init__(self) -> None:
         if self.reader not in READERS:

@@ -4,7 +4,9 @@ Every front end is an adapter over it: `cogplan run` and `plan` make a session f
 `cogplan shell` keeps one for many, the server and the ROS 2 node keep one per client session
 (through `LiveSession`), and the batch evaluations make one per description. A session holds a
 world (the scene), the backend acting in it (started on the first command that needs it), what
-earlier commands named (for "it") and the household's habits. Each command leaves things as
+earlier commands named (for "it") and the household's habits: in its memory (`config.memory`, shared by
+every process that names the same file, `session/household.py`) or, without one, for the session's
+length. Each command leaves things as
 they were when it started; Ctrl-C stops the command (the tree halts the running skill), and a
 cancel from another thread does the same at the next tick.
 """
@@ -62,7 +64,13 @@ class Session:
         self.choose = choose
         self.front_end = front_end
         self.mentions: tuple = ()
-        self.habits: tuple = ()  # cogplan.language.readers.habits.Habit: where this household keeps things, as told
+        self._habits: tuple = ()  # cogplan.language.readers.habits.Habit: where this household keeps things, as told
+        self.memory = None  # the household's memory (session.household.HouseholdMemory), where the config names one
+        if self.config.memory:
+            from cogplan.session.household import HouseholdMemory
+
+            self.memory = HouseholdMemory(self.config.memory, self.scene)
+            self.memory.habits()  # a file that cannot be used is said now, not at the first command
         self.last: RunResult | None = None
         self.last_tree = ""  # the last command's tree as text, with its statuses
         self._backend = backend
@@ -105,13 +113,23 @@ class Session:
 
     # --- understanding and planning ----------------------------------------------------------------
 
+    @property
+    def habits(self) -> tuple:
+        """The household's habits in force: its memory's now (another process may have told one), else those
+        told in this session."""
+        return self.memory.habits() if self.memory is not None else self._habits
+
     def understand(self, command: str) -> Understanding:
         """`command` read against the state now, with what earlier commands named and the habits told;
-        the session remembers what this one names and the habits in force after it."""
+        the session remembers what this one names and the habits it states (in the memory, committed
+        before this returns, so a habit acknowledged is a habit kept)."""
         understanding = understand(command, self.scene, self.state, choose=self._chooser(command),
                                    mentions=self.mentions, nlu=self.config.reader, habits=self.habits)
         self.mentions = (understanding.mentions or self.mentions)[-MENTIONS_KEPT:]
-        self.habits = understanding.habits
+        if self.memory is None:
+            self._habits = understanding.habits
+        elif understanding.noted:
+            understanding = replace(understanding, habits=self.memory.tell(understanding.noted))
         return understanding
 
     def plan(self, command: str) -> CommandPlan:
@@ -245,11 +263,14 @@ class Session:
     # --- what the session remembers ------------------------------------------------------------------
 
     def forget(self, what: str = "") -> tuple:
-        """Drop the habits about `what` (all of them when empty); the habits forgotten."""
+        """Drop what the household told about `what` (everything when empty): the habits, and in a memory the
+        places and preferences too (`HouseholdMemory.forget`); what was forgotten."""
+        if self.memory is not None:
+            return self.memory.forget(what)
         from cogplan.language.readers.habits import forget
 
-        kept = forget(self.habits, what)
-        dropped, self.habits = tuple(h for h in self.habits if h not in kept), kept
+        kept = forget(self._habits, what)
+        dropped, self._habits = tuple(h for h in self._habits if h not in kept), kept
         return dropped
 
     def reset(self) -> None:
