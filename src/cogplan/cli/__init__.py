@@ -20,7 +20,7 @@ from cogplan.errors import CogplanError, InternalError, UsageError
 
 # The commands in the order `cogplan --help` lists them, each the module of that name here.
 COMMANDS = ("plan", "run", "trace", "shell", "serve", "ros2", "perform", "tree", "solve", "scene", "parse", "eval_language",
-            "bench", "alfred")
+            "bench", "alfred", "memory")
 
 
 def build_parser():

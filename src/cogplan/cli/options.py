@@ -172,6 +172,17 @@ def remote(p: argparse.ArgumentParser) -> None:
                    "is this certificate (default: $COGPLAN_CAFILE, else the system's authorities)")
 
 
+def remembering(p: argparse.ArgumentParser) -> None:
+    """--memory and --no-memory: the household memory the command reads and writes."""
+    group = p.add_mutually_exclusive_group()
+    group.add_argument("--memory", metavar="PATH", default=None,
+                       help="the household memory (habits, named places, preferences), an SQLite file shared by "
+                       "every cogplan that names it (default: $COGPLAN_MEMORY, else memory.sqlite3 in "
+                       "$XDG_STATE_HOME/cogplan)")
+    group.add_argument("--no-memory", action="store_true",
+                       help="a clean run: no household memory read or written (as $COGPLAN_MEMORY=off)")
+
+
 def backend_choice(p: argparse.ArgumentParser, help: str) -> None:
     p.add_argument("--backend", default=None, choices=("pybullet", "symbolic"), help=help)
 
@@ -214,6 +225,15 @@ def config_from(args: argparse.Namespace, **fixed: Any) -> RunConfig:
         "seed": getattr(args, "seed", 0), "reader": reader_of(args), "chooser": getattr(args, "choose", "ask"),
         "failures": tuple(getattr(args, "fail", None) or ()), "faults": tuple(getattr(args, "inject", None) or ()),
         "gui": getattr(args, "gui", False), "recording": getattr(args, "record", None),
-        "trace": getattr(args, "trace", None),
+        "trace": getattr(args, "trace", None), "memory": memory_of(args),
     }
     return RunConfig(**{**given, **fixed})
+
+
+def memory_of(args: argparse.Namespace) -> str | None:
+    """The memory file a command with `remembering`'s options uses; none for a command without them."""
+    if not hasattr(args, "no_memory"):
+        return None
+    from cogplan.memory.households import memory_path
+
+    return memory_path(args.memory, args.no_memory)

@@ -21,6 +21,7 @@ def add_parser(commands) -> None:
                    help="also write domain.pddl and problem.pddl of the first stage to DIR")
     options.choosing(p)
     options.reading(p)
+    options.remembering(p)
 
 
 def run(args: argparse.Namespace, out) -> int:

@@ -30,6 +30,9 @@ def refuse_local_options(args: argparse.Namespace) -> None:
                        ("view", "--view")):
         if getattr(args, name, None):
             raise UsageError(f"{flag} works here, not on a server: leave out --server (and COGPLAN_SERVER)")
+    if getattr(args, "memory", None) or getattr(args, "no_memory", False):
+        raise UsageError("a server keeps the household memory it was started with (cogplan serve --memory PATH "
+                         "or --no-memory): leave out --memory and --no-memory with --server")
 
 
 def session_settings(args: argparse.Namespace) -> dict:

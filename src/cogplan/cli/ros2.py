@@ -24,6 +24,7 @@ def add_parser(commands) -> None:
     options.planning(p)
     options.reading(p)
     options.choosing(p, default="ask")
+    options.remembering(p)
     p.add_argument("--namespace", default="", metavar="NS",
                    help="the node's ROS 2 namespace: /NS/cogplan/command etc. (default: none, /cogplan/command)")
     p.add_argument("--queue", type=options.NOT_NEGATIVE, default=QUEUE_DEFAULT, metavar="N",

@@ -30,6 +30,7 @@ def add_parser(commands) -> None:
     options.remote(p)
     options.choosing(p)
     options.reading(p)
+    options.remembering(p)
 
 
 def run(args: argparse.Namespace, out) -> int:

@@ -22,6 +22,7 @@ def add_parser(commands) -> None:
     options.backend_choice(p, "the sessions' backend unless they name one (default: the scene's or the domain's)")
     options.planning(p)
     options.reading(p)
+    options.remembering(p)
     p.add_argument("--token", default=None,
                    help="clients must send 'Authorization: Bearer TOKEN' (default: $COGPLAN_TOKEN, else the first line "
                    "of the file $COGPLAN_TOKEN_FILE names, which must be mode 0600; needed off loopback)")

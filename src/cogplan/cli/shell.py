@@ -21,8 +21,8 @@ META_COMMANDS = {
     ":plan": "the last command's goals, plans and the steps carried out",
     ":tree": "the last command's behaviour tree, with the status of each node",
     ":reset": "start again from the scene: a new backend, nothing mentioned (the habits are kept)",
-    ":habits": "the household's habits told so far (\"we keep the mugs in the cabinet\")",
-    ":forget": "forget every habit, or those about a thing (:forget mugs)",
+    ":habits": "the household's habits (\"we keep the mugs in the cabinet\"), kept in its memory unless --no-memory",
+    ":forget": "forget everything the household told, or what it told about a thing (:forget red cup)",
     ":help": "this list",
     ":quit": "end the session (also :exit, :q or Ctrl-D)",
 }
@@ -35,6 +35,7 @@ def add_parser(commands) -> None:
     options.executing(p, "command")
     options.reading(p)
     options.remote(p)
+    options.remembering(p)
 
 
 def run(args: argparse.Namespace, out) -> int:

@@ -23,8 +23,8 @@ from cogplan.server.visibility import is_loopback_client, message_for, result_fo
 
 # An error of a request (not of a run: those are in the run's result) and its HTTP status.
 _STATUS = {"busy": 409, "not_found": 404, "usage": 400, "unauthorized": 401, "too_large": 413,
-           "backend_unavailable": 503, "viewer_unavailable": 503, "invalid_request": 422, "internal": 500,
-           "host_not_allowed": 421, "origin_not_allowed": 403}
+           "backend_unavailable": 503, "viewer_unavailable": 503, "memory_unusable": 503, "invalid_request": 422,
+           "internal": 500, "host_not_allowed": 421, "origin_not_allowed": 403}
 
 
 class _Settings(BaseModel):
