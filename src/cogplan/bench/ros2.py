@@ -49,7 +49,7 @@ def start(args: list[str], folder: Path, timeout: float = START_S) -> Started:
     """`cogplan ARGS --json` in a session of its own, once it has printed that it is up."""
     log = folder / f"{args[0]}-{len(list(folder.glob('*.log')))}.log"
     program = Path(sys.executable).parent / "cogplan"
-    env = {**os.environ, "COGPLAN_RUNS_DIR": str(folder / "runs")}
+    env = {**os.environ, "COGPLAN_RUNS_DIR": str(folder / "runs"), "COGPLAN_MEMORY": "off"}  # no habits told before
     with log.open("w") as err:
         process = subprocess.Popen([str(program), *args, "--json"], stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                                    stderr=err, text=True, env=env, start_new_session=True)

@@ -98,7 +98,7 @@ def one_shot_times(url: str, repeats: int = 10, local_repeats: int = 3, token: s
     (`repeats` times) and run in its own process (`local_repeats` times), taken side by side."""
     program = [str(Path(sys.executable).parent / "cogplan"), "run", ONE_SHOT, "--backend", "symbolic", "--json"]
     # the token goes in the environment: a command line is visible to every user of the machine (ps)
-    env = {**os.environ, "COGPLAN_TOKEN": token} if token else None
+    env = {**os.environ, "COGPLAN_MEMORY": "off", **({"COGPLAN_TOKEN": token} if token else {})}
 
     def timed(extra: list[str]) -> float:
         started = time.monotonic()

@@ -48,7 +48,7 @@ def bench_startup(repeats: int = 5, command: str = SEED_COMMAND,
     commands = startup_commands(command)
     times: dict[str, list[float]] = {name: [] for name in commands}
     with tempfile.TemporaryDirectory(prefix="cogplan-startup-") as runs:
-        env = {**os.environ, "COGPLAN_RUNS_DIR": runs}
+        env = {**os.environ, "COGPLAN_RUNS_DIR": runs, "COGPLAN_MEMORY": "off"}  # figures that do not drift
         for round_ in range(repeats):
             progress(f"startup: round {round_ + 1} of {repeats}")
             for name, argv in commands.items():

@@ -76,6 +76,9 @@ def add_parser(commands) -> None:
     p = which.add_parser("startup", help="one-shot run and plan against a process that only loads spaCy's model")
     repeats(p)
     options.json_output(p)
+    p = which.add_parser("memory", help="a household memory write (committed) and read, in a file of its own")
+    p.add_argument("--writes", type=options.AT_LEAST_ONE, default=200, help="writes to time (default: 200)")
+    options.json_output(p)
     p = which.add_parser("serve", help="a server under load, and one-shot commands sent to it")
     p.add_argument("--clients", type=options.AT_LEAST_ONE, default=4, help="clients at once, each its own session (default: 4)")
     p.add_argument("--commands", type=options.AT_LEAST_ONE, default=25, help="commands each client sends (default: 25)")
@@ -103,7 +106,7 @@ def benchmark_files(p: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace, out) -> int:
     handler = {"faults": _faults, "serve": _serve, "ros2": _ros2, "plan": _engines, "optimal": _engines,
-               "startup": _startup}.get(args.bench, _stages)
+               "startup": _startup, "memory": _memory}.get(args.bench, _stages)
     return handler(args, out)
 
 
@@ -165,6 +168,15 @@ def _startup(args: argparse.Namespace, out) -> int:
     result = {"machine": machine_description(),
               **bench_startup(args.repeats, progress=lambda message: progress(args, message))}
     print(json.dumps(result) if args.json else describe_startup(result), file=out)
+    return 0
+
+
+def _memory(args: argparse.Namespace, out) -> int:
+    from cogplan.bench.machine import machine_description
+    from cogplan.bench.memory import bench_memory, describe_memory
+
+    result = {"machine": machine_description(), **bench_memory(args.writes, lambda message: progress(args, message))}
+    print(json.dumps(result) if args.json else describe_memory(result), file=out)
     return 0
 
 
