@@ -11,13 +11,16 @@ from paths import COGPLAN
 from cogplan.world import load_scene
 
 
+# No run reads or writes a household memory unless its test names one (`--memory PATH`, `RunConfig(memory=…)`),
+# so no test touches the user's memory nor depends on what an earlier one told. Set for the whole process, not
+# in a fixture: a module's server or node, started before any test's own fixtures, must run without one too.
+os.environ["COGPLAN_MEMORY"] = "off"
+
+
 @pytest.fixture(autouse=True)
 def runs_kept_apart(tmp_path, monkeypatch):
-    """Every run a test makes is recorded in the test's own folder, never among the user's runs; and no run
-    reads or writes a household memory unless its test names one (`--memory PATH`, `RunConfig(memory=…)`),
-    so no test touches the user's memory nor depends on what an earlier one told."""
+    """Every run a test makes is recorded in the test's own folder, never among the user's runs."""
     monkeypatch.setenv("COGPLAN_RUNS_DIR", str(tmp_path / "runs"))
-    monkeypatch.setenv("COGPLAN_MEMORY", "off")
 
 
 @pytest.fixture(scope="session")

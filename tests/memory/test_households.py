@@ -6,8 +6,20 @@ import shutil
 from dataclasses import replace
 from pathlib import Path
 
+import pytest
+
 from cogplan.memory import default_memory_path, household_of, memory_path
 from cogplan.world import load_scene
+
+
+@pytest.fixture(scope="module")
+def memory_when_a_module_starts():
+    """The memory a module's own server or node would use, made before any test's fixtures run."""
+    return default_memory_path()
+
+
+def test_the_suite_runs_without_memory_from_the_first_fixture_on(memory_when_a_module_starts):
+    assert memory_when_a_module_starts is None and default_memory_path() is None
 
 
 def test_an_installed_scene_is_the_household_of_its_name(kitchen):
