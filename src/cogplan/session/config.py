@@ -47,6 +47,9 @@ class RunConfig:
     keep_records: bool = True  # a record and a trace of every command; batch runs keep their own results
     sequential: bool = False  # one step at a time, even where the plan lets steps overlap (for comparison)
     robots: int | None = None  # robots in the scene; None: the scene's own count (1 + its [[robots]] tables)
+    # The household memory's file (habits, named places, preferences kept between runs); None: a clean run
+    # that neither reads nor writes one, as the evaluations, the benchmarks and the tests run.
+    memory: str | None = None
 
     def __post_init__(self) -> None:
         if self.reader not in READERS:

@@ -7,19 +7,20 @@ physics by one slice; a primitive raises `SkillFailed` when it cannot finish.
 from __future__ import annotations
 
 import math
-from typing import Callable, Generator, Iterable, Sequence
+from typing import Callable, Iterable, Sequence
 
 import numpy as np
 import pybullet as p
 
 from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.errors import SkillFailed, Unreachable
-from cogplan.backends.pybullet.navigation import line_free, nearest_free, plan_path
+from cogplan.backends.pybullet.navigation import line_free, nearest_free
 from cogplan.backends.pybullet.params import XY, XYZ, Pose2D, Quaternion
 from cogplan.backends.pybullet.world import FurnitureBody
 from cogplan.backends.pybullet.robot import FINGERS, wrap_angle
+from cogplan.backends.pybullet.ticks import Ticks, tick, ticks_for, wait  # noqa: F401  (the skills' ticks, from here)
+from cogplan.backends.pybullet.traffic import GIVE_WAY_S, GIVE_WAY_TIMES, clear_the_way, path_past_robots, wait_for_room
 
-Ticks = Generator[str, None, None]
 REROUTES = 2  # times a drive plans a new path when something turns up on the one it follows
 
 
@@ -29,22 +30,6 @@ class PathBlocked(SkillFailed):
     def __init__(self, message: str, by_robots: bool = False) -> None:
         super().__init__(message)
         self.by_robots = by_robots  # only other robots stand there: they move on, or are asked to
-
-
-def tick(ctx: SimContext, feedback: str) -> Ticks:
-    """One slice of the world, then control back to the tree. Skills running side by side share the
-    tree's tick: only the first of them to reach here steps the physics (`SimContext.tick_once`)."""
-    ctx.tick_once()
-    yield feedback
-
-
-def wait(ctx: SimContext, seconds: float, feedback: str) -> Ticks:
-    for _ in range(max(1, round(seconds / (ctx.sim.steps_per_tick * ctx.sim.time_step)))):
-        yield from tick(ctx, feedback)
-
-
-def _ticks_for(ctx: SimContext, seconds: float) -> int:
-    return max(1, int(seconds / (ctx.sim.steps_per_tick * ctx.sim.time_step)))
 
 
 def drive(ctx: SimContext, goal: Pose2D, feedback: str, watch: Callable[[], None] | None = None) -> Ticks:
@@ -58,7 +43,7 @@ def drive(ctx: SimContext, goal: Pose2D, feedback: str, watch: Callable[[], None
         + ctx.skill.move_timeout_s
     )
     robot.drive_to(goal)
-    for _ in range(_ticks_for(ctx, seconds)):
+    for _ in range(ticks_for(ctx, seconds)):
         yield from tick(ctx, feedback)
         if watch is not None:
             watch()
@@ -153,76 +138,6 @@ def go_to(
     yield from settle_lift(ctx, feedback)
 
 
-ROOM_WAIT_S = 90.0  # the longest a robot waits for another to leave the spot it drives to
-GIVE_WAY_S = 1.0  # a robot whose path another robot crosses waits this long, then plans its way again
-GIVE_WAY_TIMES = 40
-
-
-def wait_for_room(ctx: SimContext, x: float, y: float, feedback: str) -> Ticks:
-    """Wait while another robot stands where this one is to stop, so that two never share a spot. A robot
-    at work there moves on when its plan says; an idle one is asked to make room (`make_room`). The wait
-    is cut off after `ROOM_WAIT_S`."""
-    def in_the_way() -> list:
-        return [other for other in ctx.others()
-                if math.hypot(other.robot.base_pose().x - x, other.robot.base_pose().y - y) < 2.2 * other.robot.params.radius]
-
-    if not in_the_way():
-        return
-    until = ctx.sim_time_s + ROOM_WAIT_S
-    while blockers := in_the_way():
-        if ctx.sim_time_s >= until:
-            raise SkillFailed(f"{feedback}: another robot has stood there for {ROOM_WAIT_S:.0f} s")
-        for other in blockers:
-            if not other.busy:
-                make_room(other, (x, y), ctx)
-        yield from tick(ctx, f"{feedback}: waiting for another robot to make room")
-
-
-def clear_the_way(ctx: SimContext, way: Sequence[tuple[float, float]]) -> None:
-    """Ask each idle robot standing on `way` to make room (a robot at work moves on by its plan)."""
-    for other in ctx.others():
-        pose = other.robot.base_pose()
-        near = min(way, key=lambda point: math.hypot(point[0] - pose.x, point[1] - pose.y), default=None)
-        if not other.busy and near is not None and math.hypot(near[0] - pose.x, near[1] - pose.y) < 3 * other.robot.params.radius:
-            make_room(other, near, ctx)
-
-
-def make_room(idle: SimContext, spot: tuple[float, float], asking: SimContext) -> None:
-    """Send an idle robot a short way off `spot`, along free floor, clear of the robot asking and the others."""
-    robot = idle.robot
-    if robot.goal != robot.commanded:
-        return  # already on its way
-    here = robot.base_pose()
-    grid = idle.grid(robots=False)
-    others = [other.robot.base_pose() for other in idle.others()]
-    for distance in (1.0, 1.4, 1.8):
-        for k in range(8):
-            angle = math.atan2(here.y - spot[1], here.x - spot[0]) + k * math.pi / 4 * (1 if k % 2 else -1)
-            tx, ty = spot[0] + distance * math.cos(angle), spot[1] + distance * math.sin(angle)
-            clear = all(math.hypot(tx - o.x, ty - o.y) > 2.5 * robot.params.radius for o in others)
-            if clear and grid.free(tx, ty) and line_free(grid, (here.x, here.y), (tx, ty)):
-                robot.drive_to(Pose2D(tx, ty, here.yaw))
-                idle.note_incident("recovery", f"{idle.name or 'a robot'} stood where {asking.name or 'another'} "
-                                   "was going and moved aside")
-                return
-
-
-def path_past_robots(ctx: SimContext, start: XY, goal: XY, feedback: str) -> Generator[str, None, list]:
-    """A collision-free path from `start` to `goal`; while only other robots block every way (a doorway one
-    drives through), wait for them to move on, up to `ROOM_WAIT_S`."""
-    until = ctx.sim_time_s + ROOM_WAIT_S
-    while True:
-        path = plan_path(ctx.grid(), start, goal)
-        if path is not None:
-            return path
-        if not ctx.other_robots() or plan_path(ctx.grid(robots=False), start, goal) is None:
-            raise SkillFailed(f"{feedback}: no collision-free path to ({goal[0]:.2f}, {goal[1]:.2f})")
-        if ctx.sim_time_s >= until:
-            raise SkillFailed(f"{feedback}: other robots have blocked the way for {ROOM_WAIT_S:.0f} s")
-        clear_the_way(ctx, plan_path(ctx.grid(robots=False), start, goal) or [])
-        yield from wait(ctx, 0.5, f"{feedback}: waiting for another robot to pass")
-
-
 def lift(ctx: SimContext, height: float, feedback: str) -> Ticks:
     """Move the torso lift to put the Panda's mount at `height` (within the lift's travel)."""
     ctx.robot.lift_to(height)
@@ -233,7 +148,7 @@ def settle_lift(ctx: SimContext, feedback: str) -> Ticks:
     """Wait until the lift has reached its goal."""
     params = ctx.robot.params
     seconds = (params.lift_range[1] - params.lift_range[0]) / params.lift_speed + 1.0
-    for _ in range(_ticks_for(ctx, seconds)):
+    for _ in range(ticks_for(ctx, seconds)):
         if ctx.robot.lift_arrived():
             return
         yield from tick(ctx, feedback)
@@ -361,7 +276,7 @@ def move_joints(ctx: SimContext, target: Sequence[float], feedback: str, speed: 
     for i in range(1, n + 1):
         robot.set_arm(start + (goal - start) * i / n)
         yield from tick(ctx, feedback)
-    for _ in range(_ticks_for(ctx, 1.0)):
+    for _ in range(ticks_for(ctx, 1.0)):
         if np.max(np.abs(np.asarray(robot.arm_joints()) - goal)) < 0.03:
             return
         yield from tick(ctx, feedback)
@@ -392,7 +307,7 @@ def move_hand(
     for i in range(1, n + 1):
         robot.set_arm(robot.solve_ik(start + (goal - start) * i / n, orientation))
         yield from tick(ctx, feedback)
-    for _ in range(_ticks_for(ctx, 1.5)):
+    for _ in range(ticks_for(ctx, 1.5)):
         error = np.linalg.norm(np.asarray(robot.hand_pose()[0]) - goal)
         if error < tolerance:
             return
@@ -408,7 +323,7 @@ def set_fingers(ctx: SimContext, width: float, feedback: str) -> Ticks:
     robot = ctx.robot
     robot.set_fingers(width)
     last = robot.finger_gap()
-    for _ in range(_ticks_for(ctx, 1.0)):
+    for _ in range(ticks_for(ctx, 1.0)):
         yield from tick(ctx, feedback)
         gap = robot.finger_gap()
         if abs(gap - last) < 5e-4:
