@@ -16,19 +16,20 @@ from typing import Callable
 
 from cogplan.session import RunConfig, run_once
 
-# The kitchen with its one robot: an appliance's work (heating, chilling) beside an errand that needs none of it.
+# The kitchen with its one robot: an appliance's work (heating, chilling) beside an errand that needs none of it
+# (each errand one the kitchen's start leaves to do).
 KITCHEN_COMMANDS = (
     "heat the tomato in the microwave and put the red cup in the sink",
-    "heat the tomato and put the blue cup on the table",
+    "heat the tomato and put the blue cup on the counter",
     "heat the tomato and bring me the ball",
     "heat the tomato and put the pen on the table",
     "heat the tomato and turn on the lamp",
-    "heat the tomato and put the sponge in the sink",
+    "heat the tomato and put the sponge on the table",
     "chill the apple and put the red cup on the table",
     "chill the apple and put the blue book on the sofa",
-    "chill the apple and put the spoon in the drawer",
+    "chill the apple and put the spoon on the table",
     "chill the apple and put the bowl on the table",
-    "chill the apple and put the red book on the coffee table",
+    "chill the apple and put the red book on the table",
     "chill the apple and bring me the blue cup",
 )
 
@@ -71,8 +72,9 @@ SYMBOLIC_TICK_S = 0.5  # the depot's clock: simulated seconds a tick stands for
 
 
 def bench_parallel(groups: tuple[str, ...] = GROUPS, seed: int = 1,
-                   progress: Callable[[str], None] = lambda message: None) -> dict:
-    """Each group's commands overlapped and one step at a time; successes, makespans and their ratios."""
+                   progress: Callable[[str], None] = lambda message: None, limit: int | None = None) -> dict:
+    """Each group's commands (its first `limit`, if given) overlapped and one step at a time; successes,
+    makespans and their ratios."""
     import tempfile
 
     results = []
@@ -81,6 +83,7 @@ def bench_parallel(groups: tuple[str, ...] = GROUPS, seed: int = 1,
             if group not in GROUPS:
                 raise ValueError(f"no benchmark group {group!r}; the groups are {', '.join(GROUPS)}")
             scene, robots, commands, backend = _group(group, folder)
+            commands = commands[:limit] if limit is not None else commands
             results.append(_bench_group(group, scene, robots, commands, backend, seed, progress))
     return {"seed": seed, "groups": results}
 
