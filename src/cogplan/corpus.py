@@ -119,17 +119,20 @@ def read_corpus(path: Path) -> list[CorpusCase]:
 
 
 def evaluate_case(case: CorpusCase, scene: Scene) -> CaseResult:
-    from cogplan.language.passes.parse import parse_command
-    from cogplan.language.readers.questions import read_question
+    """One command read as a run reads it (every reader, then the passes) against `scene`, and scored."""
+    from cogplan.goals import GoalStages
+    from cogplan.language import read_command
 
     try:
-        answer = read_question(case.command, scene, scene.initial_state)
+        reading = read_command(case.command, scene, scene.initial_state,
+                               goals_of=lambda intent: intent_to_atoms(intent, scene))
+        answer = reading.answer
         if answer is not None or case.answer is not None:
             facts = sorted(answer.facts) if answer is not None else None
             return CaseResult(case, facts == sorted(case.answer or ()) and answer is not None,
                               f"answer {answer.text!r} from {json.dumps(facts)}" if answer else "no answer")
-        parsed = parse_command(case.command, scene, goals_of=lambda intent: intent_to_atoms(intent, scene))
-        stages = intents_to_goals(parsed.stages, scene).as_strings()
+        goals = GoalStages(reading.atoms, scene) if reading.atoms is not None else intents_to_goals(reading.intents, scene)
+        stages = goals.as_strings()
     except CogplanError as error:
         return CaseResult(case, case.error == error.kind, f"error {error.kind}: {error.message}")
     expected = [sorted(stage) for stage in case.goals] if case.goals is not None else None

@@ -49,6 +49,7 @@ class TypeEntry:
     inside: tuple[str, ...] = ()  # surfaces: the types something put in it goes in ("in the desk": its drawer)
     takes: tuple[str, ...] = ()  # the only item types put there (a coffee machine: mugs)
     otherwise: tuple[str, ...] = ()  # where what it does not take goes, in order ("in the cabinet", a fork: a drawer)
+    kinds: tuple[str, ...] = ()  # items: the domain's categories it belongs to (an apple: fruit)
 
 
 @dataclass(frozen=True)
@@ -100,6 +101,7 @@ def _load_catalog(path: str, _stamp: float) -> Catalog:
                 tuple(table.get("synonyms", ())), dict(table.get("properties", {})), tuple(table.get("faucet_of", ())),
                 tuple(table.get("beside", ())), tuple(table.get("under", ())), tuple(table.get("stand_in_names", ())),
                 tuple(table.get("inside", ())), tuple(table.get("takes", ())), tuple(table.get("otherwise", ())),
+                tuple(table.get("is", ())),
             )
             for name, table in data.get("types", {}).items()
         }
@@ -156,6 +158,8 @@ def scene_tables(task: Mapping[str, Any], catalog: Catalog | None = None, name: 
         table = {"type": entry.type, "noun": entry.noun, "alfred_type": entry.alfred_type}
         if entry.names:
             table["names"] = list(entry.names)
+        if entry.kinds:
+            table["is"] = list(entry.kinds)
         table.update(entry.properties)
         items[item["name"]] = table
     _add_stand_in_names({**furniture, **items}, catalog)

@@ -122,13 +122,16 @@ def describe_run(result: RunResult) -> str:
     report, understanding = result.report, result.understanding
     if understanding is None:
         return f"Not understood: {report.error.message}" if report.error is not None else "Not understood."
-    if understanding.answer is not None:
+    if understanding.answer is not None and not report.executed:
         return understanding.answer.text
     lines = [f"{'Done' if report.success else 'Not done'}: {understanding.command!r} on the {result.backend} backend."]
     if report.executed:
         lines.append("Carried out: " + ", ".join(report.executed) + ".")
     else:
         lines.append("Nothing needed doing: the goal already held." if report.success else "No step succeeded.")
+    notes = understanding.reading.notes if understanding.reading is not None else ()
+    if notes:
+        lines.append("Where each thing goes: " + "; ".join(notes) + ".")
     if not report.success:
         lines.extend(_steps_up_to_the_end(report))
     if report.replans:
@@ -152,6 +155,8 @@ def describe_run(result: RunResult) -> str:
         lines.append("Now true: " + (" ".join(held) if held else "none of the goals") + ".")
     if report.error is not None:
         lines.append(f"Reason: {report.error.message}")
+    if understanding.answer is not None:
+        lines.append(f"Answer, having looked: {understanding.answer.text}")
     return "\n".join(lines)
 
 

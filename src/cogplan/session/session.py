@@ -154,6 +154,7 @@ class Session:
             with plans_remembered():  # choosing a candidate plans what executing it plans again
                 understanding = self.understand(command)
                 report = self._execute(understanding, self._watching(trace, on_event))
+                understanding = answered_after_looking(understanding, self.scene, report)
         except CogplanError as error:  # not understood, or the backend could not start
             report = self._nothing_done(error)
         except ExecutionInterrupted as interrupt:  # stopped mid-plan: the steps done and the one stopped
@@ -273,6 +274,17 @@ class Session:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+def answered_after_looking(understanding: Understanding, scene: Scene, report: ExecutionReport) -> Understanding:
+    """A question the robot went to look for first ("see if the apple is in the fridge"), answered from what
+    it perceived by the end of the run."""
+    asked = understanding.reading.asked if understanding.reading is not None else None
+    if not asked or report.final_state is None:
+        return understanding
+    from cogplan.language.readers.questions import read_question
+
+    return replace(understanding, answer=read_question(asked, scene, report.final_state))
 
 
 def execute_understanding(understanding: Understanding, scene: Scene, backend, config: RunConfig,

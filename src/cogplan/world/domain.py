@@ -65,6 +65,17 @@ class TidyRules:
 
 
 @dataclass(frozen=True)
+class Category:
+    """What a category of things is called ("fruit", "cleaning tools"), what its things are for ("eat" in
+    "something to eat") and the broader categories they belong to as well (a fruit is food)."""
+
+    name: str
+    words: tuple[str, ...] = ()
+    purposes: tuple[str, ...] = ()
+    within: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
 class DomainSpec:
     """Everything cogplan knows of a domain besides its PDDL actions."""
 
@@ -93,6 +104,9 @@ class DomainSpec:
     verb_roles: Mapping[str, frozenset[str]] = field(default_factory=dict)
     # The keys of a scene object's table the language layer reads, with what each means ([scene_keys]).
     scene_keys: Mapping[str, str] = field(default_factory=dict)
+    # What kinds of thing are ([categories], [kinds]): "a fruit", "the dishes", "something to eat".
+    categories: Mapping[str, Category] = field(default_factory=dict)
+    kinds: Mapping[str, tuple[str, ...]] = field(default_factory=dict)  # a noun -> its categories
 
     def verbs(self, role: str) -> frozenset[str]:
         """The verbs declared under `role` in [verbs]; none when the domain declares none."""
@@ -204,7 +218,28 @@ def _from_tables(spec: Path, pddl: Path, data: Mapping[str, Any]) -> DomainSpec:
         conditions={k.lower(): str(v) for k, v in data.get("conditions", {}).items()},
         verb_roles=_verb_roles(data.get("verbs", {}), intents),
         scene_keys={k: str(v) for k, v in data.get("scene_keys", {}).items()},
+        categories=_categories(data.get("categories", {})),
+        kinds=_kinds(data.get("kinds", {}), data.get("categories", {})),
     )
+
+
+def _categories(table: Mapping[str, Any]) -> dict[str, Category]:
+    categories = {name: Category(name, tuple(" ".join(w.lower().split()) for w in spec.get("words", ())),
+                                 tuple(spec.get("for", ())), tuple(spec.get("within", ())))
+                  for name, spec in table.items()}
+    for category in categories.values():
+        unknown = [name for name in category.within if name not in categories]
+        if unknown:
+            raise ValueError(f"category {category.name!r} is within {unknown[0]!r}, which [categories] does not declare")
+    return categories
+
+
+def _kinds(table: Mapping[str, Any], categories: Mapping[str, Any]) -> dict[str, tuple[str, ...]]:
+    for noun, names in table.items():
+        unknown = [name for name in names if name not in categories]
+        if unknown:
+            raise ValueError(f"[kinds] says a {noun} is a {unknown[0]}, which [categories] does not declare")
+    return {noun.lower(): tuple(names) for noun, names in table.items()}
 
 
 # [verbs] roles whose verbs must be the first word of an intent's words; the others name verbs of no intent.

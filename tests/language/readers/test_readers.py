@@ -14,7 +14,7 @@ from cogplan.language.intent import Intent
 from cogplan.language.readers.order import READERS_IN_ORDER
 from cogplan.world import parse_atom
 
-RULES = ["corrections", "habits", "habit destinations", "constraints", "conditions", "question", "shorthand"]
+RULES = ["corrections", "habits", "habit destinations", "constraints", "conditions", "clearing", "question", "shorthand"]
 
 
 def read(text, scene, **given):
@@ -66,7 +66,7 @@ def test_where_a_habit_sends_things_is_written_in_before_the_passes(kitchen):
 
 def test_a_question_is_answered_by_the_question_reader_and_the_shorthand_not_asked(kitchen):
     reading = read("where is the red cup?", kitchen)
-    assert [found.reader for found in reading.readers] == RULES[:6]
+    assert [found.reader for found in reading.readers] == RULES[:7]
     assert reading.answer.facts == ("(on red_cup counter)",) and reading.readers[-1].output == reading.answer.to_json()
     assert reading.mentions[0].names == ("red_cup",)
 
@@ -96,7 +96,7 @@ def test_a_refusal_by_a_pass_carries_every_reader_and_the_passes_up_to_it(kitche
     reading = refused.value.reading
     assert isinstance(reading, Reading) and [r.reader for r in reading.readers] == RULES
     assert reading.passes[-1].name == "intents" and "dragon" in reading.passes[-1].output["error"]
-    assert "reader 7 shorthand: -" in reading.describe_trace() and "pass 8 intents:" in reading.describe_trace()
+    assert "reader 8 shorthand: -" in reading.describe_trace() and "pass 8 intents:" in reading.describe_trace()
 
 
 def test_the_model_reader_asked_first_says_why_its_goals_were_not_used(kitchen, monkeypatch):

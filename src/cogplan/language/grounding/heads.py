@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 from cogplan.language.records.annotated import Word
 from cogplan.language.records.references import GroundingContext, noun_of
+from cogplan.language.words.categories import category_named, members
 from cogplan.language.words.function_words import ANY_ITEM_NOUNS, COLOURS, OPENING_PARTS, PART_NOUNS
 from cogplan.world import Scene
 
@@ -149,9 +150,33 @@ def _opening_part_head(main: list[Word], context: GroundingContext) -> Head | No
     return Head(tiers, "door", why, len(main) - 1, main[-1].lower == "doors")
 
 
+def _category_head(main: list[Word], context: GroundingContext) -> Head | None:
+    """ "a fruit", "the dishes", "cleaning supplies": the things of a category the domain declares, unless the
+    scene's own words name something by that word ("the dish" where the scene says a dish is its bowl)."""
+    vocabulary = context.command.vocabulary
+    for n in (3, 2, 1):
+        if len(main) < n:
+            continue
+        said = " ".join(w.lower for w in main[-n:])
+        if said in vocabulary.name_phrases or (n == 1 and (said in vocabulary.nouns or said in vocabulary.synonyms)):
+            return None
+        named = category_named(context.scene, said, main[-1].is_plural_noun)
+        if named is None:
+            continue
+        things = members(context.scene, named.category)
+        if not things:
+            return None
+        why = f"'{said}' names the {named.category} here"
+        return Head((things,), named.category, why, len(main) - n, named.plural)
+    return None
+
+
 def _find_whole_head(main: list[Word], context: GroundingContext, definite: bool = False) -> Head | None:
     command, scene = context.command, context.scene
     vocabulary = command.vocabulary
+    category = _category_head(main, context)
+    if category is not None:
+        return category
     last = main[-1]
     indices = [w.i for w in main]
     best: tuple[int, int] | None = None

@@ -21,10 +21,12 @@ from typing import Sequence
 
 from cogplan.errors import UnknownObject
 from cogplan.language.grounding.heads import find_head
+from cogplan.language.grounding.sets import example_and_purpose, the_rest
 from cogplan.language.grounding.pronouns import ground_pronoun, is_pronoun
 from cogplan.language.records.annotated import Word, phrase_text, preposition_at
 from cogplan.language.records.references import Grounding, GroundingContext
 from cogplan.language.words.function_words import (
+    ANY_ITEM_NOUNS,
     CHOICE_PHRASES,
     COLOURS,
     COUNTS,
@@ -42,6 +44,7 @@ from cogplan.language.words.function_words import (
     TARGET_PREPOSITIONS,
     TRAILING_COPULAS,
 )
+from cogplan.language.words.categories import categories_of
 from cogplan.world.queries import describe_object, is_graspable, related, room_of
 
 _PLURAL_DETERMINERS = frozenset({"these", "those"}) | QUANTIFIERS
@@ -77,6 +80,8 @@ def ground_noun_phrase(
         if plural:  # "put both in the sink", "pick up all"
             return ground_pronoun(text, "them", context, role_types)
         return Grounding(text, error=UnknownObject(f"'{text}' names no object", []))
+    if body[0].lower in ("rest", "remainder") or (len(body) > 1 and body[1].lower == "else" and body[0].lower in ANY_ITEM_NOUNS):
+        return the_rest(text, body, context, role_types, ground_noun_phrase)
     if len(body) > 1 and body[0].lower in PRONOUNS_PLURAL and body[1].lower in QUANTIFIERS:
         body = [body[0], *body[2:]]  # "place them both on the table": both of them
     located = len(body) == 1 or preposition_at(body, 1, _BOUNDARY_PREPOSITIONS) or (
@@ -85,13 +90,16 @@ def ground_noun_phrase(
     if is_pronoun(body[0].lower) and located:
         # "it", and "it out of the fridge": where a pronoun's object is adds nothing to what it names
         return ground_pronoun(text, body[0].lower, context, role_types, body[0].i)
+    body, category, example = example_and_purpose(body, context)
     main, relations, problem = _split_relations(body)
     if problem:
         return Grounding(text, error=UnknownObject(problem, []))
     # "two bottles on the sink": a count says how many; where they were said to be may fit none
     definite = any(w.lower in DEFINITE_DETERMINERS for w in words[:k])  # "the knife", not "a knife" nor "put knife"
     grounding = _ground_description(text, main, relations, plural, context, role_types, widen=indefinite or count > 1,
-                                    count=count, definite=definite and not indefinite)
+                                    count=count, definite=definite and not indefinite, category=category)
+    if example and grounding.ok:
+        grounding = replace(grounding, reason=f"{grounding.reason}; {example}")
     if count and grounding.ok and grounding.plural:
         grounding = replace(grounding, count=count)
     if one_of and grounding.ok:
@@ -196,6 +204,7 @@ def _ground_description(
     widen: bool = False,
     count: int = 0,
     definite: bool = False,
+    category: str | None = None,
 ) -> Grounding:
     scene, state = context.scene, context.state
     head = find_head(main, context, definite=definite)
@@ -223,7 +232,7 @@ def _ground_description(
         tiers = (tuple(n for tier in tiers for n in tier),)  # "two salt shakers" where one is the salt shaker
     plural = plural or head.plural
     why = [head.why]
-    filters: list[tuple[str, object]] = []
+    filters: list[tuple[str, object]] = [("category", category)] if category else []
     for word in main[: head.start]:
         room = _room_named_by(word, main, context)
         if word.lower in COLOURS:
@@ -334,6 +343,9 @@ def _apply_filters(
         elif kind == "room":
             names = [n for n in names if room_of(n, scene, state) == value or n == value]
             notes.append(f"in room {value}")
+        elif kind == "category":
+            names = [n for n in names if value in categories_of(scene, n)]
+            notes.append(f"what it is for: {value}")
         elif kind == "other":
             names = [n for n in names if n not in mentioned]
             notes.append("'other': not one mentioned before")

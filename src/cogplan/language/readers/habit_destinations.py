@@ -41,15 +41,16 @@ _SITES = tuple((re.compile(pattern, re.I), only_habit) for pattern, only_habit i
     (rf"(?P<site>{_INTO}where\s+(?:we|i|you|people)\s+{_ADVERBS}{_KEEP_VERBS}\s+{_WHO}"
      rf"(?:\s+(?:usually|normally|always))?){_CLAUSE_END}", True),
     (rf"(?P<site>{_INTO}where\s+{_WHO}\s+{_ADVERBS}{_BELONG_VERBS})\b", False),
-    (rf"(?P<site>{_INTO}(?:its|their|the)\s+{_USUAL}\s+{_SPOT}(?:\s+for\s+(?P<who>[a-z]+))?)\b{_NO_PLACE_AFTER}", True),
+    (rf"(?P<site>{_INTO}(?:its|their|the)\s+{_USUAL}\s+(?:storage\s+|storing\s+|keeping\s+|resting\s+)?{_SPOT}"
+     rf"(?:\s+for\s+(?P<who>[a-z]+))?)\b{_NO_PLACE_AFTER}", True),
     (rf"(?P<site>(?:back\s+)?(?:in|on|into|onto|to|from)\s+(?:its|their)\s+(?:place|spot|home)s?)\b{_NO_PLACE_AFTER}",
      False),
     (rf"\b{_AWAY_VERBS}\s+{_OBJECT}\s+(?P<site>away)\b{_NO_PLACE_AFTER}", False),
     (rf"\b{_BACK_VERBS}\s+{_OBJECT}\s+(?P<site>back)\b{_NO_PLACE_AFTER}", False),
 ))
 _AWAY_FIRST = re.compile(rf"\b(?P<verb>put|tuck|stow|pack|clear)\s+away\s+{_OBJECT}{_CLAUSE_END}", re.I)
-_MAKE_SURE = re.compile(r"\b(?:make sure|ensure|see to it)\s+(?:that\s+)?(?P<obj>it|they|them|the [a-z]+(?: [a-z]+)?)\s+"
-                        r"(?:is|are|gets|get|ends up|end up|has been|have been)\s+(?:placed|put|kept|left|stored|set|"
+_MAKE_SURE = re.compile(r"\b(?:make sure|ensure|see to it)\s+(?:that\s+)?(?P<obj>it|they|them|the [a-z]+(?: [a-z]+)?)(?:\s+|(?='s))"
+                        r"(?:is|are|'s|gets|get|ends up|end up|has been|have been)\s+(?:placed|put|kept|left|stored|set|"
                         r"returned|put back)\s+(?=where|in its|in their|on its|on their|back|away)", re.I)
 _PRONOUNS = {"it", "them", "they", "that", "this", "these", "those"}
 

@@ -18,13 +18,14 @@ from cogplan.language.readers import READERS
 from cogplan.language.intent import Intent
 from cogplan.language.passes.parse import ParsedCommand, parse_command
 from cogplan.language.passes.trace import JsonValue, PassesSoFar
+from cogplan.language.readers.clearing import read_clearing
 from cogplan.language.readers.constraints import Constraints, split_constraints
-from cogplan.language.readers.conditions import read_conditions
+from cogplan.language.readers.conditions import drop_used_clause, read_conditions
 from cogplan.language.readers.corrections import apply_corrections
 from cogplan.language.readers.habit_destinations import place_by_habit
 from cogplan.language.readers.habits import Habit, acknowledgement, in_force, read_statements
 from cogplan.language.readers.llm import ASKED_KINDS, read_with_model
-from cogplan.language.readers.questions import Answer, read_question
+from cogplan.language.readers.questions import Answer, looking_first, read_question
 from cogplan.language.readers.reading import ReaderOutput, Reading
 from cogplan.language.readers.shorthand import read_shorthand
 from cogplan.language.records.discourse import Chooser, GoalsOf
@@ -49,14 +50,20 @@ class Draft:
     ask_model: bool = False
     readers: tuple[ReaderOutput, ...] = ()
     done: Reading | None = None  # set by a reader that read the rest of the command
+    first: tuple[tuple[Intent, ...], ...] = ()  # stages a reader read off the front ("take everything off …")
+    notes: tuple[str, ...] = ()  # what a reader decided that the account says (where each thing went)
+    look: bool = False  # a condition asked as a question: the robot may have to go and look first
+    asked: str | None = None  # the question to answer once the robot has looked
 
     def finished(self, *, parsed: ParsedCommand | None = None, intents: Sequence[Sequence[Intent]] = (),
                  answer: Answer | None = None, named: Sequence[Mention] = ()) -> Reading:
         """The reading, with what the readers found and what is given."""
         return Reading(self.command, reader_note=self.reader_note, parsed=parsed,
-                       intents=tuple(tuple(stage) for stage in intents), answer=answer, named=tuple(named),
+                       intents=(*self.first, *(tuple(stage) for stage in intents)), answer=answer,
+                       named=tuple(named),
                        constraints=self.constraints, habits=self.habits, noted=self.noted, readers=self.readers,
-                       passes=parsed.explanation.passes if parsed is not None else ())
+                       passes=parsed.explanation.passes if parsed is not None else (), notes=self.notes,
+                       asked=self.asked)
 
 
 Reader = Callable[[Draft], "tuple[Draft, JsonValue] | None"]
@@ -110,11 +117,26 @@ def _constraints(draft: Draft) -> tuple[Draft, JsonValue]:
 
 def _conditions(draft: Draft) -> tuple[Draft, JsonValue]:
     """ "make sure the fridge is closed" is "close the fridge"; "check whether it is open" is "is it open?"."""
-    found = read_conditions(draft.text, draft.scene.domain)
+    ordered = drop_used_clause(draft.text)
+    found = read_conditions(ordered or draft.text, draft.scene.domain)
     if found is None:
-        return draft, None
+        return (replace(draft, text=ordered), {"text": ordered, "as": "order"}) if ordered else (draft, None)
     text, kind = found
-    return replace(draft, text=text), {"text": text, "as": kind}
+    return replace(draft, text=text, look=kind == "question"), {"text": text, "as": kind}
+
+
+def _clearing(draft: Draft) -> tuple[Draft, JsonValue]:
+    """ "take everything off the coffee table": each thing there moved to where it belongs, one after another."""
+    kept = draft.constraints.untouched if draft.constraints else ()
+    cleared = read_clearing(draft.text, draft.scene, draft.state, draft.habits, kept)
+    if cleared is None:
+        return draft, None
+    shown = {"moves": [str(intent) for intent in cleared.intents], "why": list(cleared.notes), "rest": cleared.rest}
+    draft = replace(draft, text=cleared.rest, first=(*draft.first, cleared.intents), notes=(*draft.notes, *cleared.notes),
+                    mentions=(*draft.mentions, *cleared.named))
+    if not cleared.rest:
+        return replace(draft, done=draft.finished(named=cleared.named)), shown
+    return draft, shown
 
 
 def _question(draft: Draft) -> tuple[Draft, JsonValue]:
@@ -122,6 +144,9 @@ def _question(draft: Draft) -> tuple[Draft, JsonValue]:
     answer = read_question(draft.text, draft.scene, draft.state, draft.mentions)
     if answer is None:
         return draft, None
+    looking = looking_first(draft.text, draft.scene, draft.state) if draft.look else None
+    if looking is not None:  # "see if the apple is in the fridge", the fridge shut: open it, then answer
+        return replace(draft, text=looking, asked=draft.text), {"look first": looking, "then ask": draft.text}
     return replace(draft, done=draft.finished(answer=answer)), answer.to_json()
 
 
@@ -142,6 +167,7 @@ READERS_IN_ORDER: tuple[tuple[str, Reader], ...] = (
     ("habit destinations", _habit_destinations),  # readers/habit_destinations.py
     ("constraints", _constraints),  # readers/constraints.py
     ("conditions", _conditions),  # readers/conditions.py
+    ("clearing", _clearing),  # readers/clearing.py
     ("question", _question),  # readers/questions.py
     ("shorthand", _shorthand),  # readers/shorthand.py
 )

@@ -37,6 +37,29 @@ def looks_like_question(text: str) -> bool:
     return stripped.endswith("?") and not re.search(r"[.!?;]\s+\S", stripped[:-1])
 
 
+def looking_first(question: str, scene: Scene, state: WorldState) -> str | None:
+    """The command that lets the robot see what `question` asks about, when it cannot see it from where it
+    is: "open the fridge, then close it" for what is in the fridge while it is shut; None when nothing hides it."""
+    words = _plain_words(question)
+    at = next((k for k in range(1, len(words) - 1) if words[k] in ("in", "inside")), None)
+    openable, opened = scene.domain.role("openable"), scene.domain.conditions.get("open")
+    if at is None or not openable or not opened:
+        return None
+    from cogplan.language.readers.phrases import ground_phrase
+
+    holder = ground_phrase(" ".join(words[at + 1:]), scene, state)
+    if not holder.ok or len(holder.names) != 1:
+        return None
+    name = holder.names[0]
+    if not state.matching(openable, name) or parse_atom(opened.replace("?object", name)) in state:
+        return None
+    verbs = [next((" ".join(spec.words[0]) for spec in scene.domain.intents.values()
+                   if spec.words and any(atom in goal.atoms for goal in spec.goals)), None) for atom in (opened, f"(not {opened})")]
+    if None in verbs:
+        return None
+    return f"{verbs[0]} the {name.replace('_', ' ')}, then {verbs[1]} it"  # it is left as it was found
+
+
 def read_question(text: str, scene: Scene, state: WorldState, mentions: Sequence = ()) -> Answer | None:
     """The answer to `text` from `state`; None when `text` is not a question of a kind read here.
 

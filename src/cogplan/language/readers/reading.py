@@ -38,7 +38,8 @@ class Reading:
     what a reading without a parse named, for "it" next (a shorthand's place, then its things);
     `habits` the household's habits in force after the command, `noted` those it stated; `readers`
     what each reader did, in order, and `passes` what each pass gave (up to the one that refused,
-    in a reading an error carries).
+    in a reading an error carries); `notes` what a reader decided that the account says (where a
+    clearing put each thing, and why).
     """
 
     command: str
@@ -54,6 +55,8 @@ class Reading:
     noted: tuple[Habit, ...] = ()
     readers: tuple[ReaderOutput, ...] = ()
     passes: tuple[PassOutput, ...] = ()
+    notes: tuple[str, ...] = ()  # what a reader decided for the account to say ("the pen to the table, …")
+    asked: str | None = None  # a question answered once the goals, going to look, are reached
 
     @property
     def mentions(self) -> tuple[Mention, ...]:

@@ -89,6 +89,7 @@ def _speller(keyed: KeyedScene) -> Speller:
     vocabulary = build_vocabulary(scene)
     phrases = [*vocabulary.name_phrases, *vocabulary.nouns, *vocabulary.synonyms, *vocabulary.colours,
                *domain.states, *getattr(domain, "conditions", {}),
+               *(word for category in domain.categories.values() for word in (*category.words, *category.purposes)),
                *(" ".join(words) for intent in domain.intents.values() for words in intent.words)]
     known = {word for phrase in phrases for word in phrase.split() if word.isalpha()}
     known |= forms.inflections | set(forms.state_participles)
