@@ -73,6 +73,7 @@ class Category:
     words: tuple[str, ...] = ()
     purposes: tuple[str, ...] = ()
     within: tuple[str, ...] = ()
+    mass: tuple[str, ...] = ()  # its words said of all its things with "the": "the food"
 
 
 @dataclass(frozen=True)
@@ -225,7 +226,7 @@ def _from_tables(spec: Path, pddl: Path, data: Mapping[str, Any]) -> DomainSpec:
 
 def _categories(table: Mapping[str, Any]) -> dict[str, Category]:
     categories = {name: Category(name, tuple(" ".join(w.lower().split()) for w in spec.get("words", ())),
-                                 tuple(spec.get("for", ())), tuple(spec.get("within", ())))
+                                 tuple(spec.get("for", ())), tuple(spec.get("within", ())), tuple(spec.get("mass", ())))
                   for name, spec in table.items()}
     for category in categories.values():
         unknown = [name for name in category.within if name not in categories]

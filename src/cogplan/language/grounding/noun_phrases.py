@@ -104,6 +104,9 @@ def ground_noun_phrase(
         grounding = replace(grounding, count=count)
     if one_of and grounding.ok:
         grounding = replace(grounding, plural=False)
+    if indefinite and grounding.ok and grounding.plural and not plural and not main[-1].is_plural_noun \
+            and grounding.noun in context.scene.domain.categories:
+        grounding = replace(grounding, plural=False)  # "some fruit", "a snack": one of them, where "the fruit" is all
     if not indefinite:
         grounding = _as_mentioned(grounding, context)
     if indefinite and not grounding.plural and grounding.ok:

@@ -72,9 +72,9 @@ def read_clearing(text: str, scene: Scene, state: WorldState, habits: Sequence[H
     put = scene.domain.role("put", "place")
     intents, notes = [], []
     for thing in there:
-        target, why = _destination(thing, source, scene, state, habits)
-        intents.append(Intent(put, obj=thing, target=target))
-        notes.append(f"the {_spoken(thing)} to the {_spoken(target)}, {why}")
+        targets, why = _destinations(thing, source, scene, state, habits)
+        intents.append(Intent(put, obj=thing, target=targets[0], any_target=targets if len(targets) > 1 else ()))
+        notes.append(f"the {_spoken(thing)} to the {' or the '.join(map(_spoken, targets))}, {why}")
     named = (Mention(there, len(there) > 1, "object"), Mention((source,), False, "object"))
     return Cleared(tuple(intents), tuple(notes), named, _rest(match.group("rest")))
 
@@ -83,18 +83,24 @@ def _rest(rest: str | None) -> str:
     return re.sub(r"^(?:\s*,\s*|\s+)(?:and\s+then\s+|and\s+|then\s+)", "", rest or "").strip()
 
 
-def _destination(thing: str, source: str, scene: Scene, state: WorldState, habits: Sequence[Habit]) -> tuple[str, str]:
-    """Where `thing` goes off `source`, and why: its habit's place, else the nearest free surface."""
+def _destinations(thing: str, source: str, scene: Scene, state: WorldState,
+                  habits: Sequence[Habit]) -> tuple[tuple[str, ...], str]:
+    """Where `thing` goes off `source`, and why: its habit's place, else the nearest free surface (any of those
+    equally near, when the scene gives no positions to tell them apart)."""
     noun = scene.object(thing).noun
     for habit in reversed(tuple(habits)):
         if habit.covers(noun) and not habit.condition and habit.where != source:
-            return habit.where, f"where {habit.what} are kept" if habit.what.endswith("s") else f"where {habit.what} is kept"
+            kept = "are kept" if habit.what.endswith("s") else "is kept"
+            return (habit.where,), f"where {habit.what} {kept}"
     surfaces = _surfaces(scene, source)
     if not surfaces:
         raise UnknownObject(f"there is nowhere but the {_spoken(source)} to put the {_spoken(thing)}", [source])
     free = [s for s in surfaces if not _holds_anything(s, scene, state)]
-    nearest = min(free or surfaces, key=lambda s: _distance(s, source, scene, state))
-    return nearest, "the nearest free surface" if free else "the nearest surface"
+    distances = {s: _distance(s, source, scene, state) for s in free or surfaces}
+    nearest = min(distances.values())
+    chosen = tuple(s for s, d in distances.items() if d == nearest)
+    what = "surface" if len(chosen) == 1 else "surfaces"
+    return chosen, f"the nearest free {what}" if free else f"the nearest {what}"
 
 
 def _surfaces(scene: Scene, source: str) -> list[str]:

@@ -50,7 +50,7 @@ def category_named(scene: Scene, phrase: str, plural_noun: bool) -> CategoryWord
     phrase = " ".join(phrase.lower().split())
     for category in scene.domain.categories.values():
         if phrase in category.words:
-            countable = any(_plural_of(phrase, other) for other in category.words)
+            countable = any(_plural_of(phrase, other) for other in category.words) and phrase not in category.mass
             return CategoryWords(category.name, plural_noun or not countable)
     return None
 
