@@ -254,3 +254,34 @@ def test_nine_in_ten_habit_cases_reach_their_goal():
                 missed.append([*case["lines"], f"{type(error).__name__}: {error}"])
     share = 1 - len(missed) / len(cases)
     assert share >= 0.9, f"{share:.2%} reached their goal; missed:\n" + "\n".join(map(str, missed))
+
+
+# --- a second corpus: habit-and-request commands in five other styles, in other training rooms --------------
+
+STYLES = PROJECT_ROOT / "tests" / "data" / "habit_styles.jsonl"
+
+
+def _style_cases() -> list[dict]:
+    return [json.loads(line) for line in STYLES.read_text().splitlines() if line.strip()]
+
+
+def test_the_styles_corpus_has_150_cases_in_five_styles_and_thirty_rooms():
+    cases = _style_cases()
+    assert len(cases) >= 150 and len({case["style"] for case in cases}) >= 5
+    assert len({case["id"] for case in cases}) >= 30 and not {case["id"] for case in cases} & {c["id"] for c in _cases()}
+
+
+@pytest.mark.slow
+def test_nine_in_ten_habit_cases_of_other_styles_reach_their_goal():
+    cases = _style_cases()
+    tasks = _tasks({case["id"] for case in cases})
+    missed = []
+    with tempfile.TemporaryDirectory(prefix="cogplan-habit-styles-") as folder:
+        for case in cases:
+            try:
+                if not run_case(case, tasks[case["id"]], Path(folder)):
+                    missed.append((case["style"], case["lines"]))
+            except Exception as error:  # a case refused counts as missed, with why
+                missed.append((case["style"], [*case["lines"], f"{type(error).__name__}: {error}"]))
+    share = 1 - len(missed) / len(cases)
+    assert share >= 0.9, f"{share:.2%} reached their goal; missed:\n" + "\n".join(map(str, missed))

@@ -27,6 +27,7 @@ from cogplan.language.records.annotated import Word, preposition_at, says_relati
 from cogplan.language.records.discourse import Discourse
 from cogplan.language.words.function_words import (
     BARE_DESTINATION_WORDS,
+    ANY_ITEM_NOUNS,
     CARRYING_PREPOSITIONS,
     CONTENT_STATE_WORDS,
     DATIVE_KINDS,
@@ -113,10 +114,19 @@ def _splits(words: list[Word], sense: VerbSense, context: Discourse) -> list[int
             continue
         if k == 0 and kind != "put":
             continue
+        if _says_what_for(words, k, context):
+            continue  # "something to drink": what the thing is for, not where it goes
         if k > 1 and words[0].lower in ("it", "them") and says_relation(words, 1, "in"):
             continue  # "put it inside the pot onto the sink": a pronoun takes no place after it to say which
         splits.append(k)
     return splits or [None]
+
+
+def _says_what_for(words: list[Word], k: int, context: Discourse) -> bool:
+    """Whether "to" at `k`, after a word for any thing, says what it is for ("something to drink", "a thing to eat")."""
+    purposes = context.grounding.command.vocabulary.purposes
+    return (0 < k < len(words) - 1 and words[k].lower == "to" and words[k - 1].lower in ANY_ITEM_NOUNS
+            and (words[k + 1].lemma in purposes or words[k + 1].lower in purposes))
 
 
 def _split(words: list[Word], split: int | None, held: Sequence[Word] = (), held_relation: str | None = None) -> Candidate:

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 
 from cogplan.language.records.annotated import AnnotatedCommand, Word, preposition_at
 from cogplan.language.words.function_words import (
+    ANY_ITEM_NOUNS,
     COLOURS,
     DETERMINERS,
     INSTRUMENT_PREPOSITIONS,
@@ -263,6 +264,8 @@ def _purpose_at(units: list[Word], k: int, command: AnnotatedCommand) -> int:
     can": a longer name starts at the verb)."""
     if units[k].lower != "to":
         return 0
+    if 0 < k < len(units) - 1 and units[k - 1].lower in ANY_ITEM_NOUNS and units[k + 1].lemma in command.vocabulary.purposes:
+        return 0  # "something to read": what the thing is for (a category), no act of the robot's
     if k + 2 < len(units) and units[k + 1].lower == "be" and units[k + 2].tag == "VBN":
         found = _verb_at(units, k + 2, command)
         return 2 if found is not None and found[0].kind in ("put", "carry") else 0

@@ -49,7 +49,7 @@ _SITES = tuple((re.compile(pattern, re.I), only_habit) for pattern, only_habit i
     (rf"\b{_BACK_VERBS}\s+{_OBJECT}\s+(?P<site>back)\b{_NO_PLACE_AFTER}", False),
 ))
 _AWAY_FIRST = re.compile(rf"\b(?P<verb>put|tuck|stow|pack|clear)\s+away\s+{_OBJECT}{_CLAUSE_END}", re.I)
-_MAKE_SURE = re.compile(r"\b(?:make sure|ensure|see to it)\s+(?:that\s+)?(?P<obj>it|they|them|the [a-z]+(?: [a-z]+)?)(?:\s+|(?='s))"
+_MAKE_SURE = re.compile(r"\b(?:make sure|ensure|see to it)\s+(?:that\s+)?(?P<obj>it|they|them|(?:the|two|both|all|all the|all of the) [a-z]+(?: [a-z]+)?)(?:\s+|(?='s))"
                         r"(?:is|are|'s|gets|get|ends up|end up|has been|have been)\s+(?:placed|put|kept|left|stored|set|"
                         r"returned|put back)\s+(?=where|in its|in their|on its|on their|back|away)", re.I)
 _PRONOUNS = {"it", "them", "they", "that", "this", "these", "those"}

@@ -19,7 +19,9 @@ from cogplan.world import Scene, WorldState
 from cogplan.world.queries import is_graspable, template_predicate
 
 _ADVERBS = r"(?:(?:usually|always|normally|generally|often|typically|tend to|like to|mostly)\s+)*"
-_PREFIX = (r"(?:(?:in|at|around) (?:our|this|the|my) (?:house|home|kitchen|household|place|bathroom|bedroom|"
+_PREFIX = (r"(?:(?:just so you know|for your information|for reference|fyi|by the way|note that|remember that|"
+           r"remember|as a rule|house rule:?|for the record),?\s+)?"
+           r"(?:(?:in|at|around) (?:our|this|the|my) (?:house|home|kitchen|household|place|bathroom|bedroom|"
            r"living room|room|flat|apartment|family),?\s+)?(?:here,?\s+)?")
 _RELATION = r"(?P<rel>on top of|inside|into|onto|in|on|at)"
 _AFTER = r"(?:\s+(?:after|once|when|whenever)\s+(?P<after>.+))?"
@@ -29,7 +31,8 @@ _STATEMENTS = tuple(re.compile(pattern) for pattern in (
     rf"^{_PREFIX}(?P<what>.+?)\s+{_ADVERBS}(?:go|goes|belong|belongs|live|lives|stay|stays|are kept|is kept|"
     rf"are stored|is stored|should go|should be kept|have their place|has its place)\s+{_ADVERBS}{_RELATION}\s+"
     rf"(?P<where>.+?){_AFTER}$",
-    rf"^{_PREFIX}(?:the )?(?:place|spot|home) (?:for|of) (?P<what>.+?) is {_RELATION}\s+(?P<where>.+?){_AFTER}$",
+    rf"^{_PREFIX}(?:the |our )?(?:(?:usual|proper|regular|normal|right) )?(?:place|spot|home) (?:for|of) (?P<what>.+?) "
+    rf"is {_RELATION}\s+(?P<where>.+?){_AFTER}$",
     rf"^{_PREFIX}(?:the )?(?P<what>.+?)(?:'s|s') (?:usual )?(?:place|spot|home) is {_RELATION}\s+"
     rf"(?P<where>.+?){_AFTER}$",
 ))

@@ -21,6 +21,7 @@ class SceneVocabulary:
     colours: frozenset[str]
     usual: Mapping[str, tuple[str, ...]] = field(default_factory=dict)  # "table" -> ("coffee_table_1",): what it usually means
     kinds: Mapping[str, tuple[str, ...]] = field(default_factory=dict)  # "knife" -> ("knife_1",): whose kind it names
+    purposes: frozenset[str] = frozenset()  # verbs saying what a category's things are for: "eat" in "something to eat"
 
     def noun_for(self, word: str) -> str | None:
         """The scene noun (or object name) a single word stands for, through the synonyms."""
@@ -78,6 +79,7 @@ def build_vocabulary(scene: Scene) -> SceneVocabulary:
         colours=colours,
         usual=dict(scene.usual),
         kinds={kind: tuple(names) for kind, names in kinds.items()},
+        purposes=frozenset(verb for category in scene.domain.categories.values() for verb in category.purposes),
     )
 
 
