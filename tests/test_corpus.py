@@ -57,3 +57,27 @@ def test_the_default_benchmark_is_made_from_the_domains_intents(kitchen):
     assert "slice the apple" in commands and "turn on the microwave" in commands
     for command in commands:
         parse_command(command, kitchen)
+
+
+FRESH = [("sets_kitchen.jsonl", "kitchen"), ("sets_home40.jsonl", "scenes/home-40-seed3.toml"),
+         ("sets_home60.jsonl", "scenes/home-60-seed8.toml")]
+
+
+def test_the_fresh_corpora_hold_a_hundred_commands_in_the_kitchen_and_two_generated_homes():
+    cases = [case for name, _ in FRESH for case in read_corpus(CORPUS.parent / name)]
+    assert len(cases) >= 100
+    constructs = {c for case in cases for c in case.constructs}
+    assert {"set", "clearing", "rest", "category", "purpose", "example", "condition", "look", "order", "correction",
+            "answer", "empty", "constraint"} <= constructs
+
+
+def test_nineteen_in_twenty_fresh_commands_give_what_a_careful_person_means():
+    from cogplan.world import load_scene
+
+    results = []
+    for name, scene in FRESH:
+        where = load_scene(scene if scene == "kitchen" else CORPUS.parent / scene)
+        results += evaluate_corpus(CORPUS.parent / name, where).results
+    misses = [r for r in results if not r.passed]
+    share = 1 - len(misses) / len(results)
+    assert share >= 0.95, "\n".join(f"{r.case.command!r}: got {r.got}" for r in misses)

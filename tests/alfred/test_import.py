@@ -113,3 +113,13 @@ def test_cli_scene_layout_writes_every_pose_and_refuses_an_unwritable_file(cogpl
     assert all("position" in t for n, t in written.layout["furniture"].items() if t.get("model") != "floor")
     status, out, _ = cogplan("scene", "--scene", scene, "--layout", "-o", str(tmp_path / "no" / "x.toml"), "--json")
     assert status == 2 and out["error"]["kind"] == "usage" and "cannot be written: its folder does not exist" in out["error"]["message"]
+
+
+def test_each_item_carries_the_categories_its_type_declares(tmp_path):
+    from cogplan.language.words.categories import categories_of, members
+
+    (path,) = write_scenes([small_task()], tmp_path)
+    scene = load_scene(path)
+    assert scene.object("apple_1").properties["is"] == ["fruit"] and categories_of(scene, "apple_1") == {"fruit", "food"}
+    assert members(scene, "cleaning tool") == ("dish_sponge_1",) and members(scene, "dish") == ("mug_1",)
+    assert "is" not in scene.object("fridge_1").properties  # receptacles are of no category

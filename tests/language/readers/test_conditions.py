@@ -30,3 +30,54 @@ def test_a_condition_is_carried_out_and_a_check_answered(cogplan):
     assert status == 0 and out["goals"] == [["(open fridge)"]] and "(open fridge)" in out["final_state"]
     status, out, _ = cogplan("run", "Go and check whether the fridge is open", "--backend", "symbolic", "--json")
     assert status == 0 and out["answer"]["text"] == "No: the fridge is not open." and out["plan"] == []
+
+
+# --- an order, not an act: "after using X, ..." ---------------------------------------------------------------
+
+from cogplan.language.readers.conditions import drop_used_clause  # noqa: E402
+from cogplan.session import understand  # noqa: E402
+
+
+@pytest.mark.parametrize("said, meant", [
+    ("after using the knife, put it in the drawer", "put the knife in the drawer"),
+    ("Once you have used the sponge, please put it back in the sink", "put the sponge back in the sink"),
+    ("when you're done with the red book, put it on the shelf", "put the red book on the shelf"),
+    ("put the spoon on the table when you are done with it.", "put the spoon on the table."),
+])
+def test_a_clause_of_using_a_thing_first_sets_the_order_and_names_it(said, meant):
+    assert drop_used_clause(said) == meant
+
+
+def test_using_a_thing_for_an_act_is_left_to_the_passes():
+    assert drop_used_clause("after using the sponge to wipe the table, put it in the sink") is None
+    assert drop_used_clause("put the knife in the drawer") is None
+
+
+def test_after_using_it_the_thing_goes_where_it_is_told(kitchen):
+    assert understand("after using the knife, put it in the drawer", kitchen).goals.as_strings() == [["(in knife drawer)"]]
+    assert understand("when you are done with the ball, put it on the table", kitchen).goals.as_strings() == [
+        ["(on ball table)"]]
+
+
+# --- a question asked of what cannot be seen from here: the robot goes and looks ------------------------------
+
+def test_a_check_inside_a_shut_container_opens_it_looks_and_closes_it(kitchen):
+    understanding = understand("see if the apple is in the fridge", kitchen)
+    assert understanding.answer is None and understanding.reading.asked == "is the apple in the fridge?"
+    assert understanding.goals.as_strings() == [["(open fridge)"], ["(not (open fridge))"]]
+
+
+def test_a_check_of_what_can_be_seen_is_answered_at_once(kitchen):
+    understanding = understand("check whether the fridge is open", kitchen)
+    assert understanding.answer.text == "No: the fridge is not open." and understanding.goals.as_strings() == []
+    assert understand("see if the tomato is in the sink", kitchen).answer is not None  # the sink stands open
+
+
+def test_the_answer_comes_after_the_look(cogplan):
+    status, out, _ = cogplan("run", "find out if there is anything in the drawer", "--backend", "symbolic", "--json")
+    assert status == 0 and [step.split()[0] for step in out["plan"]][-2:] == ["(open", "(close"]
+    assert out["answer"]["text"].startswith("Yes:") and "spoon" in out["answer"]["text"]
+    assert "(in spoon drawer)" in out["answer"]["facts"] and "(open drawer)" not in out["final_state"]
+    status, text, _ = cogplan("run", "see if the apple is in the fridge", "--backend", "symbolic")
+    assert status == 0 and "Carried out: (navigate kitchen fridge), (open fridge), (close fridge)." in text
+    assert "Answer, having looked: Yes: the green apple is in the fridge." in text

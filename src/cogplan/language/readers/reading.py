@@ -89,6 +89,7 @@ class Reading:
         if self.parsed is not None:
             return self.parsed.describe(before_passes=readers)
         said = ("read by the language model" if self.reader == "llm"
+                else "read as clearing a place: each thing there moved where it belongs" if self.notes
                 else "read as a put-down shorthand: what is held goes where the robot is")
         return "\n".join([f"command: {self.command}", said, *readers])
 
