@@ -61,3 +61,10 @@ def test_the_account_says_where_each_thing_went(kitchen):
     assert {"(on red_book bookshelf)", "(on pen sofa)"} <= {str(a) for a in result.report.final_state}
     assert ("Where each thing goes: the red book to the bookshelf, where books are kept; the pen to the sofa, "
             "the nearest surface.") in result.account()
+
+
+def test_things_taken_from_a_place_to_be_put_somewhere_are_no_clearing(kitchen):
+    assert read_clearing("get two books from the coffee table and put them on the sofa", kitchen,
+                         kitchen.initial_state) is None
+    assert goals("get everything from the counter and put it in the sink", kitchen) == [
+        ["(in red_cup sink)", "(in bowl sink)", "(in tomato sink)"]]

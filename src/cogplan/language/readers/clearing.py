@@ -28,11 +28,15 @@ _SETS = (r"(?:everything|all(?: of)?(?: the| your| our)? ?(?:things|items|stuff|
          r"each (?:thing|item|object)|the (?:things|items|stuff|objects)|all (?:of )?(?:the |your |our )?[a-z]+s)")
 _REST = r"(?P<rest>(?:\s*,\s*|\s+)(?:and\s+|then\s+|and\s+then\s+)[^.;!?]+)?"
 _CLEAR = re.compile(
-    rf"^(?:please\s+)?(?:{_VERBS}\s+(?P<what>{_SETS}|[a-z ]+?s)\s+(?:off(?: of)?|from)\s+(?P<where>[^,.;!?]+?)"
+    rf"^(?:please\s+)?(?:{_VERBS}\s+(?P<what>{_SETS}|[a-z ]+?s)\s+(?P<off>off(?: of)?|from)\s+(?P<where>[^,.;!?]+?)"
     rf"|clear\s+(?:off\s+)?(?P<cleared>the\s+[^,.;!?]+?))(?:\s+(?:off|away))?{_REST}\s*[.!]?$", re.I)
 _EVERYTHING = frozenset({"everything", "all", "all the things", "all things", "all of the things", "all the items",
                          "all the stuff", "all the objects", "every thing", "every item", "each thing", "each item",
                          "the things", "the items", "the stuff", "the objects"})
+
+_PUTS_THEM = re.compile(r"^(?:please\s+)?(?:put|place|set|move|take|bring|carry|drop|leave|lay|give|hand|throw|toss|"
+                        r"store|stow|return)\b", re.I)
+_COUNTED = re.compile(r"^(?:two|three|four|both|2|3|4|a|an|one|some)\b")
 
 
 @dataclass(frozen=True)
@@ -62,6 +66,11 @@ def read_clearing(text: str, scene: Scene, state: WorldState, habits: Sequence[H
     there = tuple(n for n in scene.objects if is_graspable(n, scene) and source in holders(n, scene, state)
                   and n not in kept)
     what = (match.group("what") or "everything").lower()
+    rest = _rest(match.group("rest"))
+    if _PUTS_THEM.match(rest):
+        return None  # "get two clocks from the desk and put them on the nightstand": carried somewhere said
+    if what not in _EVERYTHING and (not (match.group("off") or "").startswith("off") or _COUNTED.match(what)):
+        return None  # "get two clocks from the desk": taken, as ever; "take the books off the table" clears
     if what not in _EVERYTHING:
         named = ground_phrase(f"{what} on {where_said}", scene, state)
         if not named.ok or not named.plural:
@@ -76,7 +85,7 @@ def read_clearing(text: str, scene: Scene, state: WorldState, habits: Sequence[H
         intents.append(Intent(put, obj=thing, target=targets[0], any_target=targets if len(targets) > 1 else ()))
         notes.append(f"the {_spoken(thing)} to the {' or the '.join(map(_spoken, targets))}, {why}")
     named = (Mention(there, len(there) > 1, "object"), Mention((source,), False, "object"))
-    return Cleared(tuple(intents), tuple(notes), named, _rest(match.group("rest")))
+    return Cleared(tuple(intents), tuple(notes), named, rest)
 
 
 def _rest(rest: str | None) -> str:
