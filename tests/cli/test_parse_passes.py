@@ -36,7 +36,7 @@ def test_a_refused_command_shows_the_passes_up_to_the_one_that_refused(cogplan):
     assert "pass 3" not in text and "dance" in err
 
 
-READERS = ["corrections", "habits", "habit destinations", "constraints", "conditions", "question", "shorthand"]
+READERS = ["corrections", "habits", "habit destinations", "constraints", "conditions", "clearing", "question", "shorthand"]
 
 
 def test_parse_json_lists_what_each_reader_did_before_the_passes(cogplan):
@@ -56,7 +56,7 @@ def test_parse_text_shows_the_readers_then_the_passes(cogplan):
     assert status == 0
     assert [line.split(":")[0] for line in lines if line.startswith("reader ")] == [
         f"reader {n} {name}" for n, name in enumerate(READERS, 1)]
-    assert lines.index("reader 7 shorthand: -") < lines.index("pass 1 normalise:")
+    assert lines.index("reader 8 shorthand: -") < lines.index("pass 1 normalise:")
 
 
 def test_a_refused_command_shows_the_readers_too(cogplan):
