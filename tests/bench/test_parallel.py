@@ -1,12 +1,12 @@
 """`cogplan bench parallel`: each command run overlapped and one step at a time, makespans from the runs' clocks."""
 
-from cogplan.bench.parallel import DEPOT_COMMANDS, bench_parallel, describe_parallel
+from cogplan.bench.parallel import HUB_COMMANDS, bench_parallel, describe_parallel
 
 
-def test_the_depots_forklifts_overlap_and_one_at_a_time_takes_longer():
-    result = bench_parallel(("depot-3",), limit=2)
+def test_the_hubs_forklifts_overlap_and_one_at_a_time_takes_longer():
+    result = bench_parallel(("hub-3",), limit=2)
     (group,) = result["groups"]
-    assert group["robots"] == 3 and [row["command"] for row in group["commands"]] == list(DEPOT_COMMANDS[:2])
+    assert group["robots"] == 3 and [row["command"] for row in group["commands"]] == list(HUB_COMMANDS[:2])
     assert group["succeeded"] == {"parallel": 2, "sequential": 2}
     for row in group["commands"]:
         overlapped, in_turn = row["parallel"]["makespan_s"], row["sequential"]["makespan_s"]

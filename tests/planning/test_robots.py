@@ -48,8 +48,8 @@ def test_goals_about_one_item_are_one_part_planned_with_every_robot(kitchen):
 
 
 def test_three_forklifts_share_six_crates():
-    depot = load_scene("depot")
-    three = with_robots(depot, 3)
+    hub = load_scene("hub")
+    three = with_robots(hub, 3)
     goals = [parse_atom(f"(stored {colour}_crate dock_{1 if i < 3 else 2})")
              for i, colour in enumerate(("red", "blue", "green", "yellow", "white", "black"))]
     plan = plan_for_robots(three, three.initial_state, goals, "auto", 60)

@@ -39,9 +39,9 @@ def test_one_robot_keeps_the_atoms_of_today():
     assert all("robot1" not in step for step in result.report.executed)
 
 
-def test_three_forklifts_ship_six_crates_in_the_depot():
+def test_three_forklifts_ship_six_crates_in_the_hub():
     result, _ = _run("take the red crate, the blue crate and the green crate to dock 1 and the yellow crate, "
-                     "the white crate and the black crate to dock 2", scene="depot")
+                     "the white crate and the black crate to dock 2", scene="hub")
     assert result.success, result.error
     lifts = [step for step in result.report.executed if step.startswith("(lift ")]
     assert len(lifts) == 6 and {step.split()[1] for step in lifts} == {"robot1", "robot2", "robot3"}

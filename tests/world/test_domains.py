@@ -60,7 +60,7 @@ def test_the_packaged_kitchen_loads_from_another_working_folder(elsewhere):
 
 def test_a_domains_folder_in_the_working_folder_is_not_read(elsewhere):
     depot_domains(elsewhere / "domains")
-    with pytest.raises(UsageError, match="no scene named 'depot'; known scenes: kitchen, warehouse$"):
+    with pytest.raises(UsageError, match="no scene named 'depot'; known scenes: hub, kitchen, warehouse$"):
         load_scene("depot")
 
 
@@ -105,7 +105,7 @@ def test_several_folders_joined_by_pathsep_are_searched_in_order(tmp_path, monke
     assert load_scene("depot").path == extra / "depot" / "scenes" / "depot.toml"
     assert load_scene("kitchen").path == over / "household" / "scenes" / "kitchen.toml"
     assert load_scene("warehouse").path == domains_root() / "warehouse" / "scenes" / "warehouse.toml"
-    with pytest.raises(UsageError, match="no scene named 'garage'; known scenes: depot, kitchen, warehouse$"):
+    with pytest.raises(UsageError, match="no scene named 'garage'; known scenes: depot, hub, kitchen, warehouse$"):
         load_scene("garage")
 
 

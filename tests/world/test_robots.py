@@ -32,10 +32,10 @@ def test_slots_keep_one_place_per_robot_and_one_hand_each(kitchen):
     assert not at("(holding robot1 apple)") & at("(holding robot2 ball)"), "two hands, two things"
 
 
-def test_the_depot_places_its_forklifts_by_its_robots_tables():
-    depot = load_scene("depot")
-    assert robots_in(depot) == 3
-    three = with_robots(depot, robots_in(depot))
+def test_the_hub_places_its_forklifts_by_its_robots_tables():
+    hub = load_scene("hub")
+    assert robots_in(hub) == 3
+    three = with_robots(hub, robots_in(hub))
     facts = {str(atom) for atom in three.initial_state.facts}
     assert {"(robot-in robot1 rack_a)", "(robot-in robot2 rack_b)", "(robot-in robot3 rack_c)"} <= facts
 

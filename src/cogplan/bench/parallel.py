@@ -5,7 +5,7 @@ they may (the default), and with `--sequential`. The figures are each command's 
 and its makespan ratio, parallel over sequential, in simulated seconds from the first action's
 start to the last one's end; and the median ratio, by group: the kitchen with its one robot (an
 appliance's work overlapping the robot's) and with two, a generated home with two, on PyBullet;
-and the warehouse's depot with three forklifts, on the symbolic backend timed by the domain's
+and the warehouse's hub with three forklifts, on the symbolic backend timed by the domain's
 durations (the warehouse has no physics).
 """
 
@@ -58,7 +58,7 @@ HOME_PAIRS = (
     "put the ball on the table and the brown glove on the coffee table",
     "put the bowl on the table and the red book on the bookshelf",
 )
-DEPOT_COMMANDS = (
+HUB_COMMANDS = (
     "take the red crate, the blue crate and the green crate to dock 1 and the yellow crate, the white crate and "
     "the black crate to dock 2",
     "take the red crate to dock 1, the green crate to dock 2 and the white crate to dock 1",
@@ -67,8 +67,8 @@ DEPOT_COMMANDS = (
     "take the red crate to rack b, the yellow crate to rack c and the black crate to rack a",
     "take every crate to dock 2",
 )
-GROUPS = ("kitchen-1", "kitchen-2", "home-2", "depot-3")
-SYMBOLIC_TICK_S = 0.5  # the depot's clock: simulated seconds a tick stands for
+GROUPS = ("kitchen-1", "kitchen-2", "home-2", "hub-3")
+SYMBOLIC_TICK_S = 0.5  # the hub's clock: simulated seconds a tick stands for
 
 
 def bench_parallel(groups: tuple[str, ...] = GROUPS, seed: int = 1,
@@ -100,7 +100,7 @@ def _group(group: str, folder: str) -> tuple[str, int, tuple[str, ...], str]:
 
         path = write_generated_scene(*HOME, Path(folder) / "home.toml")
         return str(path), 2, HOME_PAIRS, "pybullet"
-    return "depot", 3, DEPOT_COMMANDS, "symbolic"
+    return "hub", 3, HUB_COMMANDS, "symbolic"
 
 
 def _bench_group(group, scene, robots, commands, backend, seed, progress) -> dict:

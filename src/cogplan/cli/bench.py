@@ -81,9 +81,9 @@ def add_parser(commands) -> None:
     p = which.add_parser("parallel", help="commands with independent parts on PyBullet, overlapped and one step at a "
                          "time: success both ways and the makespan ratio")
     p.add_argument("--seed", type=int, default=1, help="the simulation's seed (default: 1)")
-    p.add_argument("--group", action="append", default=[], choices=("kitchen-1", "kitchen-2", "home-2", "depot-3"),
+    p.add_argument("--group", action="append", default=[], choices=("kitchen-1", "kitchen-2", "home-2", "hub-3"),
                    help="run this group only; repeatable (default: all four: the kitchen with 1 and 2 robots, a "
-                   "generated home with 2, the depot with 3 forklifts)")
+                   "generated home with 2, the hub with 3 forklifts)")
     options.json_output(p)
     p = which.add_parser("memory", help="a household memory write (committed) and read, in a file of its own")
     p.add_argument("--writes", type=options.AT_LEAST_ONE, default=200, help="writes to time (default: 200)")

@@ -73,6 +73,18 @@ class TidyRules:
 
 
 @dataclass(frozen=True)
+class Category:
+    """What a category of things is called ("fruit", "cleaning tools"), what its things are for ("eat" in
+    "something to eat") and the broader categories they belong to as well (a fruit is food)."""
+
+    name: str
+    words: tuple[str, ...] = ()
+    purposes: tuple[str, ...] = ()
+    within: tuple[str, ...] = ()
+    mass: tuple[str, ...] = ()  # its words said of all its things with "the": "the food"
+
+
+@dataclass(frozen=True)
 class DomainSpec:
     """Everything cogplan knows of a domain besides its PDDL actions."""
 
@@ -112,6 +124,9 @@ class DomainSpec:
             return True
         atoms = (*action.preconditions, *action.add_effects, *action.delete_effects)
         return any(atom.predicate in self.robot for atom in atoms)
+    # What kinds of thing are ([categories], [kinds]): "a fruit", "the dishes", "something to eat".
+    categories: Mapping[str, Category] = field(default_factory=dict)
+    kinds: Mapping[str, tuple[str, ...]] = field(default_factory=dict)  # a noun -> its categories
 
     def verbs(self, role: str) -> frozenset[str]:
         """The verbs declared under `role` in [verbs]; none when the domain declares none."""
@@ -226,6 +241,8 @@ def _from_tables(spec: Path, pddl: Path, data: Mapping[str, Any]) -> DomainSpec:
         scene_keys={k: str(v) for k, v in data.get("scene_keys", {}).items()},
         robot=tuple(predicates.get("robot", ())),
         schedule={k: float(v) for k, v in data.get("schedule", {}).items()},
+        categories=_categories(data.get("categories", {})),
+        kinds=_kinds(data.get("kinds", {}), data.get("categories", {})),
     )
 
 
@@ -235,6 +252,25 @@ def _duration(action: str, value: Any) -> float | str | None:
     if isinstance(value, (int, float)) and not isinstance(value, bool) and value >= 0:
         return float(value)
     raise ValueError(f"action {action!r}: duration must be seconds (a number) or {DISTANCE!r}, not {value!r}")
+
+
+def _categories(table: Mapping[str, Any]) -> dict[str, Category]:
+    categories = {name: Category(name, tuple(" ".join(w.lower().split()) for w in spec.get("words", ())),
+                                 tuple(spec.get("for", ())), tuple(spec.get("within", ())), tuple(spec.get("mass", ())))
+                  for name, spec in table.items()}
+    for category in categories.values():
+        unknown = [name for name in category.within if name not in categories]
+        if unknown:
+            raise ValueError(f"category {category.name!r} is within {unknown[0]!r}, which [categories] does not declare")
+    return categories
+
+
+def _kinds(table: Mapping[str, Any], categories: Mapping[str, Any]) -> dict[str, tuple[str, ...]]:
+    for noun, names in table.items():
+        unknown = [name for name in names if name not in categories]
+        if unknown:
+            raise ValueError(f"[kinds] says a {noun} is a {unknown[0]}, which [categories] does not declare")
+    return {noun.lower(): tuple(names) for noun, names in table.items()}
 
 
 # [verbs] roles whose verbs must be the first word of an intent's words; the others name verbs of no intent.
