@@ -235,3 +235,26 @@ def test_ctrl_c_at_the_prompt_drops_the_line_and_the_session_goes_on(monkeypatch
     monkeypatch.setattr(prompt, "save_history", lambda history: None)
     assert list(prompt.prompted_lines()) == ["pick up the ball"]
 
+
+
+def test_an_empty_line_typed_at_the_prompt_is_an_empty_command_and_a_script_s_blank_lines_separate(monkeypatch):
+    import io
+    import sys
+
+    from cogplan.cli import prompt
+    from cogplan.cli.shell import interact
+
+    monkeypatch.setattr(sys, "stdin", type("Tty", (io.StringIO,), {"isatty": lambda self: True})())
+    monkeypatch.setattr(prompt, "prompted_lines", lambda: iter(["", "   ", "pick up the ball", ":quit"]))
+    terminal, lines = prompt.command_lines(None)
+    assert terminal and list(lines) == ["", "", "pick up the ball"]
+    out = io.StringIO()
+    session = Session(RunConfig(backend="symbolic", keep_records=False))
+    try:
+        assert interact(session, out, json_mode=True) == 0
+    finally:
+        session.close()
+    answers = [json.loads(line) for line in out.getvalue().splitlines()]
+    assert [a["error"]["kind"] if a["error"] else None for a in answers] == ["unparseable", "unparseable", None]
+    _, scripted = prompt.command_lines(["", "  ", "# a comment", "pick up the ball"])
+    assert list(scripted) == ["pick up the ball"]

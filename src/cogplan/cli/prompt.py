@@ -22,7 +22,10 @@ def command_lines(lines: Iterable[str] | None) -> tuple[bool, Iterator[str]]:
     def wanted() -> Iterator[str]:
         for raw in source:
             line = raw.strip()
-            if not line or line.startswith("#"):
+            if not line and terminal:
+                yield line  # typed at the prompt, an empty command is told it is one (`unparseable`)
+                continue
+            if not line or line.startswith("#"):  # in a script, blank lines and comments only separate commands
                 continue
             if line in QUIT:
                 return
