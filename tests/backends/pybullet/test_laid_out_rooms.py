@@ -1,4 +1,4 @@
-"""Scenes that give no poses, laid out and built in physics: an imported ALFRED kitchen and a generated home.
+"""Scenes that give no poses, laid out and built in physics: an imported ALFRED kitchen and generated homes.
 
 Judged on the bodies: where they start, the item really in the hand, really hot from the
 simulated oven, really resting on the table; and on the state perceived at the end.
@@ -18,7 +18,7 @@ from cogplan.trees import execute_stages
 from cogplan.world import goal_objects, load_scene, parse_atom
 from cogplan.world.generate import generate_scene_tables, scene_toml
 
-from checks import lying_in, resting_on
+from checks import finger_contacts, lying_in, position, resting_on
 
 pytestmark = [pytest.mark.pybullet, pytest.mark.slow]
 
@@ -72,3 +72,30 @@ def test_the_red_cup_is_carried_to_the_table_in_a_generated_home(tmp_path):
         carry_out(home, backend, [["(on red_cup table)"]])
         assert resting_on(backend, "red_cup", "table")
         assert len(backend.world.rooms) > 2 and backend.world.floor is not None
+
+
+def behind_doors(home) -> list[tuple[str, str]]:
+    """(item, container) for every item the home starts with inside a piece closed by a hinged door."""
+    with PyBulletBackend(home, seed=0) as backend:
+        doors = {name for name, furn in backend.world.furniture.items()
+                 if furn.shape.model.moving is not None and furn.shape.model.moving.joint_type == "revolute"}
+    return sorted((a.args[0], a.args[1]) for a in home.initial_state if a.predicate == "in" and a.args[1] in doors)
+
+
+@pytest.mark.parametrize("objects, seed", [(60, 1), (60, 3), (80, 4)])
+def test_every_item_behind_a_door_in_a_generated_home_is_taken_out(tmp_path, objects, seed):
+    """The open door's leaf may stand on the floor straight out from an item laid inside (the
+    kitchen's fridge opens to 1.5 rad): the base then stands aside, within the arm's reach."""
+    path = tmp_path / "home.toml"
+    path.write_text(scene_toml(generate_scene_tables(objects, seed)))
+    home = load_scene(path)
+    inside = behind_doors(home)
+    assert ("apple", "fridge") in inside and len(inside) >= 2
+    for item, container in inside:
+        with PyBulletBackend(home, seed=0) as backend:
+            assert lying_in(backend, item, container)
+            low = position(backend, item)[2]
+            report = carry_out(home, backend, [[f"(holding {item})"]])
+            assert f"(take-out {item} {container})" in report.executed
+            assert all(finger_contacts(backend, item)), (item, container)  # in both fingers, read from the bodies
+            assert position(backend, item)[2] > low + 0.1, (item, container)  # and carried up out of it

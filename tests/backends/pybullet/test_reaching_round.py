@@ -131,3 +131,23 @@ def test_a_replan_repeating_an_action_that_cannot_be_done_in_the_same_state_give
         _give_up_on_repeats([pick], {str(pick): (why, state)}, state, goal)
     moved = WorldState(frozenset({Atom("on", ("apple", "counter"))}))
     _give_up_on_repeats([pick], {str(pick): (why, state)}, moved, goal)  # things changed: worth trying
+
+
+def test_a_spot_on_furniture_beyond_the_arms_reach_from_free_floor_is_unreachable(kitchen):
+    """The base stands straight out from the table's front where it can; a spot by the table's back
+    edge is farther from any free floor than the arm reaches, and is said to be out of reach."""
+    from cogplan.backends.pybullet.errors import Unreachable
+    from cogplan.backends.pybullet.motion import stance_for
+
+    backend = PyBulletBackend(kitchen, seed=0)
+    try:
+        table, params = backend.world.furniture["table"], backend.robot.params
+        near_front = (1.6, 1.3)  # the table's front edge at y = 1.4
+        stance = stance_for(backend.ctx, table, near_front)
+        assert stance.x == pytest.approx(1.6) and stance.yaw == pytest.approx(-math.pi / 2)
+        reach = math.hypot(stance.x - near_front[0], stance.y - near_front[1]) - params.mount_forward
+        assert params.reach - 1e-9 <= reach <= params.max_reach
+        with pytest.raises(Unreachable, match="within the arm's reach of \\(1.60, 0.65\\)"):
+            stance_for(backend.ctx, table, (1.6, 0.65))  # its back edge at y = 0.6
+    finally:
+        backend.close()

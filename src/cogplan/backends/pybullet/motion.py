@@ -14,7 +14,7 @@ import pybullet as p
 
 from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.errors import SkillFailed, Unreachable
-from cogplan.backends.pybullet.navigation import line_free, nearest_free, plan_path
+from cogplan.backends.pybullet.navigation import line_free, plan_path
 from cogplan.backends.pybullet.params import XY, XYZ, Pose2D, Quaternion
 from cogplan.backends.pybullet.world import FurnitureBody
 from cogplan.backends.pybullet.robot import FINGERS, wrap_angle
@@ -177,22 +177,39 @@ def _shorten(path: list[tuple[float, float]], by: float) -> list[tuple[float, fl
     return points
 
 
+STANCE_ASIDE = 0.4  # how far to either side of straight out a stance at furniture may stand
+STANCE_STEP = 0.02
+
+
 def stance_for(ctx: SimContext, furn: FurnitureBody, target_xy: XY, reach: float | None = None) -> Pose2D:
-    """Where the base stands to work at `target_xy` on `furn`: in front of it, facing it, on free floor."""
-    robot = ctx.robot.params
-    reach = robot.reach if reach is None else reach
-    nx, ny = furn.normal
+    """Where the base stands to work at `target_xy` on `furn`: in front of it, facing it, on free floor
+    from which the arm's mount is within its reach of the target.
+
+    Straight out from the front at the preferred reach, or a little farther, where that floor is
+    free; else the free floor nearest that, to one side (an open door's leaf, a neighbour or an
+    item on the floor may stand straight out). With no such floor the target is plainly out of
+    reach (`Unreachable`), not tried from where the hand would stop short of it.
+    """
+    params = ctx.robot.params
+    reach = params.reach if reach is None else reach
+    normal, side = np.array(furn.normal), np.array([-furn.normal[1], furn.normal[0]])
+    target = np.asarray(target_xy[:2], float)
+    ideal = target + normal * (reach + params.mount_forward)
     grid = ctx.grid()
-    for extra in np.arange(0.0, 0.8, 0.02):
-        d = reach + robot.mount_forward + extra
-        x, y = target_xy[0] + nx * d, target_xy[1] + ny * d
-        if grid.free(x, y):
-            return Pose2D(x, y, math.atan2(-ny, -nx))
-    d = reach + robot.mount_forward
-    spot = nearest_free(grid, target_xy[0] + nx * d, target_xy[1] + ny * d)
-    if spot is None:
-        raise SkillFailed(f"no free floor in front of {furn.name}")
-    return Pose2D(spot[0], spot[1], math.atan2(target_xy[1] - spot[1], target_xy[0] - spot[0]))
+    candidates = [(extra, 0.0) for extra in np.arange(0.0, params.max_reach - reach + 1e-9, STANCE_STEP)]
+    straight_out = len(candidates)
+    candidates += sorted(((extra, lateral) for extra, _ in candidates[:straight_out]
+                          for lateral in np.arange(-STANCE_ASIDE, STANCE_ASIDE + 1e-9, STANCE_STEP) if lateral),
+                         key=lambda c: math.hypot(*c))
+    for index, (extra, lateral) in enumerate(candidates):
+        x, y = ideal + normal * extra + side * lateral
+        if np.linalg.norm((x, y) - target) - params.mount_forward > params.max_reach or not grid.free(x, y):
+            continue
+        if index < straight_out:
+            return Pose2D(float(x), float(y), math.atan2(-normal[1], -normal[0]))
+        return Pose2D(float(x), float(y), math.atan2(target[1] - y, target[0] - x))
+    raise Unreachable(f"there is no free floor in front of the {furn.name.replace('_', ' ')} within the arm's "
+                      f"reach of ({target[0]:.2f}, {target[1]:.2f})")
 
 
 FLOOR_DIRECTIONS = 12  # stance directions round an item on the floor, 30 degrees apart (and 12 between, if need be)
