@@ -352,8 +352,9 @@ def let_go(ctx: SimContext, body: int, feedback: str) -> Ticks:
     """Open the fingers fully off the item `body`, which the hand no longer holds by constraint.
 
     A squeezed thin box can jam between the finger pads in the simulation where a real gripper
-    would let it fall: the pads lose their friction while they open, and if the item still
-    touches both, the fingers stop colliding with it until the hand has risen clear of it.
+    would let it fall, and a thin slice can stay pressed to one pad: the pads lose their friction
+    while they open, and if the item still touches either, the fingers stop colliding with it
+    until the hand has risen clear of it.
     """
     robot = ctx.robot
     robot.set_pad_friction(0.0)
@@ -361,7 +362,7 @@ def let_go(ctx: SimContext, body: int, feedback: str) -> Ticks:
         yield from set_fingers(ctx, robot.params.finger_open, feedback)
     finally:
         robot.set_pad_friction(robot.params.pad_friction)
-    if not all(robot.fingers_touching(body)):
+    if not any(robot.fingers_touching(body)):
         return
     c = ctx.client
     for finger in FINGERS:
