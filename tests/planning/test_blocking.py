@@ -20,3 +20,13 @@ def test_a_goal_unreachable_from_the_start_is_blamed_on_no_change(kitchen):
                                                 delete=[parse_atom("(on red_cup counter)")])
     now = before.with_changes(add=[parse_atom("(robot-at table)")], delete=[parse_atom("(robot-at kitchen)")])
     assert blocking_changes(kitchen, before, now, [parse_atom("(on red_cup table)")]) == []
+
+
+def test_an_item_lost_from_sight_is_blamed_on_where_it_is_not_on_what_was_done_to_it(kitchen):
+    """Sliced and washed, then seen nowhere (it stuck to the gripper as it was put down): its being
+    nowhere blocks the goal; its being sliced or clean, also changed, does not."""
+    before = kitchen.initial_state
+    now = before.with_changes(add=[parse_atom("(sliced apple)"), parse_atom("(clean apple)")],
+                              delete=[parse_atom("(in apple fridge)")])
+    goal = parse_atom("(on apple table)")
+    assert blocking_changes(kitchen, before, now, [goal]) == [Blocking(goal, (), (parse_atom("(in apple fridge)"),))]

@@ -37,3 +37,21 @@ def test_a_goal_reachable_still_after_a_change_is_not_blamed_on_it(kitchen):
                                    on_event=_cup_moved_when_the_pick_is_refused(backend, "(on red_cup kitchen_floor)"))
     assert report.success, report.error
     assert "(pick red_cup kitchen_floor)" in report.executed
+
+
+def test_an_item_lost_from_sight_is_said_to_be_nowhere(kitchen):
+    """The cup, its pick refused, is seen on nothing and in nothing afterwards (it stuck to the gripper,
+    say): the account says it is no longer on the counter and is nowhere the robot can act on it."""
+    backend = SymbolicBackend(kitchen, ticks_per_action=0, refusals={"pick": "the cup stuck to the gripper"})
+    understanding = understand("put the red cup on the table", kitchen)
+
+    def lost(event):
+        if event.kind == EventKind.ACTION_END and event.data.get("action") == "(pick red_cup counter)":
+            backend.state = backend.state.with_changes(delete=[parse_atom("(on red_cup counter)")])
+
+    report = execute_understanding(understanding, kitchen, backend, RunConfig(backend="symbolic"),
+                                   kitchen.initial_state, on_event=lost)
+    assert not report.success and report.error.kind == "unsolvable"
+    assert report.error.message.endswith(
+        "the red cup on the table cannot be reached, because the red cup is no longer on the counter, and the robot "
+        "sees it on nothing, in nothing and not in its hand")

@@ -10,7 +10,7 @@ before unified-planning is imported.
 """
 
 from cogplan.planning.environment import AUTO, available_planners, planning_environment  # first: see above
-from cogplan.planning.blocking import Blocking, blocking_changes
+from cogplan.planning.blocking import Blocking, blocking_changes, place_predicates
 from cogplan.planning.choices import expand_choices, settle_choices
 from cogplan.planning.deadlines import deadline
 from cogplan.planning.memo import plans_remembered
@@ -41,6 +41,7 @@ __all__ = [
     "domain_shape",
     "expand_choices",
     "load_pddl_problem",
+    "place_predicates",
     "plan_for_goals",
     "planning_environment",
     "plans_remembered",

@@ -3,7 +3,8 @@
 The check is the one plan-time unsolvable errors use (`validation.unreachable_goals`, Fast
 Downward's reachability in the delete relaxation): a goal atom no action can make true from the
 state now is tried again with one object's changes since the command began put back; a change
-whose undoing makes the atom reachable again is what blocks it.
+whose undoing makes the atom reachable again is what blocks it, narrowed to the part of it that
+alone does (where the object is, or one other fact of it).
 """
 
 from __future__ import annotations
@@ -26,18 +27,46 @@ class Blocking:
 
 
 def blocking_changes(scene: Scene, before: WorldState, now: WorldState, goals: Sequence[Goal]) -> list[Blocking]:
-    """Each goal atom unreachable from `now` whose reach one object's change since `before` took away, with it."""
+    """Each goal atom unreachable from `now` whose reach one object's change since `before` took away,
+    with the least of that object's change that does (`_least`)."""
     atoms = [goal for goal in goals if not isinstance(goal, AnyOf)]
     unreachable = unreachable_goals(build_problem(scene, now, goals), atoms)
     changes = _changes_by_object(before, now)
     found = []
     for goal in unreachable:
         for appeared, vanished in changes:
-            undone = now.with_changes(add=vanished, delete=appeared)
-            if not unreachable_goals(build_problem(scene, undone, [goal]), [goal]):
-                found.append(Blocking(goal, appeared, vanished))
+            if _unblocks(scene, now, goal, appeared, vanished):
+                found.append(_least(scene, now, goal, appeared, vanished))
                 break
     return found
+
+
+def place_predicates(scene: Scene) -> frozenset[str]:
+    """The predicates that say where an item is: the domain's position ones (on, in) and holding."""
+    return frozenset(scene.domain.position) | {"holding"}
+
+
+def _unblocks(scene: Scene, now: WorldState, goal: Atom, appeared: Sequence[Atom], vanished: Sequence[Atom]) -> bool:
+    undone = now.with_changes(add=vanished, delete=appeared)
+    return not unreachable_goals(build_problem(scene, undone, [goal]), [goal])
+
+
+def _least(scene: Scene, now: WorldState, goal: Atom, appeared: tuple[Atom, ...],
+           vanished: tuple[Atom, ...]) -> Blocking:
+    """Of one object's changes whose undoing lets a plan reach `goal`, the part that alone does: where
+    it is (its position and holding facts, one change: a move), else one of its other facts; else all.
+
+    A potato that was sliced and washed and then lost from sight is blocked by its being nowhere,
+    not by its being clean or sliced.
+    """
+    where = place_predicates(scene)
+    moved = (tuple(a for a in appeared if a.predicate in where), tuple(v for v in vanished if v.predicate in where))
+    parts = [moved] + [((a,), ()) for a in appeared if a.predicate not in where] + [
+        ((), (v,)) for v in vanished if v.predicate not in where]
+    for part in parts:
+        if any(part) and part != (appeared, vanished) and _unblocks(scene, now, goal, *part):
+            return Blocking(goal, *part)
+    return Blocking(goal, appeared, vanished)
 
 
 def _changes_by_object(before: WorldState, now: WorldState) -> list[tuple[tuple[Atom, ...], tuple[Atom, ...]]]:

@@ -20,15 +20,22 @@ def explained(error: Unsolvable, scene: Scene, before: WorldState, now: WorldSta
     blockings = blocking_changes(scene, before, now, goals)
     if not blockings:
         return error
-    reasons = "; ".join(f"{goal_in_words(b.goal)} cannot be reached, because {_why(b, scene)}" for b in blockings)
+    reasons = "; ".join(f"{goal_in_words(b.goal)} cannot be reached, because {_why(b, scene, now)}" for b in blockings)
     return Unsolvable(f"{error.message}: {reasons}", [str(b.goal) for b in blockings])
 
 
-def _why(blocking: Blocking, scene: Scene) -> str:
-    """ "the bowl is on the bookshelf, where no action reaches it"; of a fact gone, "… is no longer …"."""
+def _why(blocking: Blocking, scene: Scene, now: WorldState) -> str:
+    """ "the bowl is on the bookshelf, where no action reaches it"; of a fact gone, "… is no longer …",
+    and of an item now in no place the robot knows, that it is nowhere."""
+    from cogplan.planning import place_predicates
+
     if not blocking.appeared:
-        return (" and ".join(fact_in_words(atom, now=False) for atom in blocking.vanished)
-                + ", and where it is now no action reaches it")
+        gone = " and ".join(fact_in_words(atom, now=False) for atom in blocking.vanished)
+        item = blocking.vanished[0].args[0] if blocking.vanished and blocking.vanished[0].args else None
+        where = place_predicates(scene)
+        if item is not None and not any(a.predicate in where and a.args[:1] == (item,) for a in now):
+            return f"{gone}, and the robot sees it on nothing, in nothing and not in its hand"
+        return gone + ", and where it is now no action reaches it"
     return " and ".join(fact_in_words(atom) + (", where no action reaches it" if atom.predicate in scene.domain.position
                                                 else ", which no action undoes") for atom in blocking.appeared)
 
