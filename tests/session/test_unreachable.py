@@ -41,7 +41,7 @@ def test_a_goal_reachable_still_after_a_change_is_not_blamed_on_it(kitchen):
 
 def test_an_item_lost_from_sight_is_said_to_be_nowhere(kitchen):
     """The cup, its pick refused, is seen on nothing and in nothing afterwards (it stuck to the gripper,
-    say): the account says it is no longer on the counter and is nowhere the robot can act on it."""
+    say): the account says it is no longer on the counter and is in no place an action takes it from."""
     backend = SymbolicBackend(kitchen, ticks_per_action=0, refusals={"pick": "the cup stuck to the gripper"})
     understanding = understand("put the red cup on the table", kitchen)
 
@@ -53,5 +53,5 @@ def test_an_item_lost_from_sight_is_said_to_be_nowhere(kitchen):
                                    kitchen.initial_state, on_event=lost)
     assert not report.success and report.error.kind == "unsolvable"
     assert report.error.message.endswith(
-        "the red cup on the table cannot be reached, because the red cup is no longer on the counter, and the robot "
-        "sees it on nothing, in nothing and not in its hand")
+        "the red cup on the table cannot be reached, because the red cup is no longer on the counter, and it is now "
+        "on or in nothing an action takes it from, nor in the robot's hand")

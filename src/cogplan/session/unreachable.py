@@ -34,7 +34,7 @@ def _why(blocking: Blocking, scene: Scene, now: WorldState) -> str:
         item = blocking.vanished[0].args[0] if blocking.vanished and blocking.vanished[0].args else None
         where = place_predicates(scene)
         if item is not None and not any(a.predicate in where and a.args[:1] == (item,) for a in now):
-            return f"{gone}, and the robot sees it on nothing, in nothing and not in its hand"
+            return f"{gone}, and it is now on or in nothing an action takes it from, nor in the robot's hand"
         return gone + ", and where it is now no action reaches it"
     return " and ".join(fact_in_words(atom) + (", where no action reaches it" if atom.predicate in scene.domain.position
                                                 else ", which no action undoes") for atom in blocking.appeared)

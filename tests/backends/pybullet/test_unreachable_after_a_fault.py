@@ -35,6 +35,6 @@ def test_a_cup_knocked_where_no_action_reaches_is_named_in_the_account(kitchen):
         assert report.error.candidates == ("(on red_cup table)",)
         account = RunResult("put the red cup on the table", "pybullet", report, understanding).account()
         assert ("the red cup on the table cannot be reached, because the red cup is no longer on the counter, "
-                "and where it is now no action reaches it") in account, account
+                "and it is now on or in nothing an action takes it from, nor in the robot's hand") in account, account
     finally:
         backend.close()
