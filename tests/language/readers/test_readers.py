@@ -66,7 +66,7 @@ def test_where_a_habit_sends_things_is_written_in_before_the_passes(kitchen):
 
 def test_a_question_is_answered_by_the_question_reader_and_the_shorthand_not_asked(kitchen):
     reading = read("where is the red cup?", kitchen)
-    assert [found.reader for found in reading.readers] == RULES[:7]
+    assert [found.reader for found in reading.readers] == RULES[:8]
     assert reading.answer.facts == ("(on red_cup counter)",) and reading.readers[-1].output == reading.answer.to_json()
     assert reading.mentions[0].names == ("red_cup",)
 
@@ -86,7 +86,7 @@ def test_a_refusal_by_a_reader_carries_the_readers_so_far_and_its_error(kitchen)
     with pytest.raises(UnknownObject) as refused:
         read("put the cup in the sink, but don't touch the dragon", kitchen)
     trace = refused.value.reading.trace_json()
-    assert [r["reader"] for r in trace["readers"]] == RULES[:4] and trace["passes"] == []
+    assert [r["reader"] for r in trace["readers"]] == RULES[:5] and trace["passes"] == []
     assert "dragon" in trace["readers"][-1]["output"]["error"]
 
 
@@ -96,7 +96,7 @@ def test_a_refusal_by_a_pass_carries_every_reader_and_the_passes_up_to_it(kitche
     reading = refused.value.reading
     assert isinstance(reading, Reading) and [r.reader for r in reading.readers] == RULES
     assert reading.passes[-1].name == "intents" and "dragon" in reading.passes[-1].output["error"]
-    assert "reader 8 shorthand: -" in reading.describe_trace() and "pass 8 intents:" in reading.describe_trace()
+    assert "reader 9 shorthand: -" in reading.describe_trace() and "pass 8 intents:" in reading.describe_trace()
 
 
 def test_the_model_reader_asked_first_says_why_its_goals_were_not_used(kitchen, monkeypatch):
