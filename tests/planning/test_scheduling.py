@@ -109,3 +109,23 @@ def test_a_drive_lasts_by_its_length_on_the_laid_out_floor(kitchen):
     assert where["bookshelf"] != where["sink"]
     (near_s,), (far_s,) = step_durations(near, kitchen), step_durations(far, kitchen)
     assert far_s > near_s > kitchen.domain.schedule["drive_overhead"]
+
+
+def test_a_scene_freed_takes_its_laid_out_positions_with_it():
+    """Positions are kept while their scene lives: a freed scene's are dropped, and a new scene, which may
+    take the freed one's id, is laid out afresh rather than handed the old positions."""
+    import gc
+    import weakref
+
+    from cogplan.world import load_scene
+
+    scene = load_scene("kitchen")
+    first = place_positions(scene)
+    assert place_positions(scene) is first  # kept while the scene lives
+    freed = weakref.ref(scene)
+    del scene
+    gc.collect()
+    assert freed() is None  # nothing in the cache holds the scene
+    again = load_scene("kitchen")
+    positions = place_positions(again)
+    assert positions is not first and positions == first

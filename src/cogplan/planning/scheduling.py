@@ -12,6 +12,7 @@ the domain's ([actions] duration), a drive's from its length on the laid-out flo
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
@@ -127,11 +128,19 @@ def step_durations(actions: Sequence[GroundAction], scene: Scene) -> tuple[float
 
 
 def place_positions(scene: Scene) -> dict[str, tuple[float, float]]:
-    """`_positions(scene)`, kept for the scene: laying a large home out takes a while."""
-    return _POSITIONS.setdefault(id(scene), (scene, _positions(scene)))[1]
+    """`_positions(scene)`, kept while the scene lives: laying a large home out takes a while. The scene
+    is held by a weak reference, so a session's scenes are freed with it and a freed one's id, taken by
+    a later scene, never finds its positions."""
+    for held, positions in _POSITIONS:
+        if held() is scene:
+            return positions
+    _POSITIONS[:] = [(held, positions) for held, positions in _POSITIONS if held() is not None]
+    positions = _positions(scene)
+    _POSITIONS.append((weakref.ref(scene), positions))
+    return positions
 
 
-_POSITIONS: dict[int, tuple[Scene, dict[str, tuple[float, float]]]] = {}  # the scene kept, so its id is not reused
+_POSITIONS: list[tuple[weakref.ref, dict[str, tuple[float, float]]]] = []
 
 
 def _positions(scene: Scene) -> dict[str, tuple[float, float]]:
@@ -156,19 +165,24 @@ def _positions(scene: Scene) -> dict[str, tuple[float, float]]:
     return positions
 
 
+def branch_layout(actions: Sequence[GroundAction], edges: Sequence[Edge],
+                  scene: Scene) -> tuple[tuple[Edge, ...], tuple[int, ...], frozenset[int]]:
+    """How a parallel tree lays `actions` out, ordered by `edges`: the edges its branches wait on (each
+    robot's turns added to them), its steps by scheduled start (the order to tick the branches in), and
+    the steps that need a robot."""
+    robot = performers(actions, scene)
+    schedule = schedule_plan(step_durations(actions, scene), edges, robot)
+    kept = tuple(sorted(set(edges) | set(schedule.robot_edges())))
+    by_start = tuple(sorted(range(len(actions)), key=lambda i: (schedule.starts[i], i)))
+    return kept, by_start, frozenset(i for i, needs in enumerate(robot) if needs)
+
+
 def plan_orderer(scene: Scene):
-    """For the executor (`trees.executor.Orderer`): a plan's actions -> (the edges its parallel tree keeps,
-    the robot's turns included; its steps by scheduled start, the order to tick the tree's branches in;
-    the steps that need the robot)."""
+    """For the executor (`trees.executor.Orderer`): a plan's actions -> `branch_layout` of its partial order."""
     from cogplan.planning.ordering import plan_order
 
     def order(actions: Sequence[GroundAction]) -> tuple[tuple[Edge, ...], tuple[int, ...], frozenset[int]]:
-        edges = plan_order(actions)
-        robot = performers(actions, scene)
-        schedule = schedule_plan(step_durations(actions, scene), edges, robot)
-        kept = tuple(sorted(set(edges) | set(schedule.robot_edges())))
-        by_start = tuple(sorted(range(len(actions)), key=lambda i: (schedule.starts[i], i)))
-        return kept, by_start, frozenset(i for i, needs in enumerate(robot) if needs)
+        return branch_layout(actions, plan_order(actions), scene)
 
     return order
 

@@ -59,6 +59,7 @@ class CommandPlan:
         """The plan compiled into a behaviour tree (a py_trees root), as the executor would run it in one stage:
         parallel branches where steps may overlap, one step after another when `sequential`."""
         from cogplan.planning import action_parameters
+        from cogplan.planning.scheduling import branch_layout
         from cogplan.trees import compile_plan_to_tree
         from cogplan.trees.compiler import DEFAULT_RETRIES, no_recovery
         from cogplan.trees.parallel import compile_parallel_plan
@@ -68,9 +69,7 @@ class CommandPlan:
         options = dict(retries=retries or DEFAULT_RETRIES, recoverable=recoverable, parameters=parameters)
         if self.sequential or self.scene is None or len(self.actions) < 2:
             return compile_plan_to_tree(self.actions, **options)
-        schedule = self.schedule()
-        edges = sorted(set(self.order) | set(schedule.robot_edges()))
-        by_start = sorted(range(len(self.actions)), key=lambda i: (schedule.starts[i], i))
+        edges, by_start, _ = branch_layout(self.actions, self.order, self.scene)
         return compile_parallel_plan(self.actions, edges, branch_order=by_start, **options)
 
 
