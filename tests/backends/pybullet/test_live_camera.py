@@ -52,3 +52,29 @@ def test_no_frame_is_rendered_while_nobody_watches(backend):
     watching["now"] = True
     backend.advance(5)
     assert len(frames) >= 1
+
+
+def test_with_two_robots_the_camera_shows_a_close_up_of_each(kitchen, succeed):
+    """The column beside the overview holds robot1's close-up above robot2's; robot2 driving off changes its
+    own close-up, not robot1's."""
+    from dataclasses import replace
+
+    from cogplan.backends.pybullet import PyBulletBackend
+    from cogplan.world.robots import with_robots
+
+    two = with_robots(replace(kitchen, layout={**kitchen.layout, "robots": [{"at": "living_room"}]}), 2)
+    sim = PyBulletBackend(two, seed=1)
+    try:
+        before = _picture(sim.camera_jpeg())
+        succeed(sim, "navigate", "robot2", "living_room", "kitchen")
+        after = _picture(sim.camera_jpeg())
+    finally:
+        sim.close()
+    height, width = before.shape[:2]
+    overview = height * 4 // 3
+    assert width == overview + overview // 2  # the overview, then a column of two close-ups at half size
+    top, bottom = slice(0, height // 2), slice(height // 2, height)
+    column = slice(overview, width)
+    assert np.abs(before[bottom, column] - after[bottom, column]).mean() > 1.0, "robot2's close-up followed it"
+    assert np.abs(before[top, column] - after[top, column]).mean() < np.abs(
+        before[bottom, column] - after[bottom, column]).mean(), "robot1, standing still, is seen as before"

@@ -143,7 +143,7 @@ class PyBulletBackend:
             p.disconnect(physicsClientId=self.client)
             raise
         self._camera_params = framed(record_params, self.ctx.world.rooms)
-        self._recorder = (Recorder(self.client, record, self._camera_params, follow=self._robot_xy)
+        self._recorder = (Recorder(self.client, record, self._camera_params, follow=self._robots_xy)
                           if record else None)
         if self._recorder is not None:
             self.ctx.on_step.append(lambda ctx: self._recorder.maybe_capture(ctx.sim_time_s))
@@ -156,20 +156,20 @@ class PyBulletBackend:
     skill = property(lambda self: self.ctx.skill)
 
     def camera_jpeg(self) -> bytes:
-        """What the cameras see now (the overview beside a close-up of the robot), as JPEG."""
-        return jpeg_bytes(camera_frame(self.client, self._camera_params, self._robot_xy))
+        """What the cameras see now (the overview beside a close-up of each robot), as JPEG."""
+        return jpeg_bytes(camera_frame(self.client, self._camera_params, self._robots_xy))
 
     def watch_camera(self, show: Callable[[bytes, float], None], every_s: float = 0.3,
                      wanted: Callable[[], bool] = lambda: True) -> None:
         """Call `show(jpeg, sim_time)` with a camera frame about every `every_s` wall seconds while the
         simulation steps and `wanted()` (someone watches): a live view's pictures, from the thread that
         steps it. A frame costs ~0.1 s of rendering."""
-        camera = LiveCamera(self.client, self._camera_params, self._robot_xy, show, every_s, wanted)
+        camera = LiveCamera(self.client, self._camera_params, self._robots_xy, show, every_s, wanted)
         self.ctx.on_step.append(lambda ctx: camera.maybe_show(ctx.sim_time_s))
 
-    def _robot_xy(self) -> tuple[float, float]:
-        pose = self.ctx.robot.base_pose()
-        return pose.x, pose.y
+    def _robots_xy(self) -> list[tuple[float, float]]:
+        """Where each robot stands on the floor, robot1 first: the close-ups' aim."""
+        return [(pose.x, pose.y) for pose in (robot.base_pose() for robot in self.ctx.shared.robots)]
 
     @property
     def sim_time_s(self) -> float:

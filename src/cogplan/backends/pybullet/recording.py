@@ -1,4 +1,4 @@
-"""Pictures of a run: the fixed overview beside a close-up that follows the robot, saved as a GIF or PNGs."""
+"""Pictures of a run: the fixed overview beside a close-up that follows each robot, saved as a GIF or PNGs."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import io
 import time
 from dataclasses import replace
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Sequence
 
 import numpy as np
 import pybullet as p
@@ -34,12 +34,13 @@ def overview_image(client: int, params: RecordParams) -> np.ndarray:
     return _render(client, params.eye, params.target, params.fov, params.size)
 
 
-def close_up_image(client: int, params: RecordParams, robot_xy: tuple[float, float]) -> np.ndarray:
+def close_up_image(client: int, params: RecordParams, robot_xy: tuple[float, float],
+                   size: tuple[int, int] | None = None) -> np.ndarray:
     """An RGB image looking at the robot from behind its front-left, close enough to see the gripper."""
     x, y = robot_xy
     target = (x, y, params.close_up_height)
     eye = tuple(t + o for t, o in zip(target, params.close_up_offset))
-    return _render(client, eye, target, params.close_up_fov, params.size)
+    return _render(client, eye, target, params.close_up_fov, size or params.size)
 
 
 def _render(client: int, eye, target, fov: float, size: tuple[int, int]) -> np.ndarray:
@@ -50,12 +51,21 @@ def _render(client: int, eye, target, fov: float, size: tuple[int, int]) -> np.n
     return np.reshape(np.asarray(rgb, dtype=np.uint8), (height, width, 4))[:, :, :3]
 
 
-def camera_frame(client: int, params: RecordParams, follow: Callable[[], tuple[float, float]] | None = None) -> np.ndarray:
-    """The overview, with the close-up of the robot beside it when `follow` gives where it is."""
+def camera_frame(client: int, params: RecordParams,
+                 follow: Callable[[], Sequence[tuple[float, float]]] | None = None) -> np.ndarray:
+    """The overview, with a close-up of each robot `follow` gives the place of beside it: one robot's at
+    the overview's size, several robots' in a column as tall as the overview, the first robot's on top."""
     frame = overview_image(client, params)
-    if follow is not None:
-        frame = np.concatenate([frame, close_up_image(client, params, follow())], axis=1)
-    return frame
+    places = list(follow()) if follow is not None else []
+    if not places:
+        return frame
+    width, height = params.size
+    count = len(places)
+    size = (max(1, width // count), max(1, height // count))
+    column = np.concatenate([close_up_image(client, params, place, size) for place in places], axis=0)
+    if column.shape[0] < height:  # the rows' rounding: pad the column to the overview's height
+        column = np.pad(column, ((0, height - column.shape[0]), (0, 0), (0, 0)))
+    return np.concatenate([frame, column], axis=1)
 
 
 def jpeg_bytes(frame: np.ndarray, quality: int = 75) -> bytes:
@@ -87,8 +97,8 @@ class LiveCamera:
 class Recorder:
     """Takes a frame every `params.every_s` simulated seconds; `save()` writes them out.
 
-    With `follow` (a function giving the robot's floor position) each frame shows the
-    overview on the left and a close-up of the robot on the right.
+    With `follow` (a function giving each robot's floor position) each frame shows the
+    overview on the left and a close-up of each robot on the right.
     """
 
     def __init__(
@@ -96,7 +106,7 @@ class Recorder:
         client: int,
         target: str | Path,
         params: RecordParams = RecordParams(),
-        follow: Callable[[], tuple[float, float]] | None = None,
+        follow: Callable[[], Sequence[tuple[float, float]]] | None = None,
     ):
         self.client = client
         self.target = Path(target)
