@@ -5,6 +5,11 @@ this process, in these workers or on a cluster. A worker that dies (killed, out 
 crash in native code) is replaced and its spec tried once more; a spec whose second worker
 dies too gets `lost(spec, message)` as its result. Ctrl-C reaches the parent only: workers
 ignore SIGINT, and are ended when the caller stops reading the results.
+
+Each worker leads a process group of its own, so that ending it ends the processes it started (a
+planner runs in a child process of its own) rather than leaving them to run out their time limits:
+the pool ends a worker's whole group, and a worker whose parent is gone, even killed outright, ends
+its own group.
 """
 
 from __future__ import annotations
@@ -13,6 +18,8 @@ import multiprocessing
 import os
 import queue
 import signal
+import threading
+import time
 from dataclasses import dataclass
 from typing import Any, Callable, Iterator, Sequence
 
@@ -40,12 +47,32 @@ def run_specs(
         pool.dismiss()
 
 
+ORPHAN_CHECK_S = 1.0  # how often a worker looks whether its parent is still there
+
+
 def _serve(function: Callable[[Spec], Result], todo, done, parent: int) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when to stop
+    os.setpgid(0, 0)
+    threading.Thread(target=_end_when_orphaned, args=(parent,), name="orphan-check", daemon=True).start()
     for index, spec in iter(todo.get, None):
         if os.getppid() != parent:  # the parent was killed: nobody reads the results
             return
         done.put((os.getpid(), index, function(spec)))
+
+
+def _end_when_orphaned(parent: int) -> None:
+    """End this worker's process group, itself and its planners, once its parent is gone."""
+    while os.getppid() == parent:
+        time.sleep(ORPHAN_CHECK_S)
+    os.killpg(0, signal.SIGKILL)
+
+
+def _end_group(pid: int, how: signal.Signals) -> None:
+    """Send `how` to the process group worker `pid` leads: the worker and what it started."""
+    try:
+        os.killpg(pid, how)
+    except (ProcessLookupError, PermissionError):  # the group is gone already
+        pass
 
 
 @dataclass
@@ -86,6 +113,10 @@ class _Pool:
         # Not a daemon: the planner may run in a child process of its own.
         process = self.context.Process(target=_serve, args=(self.function, todo, self.done, os.getpid()))
         process.start()
+        try:  # the worker makes its group too; whichever comes first, the group is there before it is ended
+            os.setpgid(process.pid, process.pid)
+        except (PermissionError, ProcessLookupError):  # it did already, or it has already gone
+            pass
         self.workers[process.pid] = worker = _Worker(process, todo)
         return worker
 
@@ -100,6 +131,7 @@ class _Pool:
             if worker.process.is_alive():
                 continue
             del self.workers[pid]
+            _end_group(pid, signal.SIGKILL)  # what it left running
             index = worker.index
             if index is None:
                 continue
@@ -115,8 +147,9 @@ class _Pool:
             raise InternalError("every worker stopped before the work was done")
 
     def dismiss(self) -> None:
-        for worker in self.workers.values():
-            if worker.process.is_alive():
-                worker.process.terminate()
-        for worker in self.workers.values():
-            worker.process.join(timeout=5)
+        running = [pid for pid, worker in self.workers.items() if worker.process.is_alive()]
+        for pid in running:
+            _end_group(pid, signal.SIGTERM)
+        for pid in running:
+            self.workers[pid].process.join(timeout=5)
+            _end_group(pid, signal.SIGKILL)  # a planner slow to end
