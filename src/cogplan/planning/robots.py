@@ -46,7 +46,7 @@ def robot_domain(domain: Problem, robot_predicates: Iterable[str]) -> Problem:
 
 
 def _action_for_robots(action: InstantaneousAction, own: set[str], fluents: dict, robot) -> InstantaneousAction:
-    if not any(_mentions(expression, own) for expression in _expressions(action)):
+    if not any(mentions_any(expression, own) for expression in action_expressions(action)):
         return action
     env = action.environment
     parameters = OrderedDict([(ROBOT_PARAMETER, robot), *((p.name, p.type) for p in action.parameters)])
@@ -73,14 +73,16 @@ def _action_for_robots(action: InstantaneousAction, own: set[str], fluents: dict
     return rewritten
 
 
-def _expressions(action: InstantaneousAction):
+def action_expressions(action: InstantaneousAction):
+    """Every expression of `action`: its preconditions, its effects' fluents and their conditions."""
     yield from action.preconditions
     for effect in action.effects:
         yield effect.fluent
         yield effect.condition
 
 
-def _mentions(node, own: set[str]) -> bool:
+def mentions_any(node, own: set[str]) -> bool:
+    """Whether expression `node` reads any fluent named in `own`."""
     if node.is_fluent_exp() and node.fluent().name in own:
         return True
-    return any(_mentions(arg, own) for arg in node.args)
+    return any(mentions_any(arg, own) for arg in node.args)

@@ -109,21 +109,30 @@ def _tails(durations: Sequence[float], after: Mapping[int, set[int]]) -> dict[in
 
 def step_durations(actions: Sequence[GroundAction], scene: Scene) -> tuple[float, ...]:
     """How long each action takes, by the domain's [actions] durations; drives by their length."""
-    domain = scene.domain
-    where = place_positions(scene)
-    speed = domain.schedule.get("drive_speed", 0.6)
-    overhead = domain.schedule.get("drive_overhead", 1.5)
-    unknown = domain.schedule.get("unknown_drive", 6.0)
     durations = []
     for action in actions:
-        spec = domain.actions.get(action.name)
-        declared = spec.duration if spec is not None else None
-        if declared == DISTANCE or (declared is None and action.name in DRIVE_ACTIONS):
-            ends = [where.get(arg) for arg in action.args[-2:]]
-            durations.append(overhead + math.dist(*ends) / speed if len(ends) == 2 and all(ends) else unknown)
-        else:
-            durations.append(float(declared) if declared is not None else DEFAULT_DURATION_S)
+        declared = declared_duration(scene, action.name)
+        durations.append(drive_duration(scene, *action.args[-2:]) if declared is None else declared)
     return tuple(durations)
+
+
+def declared_duration(scene: Scene, action: str) -> float | None:
+    """The seconds the domain gives `action` (DEFAULT_DURATION_S if none); None for a drive, timed by its length."""
+    spec = scene.domain.actions.get(action)
+    declared = spec.duration if spec is not None else None
+    if declared == DISTANCE or (declared is None and action in DRIVE_ACTIONS):
+        return None
+    return float(declared) if declared is not None else DEFAULT_DURATION_S
+
+
+def drive_duration(scene: Scene, *ends: str) -> float:
+    """How long a drive between two places takes at [schedule]'s speed; [schedule]'s unknown_drive when
+    either has no position on the laid-out floor."""
+    schedule = scene.domain.schedule
+    where = [place_positions(scene).get(end) for end in ends]
+    if len(where) != 2 or not all(where):
+        return schedule.get("unknown_drive", 6.0)
+    return schedule.get("drive_overhead", 1.5) + math.dist(*where) / schedule.get("drive_speed", 0.6)
 
 
 def place_positions(scene: Scene) -> dict[str, tuple[float, float]]:
