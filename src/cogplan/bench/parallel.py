@@ -82,13 +82,14 @@ def bench_parallel(groups: tuple[str, ...] = GROUPS, seed: int = 1,
         for group in groups:
             if group not in GROUPS:
                 raise ValueError(f"no benchmark group {group!r}; the groups are {', '.join(GROUPS)}")
-            scene, robots, commands, backend = _group(group, folder)
+            scene, robots, commands, backend = group_world(group, folder)
             commands = commands[:limit] if limit is not None else commands
             results.append(_bench_group(group, scene, robots, commands, backend, seed, progress))
     return {"seed": seed, "groups": results}
 
 
-def _group(group: str, folder: str) -> tuple[str, int, tuple[str, ...], str]:
+def group_world(group: str, folder: str) -> tuple[str, int, tuple[str, ...], str]:
+    """A group's scene (written into `folder` when generated), robots, commands and backend."""
     if group == "kitchen-1":
         return "kitchen", 1, KITCHEN_COMMANDS, "pybullet"
     if group == "kitchen-2":

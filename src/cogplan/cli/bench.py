@@ -85,6 +85,16 @@ def add_parser(commands) -> None:
                    help="run this group only; repeatable (default: all four: the kitchen with 1 and 2 robots, a "
                    "generated home with 2, the hub with 3 forklifts)")
     options.json_output(p)
+    p = which.add_parser("temporal", help="a temporal engine's plan for bench parallel's commands against cogplan's "
+                         "schedule of its deordered plan: plans found, planning times, makespans (needs pip install "
+                         "'cogplan[temporal]')")
+    p.add_argument("--engine", default="tamer", metavar="NAME",
+                   help="the temporal engine: tamer (default), lpg-temporal or tamerlite")
+    p.add_argument("--group", action="append", default=[], choices=("kitchen-1", "kitchen-2", "home-2", "hub-3"),
+                   help="this group only; repeatable (default: kitchen-1 and kitchen-2)")
+    p.add_argument("--limit", type=options.AT_LEAST_ONE, metavar="N", help="each group's first N commands only")
+    p.add_argument("--timeout", type=float, default=60.0, help="the engine's limit per command, seconds (default: 60)")
+    options.json_output(p)
     p = which.add_parser("memory", help="a household memory write (committed) and read, in a file of its own")
     p.add_argument("--writes", type=options.AT_LEAST_ONE, default=200, help="writes to time (default: 200)")
     options.json_output(p)
@@ -115,7 +125,8 @@ def benchmark_files(p: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace, out) -> int:
     handler = {"faults": _faults, "serve": _serve, "ros2": _ros2, "plan": _engines, "optimal": _engines,
-               "startup": _startup, "parallel": _parallel, "memory": _memory}.get(args.bench, _stages)
+               "startup": _startup, "parallel": _parallel, "memory": _memory,
+               "temporal": _temporal}.get(args.bench, _stages)
     return handler(args, out)
 
 
@@ -191,6 +202,17 @@ def _parallel(args: argparse.Namespace, out) -> int:
     everything = all(group["succeeded"] == {"parallel": len(group["commands"]), "sequential": len(group["commands"])}
                      for group in result["groups"])
     return 0 if everything else 1
+
+
+def _temporal(args: argparse.Namespace, out) -> int:
+    from cogplan.bench.machine import machine_description
+    from cogplan.bench.temporal import DEFAULT_GROUPS, bench_temporal, describe_temporal
+
+    groups = tuple(dict.fromkeys(args.group)) or DEFAULT_GROUPS
+    result = {"machine": machine_description(), **bench_temporal(
+        args.engine, groups, args.timeout, args.limit, progress=lambda message: progress(args, message))}
+    print(json.dumps(result) if args.json else describe_temporal(result), file=out)
+    return 0
 
 
 def _memory(args: argparse.Namespace, out) -> int:

@@ -167,6 +167,11 @@ def _config_locations() -> list[str]:
 
 _factory.get_possible_config_locations = _config_locations  # before any environment makes its factory
 
+# Engines for temporal problems only (planning/temporal.py adds them when asked for them): UP's factory
+# imports every engine it lists when made, and Tamer's and LPG's packages cost every process 0.3 s.
+TEMPORAL_ONLY = {name: _factory.DEFAULT_ENGINES.pop(name) for name in ("tamer", "lpg", "lpg-anytime", "lpg-repairer")
+                 if name in _factory.DEFAULT_ENGINES}
+
 
 def planning_environment() -> up.environment.Environment:
     """The UP environment, set up once: quiet, and allowing an action and a predicate one name."""

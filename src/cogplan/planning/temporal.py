@@ -18,6 +18,7 @@ unflattened, Tamer refuses `(clean apple)`, since `clean` takes an `object` and 
 from __future__ import annotations
 
 import time
+import warnings
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Sequence
@@ -36,7 +37,7 @@ from unified_planning.model import (
 
 from cogplan.errors import PlannerError, PlanningTimeout, UsageError
 from cogplan.planning.built import finished
-from cogplan.planning.environment import PLANNING_LOCK, planning_environment
+from cogplan.planning.environment import PLANNING_LOCK, TEMPORAL_ONLY, planning_environment
 from cogplan.planning.problem import build_problem
 from cogplan.planning.relevance import domain_shape, relevance
 from cogplan.planning.robots import ROBOT_PARAMETER, action_expressions, mentions_any
@@ -44,7 +45,9 @@ from cogplan.planning.scheduling import DEFAULT_DURATION_S, declared_duration, d
 from cogplan.world import Goal, Scene, WorldState
 
 # The temporal engines unified-planning reaches, each with the package that brings it.
-TEMPORAL_ENGINES = {"tamer": "up-tamer==1.1.6", "lpg": "up-lpg==0.1.3", "tamerlite": "tamerlite==0.1.1"}
+# LPG through cogplan's reader of its temporal plans (planning/lpg.py); tamerlite 0.1.1 needs a newer
+# unified-planning than 1.3.0 (it asks for the UNDEFINED_INITIAL_NUMERIC_REMOVING compiler).
+TEMPORAL_ENGINES = {"tamer": "up-tamer==1.1.6", "lpg-temporal": "up-lpg==0.1.3", "tamerlite": "tamerlite==0.1.1"}
 DEFAULT_TEMPORAL_ENGINE = "tamer"
 INSTALL_HINT = "pip install 'cogplan[temporal]'"
 ROBOT_FREE = "robot-free"
@@ -89,8 +92,15 @@ def temporal_engines() -> list[str]:
     import importlib.util
 
     factory = planning_environment().factory
-    if "tamerlite" not in factory.engines and importlib.util.find_spec("tamerlite") is not None:
-        factory.add_engine("tamerlite", "tamerlite.engine", "TamerLite")  # unified-planning does not list it
+    # Added here, not when the factory is made (environment.TEMPORAL_ONLY); UP lists neither tamerlite nor lpg-temporal.
+    wanted = {"tamer": ("up_tamer", *TEMPORAL_ONLY.get("tamer", ("up_tamer.engine", "EngineImpl"))),
+              "lpg-temporal": ("up_lpg", "cogplan.planning.lpg", "LPGTemporal"),
+              "tamerlite": ("tamerlite", "tamerlite.engine", "TamerLite")}
+    for name, (package, module, class_name) in wanted.items():
+        if name not in factory.engines and importlib.util.find_spec(package) is not None:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # tamerlite says it runs its Python core, without the Rust one
+                factory.add_engine(name, module, class_name)
     installed = set(factory.engines)
     return [name for name in TEMPORAL_ENGINES if name in installed]
 
@@ -247,14 +257,13 @@ def plan_temporally(scene: Scene, state: WorldState, goals: Sequence[Goal], engi
 
 
 def _exact(seconds: float) -> Fraction:
-    """Seconds as a fraction to the hundredth: engines and the validator compute with exact times."""
-    return Fraction(seconds).limit_denominator(100)
+    """Seconds to the hundredth, exactly: engines and the validator compute with exact times, and LPG
+    prints a step's duration to four decimals, which must read back as the same number."""
+    return Fraction(round(seconds * 100), 100)
 
 
 def _engine_answer(problem: Problem, engine: str, timeout: float) -> tuple[str, list | None, str]:
     """(status name, steps as (start, action, arguments, duration) or None, log), picklable for the parent."""
-    import warnings
-
     from unified_planning.shortcuts import OneshotPlanner
 
     try:
