@@ -115,7 +115,10 @@ def temporal_problem(scene: Scene, state: WorldState, goals: Sequence[Goal], fla
     """The temporal problem of reaching `goals` from `state` (see the module's docstring); with `flat`, one type."""
     if prune:
         needed = relevance(domain_shape(scene), scene, state, goals)
-        classical = build_problem(scene, state, goals, objects=needed.objects, actions=needed.actions)
+        # every robot kept, with where it stands and what it holds: the engine chooses who does each part
+        robots = set(scene.robots)
+        kept = {*needed.objects, *robots, *(arg for atom in state if robots & set(atom.args) for arg in atom.args)}
+        classical = build_problem(scene, state, goals, objects=kept, actions=needed.actions)
     else:
         classical = build_problem(scene, state, goals)
     return finished(_Rebuilt(scene, classical, flat).problem)
