@@ -193,8 +193,10 @@ def performers(actions: Sequence[GroundAction], scene: Scene) -> list:
 
 def overlapped_order(stages: Sequence[Sequence[GroundAction]], needs_robot: Sequence[bool]) -> tuple[Edge, ...]:
     """The order a command's stages run in when an appliance's work may go on into the next stage: the steps'
-    own `plan_order` over the whole command, and every step of a stage after the robot's steps of the one
-    before (`ordering.staged_order` puts it after all of them). `needs_robot` is by step, over all stages."""
+    own `plan_order` over the whole command, and every step of a stage after the robot's steps of the stages
+    before (`ordering.staged_order` puts it after all of them). A stage of appliance work alone ("chill the
+    apple and ...") holds the next back only where `plan_order` orders them, as the executor lets such a
+    stage go at once. `needs_robot` is by step, over all stages."""
     from cogplan.planning.ordering import plan_order, transitive_reduction
 
     actions = [action for stage in stages for action in stage]
@@ -204,7 +206,6 @@ def overlapped_order(stages: Sequence[Sequence[GroundAction]], needs_robot: Sequ
         steps = range(offset, offset + len(stage))
         edges |= {(i, j) for i in previous for j in steps}
         robot = [i for i in steps if needs_robot[i]]
-        if steps:
-            previous = robot or list(steps)
+        previous = robot or previous
         offset += len(stage)
     return transitive_reduction(len(actions), edges)
