@@ -110,21 +110,30 @@ def _tails(durations: Sequence[float], after: Mapping[int, set[int]]) -> dict[in
 
 def step_durations(actions: Sequence[GroundAction], scene: Scene) -> tuple[float, ...]:
     """How long each action takes, by the domain's [actions] durations; drives by their length."""
-    domain = scene.domain
-    where = place_positions(scene)
-    speed = domain.schedule.get("drive_speed", 0.6)
-    overhead = domain.schedule.get("drive_overhead", 1.5)
-    unknown = domain.schedule.get("unknown_drive", 6.0)
     durations = []
     for action in actions:
-        spec = domain.actions.get(action.name)
-        declared = spec.duration if spec is not None else None
-        if declared == DISTANCE or (declared is None and action.name in DRIVE_ACTIONS):
-            ends = [where.get(arg) for arg in action.args[-2:]]
-            durations.append(overhead + math.dist(*ends) / speed if len(ends) == 2 and all(ends) else unknown)
-        else:
-            durations.append(float(declared) if declared is not None else DEFAULT_DURATION_S)
+        declared = declared_duration(scene, action.name)
+        durations.append(drive_duration(scene, *action.args[-2:]) if declared is None else declared)
     return tuple(durations)
+
+
+def declared_duration(scene: Scene, action: str) -> float | None:
+    """The seconds the domain gives `action` (DEFAULT_DURATION_S if none); None for a drive, timed by its length."""
+    spec = scene.domain.actions.get(action)
+    declared = spec.duration if spec is not None else None
+    if declared == DISTANCE or (declared is None and action in DRIVE_ACTIONS):
+        return None
+    return float(declared) if declared is not None else DEFAULT_DURATION_S
+
+
+def drive_duration(scene: Scene, *ends: str) -> float:
+    """How long a drive between two places takes at [schedule]'s speed; [schedule]'s unknown_drive when
+    either has no position on the laid-out floor."""
+    schedule = scene.domain.schedule
+    where = [place_positions(scene).get(end) for end in ends]
+    if len(where) != 2 or not all(where):
+        return schedule.get("unknown_drive", 6.0)
+    return schedule.get("drive_overhead", 1.5) + math.dist(*where) / schedule.get("drive_speed", 0.6)
 
 
 def place_positions(scene: Scene) -> dict[str, tuple[float, float]]:
@@ -198,8 +207,10 @@ def performers(actions: Sequence[GroundAction], scene: Scene) -> list:
 
 def overlapped_order(stages: Sequence[Sequence[GroundAction]], needs_robot: Sequence[bool]) -> tuple[Edge, ...]:
     """The order a command's stages run in when an appliance's work may go on into the next stage: the steps'
-    own `plan_order` over the whole command, and every step of a stage after the robot's steps of the one
-    before (`ordering.staged_order` puts it after all of them). `needs_robot` is by step, over all stages."""
+    own `plan_order` over the whole command, and every step of a stage after the robot's steps of the stages
+    before (`ordering.staged_order` puts it after all of them). A stage of appliance work alone ("chill the
+    apple and ...") holds the next back only where `plan_order` orders them, as the executor lets such a
+    stage go at once. `needs_robot` is by step, over all stages."""
     from cogplan.planning.ordering import plan_order, transitive_reduction
 
     actions = [action for stage in stages for action in stage]
@@ -209,7 +220,6 @@ def overlapped_order(stages: Sequence[Sequence[GroundAction]], needs_robot: Sequ
         steps = range(offset, offset + len(stage))
         edges |= {(i, j) for i in previous for j in steps}
         robot = [i for i in steps if needs_robot[i]]
-        if steps:
-            previous = robot or list(steps)
+        previous = robot or previous
         offset += len(stage)
     return transitive_reduction(len(actions), edges)
