@@ -36,7 +36,7 @@ def test_a_refused_command_shows_the_passes_up_to_the_one_that_refused(cogplan):
     assert "pass 3" not in text and "dance" in err
 
 
-READERS = ["corrections", "addressee", "habits", "habit destinations", "constraints", "conditions", "clearing", "question", "shorthand"]
+READERS = ["corrections", "addressee", "household", "habits", "habit destinations", "constraints", "conditions", "clearing", "question", "shorthand"]
 
 
 def test_parse_json_lists_what_each_reader_did_before_the_passes(cogplan):
@@ -56,14 +56,14 @@ def test_parse_text_shows_the_readers_then_the_passes(cogplan):
     assert status == 0
     assert [line.split(":")[0] for line in lines if line.startswith("reader ")] == [
         f"reader {n} {name}" for n, name in enumerate(READERS, 1)]
-    assert lines.index("reader 9 shorthand: -") < lines.index("pass 1 normalise:")
+    assert lines.index("reader 10 shorthand: -") < lines.index("pass 1 normalise:")
 
 
 def test_a_refused_command_shows_the_readers_too(cogplan):
     status, out, _ = cogplan("parse", "pick up the ball, then put the dragon in the sink", "--json")
     assert status != 0 and [found["reader"] for found in out["readers"]] == READERS
     status, out, _ = cogplan("parse", "we keep the unicorns in the drawer", "--json")
-    assert status != 0 and out["passes"] == [] and out["readers"][2]["reader"] == "habits"
-    assert "unicorns" in out["readers"][2]["output"]["error"] and out["error"]["kind"] == "unknown_object"
+    assert status != 0 and out["passes"] == [] and out["readers"][3]["reader"] == "habits"
+    assert "unicorns" in out["readers"][3]["output"]["error"] and out["error"]["kind"] == "unknown_object"
     status, text, _ = cogplan("parse", "we keep the unicorns in the drawer")
-    assert status != 0 and "reader 3 habits: error" in text and "unicorns" in text and "pass 1" not in text
+    assert status != 0 and "reader 4 habits: error" in text and "unicorns" in text and "pass 1" not in text

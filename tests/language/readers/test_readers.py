@@ -14,7 +14,7 @@ from cogplan.language.intent import Intent
 from cogplan.language.readers.order import READERS_IN_ORDER
 from cogplan.world import parse_atom
 
-RULES = ["corrections", "addressee", "habits", "habit destinations", "constraints", "conditions", "clearing", "question", "shorthand"]
+RULES = ["corrections", "addressee", "household", "habits", "habit destinations", "constraints", "conditions", "clearing", "question", "shorthand"]
 
 
 def read(text, scene, **given):
@@ -51,10 +51,10 @@ def test_the_reading_is_a_frozen_value_with_no_field_left_untyped():
 
 def test_a_command_that_only_states_habits_ends_with_the_habits_reader(kitchen):
     reading = read("we keep the cups in the drawer", kitchen)
-    assert [found.reader for found in reading.readers] == ["corrections", "addressee", "habits"]
+    assert [found.reader for found in reading.readers] == ["corrections", "addressee", "household", "habits"]
     assert reading.answer.text.startswith("noted: ") and [h.where for h in reading.noted] == ["drawer"]
     assert reading.habits == reading.noted and reading.intents == () and reading.parsed is None
-    assert reading.readers[2].output == {"stated": ["cups go in drawer"], "rest": ""}
+    assert reading.readers[3].output == {"stated": ["cups go in drawer"], "rest": ""}
 
 
 def test_where_a_habit_sends_things_is_written_in_before_the_passes(kitchen):
@@ -66,7 +66,7 @@ def test_where_a_habit_sends_things_is_written_in_before_the_passes(kitchen):
 
 def test_a_question_is_answered_by_the_question_reader_and_the_shorthand_not_asked(kitchen):
     reading = read("where is the red cup?", kitchen)
-    assert [found.reader for found in reading.readers] == RULES[:8]
+    assert [found.reader for found in reading.readers] == RULES[:9]
     assert reading.answer.facts == ("(on red_cup counter)",) and reading.readers[-1].output == reading.answer.to_json()
     assert reading.mentions[0].names == ("red_cup",)
 
@@ -86,7 +86,7 @@ def test_a_refusal_by_a_reader_carries_the_readers_so_far_and_its_error(kitchen)
     with pytest.raises(UnknownObject) as refused:
         read("put the cup in the sink, but don't touch the dragon", kitchen)
     trace = refused.value.reading.trace_json()
-    assert [r["reader"] for r in trace["readers"]] == RULES[:5] and trace["passes"] == []
+    assert [r["reader"] for r in trace["readers"]] == RULES[:6] and trace["passes"] == []
     assert "dragon" in trace["readers"][-1]["output"]["error"]
 
 
@@ -96,7 +96,7 @@ def test_a_refusal_by_a_pass_carries_every_reader_and_the_passes_up_to_it(kitche
     reading = refused.value.reading
     assert isinstance(reading, Reading) and [r.reader for r in reading.readers] == RULES
     assert reading.passes[-1].name == "intents" and "dragon" in reading.passes[-1].output["error"]
-    assert "reader 9 shorthand: -" in reading.describe_trace() and "pass 8 intents:" in reading.describe_trace()
+    assert "reader 10 shorthand: -" in reading.describe_trace() and "pass 8 intents:" in reading.describe_trace()
 
 
 def test_the_model_reader_asked_first_says_why_its_goals_were_not_used(kitchen, monkeypatch):

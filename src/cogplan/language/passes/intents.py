@@ -176,7 +176,8 @@ def _resolve(
     grounding: Grounding, role: str, context: Discourse, records: list[PhraseRecord], intent: str | None = None
 ) -> tuple[tuple[tuple[str, ...], ...], Discourse]:
     """Settle a phrase (settling.py), record why, and return the discourse that remembers what it named."""
-    groups, why = settle_grounding(grounding, context.grounding, context.choose, intent, context.goals_of)
+    groups, why = settle_grounding(grounding, context.grounding, context.choose, intent, context.goals_of,
+                                   context.preferred)
     settled = tuple(n for group in groups for n in group)
     records.append(PhraseRecord(grounding.phrase, role, settled, why))
     if grounding.landmarks:  # "the ball from the sofa ... put it there": the sofa is a place mentioned

@@ -24,7 +24,7 @@ from cogplan.language.passes.order import (
 from cogplan.language.passes.readings import ClauseReading, ClauseRefusal, ParseSoFar
 from cogplan.language.passes.trace import PassOutput, PassesSoFar, describe_passes
 from cogplan.language.passes.what_places_do import with_what_places_do
-from cogplan.language.records.discourse import Chooser, Discourse, FrameRecord, GoalsOf, PhraseRecord
+from cogplan.language.records.discourse import Chooser, Discourse, FrameRecord, GoalsOf, PhraseRecord, Preferred
 from cogplan.language.records.references import GroundingContext, Mention
 from cogplan.language.words.scene_keys import scene_value
 from cogplan.language.words.senses import PLACE_KINDS
@@ -109,6 +109,7 @@ def parse_command(
     mentions: Sequence[Mention] = (),
     *,
     goals_of: GoalsOf,
+    preferred: Sequence[Preferred] = (),
 ) -> ParsedCommand:
     """Parse and ground `text` against `scene` (relations against `state`, default the initial one).
 
@@ -119,11 +120,11 @@ def parse_command(
 
     Raises UnparseableCommand, UnknownObject, AmbiguousReference (unless `choose` picks one) or
     InvalidGoal, its `reading` the passes up to the one that refused; `choose(question, names,
-    descriptions)` is asked when a phrase fits several objects.
+    descriptions)` is asked when a phrase fits several objects, unless the household `preferred` one of them.
     """
-    parsed = _parse(text, scene, state, choose, mentions, {}, goals_of)
+    parsed = _parse(text, scene, state, choose, mentions, {}, goals_of, tuple(preferred))
     meant = _meant_by_where_it_goes(parsed.stages, scene)
-    return _parse(text, scene, state, choose, mentions, meant, goals_of) if meant else parsed
+    return _parse(text, scene, state, choose, mentions, meant, goals_of, tuple(preferred)) if meant else parsed
 
 
 def _parse(
@@ -134,6 +135,7 @@ def _parse(
     mentions: Sequence[Mention],
     meant: dict[str, tuple[str, ...]],
     goals_of: GoalsOf,
+    preferred: tuple[Preferred, ...] = (),
 ) -> ParsedCommand:
     state = scene.initial_state if state is None else state
     parse = ParseSoFar(text, scene)
@@ -146,7 +148,7 @@ def _parse(
     command, clauses = parse.command, parse.clauses
     assert command is not None
     context = Discourse(GroundingContext(command, scene, state), choose, mentions=tuple(mentions), meant=meant,
-                        goals_of=goals_of)
+                        goals_of=goals_of, preferred=preferred)
     if len(clauses) > 1 and parse.notes:  # clauses were reordered: a pronoun may point back in the text
         context = replace(context, text_mentions=mentions_in_text(sorted(clauses, key=_first_word), context))
     stages: list[tuple[Intent, ...]] = []

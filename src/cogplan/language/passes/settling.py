@@ -5,7 +5,8 @@ goal is known keeps those its goal makes sense for and does not hold for yet ("p
 the prunable one; "rinse the cup": the one not clean); what its goal is, the goal layer says
 (`goals_of`, handed in: the language layer imports no goals). Then an indefinite phrase ("a cup") lets
 any of them do, as one group; a definite one ("the cup") asks `choose`, or raises
-AmbiguousReference; one that no candidate can play its role keeps the first, so that the goal
+AmbiguousReference; either takes the household's preferred one when it stated one of exactly that kind
+among the candidates ("bring me a cup": the blue cup, the preferred cup); one that no candidate can play its role keeps the first, so that the goal
 layer says why (InvalidGoal) rather than asking "which one?".
 """
 
@@ -15,18 +16,20 @@ from typing import Sequence
 
 from cogplan.errors import AmbiguousReference, CogplanError
 from cogplan.language.intent import Intent
-from cogplan.language.records.discourse import Chooser, GoalsOf
+from cogplan.language.records.discourse import Chooser, GoalsOf, Preferred
 from cogplan.language.records.references import Grounding, GroundingContext
 from cogplan.world import Scene
 from cogplan.world.queries import describe_object
 
+PREFERRED_MARK = "the household's preference: "  # in a phrase's reason, where a preference chose the thing
+
 
 def settle_grounding(
     grounding: Grounding, context: GroundingContext, choose: Chooser | None, intent: str | None = None,
-    goals_of: GoalsOf | None = None,
+    goals_of: GoalsOf | None = None, preferred: Sequence[Preferred] = (),
 ) -> tuple[tuple[tuple[str, ...], ...], str]:
     """The objects a phrase settles on, each group one any of whose names will do, and why; `intent`'s goal
-    (by `goals_of`) narrows several candidates to those it makes sense for."""
+    (by `goals_of`) narrows several candidates to those it makes sense for, and `preferred` picks one."""
     if grounding.error is not None:
         raise grounding.error
     names = grounding.names
@@ -36,6 +39,10 @@ def settle_grounding(
         why += note
     if len(names) <= 1 or grounding.plural:
         return tuple((n,) for n in names), why
+    nouns = [context.scene.object(name).noun for name in names]
+    for preference in preferred:
+        if preference.settles(names, nouns) and grounding.fits_role:
+            return ((preference.thing,),), why + f"; {PREFERRED_MARK}{preference.why}"
     if grounding.indefinite:
         return (names,), why
     if not grounding.fits_role:

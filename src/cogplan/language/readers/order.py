@@ -25,10 +25,12 @@ from cogplan.language.readers.corrections import apply_corrections
 from cogplan.language.readers.habit_destinations import place_by_habit
 from cogplan.language.readers.habits import Habit, acknowledgement, in_force, read_statements
 from cogplan.language.readers.llm import ASKED_KINDS, read_with_model
+from cogplan.language.readers.naming import NamedPlace, read_naming, with_names
+from cogplan.language.readers.preferences import acknowledged, chosen_by_preference, mention_of, read_preference
 from cogplan.language.readers.questions import Answer, looking_first, read_question
 from cogplan.language.readers.reading import ReaderOutput, Reading
 from cogplan.language.readers.shorthand import read_shorthand
-from cogplan.language.records.discourse import Chooser, GoalsOf
+from cogplan.language.records.discourse import Chooser, GoalsOf, Preferred
 from cogplan.language.records.references import Mention
 from cogplan.world import Scene, WorldState
 
@@ -44,7 +46,10 @@ class Draft:
     choose: Chooser | None
     mentions: tuple[Mention, ...]  # for "it": an earlier command's, then what the statements named
     habits: tuple[Habit, ...]
+    places: tuple[NamedPlace, ...] = ()  # the names the household gives the room's things
+    preferred: tuple[Preferred, ...] = ()  # the one of a kind the household prefers
     noted: tuple[Habit, ...] = ()
+    told: tuple[NamedPlace | Preferred, ...] = ()  # a name or a preference the command stated
     constraints: Constraints | None = None
     reader_note: str | None = None
     ask_model: bool = False
@@ -63,7 +68,7 @@ class Draft:
                        named=tuple(named),
                        constraints=self.constraints, habits=self.habits, noted=self.noted, readers=self.readers,
                        passes=parsed.explanation.passes if parsed is not None else (), notes=self.notes,
-                       asked=self.asked)
+                       asked=self.asked, told=self.told, chosen=chosen_by_preference(parsed))
 
 
 Reader = Callable[[Draft], "tuple[Draft, JsonValue] | None"]
@@ -88,6 +93,18 @@ def _corrections(draft: Draft) -> tuple[Draft, JsonValue]:
 
     text, corrections = apply_corrections(draft.text, domain_word_forms(draft.scene.domain).verbs)
     shown = {"text": text, "corrections": [c.to_json() for c in corrections]} if text != draft.text else None
+    return replace(draft, text=text), shown
+
+
+def _household(draft: Draft) -> tuple[Draft, JsonValue]:
+    """ "the bowl is our fruit bowl", "I prefer the blue cup": noted; "the fruit bowl" after: the bowl (readers/naming.py)."""
+    told = read_naming(draft.text, draft.scene, draft.state) or read_preference(draft.text, draft.scene, draft.state)
+    if told is not None:
+        draft = replace(draft, told=(told,))
+        noted = Answer(draft.command, acknowledged(draft.told), ())
+        return replace(draft, done=draft.finished(answer=noted, named=mention_of(told))), {"told": told.text}
+    text, used = with_names(draft.text, draft.places, draft.scene, draft.state)
+    shown = {"text": text, "named by the household": [place.text for place in used]} if used else None
     return replace(draft, text=text), shown
 
 
@@ -175,6 +192,7 @@ READERS_IN_ORDER: tuple[tuple[str, Reader], ...] = (
     ("model", _by_model),  # with --nlu llm, first; with auto, once the rules refuse (read_command)
     ("corrections", _corrections),  # readers/corrections.py
     ("addressee", _addressee),  # readers/addressee.py
+    ("household", _household),  # readers/naming.py, readers/preferences.py
     ("habits", _habits),  # readers/habits.py
     ("habit destinations", _habit_destinations),  # readers/habit_destinations.py
     ("constraints", _constraints),  # readers/constraints.py
@@ -197,12 +215,15 @@ def read_command(
     choose: Chooser | None = None,
     mentions: Sequence[Mention] = (),
     habits: Sequence[Habit] = (),
+    places: Sequence[NamedPlace] = (),
+    preferred: Sequence[Preferred] = (),
     nlu: str = "spacy",
 ) -> Reading:
     """Read `command` with the readers in order, then the passes (`parse_command`) over what they leave.
 
     `mentions` are an earlier command's, for "it"; `habits` the household's habits said before (the
-    reading carries those in force after it); `goals_of` what goal atoms an intent asks for (the goal
+    reading carries those in force after it); `places` the names it gives the room's things, `preferred`
+    the one of a kind it prefers (the reading carries what the command `told` of either); `goals_of` what goal atoms an intent asks for (the goal
     layer's), for settling which of several candidates is meant; `nlu` who reads: ``spacy`` the
     rules, ``llm`` the language model first, ``auto`` the model for what the rules refuse. An error
     raised on the way carries the reading so far (its `reading`: the readers and passes up to it).
@@ -212,7 +233,7 @@ def read_command(
     if not command.strip():  # no reader may take silence for a habit, a question or a goal
         raise UnparseableCommand(EMPTY_COMMAND)
     draft = Draft(command, command, scene, state or scene.initial_state, choose, tuple(mentions), tuple(habits),
-                  ask_model=nlu == "llm")
+                  tuple(places), tuple(preferred), ask_model=nlu == "llm")
     running: str | None = None
     try:
         for running, reader in READERS_IN_ORDER:
@@ -221,7 +242,7 @@ def read_command(
                 return draft.done
         running = None
         parsed = parse_command(draft.text, scene, draft.state, choose=draft.choose, mentions=draft.mentions,
-                               goals_of=goals_of)
+                               goals_of=goals_of, preferred=draft.preferred)
         return draft.finished(parsed=parsed, intents=parsed.stages)
     except CogplanError as refusal:
         if nlu == "auto" and refusal.kind in ASKED_KINDS:

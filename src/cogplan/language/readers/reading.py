@@ -57,6 +57,8 @@ class Reading:
     passes: tuple[PassOutput, ...] = ()
     notes: tuple[str, ...] = ()  # what a reader decided for the account to say ("the pen to the table, …")
     asked: str | None = None  # a question answered once the goals, going to look, are reached
+    told: tuple = ()  # a name the household gave a thing or a preference it stated (naming.NamedPlace, Preferred)
+    chosen: tuple[str, ...] = ()  # why a preference chose a thing: "the blue cup: your preferred cup"
 
     @property
     def mentions(self) -> tuple[Mention, ...]:

@@ -42,6 +42,31 @@ class FrameRecord:
 
 
 @dataclass(frozen=True)
+class Preferred:
+    """The one of a kind a household prefers: `thing` of the things called `about` ("cup"); `said` the statement."""
+
+    about: str
+    thing: str
+    said: str = ""
+
+    @property
+    def text(self) -> str:
+        return f"your preferred {self.about} is the {self.thing.replace('_', ' ')}"
+
+    @property
+    def why(self) -> str:
+        """What the account says when it chose `thing`: "the blue cup: your preferred cup"."""
+        return f"the {self.thing.replace('_', ' ')}: your preferred {self.about}"
+
+    def settles(self, names: Sequence[str], nouns: Sequence[str]) -> bool:
+        """Whether it decides between `names` (whose nouns are `nouns`): it is one of them, all of its kind."""
+        return self.thing in names and all(noun == self.about for noun in nouns)
+
+    def to_json(self) -> dict:
+        return {"about": self.about, "thing": self.thing, "said": self.said, "text": self.text}
+
+
+@dataclass(frozen=True)
 class Discourse:
     """What later clauses need from earlier ones: mentions for pronouns, the last object and destination.
 
@@ -63,6 +88,8 @@ class Discourse:
     # What an intent's goal is, for settling which of several candidates it makes sense for (None: no goal
     # layer to ask, and every candidate is kept).
     goals_of: GoalsOf | None = None
+    # The household's preferences: of several candidates of a kind where one is meant, the preferred one.
+    preferred: tuple[Preferred, ...] = ()
 
     def with_mention(self, *mentions: Mention) -> Discourse:
         """This discourse with `mentions` named last."""
