@@ -15,15 +15,18 @@ def add_parser(commands) -> None:
     p.add_argument("command", help="the command, in quotes")
     options.scene_and_json(p)
     options.reading(p)
+    options.remembering(p)
 
 
 def run(args: argparse.Namespace, out) -> int:
+    from cogplan.session.household import known_to
     from cogplan.session.understanding import understand
     from cogplan.world import load_scene
 
     scene = load_scene(args.scene)
     try:
-        understanding = understand(args.command, scene, choose=interactive_chooser(args), nlu=options.reader_of(args))
+        understanding = understand(args.command, scene, choose=interactive_chooser(args), nlu=options.reader_of(args),
+                                   **known_to(options.memory_of(args), scene))
     except CogplanError as error:  # the readers and passes up to the one that refused: where the reading went wrong
         if error.reading is None:
             raise

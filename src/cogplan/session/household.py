@@ -1,10 +1,13 @@
 """A session's household memory: the habits, named places and preferences of its scene's household, kept in the
 store (`cogplan.memory`) and handed to the language layer as its own values.
 
-The language layer reads habits ("we keep the mugs in the cabinet") and uses them; named places
-("the fruit bowl": a name a household gives one of the room's things) and stated preferences are
-not read from commands yet: they are kept, listed, forgotten, exported and imported through this
-API (`name_place`, `state_preference`) and `cogplan memory`, for a reader to use.
+The language layer reads all three off commands and uses them: habits ("we keep the mugs in the
+cabinet") send things where they belong; named places ("the bowl is our fruit bowl": a name a
+household gives one of the room's things) ground that name to the thing; a stated preference ("I
+prefer the blue cup") settles which one of a kind is meant where one will do ("bring me a cup").
+`HouseholdMemory` keeps them in the store, where every process naming the file sees them; a session
+without a memory (`--no-memory`) keeps them for its length in a `ToldInSession`. Both are listed,
+forgotten, exported and imported alike (`cogplan memory`, `:habits`, `:forget`).
 """
 
 from __future__ import annotations
@@ -16,12 +19,15 @@ from typing import Sequence
 
 from cogplan.errors import CogplanError, UsageError
 from cogplan.language.readers.habits import Habit, forget, in_force, singular
+from cogplan.language.readers.naming import NamedPlace
+from cogplan.language.records.discourse import Preferred
 from cogplan.memory import Entry, HouseholdStore, MemoryFile, household_of, read_memory_file, write_memory_file
 from cogplan.memory.store import KINDS
 from cogplan.world import Scene
 from cogplan.world.queries import is_graspable
 
 _LEADING = re.compile(r"^(?:(?:the|our|my|a|an)\s+)+")
+_PREFERRING = re.compile(r"\b(?:favou?rite|preferred)\b")  # "forget my preferred cup": the preference about cups
 
 
 @dataclass(frozen=True)
@@ -55,12 +61,30 @@ class HouseholdMemory:
         return tuple(habit for habit in map(habit_of, self.store.entries(self.household, "habit"))
                      if self._fits(habit))
 
-    def tell(self, stated: Sequence[Habit]) -> tuple[Habit, ...]:
-        """Keep what `stated` says, each replacing older habits about the same things; the habits in force."""
+    def tell(self, stated: Sequence[Habit], told: Sequence[NamedPlace | Preferred] = ()) -> tuple[Habit, ...]:
+        """Keep what `stated` says, each replacing older habits about the same things, and the names and
+        preferences `told`; the habits in force."""
         def revise(now: tuple[Entry, ...]) -> list[Entry]:
             return [habit_entry(habit) for habit in in_force([habit_of(entry) for entry in now], stated)]
-        self.store.change(self.household, "habit", revise)
+        if stated:
+            self.store.change(self.household, "habit", revise)
+        for item in told:
+            if isinstance(item, NamedPlace):
+                self.name_place(item.name, item.thing, item.said)
+            else:
+                self.state_preference(item.about, item.text, item.said, thing=item.thing)
         return self.habits()
+
+    def told(self) -> tuple[NamedPlace | Preferred, ...]:
+        """The names and preferences in force: those about things this scene still has."""
+        places = [NamedPlace(e.value["name"], e.value["thing"], str(e.value.get("said", ""))) for e in self.places()]
+        preferred = [Preferred(e.value["about"], e.value["thing"], str(e.value.get("said", "")))
+                     for e in self.preferences() if isinstance(e.value.get("thing"), str)]
+        return tuple(item for item in (*places, *preferred) if item.thing in self.scene.objects)
+
+    def known(self) -> dict:
+        """What the household told, as `understand` takes it: `habits`, `places`, `preferred`."""
+        return {"habits": self.habits(), **as_known(self.told())}
 
     # --- named places and preferences ----------------------------------------------------------------
 
@@ -72,12 +96,15 @@ class HouseholdMemory:
         entry = Entry("place", spoken_key(name), {"name": name.strip(), "thing": thing, "said": said})
         return self._put(entry)
 
-    def state_preference(self, about: str, preference: str, said: str = "") -> Entry:
-        """Remember what this household prefers about something ("coffee": "black, in the blue cup")."""
+    def state_preference(self, about: str, preference: str, said: str = "", thing: str = "") -> Entry:
+        """Remember what this household prefers about something ("coffee": "black, in the blue cup"); `thing`,
+        an object of the room, when it prefers one of a kind ("cup": blue_cup), which commands then use."""
         if not spoken_key(about) or not preference.strip():
             raise UsageError("a preference needs what it is about and what is preferred")
-        return self._put(Entry("preference", spoken_key(about),
-                               {"about": about.strip(), "preference": preference.strip(), "said": said}))
+        if thing and thing not in self.scene.objects:
+            raise UsageError(f"there is no {thing!r} in scene {self.scene.name} to prefer", sorted(self.scene.objects))
+        return self._put(Entry("preference", spoken_key(about), {"about": about.strip(), "preference": preference.strip(),
+                                                                "said": said, **({"thing": thing} if thing else {})}))
 
     def places(self) -> tuple[Entry, ...]:
         return self.store.entries(self.household, "place")
@@ -98,6 +125,7 @@ class HouseholdMemory:
         said; otherwise `what` is grounded in the room and the habits that would send those things
         somewhere go (the cups' habit for "red cup"), with the places naming them; a phrase naming nothing
         here is matched by its words as the habits reader does ("mugs")."""
+        what = _PREFERRING.sub(" ", what)
         key = spoken_key(what)
         if not what.strip():
             return self._drop(lambda entry: True)
@@ -106,7 +134,7 @@ class HouseholdMemory:
         named = [entry for entry in (*self.places(), *self.preferences()) if entry.key == key]
         if named:
             return self._drop(lambda entry: entry in named)
-        things = self._grounded(what)
+        things = _grounded(what, self.scene)
         nouns = {self.scene.object(name).noun for name in things if is_graspable(name, self.scene)}
         if nouns:
             def about(entry: Entry) -> bool:
@@ -121,14 +149,6 @@ class HouseholdMemory:
         words = {singular(word) for word in key.split()}
         return self._drop(lambda entry: (habit_of(entry) not in kept) if entry.kind == "habit" else
                           bool(words & {singular(word) for word in entry.key.split()}))
-
-    def _grounded(self, what: str) -> tuple[str, ...]:
-        from cogplan.language.readers.phrases import ground_phrase
-
-        try:
-            return ground_phrase(what, self.scene, self.scene.initial_state).names
-        except CogplanError:  # not a phrase the room can ground: matched by its words instead
-            return ()
 
     def _drop(self, chosen) -> tuple[Entry, ...]:
         dropped: list[Entry] = []
@@ -189,6 +209,62 @@ class HouseholdMemory:
     def _fits(self, habit: Habit) -> bool:
         nouns = {obj.noun for obj in self.scene.objects.values()}
         return habit.where in self.scene.objects and bool(set(habit.nouns) & nouns)
+
+
+class ToldInSession:
+    """What a household told a session that keeps no memory (`--no-memory`): for the session's length only."""
+
+    def __init__(self, scene: Scene) -> None:
+        self.scene = scene
+        self._habits: tuple[Habit, ...] = ()
+        self._told: tuple[NamedPlace | Preferred, ...] = ()
+
+    def habits(self) -> tuple[Habit, ...]:
+        return self._habits
+
+    def known(self) -> dict:
+        return {"habits": self._habits, **as_known(self._told)}
+
+    def tell(self, stated: Sequence[Habit], told: Sequence[NamedPlace | Preferred] = ()) -> tuple[Habit, ...]:
+        """As `HouseholdMemory.tell`: each habit, name or preference replaces an older one about the same."""
+        self._habits = in_force(self._habits, stated)
+        self._told = tuple(old for old in self._told if all(told_key(old) != told_key(new) for new in told)) + tuple(told)
+        return self._habits
+
+    def forget(self, what: str = "") -> tuple:
+        """The habits about `what` (all when empty), and the names and preferences about it; what was forgotten."""
+        kept = forget(self._habits, _PREFERRING.sub(" ", what))
+        key, things = spoken_key(_PREFERRING.sub(" ", what)), set(_grounded(what, self.scene))
+        gone = tuple(item for item in self._told if not what.strip() or told_key(item).split(":")[1] == key
+                     or item.thing in things or (isinstance(item, Preferred) and item.about in key.split()))
+        dropped, self._habits = tuple(h for h in self._habits if h not in kept), kept
+        self._told = tuple(item for item in self._told if item not in gone)
+        return dropped + gone
+
+
+def known_to(path: str | None, scene: Scene) -> dict:
+    """What the household of `scene` told, in the memory at `path` (nothing without one), as `understand` takes it."""
+    return HouseholdMemory(path, scene).known() if path else {}
+
+
+def _grounded(what: str, scene: Scene) -> tuple[str, ...]:
+    from cogplan.language.readers.phrases import ground_phrase
+
+    try:
+        return ground_phrase(what, scene, scene.initial_state).names if what.strip() else ()
+    except CogplanError:  # not a phrase the room can ground: matched by its words instead
+        return ()
+
+
+def as_known(told: Sequence[NamedPlace | Preferred]) -> dict:
+    """Names and preferences as `understand` takes them: `places` and `preferred`."""
+    return {"places": tuple(t for t in told if isinstance(t, NamedPlace)),
+            "preferred": tuple(t for t in told if isinstance(t, Preferred))}
+
+
+def told_key(item: NamedPlace | Preferred) -> str:
+    """What a name or preference replaces an older one by: "place:fruit bowl", "preference:cup"."""
+    return f"place:{item.words}" if isinstance(item, NamedPlace) else f"preference:{spoken_key(item.about)}"
 
 
 def habit_entry(habit: Habit) -> Entry:

@@ -52,12 +52,15 @@ def understanding_fields(understanding: Understanding | None) -> dict:
     """What the JSON says of how a command was read: the reader, the answer, the constraints, the habits."""
     if understanding is None:
         return {"habits": []}
+    reading = understanding.reading
     return {
         **understanding.reader_fields(),
         **({"answer": understanding.answer.to_json()} if understanding.answer is not None else {}),
         **({"constraints": understanding.constraints.to_json()} if understanding.constraints else {}),
         "habits": [habit.to_json() for habit in understanding.habits],
         **({"noted": [habit.to_json() for habit in understanding.noted]} if understanding.noted else {}),
+        **({"told": [item.to_json() for item in reading.told]} if reading is not None and reading.told else {}),
+        **({"chosen": list(reading.chosen)} if reading is not None and reading.chosen else {}),
     }
 
 
@@ -148,6 +151,8 @@ def describe_run(result: RunResult) -> str:
     notes = understanding.reading.notes if understanding.reading is not None else ()
     if notes:
         lines.append("Where each thing goes: " + "; ".join(notes) + ".")
+    if understanding.reading is not None and understanding.reading.chosen:
+        lines.append("Chosen: " + "; ".join(understanding.reading.chosen) + ".")
     if not report.success:
         lines.extend(_steps_up_to_the_end(report))
     if report.makespan_s is not None and report.executed:

@@ -4,7 +4,7 @@ Every front end is an adapter over it: `cogplan run` and `plan` make a session f
 `cogplan shell` keeps one for many, the server and the ROS 2 node keep one per client session
 (through `LiveSession`), and the batch evaluations make one per description. A session holds a
 world (the scene), the backend acting in it (started on the first command that needs it), what
-earlier commands named (for "it") and the household's habits: in its memory (`config.memory`, shared by
+earlier commands named (for "it") and what the household told (habits, names, preferences): in its memory (`config.memory`, shared by
 every process that names the same file, `session/household.py`) or, without one, for the session's
 length. Each command leaves things as
 they were when it started; Ctrl-C stops the command (the tree halts the running skill), and a
@@ -68,13 +68,13 @@ class Session:
         self.choose = choose
         self.front_end = front_end
         self.mentions: tuple = ()
-        self._habits: tuple = ()  # cogplan.language.readers.habits.Habit: where this household keeps things, as told
         self.memory = None  # the household's memory (session.household.HouseholdMemory), where the config names one
-        if self.config.memory:
-            from cogplan.session.household import HouseholdMemory
+        from cogplan.session.household import HouseholdMemory, ToldInSession
 
+        if self.config.memory:
             self.memory = HouseholdMemory(self.config.memory, self.scene)
             self.memory.habits()  # a file that cannot be used is said now, not at the first command
+        self._told = self.memory or ToldInSession(self.scene)  # what the household told: kept in memory, or here
         self.last: RunResult | None = None
         self.last_tree = ""  # the last command's tree as text, with its statuses
         self._backend = backend
@@ -121,19 +121,18 @@ class Session:
     def habits(self) -> tuple:
         """The household's habits in force: its memory's now (another process may have told one), else those
         told in this session."""
-        return self.memory.habits() if self.memory is not None else self._habits
+        return self._told.habits()
 
     def understand(self, command: str) -> Understanding:
         """`command` read against the state now, with what earlier commands named and the habits told;
         the session remembers what this one names and the habits it states (in the memory, committed
         before this returns, so a habit acknowledged is a habit kept)."""
         understanding = understand(command, self.scene, self.state, choose=self._chooser(command),
-                                   mentions=self.mentions, nlu=self.config.reader, habits=self.habits)
+                                   mentions=self.mentions, nlu=self.config.reader, **self._told.known())
         self.mentions = (understanding.mentions or self.mentions)[-MENTIONS_KEPT:]
-        if self.memory is None:
-            self._habits = understanding.habits
-        elif understanding.noted:
-            understanding = replace(understanding, habits=self.memory.tell(understanding.noted))
+        told = understanding.reading.told if understanding.reading is not None else ()
+        if understanding.noted or told:
+            understanding = replace(understanding, habits=self._told.tell(understanding.noted, told))
         return understanding
 
     def plan(self, command: str) -> CommandPlan:
@@ -142,7 +141,7 @@ class Session:
 
         with plans_remembered():
             understanding = understand(command, self.scene, self.state, choose=self._chooser(command),
-                                       mentions=self.mentions, nlu=self.config.reader, habits=self.habits)
+                                       mentions=self.mentions, nlu=self.config.reader, **self._told.known())
             planned = plan_understanding(understanding, self.scene, self.state, self.config.planner, self.config.timeout)
             return replace(planned, sequential=self.config.sequential)
 
@@ -269,15 +268,9 @@ class Session:
     # --- what the session remembers ------------------------------------------------------------------
 
     def forget(self, what: str = "") -> tuple:
-        """Drop what the household told about `what` (everything when empty): the habits, and in a memory the
-        places and preferences too (`HouseholdMemory.forget`); what was forgotten."""
-        if self.memory is not None:
-            return self.memory.forget(what)
-        from cogplan.language.readers.habits import forget
-
-        kept = forget(self._habits, what)
-        dropped, self._habits = tuple(h for h in self._habits if h not in kept), kept
-        return dropped
+        """Drop what the household told about `what` (everything when empty): its habits, the names it gave
+        and its preferences (`HouseholdMemory.forget`, `ToldInSession.forget`); what was forgotten."""
+        return self._told.forget(what)
 
     def reset(self) -> None:
         """Back to the scene's start: a new backend, nothing mentioned, no last command (habits stay)."""

@@ -56,11 +56,12 @@ class Understanding:
 
 def understand(
     command: str, scene: Scene, state: WorldState | None = None, choose: Chooser | None = None, mentions: Sequence = (),
-    nlu: str = "spacy", habits: Sequence = (),
+    nlu: str = "spacy", habits: Sequence = (), places: Sequence = (), preferred: Sequence = (),
 ) -> Understanding:
     """Read a command (the language layer's `read_command`), then make goal stages of what was read;
     `mentions` are an earlier command's, for "it"; `habits` the household's habits said before (the
-    understanding carries those in force after it).
+    understanding carries those in force after it), `places` the names it gave things, `preferred` the
+    one of each kind it prefers (what the command told of those is its reading's `told`).
 
     `nlu` names the reader: ``spacy`` the rules; ``llm`` the language model first, the rules when its
     goals fail the checks; ``auto`` the model only for a command the rules refuse as unparseable or
@@ -71,7 +72,8 @@ def understand(
     from cogplan.language.readers.constraints import check_goals
 
     reading = read_command(command, scene, state, goals_of=lambda intent: intent_to_atoms(intent, scene),
-                           choose=choose, mentions=mentions, habits=habits, nlu=nlu)
+                           choose=choose, mentions=mentions, habits=habits, places=places,
+                           preferred=preferred, nlu=nlu)
     try:
         goals = GoalStages(reading.atoms, scene) if reading.atoms is not None else intents_to_goals(reading.intents, scene)
         if scene.robots:  # "(holding apple)": any robot the command lets act may hold it

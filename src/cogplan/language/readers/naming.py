@@ -74,7 +74,7 @@ def read_naming(text: str, scene: Scene, state: WorldState) -> NamedPlace | None
             thing_said, name = split
         else:
             thing_said, name = match.group("thing"), match.group("name")
-        thing = one_thing(thing_said, scene, state, f"to call {_quoted(name)}")
+        thing = one_thing(thing_said, scene, state, f"to call 'the {name_words(name)}'")
         _check_unshadowed(name, thing, scene)
         return NamedPlace(f"the {name_words(name)}", thing, said)
     return None
@@ -112,8 +112,7 @@ def one_thing(phrase: str, scene: Scene, state: WorldState, why: str) -> str:
     grounding = ground_phrase(phrase, scene, state)
     if grounding.error is not None:
         if isinstance(grounding.error, UnknownObject):
-            raise UnknownObject(f"there is no {_quoted(phrase)} here {why}: {grounding.error.message}",
-                                grounding.error.candidates)
+            raise UnknownObject(f"{grounding.error.message} ({why})", grounding.error.candidates)
         raise grounding.error
     names = grounding.names
     if not names:
