@@ -128,3 +128,66 @@ def test_memory_errors_have_a_kind_and_an_exit_status(tmp_path, cogplan):
     assert status == 2 and answer["error"]["kind"] == "usage"
     status, answer, _ = cogplan("run", "x", "--server", "http://127.0.0.1:9", "--memory", "a", "--json")
     assert status == 2 and "keeps the household memory it was started with" in answer["error"]["message"]
+
+
+# --- named places and preferences ------------------------------------------------------------------------------
+
+
+def test_a_named_place_told_to_one_shell_is_used_by_a_shell_started_after_it(tmp_path, cogplan):
+    memory = tmp_path / "memory.sqlite3"
+    told = talk(shell_process(tmp_path, memory, "one"), ["the coffee table is our reading table",
+                                                          "I prefer the blue cup"])
+    assert told[0]["answer"]["text"] == "noted: 'the reading table' is the coffee table"
+    assert told[0]["told"][0]["thing"] == "coffee_table" and told[0]["error"] is None
+    assert told[1]["answer"]["text"] == "noted: your preferred cup is the blue cup"
+    used = talk(shell_process(tmp_path, memory, "two"), ["put the blue book on the reading table", "bring me a cup",
+                                                         ":forget reading table", ":forget my preferred cup"])
+    assert used[0]["goals"] == [["(on blue_book coffee_table)"]] and used[0]["success"]
+    assert used[1]["goals"] == [["(delivered blue_cup)"]] and used[1]["chosen"] == ["the blue cup: your preferred cup"]
+    status, listing, _ = cogplan("memory", "list", "--memory", str(memory), "--json")
+    assert status == 0 and listing["places"] == [] and listing["preferences"] == []
+
+
+def test_parse_shows_the_households_name_and_preference(tmp_path, cogplan):
+    memory = str(tmp_path / "memory.sqlite3")
+    for told in ("we call the bowl the fruit bowl", "call the sofa the comfy spot", "my favourite cup is the blue one"):
+        assert cogplan("run", told, "--backend", "symbolic", "--memory", memory, "--json")[0] == 0
+    status, text, _ = cogplan("parse", "put the red cup on the comfy spot", "--memory", memory)
+    assert status == 0 and "named by the household 'the comfy spot' is the sofa" in text
+    assert "(on red_cup sofa)" in text
+    status, parsed, _ = cogplan("parse", "bring me the cup", "--memory", memory, "--json")
+    phrase = parsed["explanation"]["noun_phrases"][0]
+    assert status == 0 and phrase["names"] == ["blue_cup"] and "your preferred cup" in phrase["why"]
+    status, clean, _ = cogplan("parse", "put the red cup on the comfy spot", "--no-memory", "--json")
+    assert status != 0 and clean["error"]["kind"] == "unknown_object"
+    status, forgot, _ = cogplan("memory", "forget", "cup", "--memory", memory, "--json")
+    assert status == 0 and [f["kind"] for f in forgot["forgotten"]] == ["preference"]
+    status, forgot, _ = cogplan("memory", "forget", "the fruit bowl", "--memory", memory, "--json")
+    assert status == 0 and [f["kind"] for f in forgot["forgotten"]] == ["place"]
+
+
+def test_a_name_for_what_the_room_lacks_or_already_names_is_refused_and_nothing_kept(tmp_path, cogplan):
+    memory = str(tmp_path / "memory.sqlite3")
+    status, answer, _ = cogplan("run", "the vase is our fruit bowl", "--backend", "symbolic", "--memory", memory,
+                                "--json")
+    assert status != 0 and answer["error"]["kind"] == "unknown_object" and "vase" in answer["error"]["message"]
+    status, answer, _ = cogplan("run", "call the bowl the red cup", "--backend", "symbolic", "--memory", memory,
+                                "--json")
+    assert status != 0 and answer["error"]["kind"] == "invalid_goal" and "already" in answer["error"]["message"]
+    status, listing, _ = cogplan("memory", "list", "--memory", memory, "--json")
+    assert status == 0 and listing["places"] == [] and listing["preferences"] == []
+
+
+def test_a_restarted_server_uses_the_name_told_before_it_stopped(tmp_path):
+    memory = tmp_path / "memory.sqlite3"
+    options = ("--backend", "symbolic", "--memory", str(memory))
+    with launched(tmp_path, *options) as served:
+        status, session = served.request("POST", "/api/sessions", {})
+        status, told = served.request("POST", f"/api/sessions/{session['id']}/commands",
+                                      {"command": "the sofa is our comfy spot"}, timeout=60)
+        assert status == 200 and told["answer"]["text"] == "noted: 'the comfy spot' is the sofa"
+    with launched(tmp_path, *options) as again:
+        status, session = again.request("POST", "/api/sessions", {})
+        status, put = again.request("POST", f"/api/sessions/{session['id']}/commands",
+                                    {"command": "put the ball on our comfy spot"}, timeout=60)
+        assert status == 200 and put["goals"] == [["(on ball sofa)"]] and put["success"]

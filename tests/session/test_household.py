@@ -7,7 +7,7 @@ import json
 
 import pytest
 
-from cogplan.errors import MemoryUnusable, UsageError
+from cogplan.errors import AmbiguousReference, MemoryUnusable, UsageError
 from cogplan.session import RunConfig, Session
 from cogplan.session.household import HouseholdMemory
 
@@ -116,3 +116,62 @@ def test_a_session_on_a_memory_that_is_no_database_fails_at_once(kitchen, tmp_pa
     with pytest.raises(MemoryUnusable, match="is not a database"):
         remembering(path, kitchen)
     assert path.read_text() == "a text file\n" * 200
+
+
+def test_a_name_told_in_one_session_is_used_by_the_next_and_forgotten_as_said(kitchen, tmp_path):
+    path = tmp_path / "memory.sqlite3"
+    with remembering(path, kitchen) as first:
+        noted = first.run("the coffee table is our reading table")
+        assert noted.to_json()["answer"]["text"] == "noted: 'the reading table' is the coffee table"
+        assert noted.report.executed == [] and first.state == kitchen.initial_state
+    with remembering(path, kitchen) as second:
+        put = second.run("put the blue book on the reading table")
+        assert put.understanding.goals.as_strings() == [["(on blue_book coffee_table)"]] and put.report.success
+        assert [entry.kind for entry in second.forget("the reading table")] == ["place"]
+        assert second.plan("put the blue book on the reading table").understanding.goals.as_strings() == \
+            [["(on blue_book table)"]]
+
+
+def test_a_preference_resolves_which_cup_and_the_account_says_so(kitchen, tmp_path):
+    from cogplan.session.presentation import describe_run
+
+    path = tmp_path / "memory.sqlite3"
+    with remembering(path, kitchen) as first:
+        first.run("my favourite cup is the blue one")
+    with remembering(path, kitchen) as second:
+        brought = second.run("bring me the cup")
+        assert brought.report.success and "(delivered blue_cup)" in {str(atom) for atom in second.state}
+        assert "Chosen: the blue cup: your preferred cup." in describe_run(brought)
+        assert brought.to_json()["chosen"] == ["the blue cup: your preferred cup"]
+        assert [entry.kind for entry in second.forget("my preferred cup")] == ["preference"]
+        second.reset()  # nothing mentioned: "the cup" is not the cup just brought
+        with pytest.raises(AmbiguousReference, match="Which cup"):
+            second.plan("bring me the cup")
+    assert HouseholdMemory(path, kitchen).listing()["preferences"] == []
+
+
+def test_forgetting_a_thing_forgets_its_name_and_the_preference_for_it(kitchen, tmp_path):
+    with remembering(tmp_path / "memory.sqlite3", kitchen) as session:
+        session.run("call the bowl the fruit bowl")
+        session.run("I prefer the blue cup")
+        assert [entry.kind for entry in session.forget("blue cup")] == ["preference"]
+        assert [entry.kind for entry in session.forget("bowl")] == ["place"]
+        assert session.memory.told() == ()
+
+
+def test_without_memory_names_and_preferences_last_the_session_and_write_no_file(kitchen, tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path / "state"))
+    with Session(RunConfig(backend="symbolic", keep_records=False), kitchen) as session:
+        session.run("the coffee table is our reading table")
+        session.run("I prefer the blue cup")
+        assert session.plan("put the cup on the reading table").understanding.goals.as_strings() == \
+            [["(on blue_cup coffee_table)"]]
+        assert {type(item).__name__ for item in session.forget("cup")} == {"Preferred"}
+        assert {type(item).__name__ for item in session.forget()} == {"NamedPlace"}
+        session.reset()
+        with pytest.raises(AmbiguousReference):
+            session.plan("bring me the cup")
+    assert not list(tmp_path.rglob("*.sqlite3*"))
+    with Session(RunConfig(backend="symbolic", keep_records=False), kitchen) as later:
+        assert later.plan("put the red book on the reading table").understanding.goals.as_strings() == \
+            [["(on red_book table)"]]
