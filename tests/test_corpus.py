@@ -68,7 +68,17 @@ def test_the_fresh_corpora_hold_a_hundred_commands_in_the_kitchen_and_two_genera
     assert len(cases) >= 100
     constructs = {c for case in cases for c in case.constructs}
     assert {"set", "clearing", "rest", "category", "purpose", "example", "condition", "look", "order", "correction",
-            "answer", "empty", "constraint"} <= constructs
+            "answer", "empty", "constraint", "naming", "named place", "preference", "preferred"} <= constructs
+
+
+def test_a_cases_before_lines_tell_the_household_what_the_command_then_uses(kitchen, tmp_path):
+    corpus = tmp_path / "told.jsonl"
+    corpus.write_text('{"command": "put the pen on the comfy spot", "before": ["call the sofa the comfy spot"], '
+                      '"goals": [["(on pen sofa)"]]}\n'
+                      '{"command": "put the pen on the comfy spot", "goals": [["(on pen sofa)"]]}\n')
+    told, untold = evaluate_corpus(corpus, kitchen).results
+    assert told.passed and told.case.before == ("call the sofa the comfy spot",)
+    assert not untold.passed and "unknown_object" in untold.got
 
 
 def test_nineteen_in_twenty_fresh_commands_give_what_a_careful_person_means():

@@ -2,7 +2,8 @@
 
 A corpus is JSON Lines: ``{"command": ..., "constructs": [...], "goals": [[atom, ...], ...]}``,
 ``{..., "error": "ambiguous_reference"}`` or, for a question, ``{..., "answer": [fact, ...]}`` (the
-facts its answer rests on). Goal stages compare in order; atoms within a stage, and an answer's
+facts its answer rests on). ``"before": [line, ...]`` are said first, in the same household: the
+habits, names and preferences they tell are known to the command. Goal stages compare in order; atoms within a stage, and an answer's
 facts, compare as a set, since their order carries no meaning.
 """
 
@@ -24,6 +25,7 @@ class CorpusCase:
     goals: tuple[tuple[str, ...], ...] | None
     error: str | None
     answer: tuple[str, ...] | None = None
+    before: tuple[str, ...] = ()  # said first: what they tell the household is known to the command
 
 
 @dataclass(frozen=True)
@@ -111,6 +113,7 @@ def read_corpus(path: Path) -> list[CorpusCase]:
                     goals=tuple(tuple(stage) for stage in goals) if goals is not None else None,
                     error=entry.get("error"),
                     answer=tuple(entry["answer"]) if entry.get("answer") is not None else None,
+                    before=tuple(entry.get("before", ())),
                 )
             )
         except (json.JSONDecodeError, KeyError, TypeError) as exc:
@@ -122,10 +125,19 @@ def evaluate_case(case: CorpusCase, scene: Scene) -> CaseResult:
     """One command read as a run reads it (every reader, then the passes) against `scene`, and scored."""
     from cogplan.goals import GoalStages
     from cogplan.language import read_command
+    from cogplan.language.records.discourse import Preferred
+
+    def goals_of(intent):
+        return intent_to_atoms(intent, scene)
 
     try:
-        reading = read_command(case.command, scene, scene.initial_state,
-                               goals_of=lambda intent: intent_to_atoms(intent, scene))
+        known: dict = {"habits": (), "places": (), "preferred": ()}
+        for line in case.before:  # told first, as a session keeps it
+            said = read_command(line, scene, scene.initial_state, goals_of=goals_of, **known)
+            told = {"places": tuple(t for t in said.told if not isinstance(t, Preferred)),
+                    "preferred": tuple(t for t in said.told if isinstance(t, Preferred))}
+            known = {"habits": said.habits, **{key: (*known[key], *told[key]) for key in told}}
+        reading = read_command(case.command, scene, scene.initial_state, goals_of=goals_of, **known)
         answer = reading.answer
         if answer is not None or case.answer is not None:
             facts = sorted(answer.facts) if answer is not None else None
