@@ -34,7 +34,7 @@ def test_a_naming_is_noted_with_an_answer_that_says_so(kitchen, said, name, thin
 
 @pytest.mark.parametrize("said", ["I prefer the blue cup", "my favourite cup is the blue one",
                                   "I like my coffee in the blue cup", "the blue cup is my favorite",
-                                  "I like the blue cup best"])
+                                  "I like the blue cup best", "I'd rather have the blue cup"])
 def test_a_preference_is_noted_as_the_one_of_its_kind(kitchen, said):
     reading = read(said, kitchen)
     assert [(p.about, p.thing) for p in reading.told] == [("cup", "blue_cup")]
@@ -42,7 +42,8 @@ def test_a_preference_is_noted_as_the_one_of_its_kind(kitchen, said):
 
 
 @pytest.mark.parametrize("command", ["put the apple in the bowl", "the apple is in the fridge", "call me later",
-                                     "bring me the cup I prefer to drink from", "is the bowl our fruit bowl?"])
+                                     "bring me the cup I prefer to drink from", "is the bowl our fruit bowl?",
+                                     "I prefer you put the apple in the fridge", "the apple is our dessert, put it away"])
 def test_instructions_and_questions_are_no_naming_or_preference(kitchen, command):
     state = kitchen.initial_state
     assert read_naming(command, kitchen, state) is None

@@ -18,12 +18,14 @@ from cogplan.errors import AmbiguousReference, CogplanError, InvalidGoal, Unknow
 from cogplan.world import Scene, WorldState
 
 _DETERMINER = r"(?:the|our|my|a|an)"
+_WORDS = r"[a-z0-9' -]+?"  # a name or a thing is words alone: "the apple is our dessert, put it away" names nothing
 _NAMINGS = tuple(re.compile(pattern) for pattern in (
-    rf"^(?P<thing>{_DETERMINER}\s.+?) is (?:called |known as |what we call |what i call )?(?P<name>(?:our|my) .+)$",
-    rf"^(?P<thing>{_DETERMINER}\s.+?) is (?:called|known as|what we call|what i call) (?P<name>.+)$",
+    rf"^(?P<thing>{_DETERMINER}\s{_WORDS}) is (?:called |known as |what we call |what i call )?"
+    rf"(?P<name>(?:our|my) {_WORDS})$",
+    rf"^(?P<thing>{_DETERMINER}\s{_WORDS}) is (?:called|known as|what we call|what i call) (?P<name>{_WORDS})$",
     rf"^(?:(?:in|at) (?:our|this|my) (?:house|home|kitchen|household),?\s+)?(?:we|i) (?:usually |always )?"
-    rf"(?:call|name) (?P<both>.+)$",
-    rf"^(?:please |let's |let us )?(?:call|name) (?P<both>.+)$",
+    rf"(?:call|name) (?P<both>{_WORDS})$",
+    rf"^(?:please |let's |let us )?(?:call|name) (?P<both>{_WORDS})$",
 ))
 _LEADING = re.compile(rf"^(?:{_DETERMINER}\s+)+")
 _PREFERRING = re.compile(r"\b(?:favou?rite|preferred)\b")  # "the blue cup is my favourite": a preference

@@ -18,14 +18,15 @@ from cogplan.language.records.references import Mention
 from cogplan.world import Scene, WorldState
 
 _FAVOURITE = r"(?:favou?rite|preferred)"
+_WORDS = r"[a-z0-9' -]+?"  # what is preferred is words alone, no clause after a comma
 _DRINKS = r"(?:coffee|tea|water|juice|milk|drinks?|cocoa|soup|cereal|fruit)"
 _PREFERENCES = tuple(re.compile(pattern) for pattern in (
-    r"^(?:i|we) (?:much |really |always )?(?:prefer|would rather have|'d rather have|rather have) (?P<thing>.+?)"
+    rf"^(?:i|we)(?:'d| would)? (?:much |really |always )?(?:prefer|rather have) (?P<thing>(?:the|that|this) {_WORDS})"
     r"(?: (?:please|best|most|to the others|over the others))?$",
-    rf"^(?:my|our) {_FAVOURITE} (?P<about>[a-z]+(?: [a-z]+)?) is (?P<thing>.+)$",
-    rf"^(?P<thing>(?:the|that) .+?) is (?:my|our) {_FAVOURITE}(?: (?P<about>[a-z]+(?: [a-z]+)?))?$",
-    r"^(?:i|we) (?:like|love) (?P<thing>(?:the|that) .+?) (?:best|most)$",
-    rf"^(?:i|we) (?:like|want|prefer|have|take) (?:my|our) {_DRINKS} (?:in|from|on) (?P<thing>.+)$",
+    rf"^(?:my|our) {_FAVOURITE} (?P<about>[a-z]+(?: [a-z]+)?) is (?P<thing>{_WORDS})$",
+    rf"^(?P<thing>(?:the|that) {_WORDS}) is (?:my|our) {_FAVOURITE}(?: (?P<about>[a-z]+(?: [a-z]+)?))?$",
+    rf"^(?:i|we) (?:like|love) (?P<thing>(?:the|that) {_WORDS}) (?:best|most)$",
+    rf"^(?:i|we) (?:like|want|prefer|have|take) (?:my|our) {_DRINKS} (?:in|from|on) (?P<thing>{_WORDS})$",
 ))
 
 
