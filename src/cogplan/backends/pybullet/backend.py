@@ -265,9 +265,11 @@ def _counted(ctx: SimContext, program: Program) -> Program:
 
 
 def start_place(scene: Scene, robot: str | None = None) -> str | None:
-    """The place the initial facts put the robot at (`robot` names it when there are several)."""
+    """The place the initial facts put the robot at (`robot` names it when there are several): the
+    predicate perceived by the test base-place (the household's robot-at)."""
+    at = next((name for name, test in scene.domain.perception.items() if test == "base-place"), "robot-at")
     for atom in scene.initial_state:
-        if atom.predicate == "robot-at" and atom.args:
+        if atom.predicate == at and atom.args:
             if robot is None and len(atom.args) == 1:
                 return atom.args[0]
             if robot is not None and atom.args[0] == robot and len(atom.args) == 2:
@@ -276,8 +278,13 @@ def start_place(scene: Scene, robot: str | None = None) -> str | None:
 
 
 def start_pose(scene: Scene, world: World, robot: str | None = None) -> Pose2D:
-    """Where the robot starts: the waypoint of the place the initial facts put it at."""
-    x, y = world.waypoints.get(start_place(scene, robot) or "", (1.0, 1.0))
+    """Where the robot starts: the waypoint of the place the initial facts put it at, or the approach
+    point of the piece of furniture they put it at, facing it."""
+    place = start_place(scene, robot) or ""
+    if place in world.furniture:
+        (x, y), furn = world.approaches[place], world.furniture[place]
+        return Pose2D(x, y, math.atan2(furn.center[1] - y, furn.center[0] - x))
+    x, y = world.waypoints.get(place, (1.0, 1.0))
     return Pose2D(x, y, 0.0)
 
 

@@ -31,7 +31,7 @@ from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.params import SkillParams
 from cogplan.backends.pybullet.registry import PERCEPTION_TESTS, perception_test
 from cogplan.backends.pybullet.robot import Robot
-from cogplan.backends.pybullet.world import Floor, FurnitureBody, World, interior_box_world
+from cogplan.backends.pybullet.world import Floor, FurnitureBody, World, body_kinds, interior_box_world
 from cogplan.backends.pybullet.items import ItemBody
 from cogplan.world import Atom, WorldState
 
@@ -204,12 +204,12 @@ def _loose_items(ctx: SimContext) -> list[ItemBody]:
 
 @perception_test("rests-on")
 def _rests_on(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
-    world = ctx.world
+    world, surface = ctx.world, body_kinds(ctx.scene)[2]
     for item in _loose_items(ctx):
         if vessel_holding(world, item) is not None:
             continue  # in a bowl, on whatever the bowl is on
         for furn in world.furniture.values():
-            if ctx.scene.is_a(furn.name, "surface") and rests_on(world, item, furn):
+            if ctx.scene.is_a(furn.name, surface) and rests_on(world, item, furn):
                 yield (item.name, furn.name)
         for floor in world.floors.values():
             if rests_on_floor(world, item, floor):
@@ -238,7 +238,7 @@ def _joint_open(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
 @perception_test("no-dirt")
 def _no_dirt(ctx: SimContext, predicate: str) -> Iterable[tuple[str, ...]]:
     for furn in ctx.world.furniture.values():
-        if ctx.scene.is_a(furn.name, "surface") and not ctx.world.marks.get(furn.name):
+        if ctx.scene.is_a(furn.name, body_kinds(ctx.scene)[2]) and not ctx.world.marks.get(furn.name):
             yield (furn.name,)
 
 

@@ -54,8 +54,11 @@ class Robot:
             )
         for link in range(-1, p.getNumJoints(self.body, physicsClientId=client)):
             p.setCollisionFilterGroupMask(self.body, link, ARM_GROUP, -1 ^ ARM_GROUP, physicsClientId=client)
+        # The constraint holds the body's own frame (no parent-frame turn) at the pose in the world, so that a
+        # base starting turned stays turned.
         self.constraint = p.createConstraint(
-            self.body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], position, orientation, physicsClientId=client
+            self.body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], position,
+            childFrameOrientation=orientation, physicsClientId=client,
         )
         p.changeConstraint(self.constraint, position, orientation, maxForce=20000, physicsClientId=client)
         for joint, q in zip(ARM_JOINTS, params.home):

@@ -258,13 +258,28 @@ def _build_person(client: int, at: tuple[float, float]) -> int:
     return p.createMultiBody(0, -1, visual, [at[0], at[1], 0.0], physicsClientId=client)
 
 
+def body_kinds(scene: Scene) -> tuple[str, str, str, str]:
+    """The domain types built as rooms, furniture, surfaces and items: its [roles] room, furniture,
+    surface and graspable (the household's room, furniture, surface and item by default)."""
+    role = scene.domain.role
+    return role("room", "room"), role("furniture", "furniture"), role("surface", "surface"), role("graspable", "item")
+
+
+def support_relations(scene: Scene) -> dict[str, str]:
+    """The predicates that put an item on a surface ("on") or in a container ("in"): those perceived by
+    the tests rests-on and lies-in ([perception] in domain.toml)."""
+    tested = {"rests-on": "on", "lies-in": "in"}
+    return {predicate: tested[test] for predicate, test in scene.domain.perception.items() if test in tested}
+
+
 def build_world(client: int, scene: Scene, seed: int) -> World:
     """Create every body of `scene` (laid out: every pose given, see `world.layout.laid_out`) in
     `client`; `seed` jitters item start poses by a few millimetres."""
     rng = np.random.default_rng(seed)
     layout = scene.layout
     colours = {**_catalog_colours(scene), **COLOURS}
-    rooms = {obj.name: tuple(obj.properties["extent"]) for obj in scene.of_type("room")}
+    room_type, furniture_type, surface_type, item_type = body_kinds(scene)
+    rooms = {obj.name: tuple(obj.properties["extent"]) for obj in scene.of_type(room_type)}
     waypoints = {obj.name: tuple(obj.properties["waypoint"]) for obj in scene.objects.values()
                  if "waypoint" in obj.properties}
     folder = Path(tempfile.mkdtemp(prefix="cogplan-scene-"))
@@ -283,8 +298,10 @@ def build_world(client: int, scene: Scene, seed: int) -> World:
     furniture = {}
     approaches = {}
     floors = {}
-    for obj in scene.of_type("furniture"):
+    for obj in scene.of_type(furniture_type):
         name = obj.name
+        if name in rooms:
+            continue
         if obj.properties.get("model") == "floor":
             floors[name] = Floor(name, obj.room, rooms[obj.room])
             approaches[name] = waypoints[obj.room]
@@ -295,11 +312,12 @@ def build_world(client: int, scene: Scene, seed: int) -> World:
     _open_as_told(client, world, scene)
 
     supports = {}
+    relations = support_relations(scene)
     for atom in scene.initial_state:
-        if atom.predicate in ("on", "in") and len(atom.args) == 2:
-            supports[atom.args[0]] = (atom.predicate, atom.args[1])
+        if atom.predicate in relations and len(atom.args) == 2:
+            supports[atom.args[0]] = (relations[atom.predicate], atom.args[1])
     # Items in vessels come last, once their vessel stands.
-    items = [obj.name for obj in scene.of_type("item")]
+    items = [obj.name for obj in scene.of_type(item_type)]
     for name in sorted(items, key=lambda n: supports.get(n, ("", ""))[1] in items):
         props = scene.objects[name].properties
         if name not in supports:
@@ -313,7 +331,7 @@ def build_world(client: int, scene: Scene, seed: int) -> World:
     if "user" in waypoints:
         world.person = _build_person(client, waypoints["user"])
     for furn in furniture.values():
-        dirty = scene.is_a(furn.name, "surface") and scene.objects[furn.name].properties.get("dirt", False)
+        dirty = scene.is_a(furn.name, surface_type) and scene.objects[furn.name].properties.get("dirt", False)
         if dirty and not any(a.predicate == "clean" and a.args == (furn.name,) for a in scene.initial_state):
             world.marks[furn.name] = _build_marks(client, furn)
     return world

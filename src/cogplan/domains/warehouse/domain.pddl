@@ -1,11 +1,12 @@
 ; cogplan warehouse domain: a forklift robot moves crates between racks, docks and stations.
 ; The forks hold one crate at a time; a crate is scanned where it stands and wrapped at a
-; wrapping station. The words and goals behind each name are in domain.toml beside this file.
+; wrapping station. The hall is the floor they all stand in. The words, goals and skills behind
+; each name are in domain.toml beside this file.
 (define (domain warehouse)
   (:requirements :strips :typing :negative-preconditions)
   (:types
     zone crate - object
-    rack dock station - zone)
+    hall rack dock station - zone)
 
   (:predicates
     (robot-in ?z - zone)
