@@ -4,9 +4,8 @@ Each command runs twice in a world of its own (the same seed): its plan's steps 
 they may (the default), and with `--sequential`. The figures are each command's success both ways
 and its makespan ratio, parallel over sequential, in simulated seconds from the first action's
 start to the last one's end; and the median ratio, by group: the kitchen with its one robot (an
-appliance's work overlapping the robot's) and with two, a generated home with two, on PyBullet;
-and the warehouse's hub with three forklifts, on the symbolic backend timed by the domain's
-durations (the warehouse has no physics).
+appliance's work overlapping the robot's) and with two, a generated home with two, and the
+warehouse's hub with three robots standing in for forklifts, all on PyBullet.
 """
 
 from __future__ import annotations
@@ -58,17 +57,17 @@ HOME_PAIRS = (
     "put the ball on the table and the brown glove on the coffee table",
     "put the bowl on the table and the red book on the bookshelf",
 )
+# The hub's three robots, each starting at a rack with two crates; the shortest command first.
 HUB_COMMANDS = (
+    "take the blue crate, the yellow crate and the black crate to dock 2",
+    "take the red crate to dock 1, the green crate to dock 2 and the white crate to dock 1",
     "take the red crate, the blue crate and the green crate to dock 1 and the yellow crate, the white crate and "
     "the black crate to dock 2",
-    "take the red crate to dock 1, the green crate to dock 2 and the white crate to dock 1",
-    "take the blue crate, the yellow crate and the black crate to dock 2",
     "wrap the green crate and take the red crate and the white crate to dock 1",
     "take the red crate to rack b, the yellow crate to rack c and the black crate to rack a",
     "take every crate to dock 2",
 )
 GROUPS = ("kitchen-1", "kitchen-2", "home-2", "hub-3")
-SYMBOLIC_TICK_S = 0.5  # the hub's clock: simulated seconds a tick stands for
 
 
 def bench_parallel(groups: tuple[str, ...] = GROUPS, seed: int = 1,
@@ -100,7 +99,7 @@ def _group(group: str, folder: str) -> tuple[str, int, tuple[str, ...], str]:
 
         path = write_generated_scene(*HOME, Path(folder) / "home.toml")
         return str(path), 2, HOME_PAIRS, "pybullet"
-    return "hub", 3, HUB_COMMANDS, "symbolic"
+    return "hub", 3, HUB_COMMANDS, "pybullet"
 
 
 def _bench_group(group, scene, robots, commands, backend, seed, progress) -> dict:
@@ -127,20 +126,7 @@ def _bench_group(group, scene, robots, commands, backend, seed, progress) -> dic
 def _run(command: str, scene: str, robots: int, backend: str, seed: int, sequential: bool):
     config = RunConfig(scene=scene, backend=backend, seed=seed, sequential=sequential, keep_records=False,
                        robots=robots)
-    if backend == "pybullet":
-        return run_once(command, config, front_end="bench")
-    from cogplan.backends.symbolic import SymbolicBackend
-    from cogplan.session import Session
-    from cogplan.world import load_scene
-    from cogplan.world.robots import with_robots
-
-    world = with_robots(load_scene(scene), robots)
-    session = Session(config, world, backend=SymbolicBackend(world, seconds_per_tick=SYMBOLIC_TICK_S),
-                      front_end="bench")
-    try:
-        return session.run(command, last=True)
-    finally:
-        session.close()
+    return run_once(command, config, front_end="bench")
 
 
 def describe_parallel(result: dict) -> str:

@@ -1,4 +1,5 @@
-"""The warehouse's hub in PyBullet: three robots standing in for forklifts ship its six crates to dock 2.
+"""The warehouse in PyBullet: three robots standing in for forklifts ship the hub's six crates to dock 2,
+and the wrapping station wraps only a crate lying on it.
 
 "take every crate to dock 2" as goals, planned for the three robots and run in one simulation. Where
 the crates end and how near the bases came are read from the bodies; when each robot carried a crate,
@@ -13,12 +14,15 @@ import math
 import pytest
 from checks import resting_on
 
+from cogplan.backends.base import SkillStatus
 from cogplan.backends.pybullet import PyBulletBackend
 from cogplan.events import EventKind
 from cogplan.planning.allocation import plan_for_robots
 from cogplan.planning.scheduling import plan_orderer
 from cogplan.trees import execute_stages
+from cogplan.errors import UsageError
 from cogplan.world import load_scene, parse_atom
+from cogplan.world.scene import scene_from_tables
 from cogplan.world.robots import robots_in, with_robots
 
 pytestmark = [pytest.mark.pybullet, pytest.mark.slow]
@@ -83,3 +87,36 @@ def test_two_robots_carry_crates_at_overlapping_times(hub_run):
 def test_the_robots_bases_never_meet(hub_run):
     _, _, _, closest, radius = hub_run
     assert closest > 2 * radius, f"two bases came {closest:.2f} m apart (each {radius:.2f} m in radius)"
+
+
+@pytest.fixture
+def warehouse_backend():
+    sim = PyBulletBackend(load_scene("warehouse"), seed=0)
+    yield sim
+    sim.close()
+
+
+def test_the_station_wraps_a_crate_lying_on_it_with_the_robot_beside_it(warehouse_backend, run_skill):
+    sim, run = warehouse_backend, run_skill
+    refused = run(sim, "wrap", "blue_crate", "wrapper")
+    assert refused.status is SkillStatus.FAILED and "not resting on the wrapper" in refused.feedback
+    top = sim.world.furniture["wrapper"].shape.top
+    x, y = sim.world.furniture["wrapper"].center
+    sim.set_object_position("blue_crate", (x, y, top + 0.036))
+    sim.advance(240)
+    refused = run(sim, "wrap", "blue_crate", "wrapper")
+    assert refused.status is SkillStatus.FAILED and "the robot is not beside the wrapper" in refused.feedback
+    assert run(sim, "drive", "rack_a", "wrapper").status is SkillStatus.SUCCEEDED
+    assert run(sim, "wrap", "blue_crate", "wrapper").status is SkillStatus.SUCCEEDED
+    state = sim.perceive_state()
+    assert parse_atom("(wrapped blue_crate)") in state and parse_atom("(wrapped red_crate)") not in state
+    assert resting_on(sim, "blue_crate", "wrapper"), "the crate still lies on the station, by the bodies"
+
+
+def test_a_scene_with_no_floor_to_build_is_refused_with_what_to_do(tmp_path):
+    tables = {"name": "bare", "domain": "warehouse",
+              "objects": {"rack_a": {"type": "rack"}, "red_crate": {"type": "crate"}},
+              "state": {"facts": ["(robot-in rack_a)", "(forks-free)", "(stored red_crate rack_a)"]}}
+    bare = scene_from_tables(tmp_path / "bare.toml", tables)
+    with pytest.raises(UsageError, match="no hall with an extent.*--backend symbolic"):
+        PyBulletBackend(bare)

@@ -279,7 +279,10 @@ def build_world(client: int, scene: Scene, seed: int) -> World:
     layout = scene.layout
     colours = {**_catalog_colours(scene), **COLOURS}
     room_type, furniture_type, surface_type, item_type = body_kinds(scene)
-    rooms = {obj.name: tuple(obj.properties["extent"]) for obj in scene.of_type(room_type)}
+    rooms = {obj.name: tuple(obj.properties["extent"]) for obj in scene.of_type(room_type) if "extent" in obj.properties}
+    if not rooms:
+        raise UsageError(f"scene {scene.name!r} has no {room_type} with an extent, so the physics has no floor to "
+                         f"build: give one an extent = [xmin, ymin, xmax, ymax], or run it with --backend symbolic")
     waypoints = {obj.name: tuple(obj.properties["waypoint"]) for obj in scene.objects.values()
                  if "waypoint" in obj.properties}
     folder = Path(tempfile.mkdtemp(prefix="cogplan-scene-"))
