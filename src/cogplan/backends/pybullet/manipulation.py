@@ -29,6 +29,7 @@ from cogplan.backends.pybullet.motion import (
 )
 from cogplan.backends.pybullet.params import XY, XYZ, Pose2D
 from cogplan.backends.pybullet.robot import top_down, wrap_angle
+from cogplan.backends.pybullet.traffic import stance_past_robots
 from cogplan.backends.pybullet.world import Floor, FurnitureBody
 from cogplan.backends.pybullet.items import ItemBody
 
@@ -109,11 +110,12 @@ def approach(
     mount = mount_for(ctx, low)
     if reach is None and high - mount > 0.45:
         reach = params.reach - 0.1  # the arm reaches higher nearer its base
+    label = f"approaching the {support.name.replace('_', ' ')}"
     if isinstance(support, Floor):
         stance = floor_stance(ctx, target_xy, reach, tried, hand_fits)
-    else:
-        stance = stance_for(ctx, support, target_xy, reach)
-    yield from go_to(ctx, stance.x, stance.y, stance.yaw, f"approaching the {support.name.replace('_', ' ')}")
+    else:  # robots that worked here before may stand where this one would: the idle ones make room
+        stance = yield from stance_past_robots(ctx, lambda grid: stance_for(ctx, support, target_xy, reach, grid), label)
+    yield from go_to(ctx, stance.x, stance.y, stance.yaw, label)
     if abs(mount - ctx.robot.mount) > 1e-3:
         yield from lift(ctx, mount, "lowering the torso" if mount < ctx.robot.mount else "raising the torso")
     ctx.note_place(support.name)

@@ -14,7 +14,7 @@ import pybullet as p
 
 from cogplan.backends.pybullet.context import SimContext
 from cogplan.backends.pybullet.errors import SkillFailed, Unreachable
-from cogplan.backends.pybullet.navigation import line_free
+from cogplan.backends.pybullet.navigation import Grid, line_free
 from cogplan.backends.pybullet.params import XY, XYZ, Pose2D, Quaternion
 from cogplan.backends.pybullet.world import FurnitureBody
 from cogplan.backends.pybullet.robot import FINGERS, wrap_angle
@@ -181,21 +181,23 @@ STANCE_ASIDE = 0.4  # how far to either side of straight out a stance at furnitu
 STANCE_STEP = 0.02
 
 
-def stance_for(ctx: SimContext, furn: FurnitureBody, target_xy: XY, reach: float | None = None) -> Pose2D:
+def stance_for(ctx: SimContext, furn: FurnitureBody, target_xy: XY, reach: float | None = None,
+               grid: Grid | None = None) -> Pose2D:
     """Where the base stands to work at `target_xy` on `furn`: in front of it, facing it, on free floor
     from which the arm's mount is within its reach of the target.
 
     Straight out from the front at the preferred reach, or a little farther, where that floor is
     free; else the free floor nearest that, to one side (an open door's leaf, a neighbour or an
     item on the floor may stand straight out). With no such floor the target is plainly out of
-    reach (`Unreachable`), not tried from where the hand would stop short of it.
+    reach (`Unreachable`), not tried from where the hand would stop short of it. `grid` is the floor
+    (`ctx.grid()`, the other robots in it, by default).
     """
     params = ctx.robot.params
     reach = params.reach if reach is None else reach
     normal, side = np.array(furn.normal), np.array([-furn.normal[1], furn.normal[0]])
     target = np.asarray(target_xy[:2], float)
     ideal = target + normal * (reach + params.mount_forward)
-    grid = ctx.grid()
+    grid = ctx.grid() if grid is None else grid
     candidates = [(extra, 0.0) for extra in np.arange(0.0, params.max_reach - reach + 1e-9, STANCE_STEP)]
     straight_out = len(candidates)
     candidates += sorted(((extra, lateral) for extra, _ in candidates[:straight_out]

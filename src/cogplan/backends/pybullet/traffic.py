@@ -8,11 +8,11 @@ is sent a short way aside along free floor. The other robots are in each robot's
 from __future__ import annotations
 
 import math
-from typing import Generator, Sequence
+from typing import Callable, Generator, Sequence
 
 from cogplan.backends.pybullet.context import SimContext
-from cogplan.backends.pybullet.errors import SkillFailed
-from cogplan.backends.pybullet.navigation import line_free, plan_path
+from cogplan.backends.pybullet.errors import SkillFailed, Unreachable
+from cogplan.backends.pybullet.navigation import Grid, line_free, plan_path
 from cogplan.backends.pybullet.params import XY, Pose2D
 from cogplan.backends.pybullet.ticks import Ticks, tick, wait
 
@@ -84,3 +84,22 @@ def path_past_robots(ctx: SimContext, start: XY, goal: XY, feedback: str) -> Gen
             raise SkillFailed(f"{feedback}: other robots have blocked the way for {ROOM_WAIT_S:.0f} s")
         clear_the_way(ctx, plan_path(ctx.grid(robots=False), start, goal) or [])
         yield from wait(ctx, 0.5, f"{feedback}: waiting for another robot to pass")
+
+
+def stance_past_robots(ctx: SimContext, stance_at: Callable[[Grid], Pose2D], feedback: str) -> Generator[str, None, Pose2D]:
+    """`stance_at(ctx.grid())`, a stance to work from; while only other robots stand on every free one (robots
+    that worked there before, at a dock they share), ask the idle ones near it to make room and wait for them,
+    up to `ROOM_WAIT_S`."""
+    until = ctx.sim_time_s + ROOM_WAIT_S
+    while True:
+        try:
+            return stance_at(ctx.grid())
+        except Unreachable:
+            if not ctx.other_robots() or ctx.sim_time_s >= until:
+                raise
+            free = stance_at(ctx.grid(robots=False))  # raises when the robots are not all that is in the way
+        for other in ctx.others():
+            pose = other.robot.base_pose()
+            if not other.busy and math.hypot(pose.x - free.x, pose.y - free.y) < 4 * other.robot.params.radius:
+                make_room(other, (free.x, free.y), ctx)
+        yield from wait(ctx, 0.5, f"{feedback}: waiting for another robot to make room")
