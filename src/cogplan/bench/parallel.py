@@ -13,6 +13,7 @@ from __future__ import annotations
 import statistics
 from typing import Callable
 
+from cogplan.errors import UsageError
 from cogplan.session import RunConfig, run_once
 
 # The kitchen with its one robot: an appliance's work (heating, chilling) beside an errand that needs none of it
@@ -79,16 +80,21 @@ def bench_parallel(groups: tuple[str, ...] = GROUPS, seed: int = 1,
     results = []
     with tempfile.TemporaryDirectory(prefix="cogplan-parallel-") as folder:
         for group in groups:
-            if group not in GROUPS:
-                raise ValueError(f"no benchmark group {group!r}; the groups are {', '.join(GROUPS)}")
-            scene, robots, commands, backend = group_world(group, folder)
-            commands = commands[:limit] if limit is not None else commands
+            scene, robots, commands, backend = group_world(group, folder, limit)
             results.append(_bench_group(group, scene, robots, commands, backend, seed, progress))
     return {"seed": seed, "groups": results}
 
 
-def group_world(group: str, folder: str) -> tuple[str, int, tuple[str, ...], str]:
-    """A group's scene (written into `folder` when generated), robots, commands and backend."""
+def group_world(group: str, folder: str, limit: int | None = None) -> tuple[str, int, tuple[str, ...], str]:
+    """A group's scene (written into `folder` when generated), robots, commands (its first `limit`, if
+    given) and backend."""
+    if group not in GROUPS:
+        raise UsageError(f"no benchmark group {group!r}; the groups are {', '.join(GROUPS)}")
+    scene, robots, commands, backend = _group_world(group, folder)
+    return scene, robots, commands[:limit] if limit is not None else commands, backend
+
+
+def _group_world(group: str, folder: str) -> tuple[str, int, tuple[str, ...], str]:
     if group == "kitchen-1":
         return "kitchen", 1, KITCHEN_COMMANDS, "pybullet"
     if group == "kitchen-2":

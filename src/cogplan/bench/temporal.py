@@ -16,7 +16,7 @@ import tempfile
 import time
 from typing import Callable
 
-from cogplan.bench.parallel import GROUPS, group_world
+from cogplan.bench.parallel import group_world
 from cogplan.errors import CogplanError, UsageError
 from cogplan.session import RunConfig, Session
 
@@ -36,10 +36,7 @@ def bench_temporal(engine: str, groups: tuple[str, ...] = DEFAULT_GROUPS, timeou
     results = []
     with tempfile.TemporaryDirectory(prefix="cogplan-temporal-") as folder:
         for group in groups:
-            if group not in GROUPS:
-                raise UsageError(f"no benchmark group {group!r}; the groups are {', '.join(GROUPS)}")
-            scene, robots, commands, _ = group_world(group, folder)
-            commands = commands[:limit] if limit is not None else commands
+            scene, robots, commands, _ = group_world(group, folder, limit)
             session = Session(RunConfig(scene=scene, backend="symbolic", robots=robots, keep_records=False),
                               front_end="bench", acts=False)
             rows = []
